@@ -1,0 +1,166 @@
+//! What a parsed file holds: point tracks (positions per frame) or ready-made signals.
+//!
+//! Values are `f64`; a missing value (empty cell, `nan`, a point a tracker did not see) is
+//! `NaN`. Coordinates are as the file gives them: image coordinates, y pointing down.
+//! Kinematics flips y; nothing here does.
+
+use crate::error::{Error, Result};
+
+/// One tracked point over the frames of a clip.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointTrack {
+    /// The point's name as the file spells it (`LeftKnee`, `Nearfrontfetlock`, ...).
+    pub name: String,
+    /// Horizontal image coordinate per frame, px; `NaN` where missing.
+    pub x_px: Vec<f64>,
+    /// Vertical image coordinate per frame, px, y down; `NaN` where missing.
+    pub y_px: Vec<f64>,
+    /// Tracker confidence per frame in [0, 1], when the file has one.
+    pub likelihood: Option<Vec<f64>>,
+}
+
+/// Named point trajectories over a common set of frames.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tracks {
+    /// Frame number of each row as the file gives it (or 0, 1, 2, ... when it gives none).
+    pub frame_index: Vec<f64>,
+    /// Time of each row in seconds, when the file has a time column.
+    pub time_s: Option<Vec<f64>>,
+    /// The points, in file order.
+    pub points: Vec<PointTrack>,
+}
+
+impl Tracks {
+    /// Builds tracks, checking that every column has one value per frame and names are unique.
+    pub fn new(
+        frame_index: Vec<f64>,
+        time_s: Option<Vec<f64>>,
+        points: Vec<PointTrack>,
+    ) -> Result<Self> {
+        let n = frame_index.len();
+        if let Some(t) = &time_s {
+            if t.len() != n {
+                return Err(Error::layout(format!(
+                    "time column has {} values for {n} frames",
+                    t.len()
+                )));
+            }
+        }
+        for (i, p) in points.iter().enumerate() {
+            let lik_ok = p.likelihood.as_ref().is_none_or(|l| l.len() == n);
+            if p.x_px.len() != n || p.y_px.len() != n || !lik_ok {
+                return Err(Error::track(
+                    &p.name,
+                    format!("has a different number of values than the {n} frames"),
+                ));
+            }
+            if points[..i].iter().any(|q| q.name == p.name) {
+                return Err(Error::track(&p.name, "appears twice in the file"));
+            }
+        }
+        Ok(Tracks {
+            frame_index,
+            time_s,
+            points,
+        })
+    }
+
+    /// Number of frames (rows).
+    pub fn frames(&self) -> usize {
+        self.frame_index.len()
+    }
+
+    /// The point of that exact name.
+    pub fn point(&self, name: &str) -> Option<&PointTrack> {
+        self.points.iter().find(|p| p.name == name)
+    }
+}
+
+/// A column of a signals file: one scalar per frame, already an angle or a translation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SignalColumn {
+    /// The column's header.
+    pub name: String,
+    /// The values per frame, converted to degrees for angles given in radians; `NaN` missing.
+    pub values: Vec<f64>,
+    /// What the column is.
+    pub kind: ColumnKind,
+}
+
+/// What a signals-file column measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnKind {
+    /// A joint angle, degrees (converted from radians when the header ends in `_rad`).
+    AngleDeg,
+    /// A translation, in the file's own length unit.
+    Translation,
+}
+
+/// A table of ready-made signals, one column each, over common frames.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SignalTable {
+    /// Frame number of each row as the file gives it (or 0, 1, 2, ...).
+    pub frame_index: Vec<f64>,
+    /// Time of each row in seconds, when the file has a time column.
+    pub time_s: Option<Vec<f64>>,
+    /// The signals, in file order.
+    pub columns: Vec<SignalColumn>,
+}
+
+impl SignalTable {
+    /// Number of frames (rows).
+    pub fn frames(&self) -> usize {
+        self.frame_index.len()
+    }
+}
+
+/// Estimates a frame rate from a time column: the median of the row-to-row steps.
+///
+/// Returns `None` when there are fewer than two finite times or the steps are not positive.
+pub fn fps_from_times(time_s: &[f64]) -> Option<f64> {
+    let mut steps: Vec<f64> = time_s
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|d| d.is_finite())
+        .collect();
+    if steps.is_empty() {
+        return None;
+    }
+    steps.sort_by(f64::total_cmp);
+    let median = steps[steps.len() / 2];
+    (median > 0.0).then(|| 1.0 / median)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(name: &str, n: usize) -> PointTrack {
+        PointTrack {
+            name: name.into(),
+            x_px: vec![0.0; n],
+            y_px: vec![0.0; n],
+            likelihood: None,
+        }
+    }
+
+    #[test]
+    fn lengths_must_agree() {
+        let err = Tracks::new(vec![0.0, 1.0], None, vec![point("a", 3)]).unwrap_err();
+        assert!(err.to_string().contains("\"a\""), "{err}");
+    }
+
+    #[test]
+    fn names_must_be_unique() {
+        let err = Tracks::new(vec![0.0], None, vec![point("a", 1), point("a", 1)]).unwrap_err();
+        assert!(err.to_string().contains("twice"), "{err}");
+    }
+
+    #[test]
+    fn fps_is_the_median_step() {
+        let t = [0.0, 0.04, 0.08, 0.12, 0.2];
+        assert!((fps_from_times(&t).unwrap() - 25.0).abs() < 1e-9);
+        assert_eq!(fps_from_times(&[1.0]), None);
+        assert_eq!(fps_from_times(&[1.0, 1.0, 1.0]), None);
+    }
+}
