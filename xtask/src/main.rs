@@ -1,0 +1,2 @@
+//! Placeholder replaced by the set-up work.
+fn main() {}
