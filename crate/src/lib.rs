@@ -26,8 +26,10 @@
 //!   and `k = N/2`; `phase[k] = atan2(Im, Re)`. Bin 0 (the conditioned signal's mean) is kept,
 //!   so `y(t) = a0 + sum_k amplitude[k] cos(2 pi k t / T + phase[k])`.
 
+pub mod chains;
 pub mod error;
-pub mod track;
+pub mod kinematics;
 pub mod parse;
+pub mod track;
 
 pub use error::{Error, Result};

@@ -1,0 +1,674 @@
+//! Tracks to signals (METHOD.md section 1): missing points, trimming, facing, signed angles,
+//! unwrapping and root translation against the centre of mass.
+
+use serde::{Deserialize, Serialize};
+
+use crate::chains::{clip, normalise, Chain, Leg};
+use crate::error::{Error, Result};
+use crate::track::{ColumnKind, SignalTable, Tracks};
+
+/// What a signal measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SignalKind {
+    /// A joint angle, degrees.
+    Angle,
+    /// A horizontal root translation (forward is +x), in the track's length unit.
+    X,
+    /// A vertical root translation (up is +y), in the track's length unit.
+    Y,
+}
+
+impl SignalKind {
+    /// The API name (`angle`, `x`, `y`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SignalKind::Angle => "angle",
+            SignalKind::X => "x",
+            SignalKind::Y => "y",
+        }
+    }
+}
+
+/// One scalar per kept frame: a joint angle or a root translation component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Signal {
+    /// Unique name: `<leg>.<joint>.<kind>` for tracked chains, the column header for signal files.
+    pub name: String,
+    /// The leg it belongs to, when known.
+    pub leg: Option<Leg>,
+    /// The joint (point) it is measured at.
+    pub joint: String,
+    /// Angle or translation component.
+    pub kind: SignalKind,
+    /// Unit of the values: `deg`, `px`, or the unit a signals file names.
+    pub unit: String,
+    /// Values per kept frame, gaps filled.
+    pub values: Vec<f64>,
+    /// How many of the values were filled in (missing in the file).
+    pub filled_frames: usize,
+}
+
+/// Which way the animal walked in the file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Facing {
+    /// Forward was already +x.
+    PlusX,
+    /// Forward was -x; x has been mirrored.
+    MinusX,
+}
+
+/// A point's trajectory after y flip, facing normalisation and gap filling.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointPath {
+    /// The point's name.
+    pub name: String,
+    /// Horizontal position per kept frame, px, forward +x.
+    pub x_px: Vec<f64>,
+    /// Vertical position per kept frame, px, up +y.
+    pub y_px: Vec<f64>,
+    /// How many frames were filled.
+    pub filled_frames: usize,
+}
+
+/// The signals of one clip, ready for conditioning.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Kinematics {
+    /// Index (row) in the file of the first kept frame.
+    pub first_row: usize,
+    /// Frame number (as the file gives it) of each kept frame.
+    pub frame_index: Vec<f64>,
+    /// Time in seconds of each kept frame, when the file had a time column.
+    pub time_s: Option<Vec<f64>>,
+    /// Walking direction found in the file (`None` for signal files).
+    pub facing: Option<Facing>,
+    /// The chains the signals came from (empty for signal files).
+    pub chains: Vec<Chain>,
+    /// The chain points' paths, in the frame the angles were measured in.
+    pub paths: Vec<PointPath>,
+    /// The signals, leg by leg in chain order.
+    pub signals: Vec<Signal>,
+    /// Things the student should know.
+    pub warnings: Vec<String>,
+}
+
+impl Kinematics {
+    /// Number of kept frames.
+    pub fn frames(&self) -> usize {
+        self.frame_index.len()
+    }
+
+    /// The path of a chain point.
+    pub fn path(&self, name: &str) -> Option<&PointPath> {
+        self.paths.iter().find(|p| p.name == name)
+    }
+}
+
+/// Signed angle from `v1` to `v2` in degrees, in [0, 360).
+pub fn signed_angle_deg(v1: [f64; 2], v2: [f64; 2]) -> f64 {
+    let cross = v1[0] * v2[1] - v1[1] * v2[0];
+    let dot = v1[0] * v2[0] + v1[1] * v2[1];
+    let a = cross.atan2(dot).to_degrees();
+    if a < 0.0 {
+        a + 360.0
+    } else {
+        a
+    }
+}
+
+/// Removes jumps of about 360 degrees between consecutive values, in place.
+pub fn unwrap_deg(values: &mut [f64]) {
+    let mut offset = 0.0;
+    for i in 1..values.len() {
+        let prev = values[i - 1];
+        let mut cur = values[i] + offset;
+        while cur - prev > 180.0 {
+            cur -= 360.0;
+            offset -= 360.0;
+        }
+        while cur - prev < -180.0 {
+            cur += 360.0;
+            offset += 360.0;
+        }
+        values[i] = cur;
+    }
+}
+
+/// Fills `NaN`s by linear interpolation between the nearest values, holding the first and
+/// last values at the ends. Returns how many were filled, or `None` when all are missing.
+pub fn fill_gaps(values: &mut [f64]) -> Option<usize> {
+    let known: Vec<usize> = (0..values.len())
+        .filter(|&i| values[i].is_finite())
+        .collect();
+    let (&first, &last) = (known.first()?, known.last()?);
+    let filled = values.len() - known.len();
+    let (head, tail) = (values[first], values[last]);
+    values[..first].fill(head);
+    values[last + 1..].fill(tail);
+    for w in known.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (va, vb) = (values[a], values[b]);
+        for i in a + 1..b {
+            let u = (i - a) as f64 / (b - a) as f64;
+            values[i] = va + u * (vb - va);
+        }
+    }
+    Some(filled)
+}
+
+/// Longest run of `false` in a mask.
+fn longest_gap(present: &[bool]) -> usize {
+    let (mut best, mut run) = (0, 0);
+    for &p in present {
+        run = if p { 0 } else { run + 1 };
+        best = best.max(run);
+    }
+    best
+}
+
+/// Turns tracks into signals through chains (METHOD.md section 1).
+///
+/// A point is missing where x or y is missing or its likelihood is below `likelihood_cutoff`.
+/// Frames at either end where more than half of the chains' points are missing (the animal
+/// not yet in view) are trimmed; gaps left are filled by linear interpolation and counted.
+pub fn from_tracks(
+    tracks: &Tracks,
+    chains: &[Chain],
+    likelihood_cutoff: f64,
+) -> Result<Kinematics> {
+    let mut used: Vec<&str> = Vec::new();
+    for c in chains {
+        for p in &c.points {
+            if !used.contains(&p.as_str()) {
+                used.push(p);
+            }
+        }
+    }
+    let mut present: Vec<Vec<bool>> = Vec::with_capacity(used.len());
+    for name in &used {
+        let p = tracks.point(name).ok_or_else(|| {
+            Error::track(
+                clip(name),
+                "is named in a chain but the file has no such point",
+            )
+        })?;
+        present.push(
+            (0..tracks.frames())
+                .map(|f| {
+                    let lik_ok = p.likelihood.as_ref().is_none_or(|l| {
+                        let v = l[f];
+                        v.is_nan() || v >= likelihood_cutoff
+                    });
+                    p.x_px[f].is_finite() && p.y_px[f].is_finite() && lik_ok
+                })
+                .collect(),
+        );
+    }
+    let n_all = tracks.frames();
+    let in_view = |f: usize| 2 * present.iter().filter(|m| m[f]).count() >= used.len();
+    let first = (0..n_all).find(|&f| in_view(f));
+    let last = (0..n_all).rev().find(|&f| in_view(f));
+    let (first, last) = match (first, last) {
+        (Some(a), Some(b)) => (a, b),
+        _ => {
+            return Err(Error::analysis(format!(
+                "no frame has at least half of the legs' points above the likelihood cut-off {likelihood_cutoff}: \
+                 nothing to analyse (lower the cut-off, or check the point names of the joint map)"
+            )))
+        }
+    };
+    let n = last + 1 - first;
+    let mut warnings = Vec::new();
+    if first > 0 || last + 1 < n_all {
+        warnings.push(format!(
+            "trimmed {first} frame(s) at the start and {} at the end where the animal is not in view \
+             (more than half of the legs' points missing); {n} frames kept",
+            n_all - 1 - last
+        ));
+    }
+
+    let mut paths = Vec::with_capacity(used.len());
+    let mut fill_notes = Vec::new();
+    let mut long_gaps = Vec::new();
+    for (name, mask) in used.iter().zip(&present) {
+        let p = tracks
+            .point(name)
+            .ok_or_else(|| Error::track(clip(name), "missing"))?;
+        let mask = &mask[first..=last];
+        let pick = |v: &[f64]| -> Vec<f64> {
+            v[first..=last]
+                .iter()
+                .zip(mask)
+                .map(|(&x, &ok)| if ok { x } else { f64::NAN })
+                .collect()
+        };
+        let mut x = pick(&p.x_px);
+        // Image y points down: flip it so that up is +y, as the angles assume.
+        let mut y: Vec<f64> = pick(&p.y_px).into_iter().map(|v| -v).collect();
+        let filled = fill_gaps(&mut x).ok_or_else(|| {
+            Error::track(
+                clip(name),
+                format!(
+                    "is missing in every kept frame (no value above the likelihood cut-off {likelihood_cutoff})"
+                ),
+            )
+        })?;
+        fill_gaps(&mut y);
+        if filled > 0 {
+            fill_notes.push(format!("{} {filled}", clip(name)));
+        }
+        let gap = longest_gap(mask);
+        if gap > 5 {
+            long_gaps.push(format!("{} ({gap} frames)", clip(name)));
+        }
+        paths.push(PointPath {
+            name: name.to_string(),
+            x_px: x,
+            y_px: y,
+            filled_frames: filled,
+        });
+    }
+    if !fill_notes.is_empty() {
+        warnings.push(format!(
+            "filled missing points by interpolation: {}",
+            fill_notes.join(", ")
+        ));
+    }
+    if !long_gaps.is_empty() {
+        warnings.push(format!(
+            "long gaps were bridged by straight lines, check these tracks: {}",
+            long_gaps.join(", ")
+        ));
+    }
+
+    let facing = detect_facing(&paths, chains, n);
+    if facing == Facing::MinusX {
+        for p in &mut paths {
+            for x in &mut p.x_px {
+                *x = -*x;
+            }
+        }
+        warnings.push(
+            "the animal walks towards -x in the image: x is mirrored so that forward is +x".into(),
+        );
+    }
+
+    let com: Vec<[f64; 2]> = (0..n)
+        .map(|f| {
+            let k = paths.len() as f64;
+            let sx: f64 = paths.iter().map(|p| p.x_px[f]).sum();
+            let sy: f64 = paths.iter().map(|p| p.y_px[f]).sum();
+            [sx / k, sy / k]
+        })
+        .collect();
+
+    let find = |name: &str| -> &PointPath {
+        // Every chain point is in `paths` by construction.
+        paths.iter().find(|p| p.name == name).unwrap_or(&paths[0])
+    };
+    let mut signals = Vec::new();
+    for c in chains {
+        let pts: Vec<&PointPath> = c.points.iter().map(|p| find(p)).collect();
+        let at = |p: &PointPath, f: usize| [p.x_px[f], p.y_px[f]];
+        let sub = |a: [f64; 2], b: [f64; 2]| [a[0] - b[0], a[1] - b[1]];
+        for j in 0..pts.len() - 1 {
+            let mut values: Vec<f64> = (0..n)
+                .map(|f| {
+                    let joint = at(pts[j], f);
+                    let v2 = sub(at(pts[j + 1], f), joint);
+                    // The root has no parent: its angle is taken from the backward horizontal.
+                    let v1 = if j == 0 {
+                        [-1.0, 0.0]
+                    } else {
+                        sub(at(pts[j - 1], f), joint)
+                    };
+                    signed_angle_deg(v1, v2)
+                })
+                .collect();
+            unwrap_deg(&mut values);
+            let filled = pts[j.saturating_sub(1)..=j + 1]
+                .iter()
+                .map(|p| p.filled_frames)
+                .max()
+                .unwrap_or(0);
+            signals.push(Signal {
+                name: format!("{}.{}.angle", c.leg, pts[j].name),
+                leg: Some(c.leg),
+                joint: pts[j].name.clone(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+                values,
+                filled_frames: filled,
+            });
+        }
+        let root = pts[0];
+        for (kind, axis) in [(SignalKind::X, 0), (SignalKind::Y, 1)] {
+            signals.push(Signal {
+                name: format!("{}.{}.{}", c.leg, root.name, kind.name()),
+                leg: Some(c.leg),
+                joint: root.name.clone(),
+                kind,
+                unit: "px".into(),
+                values: (0..n).map(|f| at(root, f)[axis] - com[f][axis]).collect(),
+                filled_frames: root.filled_frames,
+            });
+        }
+    }
+
+    Ok(Kinematics {
+        first_row: first,
+        frame_index: tracks.frame_index[first..=last].to_vec(),
+        time_s: tracks.time_s.as_ref().map(|t| t[first..=last].to_vec()),
+        facing: Some(facing),
+        chains: chains.to_vec(),
+        paths,
+        signals,
+        warnings,
+    })
+}
+
+/// The walking direction: the travel of the points' mean x when the animal travels at least
+/// half a body length; otherwise (a treadmill) the side the front legs' roots are on.
+fn detect_facing(paths: &[PointPath], chains: &[Chain], n: usize) -> Facing {
+    let mean_x = |f: usize| paths.iter().map(|p| p.x_px[f]).sum::<f64>() / paths.len() as f64;
+    let travel = mean_x(n - 1) - mean_x(0);
+    let root_x = |front: bool| -> Option<f64> {
+        let c = chains.iter().find(|c| c.leg.is_front() == front)?;
+        let p = paths.iter().find(|p| p.name == c.points[0])?;
+        Some(p.x_px.iter().sum::<f64>() / n as f64)
+    };
+    let extent = {
+        let xs = paths.iter().flat_map(|p| p.x_px.iter().copied());
+        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+            (lo.min(x), hi.max(x))
+        });
+        let ys = paths.iter().flat_map(|p| p.y_px.iter().copied());
+        let (ylo, yhi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(y), hi.max(y))
+        });
+        // A body length from the roots when both are tracked, else the chain's height.
+        match (root_x(true), root_x(false)) {
+            (Some(a), Some(b)) if (a - b).abs() > 0.0 => (a - b).abs(),
+            _ => (yhi - ylo).max((hi - lo) / 4.0),
+        }
+    };
+    let sign = if travel.abs() >= 0.5 * extent {
+        travel
+    } else {
+        match (root_x(true), root_x(false)) {
+            (Some(front), Some(rear)) => front - rear,
+            _ => travel,
+        }
+    };
+    if sign < 0.0 {
+        Facing::MinusX
+    } else {
+        Facing::PlusX
+    }
+}
+
+/// Turns a signals table into signals: legs are read from the column names where they carry
+/// one (`front-left`, `fl_`, `left_front` ...), gaps are filled as for tracks.
+pub fn from_signal_table(table: &SignalTable) -> Result<Kinematics> {
+    let n_all = table.frames();
+    let any_at = |f: usize| table.columns.iter().any(|c| c.values[f].is_finite());
+    let first = (0..n_all).find(|&f| any_at(f));
+    let last = (0..n_all).rev().find(|&f| any_at(f));
+    let (first, last) = match (first, last) {
+        (Some(a), Some(b)) => (a, b),
+        _ => {
+            return Err(Error::analysis(
+                "the file has no value in any signal column",
+            ))
+        }
+    };
+    let mut warnings = Vec::new();
+    if first > 0 || last + 1 < n_all {
+        warnings.push(format!(
+            "trimmed {first} empty frame(s) at the start and {} at the end",
+            n_all - 1 - last
+        ));
+    }
+    let mut signals = Vec::new();
+    let mut fill_notes = Vec::new();
+    for c in &table.columns {
+        let mut values = c.values[first..=last].to_vec();
+        let filled = fill_gaps(&mut values)
+            .ok_or_else(|| Error::track(clip(&c.name), "has no value in any kept frame"))?;
+        if filled > 0 {
+            fill_notes.push(format!("{} {filled}", clip(&c.name)));
+        }
+        let (kind, unit) = match c.kind {
+            ColumnKind::AngleDeg => {
+                unwrap_deg(&mut values);
+                (SignalKind::Angle, "deg".to_string())
+            }
+            ColumnKind::Translation => {
+                let lower = c.name.to_lowercase();
+                let unit = ["px", "mm", "cm", "m"]
+                    .into_iter()
+                    .find(|u| lower.ends_with(&format!("_{u}")))
+                    .unwrap_or("units");
+                let stem = lower.trim_end_matches(&format!("_{unit}"));
+                let kind = if stem.ends_with('y') || stem.contains("_y_") {
+                    SignalKind::Y
+                } else {
+                    SignalKind::X
+                };
+                (kind, unit.to_string())
+            }
+        };
+        signals.push(Signal {
+            name: c.name.clone(),
+            leg: leg_in_name(&c.name),
+            joint: c.name.clone(),
+            kind,
+            unit,
+            values,
+            filled_frames: filled,
+        });
+    }
+    if !fill_notes.is_empty() {
+        warnings.push(format!(
+            "filled missing values by interpolation: {}",
+            fill_notes.join(", ")
+        ));
+    }
+    Ok(Kinematics {
+        first_row: first,
+        frame_index: table.frame_index[first..=last].to_vec(),
+        time_s: table.time_s.as_ref().map(|t| t[first..=last].to_vec()),
+        facing: None,
+        chains: Vec::new(),
+        paths: Vec::new(),
+        signals,
+        warnings,
+    })
+}
+
+/// A leg named inside a column name.
+fn leg_in_name(name: &str) -> Option<Leg> {
+    let norm = normalise(name);
+    let lower = name.to_lowercase();
+    let first_word = lower
+        .split(|c: char| !c.is_alphanumeric())
+        .find(|w| !w.is_empty());
+    const SPELLINGS: [(Leg, &[&str]); 4] = [
+        (Leg::FrontLeft, &["frontleft", "leftfront", "fl", "lf"]),
+        (Leg::FrontRight, &["frontright", "rightfront", "fr", "rf"]),
+        (
+            Leg::RearLeft,
+            &[
+                "rearleft", "leftrear", "hindleft", "lefthind", "rl", "lr", "hl", "lh",
+            ],
+        ),
+        (
+            Leg::RearRight,
+            &[
+                "rearright",
+                "rightrear",
+                "hindright",
+                "righthind",
+                "rr",
+                "hr",
+                "rh",
+            ],
+        ),
+    ];
+    // Long spellings anywhere; the two-letter ones only as a whole first word (`fl_knee`).
+    SPELLINGS.iter().find_map(|(leg, words)| {
+        words
+            .iter()
+            .any(|w| {
+                if w.len() > 2 {
+                    norm.contains(w)
+                } else {
+                    first_word == Some(w)
+                }
+            })
+            .then_some(*leg)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::track::PointTrack;
+
+    #[test]
+    fn angles_are_signed_and_stable() {
+        assert!((signed_angle_deg([1.0, 0.0], [0.0, 1.0]) - 90.0).abs() < 1e-12);
+        assert!((signed_angle_deg([1.0, 0.0], [0.0, -1.0]) - 270.0).abs() < 1e-12);
+        assert!((signed_angle_deg([1.0, 0.0], [-1.0, 1e-12]) - 180.0).abs() < 1e-6);
+        // Over-extension past 180 degrees stays distinct from the folded angle.
+        let over = signed_angle_deg([1.0, 0.0], [-1.0, -0.1]);
+        assert!(over > 180.0 && over < 190.0, "{over}");
+    }
+
+    #[test]
+    fn unwrap_removes_full_turns() {
+        let mut v = vec![350.0, 355.0, 2.0, 8.0, 359.0];
+        unwrap_deg(&mut v);
+        assert_eq!(v, vec![350.0, 355.0, 362.0, 368.0, 359.0]);
+    }
+
+    #[test]
+    fn gaps_are_interpolated_and_counted() {
+        let nan = f64::NAN;
+        let mut v = vec![nan, 1.0, nan, nan, 4.0, nan];
+        assert_eq!(fill_gaps(&mut v), Some(4));
+        assert_eq!(v, vec![1.0, 1.0, 2.0, 3.0, 4.0, 4.0]);
+        assert_eq!(fill_gaps(&mut [nan, nan]), None);
+    }
+
+    fn track(name: &str, xy: &[(f64, f64)]) -> PointTrack {
+        PointTrack {
+            name: name.into(),
+            x_px: xy.iter().map(|p| p.0).collect(),
+            y_px: xy.iter().map(|p| p.1).collect(),
+            likelihood: None,
+        }
+    }
+
+    /// A straight leg hanging below the root, image coordinates (y down).
+    fn hanging_leg(frames: usize, step_px: f64) -> Tracks {
+        let f = |dx: f64, dy: f64| -> Vec<(f64, f64)> {
+            (0..frames).map(|i| (dx + step_px * i as f64, dy)).collect()
+        };
+        Tracks::new(
+            (0..frames).map(|i| i as f64).collect(),
+            None,
+            vec![
+                track("shoulder", &f(0.0, 0.0)),
+                track("knee", &f(0.0, 10.0)),
+                // The hoof is 10 px forward of the knee.
+                track("hoof", &f(10.0, 10.0)),
+            ],
+        )
+        .unwrap()
+    }
+
+    fn leg_chain() -> Vec<Chain> {
+        vec![Chain {
+            leg: Leg::FrontLeft,
+            points: vec!["shoulder".into(), "knee".into(), "hoof".into()],
+        }]
+    }
+
+    #[test]
+    fn root_angle_is_from_the_backward_horizontal() {
+        let k = from_tracks(&hanging_leg(4, 5.0), &leg_chain(), 0.6).unwrap();
+        assert_eq!(k.facing, Some(Facing::PlusX));
+        let root = &k.signals[0];
+        assert_eq!(root.name, "front-left.shoulder.angle");
+        // Straight down: the backward horizontal turned a quarter counter-clockwise.
+        assert!((root.values[0] - 90.0).abs() < 1e-9, "{}", root.values[0]);
+        // At the knee, parent up and child forward: from up (90) to forward (0) is -90 = 270.
+        let knee = &k.signals[1];
+        assert!((knee.values[0] - 270.0).abs() < 1e-9, "{}", knee.values[0]);
+        assert_eq!(k.signals.len(), 4);
+        assert_eq!(k.signals[2].kind, SignalKind::X);
+    }
+
+    #[test]
+    fn facing_minus_x_gives_the_same_angles() {
+        // The same leg walking towards -x, mirrored in the image: hoof behind the knee there.
+        let mut t = hanging_leg(4, 5.0);
+        for p in &mut t.points {
+            for x in &mut p.x_px {
+                *x = -*x;
+            }
+        }
+        let a = from_tracks(&hanging_leg(4, 5.0), &leg_chain(), 0.6).unwrap();
+        let b = from_tracks(&t, &leg_chain(), 0.6).unwrap();
+        assert_eq!(b.facing, Some(Facing::MinusX));
+        for (sa, sb) in a.signals.iter().zip(&b.signals) {
+            for (va, vb) in sa.values.iter().zip(&sb.values) {
+                assert!((va - vb).abs() < 1e-9, "{} {va} {vb}", sa.name);
+            }
+        }
+    }
+
+    #[test]
+    fn low_likelihood_is_missing_and_ends_are_trimmed() {
+        let mut t = hanging_leg(6, 1.0);
+        for p in &mut t.points {
+            let mut l = vec![0.9; 6];
+            l[0] = 0.1; // frame 0: nothing in view
+            p.likelihood = Some(l);
+        }
+        t.points[1].likelihood.as_mut().unwrap()[3] = 0.2;
+        let k = from_tracks(&t, &leg_chain(), 0.6).unwrap();
+        assert_eq!(k.frames(), 5);
+        assert_eq!(k.first_row, 1);
+        assert_eq!(k.path("knee").unwrap().filled_frames, 1);
+        assert!(
+            k.warnings.iter().any(|w| w.contains("trimmed 1")),
+            "{:?}",
+            k.warnings
+        );
+        assert!(
+            k.warnings.iter().any(|w| w.contains("knee 1")),
+            "{:?}",
+            k.warnings
+        );
+    }
+
+    #[test]
+    fn a_point_never_seen_is_an_error_naming_it() {
+        let mut t = hanging_leg(4, 1.0);
+        t.points[2].likelihood = Some(vec![0.1; 4]);
+        let err = from_tracks(&t, &leg_chain(), 0.6).unwrap_err();
+        assert!(err.to_string().contains("\"hoof\""), "{err}");
+    }
+
+    #[test]
+    fn legs_are_read_from_signal_names() {
+        assert_eq!(leg_in_name("front_left_knee"), Some(Leg::FrontLeft));
+        assert_eq!(leg_in_name("RH hock"), Some(Leg::RearRight));
+        assert_eq!(leg_in_name("HindLeftFetlock"), Some(Leg::RearLeft));
+        assert_eq!(leg_in_name("flexion"), None);
+        assert_eq!(leg_in_name("elbow"), None);
+    }
+}
