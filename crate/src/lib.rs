@@ -27,9 +27,12 @@
 //!   so `y(t) = a0 + sum_k amplitude[k] cos(2 pi k t / T + phase[k])`.
 
 pub mod chains;
+pub mod condition;
 pub mod error;
 pub mod kinematics;
 pub mod parse;
+pub mod resample;
+pub mod spectrum;
 pub mod track;
 
 pub use error::{Error, Result};

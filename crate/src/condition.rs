@@ -1,0 +1,304 @@
+//! Conditioning (METHOD.md section 2): one stride per signal, its seam, its bias, and the
+//! periodic extension that the FFT needs.
+
+use crate::error::{Error, Result};
+
+/// The shortest stride proposed automatically, frames.
+pub const MIN_STRIDE_FRAMES: usize = 4;
+
+/// One signal's stride, unbiased and repeated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Conditioned {
+    /// The stride length L, frames.
+    pub stride_frames: usize,
+    /// First frame of the stride (the time shift), counted from the first kept frame.
+    pub start_frame: usize,
+    /// How many times the stride is repeated (R).
+    pub repeats: usize,
+    /// `(max + min) / 2` of the selected stride, subtracted from it.
+    pub bias: f64,
+    /// `|x[s + L] - x[s]|`: how far the stride is from closing on itself (`NaN` when the clip
+    /// ends at `s + L`).
+    pub seam_jump: f64,
+    /// Whether the seam jump was spread as a linear correction over the stride.
+    pub seam_corrected: bool,
+    /// The L conditioned values of one stride (bias removed, correction applied).
+    pub stride: Vec<f64>,
+    /// The stride repeated R times: `R * L` values.
+    pub extended: Vec<f64>,
+}
+
+/// The proposed stride length and how clearly the signals repeat at it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StrideEstimate {
+    /// The stride length, frames.
+    pub stride_frames: usize,
+    /// The mean normalised autocorrelation of the signals at that lag, in [-1, 1]: near 1 for
+    /// clean periodic motion, near 0 for none.
+    pub correlation: f64,
+}
+
+/// Mean-removed copy with the linear drift taken out, so that an animal slowly turning or a
+/// camera panning does not read as a long period.
+fn detrended(x: &[f64]) -> Vec<f64> {
+    let n = x.len() as f64;
+    let t_mean = (n - 1.0) / 2.0;
+    let x_mean = x.iter().sum::<f64>() / n;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (i, &v) in x.iter().enumerate() {
+        let dt = i as f64 - t_mean;
+        sxy += dt * (v - x_mean);
+        sxx += dt * dt;
+    }
+    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    x.iter()
+        .enumerate()
+        .map(|(i, &v)| v - x_mean - slope * (i as f64 - t_mean))
+        .collect()
+}
+
+/// Normalised autocorrelation at lags `0..=max_lag`: the Pearson correlation of the signal
+/// with itself shifted, so that every lag is judged on its overlap alone.
+fn autocorrelation(x: &[f64], max_lag: usize) -> Vec<f64> {
+    let n = x.len();
+    (0..=max_lag.min(n.saturating_sub(2)))
+        .map(|lag| {
+            let a = &x[..n - lag];
+            let b = &x[lag..];
+            let m = a.len() as f64;
+            let (ma, mb) = (a.iter().sum::<f64>() / m, b.iter().sum::<f64>() / m);
+            let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+            for (&u, &v) in a.iter().zip(b) {
+                sab += (u - ma) * (v - mb);
+                saa += (u - ma) * (u - ma);
+                sbb += (v - mb) * (v - mb);
+            }
+            if saa > 0.0 && sbb > 0.0 {
+                sab / (saa * sbb).sqrt()
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// Proposes the stride length of an animal from its signals' autocorrelation.
+///
+/// The signals' normalised autocorrelations are averaged; the stride is the shortest lag whose
+/// peak comes within 10 % of the highest peak. Lags run from [`MIN_STRIDE_FRAMES`] to the
+/// longest that still leaves a third of the clip overlapping. Signals that do not vary are
+/// skipped. Returns `None` when no lag has a peak.
+pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
+    let n = signals.iter().map(|s| s.len()).min()?;
+    let max_lag = n.saturating_sub(n / 3).min(n.saturating_sub(2));
+    if max_lag <= MIN_STRIDE_FRAMES {
+        return None;
+    }
+    let mut sum = vec![0.0; max_lag + 1];
+    let mut used = 0usize;
+    for s in signals {
+        let d = detrended(&s[..n]);
+        if d.iter().all(|v| v.abs() < 1e-9) || d.iter().any(|v| !v.is_finite()) {
+            continue;
+        }
+        for (acc, r) in sum.iter_mut().zip(autocorrelation(&d, max_lag)) {
+            *acc += r;
+        }
+        used += 1;
+    }
+    if used == 0 {
+        return None;
+    }
+    let mean: Vec<f64> = sum.iter().map(|s| s / used as f64).collect();
+    let peaks: Vec<usize> = (MIN_STRIDE_FRAMES..max_lag)
+        .filter(|&l| mean[l] > 0.0 && mean[l] >= mean[l - 1] && mean[l] > mean[l + 1])
+        .collect();
+    let best = peaks
+        .iter()
+        .map(|&l| mean[l])
+        .fold(f64::NEG_INFINITY, f64::max);
+    let lag = *peaks.iter().find(|&&l| mean[l] >= 0.9 * best)?;
+    Some(StrideEstimate {
+        stride_frames: lag,
+        correlation: mean[lag],
+    })
+}
+
+/// Proposes where a signal's stride starts: where the stride closes on itself best and begins
+/// mid-range (changing steadily, not at a peak or trough), as the thesis chose by eye.
+///
+/// Needs `values.len() >= stride_frames + 1`, so that the seam can be measured.
+pub fn propose_start(values: &[f64], stride_frames: usize) -> Option<usize> {
+    let l = stride_frames;
+    if l < 2 || values.len() < l + 1 {
+        return None;
+    }
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+    let range = (hi - lo).max(1e-12);
+    let mut best = (f64::INFINITY, 0);
+    for s in 0..values.len() - l {
+        let stride = &values[s..s + l];
+        let (slo, shi) = stride
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+        let mid = (slo + shi) / 2.0;
+        let half = ((shi - slo) / 2.0).max(1e-12);
+        let seam = (values[s + l] - values[s]).abs() / range;
+        let off_mid = (values[s] - mid).abs() / half;
+        let score = seam + 0.25 * off_mid;
+        if score < best.0 {
+            best = (score, s);
+        }
+    }
+    Some(best.1)
+}
+
+/// Conditions one signal: takes `stride_frames` values from `start_frame`, optionally spreads
+/// the seam jump linearly over them, removes the mid-range bias and repeats the stride.
+pub fn condition(
+    values: &[f64],
+    stride_frames: usize,
+    start_frame: usize,
+    repeats: usize,
+    close_seam: bool,
+) -> Result<Conditioned> {
+    let (l, s) = (stride_frames, start_frame);
+    if l < 2 {
+        return Err(Error::setting(
+            "strideFrames",
+            format!("must be at least 2 frames, got {l}"),
+        ));
+    }
+    if repeats == 0 {
+        return Err(Error::setting("repeats", "must be at least 1"));
+    }
+    if s.checked_add(l).is_none_or(|end| end > values.len()) {
+        return Err(Error::setting(
+            "startFrame",
+            format!(
+                "a stride of {l} frames from frame {s} runs past the clip's {} frames",
+                values.len()
+            ),
+        ));
+    }
+    let mut stride = values[s..s + l].to_vec();
+    let seam_jump = values
+        .get(s + l)
+        .map_or(f64::NAN, |&after| (after - values[s]).abs());
+    if close_seam {
+        if let Some(&after) = values.get(s + l) {
+            let jump = after - values[s];
+            for (i, v) in stride.iter_mut().enumerate() {
+                *v -= jump * i as f64 / l as f64;
+            }
+        }
+    }
+    let (lo, hi) = stride
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+    let bias = (lo + hi) / 2.0;
+    for v in &mut stride {
+        *v -= bias;
+    }
+    let extended = stride.iter().copied().cycle().take(l * repeats).collect();
+    Ok(Conditioned {
+        stride_frames: l,
+        start_frame: s,
+        repeats,
+        bias,
+        seam_jump,
+        seam_corrected: close_seam && values.len() > s + l,
+        stride,
+        extended,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn gait(n: usize, period: f64, phase: f64) -> Vec<f64> {
+        (0..n)
+            .map(|i| {
+                let w = 2.0 * PI * i as f64 / period + phase;
+                20.0 * w.sin() + 8.0 * (2.0 * w + 0.5).sin() + 100.0
+            })
+            .collect()
+    }
+
+    #[test]
+    fn stride_of_periodic_signals() {
+        let a = gait(128, 24.0, 0.0);
+        let b = gait(128, 24.0, 1.3);
+        let est = detect_stride(&[&a, &b]).unwrap();
+        assert_eq!(est.stride_frames, 24);
+        assert!(est.correlation > 0.95, "{}", est.correlation);
+    }
+
+    #[test]
+    fn a_strong_second_harmonic_does_not_halve_the_stride() {
+        let x: Vec<f64> = (0..100)
+            .map(|i| {
+                let w = 2.0 * PI * i as f64 / 22.0;
+                5.0 * w.cos() + 12.0 * (2.0 * w).cos()
+            })
+            .collect();
+        assert_eq!(detect_stride(&[&x]).unwrap().stride_frames, 22);
+    }
+
+    #[test]
+    fn no_stride_in_a_constant() {
+        assert!(detect_stride(&[&[3.0; 50]]).is_none());
+        assert!(detect_stride(&[&[1.0, 2.0, 3.0]]).is_none());
+    }
+
+    #[test]
+    fn start_is_mid_range_and_closes_the_seam() {
+        let x = gait(80, 20.0, 0.0);
+        let s = propose_start(&x, 20).unwrap();
+        let c = condition(&x, 20, s, 5, false).unwrap();
+        assert!(c.seam_jump < 1e-9, "{}", c.seam_jump);
+        let (lo, hi) = (-28.0, 28.0);
+        let first = c.stride[0];
+        assert!(
+            first > lo / 2.0 && first < hi / 2.0,
+            "starts near an extreme: {first}"
+        );
+    }
+
+    #[test]
+    fn bias_is_the_mid_range_and_extension_repeats() {
+        let x = [1.0, 5.0, 2.0, 3.0, 9.0];
+        let c = condition(&x, 3, 1, 2, false).unwrap();
+        assert_eq!(c.bias, 3.5);
+        assert_eq!(c.stride, vec![1.5, -1.5, -0.5]);
+        assert_eq!(c.extended, vec![1.5, -1.5, -0.5, 1.5, -1.5, -0.5]);
+        assert_eq!(c.seam_jump, 4.0);
+    }
+
+    #[test]
+    fn seam_correction_closes_the_jump() {
+        let x = [0.0, 1.0, 2.0, 3.0];
+        let c = condition(&x, 3, 0, 1, true).unwrap();
+        // The ramp 0, 1, 2 with the next value 3 becomes flat: the seam is closed.
+        assert_eq!(c.stride, vec![0.0, 0.0, 0.0]);
+        assert!(c.seam_corrected);
+        assert_eq!(c.seam_jump, 3.0);
+    }
+
+    #[test]
+    fn a_stride_past_the_clip_is_an_error() {
+        let err = condition(&[0.0; 10], 8, 4, 5, false).unwrap_err();
+        assert!(err.to_string().contains("startFrame"), "{err}");
+        assert!(condition(&[0.0; 10], 1, 0, 5, false).is_err());
+    }
+}

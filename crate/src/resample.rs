@@ -1,0 +1,196 @@
+//! Upsampling (METHOD.md section 3): a periodic cubic spline through the conditioned samples,
+//! evaluated at `N` points with the endpoint excluded.
+//!
+//! The knots are uniformly spaced (one per frame), so the spline is computed in units of one
+//! frame; the sample after the last is the first, which makes the spline `C2` at the seam.
+
+/// A periodic cubic spline through uniformly spaced samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PeriodicSpline {
+    /// The samples (knot values), one period.
+    y: Vec<f64>,
+    /// Second derivatives at the knots, per frame squared.
+    m: Vec<f64>,
+}
+
+impl PeriodicSpline {
+    /// Fits the spline through one period of samples (at least one).
+    ///
+    /// The second derivatives solve the cyclic tridiagonal system
+    /// `m[j-1] + 4 m[j] + m[j+1] = 6 (y[j+1] - 2 y[j] + y[j-1])` (indices modulo the period),
+    /// by the Thomas algorithm with a Sherman-Morrison correction for the corners.
+    pub fn new(samples: &[f64]) -> Self {
+        let n = samples.len();
+        let y = samples.to_vec();
+        let rhs: Vec<f64> = (0..n)
+            .map(|j| {
+                let prev = y[(j + n - 1) % n];
+                let next = y[(j + 1) % n];
+                6.0 * (next - 2.0 * y[j] + prev)
+            })
+            .collect();
+        let m = match n {
+            0 | 1 => vec![0.0; n],
+            // Both neighbours are the same knot: 4 m0 + 2 m1 = r0, 2 m0 + 4 m1 = r1.
+            2 => vec![
+                (4.0 * rhs[0] - 2.0 * rhs[1]) / 12.0,
+                (4.0 * rhs[1] - 2.0 * rhs[0]) / 12.0,
+            ],
+            _ => solve_cyclic(&rhs),
+        };
+        PeriodicSpline { y, m }
+    }
+
+    /// The period, in frames (the number of knots).
+    pub fn period_frames(&self) -> usize {
+        self.y.len()
+    }
+
+    /// The spline at position `t` frames from the first knot (any real `t`; it is periodic).
+    pub fn eval(&self, t: f64) -> f64 {
+        let n = self.y.len();
+        if n == 0 {
+            return 0.0;
+        }
+        let p = n as f64;
+        let t = t.rem_euclid(p);
+        let j = (t.floor() as usize).min(n - 1);
+        self.segment(j, t - j as f64)
+    }
+
+    /// The cubic on knot interval `j` at fraction `u` in [0, 1].
+    #[inline]
+    fn segment(&self, j: usize, u: f64) -> f64 {
+        let n = self.y.len();
+        let k = if j + 1 == n { 0 } else { j + 1 };
+        let v = 1.0 - u;
+        v * self.y[j]
+            + u * self.y[k]
+            + ((v * v * v - v) * self.m[j] + (u * u * u - u) * self.m[k]) / 6.0
+    }
+
+    /// Fills `out` with the spline at `out.len()` points evenly spread over one period, the
+    /// endpoint excluded: point `i` is at `i * period / out.len()` frames.
+    pub fn sample_into(&self, out: &mut [f64]) {
+        let n_out = out.len();
+        let n = self.y.len();
+        if n == 0 {
+            out.fill(0.0);
+            return;
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            // Integer arithmetic for the knot index keeps the grid exact for any sizes.
+            let num = i * n;
+            let j = num / n_out;
+            let u = (num - j * n_out) as f64 / n_out as f64;
+            *o = self.segment(j, u);
+        }
+    }
+}
+
+/// Solves the cyclic system with 4 on the diagonal and 1 off it (and in the corners).
+fn solve_cyclic(rhs: &[f64]) -> Vec<f64> {
+    let n = rhs.len();
+    // Sherman-Morrison: A = B + u v^T with u = (gamma, 0.., 1), v = (1, 0.., 1/gamma), where B
+    // is tridiagonal with its first and last diagonal adjusted.
+    let gamma = -4.0;
+    let mut diag = vec![4.0; n];
+    diag[0] -= gamma;
+    diag[n - 1] -= 1.0 / gamma;
+    let x = solve_tridiagonal(&diag, rhs);
+    let mut u = vec![0.0; n];
+    u[0] = gamma;
+    u[n - 1] = 1.0;
+    let z = solve_tridiagonal(&diag, &u);
+    let factor = (x[0] + x[n - 1] / gamma) / (1.0 + z[0] + z[n - 1] / gamma);
+    x.iter().zip(&z).map(|(xi, zi)| xi - factor * zi).collect()
+}
+
+/// Thomas algorithm for a tridiagonal system with 1 off the diagonal.
+fn solve_tridiagonal(diag: &[f64], rhs: &[f64]) -> Vec<f64> {
+    let n = diag.len();
+    let mut c = vec![0.0; n];
+    let mut d = vec![0.0; n];
+    c[0] = 1.0 / diag[0];
+    d[0] = rhs[0] / diag[0];
+    for i in 1..n {
+        let denom = diag[i] - c[i - 1];
+        c[i] = 1.0 / denom;
+        d[i] = (rhs[i] - d[i - 1]) / denom;
+    }
+    let mut x = vec![0.0; n];
+    x[n - 1] = d[n - 1];
+    for i in (0..n - 1).rev() {
+        x[i] = d[i] - c[i] * x[i + 1];
+    }
+    x
+}
+
+/// Upsamples one period of samples to `n` points (endpoint excluded) by a periodic cubic spline.
+pub fn upsample(samples: &[f64], n: usize) -> Vec<f64> {
+    let mut out = vec![0.0; n];
+    PeriodicSpline::new(samples).sample_into(&mut out);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn passes_through_the_knots() {
+        let y = [3.0, -1.0, 4.0, 1.0, -5.0, 9.0, 2.0];
+        let s = PeriodicSpline::new(&y);
+        for (j, &v) in y.iter().enumerate() {
+            assert!((s.eval(j as f64) - v).abs() < 1e-12);
+        }
+        assert!((s.eval(7.0) - y[0]).abs() < 1e-12, "periodic");
+    }
+
+    #[test]
+    fn second_derivative_is_continuous_at_every_knot() {
+        let y = [0.5, 2.0, -1.0, 3.0, 0.0];
+        let s = PeriodicSpline::new(&y);
+        let h = 1e-4;
+        for j in 0..5 {
+            let t = j as f64;
+            let left = (s.eval(t - 2.0 * h) - 2.0 * s.eval(t - h) + s.eval(t)) / (h * h);
+            let right = (s.eval(t) - 2.0 * s.eval(t + h) + s.eval(t + 2.0 * h)) / (h * h);
+            assert!((left - right).abs() < 1e-2, "knot {j}: {left} vs {right}");
+            // And the system was solved: both equal the stored m.
+            assert!((left - s.m[j]).abs() < 1e-2);
+        }
+    }
+
+    #[test]
+    fn reproduces_a_smooth_periodic_signal() {
+        let p = 40;
+        let y: Vec<f64> = (0..p)
+            .map(|j| (2.0 * PI * j as f64 / p as f64).sin())
+            .collect();
+        let up = upsample(&y, 4096);
+        for (i, v) in up.iter().enumerate() {
+            let exact = (2.0 * PI * i as f64 / 4096.0).sin();
+            assert!((v - exact).abs() < 2e-5, "{i}: {v} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn grid_excludes_the_endpoint() {
+        let y = [0.0, 1.0];
+        let mut out = [0.0; 4];
+        PeriodicSpline::new(&y).sample_into(&mut out);
+        // Points at 0, 0.5, 1.0, 1.5 frames: 0 and 1 are knots.
+        assert_eq!(out[0], 0.0);
+        assert_eq!(out[2], 1.0);
+    }
+
+    #[test]
+    fn tiny_periods_do_not_panic() {
+        assert_eq!(upsample(&[], 4), vec![0.0; 4]);
+        assert_eq!(upsample(&[2.0], 3), vec![2.0; 3]);
+        let two = upsample(&[1.0, -1.0], 8);
+        assert!((two[0] - 1.0).abs() < 1e-12 && (two[4] + 1.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,226 @@
+//! The spectrum (METHOD.md section 4): a real FFT of the upsampled signal, scaled so that the
+//! amplitudes are those of the cosine series.
+//!
+//! [`Analyzer`] plans the forward and inverse real FFTs of one size once and keeps their
+//! buffers, so analysing many signals (or one signal many times) allocates nothing per call
+//! beyond the returned spectrum.
+
+use std::sync::Arc;
+
+use realfft::num_complex::Complex;
+use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+
+use crate::error::{Error, Result};
+
+/// The spectrum of one upsampled signal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spectrum {
+    /// The FFT size N (the number of upsampled samples).
+    pub samples: usize,
+    /// The raw FFT bins `X[k]`, `k = 0 ..= N/2`, unnormalised.
+    pub bins: Vec<Complex<f64>>,
+}
+
+impl Spectrum {
+    /// Cosine-series amplitude of bin k: `2 |X[k]| / N`, or `|X[k]| / N` at `k = 0` and `N/2`.
+    pub fn amplitude(&self, k: usize) -> f64 {
+        let n = self.samples as f64;
+        let a = self.bins[k].norm();
+        if k == 0 || 2 * k == self.samples {
+            a / n
+        } else {
+            2.0 * a / n
+        }
+    }
+
+    /// Phase of bin k, radians, `atan2(Im, Re)`.
+    pub fn phase(&self, k: usize) -> f64 {
+        self.bins[k].im.atan2(self.bins[k].re)
+    }
+
+    /// The amplitude of bin k unscaled, `|X[k]|`, as the thesis's listing exported it.
+    pub fn unscaled_amplitude(&self, k: usize) -> f64 {
+        self.bins[k].norm()
+    }
+
+    /// Amplitudes of bins `0 ..= count`, clamped to the spectrum.
+    pub fn amplitudes(&self, count: usize) -> Vec<f64> {
+        (0..=count.min(self.bins.len() - 1))
+            .map(|k| self.amplitude(k))
+            .collect()
+    }
+
+    /// Phases of bins `0 ..= count`, clamped to the spectrum.
+    pub fn phases(&self, count: usize) -> Vec<f64> {
+        (0..=count.min(self.bins.len() - 1))
+            .map(|k| self.phase(k))
+            .collect()
+    }
+}
+
+/// FFT plans and buffers for one size N, reused across signals.
+pub struct Analyzer {
+    n: usize,
+    forward: Arc<dyn RealToComplex<f64>>,
+    inverse: Arc<dyn ComplexToReal<f64>>,
+    real_buf: Vec<f64>,
+    complex_buf: Vec<Complex<f64>>,
+    scratch_fwd: Vec<Complex<f64>>,
+    scratch_inv: Vec<Complex<f64>>,
+}
+
+impl std::fmt::Debug for Analyzer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Analyzer")
+            .field("samples", &self.n)
+            .finish()
+    }
+}
+
+impl Analyzer {
+    /// Plans real FFTs of size `samples` (even, at least 4).
+    pub fn new(samples: usize) -> Result<Self> {
+        if samples < 4 || samples % 2 != 0 {
+            return Err(Error::setting(
+                "samples",
+                format!("must be an even number of at least 4, got {samples}"),
+            ));
+        }
+        let mut planner = RealFftPlanner::<f64>::new();
+        let forward = planner.plan_fft_forward(samples);
+        let inverse = planner.plan_fft_inverse(samples);
+        Ok(Analyzer {
+            n: samples,
+            real_buf: forward.make_input_vec(),
+            complex_buf: forward.make_output_vec(),
+            scratch_fwd: forward.make_scratch_vec(),
+            scratch_inv: inverse.make_scratch_vec(),
+            forward,
+            inverse,
+        })
+    }
+
+    /// The FFT size N.
+    pub fn samples(&self) -> usize {
+        self.n
+    }
+
+    /// The spectrum of `signal` (exactly N samples).
+    pub fn spectrum(&mut self, signal: &[f64]) -> Spectrum {
+        debug_assert_eq!(signal.len(), self.n);
+        self.real_buf.copy_from_slice(&signal[..self.n]);
+        // Sizes match by construction, so the FFT cannot fail.
+        let _ = self.forward.process_with_scratch(
+            &mut self.real_buf,
+            &mut self.complex_buf,
+            &mut self.scratch_fwd,
+        );
+        Spectrum {
+            samples: self.n,
+            bins: self.complex_buf.clone(),
+        }
+    }
+
+    /// Evaluates a cosine series at the N grid points `t_i = i T / N` into `out`, by one inverse
+    /// real FFT: `out[i] = a0 + sum_{k=1..K} amplitude[k] cos(2 pi k i / N + phase[k])`, where
+    /// `amplitude` and `phase` hold bins `0 ..= K` (K below N/2).
+    pub fn series_into(&mut self, amplitude: &[f64], phase: &[f64], out: &mut [f64]) {
+        let n = self.n as f64;
+        self.complex_buf.fill(Complex::new(0.0, 0.0));
+        let k_max = amplitude.len().min(phase.len()).min(self.n / 2);
+        for k in 0..k_max {
+            // Bin 0 counts once in the inverse sum, every other bin twice (with its mirror).
+            let scale = if k == 0 { n } else { n / 2.0 };
+            self.complex_buf[k] = Complex::from_polar(amplitude[k] * scale, phase[k]);
+        }
+        // The inverse real FFT needs real bins at 0 and N/2.
+        self.complex_buf[0].im = 0.0;
+        let last = self.complex_buf.len() - 1;
+        self.complex_buf[last].im = 0.0;
+        let _ = self.inverse.process_with_scratch(
+            &mut self.complex_buf,
+            &mut self.real_buf,
+            &mut self.scratch_inv,
+        );
+        for (o, v) in out.iter_mut().zip(&self.real_buf) {
+            *o = v / n;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// The DFT by its definition, O(N^2), as the reference.
+    fn naive_dft(x: &[f64]) -> Vec<Complex<f64>> {
+        let n = x.len();
+        (0..=n / 2)
+            .map(|k| {
+                x.iter()
+                    .enumerate()
+                    .fold(Complex::new(0.0, 0.0), |acc, (i, &v)| {
+                        acc + Complex::from_polar(v, -2.0 * PI * (k * i) as f64 / n as f64)
+                    })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn matches_the_naive_dft() {
+        let x: Vec<f64> = (0..64)
+            .map(|i| ((i * 37 % 11) as f64 - 5.0) * 0.3)
+            .collect();
+        let mut a = Analyzer::new(64).unwrap();
+        let s = a.spectrum(&x);
+        for (k, (fast, slow)) in s.bins.iter().zip(naive_dft(&x)).enumerate() {
+            assert!((fast - slow).norm() < 1e-10, "bin {k}: {fast} vs {slow}");
+        }
+    }
+
+    #[test]
+    fn amplitudes_are_those_of_the_cosine_series() {
+        let n = 256;
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let t = i as f64 / n as f64;
+                1.5 + 3.0 * (2.0 * PI * 5.0 * t + 0.4).cos()
+                    + 0.5 * (2.0 * PI * 9.0 * t - 2.0).cos()
+            })
+            .collect();
+        let mut a = Analyzer::new(n).unwrap();
+        let s = a.spectrum(&x);
+        assert!((s.amplitude(0) - 1.5).abs() < 1e-12);
+        assert!((s.amplitude(5) - 3.0).abs() < 1e-12);
+        assert!((s.phase(5) - 0.4).abs() < 1e-12);
+        assert!((s.amplitude(9) - 0.5).abs() < 1e-12);
+        assert!((s.phase(9) + 2.0).abs() < 1e-12);
+        assert!(s.amplitude(6) < 1e-12);
+        assert!((s.unscaled_amplitude(5) - 3.0 * n as f64 / 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn series_inverts_the_spectrum() {
+        let n = 128;
+        let x: Vec<f64> = (0..n).map(|i| ((i * i) % 17) as f64).collect();
+        let mut a = Analyzer::new(n).unwrap();
+        let s = a.spectrum(&x);
+        let amp = s.amplitudes(n / 2 - 1);
+        let ph = s.phases(n / 2 - 1);
+        let mut y = vec![0.0; n];
+        a.series_into(&amp, &ph, &mut y);
+        // All bins but Nyquist: the difference is exactly the Nyquist term.
+        let nyq = s.bins[n / 2].re / n as f64;
+        for i in 0..n {
+            let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+            assert!((y[i] + sign * nyq - x[i]).abs() < 1e-10, "{i}");
+        }
+    }
+
+    #[test]
+    fn odd_or_tiny_sizes_are_refused() {
+        assert!(Analyzer::new(7).is_err());
+        assert!(Analyzer::new(2).is_err());
+    }
+}
