@@ -30,9 +30,11 @@ pub mod chains;
 pub mod condition;
 pub mod error;
 pub mod kinematics;
+pub mod model;
 pub mod parse;
 pub mod resample;
 pub mod spectrum;
+pub mod synthesis;
 pub mod track;
 
 pub use error::{Error, Result};

@@ -1,0 +1,271 @@
+//! The Fourier model (METHOD.md section 5): per signal a bias, a time shift and K cosine
+//! components, and the series that evaluates it.
+
+use serde::{Deserialize, Serialize};
+
+use crate::chains::Leg;
+use crate::condition::Conditioned;
+use crate::error::{Error, Result};
+use crate::kinematics::{Signal, SignalKind};
+use crate::spectrum::{Analyzer, Spectrum};
+
+/// The model's format version, bumped when its meaning changes.
+pub const MODEL_FORMAT: u32 = 1;
+
+/// One signal's Fourier model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SignalModel {
+    /// The signal's name (`front-left.LeftKnee.angle`).
+    pub name: String,
+    /// The leg it drives, when known.
+    pub leg: Option<Leg>,
+    /// The joint it is measured at.
+    pub joint: String,
+    /// Angle or translation component.
+    pub kind: SignalKind,
+    /// Unit of the values (`deg`, `px`, ...).
+    pub unit: String,
+    /// The bias removed in conditioning, added back in synthesis.
+    pub bias: f64,
+    /// The stride's first frame: the signal plays back `start_frame / fps` seconds late.
+    pub start_frame: usize,
+    /// Cosine amplitudes of bins `0 ..= K`, in the signal's unit (bin 0 is the mean `a0`).
+    pub amplitude: Vec<f64>,
+    /// Phases of bins `0 ..= K`, radians.
+    pub phase: Vec<f64>,
+}
+
+/// A whole animal's gait model: what synthesis needs, and nothing of the raw tracks.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct GaitModel {
+    /// [`MODEL_FORMAT`] of the writer.
+    pub format: u32,
+    /// Frame rate of the source clip, frames per second.
+    pub fps: f64,
+    /// Stride length L, frames.
+    pub stride_frames: usize,
+    /// Repeats R of the periodic extension; bin `R h` is stride harmonic h.
+    pub repeats: usize,
+    /// Number of components K kept (bins 1 ..= K).
+    pub components: usize,
+    /// True when the model reproduces the thesis listing (bin 0 dropped, amplitudes unscaled).
+    pub thesis_exact: bool,
+    /// The signals.
+    pub signals: Vec<SignalModel>,
+}
+
+impl SignalModel {
+    /// Builds a signal's model from its spectrum, keeping bins `0 ..= components`.
+    ///
+    /// With `thesis_exact`, bin 0 is dropped and the amplitudes are the unscaled `|X[k]|` of
+    /// the thesis's listing (N/2 times too large for the series; kept for comparison).
+    pub fn from_spectrum(
+        signal: &Signal,
+        conditioned: &Conditioned,
+        spectrum: &Spectrum,
+        components: usize,
+        thesis_exact: bool,
+    ) -> Self {
+        let k_max = components.min(spectrum.bins.len() - 1);
+        let amplitude = (0..=k_max)
+            .map(|k| match (thesis_exact, k) {
+                (true, 0) => 0.0,
+                (true, _) => spectrum.unscaled_amplitude(k),
+                (false, _) => spectrum.amplitude(k),
+            })
+            .collect();
+        SignalModel {
+            name: signal.name.clone(),
+            leg: signal.leg,
+            joint: signal.joint.clone(),
+            kind: signal.kind,
+            unit: signal.unit.clone(),
+            bias: conditioned.bias,
+            start_frame: conditioned.start_frame,
+            amplitude,
+            phase: spectrum.phases(k_max),
+        }
+    }
+
+    /// The series `y(t) = sum_k amplitude[k] cos(w k t + phase[k])` at `t_s` seconds from the
+    /// start of the conditioned signal, `w = 2 pi / period_s`. No bias, no time shift.
+    pub fn series(&self, period_s: f64, t_s: f64) -> f64 {
+        let theta = std::f64::consts::TAU * (t_s / period_s).rem_euclid(1.0);
+        // cos(k theta + phase) by rotating e^{i theta}: one sin/cos per call, not K.
+        let (s1, c1) = theta.sin_cos();
+        let (mut ck, mut sk) = (1.0, 0.0);
+        let mut sum = 0.0;
+        for (a, p) in self.amplitude.iter().zip(&self.phase) {
+            let (sp, cp) = p.sin_cos();
+            sum += a * (ck * cp - sk * sp);
+            let next = ck * c1 - sk * s1;
+            sk = sk * c1 + ck * s1;
+            ck = next;
+        }
+        sum
+    }
+}
+
+impl GaitModel {
+    /// Duration T of the periodic extension, seconds: `R L / fps`.
+    pub fn period_s(&self) -> f64 {
+        (self.repeats * self.stride_frames) as f64 / self.fps
+    }
+
+    /// Duration of one stride, seconds: `L / fps`.
+    pub fn stride_s(&self) -> f64 {
+        self.stride_frames as f64 / self.fps
+    }
+
+    /// A signal's value at animation time `t_s` (seconds from the first kept raw frame),
+    /// optionally delayed by `delay_s`: `bias + y(t - s / fps - delay)`.
+    pub fn value(&self, signal: &SignalModel, t_s: f64, delay_s: f64) -> f64 {
+        let local = t_s - signal.start_frame as f64 / self.fps - delay_s;
+        signal.bias + signal.series(self.period_s(), local)
+    }
+
+    /// Checks a model from outside (a link, a file, JS) before it is used.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |what: &str, msg: String| Err(Error::setting(format!("model.{what}"), msg));
+        if self.format != MODEL_FORMAT {
+            return bad(
+                "format",
+                format!("is {}, this version reads {MODEL_FORMAT}", self.format),
+            );
+        }
+        if !(self.fps.is_finite() && self.fps > 0.0 && self.fps <= 10_000.0) {
+            return bad("fps", format!("must be in (0, 10000], got {}", self.fps));
+        }
+        if self.stride_frames < 2 || self.stride_frames > 100_000 {
+            return bad(
+                "strideFrames",
+                format!("must be 2 to 100000, got {}", self.stride_frames),
+            );
+        }
+        if self.repeats == 0 || self.repeats > 64 {
+            return bad("repeats", format!("must be 1 to 64, got {}", self.repeats));
+        }
+        for s in &self.signals {
+            let ok_len = s.amplitude.len() == s.phase.len() && s.amplitude.len() <= 1 << 20;
+            let finite =
+                s.bias.is_finite() && s.amplitude.iter().chain(&s.phase).all(|v| v.is_finite());
+            if !ok_len || !finite {
+                return Err(Error::track(
+                    crate::chains::clip(&s.name),
+                    "has a model with unequal amplitude and phase lists or non-finite numbers",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// How well a truncated series reproduces the upsampled signal, in the signal's unit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SeriesError {
+    /// Root mean square of the difference over the N grid points.
+    pub rms: f64,
+    /// Largest absolute difference.
+    pub max: f64,
+}
+
+/// Evaluates the model's series on the N-point grid (by one inverse FFT) into `out` and
+/// returns its error against `upsampled`.
+pub fn reconstruct_into(
+    analyzer: &mut Analyzer,
+    signal: &SignalModel,
+    upsampled: &[f64],
+    out: &mut [f64],
+) -> SeriesError {
+    analyzer.series_into(&signal.amplitude, &signal.phase, out);
+    error_between(out, upsampled)
+}
+
+/// RMS and max of `a - b`.
+pub fn error_between(a: &[f64], b: &[f64]) -> SeriesError {
+    let (mut ss, mut max) = (0.0f64, 0.0f64);
+    for (x, y) in a.iter().zip(b) {
+        let d = (x - y).abs();
+        ss += d * d;
+        max = max.max(d);
+    }
+    let n = a.len().min(b.len()).max(1) as f64;
+    SeriesError {
+        rms: (ss / n).sqrt(),
+        max,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn model(amplitude: Vec<f64>, phase: Vec<f64>) -> SignalModel {
+        SignalModel {
+            name: "s".into(),
+            leg: None,
+            joint: "s".into(),
+            kind: SignalKind::Angle,
+            unit: "deg".into(),
+            bias: 10.0,
+            start_frame: 3,
+            amplitude,
+            phase,
+        }
+    }
+
+    #[test]
+    fn series_matches_the_direct_sum() {
+        let m = model(
+            vec![0.5, 2.0, 0.0, -1.0, 0.25],
+            vec![0.0, 0.3, 1.0, -2.0, 3.0],
+        );
+        for &t in &[0.0, 0.1, 0.77, 1.9, -0.4] {
+            let direct: f64 = (0..5)
+                .map(|k| m.amplitude[k] * (2.0 * PI * k as f64 * t / 2.0 + m.phase[k]).cos())
+                .sum();
+            assert!((m.series(2.0, t) - direct).abs() < 1e-12, "t {t}");
+        }
+    }
+
+    #[test]
+    fn value_adds_bias_and_time_shift() {
+        let gm = GaitModel {
+            format: MODEL_FORMAT,
+            fps: 10.0,
+            stride_frames: 4,
+            repeats: 2,
+            components: 1,
+            thesis_exact: false,
+            signals: vec![model(vec![0.0, 1.0], vec![0.0, 0.0])],
+        };
+        let s = &gm.signals[0];
+        // At t = start / fps the series is at its own t = 0: bias + amplitude.
+        assert!((gm.value(s, 0.3, 0.0) - 11.0).abs() < 1e-12);
+        assert!((gm.value(s, 0.3 + gm.period_s(), 0.0) - 11.0).abs() < 1e-9);
+        assert!(gm.validate().is_ok());
+    }
+
+    #[test]
+    fn validation_rejects_non_finite_and_mismatched_models() {
+        let mut gm = GaitModel {
+            format: MODEL_FORMAT,
+            fps: 10.0,
+            stride_frames: 4,
+            repeats: 2,
+            components: 1,
+            thesis_exact: false,
+            signals: vec![model(vec![f64::NAN, 1.0], vec![0.0, 0.0])],
+        };
+        assert!(gm.validate().is_err());
+        gm.signals[0].amplitude = vec![1.0];
+        assert!(gm.validate().is_err());
+        gm.signals[0].amplitude = vec![1.0, 1.0];
+        gm.fps = 0.0;
+        assert!(gm.validate().unwrap_err().to_string().contains("fps"));
+    }
+}
