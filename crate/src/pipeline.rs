@@ -1,0 +1,517 @@
+//! The stages composed: a file's text and settings to a full analysis and its gait model.
+//!
+//! [`Pipeline`] keeps the FFT plans between runs (plan once, analyse many); [`Analysis`] keeps
+//! every stage's output so that the page can plot any of them and a later change (K, the
+//! stride) need not start from the text again.
+
+use serde::Serialize;
+
+use crate::chains::{detect_preset, validate_chains, Chain, Leg};
+use crate::condition::{condition, detect_stride, propose_start, Conditioned, StrideEstimate};
+use crate::error::{Error, Result};
+use crate::kinematics::{self, Kinematics, Signal, SignalKind};
+use crate::model::{
+    error_between, reconstruct_into, GaitModel, SeriesError, SignalModel, MODEL_FORMAT,
+};
+use crate::parse::{parse, Content, Layout, ParseOptions};
+use crate::resample::PeriodicSpline;
+use crate::settings::{Settings, StartFrame, DEFAULT_FPS};
+use crate::spectrum::{Analyzer, Spectrum};
+use crate::synthesis::{side_lags, SideLag};
+use crate::track::fps_from_times;
+
+/// Where the frame rate came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum FpsSource {
+    /// The caller's `fps`.
+    Given,
+    /// The file's time column.
+    TimeColumn,
+    /// Nobody said: [`DEFAULT_FPS`] was assumed.
+    Assumed,
+}
+
+/// One signal through every stage.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SignalAnalysis {
+    /// The raw signal (kinematics' output).
+    pub signal: Signal,
+    /// Its conditioned stride and periodic extension.
+    pub conditioned: Conditioned,
+    /// The extension upsampled to N samples.
+    pub upsampled: Vec<f64>,
+    /// The spectrum of the upsampled signal.
+    pub spectrum: Spectrum,
+    /// The K-term series on the N-point grid.
+    pub reconstructed: Vec<f64>,
+    /// The series against the upsampled signal.
+    pub error: SeriesError,
+    /// The model (bias and time shift added) against the raw signal over every kept frame.
+    pub clip_error: SeriesError,
+}
+
+/// A whole analysis: every stage's output and the model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analysis {
+    /// The detected file layout.
+    pub layout: Layout,
+    /// The individuals of a multi-animal file.
+    pub individuals: Vec<String>,
+    /// The individual analysed.
+    pub individual: Option<String>,
+    /// The preset whose point names matched, when the caller gave no chains.
+    pub preset: Option<&'static str>,
+    /// Frames per second used.
+    pub fps: f64,
+    /// Where the frame rate came from.
+    pub fps_source: FpsSource,
+    /// Tracks to signals.
+    pub kinematics: Kinematics,
+    /// The stride estimate from the autocorrelation (also when the caller set the stride).
+    pub stride_estimate: Option<StrideEstimate>,
+    /// The stride length used, frames.
+    pub stride_frames: usize,
+    /// Every signal through every stage.
+    pub signals: Vec<SignalAnalysis>,
+    /// The model.
+    pub model: GaitModel,
+    /// Measured left/right lags where both sides were tracked.
+    pub side_lags: Vec<SideLag>,
+    /// Everything the student should know, from every stage.
+    pub warnings: Vec<String>,
+}
+
+/// Runs analyses, keeping FFT plans and buffers between them.
+#[derive(Debug, Default)]
+pub struct Pipeline {
+    analyzer: Option<Analyzer>,
+}
+
+impl Pipeline {
+    /// A pipeline with no plans yet; the first analysis makes them.
+    pub fn new() -> Self {
+        Pipeline::default()
+    }
+
+    /// The analyzer for N samples, planned once per size.
+    fn analyzer(&mut self, samples: usize) -> Result<&mut Analyzer> {
+        if self
+            .analyzer
+            .as_ref()
+            .is_none_or(|a| a.samples() != samples)
+        {
+            self.analyzer = Some(Analyzer::new(samples)?);
+        }
+        self.analyzer
+            .as_mut()
+            .ok_or_else(|| Error::analysis("internal: no FFT plan"))
+    }
+
+    /// Analyses a file's text with the given settings.
+    pub fn analyze(&mut self, text: &str, settings: &Settings) -> Result<Analysis> {
+        let parsed = parse(
+            text,
+            &ParseOptions {
+                individual: settings.individual.clone(),
+            },
+        )?;
+        let mut warnings = parsed.warnings.clone();
+        let mut preset = None;
+        let kin = match &parsed.content {
+            Content::Tracks(tracks) => {
+                let names: Vec<String> = tracks.points.iter().map(|p| p.name.clone()).collect();
+                let chains: Vec<Chain> = match &settings.chains {
+                    Some(c) => {
+                        validate_chains(c, &names)?;
+                        c.clone()
+                    }
+                    None => {
+                        let p = detect_preset(&names).ok_or_else(|| {
+                            Error::layout(format!(
+                                "the point names ({}) fit no preset (DLC_Horse, Horse-10, thesis): \
+                                 give the legs' chains (option chains, or the joint map)",
+                                names.iter().take(12).map(|n| crate::chains::clip(n)).collect::<Vec<_>>().join(", ")
+                            ))
+                        })?;
+                        preset = Some(p.name);
+                        p.chains
+                    }
+                };
+                kinematics::from_tracks(tracks, &chains, settings.likelihood_cutoff)?
+            }
+            Content::Signals(table) => kinematics::from_signal_table(table)?,
+        };
+        warnings.extend(kin.warnings.iter().cloned());
+
+        let time_fps = kin.time_s.as_deref().and_then(fps_from_times);
+        let (fps, fps_source) = match (settings.fps, time_fps) {
+            (Some(f), Some(t)) => {
+                if (f - t).abs() > 0.01 * t {
+                    warnings.push(format!(
+                        "the file's time column says {t:.3} fps, but fps is set to {f}: using {f}"
+                    ));
+                }
+                (f, FpsSource::Given)
+            }
+            (Some(f), None) => (f, FpsSource::Given),
+            (None, Some(t)) if t.is_finite() && t > 0.0 && t <= 10_000.0 => {
+                (t, FpsSource::TimeColumn)
+            }
+            _ => {
+                warnings.push(format!(
+                    "no frame rate given and none in the file: assumed {DEFAULT_FPS} fps (set fps to the video's frame rate)"
+                ));
+                (DEFAULT_FPS, FpsSource::Assumed)
+            }
+        };
+        self.run(
+            parsed.layout,
+            parsed.individuals,
+            parsed.individual,
+            preset,
+            fps,
+            fps_source,
+            kin,
+            settings,
+            warnings,
+        )
+    }
+
+    /// Conditioning onwards, on signals already extracted.
+    #[allow(clippy::too_many_arguments)]
+    fn run(
+        &mut self,
+        layout: Layout,
+        individuals: Vec<String>,
+        individual: Option<String>,
+        preset: Option<&'static str>,
+        fps: f64,
+        fps_source: FpsSource,
+        kin: Kinematics,
+        settings: &Settings,
+        mut warnings: Vec<String>,
+    ) -> Result<Analysis> {
+        let n_frames = kin.frames();
+        if kin.signals.is_empty() {
+            return Err(Error::analysis("the file gives no signal to analyse"));
+        }
+        if n_frames < 2 * crate::condition::MIN_STRIDE_FRAMES {
+            return Err(Error::analysis(format!(
+                "the clip has only {n_frames} usable frame(s): a gait needs at least two strides of frames"
+            )));
+        }
+        // Angles carry the gait; translations join only when there are no angles.
+        let angle_values: Vec<&[f64]> = kin
+            .signals
+            .iter()
+            .filter(|s| s.kind == SignalKind::Angle)
+            .map(|s| s.values.as_slice())
+            .collect();
+        let all_values: Vec<&[f64]> = kin.signals.iter().map(|s| s.values.as_slice()).collect();
+        let estimate = detect_stride(if angle_values.is_empty() {
+            &all_values
+        } else {
+            &angle_values
+        });
+        let stride_frames = match (settings.stride_frames, estimate) {
+            (Some(l), _) => l,
+            (None, Some(e)) => {
+                if e.correlation < 0.3 {
+                    warnings.push(format!(
+                        "the signals repeat only weakly (autocorrelation {:.2} at {} frames): check the proposed stride",
+                        e.correlation, e.stride_frames
+                    ));
+                }
+                e.stride_frames
+            }
+            (None, None) => {
+                return Err(Error::analysis(format!(
+                    "no stride found: the signals of these {n_frames} frames do not repeat (set strideFrames by hand)"
+                )))
+            }
+        };
+        if stride_frames > n_frames {
+            return Err(Error::setting(
+                "strideFrames",
+                format!(
+                    "{stride_frames} frames is longer than the clip's {n_frames} usable frames"
+                ),
+            ));
+        }
+        if 2 * stride_frames > n_frames {
+            warnings.push(format!(
+                "the clip holds only {:.1} strides of {stride_frames} frames: the stride cannot be checked against a second one",
+                n_frames as f64 / stride_frames as f64
+            ));
+        }
+        let m = settings.repeats * stride_frames;
+        if settings.samples < 2 * m {
+            return Err(Error::setting(
+                "samples",
+                format!(
+                    "{} is too few to upsample {m} conditioned frames: use at least {}",
+                    settings.samples,
+                    2 * m
+                ),
+            ));
+        }
+        if let StartFrame::PerSignal(map) = &settings.start_frame {
+            if let Some(name) = map
+                .keys()
+                .find(|k| !kin.signals.iter().any(|s| &s.name == *k))
+            {
+                return Err(Error::setting(
+                    format!("startFrame.{}", crate::chains::clip(name)),
+                    "names no signal of this file",
+                ));
+            }
+        }
+
+        let samples = settings.samples;
+        let components = settings.components.min(samples / 2 - 1);
+        let analyzer = self.analyzer(samples)?;
+        let mut signals = Vec::with_capacity(kin.signals.len());
+        let mut models = Vec::with_capacity(kin.signals.len());
+        for sig in &kin.signals {
+            let proposed = || propose_start(&sig.values, stride_frames).unwrap_or(0);
+            let start = match &settings.start_frame {
+                StartFrame::Auto => proposed(),
+                StartFrame::All(s) => *s,
+                StartFrame::PerSignal(map) => map.get(&sig.name).copied().unwrap_or_else(proposed),
+            };
+            let conditioned = condition(
+                &sig.values,
+                stride_frames,
+                start,
+                settings.repeats,
+                settings.close_seam,
+            )
+            .map_err(|e| match e {
+                Error::Setting { name, message } => {
+                    Error::setting(name, format!("signal \"{}\": {message}", sig.name))
+                }
+                other => other,
+            })?;
+            let mut upsampled = vec![0.0; samples];
+            PeriodicSpline::new(&conditioned.extended).sample_into(&mut upsampled);
+            let spectrum = analyzer.spectrum(&upsampled);
+            let model = SignalModel::from_spectrum(
+                sig,
+                &conditioned,
+                &spectrum,
+                components,
+                settings.thesis_exact,
+            );
+            let mut reconstructed = vec![0.0; samples];
+            let error = reconstruct_into(analyzer, &model, &upsampled, &mut reconstructed);
+            models.push(model);
+            signals.push(SignalAnalysis {
+                signal: sig.clone(),
+                conditioned,
+                upsampled,
+                spectrum,
+                reconstructed,
+                error,
+                clip_error: SeriesError { rms: 0.0, max: 0.0 },
+            });
+        }
+        let model = GaitModel {
+            format: MODEL_FORMAT,
+            fps,
+            stride_frames,
+            repeats: settings.repeats,
+            components,
+            thesis_exact: settings.thesis_exact,
+            signals: models,
+        };
+        for (sa, sm) in signals.iter_mut().zip(&model.signals) {
+            let synth: Vec<f64> = (0..n_frames)
+                .map(|f| model.value(sm, f as f64 / fps, 0.0))
+                .collect();
+            sa.clip_error = error_between(&synth, &sa.signal.values);
+        }
+        let side_lags = side_lags(&model);
+        Ok(Analysis {
+            layout,
+            individuals,
+            individual,
+            preset,
+            fps,
+            fps_source,
+            kinematics: kin,
+            stride_estimate: estimate,
+            stride_frames,
+            signals,
+            side_lags,
+            model,
+            warnings,
+        })
+    }
+}
+
+/// One signal as the JS API returns it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SignalSummary {
+    /// Unique name.
+    pub name: String,
+    /// Leg, when known.
+    pub leg: Option<Leg>,
+    /// Joint.
+    pub joint: String,
+    /// `angle`, `x` or `y`.
+    pub kind: SignalKind,
+    /// Unit of the values.
+    pub unit: String,
+    /// The stride's first frame.
+    pub start_frame: usize,
+    /// The bias removed.
+    pub bias: f64,
+    /// The seam jump `|x[s + L] - x[s]|` (`null` when the clip ends at the seam).
+    pub seam_jump: Option<f64>,
+    /// Amplitudes of bins `0 ..= K`.
+    pub amplitude: Vec<f64>,
+    /// Phases of bins `0 ..= K`, radians.
+    pub phase: Vec<f64>,
+    /// RMS error of the K-term series against the upsampled signal.
+    pub rms_error: f64,
+    /// Max error of the K-term series against the upsampled signal.
+    pub max_error: f64,
+    /// RMS difference between the model and the raw signal over the whole clip.
+    pub clip_rms_error: f64,
+    /// Frames filled in by interpolation.
+    pub filled_frames: usize,
+    /// The raw signal per kept frame, gaps filled.
+    pub raw: Vec<f64>,
+}
+
+/// One leg of the rig as the JS API reports it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LegSummary {
+    /// Which leg.
+    pub leg: Leg,
+    /// The chain's points, root to tip (empty for a twin or a signals file).
+    pub points: Vec<String>,
+    /// True when measured, false when it is the half-stride twin of the opposite leg.
+    pub measured: bool,
+}
+
+/// The JS API's `analyze` result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct AnalysisSummary<'a> {
+    /// Layout detected.
+    pub layout: Layout,
+    /// Frames per second used.
+    pub fps: f64,
+    /// Where the frame rate came from.
+    pub fps_source: FpsSource,
+    /// Kept frames.
+    pub frames: usize,
+    /// The file row of the first kept frame.
+    pub first_row: usize,
+    /// Stride length used, frames.
+    pub stride_frames: usize,
+    /// Stride proposed from the autocorrelation, frames.
+    pub proposed_stride_frames: Option<usize>,
+    /// The autocorrelation at the proposed stride.
+    pub stride_correlation: Option<f64>,
+    /// Preset matched.
+    pub preset: Option<&'static str>,
+    /// Individuals in the file.
+    pub individuals: &'a [String],
+    /// Individual analysed.
+    pub individual: Option<&'a str>,
+    /// Signals.
+    pub signals: Vec<SignalSummary>,
+    /// Legs of the rig.
+    pub legs: Vec<LegSummary>,
+    /// Measured left/right lags, with the thesis's half stride beside them.
+    pub side_lags: &'a [SideLag],
+    /// Half a stride, frames (the lag the thesis assumes).
+    pub half_stride_frames: f64,
+    /// Warnings.
+    pub warnings: &'a [String],
+    /// The model.
+    pub model: &'a GaitModel,
+}
+
+impl Analysis {
+    /// The result as the JS API returns it.
+    pub fn summary(&self) -> AnalysisSummary<'_> {
+        let signals = self
+            .signals
+            .iter()
+            .zip(&self.model.signals)
+            .map(|(sa, sm)| SignalSummary {
+                name: sa.signal.name.clone(),
+                leg: sa.signal.leg,
+                joint: sa.signal.joint.clone(),
+                kind: sa.signal.kind,
+                unit: sa.signal.unit.clone(),
+                start_frame: sa.conditioned.start_frame,
+                bias: sa.conditioned.bias,
+                seam_jump: sa
+                    .conditioned
+                    .seam_jump
+                    .is_finite()
+                    .then_some(sa.conditioned.seam_jump),
+                amplitude: sm.amplitude.clone(),
+                phase: sm.phase.clone(),
+                rms_error: sa.error.rms,
+                max_error: sa.error.max,
+                clip_rms_error: sa.clip_error.rms,
+                filled_frames: sa.signal.filled_frames,
+                raw: sa.signal.values.clone(),
+            })
+            .collect();
+        let measured: Vec<Leg> = self.model.signals.iter().filter_map(|s| s.leg).collect();
+        let legs = Leg::ALL
+            .into_iter()
+            .filter_map(|leg| {
+                let chain = self.kinematics.chains.iter().find(|c| c.leg == leg);
+                if measured.contains(&leg) {
+                    Some(LegSummary {
+                        leg,
+                        points: chain.map(|c| c.points.clone()).unwrap_or_default(),
+                        measured: true,
+                    })
+                } else if measured.contains(&leg.opposite()) {
+                    Some(LegSummary {
+                        leg,
+                        points: Vec::new(),
+                        measured: false,
+                    })
+                } else {
+                    None
+                }
+            })
+            .collect();
+        AnalysisSummary {
+            layout: self.layout,
+            fps: self.fps,
+            fps_source: self.fps_source,
+            frames: self.kinematics.frames(),
+            first_row: self.kinematics.first_row,
+            stride_frames: self.stride_frames,
+            proposed_stride_frames: self.stride_estimate.map(|e| e.stride_frames),
+            stride_correlation: self.stride_estimate.map(|e| e.correlation),
+            preset: self.preset,
+            individuals: &self.individuals,
+            individual: self.individual.as_deref(),
+            signals,
+            legs,
+            side_lags: &self.side_lags,
+            half_stride_frames: self.stride_frames as f64 / 2.0,
+            warnings: &self.warnings,
+            model: &self.model,
+        }
+    }
+}
+
+/// Analyses a file's text with the given settings (one-off; keep a [`Pipeline`] to reuse plans).
+pub fn analyze(text: &str, settings: &Settings) -> Result<Analysis> {
+    Pipeline::new().analyze(text, settings)
+}

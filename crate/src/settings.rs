@@ -1,0 +1,288 @@
+//! Every user setting with its default and its validation, shared by the pipeline, the JS API
+//! and (later) links and the page.
+//!
+//! [`Options`] is what a caller writes (all optional, JS spelling); [`Settings`] is what the
+//! pipeline runs on, with defaults filled in and every value checked.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+
+use crate::chains::Chain;
+use crate::error::{Error, Result};
+
+/// Frame rate assumed when neither the caller nor the file gives one (the thesis's 24 fps).
+pub const DEFAULT_FPS: f64 = 24.0;
+/// Repeats R of the periodic extension.
+pub const DEFAULT_REPEATS: usize = 5;
+/// Upsampled samples N (2^15).
+pub const DEFAULT_SAMPLES: usize = 32768;
+/// Fourier components K.
+pub const DEFAULT_COMPONENTS: usize = 250;
+/// Likelihood below which a tracked point is missing (DeepLabCut's default).
+pub const DEFAULT_LIKELIHOOD_CUTOFF: f64 = 0.6;
+/// The largest N accepted: 2^20 samples keep a 16-signal analysis within a few hundred MB.
+pub const MAX_SAMPLES: usize = 1 << 20;
+
+/// A stride start: one frame for every signal, or one per signal name.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum StartOption {
+    /// The same start frame for all signals.
+    All(f64),
+    /// A start frame per signal name; signals not named get the proposed start.
+    PerSignal(BTreeMap<String, f64>),
+}
+
+/// The analysis options as a caller gives them (JS `analyze(text, options)`), all optional.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Options {
+    /// Frames per second of the clip.
+    pub fps: Option<f64>,
+    /// Stride length L in frames; proposed from the signals when absent.
+    pub stride_frames: Option<f64>,
+    /// The stride's first frame, for all signals or per signal; proposed when absent.
+    pub start_frame: Option<StartOption>,
+    /// Repeats R of the periodic extension.
+    pub repeats: Option<f64>,
+    /// Upsampled samples N.
+    pub samples: Option<f64>,
+    /// Fourier components K.
+    pub components: Option<f64>,
+    /// Likelihood cut-off in [0, 1].
+    pub likelihood_cutoff: Option<f64>,
+    /// The legs' chains; the presets apply when absent.
+    pub chains: Option<Vec<Chain>>,
+    /// For multi-animal files: the individual to take.
+    pub individual: Option<String>,
+    /// Reproduce the thesis listing: drop bin 0 and use unscaled amplitudes.
+    pub thesis_exact: Option<bool>,
+    /// Spread each signal's seam jump as a linear correction over its stride.
+    pub close_seam: Option<bool>,
+}
+
+/// Where the stride starts, per signal.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum StartFrame {
+    /// Proposed per signal.
+    #[default]
+    Auto,
+    /// The same frame for all signals.
+    All(usize),
+    /// Per signal name; others proposed.
+    PerSignal(BTreeMap<String, usize>),
+}
+
+/// Checked settings with defaults filled in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// Frames per second, when the caller gave it.
+    pub fps: Option<f64>,
+    /// Stride length L, frames, when the caller gave it.
+    pub stride_frames: Option<usize>,
+    /// Stride starts.
+    pub start_frame: StartFrame,
+    /// Repeats R.
+    pub repeats: usize,
+    /// Upsampled samples N (even).
+    pub samples: usize,
+    /// Components K.
+    pub components: usize,
+    /// Likelihood cut-off.
+    pub likelihood_cutoff: f64,
+    /// Caller-given chains.
+    pub chains: Option<Vec<Chain>>,
+    /// Individual of a multi-animal file.
+    pub individual: Option<String>,
+    /// Thesis-exact coefficients.
+    pub thesis_exact: bool,
+    /// Close each seam by a linear correction.
+    pub close_seam: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            fps: None,
+            stride_frames: None,
+            start_frame: StartFrame::Auto,
+            repeats: DEFAULT_REPEATS,
+            samples: DEFAULT_SAMPLES,
+            components: DEFAULT_COMPONENTS,
+            likelihood_cutoff: DEFAULT_LIKELIHOOD_CUTOFF,
+            chains: None,
+            individual: None,
+            thesis_exact: false,
+            close_seam: false,
+        }
+    }
+}
+
+/// A whole number in `lo..=hi`, or an error naming the setting.
+fn whole(name: &str, v: f64, lo: usize, hi: usize) -> Result<usize> {
+    if !v.is_finite() || v.fract() != 0.0 || v < lo as f64 || v > hi as f64 {
+        return Err(Error::setting(
+            name,
+            format!("must be a whole number from {lo} to {hi}, got {v}"),
+        ));
+    }
+    Ok(v as usize)
+}
+
+impl Settings {
+    /// Checks options and fills in defaults.
+    pub fn from_options(o: &Options) -> Result<Settings> {
+        let d = Settings::default();
+        if let Some(fps) = o.fps {
+            if !(fps.is_finite() && fps > 0.0 && fps <= 10_000.0) {
+                return Err(Error::setting(
+                    "fps",
+                    format!("must be a frame rate above 0 and at most 10000 frames per second, got {fps}"),
+                ));
+            }
+        }
+        let stride_frames = o
+            .stride_frames
+            .map(|v| whole("strideFrames", v, 2, 100_000))
+            .transpose()?;
+        let start_frame = match &o.start_frame {
+            None => StartFrame::Auto,
+            Some(StartOption::All(v)) => StartFrame::All(whole("startFrame", *v, 0, 10_000_000)?),
+            Some(StartOption::PerSignal(map)) => StartFrame::PerSignal(
+                map.iter()
+                    .map(|(k, v)| {
+                        Ok((
+                            k.clone(),
+                            whole(&format!("startFrame.{k}"), *v, 0, 10_000_000)?,
+                        ))
+                    })
+                    .collect::<Result<_>>()?,
+            ),
+        };
+        let repeats = o
+            .repeats
+            .map_or(Ok(d.repeats), |v| whole("repeats", v, 1, 64))?;
+        let samples = o
+            .samples
+            .map_or(Ok(d.samples), |v| whole("samples", v, 16, MAX_SAMPLES))?;
+        if samples % 2 != 0 {
+            return Err(Error::setting(
+                "samples",
+                format!("must be even (a power of two is fastest), got {samples}"),
+            ));
+        }
+        let components = o.components.map_or(Ok(d.components), |v| {
+            whole("components", v, 1, samples / 2 - 1)
+        })?;
+        let likelihood_cutoff = match o.likelihood_cutoff {
+            None => d.likelihood_cutoff,
+            Some(v) if (0.0..=1.0).contains(&v) => v,
+            Some(v) => {
+                return Err(Error::setting(
+                    "likelihoodCutoff",
+                    format!("must be from 0 to 1, got {v}"),
+                ))
+            }
+        };
+        Ok(Settings {
+            fps: o.fps,
+            stride_frames,
+            start_frame,
+            repeats,
+            samples,
+            components,
+            likelihood_cutoff,
+            chains: o.chains.clone(),
+            individual: o.individual.clone(),
+            thesis_exact: o.thesis_exact.unwrap_or(false),
+            close_seam: o.close_seam.unwrap_or(false),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_thesis_figures() {
+        let s = Settings::from_options(&Options::default()).unwrap();
+        assert_eq!((s.repeats, s.samples, s.components), (5, 32768, 250));
+        assert_eq!(s.likelihood_cutoff, 0.6);
+        assert_eq!(s, Settings::default());
+    }
+
+    #[test]
+    fn bad_values_name_the_setting() {
+        let cases = [
+            (
+                Options {
+                    fps: Some(0.0),
+                    ..Default::default()
+                },
+                "fps",
+            ),
+            (
+                Options {
+                    fps: Some(f64::NAN),
+                    ..Default::default()
+                },
+                "fps",
+            ),
+            (
+                Options {
+                    stride_frames: Some(2.5),
+                    ..Default::default()
+                },
+                "strideFrames",
+            ),
+            (
+                Options {
+                    samples: Some(1001.0),
+                    ..Default::default()
+                },
+                "samples",
+            ),
+            (
+                Options {
+                    components: Some(20000.0),
+                    ..Default::default()
+                },
+                "components",
+            ),
+            (
+                Options {
+                    likelihood_cutoff: Some(1.5),
+                    ..Default::default()
+                },
+                "likelihoodCutoff",
+            ),
+            (
+                Options {
+                    repeats: Some(0.0),
+                    ..Default::default()
+                },
+                "repeats",
+            ),
+        ];
+        for (o, name) in cases {
+            let err = Settings::from_options(&o).unwrap_err();
+            assert!(err.to_string().contains(name), "{err}");
+        }
+    }
+
+    #[test]
+    fn start_frame_per_signal() {
+        let mut map = BTreeMap::new();
+        map.insert("a".to_string(), 3.0);
+        let o = Options {
+            start_frame: Some(StartOption::PerSignal(map)),
+            ..Default::default()
+        };
+        match Settings::from_options(&o).unwrap().start_frame {
+            StartFrame::PerSignal(m) => assert_eq!(m["a"], 3),
+            other => panic!("{other:?}"),
+        }
+    }
+}
