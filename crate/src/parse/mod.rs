@@ -2,10 +2,45 @@
 //!
 //! Tokenising is the `csv` crate's. Every layout accepts `,` `;` or tab as delimiter, `.` or
 //! `,` as decimal mark (the `;` + decimal-comma spreadsheet export), UTF-8 with or without a
-//! BOM, CRLF or LF line ends. Empty cells and `nan` are missing values (`NaN`).
+//! BOM, CRLF or LF line ends. Empty cells and `nan` / `NA` / `null` are missing values (`NaN`);
+//! `inf` or a value too large for `f64` is an error.
+//!
+//! # Which layout a file is
+//!
+//! The first non-comment line (the header) decides:
+//!
+//! 1. first cell `scorer` (any case): **DeepLabCut** ([`Layout::DeepLabCut`]);
+//! 2. columns `track` and `frame_idx`: **SLEAP** analysis CSV ([`Layout::Sleap`]);
+//! 3. otherwise, leaving aside the `frame` and `time` / `time_s` columns (any case), when the
+//!    file has no `#` comment lines, every other column is named like a coordinate
+//!    (`<point>_x`, `<point>_y`, `<point>_likelihood` / `_p` / `_score`, with `_`, `.` or a
+//!    space before the suffix) and at least one point has both x and y: **positions**
+//!    ([`Layout::Positions`]); a coordinate column that then pairs with nothing is an error;
+//! 4. anything else (`#` comment lines before the header, or any column not named like a
+//!    coordinate): **signals** ([`Layout::Signals`]).
+//!
+//! So a signals file made only of translations named `_x` / `_y` needs a `#` comment line to
+//! be read as signals.
+//!
+//! # Limits
+//!
+//! Text over [`MAX_TEXT_BYTES`], more than [`MAX_COLUMNS`] fields in a row or more than
+//! [`MAX_ROWS`] data rows is refused with an error before any work that would grow with it.
 
-use crate::error::Result;
+mod dlc;
+mod positions;
+mod signals;
+mod sleap;
+
+use crate::error::{Error, Result};
 use crate::track::{SignalTable, Tracks};
+
+/// The largest text accepted, in bytes (64 MiB).
+pub const MAX_TEXT_BYTES: usize = 64 * 1024 * 1024;
+/// The most fields accepted in one row.
+pub const MAX_COLUMNS: usize = 10_000;
+/// The most data rows (frames) accepted.
+pub const MAX_ROWS: usize = 2_000_000;
 
 /// The layouts Gaitwave reads.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -54,6 +89,700 @@ pub struct Parsed {
 
 /// Reads a file's text, detecting its layout.
 pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
-    let _ = (text, options);
-    Err(crate::error::Error::layout("parser not written yet"))
+    if text.len() > MAX_TEXT_BYTES {
+        return Err(Error::layout(format!(
+            "the file is {} bytes; the limit is {} bytes (64 MiB)",
+            text.len(),
+            MAX_TEXT_BYTES
+        )));
+    }
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    check_is_text(text)?;
+    let table = Table::read(text)?;
+    match detect(&table) {
+        Layout::DeepLabCut => dlc::read(&table, options),
+        Layout::Sleap => sleap::read(&table, options),
+        Layout::Positions => positions::read(&table),
+        Layout::Signals => signals::read(&table),
+    }
+}
+
+/// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML.
+fn check_is_text(text: &str) -> Result<()> {
+    if text.trim().is_empty() {
+        return Err(Error::layout("the file is empty"));
+    }
+    let mut line = 1u64;
+    for c in text.chars() {
+        match c {
+            '\n' => line += 1,
+            '\0' => {
+                return Err(Error::parse(
+                    line,
+                    None,
+                    "the file contains NUL characters: it is binary or UTF-16 text, \
+                     not a UTF-8 CSV file (save it as CSV UTF-8)",
+                ))
+            }
+            '\t' | '\r' => {}
+            c if c.is_control() && c != '\u{85}' => {
+                return Err(Error::parse(
+                    line,
+                    None,
+                    format!(
+                        "the file contains the control character U+{:04X}: it looks binary, \
+                         not a CSV text file",
+                        u32::from(c)
+                    ),
+                ))
+            }
+            _ => {}
+        }
+    }
+    let first = text.trim_start().chars().next();
+    if matches!(first, Some('{') | Some('[') | Some('<')) {
+        return Err(Error::layout(
+            "the file looks like JSON, XML or HTML, not a CSV table",
+        ));
+    }
+    Ok(())
+}
+
+/// Which layout a tokenised table is (see the module doc).
+fn detect(table: &Table) -> Layout {
+    let header = &table.header().fields;
+    let first = header.first().map(|s| s.to_ascii_lowercase());
+    if first.as_deref() == Some("scorer") {
+        return Layout::DeepLabCut;
+    }
+    let has = |name: &str| header.iter().any(|h| h.eq_ignore_ascii_case(name));
+    if has("track") && has("frame_idx") {
+        return Layout::Sleap;
+    }
+    if table.comment_lines == 0 && positions::looks_like_positions(header) {
+        Layout::Positions
+    } else {
+        Layout::Signals
+    }
+}
+
+/// One tokenised row of the file, with the line it starts on.
+#[derive(Debug, Clone)]
+pub(crate) struct Row {
+    /// 1-based line of the file the row starts on.
+    pub line: u64,
+    /// The fields, trimmed of surrounding whitespace.
+    pub fields: Vec<String>,
+}
+
+impl Row {
+    /// The field at a 0-based index, or `""` past the end (a ragged row's missing field).
+    pub fn get(&self, i: usize) -> &str {
+        self.fields.get(i).map(String::as_str).unwrap_or("")
+    }
+}
+
+/// A tokenised file: rows from the header on, and what was learnt while tokenising.
+#[derive(Debug, Clone)]
+pub(crate) struct Table {
+    /// Every row from the header (the first non-comment line) on; never empty.
+    pub rows: Vec<Row>,
+    /// The delimiter that was sniffed.
+    pub delimiter: u8,
+    /// How many `#` comment lines came before the header.
+    pub comment_lines: usize,
+}
+
+impl Table {
+    /// Skips leading `#` comment and blank lines, sniffs the delimiter, tokenises the rest.
+    fn read(text: &str) -> Result<Table> {
+        let mut start = 0usize;
+        let mut comment_lines = 0usize;
+        for line in text.split_inclusive('\n') {
+            let t = line.trim();
+            if t.starts_with('#') {
+                comment_lines += 1;
+            } else if !t.is_empty() {
+                break;
+            }
+            start += line.len();
+        }
+        let body = text.get(start..).unwrap_or("");
+        if body.trim().is_empty() {
+            return Err(Error::layout(
+                "the file has no header line (only comments or blank lines)",
+            ));
+        }
+        let first_line = body.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
+        let delimiter = sniff_delimiter(first_line);
+
+        let newlines: Vec<usize> = text
+            .bytes()
+            .enumerate()
+            .filter(|(_, b)| *b == b'\n')
+            .map(|(i, _)| i)
+            .collect();
+        let bytes = text.as_bytes();
+        let line_of = |offset: usize| -> u64 {
+            // csv reports a record's start before the previous line end: skip line ends.
+            let mut at = offset;
+            while at < bytes.len() && matches!(bytes[at], b'\n' | b'\r') {
+                at += 1;
+            }
+            let before = newlines.partition_point(|&nl| nl < at);
+            u64::try_from(before).unwrap_or(u64::MAX).saturating_add(1)
+        };
+
+        let mut reader = csv::ReaderBuilder::new()
+            .delimiter(delimiter)
+            .has_headers(false)
+            .flexible(true)
+            .trim(csv::Trim::All)
+            .from_reader(body.as_bytes());
+        let mut rows = Vec::new();
+        for record in reader.records() {
+            let record = record.map_err(|e| {
+                let line = e
+                    .position()
+                    .and_then(|p| usize::try_from(p.byte()).ok())
+                    .map(|b| line_of(start.saturating_add(b)))
+                    .unwrap_or(1);
+                Error::parse(line, None, format!("cannot read the row as CSV: {e}"))
+            })?;
+            let offset = record
+                .position()
+                .and_then(|p| usize::try_from(p.byte()).ok())
+                .unwrap_or(0);
+            let line = line_of(start.saturating_add(offset));
+            if record.len() > MAX_COLUMNS {
+                return Err(Error::parse(
+                    line,
+                    None,
+                    format!(
+                        "the row has {} fields; at most {MAX_COLUMNS} columns are accepted",
+                        record.len()
+                    ),
+                ));
+            }
+            // A header row plus up to four DLC header rows come before the data.
+            if rows.len() > MAX_ROWS.saturating_add(4) {
+                return Err(Error::parse(
+                    line,
+                    None,
+                    format!("the file has more than {MAX_ROWS} data rows, the limit"),
+                ));
+            }
+            rows.push(Row {
+                line,
+                fields: record.iter().map(str::to_owned).collect(),
+            });
+        }
+        if rows.is_empty() {
+            return Err(Error::layout("the file has no rows"));
+        }
+        Ok(Table {
+            rows,
+            delimiter,
+            comment_lines,
+        })
+    }
+
+    /// The first row (the header for one-header-row layouts).
+    pub fn header(&self) -> &Row {
+        // `read` guarantees at least one row; fall back to an empty row rather than panic.
+        static EMPTY: Row = Row {
+            line: 1,
+            fields: Vec::new(),
+        };
+        self.rows.first().unwrap_or(&EMPTY)
+    }
+
+    /// The number reader for this table's delimiter.
+    pub fn numbers(&self) -> Numbers {
+        Numbers {
+            decimal_comma: self.delimiter != b',',
+        }
+    }
+}
+
+/// The delimiter among `,` `;` tab that occurs most often outside quotes (`,` on a tie).
+fn sniff_delimiter(line: &str) -> u8 {
+    let (mut comma, mut semi, mut tab) = (0usize, 0usize, 0usize);
+    let mut quoted = false;
+    for c in line.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            ',' if !quoted => comma += 1,
+            ';' if !quoted => semi += 1,
+            '\t' if !quoted => tab += 1,
+            _ => {}
+        }
+    }
+    if tab > comma && tab >= semi {
+        b'\t'
+    } else if semi > comma {
+        b';'
+    } else {
+        b','
+    }
+}
+
+/// Reads cells as numbers, with the positions and names errors need.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Numbers {
+    /// Whether `,` is a decimal mark (the delimiter is `;` or tab).
+    pub decimal_comma: bool,
+}
+
+impl Numbers {
+    /// A cell's value: `NaN` when missing, an error naming line, column and header otherwise.
+    ///
+    /// `col` is 0-based; messages give it 1-based.
+    pub fn cell(&self, row: &Row, col: usize, column_name: &str) -> Result<f64> {
+        let cell = row.get(col);
+        self.value(cell).map_err(|what| {
+            Error::parse(
+                row.line,
+                Some(col_number(col)),
+                format!(
+                    "{what}: \"{}\" (column \"{}\")",
+                    shorten(cell, 40),
+                    shorten(column_name, 200)
+                ),
+            )
+        })
+    }
+
+    /// Parses one cell; `Err` holds the kind of problem ("not a number", ...).
+    fn value(&self, cell: &str) -> std::result::Result<f64, &'static str> {
+        let cell = cell.trim();
+        if is_missing(cell) {
+            return Ok(f64::NAN);
+        }
+        let replaced;
+        let text = if self.decimal_comma && cell.contains(',') {
+            if cell.contains('.') || cell.matches(',').count() > 1 {
+                return Err("not a number");
+            }
+            replaced = cell.replace(',', ".");
+            replaced.as_str()
+        } else {
+            cell
+        };
+        // Rust also reads "inf", "infinity" and "nan" spellings: sort them out first.
+        let lower = text.trim_start_matches(['+', '-']).to_ascii_lowercase();
+        if lower.starts_with("inf") {
+            return Err("not a finite number");
+        }
+        if lower.starts_with("nan") {
+            return Err("not a number");
+        }
+        match text.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            Ok(_) => Err("not a finite number"),
+            Err(_) => Err("not a number"),
+        }
+    }
+}
+
+/// Whether a cell is a missing value: empty, `nan`, `NA`, `null` (any case).
+pub(crate) fn is_missing(cell: &str) -> bool {
+    let c = cell.trim();
+    c.is_empty()
+        || c.eq_ignore_ascii_case("nan")
+        || c.eq_ignore_ascii_case("na")
+        || c.eq_ignore_ascii_case("null")
+}
+
+/// A 0-based column index as the 1-based column number of messages.
+pub(crate) fn col_number(col: usize) -> u64 {
+    u64::try_from(col).unwrap_or(u64::MAX).saturating_add(1)
+}
+
+/// Text cut to at most `max` characters (an ellipsis marks the cut), for messages.
+pub(crate) fn shorten(text: &str, max: usize) -> String {
+    if text.chars().count() <= max {
+        text.to_owned()
+    } else {
+        let mut s: String = text.chars().take(max).collect();
+        s.push('…');
+        s
+    }
+}
+
+/// Checks data rows against the header width: a longer row is an error, a shorter one is read
+/// with missing trailing values and reported in `warnings`.
+pub(crate) fn check_row_widths(
+    rows: &[Row],
+    width: usize,
+    warnings: &mut Vec<String>,
+) -> Result<()> {
+    if rows.is_empty() {
+        return Err(Error::layout("the file has a header but no data rows"));
+    }
+    if rows.len() > MAX_ROWS {
+        return Err(Error::layout(format!(
+            "the file has {} data rows; the limit is {MAX_ROWS}",
+            rows.len()
+        )));
+    }
+    let mut short = 0usize;
+    for row in rows {
+        let n = row.fields.len();
+        if n > width {
+            return Err(Error::parse(
+                row.line,
+                None,
+                format!("the row has {n} fields but the header has {width}"),
+            ));
+        }
+        if n < width {
+            short += 1;
+            if short <= 10 {
+                warnings.push(format!(
+                    "line {}: the row has {n} fields but the header has {width}; \
+                     the missing fields are read as missing values",
+                    row.line
+                ));
+            }
+        }
+    }
+    if short > 10 {
+        warnings.push(format!(
+            "{} more short rows were read with missing values",
+            short - 10
+        ));
+    }
+    Ok(())
+}
+
+/// What a plain column header names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum IndexColumn {
+    /// `frame` (also `frame_idx`, `frame_index`).
+    Frame,
+    /// `time` or `time_s`, seconds.
+    Time,
+}
+
+/// Whether a header names the frame or the time column of a positions or signals file.
+pub(crate) fn index_column(name: &str) -> Option<IndexColumn> {
+    let n = name.trim().to_ascii_lowercase();
+    match n.as_str() {
+        "frame" | "frame_idx" | "frame_index" => Some(IndexColumn::Frame),
+        "time" | "time_s" => Some(IndexColumn::Time),
+        _ => None,
+    }
+}
+
+/// The frame and time columns of a one-header-row table, read from its data rows.
+///
+/// Without a frame column frames are numbered 0, 1, 2, ...; a missing frame number is an error.
+pub(crate) fn frames_and_times(
+    header: &Row,
+    data: &[Row],
+    numbers: Numbers,
+) -> Result<(Vec<f64>, Option<Vec<f64>>)> {
+    let mut frame_col = None;
+    let mut time_col = None;
+    for (i, name) in header.fields.iter().enumerate() {
+        let slot = match index_column(name) {
+            Some(IndexColumn::Frame) => &mut frame_col,
+            Some(IndexColumn::Time) => &mut time_col,
+            None => continue,
+        };
+        if slot.is_some() {
+            return Err(Error::parse(
+                header.line,
+                Some(col_number(i)),
+                format!("a second \"{}\" column", shorten(name, 200)),
+            ));
+        }
+        *slot = Some(i);
+    }
+    let frames = match frame_col {
+        Some(c) => {
+            let name = header.get(c);
+            let mut v = Vec::with_capacity(data.len());
+            for row in data {
+                let f = numbers.cell(row, c, name)?;
+                if f.is_nan() {
+                    return Err(Error::parse(
+                        row.line,
+                        Some(col_number(c)),
+                        "the frame number is missing",
+                    ));
+                }
+                v.push(f);
+            }
+            v
+        }
+        None => (0..data.len()).map(|i| i as f64).collect(),
+    };
+    let times = match time_col {
+        Some(c) => Some(column(data, c, header.get(c), numbers)?),
+        None => None,
+    };
+    Ok((frames, times))
+}
+
+/// The columns of a one-header-row table that have a name, leaving aside the frame and time
+/// columns. A nameless column is skipped (with a warning) when it is empty on every row, as a
+/// trailing delimiter makes it, and is an error otherwise.
+pub(crate) fn named_columns(
+    header: &Row,
+    data: &[Row],
+    warnings: &mut Vec<String>,
+) -> Result<Vec<usize>> {
+    let mut out = Vec::new();
+    let mut seen = std::collections::HashSet::new();
+    for (j, name) in header.fields.iter().enumerate() {
+        if index_column(name).is_some() {
+            continue;
+        }
+        if name.is_empty() {
+            if let Some(row) = data.iter().find(|r| !r.get(j).is_empty()) {
+                return Err(Error::parse(
+                    row.line,
+                    Some(col_number(j)),
+                    "a value under a column with no name in the header",
+                ));
+            }
+            warnings.push(format!(
+                "column {} has no name and no values; it was ignored",
+                col_number(j)
+            ));
+            continue;
+        }
+        if !seen.insert(name.as_str()) {
+            return Err(Error::parse(
+                header.line,
+                Some(col_number(j)),
+                format!("the column name \"{}\" appears twice", shorten(name, 200)),
+            ));
+        }
+        out.push(j);
+    }
+    Ok(out)
+}
+
+/// One column's values over the data rows.
+pub(crate) fn column(data: &[Row], col: usize, name: &str, numbers: Numbers) -> Result<Vec<f64>> {
+    data.iter()
+        .map(|row| numbers.cell(row, col, name))
+        .collect()
+}
+
+/// Picks the individual `wanted` (default the first) among `names`, or says which exist.
+///
+/// `display` turns a name into its form in messages (SLEAP's empty track name).
+pub(crate) fn choose_individual(
+    names: &[String],
+    wanted: Option<&str>,
+    display: fn(&str) -> String,
+) -> Result<usize> {
+    match wanted {
+        None => {
+            if names.is_empty() {
+                Err(Error::layout("the file names no individual"))
+            } else {
+                Ok(0)
+            }
+        }
+        Some(w) => names
+            .iter()
+            .position(|n| n == w || display(n) == w)
+            .ok_or_else(|| {
+                let list: Vec<String> = names
+                    .iter()
+                    .map(|n| format!("\"{}\"", shorten(&display(n), 200)))
+                    .collect();
+                Error::setting(
+                    "individual",
+                    format!(
+                        "the file has no individual \"{}\"; it has {}",
+                        shorten(w, 200),
+                        list.join(", ")
+                    ),
+                )
+            }),
+    }
+}
+
+/// A name as messages show it (no change; SLEAP has its own for the empty track).
+pub(crate) fn plain_name(name: &str) -> String {
+    name.to_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn opts() -> ParseOptions {
+        ParseOptions::default()
+    }
+
+    fn err(text: &str) -> String {
+        parse(text, &opts()).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn sniffs_delimiters() {
+        assert_eq!(sniff_delimiter("a,b,c"), b',');
+        assert_eq!(sniff_delimiter("a;b;c"), b';');
+        assert_eq!(sniff_delimiter("a\tb\tc"), b'\t');
+        assert_eq!(sniff_delimiter("\"a;b\",c"), b',');
+        assert_eq!(sniff_delimiter("abc"), b',');
+    }
+
+    #[test]
+    fn numbers_and_missing_values() {
+        let dot = Numbers {
+            decimal_comma: false,
+        };
+        let comma = Numbers {
+            decimal_comma: true,
+        };
+        assert_eq!(dot.value("12.5"), Ok(12.5));
+        assert_eq!(dot.value(" -3e2 "), Ok(-300.0));
+        assert_eq!(comma.value("12,5"), Ok(12.5));
+        assert_eq!(comma.value("12.5"), Ok(12.5));
+        assert_eq!(dot.value("12,5"), Err("not a number"));
+        assert_eq!(comma.value("1,2,3"), Err("not a number"));
+        for m in ["", "nan", "NaN", "NA", "null", "NULL"] {
+            assert!(dot.value(m).unwrap().is_nan(), "{m}");
+        }
+        for bad in ["inf", "-inf", "Infinity", "1e309", "-1e309"] {
+            assert_eq!(dot.value(bad), Err("not a finite number"), "{bad}");
+        }
+        assert_eq!(dot.value("abc"), Err("not a number"));
+        assert_eq!(dot.value("-nan"), Err("not a number"));
+    }
+
+    #[test]
+    fn empty_and_blank_texts_are_errors() {
+        assert!(err("").contains("empty"));
+        assert!(err("  \n\r\n\t ").contains("empty"));
+        assert!(err("# only a comment\n").contains("no header"));
+    }
+
+    #[test]
+    fn header_without_data_is_an_error() {
+        assert!(
+            err("frame,a_x,a_y\n").contains("no data rows"),
+            "{}",
+            err("frame,a_x,a_y\n")
+        );
+        assert!(err("knee_deg\n").contains("no data rows"));
+    }
+
+    #[test]
+    fn binary_and_utf16_are_errors() {
+        let utf16: String = "frame,a_x\n".chars().flat_map(|c| [c, '\0']).collect();
+        assert!(err(&utf16).contains("NUL"), "{}", err(&utf16));
+        assert!(err("ab\u{1}\u{2}cd\n1\n").contains("control character"));
+        assert!(err("line1\nx\0y").starts_with("line 2: "));
+    }
+
+    #[test]
+    fn json_and_html_are_errors() {
+        assert!(err("{\"a\": 1}").contains("JSON"));
+        assert!(err("<html><body>hi</body></html>").contains("HTML"));
+    }
+
+    #[test]
+    fn prose_is_an_error() {
+        let e = err("Dear student,\nhere is your file.\n");
+        assert!(e.contains("not a number"), "{e}");
+    }
+
+    #[test]
+    fn too_large_text_is_refused() {
+        let big = "a".repeat(MAX_TEXT_BYTES + 1);
+        let e = err(&big);
+        assert!(e.contains("64 MiB") && e.contains("limit"), "{e}");
+    }
+
+    #[test]
+    fn too_many_columns_is_refused() {
+        let header: Vec<String> = (0..=MAX_COLUMNS).map(|i| format!("s{i}")).collect();
+        let text = format!("{}\n", header.join(","));
+        let e = err(&text);
+        assert!(e.contains("at most 10000 columns"), "{e}");
+    }
+
+    #[test]
+    fn bom_is_stripped() {
+        let p = parse("\u{feff}frame,a_x,a_y\n0,1,2\n", &opts()).unwrap();
+        assert_eq!(p.layout, Layout::Positions);
+    }
+
+    #[test]
+    fn lines_are_counted_with_blank_lines_and_crlf() {
+        let e = err("frame,a_x,a_y\r\n\r\n0,1,2\r\n\r\n1,x,2\r\n");
+        assert!(
+            e.starts_with("line 5, column 2: not a number: \"x\""),
+            "{e}"
+        );
+        let e = err("# c\n\n# c\nknee_deg\n1\n\n\"multi\nline\"\nzz\n");
+        assert!(e.starts_with("line 7, column 1: not a number"), "{e}");
+        let e = err("knee_deg\n1\n\"multi\nline\"\nzz\n");
+        assert!(e.starts_with("line 3, column 1"), "{e}");
+        let e = err("knee_deg\n1\n\"2\"\nzz\n");
+        assert!(e.starts_with("line 4, column 1"), "{e}");
+    }
+
+    #[test]
+    fn long_cells_and_names_are_shortened() {
+        let cell = "y".repeat(100);
+        let e = err(&format!("knee_deg\n{cell}\n"));
+        assert!(e.contains(&format!("\"{}…\"", "y".repeat(40))), "{e}");
+        assert!(!e.contains(&"y".repeat(41)), "{e}");
+        let name = "n".repeat(300);
+        let e = err(&format!("{name},{name}\n1,2\n"));
+        assert!(e.contains(&format!("{}…", "n".repeat(200))), "{e}");
+        assert!(!e.contains(&"n".repeat(201)), "{e}");
+    }
+
+    #[test]
+    fn shorten_counts_characters() {
+        assert_eq!(shorten("äöü", 2), "äö…");
+        assert_eq!(shorten("äöü", 3), "äöü");
+    }
+
+    #[test]
+    fn no_panic_on_odd_inputs() {
+        let odd = [
+            "\"",
+            "\"\"\"",
+            ",",
+            ";;;\n;;;",
+            "scorer",
+            "scorer\nbodyparts\ncoords\n",
+            "scorer,a\nbodyparts\ncoords,x\n1,2,3\n",
+            "scorer,,\nbodyparts,,\ncoords,,\n,,\n",
+            "scorer,s,s\nindividuals,i,i\nbodyparts,a,a\ncoords,x,y\nimg.png,1,2\n",
+            "track,frame_idx\n",
+            "track,frame_idx\n,1e300\n",
+            "track,frame_idx,a.x,a.y\nt,-1,1,2\n",
+            "track,frame_idx,a.x,a.y\nt,0.5,1,2\n",
+            "track,frame_idx,a.x,a.y\nt,0,1,2\nt,1999999999,1,2\n",
+            "frame,a_x,a_y\n1e300,1,2\n",
+            "\u{feff}",
+            "\u{feff}\u{feff}a\n1\n",
+            "#\n#\n",
+            "\t\t\n\t\t\n",
+            "é,ü\n1,2\n",
+            "a_x,a_y,a_x\n1,2,3\n",
+        ];
+        for text in odd {
+            let _ = parse(text, &opts());
+            let _ = parse(
+                text,
+                &ParseOptions {
+                    individual: Some("nobody".into()),
+                },
+            );
+        }
+    }
 }
