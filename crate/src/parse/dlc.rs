@@ -38,7 +38,7 @@ struct Header<'a> {
     individuals: Option<&'a Row>,
     bodyparts: &'a Row,
     coords: &'a Row,
-    /// Rows before the data.
+    /// Rows before the data, besides the `scorer` row.
     len: usize,
 }
 
@@ -47,8 +47,8 @@ fn find_header(table: &Table) -> Result<Header<'_>> {
     let mut individuals = None;
     let mut bodyparts = None;
     let mut coords = None;
-    let mut len = 1;
-    for row in table.rows.iter().skip(1).take(3) {
+    let mut len = 0;
+    for row in table.rows.iter().take(3) {
         let slot = match row.get(0).to_ascii_lowercase().as_str() {
             "individuals" => &mut individuals,
             "bodyparts" => &mut bodyparts,

@@ -151,8 +151,10 @@ fn check_is_text(text: &str) -> Result<()> {
 /// Which layout a tokenised table is (see the module doc).
 fn detect(table: &Table) -> Layout {
     let header = &table.header().fields;
-    let first = header.first().map(|s| s.to_ascii_lowercase());
-    if first.as_deref() == Some("scorer") {
+    if header
+        .get(0)
+        .is_some_and(|s| s.eq_ignore_ascii_case("scorer"))
+    {
         return Layout::DeepLabCut;
     }
     let has = |name: &str| header.iter().any(|h| h.eq_ignore_ascii_case(name));
@@ -171,21 +173,23 @@ fn detect(table: &Table) -> Layout {
 pub(crate) struct Row {
     /// 1-based line of the file the row starts on.
     pub line: u64,
-    /// The fields, trimmed of surrounding whitespace.
-    pub fields: Vec<String>,
+    /// The fields, trimmed of surrounding whitespace (one allocation for the whole row).
+    pub fields: csv::StringRecord,
 }
 
 impl Row {
     /// The field at a 0-based index, or `""` past the end (a ragged row's missing field).
     pub fn get(&self, i: usize) -> &str {
-        self.fields.get(i).map(String::as_str).unwrap_or("")
+        self.fields.get(i).unwrap_or("")
     }
 }
 
 /// A tokenised file: rows from the header on, and what was learnt while tokenising.
 #[derive(Debug, Clone)]
 pub(crate) struct Table {
-    /// Every row from the header (the first non-comment line) on; never empty.
+    /// The first non-comment line.
+    pub header: Row,
+    /// Every row after the header.
     pub rows: Vec<Row>,
     /// The delimiter that was sniffed.
     pub delimiter: u8,
@@ -216,22 +220,7 @@ impl Table {
         let first_line = body.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
         let delimiter = sniff_delimiter(first_line);
 
-        let newlines: Vec<usize> = text
-            .bytes()
-            .enumerate()
-            .filter(|(_, b)| *b == b'\n')
-            .map(|(i, _)| i)
-            .collect();
-        let bytes = text.as_bytes();
-        let line_of = |offset: usize| -> u64 {
-            // csv reports a record's start before the previous line end: skip line ends.
-            let mut at = offset;
-            while at < bytes.len() && matches!(bytes[at], b'\n' | b'\r') {
-                at += 1;
-            }
-            let before = newlines.partition_point(|&nl| nl < at);
-            u64::try_from(before).unwrap_or(u64::MAX).saturating_add(1)
-        };
+        let mut lines = LineCounter::new(text);
 
         let mut reader = csv::ReaderBuilder::new()
             .delimiter(delimiter)
@@ -245,7 +234,7 @@ impl Table {
                 let line = e
                     .position()
                     .and_then(|p| usize::try_from(p.byte()).ok())
-                    .map(|b| line_of(start.saturating_add(b)))
+                    .map(|b| lines.line_at(start.saturating_add(b)))
                     .unwrap_or(1);
                 Error::parse(line, None, format!("cannot read the row as CSV: {e}"))
             })?;
@@ -253,7 +242,7 @@ impl Table {
                 .position()
                 .and_then(|p| usize::try_from(p.byte()).ok())
                 .unwrap_or(0);
-            let line = line_of(start.saturating_add(offset));
+            let line = lines.line_at(start.saturating_add(offset));
             if record.len() > MAX_COLUMNS {
                 return Err(Error::parse(
                     line,
@@ -264,24 +253,26 @@ impl Table {
                     ),
                 ));
             }
-            // A header row plus up to four DLC header rows come before the data.
-            if rows.len() > MAX_ROWS.saturating_add(4) {
+            // Up to three more DLC header rows come before the data.
+            if rows.len() > MAX_ROWS.saturating_add(3) {
                 return Err(Error::parse(
                     line,
                     None,
-                    format!("the file has more than {MAX_ROWS} data rows, the limit"),
+                    format!("the file has more data rows than the limit of {MAX_ROWS}"),
                 ));
             }
             rows.push(Row {
                 line,
-                fields: record.iter().map(str::to_owned).collect(),
+                fields: record,
             });
         }
-        if rows.is_empty() {
-            return Err(Error::layout("the file has no rows"));
-        }
+        let mut rows = rows.into_iter();
+        let header = rows
+            .next()
+            .ok_or_else(|| Error::layout("the file has no rows"))?;
         Ok(Table {
-            rows,
+            header,
+            rows: rows.collect(),
             delimiter,
             comment_lines,
         })
@@ -289,12 +280,7 @@ impl Table {
 
     /// The first row (the header for one-header-row layouts).
     pub fn header(&self) -> &Row {
-        // `read` guarantees at least one row; fall back to an empty row rather than panic.
-        static EMPTY: Row = Row {
-            line: 1,
-            fields: Vec::new(),
-        };
-        self.rows.first().unwrap_or(&EMPTY)
+        &self.header
     }
 
     /// The number reader for this table's delimiter.
@@ -302,6 +288,47 @@ impl Table {
         Numbers {
             decimal_comma: self.delimiter != b',',
         }
+    }
+}
+
+/// Turns byte offsets, visited in increasing order, into 1-based line numbers.
+struct LineCounter<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+    line: u64,
+}
+
+impl<'a> LineCounter<'a> {
+    fn new(text: &'a str) -> Self {
+        LineCounter {
+            bytes: text.as_bytes(),
+            pos: 0,
+            line: 1,
+        }
+    }
+
+    /// The line of the first byte at or after `offset` that is not a line end (csv reports a
+    /// record as starting before the line ends that precede it).
+    fn line_at(&mut self, offset: usize) -> u64 {
+        let mut at = offset.min(self.bytes.len());
+        while matches!(self.bytes.get(at), Some(b'\n' | b'\r')) {
+            at += 1;
+        }
+        if at < self.pos {
+            // Offsets only grow; recount from the start if one ever does not.
+            self.pos = 0;
+            self.line = 1;
+        }
+        let newlines = self
+            .bytes
+            .get(self.pos..at)
+            .map(|s| s.iter().filter(|&&b| b == b'\n').count())
+            .unwrap_or(0);
+        self.line = self
+            .line
+            .saturating_add(u64::try_from(newlines).unwrap_or(u64::MAX));
+        self.pos = at;
+        self.line
     }
 }
 
@@ -354,7 +381,7 @@ impl Numbers {
     }
 
     /// Parses one cell; `Err` holds the kind of problem ("not a number", ...).
-    fn value(&self, cell: &str) -> std::result::Result<f64, &'static str> {
+    pub fn value(&self, cell: &str) -> std::result::Result<f64, &'static str> {
         let cell = cell.trim();
         if is_missing(cell) {
             return Ok(f64::NAN);
@@ -554,7 +581,7 @@ pub(crate) fn named_columns(
             ));
             continue;
         }
-        if !seen.insert(name.as_str()) {
+        if !seen.insert(name) {
             return Err(Error::parse(
                 header.line,
                 Some(col_number(j)),
@@ -709,6 +736,16 @@ mod tests {
         let text = format!("{}\n", header.join(","));
         let e = err(&text);
         assert!(e.contains("at most 10000 columns"), "{e}");
+    }
+
+    #[test]
+    fn too_many_rows_is_refused() {
+        let text = format!("knee\n{}", "1\n".repeat(MAX_ROWS + 1));
+        let e = err(&text);
+        assert!(
+            e.contains("data rows") && e.contains("limit") && e.contains("2000000"),
+            "{e}"
+        );
     }
 
     #[test]

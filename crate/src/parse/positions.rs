@@ -46,7 +46,7 @@ fn split_coord(name: &str) -> Option<(&str, Axis)> {
 
 /// Whether every named column besides frame and time is a coordinate and some point has both
 /// x and y (the positions rule of the module doc of `parse`).
-pub(crate) fn looks_like_positions(header: &[String]) -> bool {
+pub(crate) fn looks_like_positions(header: &csv::StringRecord) -> bool {
     let mut xs = Vec::new();
     let mut ys = Vec::new();
     for name in header {
@@ -74,7 +74,7 @@ struct Point {
 pub(crate) fn read(table: &Table) -> Result<Parsed> {
     let mut warnings = Vec::new();
     let header = table.header();
-    let data = table.rows.get(1..).unwrap_or(&[]);
+    let data = table.rows.as_slice();
     check_row_widths(data, header.fields.len(), &mut warnings)?;
     let numbers = table.numbers();
     let (frame_index, time_s) = frames_and_times(header, data, numbers)?;

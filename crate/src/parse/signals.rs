@@ -33,9 +33,17 @@ fn kind_of(name: &str) -> (ColumnKind, bool) {
 pub(crate) fn read(table: &Table) -> Result<Parsed> {
     let mut warnings = Vec::new();
     let header = table.header();
-    let data = table.rows.get(1..).unwrap_or(&[]);
-    check_row_widths(data, header.fields.len(), &mut warnings)?;
+    let data = table.rows.as_slice();
     let numbers = table.numbers();
+    let numeric = |c: &str| !c.is_empty() && numbers.value(c).is_ok_and(f64::is_finite);
+    if header.fields.iter().all(numeric) {
+        return Err(Error::parse(
+            header.line,
+            None,
+            "the first line holds numbers, not column names: the file needs a header line",
+        ));
+    }
+    check_row_widths(data, header.fields.len(), &mut warnings)?;
     let (frame_index, time_s) = frames_and_times(header, data, numbers)?;
 
     let mut columns = Vec::new();
@@ -155,6 +163,7 @@ mod tests {
         assert!(err("knee,knee\n1,2\n").contains("\"knee\" appears twice"));
         assert!(err("frame,time\n1,2\n").contains("no signal column"));
         assert!(err("# c\nknee\n").contains("no data rows"));
+        assert!(err("1,2\n3,4\n").starts_with("line 1: the first line holds numbers"));
     }
 
     #[test]

@@ -56,7 +56,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
             continue;
         }
         let Some((name, suffix)) = h.rsplit_once('.') else {
-            ignored.push(h.as_str());
+            ignored.push(h);
             continue;
         };
         let i = match nodes.iter().position(|n| n.name == name) {
@@ -79,7 +79,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
             "y" => &mut node.y,
             "score" => &mut node.score,
             _ => {
-                ignored.push(h.as_str());
+                ignored.push(h);
                 continue;
             }
         };
@@ -120,7 +120,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
         ));
     }
 
-    let data = table.rows.get(1..).unwrap_or(&[]);
+    let data = table.rows.as_slice();
     check_row_widths(data, width, &mut warnings)?;
 
     let mut tracks: Vec<String> = Vec::new();
