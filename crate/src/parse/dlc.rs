@@ -237,6 +237,14 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
             },
         });
     }
+    for (i, p) in points.iter().enumerate() {
+        if points.iter().take(i).any(|q| q.name == p.name) {
+            return Err(Error::track(
+                shorten(&p.name, 200),
+                "appears twice among the bodyparts taken (the individual's and `single`'s)",
+            ));
+        }
+    }
     let tracks = Tracks::new(frame_index, None, points)?;
     Ok(Parsed {
         layout: Layout::DeepLabCut,
@@ -536,6 +544,16 @@ mod tests {
         assert!(e("scorer,S,S\nbodyparts,a,a\ncoords,x,y\n").contains("no data rows"));
         assert!(e("scorer,S,S\nbodyparts,a,a\ncoords,x,y\nfoo,1,2\n")
             .starts_with("line 4, column 1: cannot read a frame number"));
+    }
+
+    #[test]
+    fn bodypart_in_individual_and_single_is_an_error() {
+        let text = "scorer,,,S,S,S,S\nindividuals,,,m,m,single,single\n\
+            bodyparts,,,nose,nose,nose,nose\ncoords,,,x,y,x,y\nl,v,img1.png,1,2,3,4\n";
+        let e = parse(text, &ParseOptions::default())
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("track \"nose\": appears twice"), "{e}");
     }
 
     #[test]
