@@ -10,7 +10,10 @@ use gaitwave::settings::{Options, Settings};
 fn main() {
     let mut paths: Vec<String> = std::env::args().skip(1).collect();
     if paths.is_empty() {
-        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/niknejad-dlc-horse");
+        let dir = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../shared/data/niknejad-dlc-horse"
+        );
         let mut found: Vec<String> = std::fs::read_dir(dir)
             .expect("shared/data beside the repository")
             .filter_map(|e| e.ok())

@@ -109,7 +109,13 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
     if used == 0 {
         return None;
     }
-    let mean: Vec<f64> = sum.iter().map(|s| s / used as f64).collect();
+    // Weighting each lag by its overlap favours the fundamental over its multiples, whose
+    // correlations rest on ever fewer frames.
+    let mean: Vec<f64> = sum
+        .iter()
+        .enumerate()
+        .map(|(lag, s)| s / used as f64 * (n - lag) as f64 / n as f64)
+        .collect();
     let peaks: Vec<usize> = (MIN_STRIDE_FRAMES..max_lag)
         .filter(|&l| mean[l] > 0.0 && mean[l] >= mean[l - 1] && mean[l] > mean[l + 1])
         .collect();
@@ -124,39 +130,52 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
     })
 }
 
-/// Proposes where a signal's stride starts: where the stride closes on itself best and begins
-/// mid-range (changing steadily, not at a peak or trough), as the thesis chose by eye.
+/// Proposes where a signal's stride starts, as the thesis chose by eye: the stride whose
+/// repetition best matches the whole clip ("the repeated values created a good approximation
+/// to the originally sampled signal"), that closes on itself, and that begins mid-range
+/// (changing steadily, not at a peak or trough).
 ///
-/// Needs `values.len() >= stride_frames + 1`, so that the seam can be measured.
+/// The match is the mean absolute difference between the clip and the stride repeated in
+/// step with it, so that one tracking glitch elsewhere weighs little. Needs at least
+/// `stride_frames` values; the seam counts only where the clip goes on past the stride.
 pub fn propose_start(values: &[f64], stride_frames: usize) -> Option<usize> {
     let l = stride_frames;
-    if l < 2 || values.len() < l + 1 {
+    let n = values.len();
+    if l < 2 || n < l {
         return None;
     }
-    let (lo, hi) = values
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-            (lo.min(v), hi.max(v))
-        });
+    let (lo, hi) = min_max(values);
     let range = (hi - lo).max(1e-12);
     let mut best = (f64::INFINITY, 0);
-    for s in 0..values.len() - l {
+    // Starts past n - l leave no full stride; the last start (n - l) has no seam to measure.
+    for s in 0..=n - l {
         let stride = &values[s..s + l];
-        let (slo, shi) = stride
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                (lo.min(v), hi.max(v))
-            });
+        let (slo, shi) = min_max(stride);
         let mid = (slo + shi) / 2.0;
         let half = ((shi - slo) / 2.0).max(1e-12);
-        let seam = (values[s + l] - values[s]).abs() / range;
+        let repeat_err = (0..n)
+            .map(|f| (values[f] - stride[(f + l - s % l) % l]).abs())
+            .sum::<f64>()
+            / n as f64;
+        let seam = values
+            .get(s + l)
+            .map_or(0.5, |&v| (v - values[s]).abs() / range);
         let off_mid = (values[s] - mid).abs() / half;
-        let score = seam + 0.25 * off_mid;
+        let score = repeat_err / range + 0.25 * seam + 0.1 * off_mid;
         if score < best.0 {
             best = (score, s);
         }
     }
     Some(best.1)
+}
+
+/// Smallest and largest value.
+fn min_max(values: &[f64]) -> (f64, f64) {
+    values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        })
 }
 
 /// Conditions one signal: takes `stride_frames` values from `start_frame`, optionally spreads

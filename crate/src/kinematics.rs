@@ -118,20 +118,61 @@ pub fn signed_angle_deg(v1: [f64; 2], v2: [f64; 2]) -> f64 {
 }
 
 /// Removes jumps of about 360 degrees between consecutive values, in place.
+///
+/// Each value takes the turn nearest to the median of the five values before it, not just
+/// the one before: a one- or two-frame tracking glitch then cannot shift the rest of the
+/// signal by a full turn. Values are then kept within half a turn of the signal's median.
 pub fn unwrap_deg(values: &mut [f64]) {
-    let mut offset = 0.0;
+    const REF: usize = 5;
     for i in 1..values.len() {
-        let prev = values[i - 1];
-        let mut cur = values[i] + offset;
-        while cur - prev > 180.0 {
-            cur -= 360.0;
-            offset -= 360.0;
+        let mut recent: Vec<f64> = values[i.saturating_sub(REF)..i].to_vec();
+        recent.sort_by(f64::total_cmp);
+        let reference = recent[recent.len() / 2];
+        let turns = ((values[i] - reference) / 360.0).round();
+        values[i] -= 360.0 * turns;
+    }
+    // A joint never swings more than half a turn from its usual angle: a run of frames that
+    // continuity put a turn away (a long bridged gap) is brought back next to the median.
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    if let Some(&median) = sorted.get(sorted.len() / 2) {
+        for v in values.iter_mut() {
+            *v -= 360.0 * ((*v - median) / 360.0).round();
         }
-        while cur - prev < -180.0 {
-            cur += 360.0;
-            offset += 360.0;
+    }
+}
+
+/// Replaces isolated spikes (tracking glitches) by interpolation, in place: a value further
+/// than `3 * 1.4826 * MAD` (and than `min_jump`) from the median of the seven values around
+/// it is treated as missing (a Hampel filter). Returns how many values were replaced.
+pub fn despike(values: &mut [f64], min_jump: f64) -> usize {
+    const HALF: usize = 3;
+    let n = values.len();
+    if n < 2 * HALF + 1 {
+        return 0;
+    }
+    let mut out = values.to_vec();
+    let mut replaced = 0;
+    for i in 0..n {
+        let lo = i.saturating_sub(HALF);
+        let hi = (i + HALF + 1).min(n);
+        let mut w: Vec<f64> = values[lo..hi].to_vec();
+        w.sort_by(f64::total_cmp);
+        let med = w[w.len() / 2];
+        let mut dev: Vec<f64> = w.iter().map(|v| (v - med).abs()).collect();
+        dev.sort_by(f64::total_cmp);
+        let mad = dev[dev.len() / 2];
+        let d = (values[i] - med).abs();
+        if d > min_jump && d > 3.0 * 1.4826 * mad {
+            out[i] = f64::NAN;
+            replaced += 1;
         }
-        values[i] = cur;
+    }
+    if replaced > 0 && fill_gaps(&mut out).is_some() {
+        values.copy_from_slice(&out);
+        replaced
+    } else {
+        0
     }
 }
 
@@ -172,10 +213,14 @@ fn longest_gap(present: &[bool]) -> usize {
 /// A point is missing where x or y is missing or its likelihood is below `likelihood_cutoff`.
 /// Frames at either end where more than half of the chains' points are missing (the animal
 /// not yet in view) are trimmed; gaps left are filled by linear interpolation and counted.
+///
+/// With `despike_deg` set, angle spikes larger than that many degrees are replaced (see
+/// [`despike`]) and counted in the warnings.
 pub fn from_tracks(
     tracks: &Tracks,
     chains: &[Chain],
     likelihood_cutoff: f64,
+    despike_deg: Option<f64>,
 ) -> Result<Kinematics> {
     let mut used: Vec<&str> = Vec::new();
     for c in chains {
@@ -308,6 +353,7 @@ pub fn from_tracks(
         paths.iter().find(|p| p.name == name).unwrap_or(&paths[0])
     };
     let mut signals = Vec::new();
+    let mut spike_notes = Vec::new();
     for c in chains {
         let pts: Vec<&PointPath> = c.points.iter().map(|p| find(p)).collect();
         let at = |p: &PointPath, f: usize| [p.x_px[f], p.y_px[f]];
@@ -327,11 +373,16 @@ pub fn from_tracks(
                 })
                 .collect();
             unwrap_deg(&mut values);
-            let filled = pts[j.saturating_sub(1)..=j + 1]
-                .iter()
-                .map(|p| p.filled_frames)
-                .max()
-                .unwrap_or(0);
+            let spikes = despike_deg.map_or(0, |d| despike(&mut values, d));
+            if spikes > 0 {
+                spike_notes.push(format!("{}.{} {spikes}", c.leg, clip(&pts[j].name)));
+            }
+            let filled = spikes
+                + pts[j.saturating_sub(1)..=j + 1]
+                    .iter()
+                    .map(|p| p.filled_frames)
+                    .max()
+                    .unwrap_or(0);
             signals.push(Signal {
                 name: format!("{}.{}.angle", c.leg, pts[j].name),
                 leg: Some(c.leg),
@@ -356,6 +407,12 @@ pub fn from_tracks(
         }
     }
 
+    if !spike_notes.is_empty() {
+        warnings.push(format!(
+            "replaced tracking glitches (angle spikes) by interpolation: {}",
+            spike_notes.join(", ")
+        ));
+    }
     Ok(Kinematics {
         first_row: first,
         frame_index: tracks.frame_index[first..=last].to_vec(),
@@ -554,6 +611,26 @@ mod tests {
     }
 
     #[test]
+    fn unwrap_survives_a_glitch() {
+        // A glitch of half a turn must not shift what follows by a full turn.
+        let mut v = vec![350.0, 352.0, 354.0, 170.0, 356.0, 358.0, 1.0, 3.0];
+        unwrap_deg(&mut v);
+        assert_eq!(&v[4..], &[356.0, 358.0, 361.0, 363.0]);
+    }
+
+    #[test]
+    fn despike_replaces_isolated_glitches_only() {
+        let mut v: Vec<f64> = (0..20).map(|i| (i as f64 * 0.5).sin() * 30.0).collect();
+        let clean = v.clone();
+        v[9] += 80.0;
+        assert_eq!(despike(&mut v, 10.0), 1);
+        assert!((v[9] - (clean[8] + clean[10]) / 2.0).abs() < 1e-9);
+        let mut smooth = clean.clone();
+        assert_eq!(despike(&mut smooth, 10.0), 0);
+        assert_eq!(smooth, clean);
+    }
+
+    #[test]
     fn gaps_are_interpolated_and_counted() {
         let nan = f64::NAN;
         let mut v = vec![nan, 1.0, nan, nan, 4.0, nan];
@@ -598,7 +675,7 @@ mod tests {
 
     #[test]
     fn root_angle_is_from_the_backward_horizontal() {
-        let k = from_tracks(&hanging_leg(4, 5.0), &leg_chain(), 0.6).unwrap();
+        let k = from_tracks(&hanging_leg(4, 5.0), &leg_chain(), 0.6, None).unwrap();
         assert_eq!(k.facing, Some(Facing::PlusX));
         let root = &k.signals[0];
         assert_eq!(root.name, "front-left.shoulder.angle");
@@ -620,8 +697,8 @@ mod tests {
                 *x = -*x;
             }
         }
-        let a = from_tracks(&hanging_leg(4, 5.0), &leg_chain(), 0.6).unwrap();
-        let b = from_tracks(&t, &leg_chain(), 0.6).unwrap();
+        let a = from_tracks(&hanging_leg(4, 5.0), &leg_chain(), 0.6, None).unwrap();
+        let b = from_tracks(&t, &leg_chain(), 0.6, None).unwrap();
         assert_eq!(b.facing, Some(Facing::MinusX));
         for (sa, sb) in a.signals.iter().zip(&b.signals) {
             for (va, vb) in sa.values.iter().zip(&sb.values) {
@@ -639,7 +716,7 @@ mod tests {
             p.likelihood = Some(l);
         }
         t.points[1].likelihood.as_mut().unwrap()[3] = 0.2;
-        let k = from_tracks(&t, &leg_chain(), 0.6).unwrap();
+        let k = from_tracks(&t, &leg_chain(), 0.6, None).unwrap();
         assert_eq!(k.frames(), 5);
         assert_eq!(k.first_row, 1);
         assert_eq!(k.path("knee").unwrap().filled_frames, 1);
@@ -659,7 +736,7 @@ mod tests {
     fn a_point_never_seen_is_an_error_naming_it() {
         let mut t = hanging_leg(4, 1.0);
         t.points[2].likelihood = Some(vec![0.1; 4]);
-        let err = from_tracks(&t, &leg_chain(), 0.6).unwrap_err();
+        let err = from_tracks(&t, &leg_chain(), 0.6, None).unwrap_err();
         assert!(err.to_string().contains("\"hoof\""), "{err}");
     }
 

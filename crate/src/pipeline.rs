@@ -138,7 +138,12 @@ impl Pipeline {
                         p.chains
                     }
                 };
-                kinematics::from_tracks(tracks, &chains, settings.likelihood_cutoff)?
+                kinematics::from_tracks(
+                    tracks,
+                    &chains,
+                    settings.likelihood_cutoff,
+                    settings.despike_deg,
+                )?
             }
             Content::Signals(table) => kinematics::from_signal_table(table)?,
         };

@@ -21,6 +21,8 @@ pub const DEFAULT_SAMPLES: usize = 32768;
 pub const DEFAULT_COMPONENTS: usize = 250;
 /// Likelihood below which a tracked point is missing (DeepLabCut's default).
 pub const DEFAULT_LIKELIHOOD_CUTOFF: f64 = 0.6;
+/// Angle spikes larger than this (degrees, and than 3 scaled MADs) are tracking glitches.
+pub const DEFAULT_DESPIKE_DEG: f64 = 10.0;
 /// The largest N accepted: 2^20 samples keep a 16-signal analysis within a few hundred MB.
 pub const MAX_SAMPLES: usize = 1 << 20;
 
@@ -60,6 +62,8 @@ pub struct Options {
     pub thesis_exact: Option<bool>,
     /// Spread each signal's seam jump as a linear correction over its stride.
     pub close_seam: Option<bool>,
+    /// Replace angle spikes (tracking glitches) larger than this many degrees; 0 turns it off.
+    pub despike_deg: Option<f64>,
 }
 
 /// Where the stride starts, per signal.
@@ -99,6 +103,8 @@ pub struct Settings {
     pub thesis_exact: bool,
     /// Close each seam by a linear correction.
     pub close_seam: bool,
+    /// Spike threshold for angles, degrees (`None`: keep every value).
+    pub despike_deg: Option<f64>,
 }
 
 impl Default for Settings {
@@ -115,6 +121,7 @@ impl Default for Settings {
             individual: None,
             thesis_exact: false,
             close_seam: false,
+            despike_deg: Some(DEFAULT_DESPIKE_DEG),
         }
     }
 }
@@ -197,6 +204,17 @@ impl Settings {
             individual: o.individual.clone(),
             thesis_exact: o.thesis_exact.unwrap_or(false),
             close_seam: o.close_seam.unwrap_or(false),
+            despike_deg: match o.despike_deg {
+                None => d.despike_deg,
+                Some(v) if v == 0.0 => None,
+                Some(v) if v.is_finite() && v > 0.0 => Some(v),
+                Some(v) => {
+                    return Err(Error::setting(
+                        "despikeDeg",
+                        format!("must be 0 (off) or a positive number of degrees, got {v}"),
+                    ))
+                }
+            },
         })
     }
 }
