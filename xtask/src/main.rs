@@ -1,2 +1,261 @@
-//! Placeholder replaced by the set-up work.
-fn main() {}
+//! Gaitwave's build, serve and test driver, run as `cargo xtask <command>`.
+//!
+//! Everything a fresh machine needs is installed from here (one `ensure_*` function per
+//! tool, in [`tools`]), so that CI (`.ci/run`) and a developer run the very same steps.
+//!
+//! Commands:
+//!
+//! - `cargo xtask build`: the wasm package in `www/pkg/`.
+//! - `cargo xtask serve [--port N]`: build, then serve `www/` on `127.0.0.1:N` (default 8000).
+//! - `cargo xtask test`: every check, in order, stopping at the first failure.
+
+mod server;
+mod tools;
+
+use std::path::Path;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use tools::{repo_root, run, Cmd};
+
+/// The default port of `cargo xtask serve`.
+const DEFAULT_PORT: u16 = 8000;
+
+/// The Rust target of the browser build.
+pub const WASM_TARGET: &str = "wasm32-unknown-unknown";
+
+/// A failure that ends the command with a message and a non-zero exit.
+pub type Result<T = ()> = std::result::Result<T, String>;
+
+const USAGE: &str = "\
+usage: cargo xtask <command>
+
+commands:
+  build               build the wasm package into www/pkg/
+  serve [--port N]    build, then serve www/ on http://127.0.0.1:N/ (default 8000)
+  test                fmt, clippy, native tests, wasm tests, wasm build, browser tests
+";
+
+fn main() -> ExitCode {
+    tools::prepare_environment();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let outcome = match args.first().map(String::as_str) {
+        Some("build") if args.len() == 1 => build_wasm_package(),
+        Some("serve") => parse_port(&args[1..]).and_then(serve),
+        Some("test") if args.len() == 1 => test_all(),
+        Some("help" | "-h" | "--help") => {
+            print!("{USAGE}");
+            Ok(())
+        }
+        _ => Err(format!("unknown or malformed command: {args:?}\n\n{USAGE}")),
+    };
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Reads `--port N` (or `--port=N`) from the arguments after `serve`.
+fn parse_port(args: &[String]) -> Result<u16> {
+    let value = match args {
+        [] => return Ok(DEFAULT_PORT),
+        [flag, value] if flag == "--port" => value.as_str(),
+        [flag] if flag.starts_with("--port=") => &flag["--port=".len()..],
+        _ => return Err(format!("serve takes only --port N, got {args:?}")),
+    };
+    value
+        .parse()
+        .map_err(|_| format!("--port wants a number from 0 to 65535, got {value:?}"))
+}
+
+/// `cargo xtask serve`: build the package, then serve `www/` until interrupted.
+fn serve(port: u16) -> Result {
+    build_wasm_package()?;
+    server::serve(&repo_root().join("www"), port)
+}
+
+/// Builds the release wasm and generates its JavaScript bindings in `www/pkg/`.
+///
+/// The page imports `./pkg/gaitwave.js`; `--target web` makes that an ES module that
+/// fetches `gaitwave_bg.wasm` itself, so no bundler is needed.
+fn build_wasm_package() -> Result {
+    tools::ensure_wasm_target()?;
+    tools::ensure_wasm_bindgen()?;
+    run(Cmd::new("cargo").args([
+        "build",
+        "--release",
+        "--target",
+        WASM_TARGET,
+        "-p",
+        "gaitwave",
+    ]))?;
+    let wasm = Path::new("target")
+        .join(WASM_TARGET)
+        .join("release")
+        .join("gaitwave.wasm");
+    run(Cmd::new("wasm-bindgen").args([
+        "--target",
+        "web",
+        "--out-dir",
+        "www/pkg",
+        "--out-name",
+        "gaitwave",
+        wasm.to_str().expect("the wasm path is ASCII"),
+    ]))
+}
+
+/// One step of `cargo xtask test`.
+struct Step {
+    /// What the header line calls it.
+    name: &'static str,
+    /// Runs it; an `Err` stops the whole test command.
+    run: fn() -> Result,
+}
+
+/// The steps of `cargo xtask test`, cheapest first so that a typo fails in seconds.
+const STEPS: &[Step] = &[
+    Step {
+        name: "format (cargo fmt --check)",
+        run: step_format,
+    },
+    Step {
+        name: "lint (clippy, native and wasm32)",
+        run: step_clippy,
+    },
+    Step {
+        name: "native tests (cargo test --workspace)",
+        run: step_native_tests,
+    },
+    Step {
+        name: "wasm tests (wasm-bindgen-test-runner)",
+        run: step_wasm_tests,
+    },
+    Step {
+        name: "wasm package (www/pkg)",
+        run: build_wasm_package,
+    },
+    Step {
+        name: "browser end-to-end (tests/e2e, Chromium)",
+        run: step_browser_e2e,
+    },
+];
+
+/// `cargo xtask test`: every step in order, stopping at the first failure.
+fn test_all() -> Result {
+    let started = Instant::now();
+    for (index, step) in STEPS.iter().enumerate() {
+        println!("\n==> [{}/{}] {}", index + 1, STEPS.len(), step.name);
+        let step_started = Instant::now();
+        let outcome = (step.run)();
+        let seconds = step_started.elapsed().as_secs_f64();
+        match outcome {
+            Ok(()) => println!("<== [{}/{}] ok in {seconds:.1} s", index + 1, STEPS.len()),
+            Err(message) => {
+                println!(
+                    "<== [{}/{}] FAILED after {seconds:.1} s",
+                    index + 1,
+                    STEPS.len()
+                );
+                return Err(format!("step \"{}\" failed: {message}", step.name));
+            }
+        }
+    }
+    println!(
+        "\nall {} steps passed in {:.1} s",
+        STEPS.len(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// Step 1: the whole workspace is `rustfmt`-clean.
+fn step_format() -> Result {
+    tools::ensure_rustup_component("rustfmt")?;
+    run(Cmd::new("cargo").args(["fmt", "--all", "--check"]))
+}
+
+/// Step 2: clippy with warnings as errors, natively and for the wasm build, whose
+/// `cfg(target_arch = "wasm32")` code native clippy never sees.
+fn step_clippy() -> Result {
+    tools::ensure_rustup_component("clippy")?;
+    run(Cmd::new("cargo").args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ]))?;
+    tools::ensure_wasm_target()?;
+    run(Cmd::new("cargo").args([
+        "clippy",
+        "-p",
+        "gaitwave",
+        "--target",
+        WASM_TARGET,
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ]))
+}
+
+/// Step 3: the native unit, integration and doc tests of every workspace member.
+fn step_native_tests() -> Result {
+    run(Cmd::new("cargo").args(["test", "--workspace"]))
+}
+
+/// Step 4: the crate's tests compiled to wasm32 and run by `wasm-bindgen-test-runner`.
+///
+/// Chromium is installed first so that tests configured with `run_in_browser` really run in
+/// the browser; should it still be missing, `WASM_BINDGEN_TEST_ONLY_NODE=1` runs them in
+/// Node rather than aborting the run (the runner fails without a chromedriver).
+fn step_wasm_tests() -> Result {
+    tools::ensure_wasm_target()?;
+    tools::ensure_wasm_bindgen()?;
+    tools::ensure_chromium()?;
+    // No `-q`: the runner rejects `--quiet` (TOOLCHAIN.md, trap 5).
+    let mut cmd = Cmd::new("cargo").args(["test", "--target", WASM_TARGET, "-p", "gaitwave"]);
+    if !tools::browser_present() {
+        println!("    chromium/chromedriver missing: wasm tests run in Node only");
+        cmd = cmd.env("WASM_BINDGEN_TEST_ONLY_NODE", "1");
+    }
+    run(cmd)
+}
+
+/// Step 6: the page in headless Chromium, driven by playwright-core (`tests/e2e/run.mjs`).
+fn step_browser_e2e() -> Result {
+    tools::ensure_chromium()?;
+    tools::ensure_e2e_node_modules()?;
+    run(Cmd::new("node").args(["tests/e2e/run.mjs"]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn strings(args: &[&str]) -> Vec<String> {
+        args.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn port_defaults_to_8000() {
+        assert_eq!(parse_port(&[]), Ok(8000));
+    }
+
+    #[test]
+    fn port_in_both_spellings() {
+        assert_eq!(parse_port(&strings(&["--port", "9001"])), Ok(9001));
+        assert_eq!(parse_port(&strings(&["--port=9002"])), Ok(9002));
+    }
+
+    #[test]
+    fn bad_port_is_an_error() {
+        assert!(parse_port(&strings(&["--port", "http"])).is_err());
+        assert!(parse_port(&strings(&["--port", "70000"])).is_err());
+        assert!(parse_port(&strings(&["--verbose"])).is_err());
+    }
+}
