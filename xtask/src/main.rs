@@ -210,9 +210,10 @@ fn step_native_tests() -> Result {
 
 /// Step 4: the crate's tests compiled to wasm32 and run by `wasm-bindgen-test-runner`.
 ///
-/// Chromium is installed first so that tests configured with `run_in_browser` really run in
-/// the browser; should it still be missing, `WASM_BINDGEN_TEST_ONLY_NODE=1` runs them in
-/// Node rather than aborting the run (the runner fails without a chromedriver).
+/// Chromium is installed first so that suites configured with `run_in_browser` really run in
+/// headless Chromium (through chromedriver). Should it still be missing,
+/// `WASM_BINDGEN_TEST_ONLY_NODE=1` makes the runner *skip* browser-only suites (it says so in
+/// the log) instead of aborting the whole run for want of a chromedriver.
 fn step_wasm_tests() -> Result {
     tools::ensure_wasm_target()?;
     tools::ensure_wasm_bindgen()?;
@@ -220,7 +221,7 @@ fn step_wasm_tests() -> Result {
     // No `-q`: the runner rejects `--quiet` (TOOLCHAIN.md, trap 5).
     let mut cmd = Cmd::new("cargo").args(["test", "--target", WASM_TARGET, "-p", "gaitwave"]);
     if !tools::browser_present() {
-        println!("    chromium/chromedriver missing: wasm tests run in Node only");
+        println!("    chromium/chromedriver missing: browser-only wasm suites are skipped");
         cmd = cmd.env("WASM_BINDGEN_TEST_ONLY_NODE", "1");
     }
     run(cmd)
