@@ -38,5 +38,7 @@ pub mod settings;
 pub mod spectrum;
 pub mod synthesis;
 pub mod track;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use error::{Error, Result};

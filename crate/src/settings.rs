@@ -66,6 +66,24 @@ pub struct Options {
     pub despike_deg: Option<f64>,
 }
 
+impl Options {
+    /// The options' names as a caller spells them.
+    pub const FIELDS: [&'static str; 12] = [
+        "fps",
+        "strideFrames",
+        "startFrame",
+        "repeats",
+        "samples",
+        "components",
+        "likelihoodCutoff",
+        "chains",
+        "individual",
+        "thesisExact",
+        "closeSeam",
+        "despikeDeg",
+    ];
+}
+
 /// Where the stride starts, per signal.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub enum StartFrame {
@@ -288,6 +306,23 @@ mod tests {
             let err = Settings::from_options(&o).unwrap_err();
             assert!(err.to_string().contains(name), "{err}");
         }
+    }
+
+    #[test]
+    fn field_list_matches_the_struct() {
+        // Every listed name deserialises (and an unknown one is refused) from JSON.
+        for f in Options::FIELDS {
+            let v = match f {
+                "chains" => "[]",
+                "startFrame" => "3",
+                "individual" => "\"a\"",
+                "thesisExact" | "closeSeam" => "true",
+                _ => "1",
+            };
+            let json = format!("{{\"{f}\": {v}}}");
+            assert!(serde_json::from_str::<Options>(&json).is_ok(), "{json}");
+        }
+        assert!(serde_json::from_str::<Options>("{\"fsp\": 1}").is_err());
     }
 
     #[test]
