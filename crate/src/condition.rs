@@ -84,8 +84,8 @@ fn autocorrelation(x: &[f64], max_lag: usize) -> Vec<f64> {
 
 /// Proposes the stride length of an animal from its signals' autocorrelation.
 ///
-/// The signals' normalised autocorrelations are averaged; the stride is the shortest lag whose
-/// peak comes within 10 % of the highest peak. Lags run from [`MIN_STRIDE_FRAMES`] to the
+/// The signals' normalised autocorrelations are averaged and weighted by their overlap; the
+/// stride is the shortest lag whose peak comes within 10 % of the highest peak. Lags run from [`MIN_STRIDE_FRAMES`] to the
 /// longest that still leaves a third of the clip overlapping. Signals that do not vary are
 /// skipped. Returns `None` when no lag has a peak.
 pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
@@ -111,10 +111,11 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
     }
     // Weighting each lag by its overlap favours the fundamental over its multiples, whose
     // correlations rest on ever fewer frames.
-    let mean: Vec<f64> = sum
+    let pearson: Vec<f64> = sum.iter().map(|s| s / used as f64).collect();
+    let mean: Vec<f64> = pearson
         .iter()
         .enumerate()
-        .map(|(lag, s)| s / used as f64 * (n - lag) as f64 / n as f64)
+        .map(|(lag, r)| r * (n - lag) as f64 / n as f64)
         .collect();
     let peaks: Vec<usize> = (MIN_STRIDE_FRAMES..max_lag)
         .filter(|&l| mean[l] > 0.0 && mean[l] >= mean[l - 1] && mean[l] > mean[l + 1])
@@ -126,7 +127,7 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
     let lag = *peaks.iter().find(|&&l| mean[l] >= 0.9 * best)?;
     Some(StrideEstimate {
         stride_frames: lag,
-        correlation: mean[lag],
+        correlation: pearson[lag],
     })
 }
 

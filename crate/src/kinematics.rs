@@ -190,9 +190,9 @@ pub fn fill_gaps(values: &mut [f64]) -> Option<usize> {
     for w in known.windows(2) {
         let (a, b) = (w[0], w[1]);
         let (va, vb) = (values[a], values[b]);
-        for i in a + 1..b {
+        for (i, v) in values.iter_mut().enumerate().take(b).skip(a + 1) {
             let u = (i - a) as f64 / (b - a) as f64;
-            values[i] = va + u * (vb - va);
+            *v = va + u * (vb - va);
         }
     }
     Some(filled)

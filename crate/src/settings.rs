@@ -224,7 +224,7 @@ impl Settings {
             close_seam: o.close_seam.unwrap_or(false),
             despike_deg: match o.despike_deg {
                 None => d.despike_deg,
-                Some(v) if v == 0.0 => None,
+                Some(0.0) => None,
                 Some(v) if v.is_finite() && v > 0.0 => Some(v),
                 Some(v) => {
                     return Err(Error::setting(

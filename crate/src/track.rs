@@ -128,7 +128,17 @@ pub fn fps_from_times(time_s: &[f64]) -> Option<f64> {
     }
     steps.sort_by(f64::total_cmp);
     let median = steps[steps.len() / 2];
-    (median > 0.0).then(|| 1.0 / median)
+    if median.is_nan() || median <= 0.0 {
+        return None;
+    }
+    let fps = 1.0 / median;
+    // Times written with a few decimals give 23.99999...: snap to the whole rate they mean.
+    let whole = fps.round();
+    Some(if (fps - whole).abs() < 1e-4 * fps {
+        whole
+    } else {
+        fps
+    })
 }
 
 #[cfg(test)]
@@ -159,7 +169,9 @@ mod tests {
     #[test]
     fn fps_is_the_median_step() {
         let t = [0.0, 0.04, 0.08, 0.12, 0.2];
-        assert!((fps_from_times(&t).unwrap() - 25.0).abs() < 1e-9);
+        assert_eq!(fps_from_times(&t), Some(25.0));
+        let ntsc: Vec<f64> = (0..10).map(|i| i as f64 * 1001.0 / 30000.0).collect();
+        assert!((fps_from_times(&ntsc).unwrap() - 29.97003).abs() < 1e-4);
         assert_eq!(fps_from_times(&[1.0]), None);
         assert_eq!(fps_from_times(&[1.0, 1.0, 1.0]), None);
     }
