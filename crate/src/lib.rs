@@ -33,6 +33,7 @@ pub mod kinematics;
 pub mod model;
 pub mod parse;
 pub mod pipeline;
+pub mod plot;
 pub mod resample;
 pub mod settings;
 pub mod spectrum;

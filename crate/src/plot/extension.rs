@@ -1,0 +1,166 @@
+//! The periodic extension laid over the raw signal, with the seam jump marked (thesis
+//! figure 14).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{columns, decimate, finish, finite_range, fmt_num, line_glyph, padded, palette};
+use super::{plot_error, value_label, ChartInfo, Frame};
+use crate::error::Error;
+use crate::pipeline::SignalAnalysis;
+
+/// The extension's value at every frame of the clip: the conditioned stride plus its bias,
+/// repeated from the stride's start backwards and forwards, as the FFT sees the signal.
+pub fn extension_over_clip(sa: &SignalAnalysis) -> Vec<f64> {
+    let c = &sa.conditioned;
+    let (s, l) = (c.start_frame as i64, c.stride.len() as i64);
+    if l == 0 {
+        return Vec::new();
+    }
+    (0..sa.signal.values.len() as i64)
+        .map(|f| c.stride[(f - s).rem_euclid(l) as usize] + c.bias)
+        .collect()
+}
+
+/// The frames where one repeat of the stride ends and the next begins (`s + j L`), inside the
+/// clip and after its first frame.
+pub fn seam_frames(sa: &SignalAnalysis) -> Vec<usize> {
+    let (s, l, n) = (
+        sa.conditioned.start_frame,
+        sa.conditioned.stride_frames,
+        sa.signal.values.len(),
+    );
+    if l == 0 {
+        return Vec::new();
+    }
+    (0..n).filter(|&f| f > 0 && f % l == s % l).collect()
+}
+
+/// Draws the raw signal, the periodic extension over it and, at every seam, a vertical
+/// segment as long as the seam jump: from where the extension wraps to (`x[s]`) to where the
+/// raw signal went on (`x[s + L]`), with short caps so that a small jump stays visible.
+pub fn draw_extension<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    sa: &SignalAnalysis,
+    fps: f64,
+) -> Result<ChartInfo, Error> {
+    let raw = &sa.signal.values;
+    let ext = extension_over_clip(sa);
+    let c = &sa.conditioned;
+    let (s, l) = (c.start_frame, c.stride_frames);
+    // The signed jump, from the raw values: the conditioned stride may have had it spread out.
+    let jump = raw
+        .get(s + l)
+        .zip(raw.get(s))
+        .map(|(after, first)| after - first)
+        .filter(|j| j.is_finite());
+    let wrap_to = c.stride.first().map_or(f64::NAN, |v| v + c.bias);
+    let (lo, hi) = finite_range(
+        raw.iter()
+            .chain(&ext)
+            .copied()
+            .chain(jump.map(|j| wrap_to + j)),
+    )
+    .ok_or_else(|| {
+        Error::analysis(format!(
+            "plot: signal \"{}\" has no finite value",
+            sa.signal.name
+        ))
+    })?;
+    let last = raw.len().saturating_sub(1).max(1) as f64;
+    let caption = format!(
+        "{}: periodic extension of the stride (frames {s} .. {}) over the clip",
+        sa.signal.name,
+        s + l
+    );
+    let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
+    let y_desc = value_label(&sa.signal);
+    let (mut chart, sc) = Frame {
+        caption: &caption,
+        x_desc: &x_desc,
+        y_desc: &y_desc,
+        x: 0.0..last,
+        y: padded(lo, hi, 0.08),
+    }
+    .draw(area)?;
+    let cols = columns(&chart);
+
+    let raw_name = "raw signal".to_string();
+    let raw_style = palette::MUTED.stroke_width(sc.stroke(1.0));
+    let keep = decimate(raw, cols);
+    chart
+        .draw_series(LineSeries::new(
+            keep.iter().map(|&i| (i as f64, raw[i])),
+            raw_style,
+        ))
+        .map_err(plot_error)?
+        .label(raw_name.clone())
+        .legend(line_glyph(raw_style, sc));
+
+    let ext_name = format!("periodic extension (stride + bias {})", fmt_num(c.bias, 1));
+    let ext_style = palette::MODEL.stroke_width(sc.stroke(1.5));
+    let keep = decimate(&ext, cols);
+    chart
+        .draw_series(LineSeries::new(
+            keep.iter().map(|&i| (i as f64, ext[i])),
+            ext_style,
+        ))
+        .map_err(plot_error)?
+        .label(ext_name.clone())
+        .legend(line_glyph(ext_style, sc));
+
+    let seam_name = match jump {
+        Some(j) => format!(
+            "seam jump {} {}{}",
+            fmt_num(j.abs(), 2),
+            sa.signal.unit,
+            if c.seam_corrected {
+                " (spread over the stride)"
+            } else {
+                ""
+            }
+        ),
+        None => "seam jump unknown (the clip ends at the seam)".to_string(),
+    };
+    let seam_style = palette::ACCENT.stroke_width(sc.stroke(2.0));
+    // Caps a few pixels wide whatever the clip's length.
+    let cap = f64::from(sc.px(4.0)) * last / cols as f64;
+    let seams = match jump {
+        Some(_) => seam_frames(sa),
+        None => Vec::new(),
+    };
+    let (y0, y1) = (wrap_to, wrap_to + jump.unwrap_or(0.0));
+    chart
+        .draw_series(seams.iter().map(|&f| {
+            let x = f as f64;
+            PathElement::new(
+                vec![
+                    (x - cap, y0),
+                    (x + cap, y0),
+                    (x, y0),
+                    (x, y1),
+                    (x - cap, y1),
+                    (x + cap, y1),
+                ],
+                seam_style,
+            )
+        }))
+        .map_err(plot_error)?
+        .label(seam_name.clone())
+        .legend(move |(x, y)| {
+            let (h, w) = (sc.px(6.0), sc.px(8.0));
+            PathElement::new(
+                vec![
+                    (x + w - 3, y - h),
+                    (x + w + 3, y - h),
+                    (x + w, y - h),
+                    (x + w, y + h),
+                    (x + w - 3, y + h),
+                    (x + w + 3, y + h),
+                ],
+                seam_style,
+            )
+        });
+
+    finish(&mut chart, sc, vec![raw_name, ext_name, seam_name])
+}

@@ -1,0 +1,96 @@
+//! The upsampled signal against the K-term Fourier series (thesis figure 20).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{columns, decimate, finish, finite_range, fmt_num, line_glyph, padded, palette};
+use super::{plot_error, ChartInfo, Frame};
+use crate::error::Error;
+use crate::model::error_between;
+
+/// What the series chart says about its signal.
+#[derive(Debug, Clone, Copy)]
+pub struct SeriesLabels<'a> {
+    /// The signal's name, for the caption.
+    pub name: &'a str,
+    /// The y axis's label with its unit, e.g. `angle - bias (deg)`.
+    pub y_desc: &'a str,
+    /// The unit, for the errors in the caption.
+    pub unit: &'a str,
+}
+
+/// Draws the upsampled signal and the series evaluated on the same N-point grid (the caller
+/// computes it for the K it shows) over one period `0 .. period_s` seconds, sample i at
+/// `i * period_s / N`; the caption gives K and the RMS and max difference.
+pub fn draw_series<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    labels: SeriesLabels<'_>,
+    upsampled: &[f64],
+    reconstructed: &[f64],
+    period_s: f64,
+    components: usize,
+) -> Result<ChartInfo, Error> {
+    if upsampled.is_empty() || upsampled.len() != reconstructed.len() {
+        return Err(Error::analysis(format!(
+            "plot: the series ({} samples) must be on the upsampled grid ({} samples)",
+            reconstructed.len(),
+            upsampled.len()
+        )));
+    }
+    if !(period_s.is_finite() && period_s > 0.0) {
+        return Err(Error::analysis(format!(
+            "plot: the period must be positive, got {period_s} s"
+        )));
+    }
+    let (lo, hi) = finite_range(upsampled.iter().chain(reconstructed).copied())
+        .ok_or_else(|| Error::analysis(format!("plot: \"{}\" has no finite value", labels.name)))?;
+    let err = error_between(reconstructed, upsampled);
+    let dt = period_s / upsampled.len() as f64;
+    let caption = format!(
+        "{}: {components}-term series, error RMS {} {u}, max {} {u}",
+        labels.name,
+        fmt_num(err.rms, 4),
+        fmt_num(err.max, 4),
+        u = labels.unit
+    );
+    let (mut chart, sc) = Frame {
+        caption: &caption,
+        x_desc: "time (s)",
+        y_desc: labels.y_desc,
+        x: 0.0..period_s,
+        y: padded(lo, hi, 0.08),
+    }
+    .draw(area)?;
+    let cols = columns(&chart);
+
+    // The signal wide and light under the series narrow and dark: where they agree (most
+    // places, for K = 250) both stay visible.
+    let mut names = Vec::new();
+    for (y, colour, width, name) in [
+        (
+            upsampled,
+            palette::SIGNAL.mix(0.55),
+            3.0,
+            format!("upsampled signal ({} samples)", upsampled.len()),
+        ),
+        (
+            reconstructed,
+            palette::MODEL.mix(1.0),
+            1.25,
+            format!("Fourier series, K = {components}"),
+        ),
+    ] {
+        let style = colour.stroke_width(sc.stroke(width));
+        let keep = decimate(y, cols);
+        chart
+            .draw_series(LineSeries::new(
+                keep.iter().map(|&i| (i as f64 * dt, y[i])),
+                style,
+            ))
+            .map_err(plot_error)?
+            .label(name.clone())
+            .legend(line_glyph(style, sc));
+        names.push(name);
+    }
+    finish(&mut chart, sc, names)
+}

@@ -1,0 +1,133 @@
+//! Amplitude (dB) and phase stems of the first frequencies (thesis figures 17, 18).
+
+use std::f64::consts::PI;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{finish, line_glyph, palette, plot_error, ChartInfo, Frame};
+use crate::error::Error;
+use crate::pipeline::SignalAnalysis;
+
+/// The lowest amplitude drawn, dB: bins between the stride harmonics hold only rounding
+/// noise (near -300 dB), which would squash the scale of the harmonics that matter.
+pub const DB_FLOOR: f64 = -120.0;
+
+/// Which half of the spectrum the stems show.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StemMode {
+    /// `20 log10(amplitude)`, floored at [`DB_FLOOR`] (figure 17).
+    Amplitude,
+    /// `atan2(Im, Re)`, radians (figure 18).
+    Phase,
+}
+
+/// An amplitude in dB re one unit of the signal, floored at [`DB_FLOOR`] (also for zero and
+/// non-finite amplitudes, which have no logarithm worth drawing).
+pub fn amplitude_db(amplitude: f64) -> f64 {
+    let db = 20.0 * amplitude.abs().log10();
+    if db.is_finite() {
+        db.max(DB_FLOOR)
+    } else {
+        DB_FLOOR
+    }
+}
+
+/// Whether bin `k` is a stride harmonic: with R repeats the stride's h-th harmonic is bin
+/// `k = R h` (h >= 1; bin 0 is the mean).
+pub fn is_harmonic(k: usize, repeats: usize) -> bool {
+    repeats > 0 && k > 0 && k % repeats == 0
+}
+
+/// Draws bins `0 .. bins` of the signal's spectrum as stems, the stride harmonics in their
+/// own colour. Amplitude stems rise from the floor, phase stems from zero.
+pub fn draw_stems<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    sa: &SignalAnalysis,
+    bins: usize,
+    mode: StemMode,
+) -> Result<ChartInfo, Error> {
+    let spectrum = &sa.spectrum;
+    let bins = bins.min(spectrum.bins.len());
+    if bins == 0 {
+        return Err(Error::analysis(format!(
+            "plot: signal \"{}\" has an empty spectrum",
+            sa.signal.name
+        )));
+    }
+    let r = sa.conditioned.repeats;
+    let values: Vec<f64> = (0..bins)
+        .map(|k| match mode {
+            StemMode::Amplitude => amplitude_db(spectrum.amplitude(k)),
+            StemMode::Phase => spectrum.phase(k),
+        })
+        .collect();
+    let unit = &sa.signal.unit;
+    let (caption, y_desc, base, y) = match mode {
+        StemMode::Amplitude => {
+            let top = values.iter().copied().fold(DB_FLOOR, f64::max);
+            // Round the top up to the next 10 dB above the highest stem.
+            let top = ((top + 5.0) / 10.0).ceil() * 10.0;
+            (
+                format!(
+                    "{}: amplitude of bins 0 .. {} (dB re 1 {unit})",
+                    sa.signal.name,
+                    bins - 1
+                ),
+                format!("amplitude (dB re 1 {unit})"),
+                DB_FLOOR,
+                DB_FLOOR..top.max(DB_FLOOR + 10.0),
+            )
+        }
+        StemMode::Phase => (
+            format!("{}: phase of bins 0 .. {}", sa.signal.name, bins - 1),
+            "phase (rad)".to_string(),
+            0.0,
+            -PI - 0.3..PI + 0.3,
+        ),
+    };
+    let (mut chart, sc) = Frame {
+        caption: &caption,
+        x_desc: "bin k (stride harmonic h = k / R)",
+        y_desc: &y_desc,
+        x: -1.0..bins as f64,
+        y,
+    }
+    .draw(area)?;
+
+    let r_px = sc.px(2.0);
+    let mut names = Vec::new();
+    for (harmonic, colour, name) in [
+        (
+            false,
+            palette::MUTED,
+            "other bins (no stride harmonic)".to_string(),
+        ),
+        (
+            true,
+            palette::MODEL,
+            format!("stride harmonics k = R h (R = {r})"),
+        ),
+    ] {
+        let style = colour.stroke_width(sc.stroke(if harmonic { 2.0 } else { 1.0 }));
+        let head = colour.filled();
+        let stems = values
+            .iter()
+            .enumerate()
+            .filter(|&(k, _)| is_harmonic(k, r) == harmonic);
+        chart
+            .draw_series(
+                stems
+                    .clone()
+                    .map(|(k, &v)| PathElement::new(vec![(k as f64, base), (k as f64, v)], style)),
+            )
+            .map_err(plot_error)?
+            .label(name.clone())
+            .legend(line_glyph(style, sc));
+        chart
+            .draw_series(stems.map(|(k, &v)| Circle::new((k as f64, v), r_px, head)))
+            .map_err(plot_error)?;
+        names.push(name);
+    }
+    finish(&mut chart, sc, names)
+}

@@ -1,0 +1,93 @@
+//! The conditioned signal and its upsampling (thesis figure 16).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{columns, conditioned_label, decimate, finish, finite_range, fmt_num, line_glyph};
+use super::{padded, palette, plot_error, ChartInfo, Frame};
+use crate::error::Error;
+use crate::pipeline::SignalAnalysis;
+
+/// Draws the `R * L` conditioned samples as points at `i / fps` seconds and the N upsampled
+/// samples as a line at `i * T / N` seconds (`T = R * L / fps`, the endpoint excluded as the
+/// upsampling excludes it), over `0 .. T`.
+pub fn draw_upsampled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    sa: &SignalAnalysis,
+    fps: f64,
+) -> Result<ChartInfo, Error> {
+    let c = &sa.conditioned;
+    let up = &sa.upsampled;
+    let m = c.extended.len();
+    if !(fps.is_finite() && fps > 0.0) {
+        return Err(Error::analysis(format!(
+            "plot: fps must be positive, got {fps}"
+        )));
+    }
+    if m == 0 || up.is_empty() {
+        return Err(Error::analysis(format!(
+            "plot: signal \"{}\" has no conditioned samples",
+            sa.signal.name
+        )));
+    }
+    let period = m as f64 / fps;
+    let dt_up = period / up.len() as f64;
+    let (lo, hi) = finite_range(c.extended.iter().chain(up).copied()).ok_or_else(|| {
+        Error::analysis(format!(
+            "plot: signal \"{}\" has no finite conditioned value",
+            sa.signal.name
+        ))
+    })?;
+    let caption = format!(
+        "{}: conditioned ({} x {} frames) and upsampled to {} samples",
+        sa.signal.name,
+        c.repeats,
+        c.stride_frames,
+        up.len()
+    );
+    let x_desc = format!(
+        "time (s), T = {} x {} / {} = {} s",
+        c.repeats,
+        c.stride_frames,
+        fmt_num(fps, 3),
+        fmt_num(period, 3)
+    );
+    let y_desc = conditioned_label(&sa.signal);
+    let (mut chart, sc) = Frame {
+        caption: &caption,
+        x_desc: &x_desc,
+        y_desc: &y_desc,
+        x: 0.0..period,
+        y: padded(lo, hi, 0.08),
+    }
+    .draw(area)?;
+
+    let up_name = format!("upsampled, periodic cubic spline ({} samples)", up.len());
+    let up_style = palette::SIGNAL.stroke_width(sc.stroke(1.5));
+    let keep = decimate(up, columns(&chart));
+    chart
+        .draw_series(LineSeries::new(
+            keep.iter().map(|&i| (i as f64 * dt_up, up[i])),
+            up_style,
+        ))
+        .map_err(plot_error)?
+        .label(up_name.clone())
+        .legend(line_glyph(up_style, sc));
+
+    let pt_name = format!("conditioned ({m} samples)");
+    let pt_style = palette::MODEL.filled();
+    let r = sc.px(2.5);
+    chart
+        .draw_series(
+            c.extended
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.is_finite())
+                .map(|(i, &v)| Circle::new((i as f64 / fps, v), r, pt_style)),
+        )
+        .map_err(plot_error)?
+        .label(pt_name.clone())
+        .legend(move |(x, y)| Circle::new((x + sc.px(8.0), y), r, pt_style));
+
+    finish(&mut chart, sc, vec![up_name, pt_name])
+}
