@@ -164,3 +164,55 @@ pub fn draw_extension<DB: DrawingBackend>(
 
     finish(&mut chart, sc, vec![raw_name, ext_name, seam_name])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixture::{analysis, count, hex, svg, FPS};
+    use super::*;
+
+    #[test]
+    fn extension_repeats_the_stride_plus_bias_both_ways() {
+        let sa = analysis();
+        let ext = extension_over_clip(&sa);
+        assert_eq!(ext.len(), 90);
+        let raw = &sa.signal.values;
+        // Inside the selected stride the extension is the raw signal.
+        for f in 7..25 {
+            assert!((ext[f] - raw[f]).abs() < 1e-9, "frame {f}");
+        }
+        // Before and after it, it repeats with period L.
+        assert!((ext[0] - ext[18]).abs() < 1e-12);
+        assert!((ext[89] - ext[89 - 18]).abs() < 1e-12);
+        assert_eq!(seam_frames(&sa), vec![7, 25, 43, 61, 79]);
+    }
+
+    #[test]
+    fn extension_chart_marks_every_seam() {
+        let sa = analysis();
+        let (s, info) = svg(|a| draw_extension(a, &sa, FPS));
+        let info = info.unwrap();
+        let jump = format!("seam jump {} deg", fmt_num(sa.conditioned.seam_jump, 2));
+        assert!(s.contains(&jump), "{jump}");
+        assert!(s.contains("periodic extension (stride + bias"));
+        assert!(s.contains("raw signal"));
+        assert!(s.contains("angle (deg)") && s.contains("frame (1 frame = 1/15 s)"));
+        assert!(s.contains("periodic extension of the stride (frames 7 .. 25) over the clip"));
+        // Five seams and the legend glyph.
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::ACCENT)), 6);
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::MODEL)), 2);
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::MUTED)), 2);
+        assert_eq!(info.series.len(), 3);
+        assert_eq!(info.series[2], jump);
+    }
+
+    #[test]
+    fn no_seam_marks_when_the_clip_ends_at_the_seam() {
+        let mut sa = analysis();
+        sa.signal.values.truncate(25);
+        let (s, info) = svg(|a| draw_extension(a, &sa, FPS));
+        info.unwrap();
+        assert!(s.contains("seam jump unknown"));
+        // Only the legend glyph.
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::ACCENT)), 1);
+    }
+}

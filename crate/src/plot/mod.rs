@@ -217,7 +217,7 @@ impl Scale {
         )
     }
 
-    /// A font size, pixels.
+    /// A font size as plotters takes it (it writes 1/1.24 of it as the CSS size).
     pub(crate) fn font(self, base: f64) -> f64 {
         base * self.0
     }
@@ -273,7 +273,7 @@ impl Frame<'_> {
         let mut chart = ChartBuilder::on(area)
             .caption(
                 self.caption,
-                (FontFamily::SansSerif, s.font(14.0))
+                (FontFamily::SansSerif, s.font(18.0))
                     .into_font()
                     .color(&palette::INK),
             )
@@ -292,12 +292,12 @@ impl Frame<'_> {
             .light_line_style(palette::GRID_LIGHT.stroke_width(1))
             .axis_style(palette::INK.stroke_width(s.stroke(1.0)))
             .label_style(
-                (FontFamily::SansSerif, s.font(11.0))
+                (FontFamily::SansSerif, s.font(14.0))
                     .into_font()
                     .color(&palette::INK),
             )
             .axis_desc_style(
-                (FontFamily::SansSerif, s.font(12.0))
+                (FontFamily::SansSerif, s.font(15.0))
                     .into_font()
                     .color(&palette::INK),
             )
@@ -321,7 +321,7 @@ pub(crate) fn finish<'a, DB: DrawingBackend + 'a>(
         .margin(s.px(6.0))
         .legend_area_size(s.px(22.0))
         .label_font(
-            (FontFamily::SansSerif, s.font(11.0))
+            (FontFamily::SansSerif, s.font(14.0))
                 .into_font()
                 .color(&palette::INK),
         )
@@ -357,6 +357,100 @@ pub(crate) fn line_glyph(
 ) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
     let len = s.px(16.0);
     move |(x, y)| PathElement::new(vec![(x, y), (x + len, y)], style)
+}
+
+/// A small analysed signal for the charts' unit tests, built stage by stage so that they need
+/// no data file: 90 frames of a two-harmonic gait with a drift (so the seam jumps).
+#[cfg(test)]
+pub(crate) mod fixture {
+    use crate::condition::condition;
+    use crate::kinematics::{Signal, SignalKind};
+    use crate::model::{error_between, SeriesError};
+    use crate::pipeline::SignalAnalysis;
+    use crate::resample::PeriodicSpline;
+    use crate::spectrum::Analyzer;
+
+    /// Frames per second of the fixture.
+    pub const FPS: f64 = 15.0;
+
+    /// The fixture: L = 18, R = 5, N = 4096, K = 40.
+    pub fn analysis() -> SignalAnalysis {
+        let values: Vec<f64> = (0..90)
+            .map(|f| {
+                let w = 2.0 * std::f64::consts::PI * f as f64 / 18.0;
+                150.0 + 20.0 * w.sin() + 6.0 * (2.0 * w + 0.4).cos() + 0.05 * f as f64
+            })
+            .collect();
+        let signal = Signal {
+            name: "front-left.knee.angle".into(),
+            leg: None,
+            joint: "knee".into(),
+            kind: SignalKind::Angle,
+            unit: "deg".into(),
+            values,
+            filled_frames: 0,
+        };
+        let conditioned = condition(&signal.values, 18, 7, 5, false).unwrap();
+        let mut upsampled = vec![0.0; 4096];
+        PeriodicSpline::new(&conditioned.extended).sample_into(&mut upsampled);
+        let mut analyzer = Analyzer::new(4096).unwrap();
+        let spectrum = analyzer.spectrum(&upsampled);
+        let mut reconstructed = vec![0.0; 4096];
+        analyzer.series_into(
+            &spectrum.amplitudes(40),
+            &spectrum.phases(40),
+            &mut reconstructed,
+        );
+        let error = error_between(&reconstructed, &upsampled);
+        SignalAnalysis {
+            signal,
+            conditioned,
+            upsampled,
+            spectrum,
+            reconstructed,
+            error,
+            clip_error: SeriesError { rms: 0.0, max: 0.0 },
+        }
+    }
+
+    /// Draws with `draw` into a 600 x 300 SVG and returns the SVG text and the result.
+    pub fn svg<T>(
+        draw: impl FnOnce(
+            &plotters::drawing::DrawingArea<
+                plotters::backend::SVGBackend<'_>,
+                plotters::coord::Shift,
+            >,
+        ) -> crate::Result<T>,
+    ) -> (String, crate::Result<T>) {
+        use plotters::prelude::IntoDrawingArea;
+        let mut s = String::new();
+        let result = {
+            let area =
+                plotters::backend::SVGBackend::with_string(&mut s, (600, 300)).into_drawing_area();
+            let r = draw(&area);
+            area.present().unwrap();
+            r
+        };
+        (s, result)
+    }
+
+    /// How many `<tag` elements of the SVG carry `attr="value"`.
+    pub fn count(svg: &str, tag: &str, attr: &str, value: &str) -> usize {
+        let needle = format!("{attr}=\"{value}\"");
+        svg.split(&format!("<{tag}"))
+            .skip(1)
+            .filter(|el| {
+                el.split('>')
+                    .next()
+                    .is_some_and(|head| head.contains(&needle))
+            })
+            .count()
+    }
+
+    /// The SVG colour of a palette colour, as plotters writes it.
+    pub fn hex(c: plotters::style::RGBColor) -> String {
+        format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+    }
 }
 
 #[cfg(test)]

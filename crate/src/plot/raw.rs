@@ -75,3 +75,69 @@ pub fn draw_raw<DB: DrawingBackend>(
 
     finish(&mut chart, sc, vec![raw_name, stride_name])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixture::{analysis, count, hex, svg, FPS};
+    use super::*;
+
+    #[test]
+    fn raw_chart_has_signal_stride_labels_and_legend() {
+        let sa = analysis();
+        let (s, info) = svg(|a| draw_raw(a, &sa, FPS));
+        let info = info.unwrap();
+        assert!(s.contains("front-left.knee.angle: raw signal, stride of 18 frames from frame 7"));
+        assert!(s.contains("frame (1 frame = 1/15 s)"));
+        assert!(s.contains("angle (deg)"));
+        assert!(s.contains("raw signal (90 frames)"));
+        assert!(s.contains("selected stride (frames 7 .. 25)"));
+        // The signal and its legend glyph.
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::SIGNAL)), 2);
+        // The shade and its legend glyph.
+        assert_eq!(count(&s, "rect", "fill", &hex(palette::SHADE)), 2);
+        assert_eq!(info.series.len(), 2);
+        assert_eq!(info.x_range, [0.0, 89.0]);
+        let p = info.plot;
+        assert!(0 < p.left && p.left < p.right && p.right < 600, "{p:?}");
+        assert!(0 < p.top && p.top < p.bottom && p.bottom < 300, "{p:?}");
+        // A mouse over the stride's first frame reads frame 7 back.
+        let x = info.x_at(info.px_of(7.0)).unwrap();
+        assert!((x - 7.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn hidpi_scales_the_fonts() {
+        let sa = analysis();
+        let mut s = String::new();
+        {
+            use plotters::backend::SVGBackend;
+            let area = SVGBackend::with_string(&mut s, (1200, 600)).into_drawing_area();
+            let info = draw_raw(&area, &sa, FPS).unwrap();
+            assert!(info.plot.right > 1000, "{:?}", info.plot);
+            area.present().unwrap();
+        }
+        let (small, _) = svg(|a| draw_raw(a, &sa, FPS));
+        let font_size = |svg: &str| -> f64 {
+            let i = svg.find("font-size=\"").unwrap() + 11;
+            svg[i..].split('"').next().unwrap().parse().unwrap()
+        };
+        assert!((font_size(&s) / font_size(&small) - 2.0).abs() < 0.1);
+    }
+
+    #[test]
+    fn degenerate_input_is_an_error_not_a_panic() {
+        let mut sa = analysis();
+        sa.signal.values = vec![f64::NAN; 90];
+        let (_, r) = svg(|a| draw_raw(a, &sa, FPS));
+        assert!(r.unwrap_err().to_string().starts_with("plot: "));
+        // A flat signal and a tiny area still draw.
+        let mut sa = analysis();
+        sa.signal.values = vec![3.0; 90];
+        let mut s = String::new();
+        {
+            use plotters::backend::SVGBackend;
+            let area = SVGBackend::with_string(&mut s, (20, 10)).into_drawing_area();
+            let _ = draw_raw(&area, &sa, FPS);
+        }
+    }
+}

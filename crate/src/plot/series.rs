@@ -94,3 +94,48 @@ pub fn draw_series<DB: DrawingBackend>(
     }
     finish(&mut chart, sc, names)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixture::{analysis, count, hex, svg};
+    use super::*;
+
+    fn labels() -> SeriesLabels<'static> {
+        SeriesLabels {
+            name: "front-left.knee.angle",
+            y_desc: "angle - bias (deg)",
+            unit: "deg",
+        }
+    }
+
+    #[test]
+    fn series_chart_names_k_and_the_error() {
+        let sa = analysis();
+        let (s, info) =
+            svg(|a| draw_series(a, labels(), &sa.upsampled, &sa.reconstructed, 6.0, 40));
+        let info = info.unwrap();
+        let caption = format!(
+            "front-left.knee.angle: 40-term series, error RMS {} deg, max {} deg",
+            fmt_num(sa.error.rms, 4),
+            fmt_num(sa.error.max, 4)
+        );
+        assert!(s.contains(&caption), "{caption}");
+        assert!(s.contains("Fourier series, K = 40"));
+        assert!(s.contains("upsampled signal (4096 samples)"));
+        assert!(s.contains("\ntime (s)\n") && s.contains("\nangle - bias (deg)\n"));
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::SIGNAL)), 2);
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::MODEL)), 2);
+        assert_eq!(info.series.len(), 2);
+        assert_eq!(info.x_range, [0.0, 6.0]);
+    }
+
+    #[test]
+    fn mismatched_grids_are_an_error() {
+        let sa = analysis();
+        let (_, r) =
+            svg(|a| draw_series(a, labels(), &sa.upsampled, &sa.reconstructed[1..], 6.0, 40));
+        assert!(r.unwrap_err().to_string().starts_with("plot: "));
+        let (_, r) = svg(|a| draw_series(a, labels(), &sa.upsampled, &sa.reconstructed, 0.0, 40));
+        assert!(r.is_err());
+    }
+}

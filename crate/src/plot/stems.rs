@@ -131,3 +131,67 @@ pub fn draw_stems<DB: DrawingBackend>(
     }
     finish(&mut chart, sc, names)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixture::{analysis, count, hex, svg};
+    use super::*;
+
+    #[test]
+    fn decibels_are_floored() {
+        assert_eq!(amplitude_db(1.0), 0.0);
+        assert!((amplitude_db(0.1) + 20.0).abs() < 1e-12);
+        assert_eq!(amplitude_db(0.0), DB_FLOOR);
+        assert_eq!(amplitude_db(1e-30), DB_FLOOR);
+        assert_eq!(amplitude_db(f64::NAN), DB_FLOOR);
+        assert!(is_harmonic(5, 5) && !is_harmonic(0, 5) && !is_harmonic(7, 5));
+    }
+
+    #[test]
+    fn a_hundred_stems_with_the_harmonics_marked() {
+        let sa = analysis();
+        for mode in [StemMode::Amplitude, StemMode::Phase] {
+            let (s, info) = svg(|a| draw_stems(a, &sa, 100, mode));
+            let info = info.unwrap();
+            // Bins 5, 10, .., 95: 19 harmonics, 81 other bins, each colour with one legend glyph.
+            assert_eq!(
+                count(&s, "polyline", "stroke", &hex(palette::MODEL)),
+                19 + 1
+            );
+            assert_eq!(
+                count(&s, "polyline", "stroke", &hex(palette::MUTED)),
+                81 + 1
+            );
+            assert_eq!(count(&s, "circle", "fill", &hex(palette::MODEL)), 19);
+            assert_eq!(count(&s, "circle", "fill", &hex(palette::MUTED)), 81);
+            assert!(s.contains("bin k (stride harmonic h = k / R)"));
+            assert!(s.contains("stride harmonics k = R h (R = 5)"));
+            assert!(s.contains("other bins (no stride harmonic)"));
+            assert_eq!(info.series.len(), 2);
+            match mode {
+                StemMode::Amplitude => {
+                    assert!(s.contains("amplitude of bins 0 .. 99 (dB re 1 deg)"));
+                    assert!(s.contains("\namplitude (dB re 1 deg)\n"));
+                    assert_eq!(info.y_range[0], DB_FLOOR);
+                    // The first harmonic (20 deg, 26 dB) fits under the top.
+                    assert!(info.y_range[1] >= 30.0, "{:?}", info.y_range);
+                }
+                StemMode::Phase => {
+                    assert!(s.contains("phase of bins 0 .. 99"));
+                    assert!(s.contains("\nphase (rad)\n"));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn fewer_bins_than_asked_are_clamped() {
+        let sa = analysis();
+        let (s, _) = svg(|a| draw_stems(a, &sa, 1_000_000, StemMode::Phase));
+        let stems = count(&s, "polyline", "stroke", &hex(palette::MODEL))
+            + count(&s, "polyline", "stroke", &hex(palette::MUTED));
+        assert_eq!(stems, sa.spectrum.bins.len() + 2);
+        let (_, r) = svg(|a| draw_stems(a, &sa, 0, StemMode::Phase));
+        assert!(r.is_err());
+    }
+}

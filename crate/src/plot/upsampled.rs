@@ -91,3 +91,44 @@ pub fn draw_upsampled<DB: DrawingBackend>(
 
     finish(&mut chart, sc, vec![up_name, pt_name])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixture::{analysis, count, hex, svg, FPS};
+    use super::*;
+
+    #[test]
+    fn upsampled_chart_has_points_and_line() {
+        let sa = analysis();
+        let (s, info) = svg(|a| draw_upsampled(a, &sa, FPS));
+        let info = info.unwrap();
+        // 90 conditioned samples and the legend's point.
+        assert_eq!(count(&s, "circle", "fill", &hex(palette::MODEL)), 91);
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::SIGNAL)), 2);
+        assert!(s.contains("conditioned (90 samples)"));
+        assert!(s.contains("upsampled, periodic cubic spline (4096 samples)"));
+        assert!(s.contains("conditioned (5 x 18 frames) and upsampled to 4096 samples"));
+        assert!(s.contains("time (s), T = 5 x 18 / 15 = 6 s"));
+        assert!(s.contains("angle - bias (deg)"));
+        assert_eq!(info.x_range, [0.0, 6.0]);
+    }
+
+    #[test]
+    fn the_line_is_decimated_but_keeps_its_extremes() {
+        let sa = analysis();
+        let (s, _) = svg(|a| draw_upsampled(a, &sa, FPS));
+        let el = s
+            .split("<polyline")
+            .find(|e| e.contains(&hex(palette::SIGNAL)))
+            .unwrap();
+        let points = el
+            .split("points=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap();
+        let n = points.split_whitespace().count();
+        assert!(n < 4096 / 2 && n > 100, "{n} points");
+    }
+}
