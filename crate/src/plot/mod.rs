@@ -202,6 +202,16 @@ pub fn fmt_num(v: f64, digits: usize) -> String {
     }
 }
 
+/// An axis tick: `20`, not `20.0` (plotters' default for f64 axes).
+fn tick(v: &f64) -> String {
+    let t = fmt_num(*v, 4);
+    if t == "-0" {
+        "0".to_string()
+    } else {
+        t
+    }
+}
+
 /// Sizes relative to the 600 x 300 px the charts are designed at.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Scale(f64);
@@ -288,6 +298,8 @@ impl Frame<'_> {
             .y_desc(self.y_desc)
             .x_labels(8)
             .y_labels(6)
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .bold_line_style(palette::GRID.stroke_width(1))
             .light_line_style(palette::GRID_LIGHT.stroke_width(1))
             .axis_style(palette::INK.stroke_width(s.stroke(1.0)))
