@@ -1,0 +1,143 @@
+//! The raw signal over the whole clip with the selected stride shaded (thesis figures 12, 13).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{columns, decimate, finish, finite_range, fmt_num, line_glyph, padded, palette};
+use super::{value_label, ChartInfo, Frame};
+use crate::error::Error;
+use crate::pipeline::SignalAnalysis;
+
+/// Draws one signal's raw values per frame, with frames `s .. s + L` (the stride the
+/// conditioning took) shaded. `fps` only labels the x axis: frames are what the student picks.
+pub fn draw_raw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    sa: &SignalAnalysis,
+    fps: f64,
+) -> Result<ChartInfo, Error> {
+    let values = &sa.signal.values;
+    let (lo, hi) = finite_range(values.iter().copied()).ok_or_else(|| {
+        Error::analysis(format!(
+            "plot: signal \"{}\" has no finite value",
+            sa.signal.name
+        ))
+    })?;
+    let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
+    let last = values.len().saturating_sub(1).max(1) as f64;
+    let caption = format!(
+        "{}: raw signal, stride of {l} frames from frame {s}",
+        sa.signal.name
+    );
+    let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
+    let y_desc = value_label(&sa.signal);
+    let y = padded(lo, hi, 0.08);
+    let (mut chart, sc) = Frame {
+        caption: &caption,
+        x_desc: &x_desc,
+        y_desc: &y_desc,
+        x: 0.0..last,
+        y: y.clone(),
+    }
+    .draw(area)?;
+
+    // The shade goes first so that the signal is drawn over it.
+    let shade = palette::SHADE.mix(0.45).filled();
+    let stride_name = format!("selected stride (frames {s} .. {})", s + l);
+    let (x0, x1) = (s as f64, ((s + l) as f64).min(last));
+    chart
+        .plotting_area()
+        .draw(&Rectangle::new([(x0, y.start), (x1, y.end)], shade))
+        .map_err(super::plot_error)?;
+
+    let raw_name = format!("raw signal ({} frames)", values.len());
+    let style = palette::SIGNAL.stroke_width(sc.stroke(1.5));
+    let keep = decimate(values, columns(&chart));
+    chart
+        .draw_series(LineSeries::new(
+            keep.iter().map(|&i| (i as f64, values[i])),
+            style,
+        ))
+        .map_err(super::plot_error)?
+        .label(raw_name.clone())
+        .legend(line_glyph(style, sc));
+
+    // The shade's legend entry after the signal's: an empty series carries it.
+    chart
+        .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
+        .map_err(super::plot_error)?
+        .label(stride_name.clone())
+        .legend(move |(x, y)| {
+            Rectangle::new(
+                [(x, y - sc.px(5.0)), (x + sc.px(16.0), y + sc.px(5.0))],
+                shade,
+            )
+        });
+
+    finish(&mut chart, sc, vec![raw_name, stride_name])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixture::{analysis, count, hex, svg, FPS};
+    use super::*;
+
+    #[test]
+    fn raw_chart_has_signal_stride_labels_and_legend() {
+        let sa = analysis();
+        let (s, info) = svg(|a| draw_raw(a, &sa, FPS));
+        let info = info.unwrap();
+        assert!(s.contains("front-left.knee.angle: raw signal, stride of 18 frames from frame 7"));
+        assert!(s.contains("frame (1 frame = 1/15 s)"));
+        assert!(s.contains("angle (deg)"));
+        assert!(s.contains("raw signal (90 frames)"));
+        assert!(s.contains("selected stride (frames 7 .. 25)"));
+        // The signal and its legend glyph.
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::SIGNAL)), 2);
+        // The shade and its legend glyph.
+        assert_eq!(count(&s, "rect", "fill", &hex(palette::SHADE)), 2);
+        assert_eq!(info.series.len(), 2);
+        assert_eq!(info.x_range, [0.0, 89.0]);
+        let p = info.plot;
+        assert!(0 < p.left && p.left < p.right && p.right < 600, "{p:?}");
+        assert!(0 < p.top && p.top < p.bottom && p.bottom < 300, "{p:?}");
+        // A mouse over the stride's first frame reads frame 7 back.
+        let x = info.x_at(info.px_of(7.0)).unwrap();
+        assert!((x - 7.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn hidpi_scales_the_fonts() {
+        let sa = analysis();
+        let mut s = String::new();
+        {
+            use plotters::backend::SVGBackend;
+            let area = SVGBackend::with_string(&mut s, (1200, 600)).into_drawing_area();
+            let info = draw_raw(&area, &sa, FPS).unwrap();
+            assert!(info.plot.right > 1000, "{:?}", info.plot);
+            area.present().unwrap();
+        }
+        let (small, _) = svg(|a| draw_raw(a, &sa, FPS));
+        let font_size = |svg: &str| -> f64 {
+            let i = svg.find("font-size=\"").unwrap() + 11;
+            svg[i..].split('"').next().unwrap().parse().unwrap()
+        };
+        assert!((font_size(&s) / font_size(&small) - 2.0).abs() < 0.1);
+    }
+
+    #[test]
+    fn degenerate_input_is_an_error_not_a_panic() {
+        let mut sa = analysis();
+        sa.signal.values = vec![f64::NAN; 90];
+        let (_, r) = svg(|a| draw_raw(a, &sa, FPS));
+        assert!(r.unwrap_err().to_string().starts_with("plot: "));
+        // A flat signal and a tiny area still draw.
+        let mut sa = analysis();
+        sa.signal.values = vec![3.0; 90];
+        let mut s = String::new();
+        {
+            use plotters::backend::SVGBackend;
+            let area = SVGBackend::with_string(&mut s, (20, 10)).into_drawing_area();
+            let _ = draw_raw(&area, &sa, FPS);
+        }
+    }
+}
