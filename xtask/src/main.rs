@@ -138,6 +138,10 @@ const STEPS: &[Step] = &[
         run: build_wasm_package,
     },
     Step {
+        name: "headless API in Node (tests/node, node --test)",
+        run: step_node_api,
+    },
+    Step {
         name: "browser end-to-end (tests/e2e, Chromium)",
         run: step_browser_e2e,
     },
@@ -227,7 +231,12 @@ fn step_wasm_tests() -> Result {
     run(cmd)
 }
 
-/// Step 6: the page in headless Chromium, driven by playwright-core (`tests/e2e/run.mjs`).
+/// Step 6: the built package through its documented headless API, in Node.
+fn step_node_api() -> Result {
+    run(Cmd::new("node").args(["--test", "tests/node/"]))
+}
+
+/// Step 7: the page in headless Chromium, driven by playwright-core (`tests/e2e/run.mjs`).
 fn step_browser_e2e() -> Result {
     tools::ensure_chromium()?;
     tools::ensure_e2e_node_modules()?;

@@ -1,0 +1,78 @@
+// The headless API exactly as README.md documents it: the --target web package loaded in
+// Node with initSync, then analyze and synthesize on the real horse clips.
+// Run by `cargo xtask test` (after the package build) as `node --test tests/node/`.
+
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync, readdirSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import { dirname, join } from "node:path";
+
+const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
+const { initSync, analyze, synthesize, simdEnabled } = await import(
+  join(root, "www", "pkg", "gaitwave.js")
+);
+initSync({ module: readFileSync(join(root, "www", "pkg", "gaitwave_bg.wasm")) });
+
+const horses = join(root, "..", "shared", "data", "niknejad-dlc-horse");
+const clip = (stem) =>
+  readFileSync(join(horses, readdirSync(horses).find((f) => f.includes(stem) && f.endsWith(".csv"))), "utf8");
+
+test("the package is the simd128 build", () => {
+  assert.equal(simdEnabled(), true);
+});
+
+test("analyze returns the documented result for every horse clip", () => {
+  const expected = { JONES: 24, cojac: 23, bob: 21, rico: 20, tula: 22 };
+  for (const [stem, stride] of Object.entries(expected)) {
+    const a = analyze(clip(stem), { fps: 15 });
+    assert.ok(Math.abs(a.strideFrames - stride) <= 1, `${stem}: stride ${a.strideFrames}`);
+    assert.equal(a.fps, 15);
+    assert.equal(a.legs.length, 4);
+    assert.equal(a.sideLags.length, 2);
+    for (const s of a.signals) {
+      assert.equal(s.amplitude.length, 251);
+      assert.equal(s.phase.length, 251);
+      assert.equal(s.raw.length, a.frames);
+      assert.ok(["angle", "x", "y"].includes(s.kind));
+      if (s.kind === "angle") assert.ok(s.rmsError < 0.5, `${stem} ${s.name}: ${s.rmsError}`);
+    }
+    // The model is plain data.
+    const copy = JSON.parse(JSON.stringify(a.model));
+    const out = synthesize(copy, new Float64Array([0, 0.5, 1]));
+    assert.equal(out.length, a.signals.length);
+    assert.ok(out[0].values instanceof Float64Array);
+    assert.equal(out[0].values.length, 3);
+  }
+});
+
+test("bad input throws an Error and the module keeps working", () => {
+  for (const [text, options, part] of [
+    ["", undefined, ""],
+    ["frame,a_x,a_y\n0,1,abc\n", undefined, "line 2"],
+    [clip("JONES"), { fps: 0 }, "fps"],
+    [clip("JONES"), { fps: "15" }, "options"],
+    [clip("JONES"), { frameRate: 15 }, "frameRate"],
+    [clip("JONES"), { chains: [{ leg: "front-middle", points: ["Withers", "LeftKnee"] }] }, "options"],
+  ]) {
+    assert.throws(
+      () => analyze(text, options),
+      (e) => e instanceof Error && !(e instanceof WebAssembly.RuntimeError) && e.message.includes(part),
+    );
+  }
+  assert.throws(() => synthesize({}, new Float64Array([0])), Error);
+  assert.equal(analyze(clip("JONES"), { fps: 15 }).strideFrames, 24);
+});
+
+test("timing of one analyze of the JONES clip (reported, not asserted)", () => {
+  const text = clip("JONES");
+  analyze(text, { fps: 15 });
+  const times = [];
+  for (let i = 0; i < 15; i++) {
+    const t0 = performance.now();
+    analyze(text, { fps: 15 });
+    times.push(performance.now() - t0);
+  }
+  times.sort((a, b) => a - b);
+  console.log(`analyze(JONES, { fps: 15 }) in Node: median ${times[7].toFixed(1)} ms over 15 runs`);
+});
