@@ -80,6 +80,10 @@ pub struct Analysis {
     pub side_lags: Vec<SideLag>,
     /// Everything the student should know, from every stage.
     pub warnings: Vec<String>,
+    /// The settings this analysis ran with.
+    pub settings: Settings,
+    /// Warnings of parsing and kinematics, kept so that a rerun from the signals repeats them.
+    pub early_warnings: Vec<String>,
 }
 
 /// Runs analyses, keeping FFT plans and buffers between them.
@@ -170,33 +174,108 @@ impl Pipeline {
                 (DEFAULT_FPS, FpsSource::Assumed)
             }
         };
-        self.run(
-            parsed.layout,
-            parsed.individuals,
-            parsed.individual,
+        let context = Context {
+            layout: parsed.layout,
+            individuals: parsed.individuals,
+            individual: parsed.individual,
             preset,
             fps,
             fps_source,
-            kin,
+        };
+        self.run(context, kin, settings, warnings)
+    }
+
+    /// Analyses again with new settings. When only conditioning settings changed (stride,
+    /// start, repeats, samples, components, seam, thesis mode), the signals of `previous`
+    /// are reused and the text is not read again; otherwise `text` is analysed afresh.
+    pub fn rerun(
+        &mut self,
+        previous: &Analysis,
+        text: &str,
+        settings: &Settings,
+    ) -> Result<Analysis> {
+        let p = &previous.settings;
+        let same_signals = p.fps == settings.fps
+            && p.likelihood_cutoff == settings.likelihood_cutoff
+            && p.chains == settings.chains
+            && p.individual == settings.individual
+            && p.despike_deg == settings.despike_deg;
+        if !same_signals {
+            return self.analyze(text, settings);
+        }
+        let context = Context {
+            layout: previous.layout,
+            individuals: previous.individuals.clone(),
+            individual: previous.individual.clone(),
+            preset: previous.preset,
+            fps: previous.fps,
+            fps_source: previous.fps_source,
+        };
+        self.run(
+            context,
+            previous.kinematics.clone(),
             settings,
-            warnings,
+            previous.early_warnings.clone(),
         )
     }
 
+    /// The K-term series of one signal of `analysis` on its N-point grid, and its error
+    /// against the upsampled signal: what a K slider shows, without a new analysis.
+    pub fn reconstruct(
+        &mut self,
+        analysis: &Analysis,
+        signal: usize,
+        components: usize,
+    ) -> Result<(Vec<f64>, SeriesError)> {
+        let sa = analysis.signals.get(signal).ok_or_else(|| {
+            Error::setting(
+                "signal",
+                format!(
+                    "no signal {signal}: the analysis has {}",
+                    analysis.signals.len()
+                ),
+            )
+        })?;
+        let samples = sa.upsampled.len();
+        if components == 0 || components >= samples / 2 {
+            return Err(Error::setting(
+                "components",
+                format!(
+                    "must be a whole number from 1 to {}, got {components}",
+                    samples / 2 - 1
+                ),
+            ));
+        }
+        let model = SignalModel::from_spectrum(
+            &sa.signal,
+            &sa.conditioned,
+            &sa.spectrum,
+            components,
+            analysis.settings.thesis_exact,
+        );
+        let analyzer = self.analyzer(samples)?;
+        let mut out = vec![0.0; samples];
+        let error = reconstruct_into(analyzer, &model, &sa.upsampled, &mut out);
+        Ok((out, error))
+    }
+
     /// Conditioning onwards, on signals already extracted.
-    #[allow(clippy::too_many_arguments)]
     fn run(
         &mut self,
-        layout: Layout,
-        individuals: Vec<String>,
-        individual: Option<String>,
-        preset: Option<&'static str>,
-        fps: f64,
-        fps_source: FpsSource,
+        context: Context,
         kin: Kinematics,
         settings: &Settings,
         mut warnings: Vec<String>,
     ) -> Result<Analysis> {
+        let early_warnings = warnings.clone();
+        let Context {
+            layout,
+            individuals,
+            individual,
+            preset,
+            fps,
+            fps_source,
+        } = context;
         let n_frames = kin.frames();
         if kin.signals.is_empty() {
             return Err(Error::analysis("the file gives no signal to analyse"));
@@ -351,8 +430,20 @@ impl Pipeline {
             side_lags,
             model,
             warnings,
+            settings: settings.clone(),
+            early_warnings,
         })
     }
+}
+
+/// What a run keeps from reading the file.
+struct Context {
+    layout: Layout,
+    individuals: Vec<String>,
+    individual: Option<String>,
+    preset: Option<&'static str>,
+    fps: f64,
+    fps_source: FpsSource,
 }
 
 /// One signal as the JS API returns it.
@@ -514,6 +605,56 @@ impl Analysis {
             model: &self.model,
         }
     }
+}
+
+/// What a file holds, before any analysis: what the page's joint map needs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FileDescription {
+    /// The detected layout.
+    pub layout: Layout,
+    /// Point names (tracks files) or signal columns (signals files), in file order.
+    pub points: Vec<String>,
+    /// Kept frames in the file.
+    pub frames: usize,
+    /// Individuals of a multi-animal file.
+    pub individuals: Vec<String>,
+    /// The individual read.
+    pub individual: Option<String>,
+    /// The preset whose names fit, if any.
+    pub preset: Option<&'static str>,
+    /// The preset's chains (empty when none fits or for signals files).
+    pub chains: Vec<Chain>,
+    /// Warnings of reading.
+    pub warnings: Vec<String>,
+}
+
+/// Reads a file and says what it holds, without analysing it.
+pub fn describe(text: &str, individual: Option<String>) -> Result<FileDescription> {
+    let parsed = parse(text, &ParseOptions { individual })?;
+    let (points, frames, is_tracks) = match &parsed.content {
+        Content::Tracks(t) => (
+            t.points.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
+            t.frames(),
+            true,
+        ),
+        Content::Signals(t) => (
+            t.columns.iter().map(|c| c.name.clone()).collect(),
+            t.frames(),
+            false,
+        ),
+    };
+    let preset = is_tracks.then(|| detect_preset(&points)).flatten();
+    Ok(FileDescription {
+        layout: parsed.layout,
+        frames,
+        individuals: parsed.individuals,
+        individual: parsed.individual,
+        preset: preset.as_ref().map(|p| p.name),
+        chains: preset.map(|p| p.chains).unwrap_or_default(),
+        points,
+        warnings: parsed.warnings,
+    })
 }
 
 /// Analyses a file's text with the given settings (one-off; keep a [`Pipeline`] to reuse plans).

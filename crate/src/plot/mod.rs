@@ -26,6 +26,7 @@ use crate::kinematics::Signal;
 
 pub mod extension;
 pub mod raw;
+pub mod readout;
 pub mod series;
 pub mod stems;
 pub mod upsampled;

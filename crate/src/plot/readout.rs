@@ -1,0 +1,161 @@
+//! Hover read-outs: the values under the cursor of each chart, in words, with units.
+
+use crate::pipeline::SignalAnalysis;
+use crate::plot::fmt_num;
+use crate::plot::stems::amplitude_db;
+
+/// The charts a read-out can be asked of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ChartKind {
+    /// Raw signal over frames.
+    Raw,
+    /// Periodic extension over the raw signal, frames.
+    Extension,
+    /// Conditioned and upsampled signal, seconds.
+    Upsampled,
+    /// Amplitude stems, bins.
+    Amplitude,
+    /// Phase stems, bins.
+    Phase,
+    /// Upsampled signal against the K-term series, seconds.
+    Series,
+}
+
+/// What the chart shows at data x (frames, seconds or a bin, by chart). `series` is the
+/// K-term series on the upsampled grid with its K, when the caller has one.
+pub fn readout(
+    chart: ChartKind,
+    sa: &SignalAnalysis,
+    fps: f64,
+    period_s: f64,
+    series: Option<(usize, &[f64])>,
+    x: f64,
+) -> String {
+    let unit = &sa.signal.unit;
+    let v = |x: f64| format!("{} {unit}", fmt_num(x, 2));
+    let raw = &sa.signal.values;
+    let c = &sa.conditioned;
+    let frame_at = |x: f64| (x.round().max(0.0) as usize).min(raw.len().saturating_sub(1));
+    let grid_at = |t: f64| -> usize {
+        let n = sa.upsampled.len();
+        ((t / period_s * n as f64).round().max(0.0) as usize) % n.max(1)
+    };
+    match chart {
+        ChartKind::Raw | ChartKind::Extension => {
+            if raw.is_empty() {
+                return String::new();
+            }
+            let f = frame_at(x);
+            let mut s = format!(
+                "frame {f} ({} s): {}",
+                fmt_num(f as f64 / fps, 2),
+                v(raw[f])
+            );
+            let (start, l) = (c.start_frame, c.stride_frames);
+            if chart == ChartKind::Extension && l > 0 && !c.stride.is_empty() {
+                let i = (f + l - start % l) % l;
+                s += &format!(", extension {}", v(c.stride[i] + c.bias));
+            } else if (start..start + l).contains(&f) {
+                s += &format!(", stride sample {}", f - start);
+            }
+            s
+        }
+        ChartKind::Upsampled => {
+            let i = grid_at(x.max(0.0));
+            format!(
+                "t {} s: upsampled {} (sample {i} of {})",
+                fmt_num(x.max(0.0), 3),
+                v(sa.upsampled[i]),
+                sa.upsampled.len()
+            )
+        }
+        ChartKind::Amplitude | ChartKind::Phase => {
+            let k = (x.round().max(0.0) as usize).min(sa.spectrum.bins.len().saturating_sub(1));
+            let r = c.repeats.max(1);
+            let harmonic = if k % r == 0 && k > 0 {
+                format!(" (stride harmonic {})", k / r)
+            } else if k == 0 {
+                " (the mean)".to_string()
+            } else {
+                String::new()
+            };
+            let a = sa.spectrum.amplitude(k);
+            if chart == ChartKind::Amplitude {
+                format!(
+                    "bin {k}{harmonic}: amplitude {} = {} dB",
+                    v(a),
+                    fmt_num(amplitude_db(a), 1)
+                )
+            } else {
+                format!(
+                    "bin {k}{harmonic}: phase {} rad",
+                    fmt_num(sa.spectrum.phase(k), 3)
+                )
+            }
+        }
+        ChartKind::Series => {
+            let i = grid_at(x.max(0.0));
+            let mut s = format!(
+                "t {} s: upsampled {}",
+                fmt_num(x.max(0.0), 3),
+                v(sa.upsampled[i])
+            );
+            if let Some((k, y)) = series {
+                if let Some(y) = y.get(i) {
+                    s += &format!(
+                        ", {k}-term series {} (off by {})",
+                        v(*y),
+                        v(y - sa.upsampled[i])
+                    );
+                }
+            }
+            s
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plot::fixture as testing;
+
+    #[test]
+    fn raw_readout_names_frame_time_and_stride() {
+        let sa = testing::analysis();
+        let s = sa.conditioned.start_frame;
+        let text = readout(ChartKind::Raw, &sa, testing::FPS, 1.0, None, s as f64 + 0.2);
+        assert!(text.starts_with(&format!("frame {s} (")), "{text}");
+        assert!(text.contains("stride sample 0"), "{text}");
+        assert!(text.contains(&sa.signal.unit), "{text}");
+    }
+
+    #[test]
+    fn stems_readout_names_the_harmonic() {
+        let sa = testing::analysis();
+        let r = sa.conditioned.repeats;
+        let text = readout(ChartKind::Amplitude, &sa, testing::FPS, 1.0, None, r as f64);
+        assert!(
+            text.contains("stride harmonic 1") && text.contains("dB"),
+            "{text}"
+        );
+        let text = readout(ChartKind::Phase, &sa, testing::FPS, 1.0, None, 0.0);
+        assert!(text.contains("the mean") && text.contains("rad"), "{text}");
+    }
+
+    #[test]
+    fn out_of_range_x_is_clamped_not_a_panic() {
+        let sa = testing::analysis();
+        for chart in [
+            ChartKind::Raw,
+            ChartKind::Extension,
+            ChartKind::Upsampled,
+            ChartKind::Amplitude,
+            ChartKind::Phase,
+            ChartKind::Series,
+        ] {
+            for x in [-1e12, -1.0, 0.0, 1e12] {
+                let _ = readout(chart, &sa, testing::FPS, 2.0, Some((5, &sa.upsampled)), x);
+            }
+        }
+    }
+}
