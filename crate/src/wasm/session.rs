@@ -1,128 +1,9 @@
-//! The JS API: a thin wasm-bindgen shell over [`crate::pipeline`].
-//!
-//! Only this module touches wasm-bindgen and js-sys. Errors become JS `Error`s whose message
-//! is the crate [`Error`](crate::Error)'s text; nothing here panics on input, so a bad call
-//! leaves the module usable for the next one.
+//! The page's session handle: one analysis kept in Rust, charts drawn onto canvases.
 
-use std::cell::RefCell;
-
-use js_sys::{Array, Float64Array, Object, Reflect};
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::model::GaitModel;
+use super::{js_error, options_from_js, to_js};
 use crate::pipeline::Pipeline;
-use crate::settings::{Options, Settings};
-use crate::synthesis::synthesize as synthesize_model;
-
-thread_local! {
-    /// One pipeline per module instance, so that FFT plans outlive a call.
-    static PIPELINE: RefCell<Pipeline> = RefCell::new(Pipeline::new());
-}
-
-/// A crate error as a JS `Error`.
-fn js_error(e: crate::Error) -> JsError {
-    JsError::new(&e.to_string())
-}
-
-/// Serialises a result as plain JS objects and arrays (`JSON.stringify`-able).
-fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))
-}
-
-/// Reads the options object (`undefined` or `null` for all defaults).
-fn options_from_js(options: JsValue) -> Result<Settings, JsError> {
-    if options.is_undefined() || options.is_null() {
-        return Settings::from_options(&Options::default()).map_err(js_error);
-    }
-    if !options.is_object() || Array::is_array(&options) {
-        return Err(JsError::new(
-            "options: must be an object such as { fps: 15 }",
-        ));
-    }
-    // serde-wasm-bindgen reads only the fields it knows, so a misspelt option would pass
-    // silently: check the keys here.
-    let known = Options::FIELDS.join(", ");
-    for key in Object::keys(&Object::from(options.clone())).iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !Options::FIELDS.contains(&key.as_str()) {
-            return Err(JsError::new(&format!(
-                "options: unknown option \"{}\" (known options: {known})",
-                crate::chains::clip(&key)
-            )));
-        }
-    }
-    let o: Options = serde_wasm_bindgen::from_value(options)
-        .map_err(|e| JsError::new(&format!("options: {e} (known options: {known})")))?;
-    Settings::from_options(&o).map_err(js_error)
-}
-
-/// Analyses a tracks or signals CSV: `analyze(text, options?)`.
-///
-/// Returns `{ fps, frames, strideFrames, signals, legs, warnings, model, ... }` (see README.md,
-/// "The headless API"); throws an `Error` saying what and where for bad input.
-#[wasm_bindgen]
-pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
-    let settings = options_from_js(options)?;
-    let analysis = PIPELINE
-        .with(|p| p.borrow_mut().analyze(text, &settings))
-        .map_err(js_error)?;
-    to_js(&analysis.summary())
-}
-
-/// Synthesizes every leg's signals at the given times: `synthesize(model, timesS)`.
-///
-/// `model` is the `model` of an `analyze` result (or a copy of it); `timesS` a
-/// `Float64Array` of seconds from the first kept frame. Returns an array of
-/// `{ name, leg, joint, kind, unit, twin, values }`, `values` a `Float64Array` per signal.
-#[wasm_bindgen]
-pub fn synthesize(model: JsValue, times_s: &[f64]) -> Result<Array, JsError> {
-    let model: GaitModel =
-        serde_wasm_bindgen::from_value(model).map_err(|e| JsError::new(&format!("model: {e}")))?;
-    model.validate().map_err(js_error)?;
-    if let Some(t) = times_s.iter().find(|t| !t.is_finite()) {
-        return Err(JsError::new(&format!(
-            "timesS: every time must be finite, got {t}"
-        )));
-    }
-    let out = Array::new();
-    for s in synthesize_model(&model, times_s) {
-        let obj = Object::new();
-        let set = |k: &str, v: JsValue| Reflect::set(&obj, &JsValue::from_str(k), &v);
-        let fields = [
-            ("name", JsValue::from_str(&s.name)),
-            (
-                "leg",
-                s.leg.map_or(JsValue::NULL, |l| JsValue::from_str(l.name())),
-            ),
-            ("joint", JsValue::from_str(&s.joint)),
-            ("kind", JsValue::from_str(s.kind.name())),
-            ("unit", JsValue::from_str(&s.unit)),
-            ("twin", JsValue::from_bool(s.twin)),
-            ("values", Float64Array::from(s.values.as_slice()).into()),
-        ];
-        for (k, v) in fields {
-            set(k, v).map_err(|_| JsError::new("internal: could not build the result"))?;
-        }
-        out.push(&obj);
-    }
-    Ok(out)
-}
-
-/// True when this module was built with WebAssembly SIMD (the fast FFT path).
-#[wasm_bindgen(js_name = simdEnabled)]
-pub fn simd_enabled() -> bool {
-    cfg!(target_feature = "simd128")
-}
-
-/// Reads a file without analysing it: `describe(text, individual?)` gives `{ layout, points,
-/// frames, individuals, individual, preset, chains, warnings }`, what the joint map shows.
-#[wasm_bindgen]
-pub fn describe(text: &str, individual: Option<String>) -> Result<JsValue, JsError> {
-    to_js(&crate::pipeline::describe(text, individual).map_err(js_error)?)
-}
 
 /// Which chart to draw or read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -144,10 +25,12 @@ impl Chart {
             "amplitude" => Chart::Amplitude,
             "phase" => Chart::Phase,
             "series" => Chart::Series,
-            other => return Err(JsError::new(&format!(
+            other => {
+                return Err(JsError::new(&format!(
                 "chart: unknown chart \"{}\" (raw, extension, upsampled, amplitude, phase, series)",
                 crate::chains::clip(other)
-            ))),
+            )))
+            }
         })
     }
 }
