@@ -72,6 +72,67 @@ fn main() {
                         l.left, l.right, l.lag_frames, l.lag_stride_fraction, a.stride_frames as f64 / 2.0, l.joints, l.agreement
                     );
                 }
+                if let Some(rig) = &a.rig {
+                    // Forward kinematics with the rig's median segment lengths against every
+                    // measured frame (the root placed where it was measured).
+                    let kin = &a.kinematics;
+                    let (mut worst, mut sum, mut count) = (0.0f64, 0.0, 0usize);
+                    for chain in &kin.chains {
+                        let dims = rig.leg_dims(chain.leg).expect("measured leg");
+                        for f in 0..kin.frames() {
+                            let pts: Vec<[f64; 2]> = chain
+                                .points
+                                .iter()
+                                .map(|p| {
+                                    let q = kin.path(p).expect("chain point");
+                                    [q.x_px[f], q.y_px[f]]
+                                })
+                                .collect();
+                            let angles: Vec<f64> = chain.points[..chain.points.len() - 1]
+                                .iter()
+                                .map(|j| {
+                                    kin.signals
+                                        .iter()
+                                        .find(|s| {
+                                            s.leg == Some(chain.leg)
+                                                && &s.joint == j
+                                                && s.kind == gaitwave::kinematics::SignalKind::Angle
+                                        })
+                                        .expect("angle")
+                                        .values[f]
+                                })
+                                .collect();
+                            let back = gaitwave::rig::forward_kinematics(
+                                pts[0],
+                                &angles,
+                                &dims.segment_px,
+                            );
+                            for (b, p) in back.iter().zip(&pts) {
+                                let pct =
+                                    100.0 * (b[0] - p[0]).hypot(b[1] - p[1]) / dims.length_px();
+                                worst = worst.max(pct);
+                                sum += pct;
+                                count += 1;
+                            }
+                        }
+                    }
+                    let poses = 20_000;
+                    let t0 = Instant::now();
+                    let mut sink = 0.0;
+                    for i in 0..poses {
+                        let p = rig.pose(&a.model, i as f64 * 0.001);
+                        sink += p.legs[0].points[1][0];
+                    }
+                    let pose_us = t0.elapsed().as_secs_f64() * 1e6 / poses as f64;
+                    println!(
+                        "    rig: FK with median segment lengths vs measured points: mean {:.2} %, worst {:.2} % of leg length; one pose of {} legs {:.1} us{}",
+                        sum / count.max(1) as f64,
+                        worst,
+                        rig.legs.len(),
+                        pose_us,
+                        if sink.is_nan() { "" } else { "" }
+                    );
+                }
                 for w in &a.warnings {
                     println!("    warning: {w}");
                 }

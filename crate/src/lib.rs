@@ -35,6 +35,7 @@ pub mod parse;
 pub mod pipeline;
 pub mod plot;
 pub mod resample;
+pub mod rig;
 pub mod settings;
 pub mod spectrum;
 pub mod synthesis;

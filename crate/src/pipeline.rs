@@ -15,6 +15,7 @@ use crate::model::{
 };
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
+use crate::rig::Rig;
 use crate::settings::{Settings, StartFrame, DEFAULT_FPS};
 use crate::spectrum::{Analyzer, Spectrum};
 use crate::synthesis::{side_lags, SideLag};
@@ -80,6 +81,8 @@ pub struct Analysis {
     pub side_lags: Vec<SideLag>,
     /// Everything the student should know, from every stage.
     pub warnings: Vec<String>,
+    /// The rig's dimensions, when the signals came from tracked chains.
+    pub rig: Option<Rig>,
     /// The settings this analysis ran with.
     pub settings: Settings,
     /// Warnings of parsing and kinematics, kept so that a rerun from the signals repeats them.
@@ -416,7 +419,9 @@ impl Pipeline {
             sa.clip_error = error_between(&synth, &sa.signal.values);
         }
         let side_lags = side_lags(&model);
+        let rig = Rig::from_kinematics(&kin, fps).ok();
         Ok(Analysis {
+            rig,
             layout,
             individuals,
             individual,

@@ -1,0 +1,382 @@
+//! The rig (METHOD.md section 7): segment lengths from the tracks, and forward kinematics from
+//! a leg's root translation and joint angles back to positions, in 2-D (side view) and 3-D.
+//!
+//! Coordinates: x forward, y up (the frame kinematics measured the angles in), z across the
+//! body towards the animal's left (the side facing the camera in a side view). The origin of
+//! a pose is the centre-of-mass locator; the whole animal travels along +x at
+//! [`Rig::speed_px_per_s`] when the walk moves forward.
+
+use serde::{Deserialize, Serialize};
+
+use crate::chains::{Chain, Leg};
+use crate::error::{Error, Result};
+use crate::kinematics::{Kinematics, SignalKind};
+use crate::model::GaitModel;
+use crate::synthesis::voices;
+
+/// One leg of the rig: its points' names and the lengths between them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct RigLeg {
+    /// Which leg.
+    pub leg: Leg,
+    /// The chain's points, root to tip.
+    pub points: Vec<String>,
+    /// Length of each segment (point i to i + 1), px: the median over the clip.
+    pub segment_px: Vec<f64>,
+}
+
+impl RigLeg {
+    /// The leg's length: the sum of its segments, px.
+    pub fn length_px(&self) -> f64 {
+        self.segment_px.iter().sum()
+    }
+}
+
+/// The rig's dimensions, from the tracks.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Rig {
+    /// The legs as tracked (two to four of them); twins borrow their opposite's dimensions.
+    pub legs: Vec<RigLeg>,
+    /// Median distance from the front root to the rear root, px (0 with one pair of legs).
+    pub body_length_px: f64,
+    /// Distance across the body between left and right legs, px. A side view cannot measure
+    /// it: it is taken as a fifth of the body length (or half a leg length without one).
+    pub body_width_px: f64,
+    /// Mean forward speed of the centre of mass over the clip, px per second.
+    pub speed_px_per_s: f64,
+}
+
+/// One leg's points in a pose.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LegPose {
+    /// Which leg.
+    pub leg: Leg,
+    /// True when the leg plays the half-stride twin of its opposite.
+    pub twin: bool,
+    /// The points root to tip, `[x, y, z]` px, relative to the centre-of-mass locator.
+    pub points: Vec<[f64; 3]>,
+}
+
+/// Every leg's points at one instant.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Pose {
+    /// The legs, in rig order.
+    pub legs: Vec<LegPose>,
+}
+
+impl Pose {
+    /// The root of the first front and the first rear leg (the body's ends), if present.
+    pub fn body(&self) -> Option<([f64; 3], [f64; 3])> {
+        let root = |front: bool| {
+            self.legs
+                .iter()
+                .find(|l| l.leg.is_front() == front && l.leg.is_left())
+                .or_else(|| self.legs.iter().find(|l| l.leg.is_front() == front))
+                .and_then(|l| l.points.first().copied())
+        };
+        Some((root(true)?, root(false)?))
+    }
+}
+
+/// The median of finite values (0 for none).
+fn median(mut v: Vec<f64>) -> f64 {
+    v.retain(|x| x.is_finite());
+    if v.is_empty() {
+        return 0.0;
+    }
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 0 {
+        (v[m - 1] + v[m]) / 2.0
+    } else {
+        v[m]
+    }
+}
+
+/// Rotates a 2-D vector counter-clockwise by `deg`.
+fn rotate(v: [f64; 2], deg: f64) -> [f64; 2] {
+    let (s, c) = deg.to_radians().sin_cos();
+    [v[0] * c - v[1] * s, v[0] * s + v[1] * c]
+}
+
+/// Forward kinematics of one chain in the side view: the root at `root`, the root angle
+/// (from the backward horizontal) and the interior angles (from the parent segment, reversed)
+/// in degrees, counter-clockwise, as [`crate::kinematics`] measures them.
+///
+/// `angles_deg` holds one angle per segment (root first); `segment_px` one length per segment.
+pub fn forward_kinematics(root: [f64; 2], angles_deg: &[f64], segment_px: &[f64]) -> Vec<[f64; 2]> {
+    let mut points = Vec::with_capacity(segment_px.len() + 1);
+    points.push(root);
+    // The direction the angle is measured from: backward for the root, then back along the
+    // segment just drawn.
+    let mut from = [-1.0, 0.0];
+    let mut at = root;
+    for (angle, len) in angles_deg.iter().zip(segment_px) {
+        let dir = rotate(from, *angle);
+        let next = [at[0] + len * dir[0], at[1] + len * dir[1]];
+        points.push(next);
+        from = [-dir[0], -dir[1]];
+        at = next;
+    }
+    points
+}
+
+impl Rig {
+    /// Measures the rig from a clip's kinematics: the median length of every segment over the
+    /// kept frames, the body length between the front and rear roots, the forward speed.
+    pub fn from_kinematics(kin: &Kinematics, fps: f64) -> Result<Rig> {
+        if kin.chains.is_empty() {
+            return Err(Error::analysis(
+                "the rig needs tracked points (chains): a signals file has no segment lengths",
+            ));
+        }
+        let n = kin.frames();
+        let path = |name: &str| {
+            kin.path(name)
+                .ok_or_else(|| Error::track(crate::chains::clip(name), "has no path"))
+        };
+        let mut legs = Vec::new();
+        for Chain { leg, points } in &kin.chains {
+            let mut segment_px = Vec::new();
+            for w in points.windows(2) {
+                let (a, b) = (path(&w[0])?, path(&w[1])?);
+                segment_px.push(median(
+                    (0..n)
+                        .map(|f| (a.x_px[f] - b.x_px[f]).hypot(a.y_px[f] - b.y_px[f]))
+                        .collect(),
+                ));
+            }
+            legs.push(RigLeg {
+                leg: *leg,
+                points: points.clone(),
+                segment_px,
+            });
+        }
+        let root_of = |front: bool| {
+            kin.chains
+                .iter()
+                .find(|c| c.leg.is_front() == front)
+                .and_then(|c| kin.path(&c.points[0]))
+        };
+        let body_length_px = match (root_of(true), root_of(false)) {
+            (Some(a), Some(b)) => median(
+                (0..n)
+                    .map(|f| (a.x_px[f] - b.x_px[f]).hypot(a.y_px[f] - b.y_px[f]))
+                    .collect(),
+            ),
+            _ => 0.0,
+        };
+        let leg_len = legs.iter().map(RigLeg::length_px).fold(0.0, f64::max);
+        let body_width_px = if body_length_px > 0.0 {
+            body_length_px / 5.0
+        } else {
+            leg_len / 2.0
+        };
+        let com_x =
+            |f: usize| kin.paths.iter().map(|p| p.x_px[f]).sum::<f64>() / kin.paths.len() as f64;
+        let speed_px_per_s = if n > 1 {
+            (com_x(n - 1) - com_x(0)) / ((n - 1) as f64 / fps)
+        } else {
+            0.0
+        };
+        Ok(Rig {
+            legs,
+            body_length_px,
+            body_width_px,
+            speed_px_per_s,
+        })
+    }
+
+    /// The rig leg that gives `leg` its dimensions: its own, or its opposite's for a twin.
+    pub fn leg_dims(&self, leg: Leg) -> Option<&RigLeg> {
+        self.legs
+            .iter()
+            .find(|l| l.leg == leg)
+            .or_else(|| self.legs.iter().find(|l| l.leg == leg.opposite()))
+    }
+
+    /// Places a side-view chain in 3-D: left legs at `+width / 2`, right legs at `-width / 2`.
+    fn place(&self, leg: Leg, points: &[[f64; 2]]) -> Vec<[f64; 3]> {
+        let z = if leg.is_left() {
+            self.body_width_px / 2.0
+        } else {
+            -self.body_width_px / 2.0
+        };
+        points.iter().map(|p| [p[0], p[1], z]).collect()
+    }
+
+    /// The pose of the model at animation time `t_s`: every leg of the rig (twins included)
+    /// by forward kinematics from the synthesized root translation and angles.
+    pub fn pose(&self, model: &GaitModel, t_s: f64) -> Pose {
+        let vs = voices(model);
+        let mut legs = Vec::new();
+        for leg in Leg::ALL {
+            let mine: Vec<_> = vs.iter().filter(|v| v.leg == Some(leg)).collect();
+            let twin = mine.iter().any(|v| v.delay_s != 0.0);
+            // A twin plays its opposite leg's signals, so it takes that leg's chain.
+            let dims = if twin {
+                self.leg_dims(leg.opposite())
+            } else {
+                self.leg_dims(leg)
+            };
+            let Some(dims) = dims else { continue };
+            if mine.is_empty() {
+                continue;
+            }
+            let value = |kind: SignalKind, joint: Option<&str>| -> Option<f64> {
+                mine.iter()
+                    .find(|v| v.source.kind == kind && joint.is_none_or(|j| v.source.joint == j))
+                    .map(|v| model.value(v.source, t_s, v.delay_s))
+            };
+            let root = [
+                value(SignalKind::X, None).unwrap_or(0.0),
+                value(SignalKind::Y, None).unwrap_or(0.0),
+            ];
+            let angles: Vec<f64> = dims.points[..dims.points.len() - 1]
+                .iter()
+                .map(|p| value(SignalKind::Angle, Some(p)).unwrap_or(0.0))
+                .collect();
+            let points = forward_kinematics(root, &angles, &dims.segment_px);
+            legs.push(LegPose {
+                leg,
+                twin,
+                points: self.place(leg, &points),
+            });
+        }
+        Pose { legs }
+    }
+
+    /// The measured pose of kept frame `frame`, relative to that frame's centre-of-mass
+    /// locator, as the tracks give it (no model): what the page draws faintly behind.
+    pub fn measured_pose(&self, kin: &Kinematics, frame: usize) -> Option<Pose> {
+        if frame >= kin.frames() || kin.paths.is_empty() {
+            return None;
+        }
+        let k = kin.paths.len() as f64;
+        let com = [
+            kin.paths.iter().map(|p| p.x_px[frame]).sum::<f64>() / k,
+            kin.paths.iter().map(|p| p.y_px[frame]).sum::<f64>() / k,
+        ];
+        let legs = self
+            .legs
+            .iter()
+            .map(|l| {
+                let pts: Vec<[f64; 2]> = l
+                    .points
+                    .iter()
+                    .filter_map(|name| kin.path(name))
+                    .map(|p| [p.x_px[frame] - com[0], p.y_px[frame] - com[1]])
+                    .collect();
+                LegPose {
+                    leg: l.leg,
+                    twin: false,
+                    points: self.place(l.leg, &pts),
+                }
+            })
+            .collect();
+        Some(Pose { legs })
+    }
+}
+
+/// A perspective camera orbiting the rig: yaw about the vertical, pitch above the ground,
+/// at `distance_px` from `target`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Camera {
+    /// Rotation about the vertical axis, degrees; 0 looks at the animal's left side.
+    pub yaw_deg: f64,
+    /// Elevation above the ground plane, degrees.
+    pub pitch_deg: f64,
+    /// Distance from the target, px of the rig.
+    pub distance_px: f64,
+    /// Focal length as a multiple of the view's half height (2 is about a 53 degree view).
+    pub focal: f64,
+    /// The point looked at.
+    pub target: [f64; 3],
+}
+
+impl Camera {
+    /// Projects a point to view coordinates in [-1, 1] (x right, y up, scaled by the half
+    /// height) and its depth; `None` behind the camera.
+    pub fn project(&self, p: [f64; 3]) -> Option<([f64; 2], f64)> {
+        let (sy, cy) = self.yaw_deg.to_radians().sin_cos();
+        let (sp, cp) = self.pitch_deg.to_radians().sin_cos();
+        let d = [
+            p[0] - self.target[0],
+            p[1] - self.target[1],
+            p[2] - self.target[2],
+        ];
+        // Yaw turns the scene about y; then pitch tilts it about the camera's x.
+        let x1 = d[0] * cy - d[2] * sy;
+        let z1 = d[0] * sy + d[2] * cy;
+        let y2 = d[1] * cp - z1 * sp;
+        let z2 = d[1] * sp + z1 * cp;
+        let depth = self.distance_px - z2;
+        if depth <= 1e-6 {
+            return None;
+        }
+        Some(([self.focal * x1 / depth, self.focal * y2 / depth], depth))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::signed_angle_deg;
+
+    #[test]
+    fn forward_kinematics_inverts_the_measured_angles() {
+        // A bent leg, y up: root, knee, fetlock, hoof.
+        let pts = [[0.0, 0.0], [3.0, -40.0], [-2.0, -70.0], [6.0, -82.0]];
+        let sub = |a: [f64; 2], b: [f64; 2]| [a[0] - b[0], a[1] - b[1]];
+        let mut angles = vec![signed_angle_deg([-1.0, 0.0], sub(pts[1], pts[0]))];
+        for j in 1..3 {
+            angles.push(signed_angle_deg(
+                sub(pts[j - 1], pts[j]),
+                sub(pts[j + 1], pts[j]),
+            ));
+        }
+        let lens: Vec<f64> = (0..3)
+            .map(|j| (pts[j + 1][0] - pts[j][0]).hypot(pts[j + 1][1] - pts[j][1]))
+            .collect();
+        let back = forward_kinematics(pts[0], &angles, &lens);
+        for (a, b) in back.iter().zip(&pts) {
+            assert!(
+                (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9,
+                "{a:?} {b:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn camera_puts_the_target_in_the_middle_and_near_things_bigger() {
+        let cam = Camera {
+            yaw_deg: 0.0,
+            pitch_deg: 0.0,
+            distance_px: 1000.0,
+            focal: 2.0,
+            target: [0.0, 0.0, 0.0],
+        };
+        let (c, _) = cam.project([0.0, 0.0, 0.0]).unwrap();
+        assert!(c[0].abs() < 1e-12 && c[1].abs() < 1e-12);
+        // A point towards the camera (+z, the animal's left) projects further out.
+        let (near, dn) = cam.project([100.0, 0.0, 200.0]).unwrap();
+        let (far, df) = cam.project([100.0, 0.0, -200.0]).unwrap();
+        assert!(near[0] > far[0] && dn < df);
+        assert!(
+            cam.project([0.0, 0.0, 2000.0]).is_none(),
+            "behind the camera"
+        );
+    }
+
+    #[test]
+    fn median_of_even_and_odd() {
+        assert_eq!(median(vec![3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(vec![4.0, 1.0, 2.0, 3.0]), 2.5);
+        assert_eq!(median(vec![f64::NAN]), 0.0);
+    }
+}
