@@ -118,19 +118,16 @@ fn main() {
                     }
                     let poses = 20_000;
                     let t0 = Instant::now();
-                    let mut sink = 0.0;
                     for i in 0..poses {
-                        let p = rig.pose(&a.model, i as f64 * 0.001);
-                        sink += p.legs[0].points[1][0];
+                        std::hint::black_box(rig.pose(&a.model, i as f64 * 0.001));
                     }
                     let pose_us = t0.elapsed().as_secs_f64() * 1e6 / poses as f64;
                     println!(
-                        "    rig: FK with median segment lengths vs measured points: mean {:.2} %, worst {:.2} % of leg length; one pose of {} legs {:.1} us{}",
+                        "    rig: FK with median segment lengths vs measured points: mean {:.2} %, worst {:.2} % of leg length; one pose of {} legs {:.1} us",
                         sum / count.max(1) as f64,
                         worst,
                         rig.legs.len(),
                         pose_us,
-                        if sink.is_nan() { "" } else { "" }
                     );
                 }
                 for w in &a.warnings {

@@ -380,3 +380,99 @@ mod tests {
         assert_eq!(median(vec![f64::NAN]), 0.0);
     }
 }
+
+/// Samples per stride of the precomputed hoof paths (trails and ground height).
+const TRAIL_SAMPLES: usize = 64;
+
+/// A model ready to walk: the rig, the model, the measured poses, and each leg's hoof path
+/// over one stride (precomputed once, so a frame costs one pose).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Walk {
+    /// The rig's dimensions.
+    pub rig: Rig,
+    /// The model it plays.
+    pub model: GaitModel,
+    /// The measured pose of every kept frame (empty for a model without its clip).
+    pub measured: Vec<Pose>,
+    /// Each leg's hoof (tip) over one stride, relative to the centre of mass, at
+    /// `i * stride / TRAIL_SAMPLES` seconds.
+    tips: Vec<(Leg, Vec<[f64; 2]>)>,
+    /// The lowest hoof height over a stride, px: where the ground is.
+    pub ground_y: f64,
+}
+
+impl Walk {
+    /// Prepares a walk; `kin` (the clip's kinematics) gives the measured poses when present.
+    pub fn new(rig: Rig, model: GaitModel, kin: Option<&Kinematics>) -> Walk {
+        let stride_s = model.stride_s();
+        let mut tips: Vec<(Leg, Vec<[f64; 2]>)> = Vec::new();
+        for i in 0..TRAIL_SAMPLES {
+            let pose = rig.pose(&model, i as f64 * stride_s / TRAIL_SAMPLES as f64);
+            for l in &pose.legs {
+                let Some(tip) = l.points.last() else { continue };
+                match tips.iter_mut().find(|(leg, _)| *leg == l.leg) {
+                    Some((_, v)) => v.push([tip[0], tip[1]]),
+                    None => tips.push((l.leg, vec![[tip[0], tip[1]]])),
+                }
+            }
+        }
+        let ground_y = tips
+            .iter()
+            .flat_map(|(_, v)| v.iter().map(|p| p[1]))
+            .fold(f64::INFINITY, f64::min);
+        let measured = kin
+            .map(|k| {
+                (0..k.frames())
+                    .filter_map(|f| rig.measured_pose(k, f))
+                    .collect()
+            })
+            .unwrap_or_default();
+        Walk {
+            ground_y: if ground_y.is_finite() { ground_y } else { 0.0 },
+            rig,
+            model,
+            measured,
+            tips,
+        }
+    }
+
+    /// How far the animal has walked at `t_s`, px (0 when walking in place).
+    pub fn forward_px(&self, t_s: f64, moving: bool) -> f64 {
+        if moving {
+            self.rig.speed_px_per_s * t_s
+        } else {
+            0.0
+        }
+    }
+
+    /// Each leg's hoof trail over the stride before `t_s`, in world px (moved forward with
+    /// the animal when `moving`), oldest first.
+    pub fn trails(&self, t_s: f64, moving: bool) -> Vec<(Leg, Vec<[f64; 2]>)> {
+        let stride_s = self.model.stride_s();
+        let dt = stride_s / TRAIL_SAMPLES as f64;
+        let now = (t_s / dt).floor();
+        self.tips
+            .iter()
+            .map(|(leg, path)| {
+                let pts = (0..=TRAIL_SAMPLES)
+                    .map(|j| {
+                        let step = now - (TRAIL_SAMPLES - j) as f64;
+                        let i =
+                            (step.rem_euclid(TRAIL_SAMPLES as f64) as usize).min(TRAIL_SAMPLES - 1);
+                        let p = path[i];
+                        [p[0] + self.forward_px(step * dt, moving), p[1]]
+                    })
+                    .collect();
+                (*leg, pts)
+            })
+            .collect()
+    }
+
+    /// The measured pose of the clip's frame at `t_s`, while the clip lasts.
+    pub fn measured_at(&self, t_s: f64) -> Option<&Pose> {
+        if t_s < 0.0 {
+            return None;
+        }
+        self.measured.get((t_s * self.model.fps).floor() as usize)
+    }
+}

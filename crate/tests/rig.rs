@@ -170,3 +170,80 @@ fn measured_pose_is_the_tracks_around_their_centre() {
     let root = pose.legs[0].points[0];
     assert!(hoof[1] < root[1], "the hoof is below the withers");
 }
+
+#[test]
+fn both_views_render_every_leg_and_change_with_time() {
+    use gaitwave::plot::rig_view::{draw_3d, draw_side, SideExtras, Window};
+    use gaitwave::rig::{Camera, Walk};
+    use plotters::prelude::*;
+    let (_, text) = clips()
+        .into_iter()
+        .find(|(s, _)| s.contains("JONES"))
+        .unwrap();
+    let a = analyze(&text, &settings(true)).unwrap();
+    let walk = Walk::new(a.rig.clone().unwrap(), a.model.clone(), Some(&a.kinematics));
+    assert_eq!(walk.measured.len(), a.kinematics.frames());
+    let window = Window::around(&walk.rig, walk.ground_y);
+    let side = |t: f64| -> String {
+        let mut svg = String::new();
+        {
+            let area = SVGBackend::with_string(&mut svg, (640, 320)).into_drawing_area();
+            let trails = walk.trails(t, true);
+            assert_eq!(trails.len(), 4);
+            let extras = SideExtras {
+                measured: walk.measured_at(t),
+                trails: &trails,
+                ground_y: walk.ground_y,
+                forward_px: walk.forward_px(t, true),
+            };
+            draw_side(&area, &walk.rig.pose(&walk.model, t), window, extras).unwrap();
+            area.present().unwrap();
+        }
+        svg
+    };
+    let (s0, s1) = (side(0.5), side(0.6));
+    assert_ne!(s0, s1, "the walk moves");
+    // Four legs, four measured legs behind, four trails, the body and the ground line.
+    let lines = s0.matches("<polyline").count();
+    assert!(lines >= 4 + 4 + 4 + 2, "{lines} polylines");
+    let cam = |yaw: f64| Camera {
+        yaw_deg: yaw,
+        pitch_deg: 20.0,
+        distance_px: 4.0 * walk.rig.body_length_px.max(1.0),
+        focal: 2.0,
+        target: [0.0, walk.ground_y + 200.0, 0.0],
+    };
+    let persp = |yaw: f64| -> String {
+        let mut svg = String::new();
+        {
+            let area = SVGBackend::with_string(&mut svg, (640, 320)).into_drawing_area();
+            draw_3d(
+                &area,
+                &walk.rig.pose(&walk.model, 0.5),
+                &cam(yaw),
+                walk.ground_y,
+                walk.rig.body_length_px,
+            )
+            .unwrap();
+            area.present().unwrap();
+        }
+        svg
+    };
+    let (p0, p1) = (persp(0.0), persp(35.0));
+    assert_ne!(p0, p1, "orbiting changes the picture");
+    assert!(p0.matches("<polygon").count() >= 1, "the body");
+    std::fs::create_dir_all(concat!(env!("CARGO_MANIFEST_DIR"), "/../target/plots")).unwrap();
+    std::fs::write(
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../target/plots/fig24-side.svg"
+        ),
+        &s0,
+    )
+    .unwrap();
+    std::fs::write(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../target/plots/fig24-3d.svg"),
+        &p1,
+    )
+    .unwrap();
+}

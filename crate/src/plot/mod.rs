@@ -27,6 +27,7 @@ use crate::kinematics::Signal;
 pub mod extension;
 pub mod raw;
 pub mod readout;
+pub mod rig_view;
 pub mod series;
 pub mod stems;
 pub mod upsampled;

@@ -17,7 +17,9 @@ use crate::settings::{Options, Settings};
 use crate::synthesis::synthesize as synthesize_model;
 
 mod session;
+mod walker;
 pub use session::Session;
+pub use walker::Walker;
 
 thread_local! {
     /// One pipeline per module instance, so that FFT plans outlive a call.

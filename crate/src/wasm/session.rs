@@ -112,6 +112,24 @@ impl Session {
         }
     }
 
+    /// The walking rig of the current analysis (`Walker`), for the 2-D and 3-D views.
+    pub fn walker(&self) -> Result<super::Walker, JsError> {
+        let a = self
+            .analysis
+            .as_ref()
+            .ok_or_else(|| JsError::new("no file is loaded yet"))?;
+        let rig = a.rig.clone().ok_or_else(|| {
+            JsError::new(
+                "no rig: the file has no tracked chains (a signals file has no segment lengths)",
+            )
+        })?;
+        Ok(super::Walker::new(
+            rig,
+            a.model.clone(),
+            Some(&a.kinematics),
+        ))
+    }
+
     /// The error of the K-term series of one signal: `{ rmsError, maxError }`.
     #[wasm_bindgen(js_name = seriesError)]
     pub fn series_error(&mut self, signal: usize, components: usize) -> Result<JsValue, JsError> {

@@ -1,0 +1,217 @@
+//! The walking rig for the page: a [`Walk`] with a camera, drawn onto canvases each frame.
+
+use plotters::prelude::*;
+use wasm_bindgen::prelude::*;
+
+use super::to_js;
+use crate::model::GaitModel;
+use crate::plot::rig_view::{draw_3d, draw_side, SideExtras, Window};
+use crate::rig::{Camera, Rig, Walk};
+
+/// The model walking on its rig. Made by `Session.walker()`; `drawSide` and `draw3d` render
+/// one instant, so the page's animation loop only chooses the time.
+#[wasm_bindgen]
+pub struct Walker {
+    /// The walk with the measured right legs (where both sides were tracked).
+    measured: Walk,
+    /// The walk with the right legs as half-stride twins of the left ones, when they differ.
+    twins: Option<Walk>,
+    use_twins: bool,
+    camera: Camera,
+}
+
+impl Walker {
+    /// A walker over a rig and model, with the clip's measured poses when there is a clip.
+    pub(crate) fn new(
+        rig: Rig,
+        model: GaitModel,
+        kin: Option<&crate::kinematics::Kinematics>,
+    ) -> Walker {
+        let has_right = model
+            .signals
+            .iter()
+            .any(|s| s.leg.is_some_and(|l| !l.is_left()));
+        let has_left = model
+            .signals
+            .iter()
+            .any(|s| s.leg.is_some_and(|l| l.is_left()));
+        let twins = (has_left && has_right).then(|| {
+            let mut left_only = model.clone();
+            left_only
+                .signals
+                .retain(|s| s.leg.is_some_and(|l| l.is_left()));
+            Walk::new(rig.clone(), left_only, kin)
+        });
+        let measured = Walk::new(rig, model, kin);
+        let camera = default_camera(&measured);
+        Walker {
+            measured,
+            twins,
+            use_twins: false,
+            camera,
+        }
+    }
+
+    fn walk(&self) -> &Walk {
+        match (&self.twins, self.use_twins) {
+            (Some(t), true) => t,
+            _ => &self.measured,
+        }
+    }
+}
+
+/// Looks at the animal's left side from a little above, far enough to see the whole rig.
+fn default_camera(walk: &Walk) -> Camera {
+    let leg = walk
+        .rig
+        .legs
+        .iter()
+        .map(|l| l.length_px())
+        .fold(1.0, f64::max);
+    let size = walk.rig.body_length_px.max(leg);
+    Camera {
+        yaw_deg: 25.0,
+        pitch_deg: 15.0,
+        distance_px: 3.2 * size,
+        focal: 2.2,
+        target: [0.0, walk.ground_y + 0.55 * leg, 0.0],
+    }
+}
+
+#[wasm_bindgen]
+impl Walker {
+    /// One stride, seconds.
+    #[wasm_bindgen(getter, js_name = strideS)]
+    pub fn stride_s(&self) -> f64 {
+        self.measured.model.stride_s()
+    }
+
+    /// How long the clip's measured frames last, seconds (0 without a clip).
+    #[wasm_bindgen(getter, js_name = clipS)]
+    pub fn clip_s(&self) -> f64 {
+        self.measured.measured.len() as f64 / self.measured.model.fps
+    }
+
+    /// True when both sides were tracked, so the half-stride twins are a choice.
+    #[wasm_bindgen(getter, js_name = canUseTwins)]
+    pub fn can_use_twins(&self) -> bool {
+        self.twins.is_some()
+    }
+
+    /// Plays the right legs as half-stride twins of the left (the thesis) or as measured.
+    #[wasm_bindgen(js_name = setUseTwins)]
+    pub fn set_use_twins(&mut self, on: bool) {
+        self.use_twins = on;
+    }
+
+    /// Draws the side view at `t` seconds: `moving` walks forward at the animal's speed (else
+    /// in place), `trails` draws the hoof paths of the last stride, `measured` the clip's pose
+    /// behind (while the clip lasts).
+    #[wasm_bindgen(js_name = drawSide)]
+    pub fn draw_side(
+        &self,
+        canvas: web_sys::HtmlCanvasElement,
+        t: f64,
+        moving: bool,
+        trails: bool,
+        measured: bool,
+    ) -> Result<(), JsError> {
+        let t = if t.is_finite() { t } else { 0.0 };
+        let walk = self.walk();
+        let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
+            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
+        let area = backend.into_drawing_area();
+        let trail_list = if trails {
+            walk.trails(t, moving)
+        } else {
+            Vec::new()
+        };
+        let extras = SideExtras {
+            measured: if measured { walk.measured_at(t) } else { None },
+            trails: &trail_list,
+            ground_y: walk.ground_y,
+            forward_px: walk.forward_px(t, moving),
+        };
+        draw_side(
+            &area,
+            &walk.rig.pose(&walk.model, t),
+            Window::around(&walk.rig, walk.ground_y),
+            extras,
+        )
+        .map_err(super::js_error)?;
+        area.present()
+            .map_err(|e| JsError::new(&format!("plot: {e}")))
+    }
+
+    /// Draws the perspective view at `t` seconds through the walker's camera.
+    #[wasm_bindgen(js_name = draw3d)]
+    pub fn draw_3d(&self, canvas: web_sys::HtmlCanvasElement, t: f64) -> Result<(), JsError> {
+        let t = if t.is_finite() { t } else { 0.0 };
+        let walk = self.walk();
+        let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
+            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
+        let area = backend.into_drawing_area();
+        let grid = walk.rig.body_length_px.max(
+            walk.rig
+                .legs
+                .iter()
+                .map(|l| l.length_px())
+                .fold(1.0, f64::max),
+        );
+        draw_3d(
+            &area,
+            &walk.rig.pose(&walk.model, t),
+            &self.camera,
+            walk.ground_y,
+            grid,
+        )
+        .map_err(super::js_error)?;
+        area.present()
+            .map_err(|e| JsError::new(&format!("plot: {e}")))
+    }
+
+    /// Turns the camera: `orbit(yawDeg, pitchDeg)` adds to its angles (pitch kept in 0..85).
+    pub fn orbit(&mut self, yaw_deg: f64, pitch_deg: f64) {
+        if yaw_deg.is_finite() && pitch_deg.is_finite() {
+            self.camera.yaw_deg = (self.camera.yaw_deg + yaw_deg).rem_euclid(360.0);
+            self.camera.pitch_deg = (self.camera.pitch_deg + pitch_deg).clamp(0.0, 85.0);
+        }
+    }
+
+    /// Moves the camera nearer (factor < 1) or further (factor > 1), within limits.
+    pub fn zoom(&mut self, factor: f64) {
+        if factor.is_finite() && factor > 0.0 {
+            let base = default_camera(&self.measured).distance_px;
+            self.camera.distance_px =
+                (self.camera.distance_px * factor).clamp(0.8 * base / 3.2, 4.0 * base);
+        }
+    }
+
+    /// Puts the camera back where it started.
+    #[wasm_bindgen(js_name = resetCamera)]
+    pub fn reset_camera(&mut self) {
+        self.camera = default_camera(&self.measured);
+    }
+
+    /// The camera: `{ yawDeg, pitchDeg, distancePx, focal, target }`.
+    pub fn camera(&self) -> Result<JsValue, JsError> {
+        to_js(&self.camera)
+    }
+
+    /// The pose at `t` seconds: `{ legs: [{ leg, twin, points: [[x, y, z], ...] }] }`, px,
+    /// relative to the centre-of-mass locator.
+    pub fn pose(&self, t: f64) -> Result<JsValue, JsError> {
+        let walk = self.walk();
+        to_js(
+            &walk
+                .rig
+                .pose(&walk.model, if t.is_finite() { t } else { 0.0 }),
+        )
+    }
+
+    /// The rig's dimensions: `{ legs: [{ leg, points, segmentPx }], bodyLengthPx, bodyWidthPx,
+    /// speedPxPerS }`.
+    pub fn rig(&self) -> Result<JsValue, JsError> {
+        to_js(&self.measured.rig)
+    }
+}
