@@ -118,8 +118,9 @@ fn main() {
                     }
                     let poses = 20_000;
                     let t0 = Instant::now();
+                    let player = gaitwave::synthesis::Player::new(&a.model);
                     for i in 0..poses {
-                        std::hint::black_box(rig.pose(&a.model, i as f64 * 0.001));
+                        std::hint::black_box(rig.pose_with(&player, i as f64 * 0.001));
                     }
                     let pose_us = t0.elapsed().as_secs_f64() * 1e6 / poses as f64;
                     println!(

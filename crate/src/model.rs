@@ -108,6 +108,68 @@ impl SignalModel {
     }
 }
 
+/// A signal's series compiled for fast evaluation at many times: the coefficients
+/// `amplitude[k] e^{i phase[k]}` on the bins that carry energy.
+///
+/// With R repeats only every R-th bin carries energy (METHOD.md section 4); the others hold
+/// rounding noise (about 1e-14 of the largest). Bins below 1e-12 of the largest amplitude are
+/// dropped, and when every bin left is a multiple of R the series steps R bins at a time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompiledSeries {
+    /// Bins `0, step, 2 step, ...`: real parts of the coefficients.
+    re: Vec<f64>,
+    /// Imaginary parts.
+    im: Vec<f64>,
+    /// Bin spacing of the coefficients.
+    step: usize,
+    /// The series' period T, seconds.
+    period_s: f64,
+}
+
+impl CompiledSeries {
+    /// Compiles a signal's series of period `period_s`, stepping by `repeats` when it can.
+    pub fn new(signal: &SignalModel, period_s: f64, repeats: usize) -> Self {
+        let big = signal.amplitude.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        let keep = |k: usize| signal.amplitude[k].abs() > 1e-12 * big;
+        let n = signal.amplitude.len().min(signal.phase.len());
+        let r = repeats.max(1);
+        let step = if (0..n).all(|k| k % r == 0 || !keep(k)) {
+            r
+        } else {
+            1
+        };
+        let (mut re, mut im) = (Vec::new(), Vec::new());
+        for k in (0..n).step_by(step) {
+            let (sp, cp) = signal.phase[k].sin_cos();
+            let a = if keep(k) { signal.amplitude[k] } else { 0.0 };
+            re.push(a * cp);
+            im.push(a * sp);
+        }
+        CompiledSeries {
+            re,
+            im,
+            step,
+            period_s,
+        }
+    }
+
+    /// The series at `t_s` seconds from the start of the conditioned signal.
+    pub fn eval(&self, t_s: f64) -> f64 {
+        let turns = (t_s / self.period_s * self.step as f64).rem_euclid(1.0);
+        // cos(k theta + phase) = Re(c_k e^{i k theta}), with e^{i k theta} by rotation.
+        let (s1, c1) = (std::f64::consts::TAU * turns).sin_cos();
+        let (mut ck, mut sk) = (1.0, 0.0);
+        let mut sum = 0.0;
+        for (re, im) in self.re.iter().zip(&self.im) {
+            sum += re * ck - im * sk;
+            let next = ck * c1 - sk * s1;
+            sk = sk * c1 + ck * s1;
+            ck = next;
+        }
+        sum
+    }
+}
+
 impl GaitModel {
     /// Duration T of the periodic extension, seconds: `R L / fps`.
     pub fn period_s(&self) -> f64 {
@@ -230,6 +292,30 @@ mod tests {
                 .sum();
             assert!((m.series(2.0, t) - direct).abs() < 1e-12, "t {t}");
         }
+    }
+
+    #[test]
+    fn compiled_series_matches_the_plain_one() {
+        // Every third bin, as with R = 3, plus rounding noise elsewhere.
+        let mut amp = vec![1e-15; 31];
+        let mut ph = vec![0.7; 31];
+        for k in (0..31).step_by(3) {
+            amp[k] = 1.0 / (1.0 + k as f64);
+            ph[k] = 0.1 * k as f64 - 1.0;
+        }
+        let m = model(amp, ph);
+        let c = CompiledSeries::new(&m, 1.7, 3);
+        assert_eq!(c.step, 3);
+        for i in 0..50 {
+            let t = i as f64 * 0.0931 - 1.0;
+            assert!((c.eval(t) - m.series(1.7, t)).abs() < 1e-12, "t {t}");
+        }
+        // Energy off the multiples of R: a dense series.
+        let mut m2 = m.clone();
+        m2.amplitude[4] = 0.3;
+        let c2 = CompiledSeries::new(&m2, 1.7, 3);
+        assert_eq!(c2.step, 1);
+        assert!((c2.eval(0.4) - m2.series(1.7, 0.4)).abs() < 1e-12);
     }
 
     #[test]

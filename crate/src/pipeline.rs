@@ -11,7 +11,8 @@ use crate::condition::{condition, detect_stride, propose_start, Conditioned, Str
 use crate::error::{Error, Result};
 use crate::kinematics::{self, Kinematics, Signal, SignalKind};
 use crate::model::{
-    error_between, reconstruct_into, GaitModel, SeriesError, SignalModel, MODEL_FORMAT,
+    error_between, reconstruct_into, CompiledSeries, GaitModel, SeriesError, SignalModel,
+    MODEL_FORMAT,
 };
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
@@ -413,8 +414,10 @@ impl Pipeline {
             signals: models,
         };
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
+            let series = CompiledSeries::new(sm, model.period_s(), model.repeats);
+            let shift_s = sm.start_frame as f64 / fps;
             let synth: Vec<f64> = (0..n_frames)
-                .map(|f| model.value(sm, f as f64 / fps, 0.0))
+                .map(|f| sm.bias + series.eval(f as f64 / fps - shift_s))
                 .collect();
             sa.clip_error = error_between(&synth, &sa.signal.values);
         }

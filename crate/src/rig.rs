@@ -12,7 +12,7 @@ use crate::chains::{Chain, Leg};
 use crate::error::{Error, Result};
 use crate::kinematics::{Kinematics, SignalKind};
 use crate::model::GaitModel;
-use crate::synthesis::voices;
+use crate::synthesis::{PlayedVoice, Player};
 
 /// One leg of the rig: its points' names and the lengths between them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -210,13 +210,25 @@ impl Rig {
     }
 
     /// The pose of the model at animation time `t_s`: every leg of the rig (twins included)
-    /// by forward kinematics from the synthesized root translation and angles.
+    /// by forward kinematics from the synthesized root translation and angles. Compiles the
+    /// model each call: to play many instants, keep a [`Player`] and use [`Rig::pose_with`].
     pub fn pose(&self, model: &GaitModel, t_s: f64) -> Pose {
-        let vs = voices(model);
+        self.pose_with(&Player::new(model), t_s)
+    }
+
+    /// The pose at `t_s` from a compiled model.
+    pub fn pose_with(&self, player: &Player, t_s: f64) -> Pose {
         let mut legs = Vec::new();
         for leg in Leg::ALL {
-            let mine: Vec<_> = vs.iter().filter(|v| v.leg == Some(leg)).collect();
-            let twin = mine.iter().any(|v| v.delay_s != 0.0);
+            let mine: Vec<&PlayedVoice> = player
+                .voices
+                .iter()
+                .filter(|v| v.leg == Some(leg))
+                .collect();
+            if mine.is_empty() {
+                continue;
+            }
+            let twin = mine.iter().any(|v| v.twin);
             // A twin plays its opposite leg's signals, so it takes that leg's chain.
             let dims = if twin {
                 self.leg_dims(leg.opposite())
@@ -224,13 +236,10 @@ impl Rig {
                 self.leg_dims(leg)
             };
             let Some(dims) = dims else { continue };
-            if mine.is_empty() {
-                continue;
-            }
             let value = |kind: SignalKind, joint: Option<&str>| -> Option<f64> {
                 mine.iter()
-                    .find(|v| v.source.kind == kind && joint.is_none_or(|j| v.source.joint == j))
-                    .map(|v| model.value(v.source, t_s, v.delay_s))
+                    .find(|v| v.kind == kind && joint.is_none_or(|j| v.joint == j))
+                    .map(|v| v.value(t_s))
             };
             let root = [
                 value(SignalKind::X, None).unwrap_or(0.0),
@@ -392,6 +401,8 @@ pub struct Walk {
     pub rig: Rig,
     /// The model it plays.
     pub model: GaitModel,
+    /// The model compiled for playing.
+    player: Player,
     /// The measured pose of every kept frame (empty for a model without its clip).
     pub measured: Vec<Pose>,
     /// Each leg's hoof (tip) over one stride, relative to the centre of mass, at
@@ -405,9 +416,10 @@ impl Walk {
     /// Prepares a walk; `kin` (the clip's kinematics) gives the measured poses when present.
     pub fn new(rig: Rig, model: GaitModel, kin: Option<&Kinematics>) -> Walk {
         let stride_s = model.stride_s();
+        let player = Player::new(&model);
         let mut tips: Vec<(Leg, Vec<[f64; 2]>)> = Vec::new();
         for i in 0..TRAIL_SAMPLES {
-            let pose = rig.pose(&model, i as f64 * stride_s / TRAIL_SAMPLES as f64);
+            let pose = rig.pose_with(&player, i as f64 * stride_s / TRAIL_SAMPLES as f64);
             for l in &pose.legs {
                 let Some(tip) = l.points.last() else { continue };
                 match tips.iter_mut().find(|(leg, _)| *leg == l.leg) {
@@ -431,9 +443,15 @@ impl Walk {
             ground_y: if ground_y.is_finite() { ground_y } else { 0.0 },
             rig,
             model,
+            player,
             measured,
             tips,
         }
+    }
+
+    /// The synthesized pose at `t_s` seconds.
+    pub fn pose(&self, t_s: f64) -> Pose {
+        self.rig.pose_with(&self.player, t_s)
     }
 
     /// How far the animal has walked at `t_s`, px (0 when walking in place).

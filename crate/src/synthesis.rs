@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::chains::Leg;
 use crate::kinematics::SignalKind;
-use crate::model::{GaitModel, SignalModel};
+use crate::model::{CompiledSeries, GaitModel, SignalModel};
 
 /// One synthesized signal over the requested times.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -78,21 +78,76 @@ pub fn voices(model: &GaitModel) -> Vec<Voice<'_>> {
     out
 }
 
+/// One voice of a [`Player`]: what it is and its compiled series.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlayedVoice {
+    /// The voice's name (a twin's with its leg replaced).
+    pub name: String,
+    /// The leg it drives.
+    pub leg: Option<Leg>,
+    /// The joint.
+    pub joint: String,
+    /// Angle or translation component.
+    pub kind: SignalKind,
+    /// Unit of the values.
+    pub unit: String,
+    /// True for a half-stride twin.
+    pub twin: bool,
+    bias: f64,
+    shift_s: f64,
+    series: CompiledSeries,
+}
+
+impl PlayedVoice {
+    /// The voice at animation time `t_s`: `bias + y(t - s / fps - delay)`.
+    pub fn value(&self, t_s: f64) -> f64 {
+        self.bias + self.series.eval(t_s - self.shift_s)
+    }
+}
+
+/// A model's voices compiled for playing many instants (a walk, an export): each voice's
+/// series precomputed once, owning its data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Player {
+    /// The voices, in [`voices`] order.
+    pub voices: Vec<PlayedVoice>,
+}
+
+impl Player {
+    /// Compiles every voice of `model`.
+    pub fn new(model: &GaitModel) -> Self {
+        let period = model.period_s();
+        let voices = voices(model)
+            .into_iter()
+            .map(|v| PlayedVoice {
+                leg: v.leg,
+                joint: v.source.joint.clone(),
+                kind: v.source.kind,
+                unit: v.source.unit.clone(),
+                twin: v.delay_s != 0.0,
+                bias: v.source.bias,
+                shift_s: v.source.start_frame as f64 / model.fps + v.delay_s,
+                series: CompiledSeries::new(v.source, period, model.repeats),
+                name: v.name,
+            })
+            .collect();
+        Player { voices }
+    }
+}
+
 /// Every voice of the rig at each of `times_s` (seconds from the first kept raw frame).
 pub fn synthesize(model: &GaitModel, times_s: &[f64]) -> Vec<SynthSignal> {
-    voices(model)
+    Player::new(model)
+        .voices
         .into_iter()
         .map(|v| SynthSignal {
-            values: times_s
-                .iter()
-                .map(|&t| model.value(v.source, t, v.delay_s))
-                .collect(),
+            values: times_s.iter().map(|&t| v.value(t)).collect(),
             name: v.name,
             leg: v.leg,
-            joint: v.source.joint.clone(),
-            kind: v.source.kind,
-            unit: v.source.unit.clone(),
-            twin: v.delay_s != 0.0,
+            joint: v.joint,
+            kind: v.kind,
+            unit: v.unit,
+            twin: v.twin,
         })
         .collect()
 }

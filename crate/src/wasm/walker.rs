@@ -134,7 +134,7 @@ impl Walker {
         };
         draw_side(
             &area,
-            &walk.rig.pose(&walk.model, t),
+            &walk.pose(t),
             Window::around(&walk.rig, walk.ground_y),
             extras,
         )
@@ -158,14 +158,8 @@ impl Walker {
                 .map(|l| l.length_px())
                 .fold(1.0, f64::max),
         );
-        draw_3d(
-            &area,
-            &walk.rig.pose(&walk.model, t),
-            &self.camera,
-            walk.ground_y,
-            grid,
-        )
-        .map_err(super::js_error)?;
+        draw_3d(&area, &walk.pose(t), &self.camera, walk.ground_y, grid)
+            .map_err(super::js_error)?;
         area.present()
             .map_err(|e| JsError::new(&format!("plot: {e}")))
     }
