@@ -7,8 +7,24 @@
 //! parse -> kinematics -> condition -> resample -> spectrum -> model -> synthesis
 //! ```
 //!
-//! and [`pipeline`] composes the stages. Only the `wasm` module (built for `wasm32` alone)
-//! touches wasm-bindgen; everything else is plain Rust, tested natively.
+//! and [`pipeline`] composes the stages, keeping every stage's output in an
+//! [`pipeline::Analysis`]. Downstream of synthesis, [`rig`] turns a model back into poses by
+//! forward kinematics, and [`plot`] draws any stage (and the walking rig) on any plotters
+//! `DrawingBackend`: a canvas in the page, SVG in tests. [`settings`] holds every user knob
+//! with its default and validation. Only the `wasm` module (built for `wasm32` alone) touches
+//! wasm-bindgen, web-sys and js-sys; everything else is plain Rust, tested natively.
+//!
+//! | module | stage (METHOD.md section) | output |
+//! | --- | --- | --- |
+//! | [`parse`] | text to tracks or signals | [`parse::Parsed`] |
+//! | [`chains`] | legs as point lists, presets | [`chains::Chain`] |
+//! | [`kinematics`] | 1, sampling | [`kinematics::Kinematics`] |
+//! | [`condition`] | 2, conditioning | [`condition::Conditioned`] |
+//! | [`resample`] | 3, upsampling | N samples |
+//! | [`spectrum`] | 4, spectrum | [`spectrum::Spectrum`] |
+//! | [`model`] | 5, the series | [`model::GaitModel`] |
+//! | [`synthesis`] | 6, synthesis | [`synthesis::SynthSignal`] |
+//! | [`rig`] | 7, the rig | [`rig::Pose`] |
 //!
 //! # Conventions
 //!
