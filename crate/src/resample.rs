@@ -74,16 +74,37 @@ impl PeriodicSpline {
     pub fn sample_into(&self, out: &mut [f64]) {
         let n_out = out.len();
         let n = self.y.len();
-        if n == 0 {
+        if n == 0 || n_out == 0 {
             out.fill(0.0);
             return;
         }
-        for (i, o) in out.iter_mut().enumerate() {
-            // Integer arithmetic for the knot index keeps the grid exact for any sizes.
-            let num = i * n;
-            let j = num / n_out;
-            let u = (num - j * n_out) as f64 / n_out as f64;
-            *o = self.segment(j, u);
+        // Each interval's cubic in powers of u, so a sample costs three multiply-adds:
+        // y_j + u (dy - (2 m_j + m_k) / 6) + u^2 m_j / 2 + u^3 (m_k - m_j) / 6.
+        let coeffs: Vec<[f64; 4]> = (0..n)
+            .map(|j| {
+                let k = if j + 1 == n { 0 } else { j + 1 };
+                let (yj, yk, mj, mk) = (self.y[j], self.y[k], self.m[j], self.m[k]);
+                [
+                    yj,
+                    yk - yj - (2.0 * mj + mk) / 6.0,
+                    mj / 2.0,
+                    (mk - mj) / 6.0,
+                ]
+            })
+            .collect();
+        // Step through the knots with integer arithmetic (point i sits at i n / n_out
+        // frames) so that the grid stays exact for any sizes, without a division per point.
+        let inv = 1.0 / n_out as f64;
+        let (mut j, mut rem) = (0usize, 0usize);
+        for o in out.iter_mut() {
+            let c = &coeffs[j];
+            let u = rem as f64 * inv;
+            *o = c[0] + u * (c[1] + u * (c[2] + u * c[3]));
+            rem += n;
+            while rem >= n_out {
+                rem -= n_out;
+                j += 1;
+            }
         }
     }
 }
