@@ -59,27 +59,59 @@ fn detrended(x: &[f64]) -> Vec<f64> {
 
 /// Normalised autocorrelation at lags `0..=max_lag`: the Pearson correlation of the signal
 /// with itself shifted, so that every lag is judged on its overlap alone.
+///
+/// The lagged products come from one FFT (O(n log n), so a 100,000-frame clip stays quick);
+/// the overlaps' means and variances from prefix sums.
 fn autocorrelation(x: &[f64], max_lag: usize) -> Vec<f64> {
     let n = x.len();
-    (0..=max_lag.min(n.saturating_sub(2)))
+    let max_lag = max_lag.min(n.saturating_sub(2));
+    let products = lagged_products(x, max_lag);
+    let mut sum = vec![0.0; n + 1];
+    let mut sq = vec![0.0; n + 1];
+    for (i, &v) in x.iter().enumerate() {
+        sum[i + 1] = sum[i] + v;
+        sq[i + 1] = sq[i] + v * v;
+    }
+    (0..=max_lag)
         .map(|lag| {
-            let a = &x[..n - lag];
-            let b = &x[lag..];
-            let m = a.len() as f64;
-            let (ma, mb) = (a.iter().sum::<f64>() / m, b.iter().sum::<f64>() / m);
-            let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
-            for (&u, &v) in a.iter().zip(b) {
-                sab += (u - ma) * (v - mb);
-                saa += (u - ma) * (u - ma);
-                sbb += (v - mb) * (v - mb);
-            }
-            if saa > 0.0 && sbb > 0.0 {
-                sab / (saa * sbb).sqrt()
+            let m = (n - lag) as f64;
+            // a = x[..n - lag], b = x[lag..]
+            let (sa, sb) = (sum[n - lag], sum[n] - sum[lag]);
+            let (qa, qb) = (sq[n - lag], sq[n] - sq[lag]);
+            let cov = products[lag] - sa * sb / m;
+            let (va, vb) = (qa - sa * sa / m, qb - sb * sb / m);
+            if va > 1e-12 * qa.max(1e-300) && vb > 1e-12 * qb.max(1e-300) {
+                (cov / (va * vb).sqrt()).clamp(-1.0, 1.0)
             } else {
                 0.0
             }
         })
         .collect()
+}
+
+/// `sum_t x[t] x[t + lag]` for lags `0..=max_lag`: directly for short signals, by a
+/// zero-padded real FFT for long ones.
+fn lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
+    let n = x.len();
+    if n <= 512 {
+        return (0..=max_lag)
+            .map(|lag| x[..n - lag].iter().zip(&x[lag..]).map(|(a, b)| a * b).sum())
+            .collect();
+    }
+    let size = (2 * n).next_power_of_two();
+    let mut planner = realfft::RealFftPlanner::<f64>::new();
+    let fwd = planner.plan_fft_forward(size);
+    let inv = planner.plan_fft_inverse(size);
+    let mut buf = fwd.make_input_vec();
+    buf[..n].copy_from_slice(x);
+    let mut spec = fwd.make_output_vec();
+    // Sizes match the plans, so neither transform can fail.
+    let _ = fwd.process(&mut buf, &mut spec);
+    for c in spec.iter_mut() {
+        *c = realfft::num_complex::Complex::new(c.norm_sqr(), 0.0);
+    }
+    let _ = inv.process(&mut spec, &mut buf);
+    buf[..=max_lag].iter().map(|v| v / size as f64).collect()
 }
 
 /// Proposes the stride length of an animal from its signals' autocorrelation.
@@ -136,8 +168,9 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
 /// to the originally sampled signal"), that closes on itself, and that begins mid-range
 /// (changing steadily, not at a peak or trough).
 ///
-/// The match is the mean absolute difference between the clip and the stride repeated in
-/// step with it, so that one tracking glitch elsewhere weighs little. Needs at least
+/// The match is the mean absolute difference between the clip (up to four strides either
+/// side) and the stride repeated in step with it, so that one tracking glitch elsewhere
+/// weighs little. Needs at least
 /// `stride_frames` values; the seam counts only where the clip goes on past the stride.
 pub fn propose_start(values: &[f64], stride_frames: usize) -> Option<usize> {
     let l = stride_frames;
@@ -147,17 +180,23 @@ pub fn propose_start(values: &[f64], stride_frames: usize) -> Option<usize> {
     }
     let (lo, hi) = min_max(values);
     let range = (hi - lo).max(1e-12);
+    // Long clips: at most about 1024 candidate starts, each judged on the four strides around
+    // it, so that the search stays linear in the clip's length.
+    let last = n - l;
+    let step = (last / 1024).max(1);
+    let reach = 4 * l;
     let mut best = (f64::INFINITY, 0);
     // Starts past n - l leave no full stride; the last start (n - l) has no seam to measure.
-    for s in 0..=n - l {
+    for s in (0..=last).step_by(step) {
         let stride = &values[s..s + l];
         let (slo, shi) = min_max(stride);
         let mid = (slo + shi) / 2.0;
         let half = ((shi - slo) / 2.0).max(1e-12);
-        let repeat_err = (0..n)
+        let (w0, w1) = (s.saturating_sub(reach), (s + l + reach).min(n));
+        let repeat_err = (w0..w1)
             .map(|f| (values[f] - stride[(f + l - s % l) % l]).abs())
             .sum::<f64>()
-            / n as f64;
+            / (w1 - w0) as f64;
         let seam = values
             .get(s + l)
             .map_or(0.5, |&v| (v - values[s]).abs() / range);
@@ -273,6 +312,35 @@ mod tests {
             })
             .collect();
         assert_eq!(detect_stride(&[&x]).unwrap().stride_frames, 22);
+    }
+
+    #[test]
+    fn fft_autocorrelation_matches_the_direct_sum() {
+        let x: Vec<f64> = (0..700)
+            .map(|i| ((i * 7919) % 113) as f64 - 56.0 + (i as f64 * 0.2).sin() * 30.0)
+            .collect();
+        let fast = lagged_products(&x, 300);
+        for lag in [0, 1, 17, 299, 300] {
+            let direct: f64 = x[..700 - lag]
+                .iter()
+                .zip(&x[lag..])
+                .map(|(a, b)| a * b)
+                .sum();
+            assert!(
+                (fast[lag] - direct).abs() < 1e-8 * direct.abs().max(1.0),
+                "lag {lag}"
+            );
+        }
+    }
+
+    #[test]
+    fn long_clips_stay_quick() {
+        // 100,000 frames: the stride search is O(n log n), the start search linear.
+        let x = gait(100_000, 37.0, 0.4);
+        let est = detect_stride(&[&x]).unwrap();
+        assert_eq!(est.stride_frames, 37);
+        let s = propose_start(&x, 37).unwrap();
+        assert!(s < 100_000 - 37);
     }
 
     #[test]
