@@ -1,0 +1,283 @@
+// The DOM: element lookups, the text the page shows (always as text, never as markup), and
+// the controls' events turned into calls of the handlers main.js gives. Never calls wasm.
+
+import { fmt, groupByLeg, legLabel, shortLabel, signalLabel } from './state.js';
+
+const $ = (id) => {
+  const e = document.getElementById(id);
+  if (!e) throw new Error(`page: no element #${id}`);
+  return e;
+};
+
+/** Every element the page script touches. */
+export function lookup() {
+  return {
+    drop: $('drop'),
+    fileInput: $('file-input'),
+    demoButton: $('demo-button'),
+    error: $('error'),
+    errorText: $('error-text'),
+    errorDismiss: $('error-dismiss'),
+    status: $('status'),
+    settings: $('settings'),
+    fps: $('fps'),
+    cutoff: $('cutoff'),
+    individualField: $('individual-field'),
+    individual: $('individual'),
+    repeats: $('repeats'),
+    despike: $('despike'),
+    closeSeam: $('close-seam'),
+    thesisExact: $('thesis-exact'),
+    summary: $('summary'),
+    sumFile: $('sum-file'),
+    sumLayout: $('sum-layout'),
+    sumFrames: $('sum-frames'),
+    sumStride: $('sum-stride'),
+    sumRepeat: $('sum-repeat'),
+    sumLag: $('sum-lag'),
+    warningsBox: $('warnings-box'),
+    warnings: $('warnings'),
+    jointmap: $('jointmap'),
+    jointmapHint: $('jointmap-hint'),
+    jmPoints: $('jm-points'),
+    jmLegs: $('jm-legs'),
+    jmApply: $('jm-apply'),
+    jmReset: $('jm-reset'),
+    signal: $('signal'),
+    multiples: $('multiples'),
+    multiplesCaption: $('multiples-caption'),
+    strideFrames: $('stride-frames'),
+    strideStart: $('stride-start'),
+    strideReset: $('stride-reset'),
+    strideHint: $('stride-hint'),
+    seamFact: $('seam-fact'),
+    biasFact: $('bias-fact'),
+    kSlider: $('k-slider'),
+    kValue: $('k-value'),
+    kError: $('k-error'),
+    buildInfo: $('build-info'),
+    charts: {
+      raw: $('chart-raw'),
+      extension: $('chart-extension'),
+      upsampled: $('chart-upsampled'),
+      amplitude: $('chart-amplitude'),
+      phase: $('chart-phase'),
+      series: $('chart-series'),
+    },
+  };
+}
+
+function clear(el) {
+  while (el.firstChild) el.removeChild(el.firstChild);
+}
+
+/** Shows a message in the alert region (role="alert", so screen readers announce it). */
+export function showError(dom, text) {
+  dom.errorText.textContent = text;
+  dom.error.hidden = false;
+}
+
+export function clearError(dom) {
+  dom.error.hidden = true;
+  dom.errorText.textContent = '';
+}
+
+export function setStatus(dom, text) {
+  dom.status.textContent = text;
+}
+
+/** Copies the settings into the form's fields. */
+export function showSettings(dom, settings) {
+  dom.fps.value = String(settings.fps);
+  dom.cutoff.value = String(settings.likelihoodCutoff);
+  dom.repeats.value = String(settings.repeats);
+  dom.despike.value = String(settings.despikeDeg);
+  dom.closeSeam.checked = settings.closeSeam;
+  dom.thesisExact.checked = settings.thesisExact;
+  for (const input of [dom.fps, dom.cutoff, dom.repeats, dom.despike]) input.removeAttribute('aria-invalid');
+}
+
+/** The individual select, shown for multi-animal files only. */
+export function showIndividuals(dom, individuals, current) {
+  clear(dom.individual);
+  for (const name of individuals) {
+    const o = document.createElement('option');
+    o.value = name;
+    o.textContent = name;
+    dom.individual.append(o);
+  }
+  dom.individualField.hidden = individuals.length < 2;
+  if (current != null) dom.individual.value = current;
+}
+
+const LAYOUTS = {
+  deepLabCut: 'DeepLabCut CSV',
+  sleap: 'SLEAP analysis CSV',
+  positions: 'positions CSV',
+  signals: 'signals CSV',
+};
+
+const FPS_SOURCES = { given: 'as given', timeColumn: 'from the time column', assumed: 'assumed' };
+
+/** The file's facts: name, layout, frames and rate, stride, side lags. */
+export function showSummary(dom, fileName, result) {
+  dom.summary.hidden = false;
+  dom.sumFile.textContent = fileName;
+  const preset = result.preset ? `, joints by the ${result.preset} preset` : ', joints by your joint map';
+  dom.sumLayout.textContent = (LAYOUTS[result.layout] || result.layout) + (result.layout === 'signals' ? '' : preset);
+  const seconds = result.frames / result.fps;
+  dom.sumFrames.textContent = `${result.frames} at ${fmt(result.fps)} fps (${FPS_SOURCES[result.fpsSource] || result.fpsSource}), ${fmt(seconds)} s`;
+  const proposed = result.proposedStrideFrames;
+  const L = result.strideFrames;
+  const which = L === proposed ? 'as proposed' : `proposed ${proposed}`;
+  dom.sumStride.textContent = `${L} frames (${fmt(L / result.fps)} s), ${which}; repeats with correlation ${fmt(result.strideCorrelation, 2)}`;
+  dom.sumStride.dataset.stride = String(L);
+  const R = result.model && result.model.repeats;
+  dom.sumRepeat.textContent = R ? `R = ${R}, N = ${result.model.samples ?? 32768} samples` : '';
+  dom.sumRepeat.parentElement.hidden = !R;
+  const lags = result.sideLags || [];
+  dom.sumLag.textContent = lags.length
+    ? lags
+        .map((l) => `${legLabel(l.left).split(' ')[0].toLowerCase()} legs: right lags ${fmt(l.lagFrames)} frames (${fmt(100 * l.lagStrideFraction, 2)} % of the stride)`)
+        .join('; ') + `; the thesis assumes half a stride (${result.halfStrideFrames} frames)`
+    : 'only one side tracked: the other mirrors it half a stride later';
+}
+
+/** The core's warnings as a visible list (or nothing when there are none). */
+export function showWarnings(dom, warnings) {
+  clear(dom.warnings);
+  for (const w of warnings) {
+    const li = document.createElement('li');
+    li.textContent = w;
+    dom.warnings.append(li);
+  }
+  dom.warningsBox.hidden = warnings.length === 0;
+}
+
+/** The signal picker: one optgroup per leg. */
+export function showSignalPicker(dom, signals, selected) {
+  clear(dom.signal);
+  for (const group of groupByLeg(signals)) {
+    const g = document.createElement('optgroup');
+    g.label = group.label;
+    for (const { index, signal } of group.items) {
+      const o = document.createElement('option');
+      o.value = String(index);
+      o.textContent = `${signalLabel(signal)}`;
+      g.append(o);
+    }
+    dom.signal.append(g);
+  }
+  dom.signal.value = String(selected);
+}
+
+/**
+ * The small multiples of one leg: a button per signal holding a canvas and its name. Returns
+ * the canvases with their signal index, for main.js to draw.
+ */
+export function showMultiples(dom, signals, selected, onPick) {
+  clear(dom.multiples);
+  const leg = signals[selected] ? signals[selected].leg : null;
+  const group = groupByLeg(signals).find((g) => g.leg === (leg || ''));
+  dom.multiplesCaption.textContent = group
+    ? `${group.label} leg: all ${group.items.length} signals. Choose one to walk it through the stages.`
+    : '';
+  const made = [];
+  for (const { index, signal } of group ? group.items : []) {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'multiple';
+    button.dataset.signal = String(index);
+    button.setAttribute('aria-pressed', String(index === selected));
+    const canvas = document.createElement('canvas');
+    canvas.setAttribute('aria-hidden', 'true');
+    const label = document.createElement('span');
+    label.className = 'multiple-label';
+    label.textContent = shortLabel(signal);
+    button.append(canvas, label);
+    button.setAttribute('aria-label', `${signalLabel(signal)}: show its stages`);
+    button.addEventListener('click', () => onPick(index));
+    dom.multiples.append(button);
+    made.push({ canvas, index });
+  }
+  return made;
+}
+
+/** Marks the selected small multiple. */
+export function markMultiple(dom, selected) {
+  for (const b of dom.multiples.querySelectorAll('.multiple')) {
+    b.setAttribute('aria-pressed', String(Number(b.dataset.signal) === selected));
+  }
+}
+
+/** Stage 1's number fields and hint, stage 2's and 3's facts, for one signal. */
+export function showSignalFacts(dom, result, signal) {
+  dom.strideFrames.value = String(result.strideFrames);
+  dom.strideFrames.max = String(Math.max(4, result.frames - 1));
+  dom.strideStart.value = String(signal.startFrame);
+  dom.strideStart.max = String(Math.max(0, result.frames - 1 - result.strideFrames));
+  dom.strideStart.removeAttribute('aria-invalid');
+  dom.strideFrames.removeAttribute('aria-invalid');
+  dom.strideHint.textContent =
+    `Frames ${signal.startFrame} to ${signal.startFrame + result.strideFrames} of ${result.frames} ` +
+    `(${fmt(signal.startFrame / result.fps)} s to ${fmt((signal.startFrame + result.strideFrames) / result.fps)} s). ` +
+    `The start is this signal's own; the length is the same for every signal.`;
+  dom.seamFact.textContent = `Seam jump of ${signal.name}: ${fmt(signal.seamJump)} ${signal.unit}.`;
+  dom.biasFact.textContent = `Bias (subtracted): ${fmt(signal.bias)} ${signal.unit}.`;
+}
+
+/** Stage 5's slider range and value. */
+export function showK(dom, k, max) {
+  dom.kSlider.max = String(max);
+  dom.kSlider.value = String(k);
+  dom.kValue.textContent = String(k);
+}
+
+/** Stage 5's error line. */
+export function showKError(dom, text) {
+  dom.kError.textContent = text;
+}
+
+/** Number of a number field, or null when it does not hold one. */
+export function numberOf(input) {
+  if (input.value.trim() === '') return null;
+  const v = Number(input.value);
+  return Number.isFinite(v) ? v : null;
+}
+
+/** Marks a field as holding a value the core refused (or clears the mark). */
+export function markInvalid(input, invalid) {
+  if (invalid) input.setAttribute('aria-invalid', 'true');
+  else input.removeAttribute('aria-invalid');
+}
+
+/** The readout under a chart. */
+export function showReadout(canvas, text) {
+  const out = document.getElementById(canvas.getAttribute('aria-describedby'));
+  if (out) out.textContent = text;
+}
+
+/** The thin vertical line following the pointer over a chart (css px from the canvas's left; null hides it). */
+export function showCrosshair(canvas, cssX) {
+  const line = canvas.parentElement.querySelector('.crosshair');
+  if (!line) return;
+  if (cssX == null) {
+    line.style.display = 'none';
+  } else {
+    line.style.display = 'block';
+    line.style.transform = `translateX(${cssX}px)`;
+  }
+}
+
+/** Enables or disables the controls that need an analysis. */
+export function setAnalysed(dom, yes) {
+  for (const e of [dom.signal, dom.strideFrames, dom.strideStart, dom.strideReset, dom.kSlider]) {
+    e.disabled = !yes;
+  }
+}
+
+/** The joint map's hint (a file whose names fit no preset), or none. */
+export function showJointmapHint(dom, text) {
+  dom.jointmapHint.textContent = text || '';
+  dom.jointmapHint.hidden = !text;
+}
