@@ -133,7 +133,7 @@ export function showSummary(dom, fileName, result) {
   dom.sumStride.textContent = `${L} frames (${fmt(L / result.fps)} s), ${which}; repeats with correlation ${fmt(result.strideCorrelation, 2)}`;
   dom.sumStride.dataset.stride = String(L);
   const R = result.model && result.model.repeats;
-  dom.sumRepeat.textContent = R ? `R = ${R}, N = ${result.model.samples ?? 32768} samples` : '';
+  dom.sumRepeat.textContent = R ? `the stride ${R} times (R), series of ${result.model.components} components (K)` : '';
   dom.sumRepeat.parentElement.hidden = !R;
   const lags = result.sideLags || [];
   dom.sumLag.textContent = lags.length

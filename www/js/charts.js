@@ -1,0 +1,124 @@
+// The charts on the page: each canvas knows what it shows (chart, signal, K) and its last
+// ChartInfo, so that hovering reads out the value under the pointer, a resize redraws it, and
+// on the raw chart a drag moves or stretches the shaded stride. Drawing and reading out are
+// functions main.js passes in (they call the wasm session); nothing here imports wasm.
+
+import { fit, ratioOf } from './canvas.js';
+import { cssToData, cssToDataClamped, dataToCss, dragStride, strideHit } from './state.js';
+import { showCrosshair, showReadout } from './ui.js';
+
+const HOVER_HINT = 'Hover the chart to read values.';
+
+/**
+ * A chart bound to a canvas. `draw(chart, canvas, signal, k)` returns ChartInfo;
+ * `readout(chart, signal, x, k)` returns text. `render(signal, k)` draws and remembers.
+ */
+export function chartView(canvas, chart, { draw, readout, onError }) {
+  const view = {
+    canvas,
+    chart,
+    signal: null,
+    k: undefined,
+    info: null,
+    /** Draws the chart of `signal` (and `k` for the series); returns its ChartInfo. */
+    render(signal, k) {
+      view.signal = signal;
+      view.k = k;
+      fit(canvas);
+      view.info = draw(chart, canvas, signal, k);
+      canvas.dataset.drawnAt = String(performance.now());
+      canvas.dispatchEvent(new CustomEvent('chartdrawn', { detail: { chart, signal, k } }));
+      return view.info;
+    },
+    /** Draws again what it showed last (after a resize). */
+    redraw() {
+      if (view.signal != null) view.render(view.signal, view.k);
+    },
+  };
+  if (readout) {
+    const hover = (e) => {
+      if (!view.info || view.signal == null) return;
+      const ratio = ratioOf(canvas);
+      const x = cssToData(view.info, e.offsetX, ratio);
+      if (x == null) {
+        showCrosshair(canvas, null);
+        showReadout(canvas, HOVER_HINT);
+        return;
+      }
+      try {
+        showReadout(canvas, readout(chart, view.signal, x, view.k));
+        showCrosshair(canvas, e.offsetX);
+      } catch (err) {
+        onError(err);
+      }
+    };
+    canvas.addEventListener('pointermove', hover);
+    canvas.addEventListener('pointerleave', () => {
+      showCrosshair(canvas, null);
+      showReadout(canvas, HOVER_HINT);
+    });
+  }
+  return view;
+}
+
+/**
+ * Stride editing on the raw chart. `getStride()` gives `{ start, length, frames }` of the
+ * selected signal now; `onStride({ start, length })` is called as the drag or key moves it.
+ */
+export function strideEditing(view, { getStride, onStride }) {
+  const canvas = view.canvas;
+  let drag = null;
+  const frameAt = (e) => cssToDataClamped(view.info, e.offsetX, ratioOf(canvas));
+  canvas.addEventListener('pointerdown', (e) => {
+    if (!view.info || e.button !== 0) return;
+    const s = getStride();
+    if (!s) return;
+    const ratio = ratioOf(canvas);
+    let mode = strideHit(view.info, ratio, e.offsetX, s);
+    let grabbed = { start: s.start, length: s.length };
+    if (mode === 'outside') {
+      // A press beside the stride moves it there, then drags on.
+      grabbed = dragStride('body', { start: Math.round(frameAt(e)), length: s.length }, 0, s.frames);
+      onStride(grabbed);
+      mode = 'body';
+    }
+    drag = { mode, grabbed, x0: frameAt(e), frames: s.frames, id: e.pointerId };
+    canvas.setPointerCapture(e.pointerId);
+    canvas.classList.add('dragging');
+    e.preventDefault();
+  });
+  canvas.addEventListener('pointermove', (e) => {
+    if (drag && e.pointerId === drag.id) {
+      onStride(dragStride(drag.mode, drag.grabbed, frameAt(e) - drag.x0, drag.frames));
+      return;
+    }
+    if (!view.info) return;
+    const s = getStride();
+    if (!s) return;
+    const hit = strideHit(view.info, ratioOf(canvas), e.offsetX, s);
+    canvas.style.cursor = hit === 'edge' ? 'ew-resize' : hit === 'body' ? 'grab' : 'pointer';
+  });
+  const end = (e) => {
+    if (drag && e.pointerId === drag.id) {
+      drag = null;
+      canvas.classList.remove('dragging');
+    }
+  };
+  canvas.addEventListener('pointerup', end);
+  canvas.addEventListener('pointercancel', end);
+  canvas.addEventListener('keydown', (e) => {
+    if (e.key !== 'ArrowLeft' && e.key !== 'ArrowRight') return;
+    const s = getStride();
+    if (!s) return;
+    e.preventDefault();
+    const d = e.key === 'ArrowRight' ? 1 : -1;
+    onStride(dragStride(e.shiftKey ? 'edge' : 'body', s, d, s.frames));
+  });
+  return {
+    /** The CSS px of the stride's start on the chart (tests and the page's hints use it). */
+    startCss: () => {
+      const s = getStride();
+      return s && view.info ? dataToCss(view.info, s.start, ratioOf(canvas)) : null;
+    },
+  };
+}
