@@ -101,7 +101,7 @@ async function main() {
     }
     const made = ui.showMultiples(dom, app.result.signals, app.signal, (index) => selectSignal(index, true));
     multiples = made.map(({ canvas, index }) => {
-      const v = chartView(canvas, 'raw', { ...bindings, readout: null });
+      const v = chartView(canvas, 'rawCompact', { ...bindings, readout: null });
       v.signal = index;
       byCanvas.set(canvas, v);
       sizes.observe(canvas);

@@ -195,7 +195,8 @@ export function fmt(value, digits = 3) {
   const a = Math.abs(value);
   if (a >= 1e-3 && a < 1e6) {
     const decimals = Math.max(0, digits - 1 - Math.floor(Math.log10(a)));
-    return value.toFixed(Math.min(decimals, 6));
+    const text = value.toFixed(Math.min(decimals, 6));
+    return text.includes('.') ? text.replace(/\.?0+$/, '') : text;
   }
   return value.toExponential(digits - 1);
 }

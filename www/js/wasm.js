@@ -28,8 +28,12 @@ export async function start() {
     update: (options) => session.update(options),
     /** `{ rms, max }` of the K-term series of one signal. */
     seriesError: (signal, k) => session.seriesError(signal, k),
-    /** Draws chart on canvas; returns ChartInfo `{ xRange, yRange, plot, series }`. */
-    draw: (chart, canvas, signal, k) => session.draw(chart, canvas, signal, k),
+    /**
+     * Draws chart on canvas; returns ChartInfo `{ xRange, yRange, plot, series }`. Text never
+     * gets smaller than 90 % of the charts' design size in CSS pixels, however narrow the canvas.
+     */
+    draw: (chart, canvas, signal, k) =>
+      session.draw(chart, canvas, signal, k, 0.9 * (window.devicePixelRatio || 1)),
     /** The value under data x, as text. */
     readout: (chart, signal, x, k) => session.readout(chart, signal, x, k),
     /** Frees the Rust side (the page calls it on pagehide). */

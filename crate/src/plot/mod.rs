@@ -204,7 +204,7 @@ pub fn fmt_num(v: f64, digits: usize) -> String {
 }
 
 /// An axis tick: `20`, not `20.0` (plotters' default for f64 axes).
-fn tick(v: &f64) -> String {
+pub(crate) fn tick(v: &f64) -> String {
     let t = fmt_num(*v, 4);
     if t == "-0" {
         "0".to_string()
@@ -217,14 +217,36 @@ fn tick(v: &f64) -> String {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Scale(f64);
 
+thread_local! {
+    /// The smallest scale a chart is drawn at (see [`with_min_scale`]).
+    static MIN_SCALE: std::cell::Cell<f64> = const { std::cell::Cell::new(0.5) };
+}
+
+/// Runs `f` with charts drawn at a scale of at least `min` (clamped to 0.5 ..= 8). A page
+/// passes `0.9 * devicePixelRatio` so that a chart narrower than 600 CSS px (a phone, a small
+/// multiple) keeps legible text and gives it the room it needs, instead of shrinking it.
+pub fn with_min_scale<R>(min: f64, f: impl FnOnce() -> R) -> R {
+    let min = if min.is_finite() {
+        min.clamp(0.5, 8.0)
+    } else {
+        0.5
+    };
+    let before = MIN_SCALE.with(|m| m.replace(min));
+    let out = f();
+    MIN_SCALE.with(|m| m.set(before));
+    out
+}
+
 impl Scale {
-    /// The scale of an area: 1 at 600 x 300, 2 on a 2x HiDPI backend of the same chart.
+    /// The scale of an area: 1 at 600 x 300, 2 on a 2x HiDPI backend of the same chart; never
+    /// below the minimum [`with_min_scale`] sets (0.5 by default).
     pub(crate) fn of<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> Self {
         let (w, h) = area.dim_in_pixel();
+        let min = MIN_SCALE.with(|m| m.get());
         Scale(
             (f64::from(w) / 600.0)
                 .min(f64::from(h) / 300.0)
-                .clamp(0.5, 8.0),
+                .clamp(min, 8.0),
         )
     }
 
@@ -281,10 +303,11 @@ impl Frame<'_> {
         }
         let s = Scale::of(area);
         area.fill(&palette::BACKGROUND).map_err(plot_error)?;
+        let caption_size = caption_font(s.font(18.0), self.caption, area.dim_in_pixel().0);
         let mut chart = ChartBuilder::on(area)
             .caption(
                 self.caption,
-                (FontFamily::SansSerif, s.font(18.0))
+                (FontFamily::SansSerif, caption_size)
                     .into_font()
                     .color(&palette::INK),
             )
@@ -321,8 +344,18 @@ impl Frame<'_> {
     }
 }
 
+/// The caption's font size: `size`, or smaller so that the caption fits `width` pixels (an
+/// estimate: sans-serif glyphs of these captions average about 0.6 em, and plotters writes
+/// 1/1.24 of the size it is given); at least half of `size`, below which a caption is better
+/// cut than unreadable.
+pub(crate) fn caption_font(size: f64, caption: &str, width: u32) -> f64 {
+    let chars = caption.chars().count().max(1) as f64;
+    let fits = f64::from(width) * 0.94 / (chars * 0.6 / 1.24);
+    size.min(fits).max(0.5 * size)
+}
+
 /// Draws the legend (top right, over the data on a translucent ground) and reads the chart's
-/// ranges and pixel rectangle back for the page.
+/// ranges and pixel rectangle back for the page ([`info_of`]).
 pub(crate) fn finish<'a, DB: DrawingBackend + 'a>(
     chart: &mut Chart<'a, DB>,
     s: Scale,
@@ -342,10 +375,18 @@ pub(crate) fn finish<'a, DB: DrawingBackend + 'a>(
         .border_style(palette::GRID)
         .draw()
         .map_err(plot_error)?;
+    Ok(info_of(chart, series))
+}
+
+/// The chart's ranges and pixel rectangle, for the page.
+pub(crate) fn info_of<'a, DB: DrawingBackend + 'a>(
+    chart: &Chart<'a, DB>,
+    series: Vec<String>,
+) -> ChartInfo {
     let (x, y) = (chart.x_range(), chart.y_range());
     let (left, bottom) = chart.backend_coord(&(x.start, y.start));
     let (right, top) = chart.backend_coord(&(x.end, y.end));
-    Ok(ChartInfo {
+    ChartInfo {
         x_range: [x.start, x.end],
         y_range: [y.start, y.end],
         plot: PixelRect {
@@ -355,7 +396,7 @@ pub(crate) fn finish<'a, DB: DrawingBackend + 'a>(
             bottom,
         },
         series,
-    })
+    }
 }
 
 /// The plotting area's width in pixels: the number of columns to decimate to.

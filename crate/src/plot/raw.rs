@@ -4,7 +4,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::{columns, decimate, finish, finite_range, fmt_num, line_glyph, padded, palette};
-use super::{value_label, ChartInfo, Frame};
+use super::{info_of, tick, value_label, ChartInfo, Frame, Scale};
 use crate::error::Error;
 use crate::pipeline::SignalAnalysis;
 
@@ -76,6 +76,73 @@ pub fn draw_raw<DB: DrawingBackend>(
     finish(&mut chart, sc, vec![raw_name, stride_name])
 }
 
+/// The raw chart as a small multiple: the signal and its shaded stride with a few ticks, no
+/// caption, axis titles or legend (the page names the signal beside it). Returns the same
+/// [`ChartInfo`] as [`draw_raw`], `series` naming the signal and the stride.
+pub fn draw_raw_compact<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    sa: &SignalAnalysis,
+) -> Result<ChartInfo, Error> {
+    let values = &sa.signal.values;
+    let (lo, hi) = finite_range(values.iter().copied()).ok_or_else(|| {
+        Error::analysis(format!(
+            "plot: signal \"{}\" has no finite value",
+            sa.signal.name
+        ))
+    })?;
+    let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
+    let last = values.len().saturating_sub(1).max(1) as f64;
+    let y = padded(lo, hi, 0.08);
+    let sc = Scale::of(area);
+    area.fill(&palette::BACKGROUND).map_err(super::plot_error)?;
+    let mut chart = ChartBuilder::on(area)
+        .margin(sc.px(6.0))
+        .x_label_area_size(sc.px(22.0))
+        .y_label_area_size(sc.px(40.0))
+        .build_cartesian_2d(0.0..last, y.clone())
+        .map_err(super::plot_error)?;
+    chart
+        .configure_mesh()
+        .x_labels(4)
+        .y_labels(3)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .disable_x_mesh()
+        .bold_line_style(palette::GRID.stroke_width(1))
+        .light_line_style(palette::GRID_LIGHT.stroke_width(0))
+        .axis_style(palette::INK.stroke_width(1))
+        .label_style(
+            (FontFamily::SansSerif, sc.font(13.0))
+                .into_font()
+                .color(&palette::INK),
+        )
+        .set_all_tick_mark_size(sc.px(3.0))
+        .draw()
+        .map_err(super::plot_error)?;
+    let (x0, x1) = (s as f64, ((s + l) as f64).min(last));
+    chart
+        .plotting_area()
+        .draw(&Rectangle::new(
+            [(x0, y.start), (x1, y.end)],
+            palette::SHADE.mix(0.45).filled(),
+        ))
+        .map_err(super::plot_error)?;
+    let keep = decimate(values, columns(&chart));
+    chart
+        .draw_series(LineSeries::new(
+            keep.iter().map(|&i| (i as f64, values[i])),
+            palette::SIGNAL.stroke_width(sc.stroke(1.2)),
+        ))
+        .map_err(super::plot_error)?;
+    Ok(info_of(
+        &chart,
+        vec![
+            format!("raw signal ({} frames)", values.len()),
+            format!("selected stride (frames {s} .. {})", s + l),
+        ],
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::fixture::{analysis, count, hex, svg, FPS};
@@ -103,6 +170,44 @@ mod tests {
         // A mouse over the stride's first frame reads frame 7 back.
         let x = info.x_at(info.px_of(7.0)).unwrap();
         assert!((x - 7.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn compact_chart_has_signal_and_stride_but_no_words() {
+        let sa = analysis();
+        let (s, info) = svg(|a| draw_raw_compact(a, &sa));
+        let info = info.unwrap();
+        assert!(!s.contains("raw signal"), "no legend or caption");
+        assert!(!s.contains("angle (deg)"), "no axis title");
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::SIGNAL)), 1);
+        assert_eq!(count(&s, "rect", "fill", &hex(palette::SHADE)), 1);
+        assert_eq!(info.x_range, [0.0, 89.0]);
+        assert_eq!(info.series.len(), 2);
+    }
+
+    #[test]
+    fn a_minimum_scale_keeps_small_charts_legible() {
+        let sa = analysis();
+        let font_size = |svg: &str| -> f64 {
+            // The last text is the legend's (the caption may shrink to fit).
+            let i = svg.rfind("font-size=\"").unwrap() + 11;
+            svg[i..].split('"').next().unwrap().parse().unwrap()
+        };
+        let draw_small = || {
+            let mut s = String::new();
+            {
+                use plotters::backend::SVGBackend;
+                let area = SVGBackend::with_string(&mut s, (300, 150)).into_drawing_area();
+                draw_raw(&area, &sa, FPS).unwrap();
+                area.present().unwrap();
+            }
+            s
+        };
+        let plain = draw_small();
+        let kept = super::super::with_min_scale(1.0, draw_small);
+        assert!((font_size(&kept) / font_size(&plain) - 2.0).abs() < 0.1);
+        // The minimum is restored afterwards.
+        assert_eq!(font_size(&draw_small()), font_size(&plain));
     }
 
     #[test]

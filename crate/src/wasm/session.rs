@@ -9,6 +9,7 @@ use crate::pipeline::Pipeline;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Chart {
     Raw,
+    RawCompact,
     Extension,
     Upsampled,
     Amplitude,
@@ -20,6 +21,7 @@ impl Chart {
     fn from_name(name: &str) -> Result<Chart, JsError> {
         Ok(match name {
             "raw" => Chart::Raw,
+            "rawCompact" => Chart::RawCompact,
             "extension" => Chart::Extension,
             "upsampled" => Chart::Upsampled,
             "amplitude" => Chart::Amplitude,
@@ -27,7 +29,7 @@ impl Chart {
             "series" => Chart::Series,
             other => {
                 return Err(JsError::new(&format!(
-                "chart: unknown chart \"{}\" (raw, extension, upsampled, amplitude, phase, series)",
+                "chart: unknown chart \"{}\" (raw, rawCompact, extension, upsampled, amplitude, phase, series)",
                 crate::chains::clip(other)
             )))
             }
@@ -119,77 +121,25 @@ impl Session {
         to_js(&e)
     }
 
-    /// Draws a chart of one signal on a canvas: `draw(chart, canvas, signal, k?)`, chart one of
-    /// `raw`, `extension`, `upsampled`, `amplitude`, `phase`, `series` (`k` for `series`; the
-    /// first 100 bins for the stems). Returns `{ xRange, yRange, plot, series }` in the
-    /// canvas's own pixels, for hover read-outs.
+    /// Draws a chart of one signal on a canvas: `draw(chart, canvas, signal, k?, minScale?)`,
+    /// chart one of `raw`, `rawCompact` (the raw chart as a small multiple: no caption, axis
+    /// titles or legend), `extension`, `upsampled`, `amplitude`, `phase`, `series` (`k` for
+    /// `series`; the first 100 bins for the stems). Fonts and strokes follow the canvas's size
+    /// relative to 600 x 300 pixels, but never fall below `minScale` (a page passes
+    /// `0.9 * devicePixelRatio` so that a narrow chart keeps legible text). Returns
+    /// `{ xRange, yRange, plot, series }` in the canvas's own pixels, for hover read-outs.
     pub fn draw(
         &mut self,
         chart: &str,
         canvas: web_sys::HtmlCanvasElement,
         signal: usize,
         components: Option<usize>,
+        min_scale: Option<f64>,
     ) -> Result<JsValue, JsError> {
-        use plotters::prelude::*;
-        let chart = Chart::from_name(chart)?;
-        if chart == Chart::Series {
-            let k = components
-                .unwrap_or_else(|| self.analysis.as_ref().map_or(1, |a| a.model.components));
-            self.ensure_series(signal, k)?;
-        }
-        let a = self
-            .analysis
-            .as_ref()
-            .ok_or_else(|| JsError::new("no file is loaded yet"))?;
-        let sa = a.signals.get(signal).ok_or_else(|| {
-            JsError::new(&format!(
-                "signal: no signal {signal}, the analysis has {}",
-                a.signals.len()
-            ))
-        })?;
-        let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
-            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
-        let root = backend.into_drawing_area();
-        let info = match chart {
-            Chart::Raw => crate::plot::raw::draw_raw(&root, sa, a.fps),
-            Chart::Extension => crate::plot::extension::draw_extension(&root, sa, a.fps),
-            Chart::Upsampled => crate::plot::upsampled::draw_upsampled(&root, sa, a.fps),
-            Chart::Amplitude => crate::plot::stems::draw_stems(
-                &root,
-                sa,
-                100,
-                crate::plot::stems::StemMode::Amplitude,
-            ),
-            Chart::Phase => {
-                crate::plot::stems::draw_stems(&root, sa, 100, crate::plot::stems::StemMode::Phase)
-            }
-            Chart::Series => {
-                let (_, k, values, _) = self
-                    .series
-                    .as_ref()
-                    .ok_or_else(|| JsError::new("internal: no series"))?;
-                let y_desc = crate::plot::conditioned_label(&sa.signal);
-                let labels = crate::plot::series::SeriesLabels {
-                    name: &sa.signal.name,
-                    y_desc: &y_desc,
-                    unit: &sa.signal.unit,
-                };
-                crate::plot::series::draw_series(
-                    &root,
-                    labels,
-                    &sa.upsampled,
-                    values,
-                    a.model.period_s(),
-                    *k,
-                )
-            }
-        }
-        .map_err(js_error)?;
-        root.present()
-            .map_err(|e| JsError::new(&format!("plot: {e}")))?;
-        to_js(&info)
+        crate::plot::with_min_scale(min_scale.unwrap_or(0.5), || {
+            self.draw_at_scale(chart, canvas, signal, components)
+        })
     }
-
     /// A read-out of the chart's data at data x: `readout(chart, signal, x, k?)`, e.g.
     /// `"frame 52 (3.47 s): 163.2 deg"`.
     pub fn readout(
@@ -232,12 +182,84 @@ impl Session {
 fn chart_kind(c: Chart) -> crate::plot::readout::ChartKind {
     use crate::plot::readout::ChartKind as K;
     match c {
-        Chart::Raw => K::Raw,
+        Chart::Raw | Chart::RawCompact => K::Raw,
         Chart::Extension => K::Extension,
         Chart::Upsampled => K::Upsampled,
         Chart::Amplitude => K::Amplitude,
         Chart::Phase => K::Phase,
         Chart::Series => K::Series,
+    }
+}
+
+impl Session {
+    /// `draw` without the scale floor (set by the caller).
+    fn draw_at_scale(
+        &mut self,
+        chart: &str,
+        canvas: web_sys::HtmlCanvasElement,
+        signal: usize,
+        components: Option<usize>,
+    ) -> Result<JsValue, JsError> {
+        use plotters::prelude::*;
+
+        let chart = Chart::from_name(chart)?;
+        if chart == Chart::Series {
+            let k = components
+                .unwrap_or_else(|| self.analysis.as_ref().map_or(1, |a| a.model.components));
+            self.ensure_series(signal, k)?;
+        }
+        let a = self
+            .analysis
+            .as_ref()
+            .ok_or_else(|| JsError::new("no file is loaded yet"))?;
+        let sa = a.signals.get(signal).ok_or_else(|| {
+            JsError::new(&format!(
+                "signal: no signal {signal}, the analysis has {}",
+                a.signals.len()
+            ))
+        })?;
+        let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
+            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
+        let root = backend.into_drawing_area();
+        let info = match chart {
+            Chart::Raw => crate::plot::raw::draw_raw(&root, sa, a.fps),
+            Chart::RawCompact => crate::plot::raw::draw_raw_compact(&root, sa),
+            Chart::Extension => crate::plot::extension::draw_extension(&root, sa, a.fps),
+            Chart::Upsampled => crate::plot::upsampled::draw_upsampled(&root, sa, a.fps),
+            Chart::Amplitude => crate::plot::stems::draw_stems(
+                &root,
+                sa,
+                100,
+                crate::plot::stems::StemMode::Amplitude,
+            ),
+            Chart::Phase => {
+                crate::plot::stems::draw_stems(&root, sa, 100, crate::plot::stems::StemMode::Phase)
+            }
+            Chart::Series => {
+                let (_, k, values, _) = self
+                    .series
+                    .as_ref()
+                    .ok_or_else(|| JsError::new("internal: no series"))?;
+                let y_desc = crate::plot::conditioned_label(&sa.signal);
+                let labels = crate::plot::series::SeriesLabels {
+                    name: &sa.signal.name,
+                    y_desc: &y_desc,
+                    unit: &sa.signal.unit,
+                };
+                crate::plot::series::draw_series(
+                    &root,
+                    labels,
+                    &sa.upsampled,
+                    values,
+                    a.model.period_s(),
+                    *k,
+                )
+            }
+        }
+        .map_err(js_error)?;
+        root.present()
+            .map_err(|e| JsError::new(&format!("plot: {e}")))?;
+        to_js(&info)
     }
 }
 
