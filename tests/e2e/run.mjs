@@ -20,6 +20,8 @@
 //   ctx.baseURL           e.g. "http://127.0.0.1:40123" (no trailing slash)
 //   ctx.goto(path)        page.goto(baseURL + path), waiting for the load event
 //   ctx.screenshot(label) saves tests/screenshots/<file>--<export>--<label>.png
+//   ctx.screenshotOf(selector, label)  the same for one element (e.g. a stage); returns the path
+//   ctx.data(path)        the absolute path of ../shared/data/<path> beside the repository
 //   ctx.fixture(name)     the absolute path of tests/fixtures/<name> (for setInputFiles)
 //   ctx.errors            console errors and page errors seen so far (strings)
 //
@@ -43,6 +45,8 @@ const repo = resolve(here, '..', '..');
 const wwwRoot = join(repo, 'www');
 const screenshotDir = join(repo, 'tests', 'screenshots');
 const fixtureDir = join(repo, 'tests', 'fixtures');
+// The shared third-party inputs (the horse clips) sit beside the repository.
+const sharedDataDir = resolve(repo, '..', 'shared', 'data');
 
 // Debian's Chromium; playwright's own browser download reaches outside the registries.
 const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
@@ -151,7 +155,13 @@ async function runTest(browser, baseURL, spec, exportName, fn) {
     goto: (path) => page.goto(baseURL + path, { waitUntil: 'load' }),
     screenshot: (label) =>
       page.screenshot({ path: join(screenshotDir, `${shotBase}--${slug(label)}.png`), fullPage: true }),
+    screenshotOf: async (selector, label) => {
+      const path = join(screenshotDir, `${shotBase}--${slug(label)}.png`);
+      await page.locator(selector).screenshot({ path });
+      return path;
+    },
     fixture: (name) => join(fixtureDir, name),
+    data: (path) => join(sharedDataDir, path),
   };
   const ms = Number.isFinite(spec.module.timeout) ? spec.module.timeout : 60000;
   const limit = deadline(ms, `${file}: ${exportName}`);

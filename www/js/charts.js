@@ -26,6 +26,8 @@ export function chartView(canvas, chart, { draw, readout, onError }) {
       view.k = k;
       fit(canvas);
       view.info = draw(chart, canvas, signal, k);
+      // For tests and tools: what is drawn, where (backing pixels), and when.
+      canvas.dataset.info = JSON.stringify({ plot: view.info.plot, xRange: view.info.xRange });
       canvas.dataset.drawnAt = String(performance.now());
       canvas.dispatchEvent(new CustomEvent('chartdrawn', { detail: { chart, signal, k } }));
       return view.info;

@@ -122,6 +122,9 @@ async function main() {
     app.k = Math.min(app.k, max);
     ui.showK(dom, app.k, max);
     showSignal(true);
+    // A counter tests wait on: it changes whenever a new analysis is on screen.
+    const root = document.documentElement;
+    root.dataset.analyses = String(Number(root.dataset.analyses || 0) + 1);
     ui.setStatus(
       dom,
       `Analysed ${app.file.name}: ${r.signals.length} signals, ${r.frames} frames at ${r.fps} fps, stride ${r.strideFrames} frames.`,
