@@ -51,6 +51,15 @@ async function main() {
   const fail = (err, context = '') => {
     ui.showError(dom, context + message(err));
   };
+  /** After a file that could not be analysed: say what is still on screen. */
+  const keepStatus = (name) => {
+    ui.setStatus(
+      dom,
+      app.file
+        ? `${name} was not analysed (see the message above); still showing ${app.file.name}.`
+        : `${name} was not analysed (see the message above).`,
+    );
+  };
 
   // Charts ------------------------------------------------------------------------------
   const bindings = {
@@ -184,12 +193,14 @@ async function main() {
       description = api.describe(text, null);
     } catch (err) {
       fail(err, `${name}: `);
+      keepStatus(name);
       return false;
     }
     const settings = settingsForNewFile(app.settings, description.individual);
     const tracks = description.layout !== 'signals';
     if (tracks && description.chains.length === 0) {
       app.pending = { name, text, description, settings };
+      ui.showIndividuals(dom, description.individuals, description.individual);
       showJointmap(description, null);
       ui.showJointmapHint(
         dom,
@@ -213,6 +224,7 @@ async function main() {
       result = api.load(file.text, analysisOptions(file.settings));
     } catch (err) {
       fail(err, `${file.name}: `);
+      keepStatus(file.name);
       return false;
     }
     ui.clearError(dom);
@@ -246,6 +258,7 @@ async function main() {
       loadText(name, text);
     } catch (err) {
       fail(err, `${file.name}: `);
+      keepStatus(file.name);
     }
   }
 
@@ -299,13 +312,20 @@ async function main() {
   }
 
   dom.individual.addEventListener('change', () => {
-    if (!app.file) return;
     const individual = dom.individual.value;
+    const file = app.pending || app.file;
+    if (!file) return;
     let description;
     try {
-      description = api.describe(app.file.text, individual);
+      description = api.describe(file.text, individual);
     } catch (err) {
       fail(err);
+      return;
+    }
+    if (app.pending) {
+      // A file still waiting for its joint map: show that animal's points.
+      app.pending = { ...app.pending, description, settings: { ...app.pending.settings, individual } };
+      showJointmap(description, jointmap.read(dom.jmLegs));
       return;
     }
     const next = { ...app.settings, individual, startFrames: {} };
