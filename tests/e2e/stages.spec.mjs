@@ -1,0 +1,179 @@
+// The pipeline's controls: the K slider (mouse-free too) changes the printed error, the stride
+// start (number field and a drag on the raw chart) changes the plots downstream, and the
+// time from a K-slider input event to the redrawn series chart is measured.
+import assert from 'node:assert/strict';
+
+const ready = (page) => page.waitForSelector('html[data-ready="true"]', { timeout: 30000 });
+const analyses = (page) => page.evaluate(() => Number(document.documentElement.dataset.analyses || 0));
+const nextAnalysis = (page, n) =>
+  page.waitForFunction((n) => Number(document.documentElement.dataset.analyses || 0) > n, n);
+const canvasData = (page, id) => page.evaluate((id) => document.getElementById(id).toDataURL(), id);
+
+export async function t1_k_slider_changes_the_error(ctx) {
+  const { page } = ctx;
+  await ctx.goto('/');
+  await ready(page);
+  const before = await page.textContent('#k-error');
+  const chartBefore = await canvasData(page, 'chart-series');
+  await page.locator('#k-slider').fill('3');
+  await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 3)'));
+  const after = await page.textContent('#k-error');
+  assert.notEqual(after, before);
+  assert.equal(await page.textContent('#k-value'), '3');
+  assert.notEqual(await canvasData(page, 'chart-series'), chartBefore);
+  const rms = (t) => Number(/RMS error ([\d.e+-]+)/.exec(t)[1]);
+  assert.ok(rms(after) > rms(before), `${after} vs ${before}`);
+  await ctx.screenshotOf('#stage-series', 'k-3');
+}
+
+export async function t2_keyboard_reaches_the_k_slider(ctx) {
+  const { page } = ctx;
+  await ctx.goto('/');
+  await ready(page);
+  let reached = false;
+  for (let i = 0; i < 80 && !reached; i++) {
+    await page.keyboard.press('Tab');
+    reached = await page.evaluate(() => document.activeElement && document.activeElement.id === 'k-slider');
+  }
+  assert.ok(reached, 'Tab reaches the K slider');
+  // The focus is visible.
+  const outline = await page.evaluate(() => getComputedStyle(document.activeElement).outlineStyle);
+  assert.notEqual(outline, 'none');
+  const before = await page.textContent('#k-error');
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowLeft');
+  await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 248)'));
+  assert.equal(await page.inputValue('#k-slider'), '248');
+  assert.notEqual(await page.textContent('#k-error'), before);
+  await page.keyboard.press('Home');
+  await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 1)'));
+  await ctx.screenshotOf('#stage-series', 'keyboard-k-1');
+}
+
+export async function t3_stride_start_field_changes_the_plots(ctx) {
+  const { page } = ctx;
+  await ctx.goto('/');
+  await ready(page);
+  const ids = ['chart-raw', 'chart-extension', 'chart-upsampled', 'chart-amplitude', 'chart-series'];
+  const before = await Promise.all(ids.map((id) => canvasData(page, id)));
+  const start = Number(await page.inputValue('#stride-start'));
+  const n = await analyses(page);
+  await page.fill('#stride-start', String(start - 20));
+  await page.press('#stride-start', 'Enter');
+  await page.locator('#stride-start').blur();
+  await nextAnalysis(page, n);
+  assert.equal(await page.inputValue('#stride-start'), String(start - 20));
+  assert.equal(await page.isVisible('#error'), false);
+  const after = await Promise.all(ids.map((id) => canvasData(page, id)));
+  ids.forEach((id, i) => assert.notEqual(after[i], before[i], `${id} redrawn differently`));
+  // The length field: every signal takes the new length.
+  const n2 = await analyses(page);
+  await page.fill('#stride-frames', '22');
+  await page.locator('#stride-frames').blur();
+  await nextAnalysis(page, n2);
+  assert.equal(await page.getAttribute('#sum-stride', 'data-stride'), '22');
+  await ctx.screenshotOf('#stage-raw', 'start-moved');
+  // Back to the proposal.
+  const n3 = await analyses(page);
+  await page.click('#stride-reset');
+  await nextAnalysis(page, n3);
+  assert.equal(await page.inputValue('#stride-frames'), '24');
+  assert.equal(await page.inputValue('#stride-start'), String(start));
+}
+
+export async function t4_dragging_the_stride_changes_the_plots(ctx) {
+  const { page } = ctx;
+  await ctx.goto('/');
+  await ready(page);
+  const raw = page.locator('#chart-raw');
+  await raw.scrollIntoViewIfNeeded();
+  const box = await raw.boundingBox();
+  const geo = await page.evaluate(() => {
+    const c = document.getElementById('chart-raw');
+    return { info: JSON.parse(c.dataset.info), ratio: c.width / c.clientWidth };
+  });
+  const cssOf = (frame) => {
+    const { plot, xRange } = geo.info;
+    return (plot.left + ((frame - xRange[0]) / (xRange[1] - xRange[0])) * (plot.right - plot.left)) / geo.ratio;
+  };
+  const start = Number(await page.inputValue('#stride-start'));
+  const rawBefore = await canvasData(page, 'chart-raw');
+  const extBefore = await canvasData(page, 'chart-extension');
+  const n = await analyses(page);
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + cssOf(start + 8), y);
+  await page.mouse.down();
+  for (let f = 1; f <= 10; f++) await page.mouse.move(box.x + cssOf(start + 8 - f * 3), y);
+  await page.mouse.up();
+  await nextAnalysis(page, n);
+  await page.waitForFunction((s) => document.getElementById('stride-start').value === String(s), start - 30);
+  assert.equal(await page.inputValue('#stride-frames'), '24', 'a body drag keeps the length');
+  assert.notEqual(await canvasData(page, 'chart-raw'), rawBefore);
+  assert.notEqual(await canvasData(page, 'chart-extension'), extBefore);
+  // Dragging the right edge changes the length.
+  const s2 = start - 30;
+  const n2 = await analyses(page);
+  await page.mouse.move(box.x + cssOf(s2 + 24), y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + cssOf(s2 + 26), y, { steps: 3 });
+  await page.mouse.up();
+  await nextAnalysis(page, n2);
+  await page.waitForFunction(() => document.getElementById('stride-frames').value === '26');
+  assert.equal(await page.inputValue('#stride-start'), String(s2));
+  await ctx.screenshotOf('#stage-raw', 'after-drag');
+  // And the keyboard on the focused chart: ArrowRight moves the start by one frame.
+  const n3 = await analyses(page);
+  await raw.focus();
+  await page.keyboard.press('ArrowRight');
+  await nextAnalysis(page, n3);
+  assert.equal(await page.inputValue('#stride-start'), String(s2 + 1));
+}
+
+export async function t5_small_multiple_selects_the_signal(ctx) {
+  const { page } = ctx;
+  await ctx.goto('/');
+  await ready(page);
+  const before = await page.inputValue('#signal');
+  await page.locator('#multiples .multiple').nth(1).click();
+  await page.waitForFunction((b) => document.getElementById('signal').value !== b, before);
+  assert.equal(await page.getAttribute('#multiples .multiple >> nth=1', 'aria-pressed'), 'true');
+  assert.match(await page.textContent('#seam-fact'), /LeftKnee/);
+  // The picker switches leg, and the small multiples follow.
+  const rear = await page.evaluate(() =>
+    [...document.querySelectorAll('#signal option')].find((o) => o.textContent.startsWith('LeftHock')).value,
+  );
+  await page.selectOption('#signal', rear);
+  await page.waitForFunction(() => document.getElementById('multiples-caption').textContent.startsWith('Rear left'));
+  assert.match(await page.locator('#multiples .multiple[aria-pressed="true"]').textContent(), /LeftHock/);
+}
+
+export async function t6_k_slider_to_redraw_time(ctx) {
+  const { page } = ctx;
+  await ctx.goto('/');
+  await ready(page);
+  await page.locator('#chart-series').scrollIntoViewIfNeeded();
+  const times = await page.evaluate(async () => {
+    const slider = document.getElementById('k-slider');
+    const canvas = document.getElementById('chart-series');
+    const out = [];
+    for (let i = 0; i < 50; i++) {
+      const k = 1 + ((i * 97) % 250);
+      const dt = await new Promise((resolve) => {
+        let t0 = 0;
+        canvas.addEventListener('chartdrawn', () => resolve(performance.now() - t0), { once: true });
+        slider.value = String(k === Number(slider.value) ? k + 1 : k);
+        t0 = performance.now();
+        slider.dispatchEvent(new Event('input', { bubbles: true }));
+      });
+      out.push(dt);
+    }
+    return out;
+  });
+  const sorted = [...times].sort((a, b) => a - b);
+  const median = (sorted[24] + sorted[25]) / 2;
+  console.log(
+    `      K slider input -> series chart redrawn: median ${median.toFixed(1)} ms over 50 moves ` +
+      `(min ${sorted[0].toFixed(1)}, max ${sorted[49].toFixed(1)} ms; includes the wait for the next animation frame)`,
+  );
+  assert.equal(times.length, 50);
+}
