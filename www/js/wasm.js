@@ -36,6 +36,8 @@ export async function start() {
       session.draw(chart, canvas, signal, k, 0.9 * (window.devicePixelRatio || 1)),
     /** The value under data x, as text. */
     readout: (chart, signal, x, k) => session.readout(chart, signal, x, k),
+    /** The walking rig of the current analysis (a `Walker`; the caller frees the old one). */
+    walker: () => session.walker(),
     /** Frees the Rust side (the page calls it on pagehide). */
     free: () => {
       if (session) session.free();

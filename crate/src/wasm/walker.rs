@@ -12,6 +12,10 @@ use crate::rig::{Camera, Rig, Walk};
 /// one instant, so the page's animation loop only chooses the time.
 #[wasm_bindgen]
 pub struct Walker {
+    /// The model with every component, for `setComponents` to cut from.
+    full: GaitModel,
+    /// The clip's kinematics, for the measured poses when the walks are rebuilt.
+    kin: Option<crate::kinematics::Kinematics>,
     /// The walk with the measured right legs (where both sides were tracked).
     measured: Walk,
     /// The walk with the right legs as half-stride twins of the left ones, when they differ.
@@ -27,24 +31,11 @@ impl Walker {
         model: GaitModel,
         kin: Option<&crate::kinematics::Kinematics>,
     ) -> Walker {
-        let has_right = model
-            .signals
-            .iter()
-            .any(|s| s.leg.is_some_and(|l| !l.is_left()));
-        let has_left = model
-            .signals
-            .iter()
-            .any(|s| s.leg.is_some_and(|l| l.is_left()));
-        let twins = (has_left && has_right).then(|| {
-            let mut left_only = model.clone();
-            left_only
-                .signals
-                .retain(|s| s.leg.is_some_and(|l| l.is_left()));
-            Walk::new(rig.clone(), left_only, kin)
-        });
-        let measured = Walk::new(rig, model, kin);
+        let (measured, twins) = walks(&rig, &model, kin);
         let camera = default_camera(&measured);
         Walker {
+            full: model,
+            kin: kin.cloned(),
             measured,
             twins,
             use_twins: false,
@@ -58,6 +49,29 @@ impl Walker {
             _ => &self.measured,
         }
     }
+}
+
+/// The walk as measured and, when both sides were tracked, the walk with the right legs as
+/// half-stride twins of the left ones.
+fn walks(
+    rig: &Rig,
+    model: &GaitModel,
+    kin: Option<&crate::kinematics::Kinematics>,
+) -> (Walk, Option<Walk>) {
+    let side = |left: bool| {
+        model
+            .signals
+            .iter()
+            .any(|s| s.leg.is_some_and(|l| l.is_left() == left))
+    };
+    let twins = (side(true) && side(false)).then(|| {
+        let mut left_only = model.clone();
+        left_only
+            .signals
+            .retain(|s| s.leg.is_some_and(|l| l.is_left()));
+        Walk::new(rig.clone(), left_only, kin)
+    });
+    (Walk::new(rig.clone(), model.clone(), kin), twins)
 }
 
 /// Looks at the animal's left side from a little above, far enough to see the whole rig.
@@ -162,6 +176,22 @@ impl Walker {
             .map_err(super::js_error)?;
         area.present()
             .map_err(|e| JsError::new(&format!("plot: {e}")))
+    }
+
+    /// Plays the model with only its first K components (bins 0..=K), so the walk shows what
+    /// K does; K at or above the model's own plays it whole.
+    #[wasm_bindgen(js_name = setComponents)]
+    pub fn set_components(&mut self, components: usize) {
+        let mut model = self.full.clone();
+        let k = components.clamp(1, model.components.max(1));
+        for s in &mut model.signals {
+            s.amplitude.truncate(k + 1);
+            s.phase.truncate(k + 1);
+        }
+        model.components = k;
+        let (measured, twins) = walks(&self.measured.rig, &model, self.kin.as_ref());
+        self.measured = measured;
+        self.twins = twins;
     }
 
     /// Turns the camera: `orbit(yawDeg, pitchDeg)` adds to its angles (pitch kept in 0..85).
