@@ -29,7 +29,9 @@
 pub mod chains;
 pub mod condition;
 pub mod error;
+pub mod export;
 pub mod kinematics;
+pub mod link;
 pub mod model;
 pub mod parse;
 pub mod pipeline;

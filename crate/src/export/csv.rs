@@ -1,0 +1,136 @@
+//! An analysis as one CSV table: every signal's raw, conditioned, reconstructed and
+//! synthesized values on the clip's frames.
+//!
+//! # Layout
+//!
+//! Leading `#` lines describe the file. Then one header row and one row per kept frame of the
+//! clip. The first column is `time_s`, `f / fps` seconds for frame `f` (counted from the first
+//! kept frame, the time base of synthesis). Then four columns per signal, named
+//! `<signal>.<stage>_<unit>` (`front-left.LeftKnee.angle.raw_deg`, `...x.raw_px`):
+//!
+//! | stage | value at frame `f` (stride `L`, the signal's start frame `s`, bias `b`) |
+//! | --- | --- |
+//! | `raw` | the signal as measured, gaps filled |
+//! | `conditioned` | the conditioned stride (bias removed, seam corrected if asked) repeated every `L` frames from `s`: `stride[(f - s) mod L]`, the periodic extension laid over the clip |
+//! | `reconstructed` | the K-term series `y((f - s) / fps)`, bias not added: the model against `conditioned` |
+//! | `synthesized` | `b + y((f - s) / fps)`: the model's walk against `raw`, as `synthesize` gives it |
+//!
+//! A leg that was not tracked but gets a half-stride twin of its opposite leg adds one
+//! `<twin signal>.synthesized_<unit>` column per signal. The upsampled signal is not a column:
+//! at the frames it equals `conditioned` (the spline passes through the samples).
+
+use crate::pipeline::Analysis;
+use crate::synthesis::voices;
+
+/// The analysis as CSV text (see the module docs for the layout).
+pub fn to_csv(analysis: &Analysis) -> String {
+    let model = &analysis.model;
+    let fps = model.fps;
+    let frames = analysis.kinematics.frames();
+    let period_s = model.period_s();
+    let mut out = String::new();
+    let settings = &analysis.settings;
+    for line in [
+        format!(
+            "# Gaitwave CSV export: {frames} frames at {fps} fps; stride {} frames; {} repeats; \
+             {} components{}{}",
+            model.stride_frames,
+            model.repeats,
+            model.components,
+            if settings.close_seam { "; seam closed" } else { "" },
+            if model.thesis_exact { "; thesis-exact amplitudes" } else { "" },
+        ),
+        "# time_s: f / fps seconds for kept frame f (0 = the first kept frame)".into(),
+        "# <signal>.raw_<unit>: the signal as measured, gaps filled".into(),
+        "# <signal>.conditioned_<unit>: the conditioned stride (bias removed) repeated every stride from the signal's start frame s: stride[(f - s) mod L]".into(),
+        "# <signal>.reconstructed_<unit>: the K-term Fourier series y((f - s) / fps), bias not added".into(),
+        "# <signal>.synthesized_<unit>: bias + y((f - s) / fps), the synthesized walk".into(),
+        "# units: _deg degrees, _px pixels of the video (y up, forward +x), _s seconds".into(),
+    ] {
+        out.push_str(&line);
+        out.push('\n');
+    }
+
+    let mut header = vec!["time_s".to_string()];
+    let mut columns: Vec<Vec<f64>> = Vec::new();
+    for (sa, sm) in analysis.signals.iter().zip(&model.signals) {
+        let unit = unit_suffix(&sm.unit);
+        let l = sa.conditioned.stride.len().max(1);
+        let s = sm.start_frame as i64;
+        let local = |f: usize| (f as i64 - s) as f64 / fps;
+        header.extend(
+            ["raw", "conditioned", "reconstructed", "synthesized"]
+                .iter()
+                .map(|stage| format!("{}.{stage}_{unit}", sm.name)),
+        );
+        columns.push(sa.signal.values.clone());
+        columns.push(
+            (0..frames)
+                .map(|f| {
+                    let i = (f as i64 - s).rem_euclid(l as i64) as usize;
+                    sa.conditioned.stride.get(i).copied().unwrap_or(f64::NAN)
+                })
+                .collect(),
+        );
+        columns.push((0..frames).map(|f| sm.series(period_s, local(f))).collect());
+        columns.push(
+            (0..frames)
+                .map(|f| model.value(sm, f as f64 / fps, 0.0))
+                .collect(),
+        );
+    }
+    for v in voices(model).into_iter().filter(|v| v.delay_s != 0.0) {
+        header.push(format!(
+            "{}.synthesized_{}",
+            v.name,
+            unit_suffix(&v.source.unit)
+        ));
+        columns.push(
+            (0..frames)
+                .map(|f| model.value(v.source, f as f64 / fps, v.delay_s))
+                .collect(),
+        );
+    }
+
+    let mut w = ::csv::WriterBuilder::new()
+        .terminator(::csv::Terminator::Any(b'\n'))
+        .from_writer(Vec::new());
+    // Writing to a Vec cannot fail.
+    let _ = w.write_record(&header);
+    let mut row = Vec::with_capacity(header.len());
+    for f in 0..frames {
+        row.clear();
+        row.push(number(f as f64 / fps));
+        row.extend(
+            columns
+                .iter()
+                .map(|c| c.get(f).map_or(String::new(), |&v| number(v))),
+        );
+        let _ = w.write_record(&row);
+    }
+    let body = w.into_inner().unwrap_or_default();
+    out.push_str(&String::from_utf8_lossy(&body));
+    out
+}
+
+/// A unit as a header suffix: letters, digits and `_` only (`deg`, `px`, `mm`, ...).
+fn unit_suffix(unit: &str) -> String {
+    let s: String = unit
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect();
+    if s.is_empty() {
+        "units".into()
+    } else {
+        s
+    }
+}
+
+/// A number as the shortest text that reads back to the same f64; empty for a non-finite one.
+fn number(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v}")
+    } else {
+        String::new()
+    }
+}

@@ -1,0 +1,269 @@
+//! The model as a documented, versioned JSON document (`docs/model-json.md`), and back.
+//!
+//! The document is the model's fields as the JS API spells them (`fps`, `strideFrames`,
+//! `repeats`, `components`, `thesisExact`, `signals`, with `format` the schema version), plus
+//! `schema: "gaitwave-model"` and two derived, informational fields, `periodS` and `strideS`.
+//! [`from_json`] also reads the bare `model` object of an `analyze` result.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
+
+/// The value of the document's `schema` field.
+pub const SCHEMA: &str = "gaitwave-model";
+
+/// The longest document [`from_json`] reads, bytes (a 250-component, 20-signal model is about
+/// 250 KB).
+pub const MAX_JSON_BYTES: usize = 64 << 20;
+
+/// The document as written.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Document<'a> {
+    schema: &'static str,
+    format: u32,
+    fps: f64,
+    stride_frames: usize,
+    repeats: usize,
+    components: usize,
+    thesis_exact: bool,
+    period_s: f64,
+    stride_s: f64,
+    signals: &'a [SignalModel],
+}
+
+/// The document as read: every field of [`GaitModel`], the derived ones optional.
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct Incoming {
+    #[serde(default)]
+    schema: Option<String>,
+    format: u32,
+    fps: f64,
+    stride_frames: usize,
+    repeats: usize,
+    components: usize,
+    thesis_exact: bool,
+    #[serde(default)]
+    period_s: Option<f64>,
+    #[serde(default)]
+    stride_s: Option<f64>,
+    signals: Vec<SignalModel>,
+}
+
+/// The model as pretty-printed JSON (numbers written so that they read back exactly).
+pub fn to_json(model: &GaitModel) -> String {
+    let doc = Document {
+        schema: SCHEMA,
+        format: model.format,
+        fps: model.fps,
+        stride_frames: model.stride_frames,
+        repeats: model.repeats,
+        components: model.components,
+        thesis_exact: model.thesis_exact,
+        period_s: model.period_s(),
+        stride_s: model.stride_s(),
+        signals: &model.signals,
+    };
+    // Serialising plain structs of numbers and strings cannot fail; non-finite numbers become
+    // `null`, which `from_json` refuses.
+    serde_json::to_string_pretty(&doc).unwrap_or_default()
+}
+
+/// Reads a model JSON document (or an `analyze` result's `model`), checking it.
+pub fn from_json(text: &str) -> Result<GaitModel> {
+    if text.len() > MAX_JSON_BYTES {
+        return Err(Error::layout(format!(
+            "the model JSON is {} bytes, more than the {MAX_JSON_BYTES} read",
+            text.len()
+        )));
+    }
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let json_error = |e: serde_json::Error| {
+        let msg = format!("model JSON: {}", strip_position(&e.to_string()));
+        if e.line() > 0 {
+            Error::parse(e.line() as u64, Some(e.column() as u64), msg)
+        } else {
+            Error::layout(msg)
+        }
+    };
+    // Read the header first, so that a newer format says so instead of failing on a field.
+    let value: serde_json::Value = serde_json::from_str(text).map_err(json_error)?;
+    let Some(obj) = value.as_object() else {
+        return Err(Error::layout(
+            "model JSON: the document must be an object with fps, strideFrames, signals, ...",
+        ));
+    };
+    if let Some(schema) = obj.get("schema") {
+        if schema.as_str() != Some(SCHEMA) {
+            return Err(Error::setting(
+                "model.schema",
+                format!("must be \"{SCHEMA}\", got {}", clip_json(schema)),
+            ));
+        }
+    }
+    match obj.get("format").map(|f| f.as_u64()) {
+        None => {
+            return Err(Error::setting(
+                "model.format",
+                format!("is missing: a Gaitwave model JSON has \"format\": {MODEL_FORMAT}"),
+            ))
+        }
+        Some(Some(f)) if f == u64::from(MODEL_FORMAT) => {}
+        Some(Some(f)) if f > u64::from(MODEL_FORMAT) => {
+            return Err(Error::setting(
+                "model.format",
+                format!("is {f}, newer than this Gaitwave reads ({MODEL_FORMAT}): update Gaitwave"),
+            ))
+        }
+        Some(_) => {
+            return Err(Error::setting(
+                "model.format",
+                format!(
+                    "is {}, this Gaitwave reads format {MODEL_FORMAT}",
+                    clip_json(&obj["format"])
+                ),
+            ))
+        }
+    }
+    let doc: Incoming = serde_json::from_str(text).map_err(json_error)?;
+    let _ = doc.schema;
+    let model = GaitModel {
+        format: doc.format,
+        fps: doc.fps,
+        stride_frames: doc.stride_frames,
+        repeats: doc.repeats,
+        components: doc.components,
+        thesis_exact: doc.thesis_exact,
+        signals: doc.signals,
+    };
+    model.validate()?;
+    check_consistency(&model)?;
+    for (field, given, derived) in [
+        ("periodS", doc.period_s, model.period_s()),
+        ("strideS", doc.stride_s, model.stride_s()),
+    ] {
+        if let Some(g) = given {
+            if !(g - derived).abs().le(&(1e-9 * derived.abs().max(1.0))) {
+                return Err(Error::setting(
+                    format!("model.{field}"),
+                    format!("is {g}, but fps, strideFrames and repeats give {derived}"),
+                ));
+            }
+        }
+    }
+    Ok(model)
+}
+
+/// What [`GaitModel::validate`] leaves to the reader of a file: the list lengths against
+/// `components`, and unique names.
+fn check_consistency(model: &GaitModel) -> Result<()> {
+    let mut names = std::collections::BTreeSet::new();
+    for s in &model.signals {
+        let name = crate::chains::clip(&s.name);
+        if s.amplitude.len() != model.components + 1 {
+            return Err(Error::track(
+                name,
+                format!(
+                    "has {} amplitudes, the model's components ({}) need {}",
+                    s.amplitude.len(),
+                    model.components,
+                    model.components + 1
+                ),
+            ));
+        }
+        if !names.insert(s.name.as_str()) {
+            return Err(Error::track(
+                name,
+                "appears twice: signal names must be unique",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// serde_json's message without its trailing " at line L column C" (the error carries both).
+fn strip_position(msg: &str) -> &str {
+    msg.rfind(" at line ").map_or(msg, |i| &msg[..i])
+}
+
+/// A JSON value, shortened for a message.
+fn clip_json(v: &serde_json::Value) -> String {
+    crate::chains::clip(&v.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chains::Leg;
+    use crate::kinematics::SignalKind;
+
+    fn model() -> GaitModel {
+        GaitModel {
+            format: MODEL_FORMAT,
+            fps: 15.0,
+            stride_frames: 24,
+            repeats: 5,
+            components: 5,
+            thesis_exact: false,
+            signals: vec![SignalModel {
+                name: "front-left.LeftKnee.angle".into(),
+                leg: Some(Leg::FrontLeft),
+                joint: "LeftKnee".into(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+                bias: 171.25,
+                start_frame: 3,
+                amplitude: vec![0.1, 0.0, 0.0, 0.0, 0.0, 12.5],
+                phase: vec![0.0, 0.0, 0.0, 0.0, 0.0, -1.25],
+            }],
+        }
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let m = model();
+        let text = to_json(&m);
+        assert!(text.contains("\"schema\": \"gaitwave-model\""));
+        assert!(text.contains("\"periodS\": 8.0"));
+        assert_eq!(from_json(&text).unwrap(), m);
+    }
+
+    #[test]
+    fn the_bare_api_model_reads_too() {
+        let m = model();
+        let bare = serde_json::to_string(&m).unwrap();
+        assert_eq!(from_json(&bare).unwrap(), m);
+    }
+
+    #[test]
+    fn rejections_say_what() {
+        let good = to_json(&model());
+        let cases: Vec<(String, &str)> = vec![
+            ("".into(), "line 1"),
+            ("[1, 2]".into(), "must be an object"),
+            ("{\"fps\": 15}".into(), "format"),
+            (good.replace("\"format\": 1", "\"format\": 2"), "newer"),
+            (good.replace("\"format\": 1", "\"format\": \"1\""), "format"),
+            (good.replace("gaitwave-model", "other"), "schema"),
+            (good.replace("\"fps\": 15.0", "\"fps\": -1.0"), "fps"),
+            (good.replace("\"fps\": 15.0", "\"fpz\": 15.0"), "fpz"),
+            (
+                good.replace("\"periodS\": 8.0", "\"periodS\": 9.0"),
+                "periodS",
+            ),
+            (good.replace("\"bias\": 171.25", "\"bias\": null"), "null"),
+            (
+                good.replace("\"components\": 5", "\"components\": 4"),
+                "amplitudes",
+            ),
+            (good.replace("\"kind\": \"angle\"", "\"kind\": \"z\""), "z"),
+            (good[..good.len() / 2].to_string(), "EOF"),
+        ];
+        for (text, part) in cases {
+            let e = from_json(&text).unwrap_err().to_string();
+            assert!(e.contains(part), "{part:?} not in {e:?}");
+        }
+    }
+}

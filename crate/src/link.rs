@@ -1,0 +1,870 @@
+//! A gait model as a short, URL-safe string for the link fragment `#m=...`.
+//!
+//! # Format 1
+//!
+//! The string is base64 (URL-safe alphabet, no padding) of one format byte, [`LINK_FORMAT`],
+//! followed by a raw deflate stream. The inflated payload is, with every integer an unsigned
+//! LEB128 varint (`u`) or a zigzag-signed one (`s`):
+//!
+//! ```text
+//! fps f64 LE | strideFrames u | repeats u | components u | flags u8 (bit 0 thesisExact)
+//! harmonics H u | signal count u
+//! per signal: tag u8 | joint str | [name str] | [unit str] | startFrame u | step f32 LE
+//!             bias s | a0 s | kept harmonics h u | h x (re s, im s)
+//! ```
+//!
+//! `str` is a length `u` and that many UTF-8 bytes. The tag packs the leg (bits 0-2: 0 none,
+//! 1 to 4 in [`Leg::ALL`] order), the kind (bits 3-4), how the name is spelt (bits 5-6: 0
+//! `<leg>.<joint>.<kind>`, 1 the joint itself, 2 written out) and whether the unit is the
+//! kind's default (bit 7: `deg` for angles, `px` for translations; otherwise written out).
+//!
+//! # What is kept
+//!
+//! With R repeats only bins `R h` carry the stride's energy (METHOD.md section 4), so the link
+//! keeps the stride harmonics `h = 1 ..= H` (bins `R`, `2R`, ... `RH`) and bin 0, and drops the
+//! bins in between (they hold only rounding noise for a model made by the pipeline). Each kept
+//! bin is written as its complex coefficient `amplitude * e^(i phase)`, real and imaginary parts
+//! rounded to a multiple of the signal's step, so that a harmonic's error is at most
+//! `step / sqrt 2` whatever its size, and a small harmonic costs a byte or two. Trailing
+//! harmonics that round to zero are not written. The step is [`ANGLE_STEP_DEG`] for angles,
+//! [`LENGTH_STEP_PX`] for translations in px, and 1/4096 of the signal's largest coefficient
+//! for any other unit. Bias and bin 0 are rounded to the same step.
+//!
+//! The decoded model has `components = R H` (with `H <= K / R`): the bins it holds.
+//!
+//! # Decoding is total
+//!
+//! [`decode`] returns `Ok` or an [`Error`] for any string: bad base64, an unknown format byte,
+//! a damaged or truncated deflate stream, a payload inflating past [`MAX_PAYLOAD_BYTES`],
+//! counts and lengths past the caps below, trailing bytes, non-finite numbers, and any model
+//! that [`GaitModel::validate`] refuses.
+
+use base64::engine::general_purpose::URL_SAFE_NO_PAD;
+use base64::Engine;
+
+use crate::chains::Leg;
+use crate::error::{Error, Result};
+use crate::kinematics::SignalKind;
+use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
+
+/// The format byte this version writes and reads.
+pub const LINK_FORMAT: u8 = 1;
+/// Stride harmonics a link keeps by default: all 50 of a default model (K = 250, R = 5);
+/// rounding, not truncation, then decides what a harmonic costs (README, "Sharing and
+/// exports", has the trade-off).
+pub const DEFAULT_HARMONICS: usize = 50;
+/// Rounding step of angle coefficients, degrees.
+pub const ANGLE_STEP_DEG: f64 = 0.01;
+/// Rounding step of translation coefficients in px, px.
+pub const LENGTH_STEP_PX: f64 = 0.02;
+/// The longest string [`decode`] reads, characters.
+pub const MAX_LINK_CHARS: usize = 1 << 20;
+/// The largest payload [`decode`] inflates, bytes: past it the link is refused.
+pub const MAX_PAYLOAD_BYTES: usize = 1 << 20;
+/// The most signals a link may hold.
+pub const MAX_SIGNALS: usize = 1024;
+/// The most bins (`R H`) per signal a link may expand to.
+pub const MAX_BINS: usize = 1 << 16;
+/// The most bins over all signals a decoded model may hold (bounds its memory to 32 MiB).
+pub const MAX_TOTAL_BINS: usize = 1 << 21;
+/// The longest name, joint or unit in a link, bytes.
+pub const MAX_STRING_BYTES: usize = 256;
+/// The largest start frame a link may give.
+pub const MAX_START_FRAME: usize = 10_000_000;
+
+/// How much of a model a link keeps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkOptions {
+    /// Stride harmonics H kept (bins `R`, `2R`, ... `RH`); bin 0 is always kept.
+    pub harmonics: usize,
+    /// Rounding step of angle coefficients and biases, degrees.
+    pub angle_step_deg: f64,
+    /// Rounding step of px translation coefficients and biases, px.
+    pub length_step_px: f64,
+}
+
+impl Default for LinkOptions {
+    fn default() -> Self {
+        LinkOptions {
+            harmonics: DEFAULT_HARMONICS,
+            angle_step_deg: ANGLE_STEP_DEG,
+            length_step_px: LENGTH_STEP_PX,
+        }
+    }
+}
+
+/// Encodes a model for the link fragment with the default precision (the caller adds `#m=`).
+pub fn encode(model: &GaitModel) -> String {
+    encode_with(model, &LinkOptions::default())
+}
+
+/// Encodes a model keeping what `options` says.
+pub fn encode_with(model: &GaitModel, options: &LinkOptions) -> String {
+    let r = model.repeats.max(1);
+    let h_max = (model.components / r).min(options.harmonics);
+    let mut w = Vec::new();
+    w.extend_from_slice(&model.fps.to_le_bytes());
+    put_u(&mut w, model.stride_frames as u64);
+    put_u(&mut w, model.repeats as u64);
+    put_u(&mut w, model.components as u64);
+    w.push(u8::from(model.thesis_exact));
+    put_u(&mut w, h_max as u64);
+    put_u(&mut w, model.signals.len() as u64);
+    for s in &model.signals {
+        let leg_code = s
+            .leg
+            .and_then(|l| Leg::ALL.iter().position(|&x| x == l))
+            .map_or(0, |i| i as u8 + 1);
+        let kind_code = kind_code(s.kind);
+        let standard = s
+            .leg
+            .is_some_and(|l| s.name == format!("{l}.{}.{}", s.joint, s.kind.name()));
+        let name_mode: u8 = if standard {
+            0
+        } else if s.name == s.joint {
+            1
+        } else {
+            2
+        };
+        let unit_default = s.unit == default_unit(s.kind);
+        w.push(leg_code | (kind_code << 3) | (name_mode << 5) | (u8::from(unit_default) << 7));
+        put_str(&mut w, &s.joint);
+        if name_mode == 2 {
+            put_str(&mut w, &s.name);
+        }
+        if !unit_default {
+            put_str(&mut w, &s.unit);
+        }
+        put_u(&mut w, s.start_frame as u64);
+        let step = step_for(s, r, h_max, options);
+        w.extend_from_slice(&(step as f32).to_le_bytes());
+        // Round with the step as stored, so that the decoder multiplies by the same number.
+        let step = f64::from(step as f32);
+        let q = |v: f64| (v / step).round() as i64;
+        put_s(&mut w, q(s.bias));
+        let a0 = coefficient(s, 0).0;
+        put_s(&mut w, q(a0));
+        let pairs: Vec<(i64, i64)> = (1..=h_max)
+            .map(|h| {
+                let (re, im) = coefficient(s, r * h);
+                (q(re), q(im))
+            })
+            .collect();
+        let kept = pairs
+            .iter()
+            .rposition(|&p| p != (0, 0))
+            .map_or(0, |i| i + 1);
+        put_u(&mut w, kept as u64);
+        for &(re, im) in &pairs[..kept] {
+            put_s(&mut w, re);
+            put_s(&mut w, im);
+        }
+    }
+    let mut bytes = vec![LINK_FORMAT];
+    bytes.extend(miniz_oxide::deflate::compress_to_vec(&w, 10));
+    URL_SAFE_NO_PAD.encode(bytes)
+}
+
+/// Decodes a link fragment (with or without a leading `#m=`, or a whole URL holding one).
+pub fn decode(link: &str) -> Result<GaitModel> {
+    let bad = |msg: String| Err(Error::setting("link", msg));
+    if link.len() > MAX_LINK_CHARS {
+        return bad(format!(
+            "is {} characters long, more than the {MAX_LINK_CHARS} a model link may have",
+            link.len()
+        ));
+    }
+    let mut text = link.trim();
+    if let Some(i) = text.rfind("#m=") {
+        text = &text[i + 3..];
+    } else if let Some(rest) = text.strip_prefix("m=") {
+        text = rest;
+    }
+    if let Some(i) = text.find('&') {
+        text = &text[..i];
+    }
+    // Some mailers and chat apps add padding or keep it: accept it.
+    let text = text.trim_end_matches('=');
+    if text.is_empty() {
+        return bad("is empty: it holds no model".into());
+    }
+    let bytes = match URL_SAFE_NO_PAD.decode(text) {
+        Ok(b) => b,
+        Err(e) => {
+            return bad(format!(
+                "is damaged (not URL-safe base64: {e}); copy the whole link again"
+            ))
+        }
+    };
+    let Some((&format, deflated)) = bytes.split_first() else {
+        return bad("is empty: it holds no model".into());
+    };
+    if format != LINK_FORMAT {
+        return bad(format!(
+            "has format {format}, this version of Gaitwave reads format {LINK_FORMAT} \
+             (the link may come from a newer version, or be damaged)"
+        ));
+    }
+    let payload =
+        match miniz_oxide::inflate::decompress_to_vec_with_limit(deflated, MAX_PAYLOAD_BYTES) {
+            Ok(p) => p,
+            Err(e) => {
+                use miniz_oxide::inflate::TINFLStatus;
+                let why = match e.status {
+                    TINFLStatus::HasMoreOutput => format!(
+                        "expands to more than {MAX_PAYLOAD_BYTES} bytes, more than any model link"
+                    ),
+                    TINFLStatus::FailedCannotMakeProgress | TINFLStatus::NeedsMoreInput => {
+                        "is truncated (its compressed data ends early); copy the whole link again"
+                            .to_string()
+                    }
+                    _ => "is damaged (its compressed data is invalid)".to_string(),
+                };
+                return bad(why);
+            }
+        };
+    let model = read_payload(&mut Reader {
+        bytes: &payload,
+        pos: 0,
+    })?;
+    model.validate()?;
+    Ok(model)
+}
+
+/// The kind's code in the tag.
+fn kind_code(kind: SignalKind) -> u8 {
+    match kind {
+        SignalKind::Angle => 0,
+        SignalKind::X => 1,
+        SignalKind::Y => 2,
+    }
+}
+
+/// The unit a kind has unless it says otherwise.
+fn default_unit(kind: SignalKind) -> &'static str {
+    match kind {
+        SignalKind::Angle => "deg",
+        SignalKind::X | SignalKind::Y => "px",
+    }
+}
+
+/// Bin `k`'s complex coefficient `amplitude e^(i phase)`, zero past the model's bins.
+fn coefficient(s: &SignalModel, k: usize) -> (f64, f64) {
+    match (s.amplitude.get(k), s.phase.get(k)) {
+        (Some(&a), Some(&p)) => (a * p.cos(), a * p.sin()),
+        _ => (0.0, 0.0),
+    }
+}
+
+/// The rounding step of one signal, in its unit.
+fn step_for(s: &SignalModel, r: usize, h_max: usize, options: &LinkOptions) -> f64 {
+    let step = match s.unit.as_str() {
+        "deg" => options.angle_step_deg,
+        "px" => options.length_step_px,
+        _ => {
+            let largest = (0..=h_max)
+                .map(|h| {
+                    let (re, im) = coefficient(s, r * h);
+                    re.abs().max(im.abs())
+                })
+                .fold(0.0f64, f64::max);
+            largest / 4096.0
+        }
+    };
+    // A step that f32 cannot hold, or that would overflow i64 for the bias, falls back.
+    let bias_ok = |st: f64| (s.bias.abs() / st) < 1e15;
+    if step.is_finite() && step as f32 > 0.0 && (step as f32).is_finite() && bias_ok(step) {
+        step
+    } else {
+        let fallback = (s.bias.abs() / 1e12).max(1e-6);
+        if (fallback as f32).is_finite() {
+            fallback
+        } else {
+            1.0
+        }
+    }
+}
+
+/// Appends an unsigned LEB128 varint.
+fn put_u(w: &mut Vec<u8>, mut v: u64) {
+    loop {
+        let byte = (v & 0x7f) as u8;
+        v >>= 7;
+        if v == 0 {
+            w.push(byte);
+            return;
+        }
+        w.push(byte | 0x80);
+    }
+}
+
+/// Appends a zigzag-signed varint.
+fn put_s(w: &mut Vec<u8>, v: i64) {
+    put_u(w, ((v << 1) ^ (v >> 63)) as u64);
+}
+
+/// Appends a length-prefixed UTF-8 string, cut (at a character boundary) to the cap.
+fn put_str(w: &mut Vec<u8>, s: &str) {
+    let mut end = s.len().min(MAX_STRING_BYTES);
+    while !s.is_char_boundary(end) {
+        end -= 1;
+    }
+    put_u(w, end as u64);
+    w.extend_from_slice(&s.as_bytes()[..end]);
+}
+
+/// A cursor over the inflated payload; every read checks the length.
+struct Reader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+/// An error about the payload's contents.
+fn damaged(what: impl std::fmt::Display) -> Error {
+    Error::setting("link", format!("is damaged: {what}"))
+}
+
+impl Reader<'_> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&[u8]> {
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|&e| e <= self.bytes.len())
+            .ok_or_else(|| damaged(format!("it ends inside {what}")))?;
+        let out = &self.bytes[self.pos..end];
+        self.pos = end;
+        Ok(out)
+    }
+
+    fn u8(&mut self, what: &str) -> Result<u8> {
+        Ok(self.take(1, what)?[0])
+    }
+
+    fn u(&mut self, what: &str) -> Result<u64> {
+        let mut v = 0u64;
+        for i in 0..10 {
+            let b = self.u8(what)?;
+            let bits = u64::from(b & 0x7f);
+            if i == 9 && bits > 1 {
+                break;
+            }
+            v |= bits << (7 * i);
+            if b & 0x80 == 0 {
+                return Ok(v);
+            }
+        }
+        Err(damaged(format!("{what} is not a valid number")))
+    }
+
+    fn count(&mut self, what: &str, max: usize) -> Result<usize> {
+        let v = self.u(what)?;
+        if v > max as u64 {
+            return Err(damaged(format!("{what} is {v}, more than {max}")));
+        }
+        Ok(v as usize)
+    }
+
+    fn s(&mut self, what: &str) -> Result<i64> {
+        let v = self.u(what)?;
+        Ok((v >> 1) as i64 ^ -((v & 1) as i64))
+    }
+
+    fn f64(&mut self, what: &str) -> Result<f64> {
+        let b = self.take(8, what)?;
+        let mut a = [0u8; 8];
+        a.copy_from_slice(b);
+        Ok(f64::from_le_bytes(a))
+    }
+
+    fn f32(&mut self, what: &str) -> Result<f32> {
+        let b = self.take(4, what)?;
+        let mut a = [0u8; 4];
+        a.copy_from_slice(b);
+        Ok(f32::from_le_bytes(a))
+    }
+
+    fn str(&mut self, what: &str) -> Result<String> {
+        let n = self.count(&format!("the length of {what}"), MAX_STRING_BYTES)?;
+        let b = self.take(n, what)?;
+        String::from_utf8(b.to_vec()).map_err(|_| damaged(format!("{what} is not UTF-8 text")))
+    }
+}
+
+/// Reads a whole payload into a model (not yet validated).
+fn read_payload(r: &mut Reader) -> Result<GaitModel> {
+    let fps = r.f64("fps")?;
+    let stride_frames = r.count("strideFrames", 100_000)?;
+    let repeats = r.count("repeats", 64)?;
+    let components = r.count("components", crate::settings::MAX_SAMPLES)?;
+    let flags = r.u8("the flags")?;
+    if flags > 1 {
+        return Err(damaged(format!("unknown flags {flags:#x}")));
+    }
+    let harmonics = r.count("the harmonic count", MAX_BINS)?;
+    if repeats == 0 {
+        return Err(damaged("repeats is 0"));
+    }
+    let bins = repeats * harmonics;
+    if bins > MAX_BINS {
+        return Err(damaged(format!(
+            "{harmonics} harmonics of {repeats} repeats make {bins} bins, more than {MAX_BINS}"
+        )));
+    }
+    if bins > components {
+        return Err(damaged(format!(
+            "{harmonics} harmonics of {repeats} repeats make {bins} bins, more than the model's {components} components"
+        )));
+    }
+    let n_signals = r.count("the signal count", MAX_SIGNALS)?;
+    if n_signals.saturating_mul(bins + 1) > MAX_TOTAL_BINS {
+        return Err(damaged(format!(
+            "{n_signals} signals of {} bins are more than {MAX_TOTAL_BINS} bins in all",
+            bins + 1
+        )));
+    }
+    let mut signals: Vec<SignalModel> = Vec::with_capacity(n_signals);
+    for i in 0..n_signals {
+        let at = |what: &str| format!("signal {}'s {what}", i + 1);
+        let tag = r.u8(&at("tag"))?;
+        let leg = match tag & 7 {
+            0 => None,
+            c @ 1..=4 => Some(Leg::ALL[usize::from(c) - 1]),
+            c => return Err(damaged(format!("{} has leg code {c}", at("tag")))),
+        };
+        let kind = match (tag >> 3) & 3 {
+            0 => SignalKind::Angle,
+            1 => SignalKind::X,
+            2 => SignalKind::Y,
+            c => return Err(damaged(format!("{} has kind code {c}", at("tag")))),
+        };
+        let joint = r.str(&at("joint"))?;
+        let name = match ((tag >> 5) & 3, leg) {
+            (0, Some(l)) => format!("{l}.{joint}.{}", kind.name()),
+            (1, _) => joint.clone(),
+            (2, _) => r.str(&at("name"))?,
+            (c, _) => {
+                return Err(damaged(format!(
+                    "{} has name code {c} (without a leg)",
+                    at("tag")
+                )))
+            }
+        };
+        if signals.iter().any(|s| s.name == name) {
+            return Err(damaged(format!(
+                "two signals are named \"{}\"",
+                crate::chains::clip(&name)
+            )));
+        }
+        let unit = if tag >> 7 == 1 {
+            default_unit(kind).to_string()
+        } else {
+            r.str(&at("unit"))?
+        };
+        let start_frame = r.count(&at("startFrame"), MAX_START_FRAME)?;
+        let step = f64::from(r.f32(&at("step"))?);
+        if !(step.is_finite() && step > 0.0) {
+            return Err(damaged(format!("{} is {step}", at("step"))));
+        }
+        let bias = r.s(&at("bias"))? as f64 * step;
+        let a0 = r.s(&at("bin 0"))? as f64 * step;
+        let kept = r.count(&at("harmonic count"), harmonics)?;
+        let mut amplitude = vec![0.0; bins + 1];
+        let mut phase = vec![0.0; bins + 1];
+        amplitude[0] = a0.abs();
+        phase[0] = if a0 < 0.0 { std::f64::consts::PI } else { 0.0 };
+        for h in 1..=kept {
+            let re = r.s(&at("harmonics"))? as f64 * step;
+            let im = r.s(&at("harmonics"))? as f64 * step;
+            amplitude[repeats * h] = re.hypot(im);
+            phase[repeats * h] = im.atan2(re);
+        }
+        signals.push(SignalModel {
+            name,
+            leg,
+            joint,
+            kind,
+            unit,
+            bias,
+            start_frame,
+            amplitude,
+            phase,
+        });
+    }
+    if r.pos != r.bytes.len() {
+        return Err(damaged(format!(
+            "{} unexpected bytes after the last signal",
+            r.bytes.len() - r.pos
+        )));
+    }
+    Ok(GaitModel {
+        format: MODEL_FORMAT,
+        fps,
+        stride_frames,
+        repeats,
+        components: bins,
+        thesis_exact: flags & 1 == 1,
+        signals,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator (xorshift64*), so that the property test needs no crate.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+        }
+        fn unit(&mut self) -> f64 {
+            (self.next() >> 11) as f64 / (1u64 << 53) as f64
+        }
+        fn below(&mut self, n: usize) -> usize {
+            (self.next() % n as u64) as usize
+        }
+    }
+
+    fn random_model(rng: &mut Rng) -> GaitModel {
+        let repeats = 1 + rng.below(8);
+        // At most the 50 harmonics a default link keeps, so that only rounding differs.
+        let components = rng.below(120.min(50 * repeats + 1));
+        let n = rng.below(9);
+        let mut signals = Vec::new();
+        for i in 0..n {
+            let leg = match rng.below(5) {
+                0 => None,
+                l => Some(Leg::ALL[l - 1]),
+            };
+            let kind = [SignalKind::Angle, SignalKind::X, SignalKind::Y][rng.below(3)];
+            let joint = ["Withers", "LeftKnee", "hock", "Fessel ü", "a,b"][rng.below(5)];
+            let name = match (rng.below(3), leg) {
+                (0, Some(l)) => format!("{l}.{joint}{i}.{}", kind.name()),
+                (1, _) => format!("{joint}{i}"),
+                _ => format!("signal {i} of {joint}"),
+            };
+            let joint = if name.starts_with(joint) && !name.contains(' ') {
+                name.clone()
+            } else {
+                format!("{joint}{i}")
+            };
+            let unit = match (kind, rng.below(4)) {
+                (_, 0) => "mm".to_string(),
+                (SignalKind::Angle, _) => "deg".into(),
+                _ => "px".into(),
+            };
+            let scale = [0.01, 1.0, 30.0, 400.0][rng.below(4)];
+            let mut amplitude = vec![0.0; components + 1];
+            let mut phase = vec![0.0; components + 1];
+            for k in 0..=components {
+                if k % repeats == 0 {
+                    amplitude[k] = scale * rng.unit() / (1 + k / repeats) as f64;
+                    phase[k] = if k == 0 {
+                        [0.0, std::f64::consts::PI][rng.below(2)]
+                    } else {
+                        (rng.unit() - 0.5) * std::f64::consts::TAU
+                    };
+                }
+            }
+            signals.push(SignalModel {
+                name,
+                leg,
+                joint,
+                kind,
+                unit,
+                bias: (rng.unit() - 0.5) * 720.0,
+                start_frame: rng.below(500),
+                amplitude,
+                phase,
+            });
+        }
+        GaitModel {
+            format: MODEL_FORMAT,
+            fps: [15.0, 24.0, 29.97, 120.0, 0.5][rng.below(5)],
+            stride_frames: 2 + rng.below(100),
+            repeats,
+            components,
+            thesis_exact: rng.below(2) == 1,
+            signals,
+        }
+    }
+
+    /// The largest error the link's rounding allows at any time for one signal.
+    fn bound(step: f64, harmonics: usize) -> f64 {
+        step * (1.0 + harmonics as f64 * std::f64::consts::FRAC_1_SQRT_2) + step / 2.0 + 1e-9
+    }
+
+    #[test]
+    fn round_trip_over_many_models() {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        for case in 0..300 {
+            let m = random_model(&mut rng);
+            let link = encode(&m);
+            let d = decode(&link).unwrap_or_else(|e| panic!("case {case}: {e}"));
+            d.validate().unwrap();
+            assert_eq!(d.fps, m.fps);
+            assert_eq!(
+                (d.stride_frames, d.repeats, d.thesis_exact, d.signals.len()),
+                (m.stride_frames, m.repeats, m.thesis_exact, m.signals.len())
+            );
+            let h = (m.components / m.repeats).min(DEFAULT_HARMONICS);
+            assert_eq!(d.components, h * m.repeats, "case {case}");
+            for (a, b) in m.signals.iter().zip(&d.signals) {
+                assert_eq!(
+                    (&a.name, a.leg, &a.joint, a.kind, &a.unit, a.start_frame),
+                    (&b.name, b.leg, &b.joint, b.kind, &b.unit, b.start_frame),
+                    "case {case}"
+                );
+                let step = f64::from(step_for(a, m.repeats, h, &LinkOptions::default()) as f32);
+                assert!((a.bias - b.bias).abs() <= step / 2.0 + 1e-9, "case {case}");
+                for i in 0..40 {
+                    let t = i as f64 * 0.173;
+                    let e = (m.value(a, t, 0.0) - d.value(b, t, 0.0)).abs();
+                    assert!(e <= bound(step, h), "case {case} {}: {e}", a.name);
+                }
+            }
+            // The decoded model survives another trip: its links carry the same model.
+            let again = decode(&encode(&d)).unwrap();
+            assert_eq!(again.signals.len(), d.signals.len());
+            for (a, b) in d.signals.iter().zip(&again.signals) {
+                let step = f64::from(step_for(a, d.repeats, h, &LinkOptions::default()) as f32);
+                for i in 0..10 {
+                    let t = i as f64 * 0.31;
+                    let e = (d.value(a, t, 0.0) - again.value(b, t, 0.0)).abs();
+                    assert!(e <= bound(step, h), "case {case} again: {e}");
+                }
+            }
+        }
+    }
+
+    fn small_model() -> GaitModel {
+        let mut rng = Rng(7);
+        loop {
+            let m = random_model(&mut rng);
+            if m.signals.len() >= 2 && m.components >= m.repeats {
+                return m;
+            }
+        }
+    }
+
+    /// A link of format 1 around any payload.
+    fn wrap(payload: &[u8]) -> String {
+        let mut b = vec![LINK_FORMAT];
+        b.extend(miniz_oxide::deflate::compress_to_vec(payload, 6));
+        URL_SAFE_NO_PAD.encode(b)
+    }
+
+    /// The payload header: fps, L, R, K, flags, H, signal count.
+    fn header(fps: f64, l: u64, r: u64, k: u64, flags: u8, h: u64, n: u64) -> Vec<u8> {
+        let mut w = fps.to_le_bytes().to_vec();
+        put_u(&mut w, l);
+        put_u(&mut w, r);
+        put_u(&mut w, k);
+        w.push(flags);
+        put_u(&mut w, h);
+        put_u(&mut w, n);
+        w
+    }
+
+    /// One standard angle signal of `h` harmonics all equal to (re, im).
+    fn signal(w: &mut Vec<u8>, joint: &str, step: f32, h: u64, re: i64) {
+        // Leg front-left, kind angle, standard name, default unit.
+        w.push(1 | (1 << 7));
+        put_str(w, joint);
+        put_u(w, 0);
+        w.extend_from_slice(&step.to_le_bytes());
+        put_s(w, 100);
+        put_s(w, 0);
+        put_u(w, h);
+        for _ in 0..h {
+            put_s(w, re);
+            put_s(w, 0);
+        }
+    }
+
+    fn err(link: &str) -> String {
+        match decode(link) {
+            Ok(_) => panic!("{link:?} decoded"),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    #[test]
+    fn prefixes_and_urls_are_accepted() {
+        let m = small_model();
+        let s = encode(&m);
+        let d = decode(&s).unwrap();
+        for variant in [
+            format!("#m={s}"),
+            format!("m={s}"),
+            format!("https://example.org/gaitwave/#m={s}"),
+            format!("  #m={s}\n"),
+            format!("#m={s}&other=1"),
+        ] {
+            assert_eq!(decode(&variant).unwrap(), d, "{variant}");
+        }
+    }
+
+    #[test]
+    fn the_builder_is_a_valid_link() {
+        let mut w = header(15.0, 24, 5, 10, 0, 2, 1);
+        signal(&mut w, "knee", 0.01, 2, 100);
+        let m = decode(&wrap(&w)).unwrap();
+        assert_eq!(m.signals[0].name, "front-left.knee.angle");
+        assert!((m.signals[0].amplitude[5] - 1.0).abs() < 1e-6);
+        assert_eq!(m.components, 10);
+    }
+
+    #[test]
+    fn damaged_text_is_refused() {
+        assert!(err("").contains("empty"));
+        assert!(err("#m=").contains("empty"));
+        assert!(err("#m=ab$cd").contains("base64"));
+        assert!(err("a").contains("base64"));
+        assert!(err("#m=A").contains("base64"));
+        let long = "A".repeat(MAX_LINK_CHARS + 1);
+        assert!(err(&long).contains("characters"));
+    }
+
+    #[test]
+    fn unknown_formats_are_refused() {
+        let s = encode(&small_model());
+        let mut b = URL_SAFE_NO_PAD.decode(&s).unwrap();
+        for f in [0u8, 2, 255] {
+            b[0] = f;
+            let e = err(&URL_SAFE_NO_PAD.encode(&b));
+            assert!(e.contains(&format!("format {f}")), "{e}");
+        }
+    }
+
+    #[test]
+    fn truncated_and_corrupt_links_are_refused() {
+        let s = encode(&small_model());
+        // Every cut of the text gives an error, never a panic.
+        for cut in 0..s.len() {
+            let _ = decode(&s[..cut]).map(|_| panic!("cut at {cut} decoded"));
+        }
+        let e = err(&s[..s.len() / 2]);
+        assert!(e.contains("truncated") || e.contains("damaged"), "{e}");
+        // Flipping any single byte gives Ok or Err, never a panic (deflate has no checksum,
+        // so a flip inside a literal may decode to another valid model).
+        let b = URL_SAFE_NO_PAD.decode(&s).unwrap();
+        for i in 1..b.len() {
+            for bit in [0x01u8, 0x10, 0x80] {
+                let mut c = b.clone();
+                c[i] ^= bit;
+                let _ = decode(&URL_SAFE_NO_PAD.encode(&c));
+            }
+        }
+        // Not deflate at all.
+        let mut junk = vec![LINK_FORMAT];
+        junk.extend_from_slice(&[0xff; 40]);
+        assert!(err(&URL_SAFE_NO_PAD.encode(&junk)).contains("damaged"));
+    }
+
+    #[test]
+    fn a_decompression_bomb_is_capped() {
+        // 8 MiB of zeros deflate to a few kB: the inflater stops at the cap.
+        let zeros = vec![0u8; 8 << 20];
+        let link = wrap(&zeros);
+        assert!(link.len() < 20_000);
+        assert!(err(&link).contains("more than"));
+    }
+
+    #[test]
+    fn absurd_counts_are_refused() {
+        let cases: Vec<(Vec<u8>, &str)> = vec![
+            (header(15.0, 24, 5, 250, 0, 50, 1_000_000), "signal count"),
+            (header(15.0, 24, 5, 250, 0, 1 << 40, 1), "harmonic count"),
+            (header(15.0, 24, 0, 250, 0, 5, 1), "repeats is 0"),
+            (header(15.0, 24, 99, 250, 0, 5, 1), "repeats"),
+            (header(15.0, 1 << 50, 5, 250, 0, 5, 1), "strideFrames"),
+            (header(15.0, 24, 64, 1 << 19, 0, 2000, 1), "bins"),
+            (header(15.0, 24, 5, 10, 0, 5, 1), "components"),
+            (header(15.0, 24, 5, 1 << 19, 0, 10_000, 1000), "in all"),
+            (header(15.0, 24, 5, 250, 7, 5, 1), "flags"),
+            (header(15.0, 24, 5, 250, 0, 5, 3), "ends inside"),
+        ];
+        for (payload, part) in cases {
+            let e = err(&wrap(&payload));
+            assert!(e.contains(part), "{part:?} not in {e:?}");
+        }
+        // A varint of more than 64 bits.
+        let mut w = 15.0f64.to_le_bytes().to_vec();
+        w.extend_from_slice(&[0xff; 11]);
+        assert!(err(&wrap(&w)).contains("not a valid number"));
+        // A string longer than the cap.
+        let mut w = header(15.0, 24, 5, 10, 0, 2, 1);
+        w.push(1 | (1 << 7));
+        put_u(&mut w, 10_000);
+        assert!(err(&wrap(&w)).contains("length of signal 1's joint"));
+    }
+
+    #[test]
+    fn bad_numbers_and_fields_are_refused() {
+        let one = |fps: f64, step: f32, re: i64| {
+            let mut w = header(fps, 24, 5, 10, 0, 2, 1);
+            signal(&mut w, "knee", step, 2, re);
+            wrap(&w)
+        };
+        assert!(err(&one(f64::NAN, 0.01, 1)).contains("fps"));
+        assert!(err(&one(f64::INFINITY, 0.01, 1)).contains("fps"));
+        assert!(err(&one(-15.0, 0.01, 1)).contains("fps"));
+        assert!(err(&one(15.0, f32::NAN, 1)).contains("step"));
+        assert!(err(&one(15.0, 0.0, 1)).contains("step"));
+        assert!(err(&one(15.0, -1.0, 1)).contains("step"));
+        // The largest parts stay finite (f32 step times i64 is below 1e58): Ok, not a panic.
+        assert!(decode(&one(15.0, f32::MAX, i64::MAX / 2)).is_ok());
+        // Bad tags.
+        for (tag, part) in [
+            (5u8 | (1 << 7), "leg code 5"),
+            (1 | (3 << 3) | (1 << 7), "kind code 3"),
+            (1 | (3 << 5) | (1 << 7), "name code 3"),
+            (1 << 7, "name code 0"),
+        ] {
+            let mut w = header(15.0, 24, 5, 10, 0, 2, 1);
+            w.push(tag);
+            put_str(&mut w, "knee");
+            assert!(err(&wrap(&w)).contains(part), "{part}");
+        }
+        // Not UTF-8.
+        let mut w = header(15.0, 24, 5, 10, 0, 2, 1);
+        w.push(1 | (1 << 7));
+        put_u(&mut w, 2);
+        w.extend_from_slice(&[0xc3, 0x28]);
+        assert!(err(&wrap(&w)).contains("UTF-8"));
+        // Two signals of one name.
+        let mut w = header(15.0, 24, 5, 10, 0, 2, 2);
+        signal(&mut w, "knee", 0.01, 2, 1);
+        signal(&mut w, "knee", 0.01, 2, 1);
+        assert!(err(&wrap(&w)).contains("two signals"));
+        // More harmonics than the header allows.
+        let mut w = header(15.0, 24, 5, 10, 0, 2, 1);
+        signal(&mut w, "knee", 0.01, 3, 1);
+        assert!(err(&wrap(&w)).contains("harmonic count"));
+        // Trailing bytes.
+        let mut w = header(15.0, 24, 5, 10, 0, 2, 1);
+        signal(&mut w, "knee", 0.01, 2, 1);
+        w.push(0);
+        assert!(err(&wrap(&w)).contains("unexpected bytes"));
+    }
+
+    #[test]
+    fn encoding_never_panics_on_odd_models() {
+        let mut m = small_model();
+        m.signals[0].amplitude[0] = f64::NAN;
+        m.signals[0].bias = f64::INFINITY;
+        m.signals[1].unit = "m".into();
+        m.signals[1].amplitude.iter_mut().for_each(|a| *a = 0.0);
+        m.signals[1].name = "x".repeat(1000);
+        let s = encode(&m);
+        // Whatever came out reads back as Ok or a clear Err.
+        let _ = decode(&s);
+        m.repeats = 0;
+        m.components = 0;
+        let _ = decode(&encode(&m));
+    }
+}
