@@ -1,6 +1,8 @@
 //! Sharing and exports on real data: the link's size and fidelity on the JONES clip (the
 //! issue's budget), the JSON and CSV round trips, and the NumPy snippet of docs/model-json.md.
 
+use gaitwave::chains::{Chain, Leg};
+use gaitwave::export::{csv, json};
 use gaitwave::kinematics::SignalKind;
 use gaitwave::link::{self, LinkOptions};
 use gaitwave::model::GaitModel;
@@ -122,4 +124,157 @@ fn link_tradeoff_table() {
     // More harmonics never hurt at a fixed step, and keeping everything almost exactly is exact.
     assert!(errors[0] > errors[7]);
     assert!(errors[11] < 1e-3);
+}
+
+#[test]
+fn json_round_trip_of_a_real_model_is_exact() {
+    let a = horse(JONES);
+    let text = json::to_json(&a.model);
+    assert_eq!(json::from_json(&text).unwrap(), a.model);
+    // The bare model object of the JS API reads too.
+    let bare = serde_json::to_string(&a.model).unwrap();
+    assert_eq!(json::from_json(&bare).unwrap(), a.model);
+}
+
+/// The NumPy evaluation of docs/model-json.md (tests/fixtures/eval_model_json.py) gives the
+/// model's values; skipped, saying so, where python3 with numpy is missing.
+#[test]
+fn numpy_snippet_evaluates_the_json() {
+    let has_numpy = std::process::Command::new("python3")
+        .args(["-c", "import numpy"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !has_numpy {
+        println!("skipped: python3 with numpy is not installed");
+        return;
+    }
+    let a = horse(JONES);
+    let dir = std::env::temp_dir().join(format!("gaitwave-json-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("model.json");
+    std::fs::write(&path, json::to_json(&a.model)).unwrap();
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/fixtures/eval_model_json.py"
+    );
+    let out = std::process::Command::new("python3")
+        .arg(script)
+        .arg(&path)
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // One line per signal: the name, then its values at frames 0 .. 4L-1.
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), a.model.signals.len());
+    for (line, s) in lines.iter().zip(&a.model.signals) {
+        let mut fields = line.split_whitespace();
+        assert_eq!(fields.next(), Some(s.name.as_str()));
+        let values: Vec<f64> = fields.map(|v| v.parse().unwrap()).collect();
+        assert_eq!(values.len(), 4 * a.model.stride_frames);
+        for (f, v) in values.iter().enumerate() {
+            let want = a.model.value(s, f as f64 / a.model.fps, 0.0);
+            assert!(
+                (v - want).abs() < 1e-6,
+                "{} frame {f}: {v} vs {want}",
+                s.name
+            );
+        }
+    }
+}
+
+#[test]
+fn csv_has_every_stage_and_reads_back_as_a_signals_file() {
+    let a = horse(JONES);
+    let text = csv::to_csv(&a);
+    let frames = a.kinematics.frames();
+    let body: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
+    assert_eq!(body.len(), frames + 1);
+    let header: Vec<&str> = body[0].split(',').collect();
+    assert_eq!(header.len(), 1 + 4 * a.signals.len());
+    assert_eq!(header[0], "time_s");
+    assert!(header[1..]
+        .iter()
+        .all(|h| h.ends_with("_deg") || h.ends_with("_px")));
+    let col = |name: &str| -> Vec<f64> {
+        let i = header.iter().position(|h| *h == name).unwrap();
+        body[1..]
+            .iter()
+            .map(|r| r.split(',').nth(i).unwrap().parse().unwrap())
+            .collect()
+    };
+    let fps = a.model.fps;
+    let period = a.model.period_s();
+    for (sa, sm) in a.signals.iter().zip(&a.model.signals) {
+        let unit = &sm.unit;
+        let name = &sm.name;
+        assert_eq!(col(&format!("{name}.raw_{unit}")), sa.signal.values);
+        let cond = col(&format!("{name}.conditioned_{unit}"));
+        let rec = col(&format!("{name}.reconstructed_{unit}"));
+        let syn = col(&format!("{name}.synthesized_{unit}"));
+        let l = a.model.stride_frames;
+        let s = sm.start_frame;
+        for f in 0..frames {
+            // On the stride itself, the conditioned value is the raw one less the bias.
+            if (s..s + l).contains(&f) {
+                assert!((cond[f] + sm.bias - sa.signal.values[f]).abs() < 1e-9);
+            }
+            let t = (f as f64 - s as f64) / fps;
+            assert!((rec[f] - sm.series(period, t)).abs() < 1e-9);
+            assert!((syn[f] - rec[f] - sm.bias).abs() < 1e-9);
+            // The K-term series reproduces the conditioned samples closely.
+            assert!((rec[f] - cond[f]).abs() < 0.05, "{name} frame {f}");
+        }
+        // Upsampled grid point 0 is the conditioned stride's first sample; the
+        // reconstruction there matches the CSV's value at the start frame.
+        assert!((sa.reconstructed[0] - rec[s]).abs() < 1e-9);
+    }
+    // Gaitwave reads its own CSV as a signals file: every column comes back.
+    let settings = Settings::from_options(&Options::default()).unwrap();
+    let again = gaitwave::pipeline::Pipeline::new()
+        .analyze(&text, &settings)
+        .unwrap();
+    assert_eq!(again.kinematics.frames(), frames);
+    assert_eq!(again.kinematics.signals.len(), 4 * a.signals.len());
+    assert_eq!(again.fps, fps);
+}
+
+#[test]
+fn csv_adds_twins_of_untracked_legs() {
+    // Only the left legs: the right ones are synthesized as half-stride twins.
+    let text = std::fs::read_to_string(format!("{DATA}/{JONES}")).unwrap();
+    let chains = vec![
+        Chain {
+            leg: Leg::FrontLeft,
+            points: ["Withers", "LeftKnee", "LeftFrontFetlock", "LeftFrontHoof"]
+                .map(String::from)
+                .to_vec(),
+        },
+        Chain {
+            leg: Leg::RearLeft,
+            points: ["Hip", "LeftHock", "LeftHindFetlock", "LeftHindHoof"]
+                .map(String::from)
+                .to_vec(),
+        },
+    ];
+    let settings = Settings::from_options(&Options {
+        fps: Some(15.0),
+        chains: Some(chains),
+        ..Default::default()
+    })
+    .unwrap();
+    let a = analyze(&text, &settings).unwrap();
+    let out = csv::to_csv(&a);
+    let header = out.lines().find(|l| !l.starts_with('#')).unwrap();
+    let twins: Vec<&str> = header
+        .split(',')
+        .filter(|h| h.starts_with("front-right.") || h.starts_with("rear-right."))
+        .collect();
+    assert_eq!(twins.len(), a.signals.len());
+    assert!(twins.iter().all(|h| h.contains(".synthesized_")));
 }

@@ -18,6 +18,8 @@ use crate::synthesis::synthesize as synthesize_model;
 
 mod session;
 pub use session::Session;
+mod share;
+pub use share::*;
 
 thread_local! {
     /// One pipeline per module instance, so that FFT plans outlive a call.

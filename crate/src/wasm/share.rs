@@ -1,0 +1,63 @@
+//! The JS functions for sharing and exports: `encodeModel`, `decodeModel`, `exportJson`,
+//! `importJson`, `exportCsv`. Each takes plain values and returns a string or a plain model
+//! object; bad input throws an `Error` with the crate's message, never a trap.
+
+use wasm_bindgen::prelude::*;
+
+use super::{js_error, options_from_js, to_js, PIPELINE};
+use crate::export::{csv, json};
+use crate::link;
+use crate::model::GaitModel;
+
+/// Reads and validates a model object (the `model` of an `analyze` result, or a copy).
+fn model_from_js(model: JsValue) -> Result<GaitModel, JsError> {
+    if !model.is_object() {
+        return Err(JsError::new(
+            "model: must be the model object of an analyze result (or decodeModel's)",
+        ));
+    }
+    let model: GaitModel =
+        serde_wasm_bindgen::from_value(model).map_err(|e| JsError::new(&format!("model: {e}")))?;
+    model.validate().map_err(js_error)?;
+    Ok(model)
+}
+
+/// The model as the link fragment's value: `encodeModel(model)`; the page writes
+/// `#m=` before it. Quantised as README ("Sharing and exports") states.
+#[wasm_bindgen(js_name = encodeModel)]
+pub fn encode_model(model: JsValue) -> Result<String, JsError> {
+    Ok(link::encode(&model_from_js(model)?))
+}
+
+/// A model from a link: `decodeModel(text)` takes the fragment value with or without `#m=`
+/// (or a whole URL) and returns a model object, or throws an `Error` saying why the link is
+/// damaged, truncated, of an unknown version or too large.
+#[wasm_bindgen(js_name = decodeModel)]
+pub fn decode_model(text: &str) -> Result<JsValue, JsError> {
+    to_js(&link::decode(text).map_err(js_error)?)
+}
+
+/// The model as documented JSON (docs/model-json.md): `exportJson(model)`.
+#[wasm_bindgen(js_name = exportJson)]
+pub fn export_json(model: JsValue) -> Result<String, JsError> {
+    Ok(json::to_json(&model_from_js(model)?))
+}
+
+/// A model from its JSON (an `exportJson` document or `JSON.stringify(result.model)`):
+/// `importJson(text)` returns the model object or throws an `Error` naming the problem.
+#[wasm_bindgen(js_name = importJson)]
+pub fn import_json(text: &str) -> Result<JsValue, JsError> {
+    to_js(&json::from_json(text).map_err(js_error)?)
+}
+
+/// The CSV of every stage of an analysis: `exportCsv(text, options?)` with the arguments
+/// `analyze` takes. The analysis is run again from them (the JS result does not carry the
+/// conditioned strides), so the CSV is exactly what `analyze(text, options)` computed.
+#[wasm_bindgen(js_name = exportCsv)]
+pub fn export_csv(text: &str, options: JsValue) -> Result<String, JsError> {
+    let settings = options_from_js(options)?;
+    let analysis = PIPELINE
+        .with(|p| p.borrow_mut().analyze(text, &settings))
+        .map_err(js_error)?;
+    Ok(csv::to_csv(&analysis))
+}

@@ -1,0 +1,133 @@
+// Sharing and exports through the headless API: the link, JSON and CSV round trips on the
+// JONES clip, and the rejection of bad links and models. Run by `cargo xtask test` (after
+// the package build) as `node --test tests/node/`.
+
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync, readdirSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import { dirname, join } from "node:path";
+import { deflateRawSync } from "node:zlib";
+
+const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
+const pkg = await import(join(root, "www", "pkg", "gaitwave.js"));
+const { initSync, analyze, synthesize, encodeModel, decodeModel, exportJson, importJson, exportCsv } = pkg;
+initSync({ module: readFileSync(join(root, "www", "pkg", "gaitwave_bg.wasm")) });
+
+const horses = join(root, "..", "shared", "data", "niknejad-dlc-horse");
+const jones = readFileSync(
+  join(horses, readdirSync(horses).find((f) => f.includes("JONES") && f.endsWith(".csv"))),
+  "utf8",
+);
+const a = analyze(jones, { fps: 15 });
+
+/** Max |difference| of two models' walks over one period at 20 times per frame. */
+function walkError(m1, m2) {
+  const n = m1.repeats * m1.strideFrames * 20;
+  const times = Float64Array.from({ length: n }, (_, i) => i / (20 * m1.fps));
+  const [w1, w2] = [synthesize(m1, times), synthesize(m2, times)];
+  assert.equal(w1.length, w2.length);
+  let angle = 0;
+  let length = 0;
+  w1.forEach((s, j) => {
+    assert.equal(s.name, w2[j].name);
+    for (let i = 0; i < n; i++) {
+      const d = Math.abs(s.values[i] - w2[j].values[i]);
+      if (s.kind === "angle") angle = Math.max(angle, d);
+      else length = Math.max(length, d);
+    }
+  });
+  return { angle, length };
+}
+
+test("the JONES link is at most 2000 characters and its walk within 0.5 degrees", () => {
+  const link = encodeModel(a.model);
+  assert.match(link, /^[A-Za-z0-9_-]+$/, "URL-safe base64 without padding");
+  assert.ok(link.length <= 2000, `${link.length} characters`);
+  const m = decodeModel(`#m=${link}`);
+  assert.deepEqual(decodeModel(link), m);
+  assert.equal(m.signals.length, 20);
+  assert.deepEqual(
+    m.signals.map((s) => [s.name, s.leg, s.joint, s.kind, s.unit, s.startFrame]),
+    a.model.signals.map((s) => [s.name, s.leg, s.joint, s.kind, s.unit, s.startFrame]),
+  );
+  const { angle, length } = walkError(a.model, m);
+  assert.ok(angle <= 0.5, `${angle} deg`);
+  assert.ok(length <= 0.5, `${length} px`);
+  // The decoded model is plain data and encodes again to the same link.
+  assert.equal(encodeModel(JSON.parse(JSON.stringify(m))), link);
+});
+
+test("bad links throw a clear Error and the module keeps working", () => {
+  const link = encodeModel(a.model);
+  const bytes = Buffer.from(link, "base64url");
+  const other = Buffer.from(bytes);
+  other[0] = 9;
+  // 4 MiB of zeros, raw-deflated: a few kB that inflate past the 1 MiB cap.
+  const bomb = Buffer.concat([Buffer.from([1]), deflateRawSync(Buffer.alloc(4 << 20))]);
+  for (const [text, part] of [
+    ["", "empty"],
+    ["#m=", "empty"],
+    ["#m=@@@", "base64"],
+    [link.slice(0, link.length / 2), ""],
+    [other.toString("base64url"), "format 9"],
+    [bomb.toString("base64url"), "more than"],
+    ["x".repeat(2_000_000), "characters"],
+  ]) {
+    assert.throws(
+      () => decodeModel(text),
+      (e) => e instanceof Error && !(e instanceof WebAssembly.RuntimeError) && e.message.includes(part) && e.message.includes("link"),
+      JSON.stringify(text.slice(0, 40)),
+    );
+  }
+  assert.equal(decodeModel(link).signals.length, 20);
+});
+
+test("bad models are refused by encodeModel and exportJson", () => {
+  for (const [model, part] of [
+    [undefined, "model"],
+    [42, "model"],
+    [{ ...a.model, fps: 0 }, "fps"],
+    [{ ...a.model, signals: "no" }, "model"],
+    [{ ...a.model, format: 7 }, "format"],
+  ]) {
+    for (const f of [encodeModel, exportJson]) {
+      assert.throws(() => f(model), (e) => e instanceof Error && e.message.includes(part), `${f.name} ${part}`);
+    }
+  }
+});
+
+test("model JSON round trip is exact and documented fields are there", () => {
+  const text = exportJson(a.model);
+  const doc = JSON.parse(text);
+  assert.equal(doc.schema, "gaitwave-model");
+  assert.equal(doc.format, 1);
+  assert.equal(doc.periodS, (a.model.repeats * a.model.strideFrames) / a.model.fps);
+  assert.deepEqual(importJson(text), a.model);
+  assert.deepEqual(importJson(JSON.stringify(a.model)), a.model);
+  assert.throws(() => importJson("{"), /line 1/);
+  assert.throws(() => importJson(text.replace('"format": 1', '"format": 2')), /newer/);
+});
+
+test("CSV has every stage with units, one row per frame", () => {
+  const csv = exportCsv(jones, { fps: 15 });
+  const lines = csv.trimEnd().split("\n");
+  const comments = lines.filter((l) => l.startsWith("#"));
+  assert.ok(comments.length >= 5);
+  const rows = lines.filter((l) => !l.startsWith("#"));
+  const header = rows[0].split(",");
+  assert.equal(header[0], "time_s");
+  assert.equal(header.length, 1 + 4 * 20);
+  assert.ok(header.slice(1).every((h) => /_(deg|px)$/.test(h)), "units in every header");
+  assert.ok(header.includes("front-left.LeftKnee.angle.raw_deg"));
+  assert.equal(rows.length - 1, a.frames);
+  // Raw is the analysis's raw signal, synthesized is synthesize() at the frame times.
+  const col = (name) => rows.slice(1).map((r) => Number(r.split(",")[header.indexOf(name)]));
+  const s0 = a.signals[0];
+  assert.deepEqual(col(`${s0.name}.raw_deg`), s0.raw);
+  const times = Float64Array.from({ length: a.frames }, (_, f) => f / a.fps);
+  assert.deepEqual(col("time_s"), Array.from(times));
+  const synth = synthesize(a.model, times)[0].values;
+  col(`${s0.name}.synthesized_deg`).forEach((v, f) => assert.ok(Math.abs(v - synth[f]) < 1e-9));
+  assert.throws(() => exportCsv(jones, { fps: -1 }), /fps/);
+});
