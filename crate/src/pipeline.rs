@@ -11,10 +11,12 @@ use crate::condition::{condition, detect_stride, propose_start, Conditioned, Str
 use crate::error::{Error, Result};
 use crate::kinematics::{self, Kinematics, Signal, SignalKind};
 use crate::model::{
-    error_between, reconstruct_into, GaitModel, SeriesError, SignalModel, MODEL_FORMAT,
+    error_between, reconstruct_into, CompiledSeries, GaitModel, SeriesError, SignalModel,
+    MODEL_FORMAT,
 };
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
+use crate::rig::Rig;
 use crate::settings::{Settings, StartFrame, DEFAULT_FPS};
 use crate::spectrum::{Analyzer, Spectrum};
 use crate::synthesis::{side_lags, SideLag};
@@ -80,6 +82,8 @@ pub struct Analysis {
     pub side_lags: Vec<SideLag>,
     /// Everything the student should know, from every stage.
     pub warnings: Vec<String>,
+    /// The rig's dimensions, when the signals came from tracked chains.
+    pub rig: Option<Rig>,
     /// The settings this analysis ran with.
     pub settings: Settings,
     /// Warnings of parsing and kinematics, kept so that a rerun from the signals repeats them.
@@ -410,13 +414,17 @@ impl Pipeline {
             signals: models,
         };
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
+            let series = CompiledSeries::new(sm, model.period_s(), model.repeats);
+            let shift_s = sm.start_frame as f64 / fps;
             let synth: Vec<f64> = (0..n_frames)
-                .map(|f| model.value(sm, f as f64 / fps, 0.0))
+                .map(|f| sm.bias + series.eval(f as f64 / fps - shift_s))
                 .collect();
             sa.clip_error = error_between(&synth, &sa.signal.values);
         }
         let side_lags = side_lags(&model);
+        let rig = Rig::from_kinematics(&kin, fps).ok();
         Ok(Analysis {
+            rig,
             layout,
             individuals,
             individual,

@@ -17,7 +17,9 @@ use crate::settings::{Options, Settings};
 use crate::synthesis::synthesize as synthesize_model;
 
 mod session;
+mod walker;
 pub use session::Session;
+pub use walker::Walker;
 mod share;
 pub use share::*;
 
