@@ -20,6 +20,8 @@ mod session;
 mod walker;
 pub use session::Session;
 pub use walker::Walker;
+mod share;
+pub use share::*;
 
 thread_local! {
     /// One pipeline per module instance, so that FFT plans outlive a call.
