@@ -19,6 +19,7 @@ import {
 } from './state.js';
 import * as ui from './ui.js';
 import { readView, writeView } from './url.js';
+import { walkView } from './walk.js';
 
 const STAGE_CHARTS = ['raw', 'extension', 'upsampled', 'amplitude', 'phase', 'series'];
 
@@ -60,6 +61,29 @@ async function main() {
         : `${name} was not analysed (see the message above).`,
     );
   };
+
+  const walk = walkView(dom.walk, { onError: (err) => fail(err, 'Walk: ') });
+
+  /** A new walker for the analysis on screen (none for a signals file: no segment lengths). */
+  function showWalk() {
+    let walker = null;
+    try {
+      walker = api.walker();
+    } catch (err) {
+      walk.setWalker(null);
+      ui.setStatus(dom, `${dom.status.textContent} ${message(err)}`);
+      return;
+    }
+    const rig = walker.rig();
+    const legs = rig.legs.map((l) => `${l.leg} ${l.segmentPx.map((v) => v.toFixed(0)).join(' + ')} px`);
+    walk.setWalker(
+      walker,
+      `Rig: ${legs.join('; ')}; body ${rig.bodyLengthPx.toFixed(0)} px long, ` +
+        `${rig.bodyWidthPx.toFixed(0)} px wide (a side view cannot measure the width: a fifth of the length); ` +
+        `speed ${rig.speedPxPerS.toFixed(0)} px/s.`,
+    );
+    walk.setComponents(app.k);
+  }
 
   // Charts ------------------------------------------------------------------------------
   const bindings = {
@@ -131,6 +155,7 @@ async function main() {
     app.k = Math.min(app.k, max);
     ui.showK(dom, app.k, max);
     showSignal(true);
+    showWalk();
     // A counter tests wait on: it changes whenever a new analysis is on screen.
     const root = document.documentElement;
     root.dataset.analyses = String(Number(root.dataset.analyses || 0) + 1);
@@ -412,6 +437,7 @@ async function main() {
       if (!app.result) return;
       try {
         drawSeries();
+        walk.setComponents(app.k);
       } catch (err) {
         fail(err);
       }

@@ -86,7 +86,7 @@ fn default_camera(walk: &Walk) -> Camera {
     Camera {
         yaw_deg: 25.0,
         pitch_deg: 15.0,
-        distance_px: 3.2 * size,
+        distance_px: 2.1 * size,
         focal: 2.2,
         target: [0.0, walk.ground_y + 0.55 * leg, 0.0],
     }
@@ -207,7 +207,7 @@ impl Walker {
         if factor.is_finite() && factor > 0.0 {
             let base = default_camera(&self.measured).distance_px;
             self.camera.distance_px =
-                (self.camera.distance_px * factor).clamp(0.8 * base / 3.2, 4.0 * base);
+                (self.camera.distance_px * factor).clamp(0.35 * base, 4.0 * base);
         }
     }
 
