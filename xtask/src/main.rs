@@ -8,7 +8,9 @@
 //! - `cargo xtask build`: the wasm package in `www/pkg/`.
 //! - `cargo xtask serve [--port N]`: build, then serve `www/` on `127.0.0.1:N` (default 8000).
 //! - `cargo xtask test`: every check, in order, stopping at the first failure.
+//! - `cargo xtask bench`: the benchmarks of BENCHMARKS.md, printed as medians (never a test).
 
+mod bench;
 mod server;
 mod tools;
 
@@ -34,6 +36,7 @@ commands:
   build               build the wasm package into www/pkg/
   serve [--port N]    build, then serve www/ on http://127.0.0.1:N/ (default 8000)
   test                fmt, clippy, native tests, wasm tests, wasm build, browser tests
+  bench               benchmarks: wasm (Node), native, NumPy/SciPy and fft.js (BENCHMARKS.md)
 ";
 
 fn main() -> ExitCode {
@@ -43,6 +46,7 @@ fn main() -> ExitCode {
         Some("build") if args.len() == 1 => build_wasm_package(),
         Some("serve") => parse_port(&args[1..]).and_then(serve),
         Some("test") if args.len() == 1 => test_all(),
+        Some("bench") if args.len() == 1 => bench::bench(),
         Some("help" | "-h" | "--help") => {
             print!("{USAGE}");
             Ok(())

@@ -1,0 +1,130 @@
+// The wasm half of `cargo xtask bench` (BENCHMARKS.md): the shipped package (www/pkg, simd128),
+// its scalar twin, the bench-only FFT modules of bench/wasm-fft and fft.js, timed in one Node
+// process with performance.now(). Each figure is one line
+//   RESULT <id> <median> <unit> <runs> <batch> <what>
+// (the median over `runs` timings, each the mean of `batch` back-to-back calls).
+//
+//   node bench/wasm.mjs SIGNALS_CSV HORSE_CSV BENCH_DIR
+//
+// BENCH_DIR (target/bench) holds pkg-scalar/ and fft-{simd,scalar,feature-only}/, all built
+// by `cargo xtask bench`; the inputs are the seeded files it writes there.
+
+import { readFileSync, statSync } from "node:fs";
+import { gzipSync } from "node:zlib";
+import { join, dirname, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { createRequire } from "node:module";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, "..");
+const [signalsPath, horsePath, benchArg] = process.argv.slice(2);
+if (!benchArg) {
+  console.error("usage: node bench/wasm.mjs SIGNALS_CSV HORSE_CSV BENCH_DIR");
+  process.exit(2);
+}
+const benchDir = resolve(benchArg);
+const signals = readFileSync(signalsPath, "utf8");
+const horse = readFileSync(horsePath, "utf8");
+
+// The analysis options, the same in every runner (xtask/src/bench.rs documents them).
+const options = { fps: 24, strideFrames: 30, startFrame: 10, repeats: 5, samples: 32768, components: 250 };
+const N = 32768;
+
+function median(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
+}
+
+/** Times `f` (each run `batch` calls, after a warm-up) and prints the median per call in us. */
+function measure(id, what, runs, batch, f) {
+  for (let i = 0; i < Math.max(3, 2 * batch); i++) f();
+  const times = [];
+  for (let r = 0; r < runs; r++) {
+    const t0 = performance.now();
+    for (let i = 0; i < batch; i++) f();
+    times.push(((performance.now() - t0) * 1000) / batch);
+  }
+  const m = median(times);
+  console.log(`RESULT\t${id}\t${m.toFixed(3)}\tus\t${runs}\t${batch}\t${what}`);
+  return m;
+}
+
+async function loadPackage(dir, name) {
+  const mod = await import(join(dir, `${name}.js`));
+  mod.initSync({ module: readFileSync(join(dir, `${name}_bg.wasm`)) });
+  return mod;
+}
+
+const simd = await loadPackage(join(root, "www", "pkg"), "gaitwave");
+const scalar = await loadPackage(join(benchDir, "pkg-scalar"), "gaitwave");
+if (!simd.simdEnabled() || scalar.simdEnabled()) {
+  throw new Error(`wrong builds: www/pkg simd128=${simd.simdEnabled()}, pkg-scalar simd128=${scalar.simdEnabled()}`);
+}
+
+// 1. analyze of the 16-signal animal, result serialised to JS objects (what the page gets).
+const first = simd.analyze(signals, options);
+if (first.signals.length !== 16) throw new Error(`expected 16 signals, got ${first.signals.length}`);
+console.log(`CHECK\tsignal0.rmsError\t${first.signals[0].rmsError.toExponential(12)}\tsignal0.amplitude5\t${first.signals[0].amplitude[5].toExponential(12)}`);
+measure("wasm.analyze", "analyze(text, options), 16 signals, simd128 package (www/pkg)", 31, 1, () => simd.analyze(signals, options));
+measure("wasm_scalar.analyze", "analyze(text, options), 16 signals, scalar package", 31, 1, () => scalar.analyze(signals, options));
+
+// 3. One K change on one signal: Session.seriesError with alternating K (the session caches
+// the last (signal, K), so alternating forces a new reconstruction on the N = 32768 grid).
+const session = new simd.Session();
+session.load(signals, options);
+let k = 249;
+measure("wasm.k_change", "Session.seriesError(0, k), k alternating 249/250 (N = 32768 grid, no redraw)", 101, 10, () => {
+  k = k === 249 ? 250 : 249;
+  return session.seriesError(0, k);
+});
+
+// 4. One rig pose for four legs (Walker.pose compiles the model and serialises the pose).
+const horseSession = new simd.Session();
+const horseResult = horseSession.load(horse, { fps: 24, strideFrames: 30 });
+const walker = horseSession.walker();
+const legs = walker.pose(0).legs.length;
+if (legs !== 4) throw new Error(`expected a four-leg rig, got ${legs} legs (${horseResult.signals.length} signals)`);
+let t = 0;
+measure("wasm.pose", "Session.walker().pose(t), four legs, to a JS object", 101, 50, () => {
+  t += 0.013;
+  return walker.pose(t);
+});
+
+// 2. One 32768-point forward real FFT: bench/wasm-fft in three builds, and fft.js.
+const fftBuilds = [
+  ["wasm.fft", "fft-simd", "realfft 32768, +simd128 and rustfft wasm_simd"],
+  ["wasm_scalar.fft", "fft-scalar", "realfft 32768, scalar (no simd128, no wasm_simd)"],
+  ["wasm_feature_only.fft", "fft-feature-only", "realfft 32768, rustfft wasm_simd without simd128"],
+];
+for (const [id, dir, what] of fftBuilds) {
+  const m = await loadPackage(join(benchDir, dir), "wasm_fft");
+  m.fftPlan(N);
+  console.log(`INFO\t${id}\tsimd128=${m.simd128()}\twasm_simd=${m.rustfftWasmSimd()}`);
+  measure(id, `${what} (copy in + transform)`, 101, 20, () => m.fftRun(1));
+}
+
+const require = createRequire(join(here, "package.json"));
+const FFT = require("fft.js");
+const fftjs = new FFT(N);
+const input = new Float64Array(N);
+for (let i = 0; i < N; i++) {
+  const x = (i / N) * 2 * Math.PI;
+  input[i] = 10 * Math.cos(5 * x) + 3 * Math.sin(10 * x + 0.3) + 0.1 * Math.sin(i * 12.9898);
+}
+const out = fftjs.createComplexArray();
+const fftjsVersion = JSON.parse(readFileSync(require.resolve("fft.js/package.json"), "utf8")).version;
+measure("fftjs.fft", `fft.js ${fftjsVersion} realTransform, 32768 (half spectrum, like realfft)`, 101, 20, () => fftjs.realTransform(out, input));
+// Check that fft.js computes the same transform: bin 5 of 10 cos(5 x) is 10 N / 2.
+const bin5 = Math.hypot(out[10], out[11]);
+if (Math.abs(bin5 - (10 * N) / 2) > 1) throw new Error(`fft.js bin 5 is ${bin5}`);
+
+// Sizes of the shipped package's wasm (and of the scalar twin).
+for (const [id, file] of [
+  ["size.wasm", join(root, "www", "pkg", "gaitwave_bg.wasm")],
+  ["size_scalar.wasm", join(benchDir, "pkg-scalar", "gaitwave_bg.wasm")],
+]) {
+  const bytes = readFileSync(file);
+  console.log(`RESULT\t${id}.raw\t${statSync(file).size}\tbytes\t1\t1\t${file.slice(root.length + 1)} raw`);
+  console.log(`RESULT\t${id}.gzip\t${gzipSync(bytes, { level: 9 }).length}\tbytes\t1\t1\t${file.slice(root.length + 1)} gzip -9`);
+}
