@@ -139,6 +139,43 @@ fn main() {
         },
     );
 
+    let angles: Vec<&[f64]> = analysis
+        .kinematics
+        .signals
+        .iter()
+        .map(|s| s.values.as_slice())
+        .collect();
+    measure(
+        "native.stage.detect_stride",
+        "condition::detect_stride over the 16 signals (runs even when the stride is given)",
+        51,
+        10,
+        || {
+            black_box(gaitwave::condition::detect_stride(black_box(&angles)));
+        },
+    );
+    measure(
+        "native.stage.alloc3",
+        "three fresh zeroed 32768-element vectors (upsampled, reconstructed, spectrum clone)",
+        51,
+        10,
+        || {
+            let a = vec![0.0f64; 32768];
+            let b = vec![0.0f64; 32768];
+            let c = vec![realfft::num_complex::Complex::<f64>::new(0.0, 0.0); 16385];
+            black_box((&a, &b, &c));
+        },
+    );
+    measure(
+        "native.stage.drop_analysis",
+        "clone + drop of one Analysis (16 x three 32768-point vectors)",
+        21,
+        1,
+        || {
+            black_box(analysis.clone());
+        },
+    );
+
     // 2. One 32768-point forward real FFT, the code of bench/wasm-fft (copy in, transform).
     let n = 32768;
     let fft = realfft::RealFftPlanner::<f64>::new().plan_fft_forward(n);
