@@ -70,8 +70,14 @@ fn main() {
 
     // 1. analyze: the whole pipeline on 16 signals, plans kept between runs (as in wasm).
     let mut pipeline = Pipeline::new();
-    let analysis = pipeline.analyze(&signals, &fixed).expect("the input analyses");
-    assert_eq!(analysis.signals.len(), 16, "the benchmark input has 16 signals");
+    let analysis = pipeline
+        .analyze(&signals, &fixed)
+        .expect("the input analyses");
+    assert_eq!(
+        analysis.signals.len(),
+        16,
+        "the benchmark input has 16 signals"
+    );
     println!(
         "CHECK\tsignal0.rmsError\t{:.12e}\tsignal0.amplitude5\t{:.12e}",
         analysis.signals[0].error.rms, analysis.model.signals[0].amplitude[5]

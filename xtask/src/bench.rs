@@ -31,7 +31,8 @@ const BENCH_DIR: &str = "target/bench";
 /// invalidates the other's cache).
 const SCALAR_TARGET_DIR: &str = "target/bench/scalar-target";
 /// Appended to `.cargo/config.toml`'s wasm rustflags (arrays join): the last flag wins.
-const NO_SIMD: &str = "target.wasm32-unknown-unknown.rustflags=[\"-C\",\"target-feature=-simd128\"]";
+const NO_SIMD: &str =
+    "target.wasm32-unknown-unknown.rustflags=[\"-C\",\"target-feature=-simd128\"]";
 /// The seed of the generated inputs.
 const SEED: u64 = 20131;
 
@@ -57,7 +58,15 @@ pub fn bench() -> Result {
     lines.extend(capture(
         "cargo",
         &[
-            "run", "--release", "-q", "-p", "gaitwave", "--example", "bench", "--", &signals,
+            "run",
+            "--release",
+            "-q",
+            "-p",
+            "gaitwave",
+            "--example",
+            "bench",
+            "--",
+            &signals,
             &horse,
         ],
     )?);
@@ -179,7 +188,9 @@ fn signals_csv(rng: &mut Rng) -> String {
             series.push((Harmonics::new(rng, bias, first), 0.5));
         }
     }
-    let mut out = String::from("# gaitwave benchmark input: 16 signals, 150 frames, stride 30 (cargo xtask bench)\n");
+    let mut out = String::from(
+        "# gaitwave benchmark input: 16 signals, 150 frames, stride 30 (cargo xtask bench)\n",
+    );
     out.push_str("frame,");
     out.push_str(&names.join(","));
     out.push('\n');
@@ -408,7 +419,11 @@ fn capture(program: &str, args: &[&str]) -> Result<Vec<String>> {
         println!("    {line}");
     }
     if !out.status.success() {
-        return Err(format!("`{program} {}` exited with {}", args.join(" "), out.status));
+        return Err(format!(
+            "`{program} {}` exited with {}",
+            args.join(" "),
+            out.status
+        ));
     }
     Ok(text.lines().map(str::to_string).collect())
 }
@@ -504,14 +519,38 @@ fn report(r: &Results, seconds: f64) -> String {
     let show = |x: Option<f64>| x.map_or("n/a".to_string(), |v| format!("{v:.2}x"));
     let _ = writeln!(s, "\n## Ratios\n");
     let ratios = [
-        ("analyze: SciPy / wasm simd128", "scipy.analyze", "wasm.analyze"),
-        ("analyze: wasm simd128 / native", "wasm.analyze", "native.analyze"),
-        ("analyze: wasm scalar / wasm simd128", "wasm_scalar.analyze", "wasm.analyze"),
+        (
+            "analyze: SciPy / wasm simd128",
+            "scipy.analyze",
+            "wasm.analyze",
+        ),
+        (
+            "analyze: wasm simd128 / native",
+            "wasm.analyze",
+            "native.analyze",
+        ),
+        (
+            "analyze: wasm scalar / wasm simd128",
+            "wasm_scalar.analyze",
+            "wasm.analyze",
+        ),
         ("FFT: fft.js / wasm simd128", "fftjs.fft", "wasm.fft"),
         ("FFT: wasm simd128 / native", "wasm.fft", "native.fft"),
-        ("FFT: wasm scalar / wasm simd128", "wasm_scalar.fft", "wasm.fft"),
-        ("FFT: wasm_simd without simd128 / scalar", "wasm_feature_only.fft", "wasm_scalar.fft"),
-        ("FFT: numpy.fft.rfft / wasm simd128", "numpy.fft", "wasm.fft"),
+        (
+            "FFT: wasm scalar / wasm simd128",
+            "wasm_scalar.fft",
+            "wasm.fft",
+        ),
+        (
+            "FFT: wasm_simd without simd128 / scalar",
+            "wasm_feature_only.fft",
+            "wasm_scalar.fft",
+        ),
+        (
+            "FFT: numpy.fft.rfft / wasm simd128",
+            "numpy.fft",
+            "wasm.fft",
+        ),
         ("pose: wasm / native Walk::pose", "wasm.pose", "native.pose"),
     ];
     for (label, a, b) in ratios {

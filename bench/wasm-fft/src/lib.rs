@@ -50,9 +50,9 @@ impl RealFftBench {
         for _ in 0..iters {
             self.work.copy_from_slice(&self.input);
             // Sizes match by construction, so the FFT cannot fail.
-            let _ = self
-                .fft
-                .process_with_scratch(&mut self.work, &mut self.output, &mut self.scratch);
+            let _ =
+                self.fft
+                    .process_with_scratch(&mut self.work, &mut self.output, &mut self.scratch);
         }
         self.output[5].norm() + self.output[self.output.len() / 3].re
     }
