@@ -89,6 +89,49 @@ impl SignalModel {
         }
     }
 
+    /// Builds a signal's model from its stride harmonics `c_h` (see
+    /// [`crate::spectrum::stride_harmonics`]), keeping bins `0 ..= components` of the
+    /// R-repeat, N-sample spectrum: bin `R h` is harmonic h, the bins between carry nothing.
+    ///
+    /// With `thesis_exact`, bin 0 is dropped and the amplitudes are the unscaled `|X[k]| =
+    /// N |c_h|` of the thesis's listing.
+    pub fn from_harmonics(
+        signal: &Signal,
+        conditioned: &Conditioned,
+        harmonics: &[realfft::num_complex::Complex<f64>],
+        components: usize,
+        samples: usize,
+        thesis_exact: bool,
+    ) -> Self {
+        let r = conditioned.repeats.max(1);
+        let mut amplitude = vec![0.0; components + 1];
+        let mut phase = vec![0.0; components + 1];
+        for (h, c) in harmonics.iter().enumerate() {
+            let k = r * h;
+            if k > components {
+                break;
+            }
+            amplitude[k] = match (thesis_exact, h) {
+                (true, 0) => 0.0,
+                (true, _) => samples as f64 * c.norm(),
+                (false, 0) => c.norm(),
+                (false, _) => 2.0 * c.norm(),
+            };
+            phase[k] = c.im.atan2(c.re);
+        }
+        SignalModel {
+            name: signal.name.clone(),
+            leg: signal.leg,
+            joint: signal.joint.clone(),
+            kind: signal.kind,
+            unit: signal.unit.clone(),
+            bias: conditioned.bias,
+            start_frame: conditioned.start_frame,
+            amplitude,
+            phase,
+        }
+    }
+
     /// The series `y(t) = sum_k amplitude[k] cos(w k t + phase[k])` at `t_s` seconds from the
     /// start of the conditioned signal, `w = 2 pi / period_s`. No bias, no time shift.
     pub fn series(&self, period_s: f64, t_s: f64) -> f64 {

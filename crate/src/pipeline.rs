@@ -18,7 +18,7 @@ use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
 use crate::rig::Rig;
 use crate::settings::{Settings, StartFrame, DEFAULT_FPS};
-use crate::spectrum::{Analyzer, Spectrum};
+use crate::spectrum::{stride_harmonics, Analyzer, Spectrum};
 use crate::synthesis::{side_lags, SideLag};
 use crate::track::fps_from_times;
 
@@ -94,12 +94,47 @@ pub struct Analysis {
 #[derive(Debug, Default)]
 pub struct Pipeline {
     analyzer: Option<Analyzer>,
+    stride_analyzer: Option<Analyzer>,
 }
 
 impl Pipeline {
     /// A pipeline with no plans yet; the first analysis makes them.
     pub fn new() -> Self {
         Pipeline::default()
+    }
+
+    /// The analyzer of the one-stride grid on which lean analyses measure their errors.
+    fn stride_analyzer(&mut self) -> Result<&mut Analyzer> {
+        if self.stride_analyzer.is_none() {
+            self.stride_analyzer = Some(Analyzer::new(STRIDE_GRID)?);
+        }
+        self.stride_analyzer
+            .as_mut()
+            .ok_or_else(|| Error::analysis("internal: no FFT plan"))
+    }
+
+    /// Makes the N-point grids of signal `signal` (upsampled, spectrum, series at the model's
+    /// K) when the analysis was run without them, and measures its error on them. Does
+    /// nothing when they are there.
+    pub fn complete(&mut self, analysis: &mut Analysis, signal: usize) -> Result<()> {
+        let samples = analysis.settings.samples;
+        let (Some(sa), Some(model)) = (
+            analysis.signals.get_mut(signal),
+            analysis.model.signals.get(signal),
+        ) else {
+            return Err(Error::setting(
+                "signal",
+                format!(
+                    "no signal {signal}: the analysis has {}",
+                    analysis.signals.len()
+                ),
+            ));
+        };
+        if sa.upsampled.len() == samples {
+            return Ok(());
+        }
+        fill_grids(self.analyzer(samples)?, sa, model);
+        Ok(())
     }
 
     /// The analyzer for N samples, planned once per size.
@@ -358,7 +393,6 @@ impl Pipeline {
 
         let samples = settings.samples;
         let components = settings.components.min(samples / 2 - 1);
-        let analyzer = self.analyzer(samples)?;
         let mut signals = Vec::with_capacity(kin.signals.len());
         let mut models = Vec::with_capacity(kin.signals.len());
         for sig in &kin.signals {
@@ -381,28 +415,35 @@ impl Pipeline {
                 }
                 other => other,
             })?;
-            let mut upsampled = vec![0.0; samples];
-            PeriodicSpline::new(&conditioned.extended).sample_into(&mut upsampled);
-            let spectrum = analyzer.spectrum(&upsampled);
-            let model = SignalModel::from_spectrum(
+            // The model from the closed form: no spline sampling, no N-point FFT.
+            let harmonics = stride_harmonics(&conditioned.stride, components / settings.repeats);
+            let model = SignalModel::from_harmonics(
                 sig,
                 &conditioned,
-                &spectrum,
+                &harmonics,
                 components,
+                samples,
                 settings.thesis_exact,
             );
-            let mut reconstructed = vec![0.0; samples];
-            let error = reconstruct_into(analyzer, &model, &upsampled, &mut reconstructed);
-            models.push(model);
-            signals.push(SignalAnalysis {
+            let mut sa = SignalAnalysis {
                 signal: sig.clone(),
                 conditioned,
-                upsampled,
-                spectrum,
-                reconstructed,
-                error,
+                upsampled: Vec::new(),
+                spectrum: Spectrum {
+                    samples,
+                    bins: Vec::new(),
+                },
+                reconstructed: Vec::new(),
+                error: SeriesError { rms: 0.0, max: 0.0 },
                 clip_error: SeriesError { rms: 0.0, max: 0.0 },
-            });
+            };
+            if settings.keep_grids {
+                fill_grids(self.analyzer(samples)?, &mut sa, &model);
+            } else {
+                sa.error = stride_grid_error(self.stride_analyzer()?, &sa.conditioned, &model);
+            }
+            models.push(model);
+            signals.push(sa);
         }
         let model = GaitModel {
             format: MODEL_FORMAT,
@@ -442,6 +483,40 @@ impl Pipeline {
             early_warnings,
         })
     }
+}
+
+/// Points per stride of the grid on which a lean analysis measures each series' error: the
+/// residual holds harmonics up to a few L, so 8192 points find its RMS exactly and its
+/// maximum to well under a percent.
+const STRIDE_GRID: usize = 8192;
+
+/// The N-point grids of one signal: the spline through the R-stride extension, its FFT, and
+/// the model's series by one inverse FFT, with the series' error measured on them.
+fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalModel) {
+    let samples = analyzer.samples();
+    let mut upsampled = vec![0.0; samples];
+    PeriodicSpline::new(&sa.conditioned.extended).sample_into(&mut upsampled);
+    sa.spectrum = analyzer.spectrum(&upsampled);
+    let mut reconstructed = vec![0.0; samples];
+    sa.error = reconstruct_into(analyzer, model, &upsampled, &mut reconstructed);
+    sa.upsampled = upsampled;
+    sa.reconstructed = reconstructed;
+}
+
+/// The error of a model's series against the spline on a fine grid over one stride (the
+/// spline and the series both repeat every stride): the stride harmonics `R h` of the model
+/// become bins `h` of the grid.
+fn stride_grid_error(analyzer: &mut Analyzer, c: &Conditioned, model: &SignalModel) -> SeriesError {
+    let g = analyzer.samples();
+    let r = c.repeats.max(1);
+    let mut spline = vec![0.0; g];
+    PeriodicSpline::new(&c.stride).sample_into(&mut spline);
+    let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
+    let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
+    let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
+    let mut series = vec![0.0; g];
+    analyzer.series_into(&amp, &phase, &mut series);
+    error_between(&series, &spline)
 }
 
 /// What a run keeps from reading the file.

@@ -123,6 +123,10 @@ pub struct Settings {
     pub close_seam: bool,
     /// Spike threshold for angles, degrees (`None`: keep every value).
     pub despike_deg: Option<f64>,
+    /// Keep every signal's N-point grids (upsampled, spectrum, series). Off, the model and
+    /// its errors come from the closed form and a grid per signal is made on demand
+    /// ([`crate::pipeline::Pipeline::complete`]): what the interactive page wants.
+    pub keep_grids: bool,
 }
 
 impl Default for Settings {
@@ -140,6 +144,7 @@ impl Default for Settings {
             thesis_exact: false,
             close_seam: false,
             despike_deg: Some(DEFAULT_DESPIKE_DEG),
+            keep_grids: true,
         }
     }
 }
@@ -233,6 +238,7 @@ impl Settings {
                     ))
                 }
             },
+            keep_grids: d.keep_grids,
         })
     }
 }

@@ -224,3 +224,93 @@ mod tests {
         assert!(Analyzer::new(2).is_err());
     }
 }
+
+/// The Fourier coefficients of the periodic cubic spline through one stride, in closed form:
+/// `c_h = P_(h mod L) sinc^4(h / L) 3 / (2 + cos(2 pi h / L)) / L` for stride harmonics
+/// `h = 0 ..= harmonics`, where `P` is the L-point DFT of the stride and
+/// `sinc(x) = sin(pi x) / (pi x)`.
+///
+/// The spline is the stride's samples filtered by the cubic B-spline (whose spectrum is
+/// `sinc^4`) over its sampled kernel (`(2 + cos w) / 3`). `c_h` equals bin `R h` of the
+/// N-point FFT of the upsampled R-stride extension divided by N, up to aliasing of about
+/// 1e-14 of the largest coefficient: the model needs no spline sampling and no FFT of N points.
+pub fn stride_harmonics(stride: &[f64], harmonics: usize) -> Vec<Complex<f64>> {
+    let l = stride.len();
+    if l == 0 {
+        return vec![Complex::new(0.0, 0.0); harmonics + 1];
+    }
+    // The L-point DFT, directly: strides are tens of frames, so O(L^2) beats planning.
+    let p: Vec<Complex<f64>> = (0..l)
+        .map(|j| {
+            let step = Complex::from_polar(1.0, -std::f64::consts::TAU * j as f64 / l as f64);
+            let mut w = Complex::new(1.0, 0.0);
+            let mut sum = Complex::new(0.0, 0.0);
+            for &x in stride {
+                sum += w * x;
+                w *= step;
+            }
+            sum
+        })
+        .collect();
+    (0..=harmonics)
+        .map(|h| {
+            let x = h as f64 / l as f64;
+            let sinc = if h == 0 {
+                1.0
+            } else {
+                let px = std::f64::consts::PI * x;
+                px.sin() / px
+            };
+            let kernel = 3.0 / (2.0 + (std::f64::consts::TAU * x).cos());
+            p[h % l] * (sinc.powi(4) * kernel / l as f64)
+        })
+        .collect()
+}
+
+/// Energy of the stride harmonics above `harmonics`: `2 sum_{h > H} |c_h|^2`, the mean square
+/// of what a series cut at H leaves of the spline (Parseval). Sums until the terms stop
+/// mattering (they fall as `h^-8`).
+pub fn tail_energy(stride: &[f64], harmonics: usize) -> f64 {
+    let l = stride.len().max(1);
+    // 64 strides' worth of harmonics past the cut leave less than 1e-15 of the energy.
+    let c = stride_harmonics(stride, harmonics + 64 * l);
+    2.0 * c[harmonics + 1..].iter().map(|v| v.norm_sqr()).sum::<f64>()
+}
+
+#[cfg(test)]
+mod closed_form_tests {
+    use super::*;
+    use crate::resample::upsample;
+
+    #[test]
+    fn closed_form_matches_the_full_fft() {
+        let stride: Vec<f64> = (0..23)
+            .map(|i| ((i * 7919) % 31) as f64 - 15.0 + 10.0 * (i as f64 * 0.27).sin())
+            .collect();
+        let r = 5;
+        let n = 32768;
+        let extended: Vec<f64> = stride
+            .iter()
+            .copied()
+            .cycle()
+            .take(r * stride.len())
+            .collect();
+        let up = upsample(&extended, n);
+        let mut a = Analyzer::new(n).unwrap();
+        let s = a.spectrum(&up);
+        let c = stride_harmonics(&stride, 60);
+        let big = c.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        for (h, ch) in c.iter().enumerate() {
+            let fft = s.bins[r * h] / n as f64;
+            assert!((fft - ch).norm() < 1e-12 * big, "h {h}: {fft} vs {ch}");
+        }
+        // Parseval: the tail energy is the mean square of the residual on the N-point grid.
+        let amp: Vec<f64> = (0..=250).map(|k| s.amplitude(k)).collect();
+        let ph: Vec<f64> = (0..=250).map(|k| s.phase(k)).collect();
+        let mut y = vec![0.0; n];
+        a.series_into(&amp, &ph, &mut y);
+        let ms = up.iter().zip(&y).map(|(u, v)| (u - v).powi(2)).sum::<f64>() / n as f64;
+        let tail = tail_energy(&stride, 250 / r);
+        assert!((ms - tail).abs() < 1e-9 * ms.max(1e-300), "{ms} vs {tail}");
+    }
+}

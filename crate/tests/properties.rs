@@ -180,3 +180,51 @@ fn a_constant_or_noise_has_no_stride() {
     .unwrap_err();
     assert!(err.to_string().contains("no stride"), "{err}");
 }
+
+#[test]
+fn lean_analysis_matches_the_full_one() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+    ))
+    .unwrap();
+    let full_settings = settings(Options {
+        fps: Some(15.0),
+        ..Default::default()
+    });
+    let lean_settings = Settings {
+        keep_grids: false,
+        ..full_settings.clone()
+    };
+    let mut pipeline = gaitwave::pipeline::Pipeline::new();
+    let full = pipeline.analyze(&text, &full_settings).unwrap();
+    let mut lean = pipeline.analyze(&text, &lean_settings).unwrap();
+    assert_eq!(
+        full.model, lean.model,
+        "the model comes from the closed form either way"
+    );
+    for (i, f) in full.signals.iter().enumerate() {
+        let l = &lean.signals[i];
+        assert!(l.upsampled.is_empty() && l.spectrum.bins.is_empty());
+        // RMS on the fine stride grid is exact; the max is within a percent.
+        assert!(
+            (f.error.rms - l.error.rms).abs() <= 1e-6 * f.error.rms.max(1e-12),
+            "{i}: rms {} vs {}",
+            f.error.rms,
+            l.error.rms
+        );
+        assert!(
+            (f.error.max - l.error.max).abs() <= 0.01 * f.error.max.max(1e-12),
+            "{i}: max {} vs {}",
+            f.error.max,
+            l.error.max
+        );
+        assert_eq!(f.clip_error, l.clip_error);
+        // Completing a lean signal gives the full grids.
+        pipeline.complete(&mut lean, i).unwrap();
+        assert_eq!(lean.signals[i].upsampled, f.upsampled);
+        assert_eq!(lean.signals[i].spectrum, f.spectrum);
+        assert_eq!(lean.signals[i].reconstructed, f.reconstructed);
+    }
+    assert!(pipeline.complete(&mut lean, 999).is_err());
+}

@@ -43,7 +43,9 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError
 /// Reads the options object (`undefined` or `null` for all defaults).
 pub(crate) fn options_from_js(options: JsValue) -> Result<Settings, JsError> {
     if options.is_undefined() || options.is_null() {
-        return Settings::from_options(&Options::default()).map_err(js_error);
+        return Settings::from_options(&Options::default())
+            .map(lean)
+            .map_err(js_error);
     }
     if !options.is_object() || Array::is_array(&options) {
         return Err(JsError::new(
@@ -64,7 +66,16 @@ pub(crate) fn options_from_js(options: JsValue) -> Result<Settings, JsError> {
     }
     let o: Options = serde_wasm_bindgen::from_value(options)
         .map_err(|e| JsError::new(&format!("options: {e} (known options: {known})")))?;
-    Settings::from_options(&o).map_err(js_error)
+    Settings::from_options(&o).map(lean).map_err(js_error)
+}
+
+/// JS callers get the closed-form analysis: the N-point grids of a signal are made only when
+/// a chart needs them (the result carries none of them anyway).
+fn lean(settings: Settings) -> Settings {
+    Settings {
+        keep_grids: false,
+        ..settings
+    }
 }
 
 /// Analyses a tracks or signals CSV: `analyze(text, options?)`.

@@ -168,6 +168,7 @@ impl Session {
         components: Option<usize>,
     ) -> Result<String, JsError> {
         let chart = Chart::from_name(chart)?;
+        self.complete(signal)?;
         if !x.is_finite() {
             return Err(JsError::new("readout: x must be finite"));
         }
@@ -221,6 +222,7 @@ impl Session {
         use plotters::prelude::*;
 
         let chart = Chart::from_name(chart)?;
+        self.complete(signal)?;
         if chart == Chart::Series {
             let k = components
                 .unwrap_or_else(|| self.analysis.as_ref().map_or(1, |a| a.model.components));
@@ -283,6 +285,14 @@ impl Session {
 
 impl Session {
     /// Computes (or reuses) the K-term series of one signal.
+    /// Makes the N-point grids of one signal if the lean analysis has not yet.
+    fn complete(&mut self, signal: usize) -> Result<(), JsError> {
+        match self.analysis.as_mut() {
+            Some(a) => self.pipeline.complete(a, signal).map_err(js_error),
+            None => Err(JsError::new("no file is loaded yet")),
+        }
+    }
+
     fn ensure_series(
         &mut self,
         signal: usize,
@@ -293,6 +303,7 @@ impl Session {
                 return Ok(*e);
             }
         }
+        self.complete(signal)?;
         let a = self
             .analysis
             .as_ref()
