@@ -76,6 +76,16 @@ impl SignalModel {
                 (false, _) => spectrum.amplitude(k),
             })
             .collect();
+        Self::with_coefficients(signal, conditioned, amplitude, spectrum.phases(k_max))
+    }
+
+    /// A signal's model from its conditioning and its coefficients.
+    fn with_coefficients(
+        signal: &Signal,
+        conditioned: &Conditioned,
+        amplitude: Vec<f64>,
+        phase: Vec<f64>,
+    ) -> Self {
         SignalModel {
             name: signal.name.clone(),
             leg: signal.leg,
@@ -85,7 +95,7 @@ impl SignalModel {
             bias: conditioned.bias,
             start_frame: conditioned.start_frame,
             amplitude,
-            phase: spectrum.phases(k_max),
+            phase,
         }
     }
 
@@ -119,17 +129,7 @@ impl SignalModel {
             };
             phase[k] = c.im.atan2(c.re);
         }
-        SignalModel {
-            name: signal.name.clone(),
-            leg: signal.leg,
-            joint: signal.joint.clone(),
-            kind: signal.kind,
-            unit: signal.unit.clone(),
-            bias: conditioned.bias,
-            start_frame: conditioned.start_frame,
-            amplitude,
-            phase,
-        }
+        Self::with_coefficients(signal, conditioned, amplitude, phase)
     }
 
     /// The series `y(t) = sum_k amplitude[k] cos(w k t + phase[k])` at `t_s` seconds from the

@@ -167,26 +167,11 @@ impl Session {
         x: f64,
         components: Option<usize>,
     ) -> Result<String, JsError> {
-        let chart = Chart::from_name(chart)?;
-        self.complete(signal)?;
         if !x.is_finite() {
             return Err(JsError::new("readout: x must be finite"));
         }
-        if chart == Chart::Series {
-            let k = components
-                .unwrap_or_else(|| self.analysis.as_ref().map_or(1, |a| a.model.components));
-            self.ensure_series(signal, k)?;
-        }
-        let a = self
-            .analysis
-            .as_ref()
-            .ok_or_else(|| JsError::new("no file is loaded yet"))?;
-        let sa = a.signals.get(signal).ok_or_else(|| {
-            JsError::new(&format!(
-                "signal: no signal {signal}, the analysis has {}",
-                a.signals.len()
-            ))
-        })?;
+        let chart = self.prepare(chart, signal, components)?;
+        let (a, sa) = self.signal(signal)?;
         Ok(crate::plot::readout::readout(
             chart_kind(chart),
             sa,
@@ -211,16 +196,14 @@ fn chart_kind(c: Chart) -> crate::plot::readout::ChartKind {
 }
 
 impl Session {
-    /// `draw` without the scale floor (set by the caller).
-    fn draw_at_scale(
+    /// Names the chart and makes what it needs: the signal's N-point grids, and for the
+    /// series chart the K-term series (K defaults to the model's).
+    fn prepare(
         &mut self,
         chart: &str,
-        canvas: web_sys::HtmlCanvasElement,
         signal: usize,
         components: Option<usize>,
-    ) -> Result<JsValue, JsError> {
-        use plotters::prelude::*;
-
+    ) -> Result<Chart, JsError> {
         let chart = Chart::from_name(chart)?;
         self.complete(signal)?;
         if chart == Chart::Series {
@@ -228,6 +211,14 @@ impl Session {
                 .unwrap_or_else(|| self.analysis.as_ref().map_or(1, |a| a.model.components));
             self.ensure_series(signal, k)?;
         }
+        Ok(chart)
+    }
+
+    /// The analysis and one of its signals.
+    fn signal(
+        &self,
+        signal: usize,
+    ) -> Result<(&crate::pipeline::Analysis, &crate::pipeline::SignalAnalysis), JsError> {
         let a = self
             .analysis
             .as_ref()
@@ -238,6 +229,21 @@ impl Session {
                 a.signals.len()
             ))
         })?;
+        Ok((a, sa))
+    }
+
+    /// `draw` without the scale floor (set by the caller).
+    fn draw_at_scale(
+        &mut self,
+        chart: &str,
+        canvas: web_sys::HtmlCanvasElement,
+        signal: usize,
+        components: Option<usize>,
+    ) -> Result<JsValue, JsError> {
+        use plotters::prelude::*;
+
+        let chart = self.prepare(chart, signal, components)?;
+        let (a, sa) = self.signal(signal)?;
         let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
             .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
         let root = backend.into_drawing_area();
