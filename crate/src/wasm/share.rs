@@ -1,13 +1,14 @@
 //! The JS functions for sharing and exports: `encodeModel`, `decodeModel`, `exportJson`,
-//! `importJson`, `exportCsv`. Each takes plain values and returns a string or a plain model
+//! `importJson`, `exportCsv`, `exportBvh`. Each takes plain values and returns a string or a plain model
 //! object; bad input throws an `Error` with the crate's message, never a trap.
 
 use wasm_bindgen::prelude::*;
 
 use super::{js_error, options_from_js, to_js, PIPELINE};
-use crate::export::{csv, json};
+use crate::export::{bvh, csv, json};
 use crate::link;
 use crate::model::GaitModel;
+use crate::rig::Rig;
 
 /// Reads and validates a model object (the `model` of an `analyze` result, or a copy).
 fn model_from_js(model: JsValue) -> Result<GaitModel, JsError> {
@@ -60,4 +61,42 @@ pub fn export_csv(text: &str, options: JsValue) -> Result<String, JsError> {
         .with(|p| p.borrow_mut().analyze(text, &settings))
         .map_err(js_error)?;
     Ok(csv::to_csv(&analysis))
+}
+
+/// The synthesized walk as BVH (README "BVH"): `exportBvh(model, rig, options?)`, `rig` as
+/// `Walker.rig()` returns it (`{ legs, bodyLengthPx, bodyWidthPx, speedPxPerS }`), options
+/// `{ fps, frames, inPlace, scale }` (defaults: the model's fps, one stride, moving forward,
+/// px). A model alone has no segment lengths, hence the rig.
+#[wasm_bindgen(js_name = exportBvh)]
+pub fn export_bvh(model: JsValue, rig: JsValue, options: JsValue) -> Result<String, JsError> {
+    let model = model_from_js(model)?;
+    if !rig.is_object() {
+        return Err(JsError::new(
+            "rig: must be the rig object of Walker.rig() ({ legs, bodyLengthPx, bodyWidthPx, speedPxPerS })",
+        ));
+    }
+    let rig: Rig =
+        serde_wasm_bindgen::from_value(rig).map_err(|e| JsError::new(&format!("rig: {e}")))?;
+    let known = bvh::OPTION_FIELDS.join(", ");
+    let options: bvh::BvhOptions = if options.is_undefined() || options.is_null() {
+        bvh::BvhOptions::default()
+    } else {
+        if !options.is_object() || js_sys::Array::is_array(&options) {
+            return Err(JsError::new(
+                "options: must be an object such as { fps: 30, frames: 48 }",
+            ));
+        }
+        for key in js_sys::Object::keys(&js_sys::Object::from(options.clone())).iter() {
+            let key = key.as_string().unwrap_or_default();
+            if !bvh::OPTION_FIELDS.contains(&key.as_str()) {
+                return Err(JsError::new(&format!(
+                    "options: unknown option \"{}\" (known options: {known})",
+                    crate::chains::clip(&key)
+                )));
+            }
+        }
+        serde_wasm_bindgen::from_value(options)
+            .map_err(|e| JsError::new(&format!("options: {e} (known options: {known})")))?
+    };
+    bvh::to_bvh(&model, &rig, &options).map_err(js_error)
 }
