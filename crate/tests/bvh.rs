@@ -543,6 +543,9 @@ fn bad_options_and_rigs_are_refused_with_a_message() {
     let mut broken = rig.clone();
     broken.legs[0].segment_px[1] = -3.0;
     assert!(err(BvhOptions::default(), &broken).contains("segment"));
+    let mut narrow = rig.clone();
+    narrow.body_width_px = -1.0;
+    assert!(err(BvhOptions::default(), &narrow).contains("bodyWidthPx"));
     let mut short = rig.clone();
     short.legs[0].points.pop();
     assert!(err(BvhOptions::default(), &short).contains("points"));

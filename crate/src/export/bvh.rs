@@ -163,8 +163,11 @@ fn check_rig(rig: &Rig) -> Result<()> {
         ("bodyWidthPx", rig.body_width_px),
         ("speedPxPerS", rig.speed_px_per_s),
     ] {
-        if !v.is_finite() {
-            return bad(name, format!("must be a finite number, got {v}"));
+        if !v.is_finite() || (name != "speedPxPerS" && v < 0.0) {
+            return bad(
+                name,
+                format!("must be a finite number (not negative for lengths), got {v}"),
+            );
         }
     }
     for l in &rig.legs {
