@@ -18,6 +18,17 @@
 //! `<leg>.<joint>.<kind>`, 1 the joint itself, 2 written out) and whether the unit is the
 //! kind's default (bit 7: `deg` for angles, `px` for translations; otherwise written out).
 //!
+//! # Format 2
+//!
+//! Format 1's payload followed by the rig's dimensions, so that the walk from a link keeps the
+//! animal's proportions (a model alone has no segment lengths):
+//!
+//! ```text
+//! leg count u | per leg: leg code u8 (1 to 4) | point count u | points str...
+//!                        | segment lengths, 0.1 px each, u...
+//! body length u (0.1 px) | body width u (0.1 px) | speed s (0.1 px/s)
+//! ```
+//!
 //! # What is kept
 //!
 //! With R repeats only bins `R h` carry the stride's energy (METHOD.md section 4), so the link
@@ -46,9 +57,16 @@ use crate::chains::Leg;
 use crate::error::{Error, Result};
 use crate::kinematics::SignalKind;
 use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
+use crate::rig::{Rig, RigLeg};
 
 /// The format byte this version writes and reads.
 pub const LINK_FORMAT: u8 = 1;
+/// The format byte of a link that also carries the rig's dimensions.
+pub const LINK_FORMAT_WITH_RIG: u8 = 2;
+/// Most legs a rig in a link may have, and most points per leg.
+pub const MAX_RIG_POINTS: usize = 64;
+/// The step of the rig's lengths in a link, px.
+pub const RIG_STEP_PX: f64 = 0.1;
 /// Stride harmonics a link keeps by default: all 50 of a default model (K = 250, R = 5);
 /// rounding, not truncation, then decides what a harmonic costs (README, "Sharing and
 /// exports", has the trade-off).
@@ -100,6 +118,12 @@ pub fn encode(model: &GaitModel) -> String {
 
 /// Encodes a model keeping what `options` says.
 pub fn encode_with(model: &GaitModel, options: &LinkOptions) -> String {
+    let w = model_payload(model, options);
+    pack(LINK_FORMAT, &w)
+}
+
+/// The payload of format 1: the model alone.
+fn model_payload(model: &GaitModel, options: &LinkOptions) -> Vec<u8> {
     let r = model.repeats.max(1);
     let h_max = (model.components / r).min(options.harmonics);
     let mut w = Vec::new();
@@ -160,13 +184,48 @@ pub fn encode_with(model: &GaitModel, options: &LinkOptions) -> String {
             put_s(&mut w, im);
         }
     }
-    let mut bytes = vec![LINK_FORMAT];
-    bytes.extend(miniz_oxide::deflate::compress_to_vec(&w, 10));
+    w
+}
+
+/// Encodes a model and the rig it walks on (format 2), with the default precision.
+pub fn encode_walk(model: &GaitModel, rig: &Rig) -> String {
+    let mut w = model_payload(model, &LinkOptions::default());
+    let q = |v: f64| (v.max(0.0) / RIG_STEP_PX).round() as u64;
+    put_u(&mut w, rig.legs.len() as u64);
+    for l in &rig.legs {
+        let code = Leg::ALL
+            .iter()
+            .position(|&x| x == l.leg)
+            .map_or(0, |i| i as u8 + 1);
+        w.push(code);
+        put_u(&mut w, l.points.len() as u64);
+        for p in &l.points {
+            put_str(&mut w, p);
+        }
+        for &len in &l.segment_px {
+            put_u(&mut w, q(len));
+        }
+    }
+    put_u(&mut w, q(rig.body_length_px));
+    put_u(&mut w, q(rig.body_width_px));
+    put_s(&mut w, (rig.speed_px_per_s / RIG_STEP_PX).round() as i64);
+    pack(LINK_FORMAT_WITH_RIG, &w)
+}
+
+/// Format byte, deflate, base64.
+fn pack(format: u8, payload: &[u8]) -> String {
+    let mut bytes = vec![format];
+    bytes.extend(miniz_oxide::deflate::compress_to_vec(payload, 10));
     URL_SAFE_NO_PAD.encode(bytes)
 }
 
 /// Decodes a link fragment (with or without a leading `#m=`, or a whole URL holding one).
 pub fn decode(link: &str) -> Result<GaitModel> {
+    decode_walk(link).map(|(model, _)| model)
+}
+
+/// Decodes a link into its model and, for a format 2 link, the rig's dimensions.
+pub fn decode_walk(link: &str) -> Result<(GaitModel, Option<Rig>)> {
     let bad = |msg: String| Err(Error::setting("link", msg));
     if link.len() > MAX_LINK_CHARS {
         return bad(format!(
@@ -199,10 +258,10 @@ pub fn decode(link: &str) -> Result<GaitModel> {
     let Some((&format, deflated)) = bytes.split_first() else {
         return bad("is empty: it holds no model".into());
     };
-    if format != LINK_FORMAT {
+    if format != LINK_FORMAT && format != LINK_FORMAT_WITH_RIG {
         return bad(format!(
-            "has format {format}, this version of Gaitwave reads format {LINK_FORMAT} \
-             (the link may come from a newer version, or be damaged)"
+            "has format {format}, this version of Gaitwave reads formats {LINK_FORMAT} and \
+             {LINK_FORMAT_WITH_RIG} (the link may come from a newer version, or be damaged)"
         ));
     }
     let payload =
@@ -223,12 +282,71 @@ pub fn decode(link: &str) -> Result<GaitModel> {
                 return bad(why);
             }
         };
-    let model = read_payload(&mut Reader {
+    let mut reader = Reader {
         bytes: &payload,
         pos: 0,
-    })?;
+    };
+    let model = read_payload(&mut reader)?;
+    let rig = if format == LINK_FORMAT_WITH_RIG {
+        Some(read_rig(&mut reader)?)
+    } else {
+        None
+    };
+    if reader.pos != reader.bytes.len() {
+        return Err(damaged(format!(
+            "{} unexpected bytes after the last {}",
+            reader.bytes.len() - reader.pos,
+            if rig.is_some() {
+                "rig dimension"
+            } else {
+                "signal"
+            }
+        )));
+    }
     model.validate()?;
-    Ok(model)
+    Ok((model, rig))
+}
+
+/// Reads the rig block of a format 2 payload.
+fn read_rig(r: &mut Reader) -> Result<Rig> {
+    let len = |v: u64| v as f64 * RIG_STEP_PX;
+    let n_legs = r.count("the rig's leg count", Leg::ALL.len())?;
+    let mut legs: Vec<RigLeg> = Vec::with_capacity(n_legs);
+    for i in 0..n_legs {
+        let leg = match r.u8("a rig leg's code")? {
+            c @ 1..=4 => Leg::ALL[usize::from(c) - 1],
+            c => return Err(damaged(format!("rig leg {} has leg code {c}", i + 1))),
+        };
+        if legs.iter().any(|l| l.leg == leg) {
+            return Err(damaged(format!("the rig has leg {leg} twice")));
+        }
+        let n_points = r.count("a rig leg's point count", MAX_RIG_POINTS)?;
+        if n_points < 2 {
+            return Err(damaged(format!(
+                "rig leg {leg} has {n_points} points, fewer than 2"
+            )));
+        }
+        let points = (0..n_points)
+            .map(|_| r.str("a rig point's name"))
+            .collect::<Result<Vec<_>>>()?;
+        let segment_px = (1..n_points)
+            .map(|_| r.u("a segment length").map(len))
+            .collect::<Result<Vec<_>>>()?;
+        legs.push(RigLeg {
+            leg,
+            points,
+            segment_px,
+        });
+    }
+    let body_length_px = len(r.u("the body length")?);
+    let body_width_px = len(r.u("the body width")?);
+    let speed_px_per_s = r.s("the speed")? as f64 * RIG_STEP_PX;
+    Ok(Rig {
+        legs,
+        body_length_px,
+        body_width_px,
+        speed_px_per_s,
+    })
 }
 
 /// The kind's code in the tag.
@@ -490,12 +608,6 @@ fn read_payload(r: &mut Reader) -> Result<GaitModel> {
             phase,
         });
     }
-    if r.pos != r.bytes.len() {
-        return Err(damaged(format!(
-            "{} unexpected bytes after the last signal",
-            r.bytes.len() - r.pos
-        )));
-    }
     Ok(GaitModel {
         format: MODEL_FORMAT,
         fps,
@@ -729,11 +841,66 @@ mod tests {
         assert!(err(&long).contains("characters"));
     }
 
+    fn small_rig() -> Rig {
+        Rig {
+            legs: vec![RigLeg {
+                leg: Leg::FrontLeft,
+                points: vec!["Withers".into(), "LeftKnee".into(), "LeftFrontHoof".into()],
+                segment_px: vec![233.37, 68.04],
+            }],
+            body_length_px: 268.0,
+            body_width_px: 53.6,
+            speed_px_per_s: -12.3,
+        }
+    }
+
+    #[test]
+    fn a_walk_link_carries_the_rig() {
+        let (m, rig) = (small_model(), small_rig());
+        let s = encode_walk(&m, &rig);
+        assert_eq!(URL_SAFE_NO_PAD.decode(&s).unwrap()[0], LINK_FORMAT_WITH_RIG);
+        let (back, back_rig) = decode_walk(&s).unwrap();
+        assert_eq!(
+            back,
+            decode(&encode(&m)).unwrap(),
+            "the same model as format 1"
+        );
+        let r = back_rig.expect("a rig");
+        assert_eq!(r.legs[0].points, rig.legs[0].points);
+        for (a, b) in r.legs[0].segment_px.iter().zip(&rig.legs[0].segment_px) {
+            assert!((a - b).abs() <= RIG_STEP_PX / 2.0 + 1e-12);
+        }
+        assert!((r.speed_px_per_s - rig.speed_px_per_s).abs() <= RIG_STEP_PX / 2.0 + 1e-12);
+        // A format 1 link has no rig; every cut of a format 2 link is refused.
+        assert!(decode_walk(&encode(&m)).unwrap().1.is_none());
+        for cut in 0..s.len() {
+            let _ = decode_walk(&s[..cut]);
+        }
+    }
+
+    #[test]
+    fn damaged_rigs_are_refused() {
+        let m = small_model();
+        let mut twice = small_rig();
+        twice.legs.push(twice.legs[0].clone());
+        assert!(decode_walk(&encode_walk(&m, &twice))
+            .unwrap_err()
+            .to_string()
+            .contains("twice"));
+        let mut one_point = small_rig();
+        one_point.legs[0].points.truncate(1);
+        one_point.legs[0].segment_px.clear();
+        assert!(decode_walk(&encode_walk(&m, &one_point))
+            .unwrap_err()
+            .to_string()
+            .contains("fewer than 2"));
+    }
+
     #[test]
     fn unknown_formats_are_refused() {
         let s = encode(&small_model());
         let mut b = URL_SAFE_NO_PAD.decode(&s).unwrap();
-        for f in [0u8, 2, 255] {
+        for f in [0u8, 3, 255] {
             b[0] = f;
             let e = err(&URL_SAFE_NO_PAD.encode(&b));
             assert!(e.contains(&format!("format {f}")), "{e}");
