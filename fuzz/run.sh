@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Runs one cargo-fuzz target for a while, seeding its corpus from the test fixtures first.
+#
+#   fuzz/run.sh [target] [seconds]     (default: csv_reader 60; from anywhere in the repository)
+#
+# Targets: csv_reader, analyze (see fuzz/fuzz_targets/). Needs the nightly toolchain and
+# cargo-fuzz (`cargo install cargo-fuzz`). The corpus grows in fuzz/corpus/<target>/, crashes
+# land in fuzz/artifacts/<target>/ (both untracked); the last lines printed give the
+# executions ("#N ... DONE" / "Done N runs") and any crash.
+set -euo pipefail
+target="${1:-csv_reader}"
+seconds="${2:-60}"
+fuzz="$(cd "$(dirname "$0")" && pwd)"
+root="$(dirname "$fuzz")"
+seeds="$fuzz/seeds/$target"
+mkdir -p "$seeds" "$fuzz/corpus/$target"
+
+# Seeds: the bad-input catalogue, small synthetic good files, and the first 40 frames of one
+# horse clip cropped here (the horse data's licence allows no committed edited copy).
+cp "$root"/tests/fixtures/bad/*.csv "$root"/tests/fixtures/bad/*.bin "$root"/tests/fixtures/bad/*.txt "$seeds"/
+{
+  echo "frame,Withers_x,Withers_y,LeftKnee_x,LeftKnee_y,LeftFrontFetlock_x,LeftFrontFetlock_y"
+  for f in $(seq 0 59); do
+    echo "$f,$((1800 - 12 * f)),480,$((1790 - 12 * f + (f % 24))),590,$((1780 - 12 * f + (f % 12))),700"
+  done
+} > "$seeds/good_positions.csv"
+{
+  echo "# signals"
+  echo "time_s;knee_deg;hock_rad;root_y"
+  for f in $(seq 0 47); do
+    echo "$f,0;1$((f % 8)),5;0,$((f % 6));$((f % 12))"
+  done
+} > "$seeds/good_signals_semicolon.csv"
+printf 'track,frame_idx,instance.score,nose.x,nose.y,nose.score\ntrack_0,0,0.9,1,2,0.9\ntrack_1,0,0.8,3,4,0.7\ntrack_0,1,0.9,1.5,2,0.9\n' \
+  > "$seeds/good_sleap.csv"
+horse="$(ls "$root"/../shared/data/niknejad-dlc-horse/*JONES*.csv 2>/dev/null | head -1 || true)"
+if [ -n "$horse" ]; then
+  head -n 43 "$horse" > "$seeds/horse_crop.csv"
+fi
+
+cd "$fuzz"
+exec cargo +nightly fuzz run "$target" "corpus/$target" "seeds/$target" -- \
+  -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1
