@@ -5,6 +5,14 @@ use crate::error::{Error, Result};
 
 /// The shortest stride proposed automatically, frames.
 pub const MIN_STRIDE_FRAMES: usize = 4;
+/// The longest stride proposed automatically, frames (a longer one must be given by hand).
+pub const MAX_PROPOSED_STRIDE: usize = 1024;
+/// Proposals (stride and start) compare at most this many frames from the clip's start, and
+/// [`propose_start`] tries at most this many start frames, so that their cost stays bounded
+/// for the longest clip the parser accepts (their work grows with frames times lags).
+pub const PROPOSAL_FRAMES: usize = 4096;
+/// [`detect_stride`] averages at most this many signals (the first that vary).
+pub const PROPOSAL_SIGNALS: usize = 64;
 
 /// One signal's stride, unbiased and repeated.
 #[derive(Debug, Clone, PartialEq)]
@@ -86,11 +94,15 @@ fn autocorrelation(x: &[f64], max_lag: usize) -> Vec<f64> {
 ///
 /// The signals' normalised autocorrelations are averaged and weighted by their overlap; the
 /// stride is the shortest lag whose peak comes within 10 % of the highest peak. Lags run from [`MIN_STRIDE_FRAMES`] to the
-/// longest that still leaves a third of the clip overlapping. Signals that do not vary are
+/// longest that still leaves a third of the clip overlapping (at most [`MAX_PROPOSED_STRIDE`],
+/// over the first [`PROPOSAL_FRAMES`] frames). Signals that do not vary are
 /// skipped. Returns `None` when no lag has a peak.
 pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
-    let n = signals.iter().map(|s| s.len()).min()?;
-    let max_lag = n.saturating_sub(n / 3).min(n.saturating_sub(2));
+    let n = signals.iter().map(|s| s.len()).min()?.min(PROPOSAL_FRAMES);
+    let max_lag = n
+        .saturating_sub(n / 3)
+        .min(n.saturating_sub(2))
+        .min(MAX_PROPOSED_STRIDE + 1);
     if max_lag <= MIN_STRIDE_FRAMES {
         return None;
     }
@@ -105,6 +117,9 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
             *acc += r;
         }
         used += 1;
+        if used == PROPOSAL_SIGNALS {
+            break;
+        }
     }
     if used == 0 {
         return None;
@@ -148,16 +163,19 @@ pub fn propose_start(values: &[f64], stride_frames: usize) -> Option<usize> {
     let (lo, hi) = min_max(values);
     let range = (hi - lo).max(1e-12);
     let mut best = (f64::INFINITY, 0);
+    // The repetition is judged on the first PROPOSAL_FRAMES frames, among the first
+    // MAX_PROPOSED_STRIDE + 1 starts (a whole stride's phases): bounded however long the clip.
+    let compared = n.min(PROPOSAL_FRAMES);
     // Starts past n - l leave no full stride; the last start (n - l) has no seam to measure.
-    for s in 0..=n - l {
+    for s in 0..=(n - l).min(MAX_PROPOSED_STRIDE) {
         let stride = &values[s..s + l];
         let (slo, shi) = min_max(stride);
         let mid = (slo + shi) / 2.0;
         let half = ((shi - slo) / 2.0).max(1e-12);
-        let repeat_err = (0..n)
+        let repeat_err = (0..compared)
             .map(|f| (values[f] - stride[(f + l - s % l) % l]).abs())
             .sum::<f64>()
-            / n as f64;
+            / compared as f64;
         let seam = values
             .get(s + l)
             .map_or(0.5, |&v| (v - values[s]).abs() / range);
