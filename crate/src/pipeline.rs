@@ -22,6 +22,10 @@ use crate::spectrum::{Analyzer, Spectrum};
 use crate::synthesis::{side_lags, SideLag};
 use crate::track::fps_from_times;
 
+/// The least autocorrelation at a proposed stride that counts as the signals repeating: white
+/// noise and clips shorter than about two strides peak below it, the horse clips above 0.39.
+pub const MIN_STRIDE_CORRELATION: f64 = 0.3;
+
 /// Where the frame rate came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -305,17 +309,21 @@ impl Pipeline {
         let stride_frames = match (settings.stride_frames, estimate) {
             (Some(l), _) => l,
             (None, Some(e)) => {
-                if e.correlation < 0.3 {
-                    warnings.push(format!(
-                        "the signals repeat only weakly (autocorrelation {:.2} at {} frames): check the proposed stride",
+                // Noise, or a clip too short to show a stride twice, peaks this low.
+                if e.correlation < MIN_STRIDE_CORRELATION {
+                    return Err(Error::analysis(format!(
+                        "no clear stride: the signals of these {n_frames} frames repeat only weakly \
+                         (autocorrelation {:.2} at {} frames, below {MIN_STRIDE_CORRELATION}); \
+                         a clip needs at least two strides of a steady walk (set strideFrames by hand to analyse it anyway)",
                         e.correlation, e.stride_frames
-                    ));
+                    )));
                 }
                 e.stride_frames
             }
             (None, None) => {
                 return Err(Error::analysis(format!(
-                    "no stride found: the signals of these {n_frames} frames do not repeat (set strideFrames by hand)"
+                    "no stride found: the signals of these {n_frames} frames do not repeat; \
+                     a clip needs at least two strides of a steady walk (set strideFrames by hand)"
                 )))
             }
         };
