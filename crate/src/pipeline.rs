@@ -17,7 +17,7 @@ use crate::model::{
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
 use crate::rig::Rig;
-use crate::settings::{Settings, StartFrame, DEFAULT_FPS};
+use crate::settings::{Settings, StartFrame, DEFAULT_FPS, MAX_UPSAMPLED_VALUES};
 use crate::spectrum::{Analyzer, Spectrum};
 use crate::synthesis::{side_lags, SideLag};
 use crate::track::fps_from_times;
@@ -292,6 +292,19 @@ impl Pipeline {
             return Err(Error::analysis(format!(
                 "the clip has only {n_frames} usable frame(s): a gait needs at least two strides of frames"
             )));
+        }
+        let values = kin.signals.len().saturating_mul(settings.samples);
+        if values > MAX_UPSAMPLED_VALUES {
+            return Err(Error::setting(
+                "samples",
+                format!(
+                    "{} samples for each of {} signals is {values} upsampled values, over the limit of \
+                     {MAX_UPSAMPLED_VALUES}: lower samples to at most {}, or analyse fewer points or columns",
+                    settings.samples,
+                    kin.signals.len(),
+                    (MAX_UPSAMPLED_VALUES / kin.signals.len()) & !1
+                ),
+            ));
         }
         // Angles carry the gait; translations join only when there are no angles.
         let angle_values: Vec<&[f64]> = kin

@@ -25,6 +25,10 @@ pub const DEFAULT_LIKELIHOOD_CUTOFF: f64 = 0.6;
 pub const DEFAULT_DESPIKE_DEG: f64 = 10.0;
 /// The largest N accepted: 2^20 samples keep a 16-signal analysis within a few hundred MB.
 pub const MAX_SAMPLES: usize = 1 << 20;
+/// The most upsampled values of one analysis (samples times signals), 16 signals at
+/// [`MAX_SAMPLES`]: each value costs a few `f64`s across the stages, so this keeps an
+/// analysis within a few hundred MB (and wasm's 4 GB) whatever the file's column count.
+pub const MAX_UPSAMPLED_VALUES: usize = 16 * MAX_SAMPLES;
 
 /// A stride start: one frame for every signal, or one per signal name.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
