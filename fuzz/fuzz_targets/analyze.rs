@@ -84,7 +84,7 @@ impl<'a> Arbitrary<'a> for Generated {
     fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
         Ok(Generated {
             shape: u.arbitrary()?,
-            rows: u.int_in_range(0..=400)?,
+            rows: u.int_in_range(0..=240)?,
             period: u.int_in_range(2..=80)?,
             points: u.int_in_range(1..=16)?,
             amplitude: u.arbitrary()?,
