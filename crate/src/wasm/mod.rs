@@ -7,11 +7,12 @@
 
 use std::cell::RefCell;
 
-use js_sys::{Array, Float64Array, Object, Reflect};
+use js_sys::{Array, Float64Array, JsString, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::model::GaitModel;
+use crate::parse::MAX_TEXT_BYTES;
 use crate::pipeline::Pipeline;
 use crate::settings::{Options, Settings};
 use crate::synthesis::synthesize as synthesize_model;
@@ -60,16 +61,72 @@ pub(crate) fn options_from_js(options: JsValue) -> Result<Settings, JsError> {
             )));
         }
     }
-    let o: Options = serde_wasm_bindgen::from_value(options)
-        .map_err(|e| JsError::new(&format!("options: {e} (known options: {known})")))?;
+    let o: Options = match serde_wasm_bindgen::from_value(options.clone()) {
+        Ok(o) => o,
+        Err(e) => {
+            // serde names no field: find the option whose value is of the wrong type.
+            for key in Object::keys(&Object::from(options.clone())).iter() {
+                let one = Object::new();
+                let value = Reflect::get(&options, &key).unwrap_or(JsValue::UNDEFINED);
+                if key.as_string().as_deref() == Some("chains") && !Array::is_array(&value) {
+                    return Err(JsError::new(
+                        "options: chains: must be an array of { leg, points }",
+                    ));
+                }
+                if Reflect::set(&one, &key, &value).is_ok() {
+                    if let Err(e) = serde_wasm_bindgen::from_value::<Options>(one.into()) {
+                        let name = key.as_string().unwrap_or_default();
+                        let e = e.to_string();
+                        return Err(JsError::new(&format!(
+                            "options: {}: {}",
+                            crate::chains::clip(&name),
+                            e.strip_prefix("Error: ").unwrap_or(&e)
+                        )));
+                    }
+                }
+            }
+            return Err(JsError::new(&format!(
+                "options: {e} (known options: {known})"
+            )));
+        }
+    };
     Settings::from_options(&o).map_err(js_error)
+}
+
+/// The file's text from JS: a string, refused before it is copied into wasm memory when it
+/// has more UTF-16 units than the parser's byte limit (it then has at least as many bytes).
+pub fn text_from_js(text: &JsValue) -> Result<String, JsError> {
+    let Some(s) = text.dyn_ref::<JsString>() else {
+        let kind = if text.is_null() {
+            "null".to_string()
+        } else {
+            text.js_typeof().as_string().unwrap_or_default()
+        };
+        return Err(JsError::new(&format!(
+            "text: must be the file's text as a string, got {kind}"
+        )));
+    };
+    let units = usize::try_from(s.length()).unwrap_or(usize::MAX);
+    if units > MAX_TEXT_BYTES {
+        return Err(js_error(crate::Error::layout(format!(
+            "the file is {units} characters; the limit is {MAX_TEXT_BYTES} bytes (64 MiB)"
+        ))));
+    }
+    Ok(String::from(s))
+}
+
+/// `analyze(text, options?)` as JS calls it: [`analyze`] after [`text_from_js`].
+#[wasm_bindgen(js_name = analyze)]
+pub fn analyze_js(text: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    let text = text_from_js(&text)?;
+    analyze(&text, options)
 }
 
 /// Analyses a tracks or signals CSV: `analyze(text, options?)`.
 ///
 /// Returns `{ fps, frames, strideFrames, signals, legs, warnings, model, ... }` (see README.md,
-/// "The headless API"); throws an `Error` saying what and where for bad input.
-#[wasm_bindgen]
+/// "The headless API"); throws an `Error` saying what and where for bad input. JS reaches it
+/// through [`analyze_js`], which checks the text's type and size first.
 pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
     let settings = options_from_js(options)?;
     let analysis = PIPELINE
@@ -126,6 +183,7 @@ pub fn simd_enabled() -> bool {
 /// Reads a file without analysing it: `describe(text, individual?)` gives `{ layout, points,
 /// frames, individuals, individual, preset, chains, warnings }`, what the joint map shows.
 #[wasm_bindgen]
-pub fn describe(text: &str, individual: Option<String>) -> Result<JsValue, JsError> {
-    to_js(&crate::pipeline::describe(text, individual).map_err(js_error)?)
+pub fn describe(text: JsValue, individual: Option<String>) -> Result<JsValue, JsError> {
+    let text = text_from_js(&text)?;
+    to_js(&crate::pipeline::describe(&text, individual).map_err(js_error)?)
 }
