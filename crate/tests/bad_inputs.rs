@@ -139,10 +139,11 @@ fn read_bad(name: &str) -> String {
     String::from_utf8_lossy(&bytes).into_owned()
 }
 
-/// A valid analysis still works on the same pipeline.
+/// A valid analysis still works on the same pipeline (2,048 samples: quick in debug builds).
 fn still_works(p: &mut Pipeline) {
     let s = Settings::from_options(&Options {
         fps: Some(15.0),
+        samples: Some(2048.0),
         ..Default::default()
     })
     .unwrap();
@@ -338,13 +339,13 @@ fn many_signals_are_refused_before_allocating() {
     assert!(t.elapsed() < Duration::from_secs(10), "{:?}", t.elapsed());
     // With fewer samples it runs.
     let s = Settings::from_options(&Options {
-        samples: Some(1024.0),
+        samples: Some(256.0),
         ..Default::default()
     })
     .unwrap();
     let a = Pipeline::new()
         .analyze(&text, &s)
-        .expect("1000 signals at 1024 samples");
+        .expect("1000 signals at 256 samples");
     assert_eq!((a.signals.len(), a.stride_frames), (1000, 20));
 }
 
@@ -407,7 +408,11 @@ fn truncating_a_horse_clip_anywhere_gives_an_answer() {
     // Cut the JONES text at many byte offsets, inside header rows and numbers alike.
     let text = jones();
     let mut p = Pipeline::new();
-    let s = defaults();
+    let s = Settings::from_options(&Options {
+        samples: Some(2048.0),
+        ..Default::default()
+    })
+    .unwrap();
     let step = text.len() / 97;
     for cut in (0..text.len()).step_by(step.max(1)) {
         let Some(part) = text.get(..cut) else {
