@@ -304,6 +304,9 @@ pub fn decode_walk(link: &str) -> Result<(GaitModel, Option<Rig>)> {
         )));
     }
     model.validate()?;
+    if let Some(r) = &rig {
+        r.validate()?;
+    }
     Ok((model, rig))
 }
 

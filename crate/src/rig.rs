@@ -191,6 +191,49 @@ impl Rig {
         })
     }
 
+    /// Checks a rig from outside (a link, JS) before its numbers become positions: finite,
+    /// positive lengths, one more point than segments, each leg once.
+    pub fn validate(&self) -> Result<()> {
+        let rig = self;
+        let bad = |what: &str, msg: String| Err(Error::setting(format!("rig.{what}"), msg));
+        for (name, v) in [
+            ("bodyLengthPx", rig.body_length_px),
+            ("bodyWidthPx", rig.body_width_px),
+            ("speedPxPerS", rig.speed_px_per_s),
+        ] {
+            if !v.is_finite() || (name != "speedPxPerS" && v < 0.0) {
+                return bad(
+                    name,
+                    format!("must be a finite number (not negative for lengths), got {v}"),
+                );
+            }
+        }
+        for (i, l) in rig.legs.iter().enumerate() {
+            if rig.legs[..i].iter().any(|m| m.leg == l.leg) {
+                return bad("legs", format!("{}: appears twice", l.leg));
+            }
+            if l.segment_px.is_empty() || l.points.len() != l.segment_px.len() + 1 {
+                return bad(
+                    "legs",
+                    format!(
+                        "{}: needs one more point than segments and at least one segment \
+                         (got {} points, {} segments)",
+                        l.leg,
+                        l.points.len(),
+                        l.segment_px.len()
+                    ),
+                );
+            }
+            if let Some(s) = l.segment_px.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
+                return bad(
+                    "legs",
+                    format!("{}: segment lengths must be positive, got {s}", l.leg),
+                );
+            }
+        }
+        Ok(())
+    }
+
     /// The rig leg that gives `leg` its dimensions: its own, or its opposite's for a twin.
     pub fn leg_dims(&self, leg: Leg) -> Option<&RigLeg> {
         self.legs

@@ -131,3 +131,39 @@ test("CSV has every stage with units, one row per frame", () => {
   col(`${s0.name}.synthesized_deg`).forEach((v, f) => assert.ok(Math.abs(v - synth[f]) < 1e-9));
   assert.throws(() => exportCsv(jones, { fps: -1 }), /fps/);
 });
+
+test("a walk link carries the rig, and a walker plays a model without its file", () => {
+  const session = new pkg.Session();
+  session.load(jones, { fps: 15 });
+  const walker = session.walker();
+  const rig = walker.rig();
+  const link = pkg.encodeWalk(a.model, rig);
+  assert.ok(link.length <= 2000, `walk link of ${link.length} characters`);
+  const back = pkg.decodeWalk("#m=" + link);
+  assert.equal(back.rig.legs.length, 4);
+  for (const [i, leg] of rig.legs.entries()) {
+    assert.deepEqual(back.rig.legs[i].points, leg.points);
+    for (const [j, len] of leg.segmentPx.entries()) {
+      assert.ok(Math.abs(back.rig.legs[i].segmentPx[j] - len) <= 0.05 + 1e-9);
+    }
+  }
+  // A format 1 link has no rig; the model is the same.
+  assert.equal(pkg.decodeWalk(encodeModel(a.model)).rig, null);
+  assert.deepEqual(pkg.decodeWalk(link).model, decodeModel(encodeModel(a.model)));
+  // The walker of the decoded link poses every leg like the session's walker.
+  const fromLink = pkg.walkerFor(back.model, back.rig);
+  const [p1, p2] = [walker.pose(0.8), fromLink.pose(0.8)];
+  assert.equal(p2.legs.length, 4);
+  let worst = 0;
+  for (const [i, leg] of p1.legs.entries()) {
+    for (const [j, pt] of leg.points.entries()) {
+      worst = Math.max(worst, Math.hypot(pt[0] - p2.legs[i].points[j][0], pt[1] - p2.legs[i].points[j][1]));
+    }
+  }
+  assert.ok(worst < 5, `link walk within ${worst.toFixed(2)} px of the full one`);
+  assert.throws(() => pkg.walkerFor(a.model, { legs: [], bodyLengthPx: -1, bodyWidthPx: 0, speedPxPerS: 0 }), /rig\.bodyLengthPx/);
+  console.log(`walk link: ${link.length} characters; pose within ${worst.toFixed(3)} px of the full model's`);
+  fromLink.free();
+  walker.free();
+  session.free();
+});

@@ -155,48 +155,10 @@ fn side_z(rig: &Rig, leg: Leg) -> f64 {
     }
 }
 
-/// Checks the rig's numbers before they become offsets.
-fn check_rig(rig: &Rig) -> Result<()> {
-    let bad = |what: &str, msg: String| Err(Error::setting(format!("rig.{what}"), msg));
-    for (name, v) in [
-        ("bodyLengthPx", rig.body_length_px),
-        ("bodyWidthPx", rig.body_width_px),
-        ("speedPxPerS", rig.speed_px_per_s),
-    ] {
-        if !v.is_finite() || (name != "speedPxPerS" && v < 0.0) {
-            return bad(
-                name,
-                format!("must be a finite number (not negative for lengths), got {v}"),
-            );
-        }
-    }
-    for l in &rig.legs {
-        if l.segment_px.is_empty() || l.points.len() != l.segment_px.len() + 1 {
-            return bad(
-                "legs",
-                format!(
-                    "{}: needs one more point than segments and at least one segment \
-                     (got {} points, {} segments)",
-                    l.leg,
-                    l.points.len(),
-                    l.segment_px.len()
-                ),
-            );
-        }
-        if let Some(s) = l.segment_px.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
-            return bad(
-                "legs",
-                format!("{}: segment lengths must be positive, got {s}", l.leg),
-            );
-        }
-    }
-    Ok(())
-}
-
 /// The synthesized walk of `model` on `rig` as BVH text (layout in the module notes).
 pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<String> {
     model.validate()?;
-    check_rig(rig)?;
+    rig.validate()?;
     let fps = options.fps.unwrap_or(model.fps);
     if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
         return Err(Error::setting(

@@ -1,4 +1,5 @@
-//! The JS functions for sharing and exports: `encodeModel`, `decodeModel`, `exportJson`,
+//! The JS functions for sharing and exports: `encodeModel`, `decodeModel`, `encodeWalk`,
+//! `decodeWalk`, `walkerFor`, `exportJson`,
 //! `importJson`, `exportCsv`, `exportBvh`. Each takes plain values and returns a string or a plain model
 //! object; bad input throws an `Error` with the crate's message, never a trap.
 
@@ -21,6 +22,52 @@ fn model_from_js(model: JsValue) -> Result<GaitModel, JsError> {
         serde_wasm_bindgen::from_value(model).map_err(|e| JsError::new(&format!("model: {e}")))?;
     model.validate().map_err(js_error)?;
     Ok(model)
+}
+
+/// Reads and validates a rig object (what `Walker.rig()` returns).
+fn rig_from_js(rig: JsValue) -> Result<Rig, JsError> {
+    if !rig.is_object() {
+        return Err(JsError::new(
+            "rig: must be the rig object of Walker.rig() ({ legs, bodyLengthPx, bodyWidthPx, speedPxPerS })",
+        ));
+    }
+    let rig: Rig =
+        serde_wasm_bindgen::from_value(rig).map_err(|e| JsError::new(&format!("rig: {e}")))?;
+    rig.validate().map_err(js_error)?;
+    Ok(rig)
+}
+
+/// The model and its rig as the link fragment's value (format 2): `encodeWalk(model, rig)`,
+/// `rig` as `Walker.rig()` returns it, so that the walk from the link keeps the proportions.
+#[wasm_bindgen(js_name = encodeWalk)]
+pub fn encode_walk(model: JsValue, rig: JsValue) -> Result<String, JsError> {
+    Ok(link::encode_walk(
+        &model_from_js(model)?,
+        &rig_from_js(rig)?,
+    ))
+}
+
+/// A link's model and rig: `decodeWalk(text)` gives `{ model, rig }`, `rig` `null` for a
+/// link that carries none (format 1); throws like `decodeModel`.
+#[wasm_bindgen(js_name = decodeWalk)]
+pub fn decode_walk(text: &str) -> Result<JsValue, JsError> {
+    let (model, rig) = link::decode_walk(text).map_err(js_error)?;
+    #[derive(serde::Serialize)]
+    struct Walk {
+        model: GaitModel,
+        rig: Option<Rig>,
+    }
+    to_js(&Walk { model, rig })
+}
+
+/// A walker for a model alone (from a link or a model JSON): `walkerFor(model, rig)`.
+#[wasm_bindgen(js_name = walkerFor)]
+pub fn walker_for(model: JsValue, rig: JsValue) -> Result<super::Walker, JsError> {
+    Ok(super::Walker::new(
+        rig_from_js(rig)?,
+        model_from_js(model)?,
+        None,
+    ))
 }
 
 /// The model as the link fragment's value: `encodeModel(model)`; the page writes
@@ -70,13 +117,7 @@ pub fn export_csv(text: &str, options: JsValue) -> Result<String, JsError> {
 #[wasm_bindgen(js_name = exportBvh)]
 pub fn export_bvh(model: JsValue, rig: JsValue, options: JsValue) -> Result<String, JsError> {
     let model = model_from_js(model)?;
-    if !rig.is_object() {
-        return Err(JsError::new(
-            "rig: must be the rig object of Walker.rig() ({ legs, bodyLengthPx, bodyWidthPx, speedPxPerS })",
-        ));
-    }
-    let rig: Rig =
-        serde_wasm_bindgen::from_value(rig).map_err(|e| JsError::new(&format!("rig: {e}")))?;
+    let rig = rig_from_js(rig)?;
     let known = bvh::OPTION_FIELDS.join(", ");
     let options: bvh::BvhOptions = if options.is_undefined() || options.is_null() {
         bvh::BvhOptions::default()
