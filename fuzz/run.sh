@@ -3,7 +3,7 @@
 #
 #   fuzz/run.sh [target] [seconds]     (default: csv_reader 60; from anywhere in the repository)
 #
-# Targets: csv_reader, analyze (see fuzz/fuzz_targets/). Needs the nightly toolchain and
+# Targets: csv_reader, analyze, link_decoder (see fuzz/fuzz_targets/). Needs the nightly toolchain and
 # cargo-fuzz (`cargo install cargo-fuzz`). The corpus grows in fuzz/corpus/<target>/, crashes
 # land in fuzz/artifacts/<target>/ (both untracked); the last lines printed give the
 # executions ("#N ... DONE" / "Done N runs") and any crash.
@@ -36,6 +36,21 @@ printf 'track,frame_idx,instance.score,nose.x,nose.y,nose.score\ntrack_0,0,0.9,1
 horse="$(ls "$root"/../shared/data/niknejad-dlc-horse/*JONES*.csv 2>/dev/null | head -1 || true)"
 if [ -n "$horse" ]; then
   head -n 43 "$horse" > "$seeds/horse_crop.csv"
+fi
+
+# The link decoder's seeds: real links of the horse clip (format 1 and, with its rig, 2),
+# made through the built package when it is there (`cargo xtask build`).
+if [ "$target" = link_decoder ] && [ -n "$horse" ] && [ -f "$root/www/pkg/gaitwave_bg.wasm" ]; then
+  node --input-type=module -e '
+    import { readFileSync, writeFileSync } from "node:fs";
+    const [pkg, wasm, csv, out] = process.argv.slice(1);
+    const g = await import(pkg);
+    g.initSync({ module: readFileSync(wasm) });
+    const s = new g.Session();
+    const a = s.load(readFileSync(csv, "utf8"), { fps: 15 });
+    writeFileSync(out + "/jones_v1.txt", g.encodeModel(a.model));
+    writeFileSync(out + "/jones_v2.txt", g.encodeWalk(a.model, s.walker().rig()));
+  ' "$root/www/pkg/gaitwave.js" "$root/www/pkg/gaitwave_bg.wasm" "$horse" "$seeds"
 fi
 
 cd "$fuzz"

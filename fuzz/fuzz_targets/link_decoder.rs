@@ -1,0 +1,35 @@
+//! The link decoder on arbitrary text, on damaged real links, and as raw payloads behind a
+//! valid format byte and deflate stream (so the fuzzer reaches the payload reader, not only
+//! the base64 and inflate checks). It must return a model or an error, never panic, hang or
+//! allocate without bound; a decoded model must pass validation and encode again.
+#![no_main]
+
+use base64::engine::general_purpose::URL_SAFE_NO_PAD;
+use base64::Engine;
+use gaitwave::link::{decode_walk, encode, encode_walk, LINK_FORMAT, LINK_FORMAT_WITH_RIG};
+use libfuzzer_sys::fuzz_target;
+
+fn check(text: &str) {
+    match decode_walk(text) {
+        Ok((model, rig)) => {
+            assert!(model.validate().is_ok());
+            let again = match &rig {
+                Some(r) => encode_walk(&model, r),
+                None => encode(&model),
+            };
+            assert!(decode_walk(&again).is_ok());
+        }
+        Err(e) => assert!(!e.to_string().is_empty()),
+    }
+}
+
+fuzz_target!(|data: &[u8]| {
+    check(&String::from_utf8_lossy(data));
+    // The bytes as a payload of either format, packed the way encode packs it.
+    if let Some((&which, payload)) = data.split_first() {
+        let format = if which & 1 == 0 { LINK_FORMAT } else { LINK_FORMAT_WITH_RIG };
+        let mut bytes = vec![format];
+        bytes.extend(miniz_oxide::deflate::compress_to_vec(payload, 1));
+        check(&URL_SAFE_NO_PAD.encode(bytes));
+    }
+});
