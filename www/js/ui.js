@@ -56,6 +56,24 @@ export function lookup() {
     kValue: $('k-value'),
     kError: $('k-error'),
     buildInfo: $('build-info'),
+    progress: $('progress'),
+    progressText: $('progress-text'),
+    undo: $('undo'),
+    redo: $('redo'),
+    shareButton: $('share-button'),
+    shareLink: $('share-link'),
+    shareStatus: $('share-status'),
+    exportJson: $('export-json'),
+    modelInput: $('model-input'),
+    exportCsv: $('export-csv'),
+    exportChart: $('export-chart'),
+    exportSvg: $('export-svg'),
+    exportPng: $('export-png'),
+    modelNotice: $('model-notice'),
+    walkNotice: $('walk-notice'),
+    stageRaw: $('stage-raw'),
+    stageExtension: $('stage-extension'),
+    stageUpsampled: $('stage-upsampled'),
     walk: {
       section: $('walk'),
       play: $('walk-play'),
@@ -72,6 +90,7 @@ export function lookup() {
       persp: $('walk-3d'),
       reset: $('walk-reset'),
       info: $('walk-info'),
+      notice: $('walk-notice'),
     },
     charts: {
       raw: $('chart-raw'),
@@ -297,4 +316,73 @@ export function setAnalysed(dom, yes) {
 export function showJointmapHint(dom, text) {
   dom.jointmapHint.textContent = text || '';
   dom.jointmapHint.hidden = !text;
+}
+
+/** The summary of a model shown without its file (from a link or a model JSON). */
+export function showModelSummary(dom, sourceName, model) {
+  dom.summary.hidden = false;
+  dom.sumFile.textContent = sourceName;
+  dom.sumLayout.textContent = 'a gait model (no tracks: the stages that need the raw signals are not shown)';
+  dom.sumFrames.textContent = `model of a clip at ${fmt(model.fps)} fps`;
+  dom.sumStride.textContent = `${model.strideFrames} frames (${fmt(model.strideFrames / model.fps)} s)`;
+  dom.sumStride.dataset.stride = String(model.strideFrames);
+  dom.sumRepeat.textContent = `the stride ${model.repeats} times (R), series of ${model.components} components (K)`;
+  dom.sumRepeat.parentElement.hidden = false;
+  dom.sumLag.textContent = `${model.signals.length} signals`;
+}
+
+/** Shows or hides stages 1 to 3 (they need the raw signals) and says why. */
+export function showRawStages(dom, shown, notice = '') {
+  for (const e of [dom.stageRaw, dom.stageExtension, dom.stageUpsampled]) e.hidden = !shown;
+  dom.modelNotice.textContent = notice;
+  dom.modelNotice.hidden = !notice;
+  dom.multiples.hidden = !shown;
+  dom.multiplesCaption.hidden = !shown;
+}
+
+/** A note under the walk (e.g. default proportions), or none. */
+export function showWalkNotice(dom, text) {
+  dom.walk.notice.textContent = text || '';
+  dom.walk.notice.hidden = !text;
+}
+
+/** The progress line of a long analysis; `text` null hides it. */
+export function showProgress(dom, text) {
+  dom.progress.hidden = text == null;
+  dom.progressText.textContent = text || '';
+}
+
+/** Enables the undo and redo buttons as the history allows. */
+export function showHistory(dom, canUndo, canRedo) {
+  dom.undo.disabled = !canUndo;
+  dom.redo.disabled = !canRedo;
+}
+
+/** The share line: what happened, and the link in a read-only field when it was not copied. */
+export function showShare(dom, text, link = null) {
+  dom.shareStatus.textContent = text;
+  dom.shareLink.hidden = link == null;
+  if (link != null) {
+    dom.shareLink.value = link;
+    dom.shareLink.focus();
+    dom.shareLink.select();
+  }
+}
+
+/** Enables the exports that need a file (CSV) or a chart that is drawn. */
+export function setExports(dom, { hasFile, modelOnly }) {
+  dom.exportCsv.disabled = !hasFile;
+  for (const o of dom.exportChart.options) {
+    o.disabled = modelOnly && ['raw', 'extension', 'upsampled'].includes(o.value);
+  }
+  if (dom.exportChart.selectedOptions[0]?.disabled) dom.exportChart.value = 'series';
+}
+
+/** True when a key press is typing into a text field (undo there is the field's own). */
+export function inTextField(target) {
+  if (!target || !target.tagName) return false;
+  if (target.isContentEditable) return true;
+  if (target.tagName === 'TEXTAREA') return true;
+  if (target.tagName !== 'INPUT') return false;
+  return !['checkbox', 'radio', 'range', 'button', 'submit', 'reset', 'file', 'color'].includes(target.type);
 }

@@ -1,7 +1,16 @@
 // The only importer of ../pkg/gaitwave.js: starts the module, owns the one Session, and turns
 // thrown values into messages. Everything it returns is plain data the rest of the page keeps.
 
-import init, { describe, Session, simdEnabled } from '../pkg/gaitwave.js';
+import init, {
+  decodeModel,
+  describe,
+  encodeModel,
+  exportCsv,
+  exportJson,
+  importJson,
+  Session,
+  simdEnabled,
+} from '../pkg/gaitwave.js';
 
 /** A thrown value as the sentence the page shows (the core's Error says what and where). */
 export function message(err) {
@@ -38,10 +47,58 @@ export async function start() {
     readout: (chart, signal, x, k) => session.readout(chart, signal, x, k),
     /** The walking rig of the current analysis (a `Walker`; the caller frees the old one). */
     walker: () => session.walker(),
+    /** Shows a model alone (a link, a model JSON, or a large file's model with its `rig`). */
+    loadModel: (model, rig) => session.loadModel(model, rig == null ? undefined : rig),
+    /** True when a model is shown without its file. */
+    modelOnly: () => session.modelOnly,
+    /** True when that model walks on a rig of default proportions. */
+    defaultRig: () => session.defaultRig,
+    /** The model on screen (file or alone), or null. */
+    model: () => session.model(),
+    /** A chart as an SVG document (the crate's SVG backend, same drawing code). */
+    svg: (chart, signal, k, width, height) => session.svg(chart, signal, k, width, height),
+    /** The link fragment's value for a model (README, "The link"). */
+    encodeModel: (model) => encodeModel(model),
+    /** A model from a link (with or without `#m=`); throws a clear Error for a bad link. */
+    decodeModel: (text) => decodeModel(text),
+    /** The model JSON (docs/model-json.md). */
+    exportJson: (model) => exportJson(model),
+    /** A model from its JSON. */
+    importJson: (text) => importJson(text),
+    /** The CSV of every stage, for the file analysed with `options`. */
+    exportCsv: (text, options) => exportCsv(text, options),
     /** Frees the Rust side (the page calls it on pagehide). */
     free: () => {
       if (session) session.free();
       session = null;
     },
+  };
+}
+
+/**
+ * The module without a page, for the analysis worker (worker.js): its own instance, one
+ * Session, no canvases. `analyse` returns `{ result, rig }`, the analysis without the per-frame
+ * `raw` arrays (the page does not draw them for a large file) and the rig's dimensions.
+ */
+export async function startHeadless() {
+  await init();
+  const session = new Session();
+  const withRig = (result) => {
+    let rig = null;
+    try {
+      const walker = session.walker();
+      rig = walker.rig();
+      walker.free();
+    } catch {
+      rig = null; // a signals file: no segment lengths
+    }
+    for (const s of result.signals) delete s.raw;
+    return { result, rig };
+  };
+  return {
+    describe: (text, individual) => describe(text, individual == null ? undefined : individual),
+    analyse: (text, options) => withRig(session.load(text, options)),
+    update: (options) => withRig(session.update(options)),
+    exportCsv: (text, options) => exportCsv(text, options),
   };
 }

@@ -67,6 +67,8 @@ struct ModelView {
     model: GaitModel,
     signals: Vec<SignalAnalysis>,
     rig: Option<Rig>,
+    /// True when the rig has default proportions (none was given).
+    default_rig: bool,
 }
 
 /// The most components a model shown alone may have (its series grid grows with K).
@@ -111,7 +113,10 @@ impl Session {
     /// `walker()` plays it on a rig of default proportions (`Walker.rig()` says so). On error
     /// the previous analysis or model stays.
     #[wasm_bindgen(js_name = loadModel)]
-    pub fn load_model(&mut self, model: JsValue) -> Result<JsValue, JsError> {
+    ///
+    /// `rig` (optional) is a `Walker.rig()` object, for a model whose rig is known (a large
+    /// file analysed in a worker); without it the rig has default proportions.
+    pub fn load_model(&mut self, model: JsValue, rig: JsValue) -> Result<JsValue, JsError> {
         if !model.is_object() {
             return Err(JsError::new(
                 "model: must be a model object (from decodeModel or importJson)",
@@ -120,7 +125,19 @@ impl Session {
         let model: GaitModel = serde_wasm_bindgen::from_value(model)
             .map_err(|e| JsError::new(&format!("model: {e}")))?;
         model.validate().map_err(js_error)?;
-        let view = ModelView::new(model)?;
+        let rig: Option<Rig> = if rig.is_undefined() || rig.is_null() {
+            None
+        } else {
+            let rig: Rig = serde_wasm_bindgen::from_value(rig)
+                .map_err(|e| JsError::new(&format!("rig: {e}")))?;
+            check_rig(&rig)?;
+            Some(rig)
+        };
+        let mut view = ModelView::new(model)?;
+        if rig.is_some() {
+            view.rig = rig;
+            view.default_rig = false;
+        }
         let out = to_js(&view.model)?;
         self.view = Some(view);
         self.analysis = None;
@@ -133,6 +150,13 @@ impl Session {
     #[wasm_bindgen(getter, js_name = modelOnly)]
     pub fn model_only(&self) -> bool {
         self.analysis.is_none() && self.view.is_some()
+    }
+
+    /// True when the model shown alone walks on a rig of default proportions (a link or a
+    /// model JSON carries no segment lengths).
+    #[wasm_bindgen(getter, js_name = defaultRig)]
+    pub fn default_rig(&self) -> bool {
+        self.model_only() && self.view.as_ref().is_some_and(|v| v.default_rig)
     }
 
     /// Writes a chart as an SVG document: `svg(chart, signal, k?, width, height)`, the same
@@ -503,6 +527,7 @@ impl ModelView {
             model,
             signals,
             rig,
+            default_rig: true,
         })
     }
 
@@ -527,6 +552,27 @@ impl ModelView {
             .collect();
         let error = crate::model::error_between(&values, &sa.upsampled);
         Ok((values, error))
+    }
+}
+
+/// Refuses a rig from JS whose numbers could not be drawn.
+fn check_rig(rig: &Rig) -> Result<(), JsError> {
+    let fine = |v: f64| v.is_finite() && (0.0..=1e7).contains(&v.abs());
+    let ok = rig.legs.len() <= 4
+        && rig.legs.iter().all(|l| {
+            l.points.len() == l.segment_px.len() + 1
+                && l.points.len() <= 64
+                && l.segment_px.iter().all(|v| fine(*v))
+        })
+        && fine(rig.body_length_px)
+        && fine(rig.body_width_px)
+        && fine(rig.speed_px_per_s);
+    if ok {
+        Ok(())
+    } else {
+        Err(JsError::new(
+            "rig: must be a Walker.rig() object with finite lengths",
+        ))
     }
 }
 

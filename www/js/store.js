@@ -1,0 +1,71 @@
+// The work on screen kept in the browser (IndexedDB: files can be tens of MB), so that a
+// reload or a crashed tab comes back to it. One record: the file's text and settings, or a
+// model shown alone. Nothing leaves the browser.
+
+const DB = 'gaitwave';
+const STORE = 'work';
+const KEY = 'current';
+
+/** The largest file text kept, characters; a larger file is analysed but not kept. */
+export const MAX_KEPT_CHARS = 64 * 1024 * 1024;
+
+function open() {
+  return new Promise((ok, fail) => {
+    if (typeof indexedDB === 'undefined') return fail(new Error('this browser has no IndexedDB'));
+    const req = indexedDB.open(DB, 1);
+    req.onupgradeneeded = () => req.result.createObjectStore(STORE);
+    req.onsuccess = () => ok(req.result);
+    req.onerror = () => fail(req.error || new Error('IndexedDB did not open'));
+  });
+}
+
+async function run(mode, action) {
+  const db = await open();
+  try {
+    return await new Promise((ok, fail) => {
+      const tx = db.transaction(STORE, mode);
+      const req = action(tx.objectStore(STORE));
+      tx.oncomplete = () => ok(req.result);
+      tx.onerror = () => fail(tx.error || new Error('IndexedDB transaction failed'));
+      tx.onabort = () => fail(tx.error || new Error('IndexedDB transaction aborted'));
+    });
+  } finally {
+    db.close();
+  }
+}
+
+/**
+ * Keeps `work`: `{ kind: 'file', name, text, settings }` or `{ kind: 'model', name, model }`.
+ * Resolves to `{ kept: true }`, or `{ kept: false, reason }` (too large, storage refused).
+ */
+export async function keep(work) {
+  if (work.kind === 'file' && work.text.length > MAX_KEPT_CHARS) {
+    return { kept: false, reason: `the file is larger than ${MAX_KEPT_CHARS / 1024 / 1024} MB, the most this page keeps` };
+  }
+  try {
+    await run('readwrite', (s) => s.put({ ...work, savedAt: Date.now() }, KEY));
+    return { kept: true };
+  } catch (err) {
+    return { kept: false, reason: err && err.message ? err.message : String(err) };
+  }
+}
+
+/** The kept work, or null. */
+export async function restore() {
+  try {
+    const work = await run('readonly', (s) => s.get(KEY));
+    if (!work || (work.kind !== 'file' && work.kind !== 'model')) return null;
+    return work;
+  } catch {
+    return null;
+  }
+}
+
+/** Forgets the kept work. */
+export async function forget() {
+  try {
+    await run('readwrite', (s) => s.delete(KEY));
+  } catch {
+    // nothing kept, nothing to forget
+  }
+}

@@ -1,0 +1,52 @@
+// Undo and redo of settings: a plain history of snapshots (no DOM), testable with node --test.
+
+/** A history holding `initial`; `limit` snapshots at most. */
+export function history(initial, limit = 100) {
+  let past = [];
+  let present = initial;
+  let future = [];
+  return {
+    /** The snapshot now. */
+    get present() {
+      return present;
+    },
+    get canUndo() {
+      return past.length > 0;
+    },
+    get canRedo() {
+      return future.length > 0;
+    },
+    /** Records a new snapshot (a change the user made); clears what could be redone. */
+    push(next) {
+      past.push(present);
+      if (past.length > limit) past.shift();
+      present = next;
+      future = [];
+    },
+    /** Starts over at `snapshot` (a new file). */
+    reset(snapshot) {
+      past = [];
+      present = snapshot;
+      future = [];
+    },
+    /** The snapshot before, made present; null when there is none. */
+    undo() {
+      if (past.length === 0) return null;
+      future.push(present);
+      present = past.pop();
+      return present;
+    },
+    /** The snapshot undone last, made present again; null when there is none. */
+    redo() {
+      if (future.length === 0) return null;
+      past.push(present);
+      present = future.pop();
+      return present;
+    },
+    /** Replaces the present snapshot (a drag's later steps: one undo for the whole drag). */
+    amend(next) {
+      present = next;
+      future = [];
+    },
+  };
+}

@@ -1,0 +1,40 @@
+// The analysis worker (a module Worker with its own wasm instance): reads and analyses large
+// files off the main thread, so that the page stays responsive and shows progress. Messages
+// in: `{ id, op: 'analyse' | 'update' | 'csv', text?, options, individual? }`; out: `{ id,
+// stage }` as it goes, then `{ id, done, ... }` or `{ id, error }`.
+
+import { message, startHeadless } from './wasm.js';
+
+const ready = startHeadless();
+
+self.addEventListener('message', async (e) => {
+  const { id, op, text, options, individual } = e.data;
+  const post = (m) => self.postMessage({ id, ...m });
+  const t0 = performance.now();
+  try {
+    const api = await ready;
+    if (op === 'csv') {
+      post({ stage: 'writing the CSV' });
+      post({ done: true, csv: api.exportCsv(text, options), ms: performance.now() - t0 });
+      return;
+    }
+    if (op === 'update') {
+      post({ stage: 'analysing' });
+      post({ done: true, ...api.update(options), ms: performance.now() - t0 });
+      return;
+    }
+    post({ stage: 'reading' });
+    const description = api.describe(text, individual);
+    const describeMs = performance.now() - t0;
+    const tracks = description.layout !== 'signals';
+    if (tracks && description.chains.length === 0 && !options.chains) {
+      post({ done: true, description, result: null, ms: describeMs });
+      return;
+    }
+    post({ stage: 'analysing', describeMs });
+    const { result, rig } = api.analyse(text, { ...options, ...(individual != null ? { individual } : {}) });
+    post({ done: true, description, result, rig, describeMs, ms: performance.now() - t0 });
+  } catch (err) {
+    post({ error: message(err) });
+  }
+});
