@@ -358,12 +358,12 @@ export function showHistory(dom, canUndo, canRedo) {
   dom.redo.disabled = !canRedo;
 }
 
-/** The share line: what happened, and the link in a read-only field when it was not copied. */
-export function showShare(dom, text, link = null) {
+/** The share line: what happened, and the link in a read-only field (selected when `select`). */
+export function showShare(dom, text, link, select) {
   dom.shareStatus.textContent = text;
-  dom.shareLink.hidden = link == null;
-  if (link != null) {
-    dom.shareLink.value = link;
+  dom.shareLink.hidden = false;
+  dom.shareLink.value = link;
+  if (select) {
     dom.shareLink.focus();
     dom.shareLink.select();
   }
