@@ -21,6 +21,7 @@
 //   ctx.goto(path)        page.goto(baseURL + path), waiting for the load event
 //   ctx.screenshot(label) saves tests/screenshots/<file>--<export>--<label>.png
 //   ctx.screenshotOf(selector, label)  the same for one element (e.g. a stage); returns the path
+//   ctx.screenshotPath(label)  the path ctx.screenshot would use (for a second page's shots)
 //   ctx.data(path)        the absolute path of ../shared/data/<path> beside the repository
 //   ctx.fixture(name)     the absolute path of tests/fixtures/<name> (for setInputFiles)
 //   ctx.errors            console errors and page errors seen so far (strings)
@@ -155,6 +156,7 @@ async function runTest(browser, baseURL, spec, exportName, fn) {
     goto: (path) => page.goto(baseURL + path, { waitUntil: 'load' }),
     screenshot: (label) =>
       page.screenshot({ path: join(screenshotDir, `${shotBase}--${slug(label)}.png`), fullPage: true }),
+    screenshotPath: (label) => join(screenshotDir, `${shotBase}--${slug(label)}.png`),
     screenshotOf: async (selector, label) => {
       const path = join(screenshotDir, `${shotBase}--${slug(label)}.png`);
       await page.locator(selector).screenshot({ path });
