@@ -284,10 +284,10 @@ async function main() {
     app.settings = settings;
     app.link = null; // the model changed: the link in the address no longer shows it
     ui.showSettings(dom, settings);
-    if (record) {
+    if (record && JSON.stringify(settings) !== JSON.stringify(undo.present)) {
       const now = performance.now();
-      // The steps of one drag (or of quick typing in one field) are one undo.
-      if (what && what === lastRecord.what && now - lastRecord.at < 700) undo.amend(settings);
+      // The steps of one stride drag (changes faster than 0.7 s apart) are one undo.
+      if (what === 'Stride' && lastRecord.what === 'Stride' && now - lastRecord.at < 700) undo.amend(settings);
       else undo.push(settings);
       lastRecord = { what, at: now };
     }
