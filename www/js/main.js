@@ -27,6 +27,8 @@ import { currentLink, readView, writeView } from './url.js';
 import { walkView } from './walk.js';
 
 const STAGE_CHARTS = ['raw', 'extension', 'upsampled', 'amplitude', 'phase', 'series'];
+/** The charts that need the raw signals (not drawn for a model alone or a large file). */
+const RAW_CHARTS = ['raw', 'rawCompact', 'extension', 'upsampled'];
 
 async function main() {
   const dom = ui.lookup();
@@ -134,6 +136,8 @@ async function main() {
     for (const c of canvases) {
       const v = byCanvas.get(c);
       if (!v) continue;
+      if (!hasRaw() && RAW_CHARTS.includes(v.chart)) continue; // hidden: no raw signal
+
       try {
         v.redraw();
       } catch (err) {
@@ -152,7 +156,7 @@ async function main() {
   function drawStages() {
     for (const c of STAGE_CHARTS) {
       if (c === 'series') continue;
-      if (!hasRaw() && (c === 'raw' || c === 'extension' || c === 'upsampled')) continue;
+      if (!hasRaw() && RAW_CHARTS.includes(c)) continue;
       views[c].render(app.signal);
     }
     drawSeries();

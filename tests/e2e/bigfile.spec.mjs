@@ -1,0 +1,115 @@
+// Big but valid input stays responsive (issue 6, the page): a 100,000-frame, 60-column
+// DeepLabCut CSV (made here from the demo clip, about 54 MB) is read and analysed in the
+// worker while the page keeps drawing frames and answering clicks, with a progress line.
+import assert from 'node:assert/strict';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+export const timeout = 300000;
+
+const ready = (page) => page.waitForSelector('html[data-ready="true"]', { timeout: 30000 });
+const analyses = (page) => page.evaluate(() => Number(document.documentElement.dataset.analyses || 0));
+
+/**
+ * The demo's fully tracked frames over and over to `frames` rows, the x of each repeat moved
+ * on by the clip's travel (the horse keeps walking), plus 4 extra points: 20 points, 60 data
+ * columns and the index column.
+ */
+function bigDlc(demoText, frames) {
+  const lines = demoText.split(/\r?\n/).filter((l) => l.length);
+  const head = lines.slice(0, 3).map((l) => l.split(','));
+  const rows = lines.slice(3).map((l) => l.split(',').map(Number));
+  const good = rows.filter((r) => r.slice(1).every((v, i) => i % 3 !== 2 || v > 0.6));
+  const extra = 4;
+  const out = head.map((h, i) => {
+    const add = [];
+    for (let e = 0; e < extra; e++) {
+      const cell = i === 0 ? h[1] : i === 1 ? `Extra${e}` : null;
+      add.push(...(cell ? [cell, cell, cell] : ['x', 'y', 'likelihood']));
+    }
+    return [...h, ...add].join(',');
+  });
+  const shift = good[good.length - 1][7] - good[0][7]; // Withers x travel
+  for (let f = 0; f < frames; f++) {
+    const cycle = Math.floor(f / good.length);
+    const r = good[f % good.length];
+    const cells = [String(f)];
+    for (let i = 1; i < r.length; i++) cells.push(((i - 1) % 3 === 0 ? r[i] + cycle * shift : r[i]).toFixed(3));
+    for (let e = 0; e < extra; e++) cells.push((r[1] + 10 * e + cycle * shift).toFixed(3), (r[2] + 5).toFixed(3), '0.990');
+    out.push(cells.join(','));
+  }
+  return out.join('\n') + '\n';
+}
+
+export async function t1_a_100000_frame_file_keeps_the_page_responsive(ctx) {
+  const { page } = ctx;
+  await ctx.goto('/');
+  await ready(page);
+  const demo = await page.evaluate(() => fetch('samples/20210201_JONES_WALK_12_1612185743461.csv').then((r) => r.text()));
+  const text = bigDlc(demo, 100000);
+  assert.equal(text.split('\n')[3].split(',').length, 61);
+  const file = join(mkdtempSync(join(tmpdir(), 'gaitwave-')), 'big-100000-frames.csv');
+  writeFileSync(file, text);
+  console.log(`      file: 100000 frames, 60 data columns, ${(text.length / 1048576).toFixed(1)} MB`);
+
+  // A frame counter and the longest gap between frames, from now on.
+  await page.evaluate(() => {
+    window.__gap = 0;
+    window.__frames = 0;
+    let last = performance.now();
+    const tick = (now) => {
+      window.__gap = Math.max(window.__gap, now - last);
+      last = now;
+      window.__frames += 1;
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  const n = await analyses(page);
+  const started = Date.now();
+  await page.setInputFiles('#file-input', file);
+  await page.waitForSelector('#progress:not([hidden])', { timeout: 30000 });
+  assert.match(await page.textContent('#progress-text'), /(Reading|Analysing) big-100000-frames\.csv… \d+\.\d s/);
+  await ctx.screenshotOf('.panel.data', 'progress');
+  // While the worker works: frames keep coming and a click is handled at once.
+  const samples = [];
+  while ((await analyses(page)) === n) {
+    const f0 = await page.evaluate(() => window.__frames);
+    const t0 = Date.now();
+    const pressedBefore = await page.getAttribute('#walk-play', 'aria-pressed');
+    await page.click('#walk-play', { timeout: 5000 });
+    const clickMs = Date.now() - t0;
+    assert.notEqual(await page.getAttribute('#walk-play', 'aria-pressed'), pressedBefore, 'the click was handled');
+    await page.waitForTimeout(500);
+    const f1 = await page.evaluate(() => window.__frames);
+    samples.push({ frames: f1 - f0, clickMs });
+    if (Date.now() - started > 240000) throw new Error('the large file took more than 4 minutes');
+  }
+  const seconds = (Date.now() - started) / 1000;
+  const stats = await page.evaluate(() => ({
+    gap: window.__gap,
+    bigMs: Number(document.documentElement.dataset.bigMs),
+    workerMs: Number(document.documentElement.dataset.bigWorkerMs),
+    longest: Number(document.documentElement.dataset.bigLongestTask || 0),
+  }));
+  console.log('      status: ' + (await page.textContent('#status')));
+  assert.equal(await page.getAttribute('html', 'data-mode'), 'big');
+  assert.match(await page.textContent('#status'), /Analysed big-100000-frames\.csv: 20 signals, 100000 frames at 15 fps/);
+  assert.equal(await page.isVisible('#error'), false, await page.textContent('#error-text'));
+  assert.ok(samples.length >= 2, 'sampled while it ran');
+  for (const s of samples.slice(0, -1)) assert.ok(s.frames >= 5, `frames kept coming (${JSON.stringify(samples)})`);
+  const maxClick = Math.max(...samples.map((s) => s.clickMs));
+  console.log(
+    `      analysed in ${seconds.toFixed(1)} s (worker ${(stats.workerMs / 1000).toFixed(1)} s); longest main-thread task ` +
+      `${stats.longest} ms; longest gap between frames ${stats.gap.toFixed(0)} ms; slowest click ${maxClick} ms; ` +
+      `${samples.length} samples`,
+  );
+  assert.ok(stats.gap < 2000, `no frame gap of 2 s or more (longest ${stats.gap.toFixed(0)} ms)`);
+  // The model's charts and the walk are there.
+  for (const id of ['chart-amplitude', 'chart-series']) {
+    assert.ok(JSON.parse(await page.getAttribute(`#${id}`, 'data-info')).plot.right > 0);
+  }
+  assert.equal(await page.isVisible('#walk-side'), true);
+  await ctx.screenshot('big-file-analysed');
+}
