@@ -5,6 +5,13 @@ use crate::error::{Error, Result};
 
 /// The shortest stride proposed automatically, frames.
 pub const MIN_STRIDE_FRAMES: usize = 4;
+/// The longest stride proposed automatically, frames (a longer one must be given by hand).
+pub const MAX_PROPOSED_STRIDE: usize = 1024;
+/// [`detect_stride`] reads at most this many frames from the clip's start: plenty of strides
+/// for a proposal, and a bounded cost for the longest clip the parser accepts.
+pub const PROPOSAL_FRAMES: usize = 4096;
+/// [`detect_stride`] averages at most this many signals (the first that vary).
+pub const PROPOSAL_SIGNALS: usize = 64;
 
 /// One signal's stride, unbiased and repeated.
 #[derive(Debug, Clone, PartialEq)]
@@ -118,11 +125,15 @@ fn lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
 ///
 /// The signals' normalised autocorrelations are averaged and weighted by their overlap; the
 /// stride is the shortest lag whose peak comes within 10 % of the highest peak. Lags run from [`MIN_STRIDE_FRAMES`] to the
-/// longest that still leaves a third of the clip overlapping. Signals that do not vary are
+/// longest that still leaves a third of the clip overlapping (at most [`MAX_PROPOSED_STRIDE`],
+/// over the first [`PROPOSAL_FRAMES`] frames). Signals that do not vary are
 /// skipped. Returns `None` when no lag has a peak.
 pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
-    let n = signals.iter().map(|s| s.len()).min()?;
-    let max_lag = n.saturating_sub(n / 3).min(n.saturating_sub(2));
+    let n = signals.iter().map(|s| s.len()).min()?.min(PROPOSAL_FRAMES);
+    let max_lag = n
+        .saturating_sub(n / 3)
+        .min(n.saturating_sub(2))
+        .min(MAX_PROPOSED_STRIDE + 1);
     if max_lag <= MIN_STRIDE_FRAMES {
         return None;
     }
@@ -137,6 +148,9 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
             *acc += r;
         }
         used += 1;
+        if used == PROPOSAL_SIGNALS {
+            break;
+        }
     }
     if used == 0 {
         return None;

@@ -17,10 +17,14 @@ use crate::model::{
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
 use crate::rig::Rig;
-use crate::settings::{Settings, StartFrame, DEFAULT_FPS};
-use crate::spectrum::{Analyzer, Spectrum};
+use crate::settings::{Settings, StartFrame, DEFAULT_FPS, MAX_UPSAMPLED_VALUES};
+use crate::spectrum::{stride_harmonics, Analyzer, Spectrum};
 use crate::synthesis::{side_lags, SideLag};
 use crate::track::fps_from_times;
+
+/// The least autocorrelation at a proposed stride that counts as the signals repeating: white
+/// noise and clips shorter than about two strides peak below it, the horse clips above 0.39.
+pub const MIN_STRIDE_CORRELATION: f64 = 0.3;
 
 /// Where the frame rate came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -94,12 +98,47 @@ pub struct Analysis {
 #[derive(Debug, Default)]
 pub struct Pipeline {
     analyzer: Option<Analyzer>,
+    stride_analyzer: Option<Analyzer>,
 }
 
 impl Pipeline {
     /// A pipeline with no plans yet; the first analysis makes them.
     pub fn new() -> Self {
         Pipeline::default()
+    }
+
+    /// The analyzer of the one-stride grid on which lean analyses measure their errors.
+    fn stride_analyzer(&mut self) -> Result<&mut Analyzer> {
+        if self.stride_analyzer.is_none() {
+            self.stride_analyzer = Some(Analyzer::new(STRIDE_GRID)?);
+        }
+        self.stride_analyzer
+            .as_mut()
+            .ok_or_else(|| Error::analysis("internal: no FFT plan"))
+    }
+
+    /// Makes the N-point grids of signal `signal` (upsampled, spectrum, series at the model's
+    /// K) when the analysis was run without them, and measures its error on them. Does
+    /// nothing when they are there.
+    pub fn complete(&mut self, analysis: &mut Analysis, signal: usize) -> Result<()> {
+        let samples = analysis.settings.samples;
+        let (Some(sa), Some(model)) = (
+            analysis.signals.get_mut(signal),
+            analysis.model.signals.get(signal),
+        ) else {
+            return Err(Error::setting(
+                "signal",
+                format!(
+                    "no signal {signal}: the analysis has {}",
+                    analysis.signals.len()
+                ),
+            ));
+        };
+        if sa.upsampled.len() == samples {
+            return Ok(());
+        }
+        fill_grids(self.analyzer(samples)?, sa, model);
+        Ok(())
     }
 
     /// The analyzer for N samples, planned once per size.
@@ -289,6 +328,19 @@ impl Pipeline {
                 "the clip has only {n_frames} usable frame(s): a gait needs at least two strides of frames"
             )));
         }
+        let values = kin.signals.len().saturating_mul(settings.samples);
+        if values > MAX_UPSAMPLED_VALUES {
+            return Err(Error::setting(
+                "samples",
+                format!(
+                    "{} samples for each of {} signals is {values} upsampled values, over the limit of \
+                     {MAX_UPSAMPLED_VALUES}: lower samples to at most {}, or analyse fewer points or columns",
+                    settings.samples,
+                    kin.signals.len(),
+                    (MAX_UPSAMPLED_VALUES / kin.signals.len()) & !1
+                ),
+            ));
+        }
         // Angles carry the gait; translations join only when there are no angles.
         let angle_values: Vec<&[f64]> = kin
             .signals
@@ -305,17 +357,21 @@ impl Pipeline {
         let stride_frames = match (settings.stride_frames, estimate) {
             (Some(l), _) => l,
             (None, Some(e)) => {
-                if e.correlation < 0.3 {
-                    warnings.push(format!(
-                        "the signals repeat only weakly (autocorrelation {:.2} at {} frames): check the proposed stride",
+                // Noise, or a clip too short to show a stride twice, peaks this low.
+                if e.correlation < MIN_STRIDE_CORRELATION {
+                    return Err(Error::analysis(format!(
+                        "no clear stride: the signals of these {n_frames} frames repeat only weakly \
+                         (autocorrelation {:.2} at {} frames, below {MIN_STRIDE_CORRELATION}); \
+                         a clip needs at least two strides of a steady walk (set strideFrames by hand to analyse it anyway)",
                         e.correlation, e.stride_frames
-                    ));
+                    )));
                 }
                 e.stride_frames
             }
             (None, None) => {
                 return Err(Error::analysis(format!(
-                    "no stride found: the signals of these {n_frames} frames do not repeat (set strideFrames by hand)"
+                    "no stride found: the signals of these {n_frames} frames do not repeat; \
+                     a clip needs at least two strides of a steady walk (set strideFrames by hand)"
                 )))
             }
         };
@@ -358,7 +414,6 @@ impl Pipeline {
 
         let samples = settings.samples;
         let components = settings.components.min(samples / 2 - 1);
-        let analyzer = self.analyzer(samples)?;
         let mut signals = Vec::with_capacity(kin.signals.len());
         let mut models = Vec::with_capacity(kin.signals.len());
         for sig in &kin.signals {
@@ -381,28 +436,35 @@ impl Pipeline {
                 }
                 other => other,
             })?;
-            let mut upsampled = vec![0.0; samples];
-            PeriodicSpline::new(&conditioned.extended).sample_into(&mut upsampled);
-            let spectrum = analyzer.spectrum(&upsampled);
-            let model = SignalModel::from_spectrum(
+            // The model from the closed form: no spline sampling, no N-point FFT.
+            let harmonics = stride_harmonics(&conditioned.stride, components / settings.repeats);
+            let model = SignalModel::from_harmonics(
                 sig,
                 &conditioned,
-                &spectrum,
+                &harmonics,
                 components,
+                samples,
                 settings.thesis_exact,
             );
-            let mut reconstructed = vec![0.0; samples];
-            let error = reconstruct_into(analyzer, &model, &upsampled, &mut reconstructed);
-            models.push(model);
-            signals.push(SignalAnalysis {
+            let mut sa = SignalAnalysis {
                 signal: sig.clone(),
                 conditioned,
-                upsampled,
-                spectrum,
-                reconstructed,
-                error,
+                upsampled: Vec::new(),
+                spectrum: Spectrum {
+                    samples,
+                    bins: Vec::new(),
+                },
+                reconstructed: Vec::new(),
+                error: SeriesError { rms: 0.0, max: 0.0 },
                 clip_error: SeriesError { rms: 0.0, max: 0.0 },
-            });
+            };
+            if settings.keep_grids {
+                fill_grids(self.analyzer(samples)?, &mut sa, &model);
+            } else {
+                sa.error = stride_grid_error(self.stride_analyzer()?, &sa.conditioned, &model);
+            }
+            models.push(model);
+            signals.push(sa);
         }
         let model = GaitModel {
             format: MODEL_FORMAT,
@@ -442,6 +504,40 @@ impl Pipeline {
             early_warnings,
         })
     }
+}
+
+/// Points per stride of the grid on which a lean analysis measures each series' error: the
+/// residual holds harmonics up to a few L, so 8192 points find its RMS exactly and its
+/// maximum to well under a percent.
+const STRIDE_GRID: usize = 8192;
+
+/// The N-point grids of one signal: the spline through the R-stride extension, its FFT, and
+/// the model's series by one inverse FFT, with the series' error measured on them.
+fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalModel) {
+    let samples = analyzer.samples();
+    let mut upsampled = vec![0.0; samples];
+    PeriodicSpline::new(&sa.conditioned.extended).sample_into(&mut upsampled);
+    sa.spectrum = analyzer.spectrum(&upsampled);
+    let mut reconstructed = vec![0.0; samples];
+    sa.error = reconstruct_into(analyzer, model, &upsampled, &mut reconstructed);
+    sa.upsampled = upsampled;
+    sa.reconstructed = reconstructed;
+}
+
+/// The error of a model's series against the spline on a fine grid over one stride (the
+/// spline and the series both repeat every stride): the stride harmonics `R h` of the model
+/// become bins `h` of the grid.
+fn stride_grid_error(analyzer: &mut Analyzer, c: &Conditioned, model: &SignalModel) -> SeriesError {
+    let g = analyzer.samples();
+    let r = c.repeats.max(1);
+    let mut spline = vec![0.0; g];
+    PeriodicSpline::new(&c.stride).sample_into(&mut spline);
+    let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
+    let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
+    let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
+    let mut series = vec![0.0; g];
+    analyzer.series_into(&amp, &phase, &mut series);
+    error_between(&series, &spline)
 }
 
 /// What a run keeps from reading the file.

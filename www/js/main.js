@@ -506,13 +506,15 @@ async function main() {
    * Shows a model alone (`source` says where it came from); `link` is its encoded form when it
    * came from the address. On error the analysis or model on screen stays.
    */
-  function showModel(model, source, link = null) {
-    let checked;
-    try {
-      checked = api.loadModel(model);
-    } catch (err) {
-      fail(err, `${source}: `);
-      return false;
+  function showModel(model, source, link = null, loaded = false) {
+    let checked = model;
+    if (!loaded) {
+      try {
+        checked = api.loadModel(model);
+      } catch (err) {
+        fail(err, `${source}: `);
+        return false;
+      }
     }
     ui.clearError(dom);
     const name = current() ? current().name : readView().signal;
@@ -545,12 +547,12 @@ async function main() {
   function openLink(m) {
     let model;
     try {
-      model = api.decodeModel(m);
+      model = api.openLink(m);
     } catch (err) {
       fail(err, 'This link could not be opened: ');
       return false;
     }
-    return showModel(model, 'a shared link', m);
+    return showModel(model, 'a shared link', m, true);
   }
 
   /** After a bad link: the address shows again what is on screen. */
@@ -761,9 +763,7 @@ async function main() {
   dom.shareButton.addEventListener('click', async () => {
     let m;
     try {
-      const model = api.model();
-      if (!model) throw new Error('nothing to share yet');
-      m = api.encodeModel(model);
+      m = api.shareLink();
     } catch (err) {
       fail(err, 'Share: ');
       return;

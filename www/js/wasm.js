@@ -49,6 +49,10 @@ export async function start() {
     walker: () => session.walker(),
     /** Shows a model alone (a link, a model JSON, or a large file's model with its `rig`). */
     loadModel: (model, rig) => session.loadModel(model, rig == null ? undefined : rig),
+    /** The link fragment's value for what is on screen (the model, and the rig when known). */
+    shareLink: () => session.shareLink(),
+    /** Shows a link's model (with its rig, if it carries one); throws a clear Error for a bad link. */
+    openLink: (text) => session.openLink(text),
     /** True when a model is shown without its file. */
     modelOnly: () => session.modelOnly,
     /** True when that model walks on a rig of default proportions. */

@@ -146,6 +146,47 @@ impl Session {
         Ok(out)
     }
 
+    /// The link fragment's value for what is on screen: the model and, when the rig's
+    /// dimensions are known (a file's, not default proportions), the rig too (link format 2),
+    /// so that the shared walk keeps the animal's proportions. `shareLink()`.
+    #[wasm_bindgen(js_name = shareLink)]
+    pub fn share_link(&self) -> Result<String, JsError> {
+        let (model, rig) = match (&self.analysis, &self.view) {
+            (Some(a), _) => (&a.model, a.rig.as_ref()),
+            (None, Some(v)) => (&v.model, v.rig.as_ref().filter(|_| !v.default_rig)),
+            (None, None) => {
+                return Err(JsError::new(
+                    "nothing to share yet: no file or model is loaded",
+                ))
+            }
+        };
+        Ok(match rig {
+            Some(rig) => crate::link::encode_walk(model, rig),
+            None => crate::link::encode(model),
+        })
+    }
+
+    /// Shows the model of a link (`#m=...`, with or without the prefix, or a whole URL):
+    /// `openLink(text)` returns the model; with a link of format 2 the walk keeps the rig it
+    /// carries, else the rig has default proportions. A damaged, truncated, unknown-version or
+    /// oversized link throws an `Error` saying so, and what is on screen stays.
+    #[wasm_bindgen(js_name = openLink)]
+    pub fn open_link(&mut self, text: &str) -> Result<JsValue, JsError> {
+        let (model, rig) = crate::link::decode_walk(text).map_err(js_error)?;
+        let mut view = ModelView::new(model)?;
+        if let Some(rig) = rig {
+            check_rig(&rig)?;
+            view.rig = Some(rig);
+            view.default_rig = false;
+        }
+        let out = to_js(&view.model)?;
+        self.view = Some(view);
+        self.analysis = None;
+        self.text.clear();
+        self.series = None;
+        Ok(out)
+    }
+
     /// True when the session shows a model alone (no file).
     #[wasm_bindgen(getter, js_name = modelOnly)]
     pub fn model_only(&self) -> bool {
@@ -346,6 +387,9 @@ impl Session {
         signal: usize,
         components: Option<usize>,
     ) -> Result<(), JsError> {
+        if self.analysis.is_some() {
+            self.complete(signal)?;
+        }
         if self.model_only()
             && matches!(
                 chart,
@@ -438,6 +482,14 @@ impl Session {
     }
 
     /// Computes (or reuses) the K-term series of one signal.
+    /// Makes the N-point grids of one signal if the lean analysis has not yet.
+    fn complete(&mut self, signal: usize) -> Result<(), JsError> {
+        match self.analysis.as_mut() {
+            Some(a) => self.pipeline.complete(a, signal).map_err(js_error),
+            None => Err(JsError::new("no file is loaded yet")),
+        }
+    }
+
     fn ensure_series(
         &mut self,
         signal: usize,
@@ -449,10 +501,16 @@ impl Session {
             }
         }
         let (values, error) = match (&self.analysis, &self.view) {
-            (Some(a), _) => self
-                .pipeline
-                .reconstruct(a, signal, components)
-                .map_err(js_error)?,
+            (Some(_), _) => {
+                self.complete(signal)?;
+                let a = self
+                    .analysis
+                    .as_ref()
+                    .ok_or_else(|| JsError::new("no file is loaded yet"))?;
+                self.pipeline
+                    .reconstruct(a, signal, components)
+                    .map_err(js_error)?
+            }
             (None, Some(v)) => v.series(signal, components)?,
             (None, None) => return Err(JsError::new("no file is loaded yet")),
         };
