@@ -53,7 +53,9 @@ export async function t1_share_writes_the_model_and_a_fresh_page_shows_it(ctx) {
     assert.ok(info.plot.right > info.plot.left, `${id} is drawn`);
   }
   assert.match(await other.textContent('#k-error'), /RMS error .* \(K = 250\)/);
-  assert.match(await other.textContent('#walk-notice'), /Proportions are default/);
+  // The link carries the rig (format 2): the walk keeps the horse's proportions.
+  assert.equal(await other.isVisible('#walk-notice'), false, 'no default proportions for a link with its rig');
+  assert.match(await other.textContent('#walk-info'), /Rig: front-left 23\d \+ 6\d \+ 3\d px/);
   await other.locator('#walk').scrollIntoViewIfNeeded();
   const f0 = await frames(other);
   await other.waitForFunction((f) => Number(document.documentElement.dataset.walkFrames || 0) > f + 5, f0);
@@ -151,6 +153,9 @@ export async function t3_exports_download_files_of_their_type(ctx) {
   assert.equal(await page.getAttribute('html', 'data-mode'), 'model');
   assert.match(await page.textContent('#status'), /Showing the model from .*: 20 signals, stride 24 frames/);
   assert.equal(await page.isDisabled('#export-csv'), true, 'no file: no CSV');
+  // A model JSON carries no rig: the walk says its proportions are default.
+  assert.match(await page.textContent('#walk-notice'), /Proportions are default/);
+  await ctx.screenshotOf('#walk', 'model-json-walk-default-rig');
   // A model alone exports its SVG too.
   await page.selectOption('#export-chart', 'phase');
   const svg = await download(page, () => page.click('#export-svg'));

@@ -350,7 +350,8 @@ async function main() {
   async function keepWork() {
     let work = null;
     if (app.mode === 'model' && app.result) {
-      work = { kind: 'model', name: app.source, model: app.result.model, k: app.k };
+      // A link keeps its rig; a model JSON has none.
+      work = { kind: 'model', name: app.source, model: app.result.model, link: app.link, k: app.k };
     } else if (app.file) {
       work = { kind: 'file', name: app.file.name, text: app.file.text, settings: app.settings };
     }
@@ -857,7 +858,7 @@ async function main() {
     const work = await store.restore();
     if (work && work.kind === 'model') {
       if (work.k) app.k = work.k;
-      shown = showModel(work.model, work.name);
+      shown = (work.link && openLink(work.link)) || showModel(work.model, work.name);
     } else if (work && work.kind === 'file') {
       app.settings = { ...app.settings, ...work.settings };
       ui.showSettings(dom, app.settings);
