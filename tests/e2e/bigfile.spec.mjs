@@ -112,4 +112,10 @@ export async function t1_a_100000_frame_file_keeps_the_page_responsive(ctx) {
   }
   assert.equal(await page.isVisible('#walk-side'), true);
   await ctx.screenshot('big-file-analysed');
+  // Kept as a Blob in IndexedDB: a reload analyses it again in the worker.
+  await page.waitForFunction(() => document.documentElement.dataset.kept === 'true', null, { timeout: 60000 });
+  await page.reload({ waitUntil: 'load' });
+  await page.waitForSelector('html[data-ready="true"]', { timeout: 120000 });
+  assert.equal(await page.getAttribute('html', 'data-mode'), 'big');
+  assert.match(await page.textContent('#status'), /Analysed big-100000-frames\.csv: .*Restored from your last visit/);
 }

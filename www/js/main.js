@@ -224,7 +224,7 @@ async function main() {
         'cannot be shown. The spectrum, the series and the walk are the model\'s own.';
     }
     if (app.mode === 'big') {
-      return `${app.file.name} is large (${(app.file.text.length / 1048576).toFixed(1)} MB): it was ` +
+      return `${app.file.name} is large (${(app.file.blob.size / 1048576).toFixed(1)} MB): it was ` +
         'read and analysed in the background so that the page stays responsive, and stages 1 to ' +
         '3 (which would draw every frame) are not shown. The stride is the proposed one; the ' +
         'settings above still apply.';
@@ -353,7 +353,10 @@ async function main() {
       // A link keeps its rig; a model JSON has none.
       work = { kind: 'model', name: app.source, model: app.result.model, link: app.link, k: app.k };
     } else if (app.file) {
-      work = { kind: 'file', name: app.file.name, text: app.file.text, settings: app.settings };
+      // A large file is kept as its Blob: no copy of its text on the main thread.
+      work = app.file.big
+        ? { kind: 'file', name: app.file.name, blob: app.file.blob, settings: app.settings }
+        : { kind: 'file', name: app.file.name, text: app.file.text, settings: app.settings };
     }
     if (!work) return;
     const r = await store.keep(work);
@@ -364,7 +367,7 @@ async function main() {
   /** A new file: describe it, then analyse it (or open the joint map when no preset fits). */
   function loadText(name, text) {
     if (text.length > WORKER_THRESHOLD) {
-      return analyseBig({ name, text, settings: settingsForNewFile(app.settings, null) });
+      return analyseBig({ name, blob: new Blob([text]), settings: settingsForNewFile(app.settings, null) });
     }
     let description;
     try {
@@ -397,7 +400,7 @@ async function main() {
 
   /** Loads a described file with its settings into the session. */
   function analyseNew(file) {
-    if (file.text.length > WORKER_THRESHOLD) return analyseBig(file);
+    if (file.blob) return analyseBig(file);
     let result;
     try {
       result = api.load(file.text, analysisOptions(file.settings));
@@ -445,7 +448,7 @@ async function main() {
     let res;
     try {
       res = await inWorker(file.name, 'analyse', {
-        text: file.text,
+        blob: file.blob,
         options: analysisOptions(file.settings),
         individual: file.settings.individual,
       });
@@ -456,7 +459,7 @@ async function main() {
     }
     const { description, result, rig } = res;
     if (!result) {
-      app.pending = { name: file.name, text: file.text, description, settings: file.settings };
+      app.pending = { name: file.name, blob: file.blob, description, settings: file.settings };
       ui.showIndividuals(dom, description.individuals, description.individual);
       showJointmap(description, null);
       ui.showJointmapHint(
@@ -480,7 +483,7 @@ async function main() {
     app.mode = 'big';
     app.source = null;
     app.link = null;
-    app.file = { name: file.name, text: file.text, description, big: true };
+    app.file = { name: file.name, blob: file.blob, text: null, description, big: true };
     newSettings(file.settings);
     app.result = result;
     app.signal = indexOfSignal(result.signals, readView().signal, 0);
@@ -567,6 +570,10 @@ async function main() {
   }
 
   async function loadFile(file) {
+    if (file.size > WORKER_THRESHOLD) {
+      // Large: the worker reads it (a File crosses to the worker without a copy).
+      return analyseBig({ name: file.name, blob: file, settings: settingsForNewFile(app.settings, null) });
+    }
     ui.setStatus(dom, `Reading ${file.name}…`);
     try {
       const { name, text } = await readFile(file);
@@ -630,6 +637,12 @@ async function main() {
     const individual = dom.individual.value;
     const file = app.pending || app.file;
     if (!file) return;
+    if (file.blob) {
+      // A large file: the worker reads it again with the other animal.
+      if (app.pending) analyseBig({ ...app.pending, settings: { ...app.pending.settings, individual } });
+      else reanalyse({ ...app.settings, individual, startFrames: {} }, 'Individual');
+      return;
+    }
     let description;
     try {
       description = api.describe(file.text, individual);
@@ -813,7 +826,7 @@ async function main() {
     try {
       const options = analysisOptions(app.settings, signalNames());
       const csv = app.file.big
-        ? (await inWorker(app.file.name, 'csv', { text: app.file.text, options })).csv
+        ? (await inWorker(app.file.name, 'csv', { blob: app.file.blob, options })).csv
         : api.exportCsv(app.file.text, options);
       saveText('gaitwave-signals.csv', 'text/csv', csv);
     } catch (err) {
@@ -862,10 +875,14 @@ async function main() {
     } else if (work && work.kind === 'file') {
       app.settings = { ...app.settings, ...work.settings };
       ui.showSettings(dom, app.settings);
-      const description = work.text.length > WORKER_THRESHOLD ? null : safeDescribe(work.text, work.settings.individual);
-      shown = description
-        ? analyseNew({ name: work.name, text: work.text, description, settings: work.settings })
-        : await analyseBig({ name: work.name, text: work.text, settings: work.settings });
+      if (work.blob) {
+        shown = await analyseBig({ name: work.name, blob: work.blob, settings: work.settings });
+      } else {
+        const description = safeDescribe(work.text, work.settings.individual);
+        shown = description
+          ? analyseNew({ name: work.name, text: work.text, description, settings: work.settings })
+          : false;
+      }
     }
     if (shown) ui.setStatus(dom, `${dom.status.textContent} Restored from your last visit.`);
   }

@@ -6,7 +6,7 @@ const DB = 'gaitwave';
 const STORE = 'work';
 const KEY = 'current';
 
-/** The largest file text kept, characters; a larger file is analysed but not kept. */
+/** The largest file kept (characters of text, or bytes of a large file's Blob). */
 export const MAX_KEPT_CHARS = 64 * 1024 * 1024;
 
 function open() {
@@ -35,11 +35,13 @@ async function run(mode, action) {
 }
 
 /**
- * Keeps `work`: `{ kind: 'file', name, text, settings }` or `{ kind: 'model', name, model }`.
+ * Keeps `work`: `{ kind: 'file', name, text | blob, settings }` or `{ kind: 'model', name,
+ * model, link? }`.
  * Resolves to `{ kept: true }`, or `{ kept: false, reason }` (too large, storage refused).
  */
 export async function keep(work) {
-  if (work.kind === 'file' && work.text.length > MAX_KEPT_CHARS) {
+  const size = work.kind === 'file' ? (work.blob ? work.blob.size : work.text.length) : 0;
+  if (size > MAX_KEPT_CHARS) {
     return { kept: false, reason: `the file is larger than ${MAX_KEPT_CHARS / 1024 / 1024} MB, the most this page keeps` };
   }
   try {

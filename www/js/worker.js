@@ -1,6 +1,6 @@
 // The analysis worker (a module Worker with its own wasm instance): reads and analyses large
 // files off the main thread, so that the page stays responsive and shows progress. Messages
-// in: `{ id, op: 'analyse' | 'update' | 'csv', text?, options, individual? }`; out: `{ id,
+// in: `{ id, op: 'analyse' | 'update' | 'csv', blob? (the file), options, individual? }`; out: `{ id,
 // stage }` as it goes, then `{ id, done, ... }` or `{ id, error }`.
 
 import { message, startHeadless } from './wasm.js';
@@ -8,11 +8,13 @@ import { message, startHeadless } from './wasm.js';
 const ready = startHeadless();
 
 self.addEventListener('message', async (e) => {
-  const { id, op, text, options, individual } = e.data;
+  const { id, op, blob, options, individual } = e.data;
   const post = (m) => self.postMessage({ id, ...m });
   const t0 = performance.now();
   try {
     const api = await ready;
+    // The file crosses as a Blob (a File): read here, off the main thread.
+    const text = op === 'update' ? null : e.data.text ?? (await blob.text());
     if (op === 'csv') {
       post({ stage: 'writing the CSV' });
       post({ done: true, csv: api.exportCsv(text, options), ms: performance.now() - t0 });
