@@ -144,7 +144,12 @@ export async function t3_exports_download_files_of_their_type(ctx) {
   await page.selectOption('#export-chart', 'walk-side');
   const walkPng = await download(page, () => page.click('#export-png'));
   assert.deepEqual([...walkPng.bytes.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
-  assert.equal(await page.isDisabled('#export-bvh'), true, 'BVH: not in the module yet');
+  const bvh = await download(page, () => page.click('#export-bvh'));
+  assert.equal(bvh.name, 'gaitwave-walk.bvh');
+  const b = bvh.bytes.toString('utf8');
+  assert.match(b, /^HIERARCHY\nROOT Body\n\{\n/);
+  assert.match(b, /\nMOTION\nFrames: 96\nFrame Time: 0\.0333/, 'two 24-frame strides at 15 fps, written at 30 fps');
+  assert.equal((b.match(/End Site/g) || []).length, 4, 'an End Site on every leg');
 
   // The model JSON loads back: the model alone, same signals.
   const n = await analyses(page);

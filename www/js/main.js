@@ -833,6 +833,20 @@ async function main() {
       exportError('CSV')(err);
     }
   });
+  dom.exportBvh.addEventListener('click', () => {
+    try {
+      const model = api.model();
+      if (!model) throw new Error('nothing to export yet');
+      const walker = api.walker();
+      const rig = walker.rig();
+      walker.free();
+      // Two strides at 30 frames per second: a loop an animator can cycle.
+      const frames = Math.max(2, Math.round((2 * model.strideFrames * 30) / model.fps));
+      saveText('gaitwave-walk.bvh', 'text/plain', api.exportBvh(model, rig, { fps: 30, frames }));
+    } catch (err) {
+      exportError('BVH')(err);
+    }
+  });
   const exportCanvas = (chart) =>
     chart === 'walk-side' ? dom.walk.side : chart === 'walk-3d' ? dom.walk.persp : dom.charts[chart];
   dom.exportSvg.addEventListener('click', () => {

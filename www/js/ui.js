@@ -66,6 +66,7 @@ export function lookup() {
     exportJson: $('export-json'),
     modelInput: $('model-input'),
     exportCsv: $('export-csv'),
+    exportBvh: $('export-bvh'),
     exportChart: $('export-chart'),
     exportSvg: $('export-svg'),
     exportPng: $('export-png'),

@@ -5,6 +5,7 @@ import init, {
   decodeModel,
   describe,
   encodeModel,
+  exportBvh,
   exportCsv,
   exportJson,
   importJson,
@@ -71,6 +72,8 @@ export async function start() {
     importJson: (text) => importJson(text),
     /** The CSV of every stage, for the file analysed with `options`. */
     exportCsv: (text, options) => exportCsv(text, options),
+    /** The synthesized walk as BVH (`rig` from `Walker.rig()`; options `{ fps, frames }`). */
+    exportBvh: (model, rig, options) => exportBvh(model, rig, options),
     /** Frees the Rust side (the page calls it on pagehide). */
     free: () => {
       if (session) session.free();
