@@ -80,6 +80,10 @@ fn forward_kinematics_reproduces_every_measured_frame() {
                 }
             }
         }
+        println!(
+            "{stem}: FK round trip on {} frames, worst {worst_pct:.1e} % of leg length",
+            kin.frames()
+        );
         assert!(
             worst_pct < 1.0,
             "{stem}: FK round trip off by {worst_pct:.2e} % of leg length"
