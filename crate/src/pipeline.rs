@@ -107,10 +107,15 @@ impl Pipeline {
         Pipeline::default()
     }
 
-    /// The analyzer of the one-stride grid on which lean analyses measure their errors.
-    fn stride_analyzer(&mut self) -> Result<&mut Analyzer> {
-        if self.stride_analyzer.is_none() {
-            self.stride_analyzer = Some(Analyzer::new(STRIDE_GRID)?);
+    /// The analyzer of the one-stride grid of `points` on which lean analyses measure their
+    /// errors, planned once per size.
+    fn stride_analyzer(&mut self, points: usize) -> Result<&mut Analyzer> {
+        if self
+            .stride_analyzer
+            .as_ref()
+            .is_none_or(|a| a.samples() != points)
+        {
+            self.stride_analyzer = Some(Analyzer::new(points)?);
         }
         self.stride_analyzer
             .as_mut()
@@ -461,7 +466,9 @@ impl Pipeline {
             if settings.keep_grids {
                 fill_grids(self.analyzer(samples)?, &mut sa, &model);
             } else {
-                sa.error = stride_grid_error(self.stride_analyzer()?, &sa.conditioned, &model);
+                let points = stride_grid_points(stride_frames);
+                sa.error =
+                    stride_grid_error(self.stride_analyzer(points)?, &sa.conditioned, &model);
             }
             models.push(model);
             signals.push(sa);
@@ -506,10 +513,19 @@ impl Pipeline {
     }
 }
 
-/// Points per stride of the grid on which a lean analysis measures each series' error: the
-/// residual holds harmonics up to a few L, so 8192 points find its RMS exactly and its
-/// maximum to well under a percent.
-const STRIDE_GRID: usize = 8192;
+/// Points per stride of the grid on which a lean analysis measures each series' error: 128
+/// per frame, as a power of two. The grid's mean square differs from the residual's (by
+/// aliasing) as `(L / G)^4`: 2e-6 of the RMS at 43 points per frame, 1e-8 at 128 (measured on
+/// the JONES clip against the closed-form tail energy).
+fn stride_grid_points(stride_frames: usize) -> usize {
+    (128 * stride_frames)
+        .next_power_of_two()
+        .clamp(1024, 1 << 16)
+}
+
+/// How many of the grid's largest local maxima of the residual are refined to find its
+/// maximum: the grid already ranks them within a few percent, so the true one is among them.
+const REFINED_PEAKS: usize = 4;
 
 /// The N-point grids of one signal: the spline through the R-stride extension, its FFT, and
 /// the model's series by one inverse FFT, with the series' error measured on them.
@@ -524,20 +540,90 @@ fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalMo
     sa.reconstructed = reconstructed;
 }
 
-/// The error of a model's series against the spline on a fine grid over one stride (the
-/// spline and the series both repeat every stride): the stride harmonics `R h` of the model
-/// become bins `h` of the grid.
+/// The error of a model's series against the spline over one stride (the spline and the
+/// series both repeat every stride): the RMS on a fine grid (the stride harmonics `R h` of the
+/// model become bins `h` of the grid, see [`stride_grid_points`]), and the maximum refined from the grid's largest peaks by a
+/// golden-section search on the exact residual, so that it does not depend on the grid.
 fn stride_grid_error(analyzer: &mut Analyzer, c: &Conditioned, model: &SignalModel) -> SeriesError {
     let g = analyzer.samples();
     let r = c.repeats.max(1);
-    let mut spline = vec![0.0; g];
-    PeriodicSpline::new(&c.stride).sample_into(&mut spline);
+    let spline = PeriodicSpline::new(&c.stride);
+    let mut spline_grid = vec![0.0; g];
+    spline.sample_into(&mut spline_grid);
     let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
     let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
     let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
     let mut series = vec![0.0; g];
     analyzer.series_into(&amp, &phase, &mut series);
-    error_between(&series, &spline)
+    let mut error = error_between(&series, &spline_grid);
+
+    let residual: Vec<f64> = series
+        .iter()
+        .zip(&spline_grid)
+        .map(|(s, y)| (s - y).abs())
+        .collect();
+    let mut peaks: Vec<usize> = (0..g)
+        .filter(|&i| {
+            let (prev, next) = (residual[(i + g - 1) % g], residual[(i + 1) % g]);
+            residual[i] >= prev && residual[i] >= next
+        })
+        .collect();
+    peaks.sort_by(|&a, &b| residual[b].total_cmp(&residual[a]));
+    let coefficients: Vec<(f64, f64)> = amp
+        .iter()
+        .zip(&phase)
+        .map(|(a, p)| {
+            let (s, c) = p.sin_cos();
+            (a * c, a * s)
+        })
+        .collect();
+    let frames = c.stride.len() as f64;
+    // |series - spline| at `u` strides.
+    let exact = |u: f64| {
+        let (s1, c1) = (std::f64::consts::TAU * u).sin_cos();
+        let (mut ck, mut sk, mut sum) = (1.0, 0.0, 0.0);
+        for (re, im) in &coefficients {
+            sum += re * ck - im * sk;
+            let next = ck * c1 - sk * s1;
+            sk = sk * c1 + ck * s1;
+            ck = next;
+        }
+        (sum - spline.eval(u * frames)).abs()
+    };
+    for &i in peaks.iter().take(REFINED_PEAKS) {
+        let found = golden_max(
+            &exact,
+            (i as f64 - 1.0) / g as f64,
+            (i as f64 + 1.0) / g as f64,
+        );
+        error.max = error.max.max(found);
+    }
+    error
+}
+
+/// The largest value of `f` on `[a, b]` by golden-section search (`f` unimodal there), to
+/// about 1e-10 of the interval.
+fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    const INV_PHI: f64 = 0.618_033_988_749_894_9;
+    let mut x1 = b - INV_PHI * (b - a);
+    let mut x2 = a + INV_PHI * (b - a);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..48 {
+        if f1 < f2 {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + INV_PHI * (b - a);
+            f2 = f(x2);
+        } else {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - INV_PHI * (b - a);
+            f1 = f(x1);
+        }
+    }
+    f1.max(f2)
 }
 
 /// What a run keeps from reading the file.

@@ -206,20 +206,45 @@ fn lean_analysis_matches_the_full_one() {
     for (i, f) in full.signals.iter().enumerate() {
         let l = &lean.signals[i];
         assert!(l.upsampled.is_empty() && l.spectrum.bins.is_empty());
-        // RMS on the fine stride grid is exact; the max is within a percent.
+        // The RMS on the stride grid differs from the N-point grid's by aliasing only (1e-8);
+        // the max is refined on the exact residual, the N-point grid's is within a percent.
         assert!(
-            (f.error.rms - l.error.rms).abs() <= 1e-6 * f.error.rms.max(1e-12),
+            (f.error.rms - l.error.rms).abs() <= 1e-7 * f.error.rms.max(1e-12),
             "{i}: rms {} vs {}",
             f.error.rms,
             l.error.rms
         );
         assert!(
-            (f.error.max - l.error.max).abs() <= 0.01 * f.error.max.max(1e-12),
+            l.error.max >= f.error.max * (1.0 - 1e-9)
+                && l.error.max <= 1.01 * f.error.max.max(1e-12),
             "{i}: max {} vs {}",
             f.error.max,
             l.error.max
         );
         assert_eq!(f.clip_error, l.clip_error);
+        // The refined max is the residual's true max: a dense sweep of the exact residual
+        // (spline against the compiled series, 100,000 points per stride) finds no more.
+        if i < 4 {
+            let spline = gaitwave::resample::PeriodicSpline::new(&l.conditioned.stride);
+            let model = &lean.model;
+            let series = gaitwave::model::CompiledSeries::new(
+                &model.signals[i],
+                model.period_s(),
+                model.repeats,
+            );
+            let stride_s = model.stride_frames as f64 / model.fps;
+            let dense = (0..100_000)
+                .map(|j| {
+                    let u = j as f64 / 100_000.0;
+                    (series.eval(u * stride_s) - spline.eval(u * model.stride_frames as f64)).abs()
+                })
+                .fold(0.0, f64::max);
+            assert!(
+                l.error.max >= dense * (1.0 - 1e-9) && l.error.max <= dense * (1.0 + 1e-6),
+                "{i}: refined max {} vs dense {dense}",
+                l.error.max
+            );
+        }
         // Completing a lean signal gives the full grids.
         pipeline.complete(&mut lean, i).unwrap();
         assert_eq!(lean.signals[i].upsampled, f.upsampled);

@@ -37,7 +37,12 @@ test("analyze returns the documented result for every horse clip", () => {
       assert.ok(["angle", "x", "y"].includes(s.kind));
       if (s.kind === "angle") assert.ok(s.rmsError < 0.5, `${stem} ${s.name}: ${s.rmsError}`);
     }
-    // The model is plain data.
+    // The whole result is plain data: arrays, not typed arrays, and it survives JSON.
+    for (const v of [a.signals[0].amplitude, a.signals[0].phase, a.signals[0].raw, a.model.signals[0].amplitude]) {
+      assert.ok(Array.isArray(v), `${stem}: plain array`);
+    }
+    assert.deepEqual(JSON.parse(JSON.stringify(a)), a);
+    assert.deepEqual(a.model.signals[0].amplitude, a.signals[0].amplitude);
     const copy = JSON.parse(JSON.stringify(a.model));
     const out = synthesize(copy, new Float64Array([0, 0.5, 1]));
     assert.equal(out.length, a.signals.length);

@@ -11,9 +11,9 @@ use js_sys::{Array, Float64Array, JsString, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::model::GaitModel;
+use crate::model::{GaitModel, SignalModel};
 use crate::parse::MAX_TEXT_BYTES;
-use crate::pipeline::Pipeline;
+use crate::pipeline::{Analysis, Pipeline};
 use crate::settings::{Options, Settings};
 use crate::synthesis::synthesize as synthesize_model;
 
@@ -39,6 +39,100 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
         .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))
+}
+
+/// A number vector as a plain JS array in two boundary calls (a copied `Float64Array`, then
+/// `Array.from`): serde-wasm-bindgen crosses the boundary about three times per element, which
+/// made the conversion the largest part of an `analyze` call.
+fn js_numbers(values: &[f64]) -> JsValue {
+    Array::from(&Float64Array::from(values)).into()
+}
+
+/// Sets `object[key]` for an object built here (it cannot fail for a plain object).
+fn set(object: &JsValue, key: &str, value: &JsValue) -> Result<(), JsError> {
+    Reflect::set(object, &JsValue::from_str(key), value)
+        .map(drop)
+        .map_err(|_| JsError::new("internal: could not build the result"))
+}
+
+/// Element `index` of an array built here.
+fn element(array: &JsValue, index: usize) -> Result<JsValue, JsError> {
+    let index = u32::try_from(index).map_err(|_| JsError::new("internal: too many signals"))?;
+    Reflect::get_u32(array, index).map_err(|_| JsError::new("internal: could not build the result"))
+}
+
+/// The model with its coefficient vectors left empty, to be filled by [`fill_model`].
+fn bare_model(model: &GaitModel) -> GaitModel {
+    GaitModel {
+        signals: model
+            .signals
+            .iter()
+            .map(|s| SignalModel {
+                name: s.name.clone(),
+                leg: s.leg,
+                joint: s.joint.clone(),
+                kind: s.kind,
+                unit: s.unit.clone(),
+                bias: s.bias,
+                start_frame: s.start_frame,
+                amplitude: Vec::new(),
+                phase: Vec::new(),
+            })
+            .collect(),
+        ..*model
+    }
+}
+
+/// Puts the model's amplitudes and phases into the JS object made from [`bare_model`].
+fn fill_model(js: &JsValue, model: &GaitModel) -> Result<(), JsError> {
+    let signals = Reflect::get(js, &JsValue::from_str("signals"))
+        .map_err(|_| JsError::new("internal: could not build the result"))?;
+    for (i, s) in model.signals.iter().enumerate() {
+        let one = element(&signals, i)?;
+        set(&one, "amplitude", &js_numbers(&s.amplitude))?;
+        set(&one, "phase", &js_numbers(&s.phase))?;
+    }
+    Ok(())
+}
+
+/// A model as a plain JS object (what [`to_js`] gives, built faster).
+pub(crate) fn model_to_js(model: &GaitModel) -> Result<JsValue, JsError> {
+    let out = to_js(&bare_model(model))?;
+    fill_model(&out, model)?;
+    Ok(out)
+}
+
+/// An analysis's summary as a plain JS object (what [`to_js`] gives, built faster): serde
+/// builds the small fields, the number vectors are set afterwards in one call each. The keys
+/// keep serde's order because the empty vectors hold their places.
+pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
+    let mut summary = analysis.summary();
+    let vectors: Vec<[Vec<f64>; 3]> = summary
+        .signals
+        .iter_mut()
+        .map(|s| {
+            [
+                std::mem::take(&mut s.amplitude),
+                std::mem::take(&mut s.phase),
+                std::mem::take(&mut s.raw),
+            ]
+        })
+        .collect();
+    let bare = bare_model(summary.model);
+    summary.model = &bare;
+    let out = to_js(&summary)?;
+    let signals = Reflect::get(&out, &JsValue::from_str("signals"))
+        .map_err(|_| JsError::new("internal: could not build the result"))?;
+    for (i, [amplitude, phase, raw]) in vectors.iter().enumerate() {
+        let one = element(&signals, i)?;
+        set(&one, "amplitude", &js_numbers(amplitude))?;
+        set(&one, "phase", &js_numbers(phase))?;
+        set(&one, "raw", &js_numbers(raw))?;
+    }
+    let model = Reflect::get(&out, &JsValue::from_str("model"))
+        .map_err(|_| JsError::new("internal: could not build the result"))?;
+    fill_model(&model, &analysis.model)?;
+    Ok(out)
 }
 
 /// Reads the options object (`undefined` or `null` for all defaults).
@@ -145,7 +239,7 @@ pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
     let analysis = PIPELINE
         .with(|p| p.borrow_mut().analyze(text, &settings))
         .map_err(js_error)?;
-    to_js(&analysis.summary())
+    summary_to_js(&analysis)
 }
 
 /// Synthesizes every leg's signals at the given times: `synthesize(model, timesS)`.

@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use realfft::num_complex::Complex;
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, options_from_js, to_js};
+use super::{js_error, model_to_js, options_from_js, summary_to_js, to_js};
 use crate::chains::Leg;
 use crate::condition::Conditioned;
 use crate::kinematics::{Signal, SignalKind};
@@ -99,7 +99,7 @@ impl Session {
     pub fn load(&mut self, text: &str, options: JsValue) -> Result<JsValue, JsError> {
         let settings = options_from_js(options)?;
         let analysis = self.pipeline.analyze(text, &settings).map_err(js_error)?;
-        let out = to_js(&analysis.summary())?;
+        let out = summary_to_js(&analysis)?;
         self.text = text.to_string();
         self.analysis = Some(analysis);
         self.view = None;
@@ -138,7 +138,7 @@ impl Session {
             view.rig = rig;
             view.default_rig = false;
         }
-        let out = to_js(&view.model)?;
+        let out = model_to_js(&view.model)?;
         self.view = Some(view);
         self.analysis = None;
         self.text.clear();
@@ -179,7 +179,7 @@ impl Session {
             view.rig = Some(rig);
             view.default_rig = false;
         }
-        let out = to_js(&view.model)?;
+        let out = model_to_js(&view.model)?;
         self.view = Some(view);
         self.analysis = None;
         self.text.clear();
@@ -240,7 +240,7 @@ impl Session {
             .pipeline
             .rerun(previous, &self.text, &settings)
             .map_err(js_error)?;
-        let out = to_js(&analysis.summary())?;
+        let out = summary_to_js(&analysis)?;
         self.analysis = Some(analysis);
         self.view = None;
         self.series = None;
@@ -250,7 +250,7 @@ impl Session {
     /// The current analysis's result (as `analyze` returns it), or `null`.
     pub fn summary(&self) -> Result<JsValue, JsError> {
         match &self.analysis {
-            Some(a) => to_js(&a.summary()),
+            Some(a) => summary_to_js(a),
             None => Ok(JsValue::NULL),
         }
     }
@@ -258,8 +258,8 @@ impl Session {
     /// The current model alone (what a link or an export carries), or `null`.
     pub fn model(&self) -> Result<JsValue, JsError> {
         match (&self.analysis, &self.view) {
-            (Some(a), _) => to_js(&a.model),
-            (None, Some(v)) => to_js(&v.model),
+            (Some(a), _) => model_to_js(&a.model),
+            (None, Some(v)) => model_to_js(&v.model),
             (None, None) => Ok(JsValue::NULL),
         }
     }

@@ -5,7 +5,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, options_from_js, to_js, PIPELINE};
+use super::{js_error, model_to_js, options_from_js, to_js, PIPELINE};
 use crate::export::{bvh, csv, json};
 use crate::link;
 use crate::model::GaitModel;
@@ -82,7 +82,7 @@ pub fn encode_model(model: JsValue) -> Result<String, JsError> {
 /// damaged, truncated, of an unknown version or too large.
 #[wasm_bindgen(js_name = decodeModel)]
 pub fn decode_model(text: &str) -> Result<JsValue, JsError> {
-    to_js(&link::decode(text).map_err(js_error)?)
+    model_to_js(&link::decode(text).map_err(js_error)?)
 }
 
 /// The model as documented JSON (docs/model-json.md): `exportJson(model)`.
@@ -95,7 +95,7 @@ pub fn export_json(model: JsValue) -> Result<String, JsError> {
 /// `importJson(text)` returns the model object or throws an `Error` naming the problem.
 #[wasm_bindgen(js_name = importJson)]
 pub fn import_json(text: &str) -> Result<JsValue, JsError> {
-    to_js(&json::from_json(text).map_err(js_error)?)
+    model_to_js(&json::from_json(text).map_err(js_error)?)
 }
 
 /// The CSV of every stage of an analysis: `exportCsv(text, options?)` with the arguments
