@@ -523,9 +523,13 @@ fn stride_grid_points(stride_frames: usize) -> usize {
         .clamp(1024, 1 << 16)
 }
 
-/// How many of the grid's largest local maxima of the residual are refined to find its
-/// maximum: the grid already ranks them within a few percent, so the true one is among them.
+/// How many of the grid's largest local maxima of the residual are refined, at most, to find
+/// its maximum. Only peaks within [`PEAK_MARGIN`] of the largest can hide the true maximum (a
+/// grid of 128 points per frame misses a peak's top by far less), so usually one or two are.
 const REFINED_PEAKS: usize = 4;
+
+/// See [`REFINED_PEAKS`].
+const PEAK_MARGIN: f64 = 0.02;
 
 /// The N-point grids of one signal: the spline through the R-stride extension, its FFT, and
 /// the model's series by one inverse FFT, with the series' error measured on them.
@@ -562,10 +566,11 @@ fn stride_grid_error(analyzer: &mut Analyzer, c: &Conditioned, model: &SignalMod
         .zip(&spline_grid)
         .map(|(s, y)| (s - y).abs())
         .collect();
+    let floor = (1.0 - PEAK_MARGIN) * error.max;
     let mut peaks: Vec<usize> = (0..g)
         .filter(|&i| {
             let (prev, next) = (residual[(i + g - 1) % g], residual[(i + 1) % g]);
-            residual[i] >= prev && residual[i] >= next
+            residual[i] >= floor && residual[i] >= prev && residual[i] >= next
         })
         .collect();
     peaks.sort_by(|&a, &b| residual[b].total_cmp(&residual[a]));
@@ -601,14 +606,15 @@ fn stride_grid_error(analyzer: &mut Analyzer, c: &Conditioned, model: &SignalMod
     error
 }
 
-/// The largest value of `f` on `[a, b]` by golden-section search (`f` unimodal there), to
-/// about 1e-10 of the interval.
+/// The largest value of `f` on `[a, b]` by golden-section search (`f` unimodal there). Near
+/// a smooth peak the value's error falls as the square of the interval, so 30 steps take a
+/// peak missed by 1e-3 (a coarse grid) to about 1e-16.
 fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     const INV_PHI: f64 = 0.618_033_988_749_894_9;
     let mut x1 = b - INV_PHI * (b - a);
     let mut x2 = a + INV_PHI * (b - a);
     let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..48 {
+    for _ in 0..30 {
         if f1 < f2 {
             a = x1;
             x1 = x2;

@@ -9,7 +9,7 @@ import { fileURLToPath } from "node:url";
 import { dirname, join } from "node:path";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
-const { initSync, analyze, synthesize, simdEnabled } = await import(
+const { initSync, analyze, describe, synthesize, simdEnabled } = await import(
   join(root, "www", "pkg", "gaitwave.js")
 );
 initSync({ module: readFileSync(join(root, "www", "pkg", "gaitwave_bg.wasm")) });
@@ -80,4 +80,21 @@ test("timing of one analyze of the JONES clip (reported, not asserted)", () => {
   }
   times.sort((a, b) => a - b);
   console.log(`analyze(JONES, { fps: 15 }) in Node: median ${times[7].toFixed(1)} ms over 15 runs`);
+});
+
+test("text reaches the core intact: accents, CJK, emoji, lone surrogates, megabytes", () => {
+  const names = ["Épaule", "肩", "Coude🐴", "bad\uD800name"];
+  const header = ["frame", ...names.flatMap((n) => [`${n}_x`, `${n}_y`])].join(",");
+  const row = (f) => [f, ...names.flatMap((_, i) => [10 * i + f, 5 * i - f])].join(",");
+  const small = [header, row(0), row(1), row(2)].join("\n") + "\n";
+  const d = describe(small);
+  // A lone surrogate has no UTF-8 form: the encoder writes U+FFFD, as TextEncoder does.
+  assert.deepEqual(d.points, ["Épaule", "肩", "Coude🐴", "bad\uFFFDname"]);
+  assert.equal(d.frames, 3);
+  // Over a million UTF-16 units of 3-byte characters, then ASCII: read in several chunks.
+  const comment = "# " + "肩".repeat(1_200_000) + "\n";
+  const signals = ["frame,Épaule_deg,Coude🐴_deg", ...Array.from({ length: 100 }, (_, f) => `${f},${f % 7},${f % 5}`)];
+  const b = describe(comment + signals.join("\n") + "\n");
+  assert.deepEqual(b.points, ["Épaule_deg", "Coude🐴_deg"]);
+  assert.equal(b.frames, 100);
 });

@@ -41,11 +41,39 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError
         .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))
 }
 
-/// A number vector as a plain JS array in two boundary calls (a copied `Float64Array`, then
-/// `Array.from`): serde-wasm-bindgen crosses the boundary about three times per element, which
-/// made the conversion the largest part of an `analyze` call.
+#[wasm_bindgen(inline_js = "export function plain_array(values) {
+  const out = new Array(values.length);
+  for (let i = 0; i < values.length; i++) out[i] = values[i];
+  return out;
+}
+const encoder = new TextEncoder();
+export function encode_utf8(text, start, memory, ptr, capacity, progress) {
+  const r = encoder.encodeInto(start ? text.slice(start) : text, new Uint8Array(memory.buffer, ptr, capacity));
+  const out = new Uint32Array(memory.buffer, progress, 2);
+  out[0] = r.read;
+  out[1] = r.written;
+}")]
+extern "C" {
+    /// `TextEncoder.encodeInto` of `text` from UTF-16 unit `start` into `capacity` bytes of
+    /// wasm memory at `ptr`; writes the units read and the bytes written to `progress[0..2]`.
+    fn encode_utf8(
+        text: &JsString,
+        start: u32,
+        memory: &JsValue,
+        ptr: *mut u8,
+        capacity: usize,
+        progress: *mut u32,
+    );
+    /// A plain JS array copied from a view of wasm memory (`Array.from` of a typed array
+    /// takes V8's slow iterator path; this loop is compiled).
+    fn plain_array(values: &[f64]) -> JsValue;
+}
+
+/// A number vector as a plain JS array in one boundary call: serde-wasm-bindgen crosses the
+/// boundary about three times per element, which made the conversion the largest part of an
+/// `analyze` call.
 fn js_numbers(values: &[f64]) -> JsValue {
-    Array::from(&Float64Array::from(values)).into()
+    plain_array(values)
 }
 
 /// Sets `object[key]` for an object built here (it cannot fail for a plain object).
@@ -219,7 +247,43 @@ pub fn text_from_js(text: &JsValue) -> Result<String, JsError> {
             "the file is {units} characters; the limit is {MAX_TEXT_BYTES} bytes (64 MiB)"
         ))));
     }
-    Ok(String::from(s))
+    Ok(utf8_from_js(s, units))
+}
+
+/// The UTF-8 bytes of a JS string of `units` UTF-16 units, by the browser's native encoder.
+/// wasm-bindgen's own string passing copies ASCII in a JavaScript loop, which took 4 ns per
+/// character (0.48 ms of a 115 KB clip) in Node; `encodeInto` takes a fraction of that. The
+/// buffer starts at one byte per unit (an ASCII file fits at once) and grows only by what the
+/// rest can need, so a large file with a few accented names is not given three times its size.
+fn utf8_from_js(text: &JsString, units: usize) -> String {
+    let memory = wasm_bindgen::memory();
+    let mut bytes: Vec<u8> = Vec::with_capacity(units);
+    let mut read = 0usize;
+    let mut progress = [0u32; 2];
+    while read < units {
+        let spare = bytes.capacity() - bytes.len();
+        // SAFETY: `spare` bytes after `len` are allocated; the encoder writes at most that
+        // many, and says how many, before `set_len` exposes them.
+        encode_utf8(
+            text,
+            u32::try_from(read).unwrap_or(u32::MAX),
+            &memory,
+            unsafe { bytes.as_mut_ptr().add(bytes.len()) },
+            spare,
+            progress.as_mut_ptr(),
+        );
+        let (r, w) = (progress[0] as usize, progress[1] as usize);
+        unsafe { bytes.set_len(bytes.len() + w.min(spare)) };
+        read += r;
+        if r == 0 && spare >= 4 {
+            // Room for any character and none read: nothing more will come.
+            break;
+        }
+        // Every UTF-16 unit takes at most 3 bytes; make room for the next million units.
+        bytes.reserve(3 * (units - read).min(1 << 20));
+    }
+    // The encoder writes well-formed UTF-8 (a lone surrogate becomes U+FFFD).
+    String::from_utf8(bytes).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
 }
 
 /// `analyze(text, options?)` as JS calls it: [`analyze`] after [`text_from_js`].
