@@ -117,6 +117,22 @@ pub fn signed_angle_deg(v1: [f64; 2], v2: [f64; 2]) -> f64 {
     }
 }
 
+/// Copies a short window (at most `buf.len()` values) into `buf` and sorts it there: the
+/// sliding medians below run once per value, so they must not allocate.
+fn sorted_copy<'a>(window: &[f64], buf: &'a mut [f64]) -> &'a [f64] {
+    let out = &mut buf[..window.len()];
+    out.copy_from_slice(window);
+    // Insertion sort: a handful of values.
+    for i in 1..out.len() {
+        let mut j = i;
+        while j > 0 && out[j - 1].total_cmp(&out[j]).is_gt() {
+            out.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    out
+}
+
 /// Removes jumps of about 360 degrees between consecutive values, in place.
 ///
 /// Each value takes the turn nearest to the median of the five values before it, not just
@@ -125,8 +141,8 @@ pub fn signed_angle_deg(v1: [f64; 2], v2: [f64; 2]) -> f64 {
 pub fn unwrap_deg(values: &mut [f64]) {
     const REF: usize = 5;
     for i in 1..values.len() {
-        let mut recent: Vec<f64> = values[i.saturating_sub(REF)..i].to_vec();
-        recent.sort_by(f64::total_cmp);
+        let mut recent = [0.0; REF];
+        let recent = sorted_copy(&values[i.saturating_sub(REF)..i], &mut recent);
         let reference = recent[recent.len() / 2];
         let turns = ((values[i] - reference) / 360.0).round();
         values[i] -= 360.0 * turns;
@@ -156,11 +172,15 @@ pub fn despike(values: &mut [f64], min_jump: f64) -> usize {
     for i in 0..n {
         let lo = i.saturating_sub(HALF);
         let hi = (i + HALF + 1).min(n);
-        let mut w: Vec<f64> = values[lo..hi].to_vec();
-        w.sort_by(f64::total_cmp);
+        let mut w = [0.0; 2 * HALF + 1];
+        let w = sorted_copy(&values[lo..hi], &mut w);
         let med = w[w.len() / 2];
-        let mut dev: Vec<f64> = w.iter().map(|v| (v - med).abs()).collect();
-        dev.sort_by(f64::total_cmp);
+        let mut dev = [0.0; 2 * HALF + 1];
+        for (d, v) in dev.iter_mut().zip(w.iter()) {
+            *d = (v - med).abs();
+        }
+        let mut sorted_dev = [0.0; 2 * HALF + 1];
+        let dev = sorted_copy(&dev[..w.len()], &mut sorted_dev);
         let mad = dev[dev.len() / 2];
         let d = (values[i] - med).abs();
         if d > min_jump && d > 3.0 * 1.4826 * mad {

@@ -196,6 +196,12 @@ impl CompiledSeries {
         }
     }
 
+    /// How many times the series repeats within its period T: `repeats` when it holds only
+    /// stride harmonics, else 1.
+    pub fn repeats_per_period(&self) -> usize {
+        self.step
+    }
+
     /// The series at `t_s` seconds from the start of the conditioned signal.
     pub fn eval(&self, t_s: f64) -> f64 {
         let turns = (t_s / self.period_s * self.step as f64).rem_euclid(1.0);

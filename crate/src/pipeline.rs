@@ -98,7 +98,7 @@ pub struct Analysis {
 #[derive(Debug, Default)]
 pub struct Pipeline {
     analyzer: Option<Analyzer>,
-    stride_analyzer: Option<Analyzer>,
+    stride_grid: Option<StrideGrid>,
 }
 
 impl Pipeline {
@@ -107,17 +107,22 @@ impl Pipeline {
         Pipeline::default()
     }
 
-    /// The analyzer of the one-stride grid of `points` on which lean analyses measure their
-    /// errors, planned once per size.
-    fn stride_analyzer(&mut self, points: usize) -> Result<&mut Analyzer> {
+    /// The one-stride grid of `points` on which lean analyses measure their errors, planned
+    /// once per size.
+    fn stride_grid(&mut self, points: usize) -> Result<&mut StrideGrid> {
         if self
-            .stride_analyzer
+            .stride_grid
             .as_ref()
-            .is_none_or(|a| a.samples() != points)
+            .is_none_or(|g| g.analyzer.samples() != points)
         {
-            self.stride_analyzer = Some(Analyzer::new(points)?);
+            self.stride_grid = Some(StrideGrid {
+                analyzer: Analyzer::new(points)?,
+                spline: vec![0.0; points],
+                series: vec![0.0; points],
+                residual: vec![0.0; points],
+            });
         }
-        self.stride_analyzer
+        self.stride_grid
             .as_mut()
             .ok_or_else(|| Error::analysis("internal: no FFT plan"))
     }
@@ -467,8 +472,7 @@ impl Pipeline {
                 fill_grids(self.analyzer(samples)?, &mut sa, &model);
             } else {
                 let points = stride_grid_points(stride_frames);
-                sa.error =
-                    stride_grid_error(self.stride_analyzer(points)?, &sa.conditioned, &model);
+                sa.error = self.stride_grid(points)?.error(&sa.conditioned, &model);
             }
             models.push(model);
             signals.push(sa);
@@ -484,10 +488,23 @@ impl Pipeline {
         };
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
             let series = CompiledSeries::new(sm, model.period_s(), model.repeats);
-            let shift_s = sm.start_frame as f64 / fps;
-            let synth: Vec<f64> = (0..n_frames)
-                .map(|f| sm.bias + series.eval(f as f64 / fps - shift_s))
-                .collect();
+            // At frame f the series depends only on (f - start) modulo its period in frames
+            // (one stride when it holds stride harmonics only): evaluate each value once.
+            let period_frames =
+                (model.repeats * stride_frames / series.repeats_per_period().max(1)).max(1);
+            let start = sm.start_frame % period_frames;
+            let synth: Vec<f64> = if period_frames <= n_frames {
+                let one_period: Vec<f64> = (0..period_frames)
+                    .map(|j| sm.bias + series.eval(j as f64 / fps))
+                    .collect();
+                (0..n_frames)
+                    .map(|f| one_period[(f + period_frames - start) % period_frames])
+                    .collect()
+            } else {
+                (0..n_frames)
+                    .map(|f| sm.bias + series.eval((f as f64 - start as f64) / fps))
+                    .collect()
+            };
             sa.clip_error = error_between(&synth, &sa.signal.values);
         }
         let side_lags = side_lags(&model);
@@ -544,33 +561,57 @@ fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalMo
     sa.reconstructed = reconstructed;
 }
 
+/// The one-stride grid of a lean analysis: its FFT plan and buffers, reused for every signal.
+#[derive(Debug)]
+struct StrideGrid {
+    analyzer: Analyzer,
+    spline: Vec<f64>,
+    series: Vec<f64>,
+    residual: Vec<f64>,
+}
+
+impl StrideGrid {
+    /// See [`stride_grid_error`].
+    fn error(&mut self, c: &Conditioned, model: &SignalModel) -> SeriesError {
+        stride_grid_error(self, c, model)
+    }
+}
+
 /// The error of a model's series against the spline over one stride (the spline and the
 /// series both repeat every stride): the RMS on a fine grid (the stride harmonics `R h` of the
 /// model become bins `h` of the grid, see [`stride_grid_points`]), and the maximum refined from the grid's largest peaks by a
 /// golden-section search on the exact residual, so that it does not depend on the grid.
-fn stride_grid_error(analyzer: &mut Analyzer, c: &Conditioned, model: &SignalModel) -> SeriesError {
+fn stride_grid_error(grid: &mut StrideGrid, c: &Conditioned, model: &SignalModel) -> SeriesError {
+    let StrideGrid {
+        analyzer,
+        spline: spline_grid,
+        series,
+        residual,
+    } = grid;
     let g = analyzer.samples();
     let r = c.repeats.max(1);
     let spline = PeriodicSpline::new(&c.stride);
-    let mut spline_grid = vec![0.0; g];
-    spline.sample_into(&mut spline_grid);
+    spline.sample_into(spline_grid);
     let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
     let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
     let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
-    let mut series = vec![0.0; g];
-    analyzer.series_into(&amp, &phase, &mut series);
-    let mut error = error_between(&series, &spline_grid);
-
-    let residual: Vec<f64> = series
-        .iter()
-        .zip(&spline_grid)
-        .map(|(s, y)| (s - y).abs())
-        .collect();
+    analyzer.series_into(&amp, &phase, series);
+    let mut error = error_between(series, spline_grid);
+    for ((d, s), y) in residual
+        .iter_mut()
+        .zip(series.iter())
+        .zip(spline_grid.iter())
+    {
+        *d = (s - y).abs();
+    }
     let floor = (1.0 - PEAK_MARGIN) * error.max;
     let mut peaks: Vec<usize> = (0..g)
         .filter(|&i| {
-            let (prev, next) = (residual[(i + g - 1) % g], residual[(i + 1) % g]);
-            residual[i] >= floor && residual[i] >= prev && residual[i] >= next
+            residual[i] >= floor && {
+                let prev = residual[if i == 0 { g - 1 } else { i - 1 }];
+                let next = residual[if i + 1 == g { 0 } else { i + 1 }];
+                residual[i] >= prev && residual[i] >= next
+            }
         })
         .collect();
     peaks.sort_by(|&a, &b| residual[b].total_cmp(&residual[a]));

@@ -112,32 +112,41 @@ fn check_is_text(text: &str) -> Result<()> {
     if text.trim().is_empty() {
         return Err(Error::layout("the file is empty"));
     }
-    let mut line = 1u64;
-    for c in text.chars() {
-        match c {
-            '\n' => line += 1,
-            '\0' => {
-                return Err(Error::parse(
-                    line,
-                    None,
-                    "the file contains NUL characters: it is binary or UTF-16 text, \
-                     not a UTF-8 CSV file (save it as CSV UTF-8)",
-                ))
-            }
-            '\t' | '\r' => {}
-            c if c.is_control() && c != '\u{85}' => {
-                return Err(Error::parse(
-                    line,
-                    None,
-                    format!(
-                        "the file contains the control character U+{:04X}: it looks binary, \
-                         not a CSV text file",
-                        u32::from(c)
-                    ),
-                ))
-            }
-            _ => {}
+    // Scan bytes, not chars: a control character is an ASCII byte below 0x20 or 0x7F, or
+    // U+0080..U+009F, which UTF-8 writes as 0xC2 0x80..0x9F. Only a hit is decoded.
+    let bytes = text.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() {
+        let hit = match bytes[i] {
+            b'\n' | b'\t' | b'\r' => false,
+            b if b < 0x20 || b == 0x7f => true,
+            // U+0085 (next line) is allowed.
+            0xc2 => matches!(bytes.get(i + 1), Some(0x80..=0x84 | 0x86..=0x9f)),
+            _ => false,
+        };
+        if !hit {
+            i += 1;
+            continue;
         }
+        let line = 1 + bytes[..i].iter().filter(|&&b| b == b'\n').count() as u64;
+        let c = text.get(i..).and_then(|t| t.chars().next()).unwrap_or('\0');
+        if c == '\0' {
+            return Err(Error::parse(
+                line,
+                None,
+                "the file contains NUL characters: it is binary or UTF-16 text, \
+                 not a UTF-8 CSV file (save it as CSV UTF-8)",
+            ));
+        }
+        return Err(Error::parse(
+            line,
+            None,
+            format!(
+                "the file contains the control character U+{:04X}: it looks binary, \
+                 not a CSV text file",
+                u32::from(c)
+            ),
+        ));
     }
     let first = text.trim_start().chars().next();
     if matches!(first, Some('{') | Some('[') | Some('<')) {
@@ -226,11 +235,10 @@ impl Table {
             .delimiter(delimiter)
             .has_headers(false)
             .flexible(true)
-            .trim(csv::Trim::All)
             .from_reader(body.as_bytes());
         let mut rows = Vec::new();
         for record in reader.records() {
-            let record = record.map_err(|e| {
+            let mut record = record.map_err(|e| {
                 let line = e
                     .position()
                     .and_then(|p| usize::try_from(p.byte()).ok())
@@ -260,6 +268,12 @@ impl Table {
                     None,
                     format!("the file has more data rows than the limit of {MAX_ROWS}"),
                 ));
+            }
+            // Trimming rebuilds the record; most rows have nothing to trim.
+            let padded =
+                |f: &str| f.starts_with(char::is_whitespace) || f.ends_with(char::is_whitespace);
+            if record.iter().any(padded) {
+                record.trim();
             }
             rows.push(Row {
                 line,
@@ -397,11 +411,14 @@ impl Numbers {
             cell
         };
         // Rust also reads "inf", "infinity" and "nan" spellings: sort them out first.
-        let lower = text.trim_start_matches(['+', '-']).to_ascii_lowercase();
-        if lower.starts_with("inf") {
+        let unsigned = text.trim_start_matches(['+', '-']).as_bytes();
+        let starts = |word: &[u8]| {
+            unsigned.len() >= word.len() && unsigned[..word.len()].eq_ignore_ascii_case(word)
+        };
+        if starts(b"inf") {
             return Err("not a finite number");
         }
-        if lower.starts_with("nan") {
+        if starts(b"nan") {
             return Err("not a number");
         }
         match text.parse::<f64>() {
@@ -709,6 +726,13 @@ mod tests {
         assert!(err(&utf16).contains("NUL"), "{}", err(&utf16));
         assert!(err("ab\u{1}\u{2}cd\n1\n").contains("control character"));
         assert!(err("line1\nx\0y").starts_with("line 2: "));
+        // C1 controls (U+0080..U+009F, 0xC2 0x80..0x9F in UTF-8) are refused, U+0085 is not,
+        // and neither are other characters whose UTF-8 has such a continuation byte.
+        let e = err("frame,a_x,a_y\n0,1,2\n1\u{9b},2,3\n");
+        assert!(e.starts_with("line 3: ") && e.contains("U+009B"), "{e}");
+        assert!(err("frame,a_x,a_y\n0,1,2\n\u{7f}\n").contains("U+007F"));
+        let ok = "frame,\u{100}\u{85}_x,\u{100}\u{85}_y\n0,1,2\n1,2,3\n2,3,4\n";
+        assert!(parse(ok, &opts()).is_ok(), "{:?}", parse(ok, &opts()).err());
     }
 
     #[test]
