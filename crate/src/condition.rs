@@ -207,10 +207,14 @@ pub fn propose_start(values: &[f64], stride_frames: usize) -> Option<usize> {
         let mid = (slo + shi) / 2.0;
         let half = ((shi - slo) / 2.0).max(1e-12);
         let (w0, w1) = (s.saturating_sub(reach), (s + l + reach).min(n));
-        let repeat_err = (w0..w1)
-            .map(|f| (values[f] - stride[(f + l - s % l) % l]).abs())
-            .sum::<f64>()
-            / (w1 - w0) as f64;
+        // Frame f meets stride value (f - s) mod l; step the index instead of dividing.
+        let mut j = (w0 + l - s % l) % l;
+        let mut repeat_sum = 0.0;
+        for &v in &values[w0..w1] {
+            repeat_sum += (v - stride[j]).abs();
+            j = if j + 1 == l { 0 } else { j + 1 };
+        }
+        let repeat_err = repeat_sum / (w1 - w0) as f64;
         let seam = values
             .get(s + l)
             .map_or(0.5, |&v| (v - values[s]).abs() / range);
@@ -223,13 +227,19 @@ pub fn propose_start(values: &[f64], stride_frames: usize) -> Option<usize> {
     Some(best.1)
 }
 
-/// Smallest and largest value.
+/// Smallest and largest value (NaNs ignored). Plain comparisons: `f64::min` is a libm call
+/// in wasm, whose own `f64.min` treats NaN differently.
 fn min_max(values: &[f64]) -> (f64, f64) {
-    values
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-            (lo.min(v), hi.max(v))
-        })
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &v in values {
+        if v < lo {
+            lo = v;
+        }
+        if v > hi {
+            hi = v;
+        }
+    }
+    (lo, hi)
 }
 
 /// Conditions one signal: takes `stride_frames` values from `start_frame`, optionally spreads

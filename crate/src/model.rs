@@ -301,7 +301,10 @@ pub fn error_between(a: &[f64], b: &[f64]) -> SeriesError {
     for (x, y) in a.iter().zip(b) {
         let d = (x - y).abs();
         ss += d * d;
-        max = max.max(d);
+        // A comparison, not `f64::max`, which is a libm call in wasm.
+        if d > max {
+            max = d;
+        }
     }
     let n = a.len().min(b.len()).max(1) as f64;
     SeriesError {
