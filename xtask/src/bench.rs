@@ -6,8 +6,9 @@
 //!    wide positions CSV with the DLC_Horse point names (four legs of four points, by forward
 //!    kinematics of harmonic segment angles), for the rig. Same seed, same bytes, every run.
 //! 2. Builds the wasm package (`www/pkg`, simd128, as `cargo xtask build`), its scalar twin
-//!    (`target/bench/pkg-scalar`: `-C target-feature=-simd128` appended by `--config`; the
-//!    crate still enables rustfft's `wasm_simd` feature, which no cargo flag can remove), and
+//!    (`target/bench/pkg-scalar`: `-C target-feature=-simd128` appended by `--config`, then
+//!    the same wasm-opt as `www/pkg` without `--enable-simd`; the crate still enables
+//!    rustfft's `wasm_simd` feature, which no cargo flag can remove), and
 //!    `bench/wasm-fft` three ways (simd128 + `wasm_simd`; scalar; `wasm_simd` without simd128).
 //! 3. Installs what the runners lack: `bench/node_modules` (`npm ci`: fft.js) and NumPy/SciPy
 //!    (into a venv under `target/bench/venv` when `python3` cannot import them).
@@ -316,6 +317,21 @@ fn build_scalar_package() -> Result {
             .join("gaitwave.wasm"),
         "pkg-scalar",
         "gaitwave",
+    )?;
+    // The same wasm-opt as the shipped package, so that the two compare like for like; SIMD
+    // stays disabled for it (binaryen must not bring any in).
+    let args: Vec<&str> = crate::WASM_OPT_ARGS
+        .iter()
+        .copied()
+        .filter(|a| *a != "--enable-simd")
+        .collect();
+    crate::optimise_wasm(
+        crate::wasm_opt_or_warn()?.as_ref(),
+        &args,
+        &Path::new(BENCH_DIR)
+            .join("pkg-scalar")
+            .join("gaitwave_bg.wasm"),
+        Path::new("target/wasm-opt/gaitwave-scalar"),
     )
 }
 

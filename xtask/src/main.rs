@@ -81,13 +81,18 @@ fn serve(port: u16) -> Result {
     server::serve(&repo_root().join("www"), port)
 }
 
-/// Builds the release wasm and generates its JavaScript bindings in `www/pkg/`.
+/// Builds the release wasm, generates its JavaScript bindings in `www/pkg/` and shrinks the
+/// module with wasm-opt.
 ///
 /// The page imports `./pkg/gaitwave.js`; `--target web` makes that an ES module that
-/// fetches `gaitwave_bg.wasm` itself, so no bundler is needed.
+/// fetches `gaitwave_bg.wasm` itself, so no bundler is needed. The name section (function
+/// names, 11 % of the module) is left out of the shipped module; the one cargo writes,
+/// `target/wasm32-unknown-unknown/release/gaitwave.wasm`, keeps it for `twiggy`.
 fn build_wasm_package() -> Result {
     tools::ensure_wasm_target()?;
     tools::ensure_wasm_bindgen()?;
+    // Before the build, so that CI without wasm-opt fails in seconds, not minutes.
+    let wasm_opt = wasm_opt_or_warn()?;
     run(Cmd::new("cargo").args([
         "build",
         "--release",
@@ -103,12 +108,123 @@ fn build_wasm_package() -> Result {
     run(Cmd::new("wasm-bindgen").args([
         "--target",
         "web",
+        "--remove-name-section",
+        "--remove-producers-section",
         "--out-dir",
         "www/pkg",
         "--out-name",
         "gaitwave",
         wasm.to_str().expect("the wasm path is ASCII"),
-    ]))
+    ]))?;
+    optimise_wasm(
+        wasm_opt.as_ref(),
+        WASM_OPT_ARGS,
+        Path::new("www/pkg/gaitwave_bg.wasm"),
+        Path::new("target/wasm-opt/gaitwave"),
+    )
+}
+
+/// What wasm-opt does to the shipped module (issue 7: `-O3`, `-Os` and `-Oz` came within
+/// 2 KB gzipped of each other; `-O3` made `analyze` 2 to 10 % faster than no wasm-opt, `-Oz`
+/// not at all).
+pub const WASM_OPT_ARGS: &[&str] = &[
+    "-O3",
+    // The features of the module's `target_features` section (rustc 1.95, wasm32 with
+    // +simd128). wasm-opt reads that section too; naming them keeps it working without it.
+    "--enable-simd",
+    "--enable-bulk-memory",
+    "--enable-bulk-memory-opt",
+    "--enable-call-indirect-overlong",
+    "--enable-multivalue",
+    "--enable-mutable-globals",
+    "--enable-nontrapping-float-to-int",
+    "--enable-reference-types",
+    "--enable-sign-ext",
+    "--strip-debug",
+    "--strip-producers",
+    "--strip-target-features",
+];
+
+/// binaryen's wasm-opt (installed when missing), or `None` after a loud warning. In CI a
+/// missing wasm-opt is an error: the shipped module must be the optimised one.
+pub fn wasm_opt_or_warn() -> Result<Option<tools::WasmOpt>> {
+    match tools::ensure_wasm_opt() {
+        Ok(wasm_opt) => Ok(Some(wasm_opt)),
+        Err(why) if tools::in_ci() => Err(format!(
+            "wasm-opt is required in CI (CI is set) and is unavailable: {why}"
+        )),
+        Err(why) => {
+            eprintln!("xtask: WARNING: ********************************************************");
+            eprintln!("xtask: WARNING: wasm-opt (npm package binaryen) is unavailable: {why}");
+            eprintln!("xtask: WARNING: the wasm package is built WITHOUT wasm-opt: about 15 KB");
+            eprintln!("xtask: WARNING: bigger gzipped and analyze up to 10 % slower than shipped.");
+            eprintln!("xtask: WARNING: (In CI this is an error.)");
+            eprintln!("xtask: WARNING: ********************************************************");
+            Ok(None)
+        }
+    }
+}
+
+/// Runs wasm-opt with `args` (the shipped module's are [`WASM_OPT_ARGS`]) on `wasm` in place.
+/// `cache` keeps the last input and output: an unchanged input (same bytes, same wasm-opt
+/// version and arguments) reuses the output instead of spending wasm-opt's 20 to 30 seconds
+/// again.
+pub fn optimise_wasm(
+    wasm_opt: Option<&tools::WasmOpt>,
+    args: &[&str],
+    wasm: &Path,
+    cache: &Path,
+) -> Result {
+    let Some(wasm_opt) = wasm_opt else {
+        eprintln!(
+            "xtask: WARNING: {} is NOT optimised (no wasm-opt, see above)",
+            wasm.display()
+        );
+        return Ok(());
+    };
+    let read = |p: &Path| std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()));
+    let write = |p: &Path, bytes: &[u8]| {
+        std::fs::write(p, bytes).map_err(|e| format!("cannot write {}: {e}", p.display()))
+    };
+    let input = read(wasm)?;
+    let stamp = format!(
+        "binaryen {}\n{}\n",
+        wasm_opt.version,
+        WASM_OPT_ARGS.join(" ")
+    );
+    let (cached_input, cached_output, cached_stamp) = (
+        cache.join("input.wasm"),
+        cache.join("output.wasm"),
+        cache.join("stamp"),
+    );
+    let unchanged = std::fs::read(&cached_input).is_ok_and(|b| b == input)
+        && std::fs::read_to_string(&cached_stamp).is_ok_and(|s| s == stamp)
+        && cached_output.exists();
+    if unchanged {
+        println!("    wasm-opt: module unchanged since the last build, reusing its output");
+    } else {
+        std::fs::create_dir_all(cache)
+            .map_err(|e| format!("cannot create {}: {e}", cache.display()))?;
+        // A stale stamp must not survive an interrupted run.
+        let _ = std::fs::remove_file(&cached_stamp);
+        run(wasm_opt.cmd().args(args).args([
+            wasm.to_str().expect("the wasm path is ASCII"),
+            "-o",
+            cached_output.to_str().expect("the cache path is ASCII"),
+        ]))?;
+        write(&cached_input, &input)?;
+        write(&cached_stamp, stamp.as_bytes())?;
+    }
+    let output = read(&cached_output)?;
+    write(wasm, &output)?;
+    println!(
+        "    wasm-opt {}: {} bytes -> {} bytes ({})",
+        wasm_opt.version,
+        input.len(),
+        output.len(),
+        wasm.display()
+    );
+    Ok(())
 }
 
 /// One step of `cargo xtask test`.

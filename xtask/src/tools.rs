@@ -308,6 +308,90 @@ pub fn ensure_e2e_node_modules() -> Result {
         .current_dir("tests"))
 }
 
+/// Where `wasm-opt` comes from: the npm package `binaryen`, pinned by this folder's
+/// `package-lock.json` (Debian's binaryen 108 makes modules that fail to instantiate,
+/// TOOLCHAIN.md trap 3).
+pub const BINARYEN_DIR: &str = "xtask/binaryen";
+
+/// Whether this run is CI's (`CI` set to anything but `false` or `0`): there a missing tool
+/// that a developer may do without is an error.
+pub fn in_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| !v.is_empty() && v != "false" && v != "0")
+}
+
+/// binaryen's `wasm-opt`, as installed under [`BINARYEN_DIR`].
+pub struct WasmOpt {
+    /// The `bin/wasm-opt` script of the npm package (run as `node <script>`).
+    pub script: PathBuf,
+    /// The installed `binaryen` version (`132.0.0`).
+    pub version: String,
+}
+
+impl WasmOpt {
+    /// A command running this wasm-opt.
+    pub fn cmd(&self) -> Cmd {
+        Cmd::new("node").args([self.script.to_str().expect("the path is ASCII")])
+    }
+}
+
+/// Ensures `xtask/binaryen/node_modules` (`npm ci` from its lock file, about 3 s and 100 MB;
+/// skipped when the installed `binaryen` has the locked version) and returns its `wasm-opt`,
+/// or why it cannot be had.
+///
+/// `Err` means that wasm-opt is unavailable; the caller decides whether that is fatal.
+pub fn ensure_wasm_opt() -> Result<WasmOpt> {
+    let lock_path = Path::new(BINARYEN_DIR).join("package-lock.json");
+    let lock = std::fs::read_to_string(&lock_path)
+        .map_err(|e| format!("cannot read {}: {e}", lock_path.display()))?;
+    let wanted = npm_locked_version(&lock, "binaryen")
+        .ok_or_else(|| format!("{} does not lock `binaryen`", lock_path.display()))?;
+    let package = Path::new(BINARYEN_DIR).join("node_modules/binaryen");
+    let installed = || {
+        std::fs::read_to_string(package.join("package.json"))
+            .ok()
+            .and_then(|json| json_string_field(&json, "version"))
+    };
+    if output_of(Cmd::new("node").args(["--version"])).is_none() {
+        return Err("Node.js (`node`) is not on PATH; wasm-opt (npm `binaryen`) runs in it".into());
+    }
+    if installed().as_deref() != Some(wanted.as_str()) {
+        println!(
+            "    binaryen (wasm-opt) {}, {} wants {wanted}: installing",
+            installed().as_deref().unwrap_or("missing"),
+            lock_path.display()
+        );
+        run(Cmd::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(BINARYEN_DIR))?;
+        if installed().as_deref() != Some(wanted.as_str()) {
+            return Err(format!(
+                "`npm ci` in {BINARYEN_DIR} did not install binaryen {wanted}"
+            ));
+        }
+    }
+    Ok(WasmOpt {
+        script: package.join("bin/wasm-opt"),
+        version: wanted,
+    })
+}
+
+/// The version of `name` in an npm `package-lock.json` (lockfile version 2 or 3): the
+/// `"version"` that follows the `"node_modules/<name>"` key.
+fn npm_locked_version(lock: &str, name: &str) -> Option<String> {
+    let key = format!("\"node_modules/{name}\"");
+    let at = lock.find(&key)? + key.len();
+    json_string_field(&lock[at..], "version")
+}
+
+/// The first `"field": "value"` string in `json` (enough for npm's flat version fields).
+fn json_string_field(json: &str, field: &str) -> Option<String> {
+    let key = format!("\"{field}\"");
+    let rest = &json[json.find(&key)? + key.len()..];
+    let rest = rest.trim_start().strip_prefix(':')?.trim_start();
+    let rest = rest.strip_prefix('"')?;
+    Some(rest[..rest.find('"')?].to_string())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -353,5 +437,24 @@ source = "registry+https://github.com/rust-lang/crates.io-index"
             Some("0.2.130")
         );
         assert_eq!(parse_tool_version(""), None);
+    }
+
+    #[test]
+    fn reads_npm_lock_versions() {
+        let lock = r#"{ "packages": { "": { "devDependencies": { "binaryen": "132.0.0" } },
+            "node_modules/binaryen": { "version": "132.0.0", "dev": true } } }"#;
+        assert_eq!(
+            npm_locked_version(lock, "binaryen").as_deref(),
+            Some("132.0.0")
+        );
+        assert_eq!(npm_locked_version(lock, "playwright-core"), None);
+    }
+
+    #[test]
+    fn the_binaryen_lock_pins_binaryen() {
+        let path = repo_root().join(BINARYEN_DIR).join("package-lock.json");
+        let lock = std::fs::read_to_string(path).unwrap();
+        let version = npm_locked_version(&lock, "binaryen").unwrap();
+        assert!(version.starts_with("132."), "{version}");
     }
 }
