@@ -1,7 +1,10 @@
 // The pipeline's controls: the K slider (mouse-free too) changes the printed error, the stride
-// start (number field and a drag on the raw chart) changes the plots downstream, and the
-// time from a K-slider input event to the redrawn series chart is measured.
+// start (number field and a drag on the raw chart) changes the plots downstream, and one K
+// change is measured: the page's own work (User Timing, `gaitwave:k-change`, split into the
+// series' computation and the chart's drawing) and the time from the input event to the
+// redrawn chart. The figures are printed, never asserted.
 import assert from 'node:assert/strict';
+import { loadavg } from 'node:os';
 
 const ready = (page) => page.waitForSelector('html[data-ready="true"]', { timeout: 30000 });
 const analyses = (page) => page.evaluate(() => Number(document.documentElement.dataset.analyses || 0));
@@ -147,16 +150,25 @@ export async function t5_small_multiple_selects_the_signal(ctx) {
   assert.match(await page.locator('#multiples .multiple[aria-pressed="true"]').textContent(), /LeftHock/);
 }
 
-export async function t6_k_slider_to_redraw_time(ctx) {
+export async function t6_k_change_work_and_redraw_time(ctx) {
   const { page } = ctx;
   await ctx.goto('/');
   await ready(page);
   await page.locator('#chart-series').scrollIntoViewIfNeeded();
-  const times = await page.evaluate(async () => {
+  const moves = 50;
+  const r = await page.evaluate(async (moves) => {
+    const names = ['gaitwave:k-change', 'gaitwave:k-change:compute', 'gaitwave:k-change:draw', 'gaitwave:k-change:walk'];
+    const seen = Object.fromEntries(names.map((n) => [n, []]));
+    const note = (entries) => {
+      for (const e of entries) if (seen[e.name]) seen[e.name].push(e.duration);
+    };
+    const observer = new PerformanceObserver((list) => note(list.getEntries()));
+    observer.observe({ type: 'measure' });
     const slider = document.getElementById('k-slider');
     const canvas = document.getElementById('chart-series');
-    const out = [];
-    for (let i = 0; i < 50; i++) {
+    const inputToFrame = [];
+    const errors = [];
+    for (let i = 0; i < moves; i++) {
       const k = 1 + ((i * 97) % 250);
       const dt = await new Promise((resolve) => {
         let t0 = 0;
@@ -165,15 +177,31 @@ export async function t6_k_slider_to_redraw_time(ctx) {
         t0 = performance.now();
         slider.dispatchEvent(new Event('input', { bubbles: true }));
       });
-      out.push(dt);
+      inputToFrame.push(dt);
+      errors.push(document.getElementById('k-error').textContent);
     }
-    return out;
-  });
-  const sorted = [...times].sort((a, b) => a - b);
-  const median = (sorted[24] + sorted[25]) / 2;
+    note(observer.takeRecords());
+    observer.disconnect();
+    return { seen, inputToFrame, errors, k: slider.value };
+  }, moves);
+  const median = (xs) => {
+    const s = [...xs].sort((a, b) => a - b);
+    const m = s.length >> 1;
+    return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
+  };
+  const ms = (xs) => median(xs).toFixed(2);
+  for (const [name, list] of Object.entries(r.seen)) {
+    assert.equal(list.length, moves, `${name}: one measure per K change`);
+  }
+  assert.equal(r.inputToFrame.length, moves);
+  assert.ok(r.errors.at(-1).includes(`(K = ${r.k})`), r.errors.at(-1));
+  assert.ok(new Set(r.errors).size > moves / 2, 'the printed error follows K');
+  const load = loadavg()[0].toFixed(2);
+  const w = r.seen;
   console.log(
-    `      K slider input -> series chart redrawn: median ${median.toFixed(1)} ms over 50 moves ` +
-      `(min ${sorted[0].toFixed(1)}, max ${sorted[49].toFixed(1)} ms; includes the wait for the next animation frame)`,
+    `      K change (median of ${moves}, load ${load}): work ${ms(w['gaitwave:k-change'])} ms ` +
+      `(series compute ${ms(w['gaitwave:k-change:compute'])} ms, chart draw ${ms(w['gaitwave:k-change:draw'])} ms); ` +
+      `then the walk's new model ${ms(w['gaitwave:k-change:walk'])} ms; ` +
+      `input event -> chart redrawn ${ms(r.inputToFrame)} ms (includes the wait for the next animation frame)`,
   );
-  assert.equal(times.length, 50);
 }

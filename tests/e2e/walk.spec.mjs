@@ -1,6 +1,9 @@
 // The walk (issue 4): both views animate the demo and an uploaded clip, pause stops them,
-// dragging the 3-D view changes it, the K slider changes the walk; the frame rate is measured.
+// dragging the 3-D view changes it, the K slider changes the walk; the frame rate, one frame's
+// own work (User Timing, `gaitwave:walk-frame`) and the animation frames' cadence with the walk
+// playing and paused are measured and printed, never asserted.
 import assert from 'node:assert/strict';
+import { loadavg } from 'node:os';
 
 const ready = (page) => page.waitForSelector('html[data-ready="true"]', { timeout: 30000 });
 const pixels = (page, id) => page.evaluate((i) => document.getElementById(i).toDataURL(), id);
@@ -107,21 +110,73 @@ export async function t4_uploaded_clip_walks(ctx) {
   await ctx.screenshotOf('#walk', 'walk-rico');
 }
 
+/**
+ * For `ms` milliseconds: the intervals between the page's animation frames (a rAF loop of the
+ * test's own, beside the page's), the `gaitwave:walk-frame` measures and the walk's frames.
+ */
+function sample(page, ms) {
+  return page.evaluate(async (ms) => {
+    const work = [];
+    const observer = new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) if (e.name === 'gaitwave:walk-frame') work.push(e.duration);
+    });
+    observer.observe({ type: 'measure' });
+    const root = document.documentElement;
+    const frames0 = Number(root.dataset.walkFrames || 0);
+    const intervals = [];
+    const t0 = performance.now();
+    await new Promise((done) => {
+      let last = 0;
+      const tick = (now) => {
+        if (last) intervals.push(now - last);
+        last = now;
+        if (now - t0 < ms) requestAnimationFrame(tick);
+        else done();
+      };
+      requestAnimationFrame(tick);
+    });
+    const seconds = (performance.now() - t0) / 1000;
+    for (const e of observer.takeRecords()) if (e.name === 'gaitwave:walk-frame') work.push(e.duration);
+    observer.disconnect();
+    const walkFrames = Number(root.dataset.walkFrames || 0) - frames0;
+    return { intervals, work, walkFps: walkFrames / seconds, rafFps: intervals.length / seconds };
+  }, ms);
+}
+
+/** `p5 / median / p95` of a list, ms. */
+function spread(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const at = (q) => s[Math.min(s.length - 1, Math.max(0, Math.round(q * (s.length - 1))))];
+  return `${at(0.05).toFixed(2)} / ${at(0.5).toFixed(2)} / ${at(0.95).toFixed(2)} ms`;
+}
+
 export async function t5_frame_rate(ctx) {
   const { page } = ctx;
   await ctx.goto('/');
   await ready(page);
   await page.locator('#walk').scrollIntoViewIfNeeded();
   await waitFrames(page, 10);
-  const f0 = await frames(page);
-  const t0 = Date.now();
-  await page.waitForTimeout(3000);
-  const fps = ((await frames(page)) - f0) / ((Date.now() - t0) / 1000);
-  // Time of one frame's drawing (both views), from the page's own measurement.
-  const drawMs = await page.evaluate(() => document.documentElement.dataset.walkDrawMs.split(',').map(Number));
-  drawMs.sort((a, b) => a - b);
-  const median = drawMs[Math.floor(drawMs.length / 2)];
-  console.log(`walk: one frame (pose + both views drawn) median ${median.toFixed(2)} ms over ${drawMs.length} frames`);
-  console.log(`walk: ${fps.toFixed(1)} frames per second (both views, headless Chromium, demo horse)`);
-  assert.ok(fps > 5, `the walk animates (${fps.toFixed(1)} fps)`);
+  const load = () => loadavg()[0].toFixed(2);
+  const playing = await sample(page, 3000);
+  const loadPlaying = load();
+  await page.click('#walk-play');
+  assert.equal(await page.getAttribute('#walk-play', 'aria-pressed'), 'false');
+  await page.waitForTimeout(100);
+  const paused = await sample(page, 3000);
+  const loadPaused = load();
+  assert.ok(playing.work.length > 10, `walk frames measured (${playing.work.length})`);
+  assert.equal(paused.work.length, 0, 'no walk frame while paused');
+  console.log(
+    `walk (load ${loadPlaying}): one frame's work (gaitwave:walk-frame: poses + both views) p5 / median / p95 ` +
+      `${spread(playing.work)} over ${playing.work.length} frames`,
+  );
+  console.log(
+    `walk (load ${loadPlaying}): ${playing.walkFps.toFixed(1)} frames per second drawn; ` +
+      `rAF interval p5 / median / p95 ${spread(playing.intervals)} (${playing.rafFps.toFixed(1)} callbacks/s)`,
+  );
+  console.log(
+    `walk paused (load ${loadPaused}): rAF interval p5 / median / p95 ${spread(paused.intervals)} ` +
+      `(${paused.rafFps.toFixed(1)} callbacks/s; headless Chromium's own cadence)`,
+  );
+  assert.ok(playing.walkFps > 5, `the walk animates (${playing.walkFps.toFixed(1)} fps)`);
 }

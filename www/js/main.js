@@ -9,6 +9,7 @@ import * as store from './store.js';
 import { history } from './undo.js';
 import { watch } from './canvas.js';
 import { chartView, strideEditing } from './charts.js';
+import { timed, untimed } from './timing.js';
 import { fetchDemo, readFile, wireDrop, wirePicker } from './files.js';
 import * as jointmap from './jointmap.js';
 import {
@@ -162,9 +163,10 @@ async function main() {
     drawSeries();
   }
 
-  function drawSeries() {
-    const err = api.seriesError(app.signal, app.k);
-    views.series.render(app.signal, app.k);
+  /** Stage 5 for app.k; a K change passes `{ time: timed }` to have its compute and draw measured. */
+  function drawSeries({ time = untimed } = {}) {
+    const err = time('gaitwave:k-change:compute', () => api.seriesError(app.signal, app.k));
+    time('gaitwave:k-change:draw', () => views.series.render(app.signal, app.k));
     ui.showKError(dom, `${errorText(err, current().unit)} (K = ${app.k})`);
   }
 
@@ -729,7 +731,10 @@ async function main() {
     reanalyse({ ...app.settings, strideFrames: null, startFrames: {} }, 'Stride');
   });
 
-  // Stage 5: the K slider redraws only the series chart, once per frame at most.
+  // Stage 5: the K slider redraws only the series chart, once per frame at most. User Timing
+  // (timing.js) measures the work of one K change, `gaitwave:k-change` (the series and its
+  // chart, with `:compute` and `:draw` inside it), and the walk's new model after it
+  // (`gaitwave:k-change:walk`; the walk draws it in its own next frame).
   let kFrame = 0;
   dom.kSlider.addEventListener('input', () => {
     app.k = Number(dom.kSlider.value);
@@ -739,8 +744,8 @@ async function main() {
       kFrame = 0;
       if (!app.result) return;
       try {
-        drawSeries();
-        walk.setComponents(app.k);
+        timed('gaitwave:k-change', () => drawSeries({ time: timed }));
+        timed('gaitwave:k-change:walk', () => walk.setComponents(app.k));
       } catch (err) {
         fail(err);
       }

@@ -3,6 +3,7 @@
 // this module only chooses the time and the camera.
 
 import { fit, watch } from './canvas.js';
+import { timed } from './timing.js';
 
 /** Seconds shown on the scrub bar: the clip, or at least four strides. */
 function spanOf(walker) {
@@ -21,7 +22,6 @@ export function walkView(dom, { onError }) {
   let last = 0;
   let frame = 0;
   let drawn = 0;
-  const drawTimes = [];
 
   const options = () => ({
     moving: dom.moving.checked,
@@ -32,10 +32,12 @@ export function walkView(dom, { onError }) {
   function draw() {
     if (!walker) return;
     const o = options();
-    const started = performance.now();
     try {
-      walker.drawSide(dom.side, t, o.moving, o.trails, o.measured);
-      walker.draw3d(dom.persp, t);
+      // One frame's own work (poses and both views), for DevTools and the browser tests.
+      timed('gaitwave:walk-frame', () => {
+        walker.drawSide(dom.side, t, o.moving, o.trails, o.measured);
+        walker.draw3d(dom.persp, t);
+      });
     } catch (err) {
       playing = false;
       showPlaying();
@@ -43,12 +45,8 @@ export function walkView(dom, { onError }) {
       return;
     }
     drawn += 1;
-    // Counters the browser tests read: frames drawn, and the last 120 frames' draw times.
-    drawTimes.push(performance.now() - started);
-    if (drawTimes.length > 120) drawTimes.shift();
-    const root = document.documentElement;
-    root.dataset.walkFrames = String(drawn);
-    root.dataset.walkDrawMs = drawTimes.map((v) => v.toFixed(2)).join(',');
+    // The frames drawn, a counter the browser tests wait on.
+    document.documentElement.dataset.walkFrames = String(drawn);
     const stride = walker.strideS;
     const phase = stride > 0 ? (((t / stride) % 1) + 1) % 1 : 0;
     dom.timeValue.textContent = `${t.toFixed(2)} s`;

@@ -1,0 +1,35 @@
+// User Timing for the page's own work: a span of synchronous work becomes one
+// `performance.measure` under a fixed `gaitwave:...` name, which DevTools' performance panel
+// shows and a test collects with a PerformanceObserver. It times the work itself, not the
+// wait for the next frame around it; nothing is logged.
+
+/**
+ * Measures kept per name before that name's entries are cleared: the timeline buffer of
+ * User Timing has no limit, and the walk adds one entry a frame (an hour of play would hold
+ * 216,000). A PerformanceObserver still sees every entry.
+ */
+const KEEP_PER_NAME = 1000;
+
+const counts = new Map();
+
+/** Runs `work()` and records its duration as a measure named `name`; returns what it returns. */
+export function timed(name, work) {
+  const start = performance.now();
+  try {
+    return work();
+  } finally {
+    performance.measure(name, { start, end: performance.now() });
+    const n = (counts.get(name) || 0) + 1;
+    if (n >= KEEP_PER_NAME) {
+      performance.clearMeasures(name);
+      counts.set(name, 0);
+    } else {
+      counts.set(name, n);
+    }
+  }
+}
+
+/** Runs `work()` untimed: what a caller passes where it may or may not want a measure. */
+export function untimed(_name, work) {
+  return work();
+}
