@@ -4,7 +4,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{columns, decimate, finish, finite_range, fmt_num, line_glyph, padded, palette};
+use super::{columns, decimate, entry, finish, finite_range, fmt_num, line_glyph, padded, palette};
 use super::{plot_error, value_label, ChartInfo, Frame};
 use crate::error::Error;
 use crate::pipeline::SignalAnalysis;
@@ -90,24 +90,20 @@ pub fn draw_extension<DB: DrawingBackend>(
     let keep = decimate(raw, cols);
     chart
         .draw_series(LineSeries::new(
-            keep.iter().map(|&i| (i as f64, raw[i])),
+            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, raw[i]))),
             raw_style,
         ))
-        .map_err(plot_error)?
-        .label(raw_name.clone())
-        .legend(line_glyph(raw_style, sc));
+        .map_err(plot_error)?;
 
     let ext_name = format!("periodic extension (stride + bias {})", fmt_num(c.bias, 1));
     let ext_style = palette::MODEL.stroke_width(sc.stroke(1.5));
     let keep = decimate(&ext, cols);
     chart
         .draw_series(LineSeries::new(
-            keep.iter().map(|&i| (i as f64, ext[i])),
+            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, ext[i]))),
             ext_style,
         ))
-        .map_err(plot_error)?
-        .label(ext_name.clone())
-        .legend(line_glyph(ext_style, sc));
+        .map_err(plot_error)?;
 
     let seam_name = match jump {
         Some(j) => format!(
@@ -145,24 +141,28 @@ pub fn draw_extension<DB: DrawingBackend>(
                 seam_style,
             )
         }))
-        .map_err(plot_error)?
-        .label(seam_name.clone())
-        .legend(move |(x, y)| {
-            let (h, w) = (sc.px(6.0), sc.px(8.0));
-            PathElement::new(
-                vec![
-                    (x + w - 3, y - h),
-                    (x + w + 3, y - h),
-                    (x + w, y - h),
-                    (x + w, y + h),
-                    (x + w - 3, y + h),
-                    (x + w + 3, y + h),
-                ],
-                seam_style,
-            )
-        });
+        .map_err(plot_error)?;
+    let seam_glyph = move |(x, y): (i32, i32)| {
+        let (h, w) = (sc.px(6.0), sc.px(8.0));
+        PathElement::new(
+            vec![
+                (x + w - 3, y - h),
+                (x + w + 3, y - h),
+                (x + w, y - h),
+                (x + w, y + h),
+                (x + w - 3, y + h),
+                (x + w + 3, y + h),
+            ],
+            seam_style,
+        )
+    };
 
-    finish(&mut chart, sc, vec![raw_name, ext_name, seam_name])
+    let legend = vec![
+        entry(raw_name, line_glyph(raw_style, sc)),
+        entry(ext_name, line_glyph(ext_style, sc)),
+        entry(seam_name, seam_glyph),
+    ];
+    finish(&mut chart, sc, legend)
 }
 
 #[cfg(test)]

@@ -14,11 +14,14 @@
 //! | [`stems::draw_stems`] | 17, 18 |
 //! | [`series::draw_series`] | 20 |
 
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::ops::Range;
 
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
 use crate::error::Error;
@@ -139,27 +142,54 @@ pub fn decimate(y: &[f64], columns: usize) -> Vec<usize> {
     };
     push(0, &mut keep);
     for c in 0..columns {
-        let (a, b) = (c * n / columns, (c + 1) * n / columns);
-        let mut lo: Option<usize> = None;
-        let mut hi: Option<usize> = None;
-        for i in a..b {
-            if !y[i].is_finite() {
+        let a = c * n / columns;
+        let run = &y[a..(c + 1) * n / columns];
+        // The values ride along with their indices, so that the scan (65536 values per K
+        // change on the series chart) reads each sample once; the first of equal extremes wins.
+        let (mut lo, mut lo_v) = (usize::MAX, f64::INFINITY);
+        let (mut hi, mut hi_v) = (usize::MAX, f64::NEG_INFINITY);
+        for (i, &v) in run.iter().enumerate() {
+            if !v.is_finite() {
                 continue;
             }
-            if lo.is_none_or(|j| y[i] < y[j]) {
-                lo = Some(i);
+            if lo == usize::MAX || v < lo_v {
+                (lo, lo_v) = (i, v);
             }
-            if hi.is_none_or(|j| y[i] > y[j]) {
-                hi = Some(i);
+            if hi == usize::MAX || v > hi_v {
+                (hi, hi_v) = (i, v);
             }
         }
-        if let (Some(lo), Some(hi)) = (lo, hi) {
-            push(lo.min(hi), &mut keep);
-            push(lo.max(hi), &mut keep);
+        if lo != usize::MAX {
+            push(a + lo.min(hi), &mut keep);
+            push(a + lo.max(hi), &mut keep);
         }
     }
     push(n - 1, &mut keep);
     keep
+}
+
+/// The points of a line (data coordinates) that land on another pixel of the chart than the
+/// point before them: the same line as all of them, since a stroke with butt caps draws
+/// nothing along a segment that stays on one pixel (a canvas gives the very same pixels), but
+/// on a decimated curve some 40 % fewer points, each of which plotters' canvas backend sends
+/// to the page as a call of its own. Pixels as plotters maps them: translated, then kept
+/// inside the plotting area.
+pub(crate) fn on_new_pixels<DB: DrawingBackend>(
+    chart: &Chart<'_, DB>,
+    points: impl Iterator<Item = (f64, f64)>,
+) -> Vec<(f64, f64)> {
+    let area = chart.plotting_area();
+    let (xs, ys) = area.get_pixel_range();
+    let mut last = None;
+    points
+        .filter(|p| {
+            let (x, y) = area.map_coordinate(p);
+            let pixel = Some((x.min(xs.end).max(xs.start), y.min(ys.end).max(ys.start)));
+            let new = pixel != last;
+            last = pixel;
+            new
+        })
+        .collect()
 }
 
 /// The smallest and largest finite value, `None` when there is none.
@@ -171,6 +201,23 @@ pub(crate) fn finite_range(values: impl IntoIterator<Item = f64>) -> Option<(f64
             None => Some((v, v)),
             Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
         })
+}
+
+/// [`finite_range`] of several slices, a tight loop over each (the series chart scans 65536
+/// values per K change).
+pub(crate) fn finite_range_of(slices: &[&[f64]]) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut any = false;
+    for s in slices {
+        for &v in *s {
+            if v.is_finite() {
+                lo = lo.min(v);
+                hi = hi.max(v);
+                any = true;
+            }
+        }
+    }
+    any.then_some((lo, hi))
 }
 
 /// A y range around `lo ..= hi` with a margin of `pad` of the span on each side, never empty
@@ -305,14 +352,15 @@ impl Frame<'_> {
         let s = Scale::of(area);
         area.fill(&palette::BACKGROUND).map_err(plot_error)?;
         let caption_size = caption_font(s.font(18.0), self.caption, area.dim_in_pixel().0);
-        let mut chart = ChartBuilder::on(area)
-            .caption(
-                self.caption,
-                (FontFamily::SansSerif, caption_size)
-                    .into_font()
-                    .color(&palette::INK),
-            )
-            .margin(s.px(8.0))
+        let m = s.px(8.0);
+        let body = titled(
+            &area.margin(m, m, m, m),
+            self.caption,
+            (FontFamily::SansSerif, caption_size)
+                .into_font()
+                .color(&palette::INK),
+        )?;
+        let mut chart = ChartBuilder::on(&body)
             .x_label_area_size(s.px(36.0))
             .y_label_area_size(s.px(56.0))
             .build_cartesian_2d(self.x.clone(), self.y.clone())
@@ -345,6 +393,147 @@ impl Frame<'_> {
     }
 }
 
+/// Draws `caption` centred at the top of `area` and returns the area below it: what plotters'
+/// `ChartBuilder::caption` does (the same places, pixel for pixel), but sizing the caption
+/// with [`label_size`].
+fn titled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: &str,
+    style: TextStyle<'_>,
+) -> Result<DrawingArea<DB, Shift>, Error> {
+    let text_h = label_height(caption, &style, |text| {
+        area.estimate_text_size(text, &style).map_err(plot_error)
+    })?;
+    let pad = (text_h / 2).min(5) as i32;
+    let x = area.dim_in_pixel().0 as i32 / 2;
+    area.draw(&Text::new(
+        caption,
+        (x, pad),
+        style.pos(Pos::new(HPos::Center, VPos::Top)),
+    ))
+    .map_err(plot_error)?;
+    Ok(area.split_vertically(pad * 2 + text_h as i32).1)
+}
+
+/// Sizes text as a page lays it out, for the captions and legends (see [`with_text_measure`]).
+pub trait TextMeasure {
+    /// The width in whole pixels of one line of `text` in the CSS `font`; `None` when it
+    /// cannot tell (the backend's own estimate is used then).
+    fn width_px(&self, font: &str, text: &str) -> Option<u32>;
+}
+
+thread_local! {
+    /// The text measure of the chart being drawn (see [`with_text_measure`]).
+    static MEASURE: RefCell<Option<Box<dyn TextMeasure>>> = const { RefCell::new(None) };
+    /// Line heights by CSS font, measured once each by the backend (see [`line_height`]).
+    static LINE_HEIGHTS: RefCell<HashMap<String, u32>> = RefCell::new(HashMap::new());
+    /// Widths by CSS font and text from the measure (a legend line comes back every draw).
+    static WIDTHS: RefCell<HashMap<(String, String), u32>> = RefCell::new(HashMap::new());
+}
+
+/// Entries kept in each of those maps; more (many canvas sizes, long sessions) starts again.
+const TEXTS_KEPT: usize = 256;
+
+/// Runs `f` with the captions and legends sized by `measure` instead of the backend.
+///
+/// In the browser plotters sizes a caption or legend line by appending a styled `<span>` to
+/// the page and reading its size back, which forces a layout of the whole page (five per
+/// series chart, over half a millisecond each on a loaded machine). A canvas's `measureText`
+/// needs no layout; the line height, the same for every line of a font, is then measured
+/// once per font. Widths are kept by font and text across calls: `measure` must give the
+/// same width for the same font and text every time (a page's fonts, once loaded, do). The
+/// SVG export and the native tests draw without a measure, with plotters' own sizes.
+pub fn with_text_measure<R>(measure: Box<dyn TextMeasure>, f: impl FnOnce() -> R) -> R {
+    let before = MEASURE.with(|t| t.replace(Some(measure)));
+    let out = f();
+    MEASURE.with(|t| t.replace(before));
+    out
+}
+
+/// The CSS font of a text style, as plotters' canvas backend sets it to draw.
+fn css_font(style: &TextStyle<'_>) -> String {
+    format!(
+        "{} {}px {}",
+        style.font.get_style().as_str(),
+        style.font.get_size(),
+        style.font.get_name()
+    )
+}
+
+/// The CSS font of a text the measure of [`with_text_measure`] can size, when one is set: plain
+/// text (printable ASCII, where no fallback font can change the line height) in the normal
+/// style (which plotters' own estimate and the canvas read alike).
+fn measured_font(text: &str, style: &TextStyle<'_>) -> Option<String> {
+    let plain = !text.is_empty() && text.bytes().all(|b| (0x20..0x7f).contains(&b));
+    let normal = matches!(style.font.get_style(), FontStyle::Normal);
+    let set = MEASURE.with(|t| t.borrow().is_some());
+    (plain && normal && set).then(|| css_font(style))
+}
+
+/// Keeps at most [`TEXTS_KEPT`] entries: past it the map starts again.
+fn keep<K: std::hash::Hash + Eq, V>(map: &mut HashMap<K, V>, key: K, value: V) {
+    if map.len() >= TEXTS_KEPT {
+        map.clear();
+    }
+    map.insert(key, value);
+}
+
+/// The line height of a CSS font: `exact` of one digit the first time, then kept. A digit,
+/// because a long line measured in the page wraps at the viewport's width (and is cut to it),
+/// which on a narrow phone screen gave the captions and legends boxes too tall and too narrow.
+fn line_height(
+    font: &str,
+    exact: impl Fn(&str) -> Result<(u32, u32), Error>,
+) -> Result<u32, Error> {
+    if let Some(h) = LINE_HEIGHTS.with(|m| m.borrow().get(font).copied()) {
+        return Ok(h);
+    }
+    let (_, h) = exact("0")?;
+    LINE_HEIGHTS.with(|m| keep(&mut m.borrow_mut(), font.to_string(), h));
+    Ok(h)
+}
+
+/// The size plotters would estimate for one line of text: from the measure of
+/// [`with_text_measure`] where it applies ([`measured_font`]), each text measured once, else
+/// from `exact(text)`, the backend's own estimate.
+pub(crate) fn label_size(
+    text: &str,
+    style: &TextStyle<'_>,
+    exact: impl Fn(&str) -> Result<(u32, u32), Error>,
+) -> Result<(u32, u32), Error> {
+    let Some(font) = measured_font(text, style) else {
+        return exact(text);
+    };
+    let key = (font, text.to_string());
+    let width = match WIDTHS.with(|m| m.borrow().get(&key).copied()) {
+        Some(w) => w,
+        None => {
+            let measured = MEASURE.with(|t| {
+                let t = t.borrow();
+                t.as_ref().and_then(|m| m.width_px(&key.0, text))
+            });
+            let Some(w) = measured else {
+                return exact(text);
+            };
+            WIDTHS.with(|m| keep(&mut m.borrow_mut(), key.clone(), w));
+            w
+        }
+    };
+    Ok((width, line_height(&key.0, exact)?))
+}
+
+/// The height of [`label_size`], which needs no measure of the text itself.
+pub(crate) fn label_height(
+    text: &str,
+    style: &TextStyle<'_>,
+    exact: impl Fn(&str) -> Result<(u32, u32), Error>,
+) -> Result<u32, Error> {
+    match measured_font(text, style) {
+        Some(font) => line_height(&font, exact),
+        None => Ok(exact(text)?.1),
+    }
+}
+
 /// The caption's font size: `size`, or smaller so that the caption fits `width` pixels (an
 /// estimate: sans-serif glyphs of these captions average about 0.6 em, and plotters writes
 /// 1/1.24 of the size it is given); at least half of `size`, below which a caption is better
@@ -355,28 +544,92 @@ pub(crate) fn caption_font(size: f64, caption: &str, width: u32) -> f64 {
     size.min(fits).max(0.5 * size)
 }
 
+/// Makes a legend glyph with its left middle at the given pixel.
+type Glyph<'a, DB> = Box<dyn Fn((i32, i32)) -> DynElement<'a, DB, (i32, i32)> + 'a>;
+
+/// One line of a legend: the series' name and its glyph.
+pub(crate) struct LegendEntry<'a, DB: DrawingBackend> {
+    /// The series' name.
+    name: String,
+    /// The glyph left of the name.
+    glyph: Glyph<'a, DB>,
+}
+
+/// A legend line for a series named `name`, drawn with `glyph`.
+pub(crate) fn entry<'a, DB, E, F>(name: String, glyph: F) -> LegendEntry<'a, DB>
+where
+    DB: DrawingBackend + 'a,
+    E: IntoDynElement<'a, DB, (i32, i32)>,
+    F: Fn((i32, i32)) -> E + 'a,
+{
+    LegendEntry {
+        name,
+        glyph: Box::new(move |p| glyph(p).into_dyn()),
+    }
+}
+
 /// Draws the legend (top right, over the data on a translucent ground) and reads the chart's
 /// ranges and pixel rectangle back for the page ([`info_of`]).
+///
+/// The legend is laid out as plotters' `configure_series_labels` lays it out (margin 6,
+/// glyph column 22, lines 1.25 em apart, 5 px from the corner; the same pixels), but its lines
+/// are sized with [`label_size`]: plotters' own legend measures every line through the page
+/// twice, past any backend.
 pub(crate) fn finish<'a, DB: DrawingBackend + 'a>(
     chart: &mut Chart<'a, DB>,
     s: Scale,
-    series: Vec<String>,
+    entries: Vec<LegendEntry<'a, DB>>,
 ) -> Result<ChartInfo, Error> {
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .margin(s.px(6.0))
-        .legend_area_size(s.px(22.0))
-        .label_font(
-            (FontFamily::SansSerif, s.font(14.0))
-                .into_font()
-                .color(&palette::INK),
-        )
-        .background_style(palette::BACKGROUND.mix(0.85))
-        .border_style(palette::GRID)
-        .draw()
+    let area = chart.plotting_area().strip_coord_spec();
+    let font = (FontFamily::SansSerif, s.font(14.0))
+        .into_font()
+        .color(&palette::INK);
+    let margin = s.px(6.0);
+    let glyph_w = s.px(22.0);
+    let line_h = font.font.get_size() * 1.25;
+    let mut sizes = Vec::with_capacity(entries.len());
+    for e in &entries {
+        sizes.push(label_size(&e.name, &font, |text| {
+            font.font
+                .box_size(text)
+                .map_err(|err| Error::analysis(format!("plot: {err}")))
+        })?);
+    }
+    let line_y = |i: usize| (i as f64 * line_h).round() as i32;
+    let text_w = sizes.iter().map(|&(w, _)| w as i32).fold(0, i32::max);
+    let text_h = sizes
+        .iter()
+        .enumerate()
+        .map(|(i, &(_, h))| line_y(i) + h as i32)
+        .fold(0, i32::max);
+    let (w, h) = (text_w + glyph_w + 2 * margin, text_h + 2 * margin);
+    let (x, y) = (area.dim_in_pixel().0 as i32 - w - 5, 5);
+    let corners = [(x, y), (x + w, y + h)];
+    area.draw(&Rectangle::new(
+        corners,
+        palette::BACKGROUND.mix(0.85).filled(),
+    ))
+    .map_err(plot_error)?;
+    area.draw(&Rectangle::new(corners, palette::GRID))
         .map_err(plot_error)?;
-    Ok(info_of(chart, series))
+    let (text_x, text_y) = (x + glyph_w + margin, y + margin);
+    for (i, e) in entries.iter().enumerate() {
+        area.draw(&Text::new(
+            e.name.as_str(),
+            (text_x, text_y + line_y(i)),
+            font.clone(),
+        ))
+        .map_err(plot_error)?;
+    }
+    for (i, (e, &(_, th))) in entries.iter().zip(&sizes).enumerate() {
+        let top = text_y + line_y(i);
+        area.draw(&(e.glyph)((x + margin, (2 * top + th as i32) / 2)))
+            .map_err(plot_error)?;
+    }
+    Ok(info_of(
+        chart,
+        entries.into_iter().map(|e| e.name).collect(),
+    ))
 }
 
 /// The chart's ranges and pixel rectangle, for the page.
@@ -567,5 +820,179 @@ mod tests {
         assert_eq!(info.y_at(260.0), Some(-1.0));
         assert_eq!(info.x_at(10.0), None);
         assert_eq!(info.px_of(5.0), 300.0);
+    }
+
+    /// The decimation before it kept the values beside their indices, for comparison.
+    fn decimate_by_index(y: &[f64], columns: usize) -> Vec<usize> {
+        let n = y.len();
+        let columns = columns.max(1);
+        if n <= 2 * columns {
+            return (0..n).filter(|&i| y[i].is_finite()).collect();
+        }
+        let mut keep: Vec<usize> = Vec::new();
+        let push = |i: usize, keep: &mut Vec<usize>| {
+            if y[i].is_finite() && keep.last().is_none_or(|&last| last < i) {
+                keep.push(i);
+            }
+        };
+        push(0, &mut keep);
+        for c in 0..columns {
+            let (a, b) = (c * n / columns, (c + 1) * n / columns);
+            let (mut lo, mut hi): (Option<usize>, Option<usize>) = (None, None);
+            for i in a..b {
+                if !y[i].is_finite() {
+                    continue;
+                }
+                if lo.is_none_or(|j| y[i] < y[j]) {
+                    lo = Some(i);
+                }
+                if hi.is_none_or(|j| y[i] > y[j]) {
+                    hi = Some(i);
+                }
+            }
+            if let (Some(lo), Some(hi)) = (lo, hi) {
+                push(lo.min(hi), &mut keep);
+                push(lo.max(hi), &mut keep);
+            }
+        }
+        push(n - 1, &mut keep);
+        keep
+    }
+
+    #[test]
+    fn decimation_keeps_the_same_samples_as_before() {
+        // Ties, plateaus, gaps and infinities, at several widths.
+        let y: Vec<f64> = (0..5000)
+            .map(|i| match i % 97 {
+                0 => f64::NAN,
+                13 => f64::INFINITY,
+                14 => f64::NEG_INFINITY,
+                _ => ((i as f64 * 0.013).sin() * 4.0).round() + if i % 7 == 0 { 0.5 } else { 0.0 },
+            })
+            .collect();
+        for cols in [1, 7, 600, 2499, 2500, 4000] {
+            assert_eq!(
+                decimate(&y, cols),
+                decimate_by_index(&y, cols),
+                "{cols} columns"
+            );
+        }
+        let flat = vec![2.0; 3000];
+        assert_eq!(decimate(&flat, 100), decimate_by_index(&flat, 100));
+    }
+
+    #[test]
+    fn ranges_of_slices_match_the_chained_range() {
+        let a = [3.0, f64::NAN, -1.0];
+        let b = [f64::INFINITY, 7.5, -0.5];
+        assert_eq!(
+            finite_range_of(&[&a, &b]),
+            finite_range(a.iter().chain(&b).copied())
+        );
+        assert_eq!(finite_range_of(&[&[f64::NAN], &[]]), None);
+    }
+
+    /// A measure that counts its calls and gives 7 px per character.
+    struct Counting(std::rc::Rc<std::cell::Cell<usize>>);
+
+    impl TextMeasure for Counting {
+        fn width_px(&self, font: &str, text: &str) -> Option<u32> {
+            assert_eq!(font, "normal 14px sans-serif");
+            self.0.set(self.0.get() + 1);
+            Some(7 * text.len() as u32)
+        }
+    }
+
+    #[test]
+    fn a_measure_sizes_plain_text_once_and_probes_the_line_height() {
+        let calls = std::rc::Rc::new(std::cell::Cell::new(0));
+        let style = TextStyle::from((FontFamily::SansSerif, 14.0));
+        let probes = std::cell::RefCell::new(Vec::new());
+        let exact = |text: &str| {
+            probes.borrow_mut().push(text.to_string());
+            Ok((1000, 2 * 17)) // as the page's span gives a line that wrapped
+        };
+        with_text_measure(Box::new(Counting(calls.clone())), || {
+            assert_eq!(label_size("K = 40", &style, exact).unwrap(), (42, 34));
+            assert_eq!(label_size("K = 40", &style, exact).unwrap(), (42, 34));
+            assert_eq!(label_height("any caption", &style, exact).unwrap(), 34);
+            // Not plain ASCII: the backend's own estimate, as before.
+            assert_eq!(
+                label_size("Genou \u{e9}", &style, exact).unwrap(),
+                (1000, 34)
+            );
+        });
+        assert_eq!(calls.get(), 1, "one measure per text");
+        assert_eq!(*probes.borrow(), ["0", "Genou \u{e9}"]);
+        // Without a measure: the backend's estimate of the text itself.
+        assert_eq!(label_size("K = 40", &style, exact).unwrap(), (1000, 34));
+    }
+
+    #[test]
+    fn caption_and_legend_land_where_plotters_puts_them() {
+        let s = Scale(1.0);
+        let caption = "front-left.knee.angle: 40-term series";
+        let caption_style = || {
+            (FontFamily::SansSerif, 18.0)
+                .into_font()
+                .color(&palette::INK)
+        };
+        let style = palette::MODEL.stroke_width(2);
+        let points = || (0..50).map(|i| (i as f64 / 49.0, (i as f64 * 0.3).sin()));
+        let draw = |ours: bool| {
+            let mut out = String::new();
+            {
+                let area = SVGBackend::with_string(&mut out, (600, 300)).into_drawing_area();
+                let mut chart = if ours {
+                    let body = titled(&area.margin(8, 8, 8, 8), caption, caption_style()).unwrap();
+                    ChartBuilder::on(&body)
+                        .x_label_area_size(36)
+                        .y_label_area_size(56)
+                        .build_cartesian_2d(0.0..1.0, -1.0..1.0)
+                        .unwrap()
+                } else {
+                    ChartBuilder::on(&area)
+                        .caption(caption, caption_style())
+                        .margin(8)
+                        .x_label_area_size(36)
+                        .y_label_area_size(56)
+                        .build_cartesian_2d(0.0..1.0, -1.0..1.0)
+                        .unwrap()
+                };
+                let series = chart.draw_series(LineSeries::new(points(), style)).unwrap();
+                if ours {
+                    let names = ["a line", "the same line, longer name"];
+                    let legend = names
+                        .iter()
+                        .map(|n| entry(n.to_string(), line_glyph(style, s)))
+                        .collect();
+                    finish(&mut chart, s, legend).unwrap();
+                } else {
+                    series.label("a line").legend(line_glyph(style, s));
+                    chart
+                        .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                        .unwrap()
+                        .label("the same line, longer name")
+                        .legend(line_glyph(style, s));
+                    chart
+                        .configure_series_labels()
+                        .position(SeriesLabelPosition::UpperRight)
+                        .margin(6)
+                        .legend_area_size(22)
+                        .label_font(
+                            (FontFamily::SansSerif, 14.0)
+                                .into_font()
+                                .color(&palette::INK),
+                        )
+                        .background_style(palette::BACKGROUND.mix(0.85))
+                        .border_style(palette::GRID)
+                        .draw()
+                        .unwrap();
+                }
+                area.present().unwrap();
+            }
+            out
+        };
+        assert_eq!(draw(true), draw(false));
     }
 }

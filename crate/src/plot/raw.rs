@@ -3,7 +3,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{columns, decimate, finish, finite_range, fmt_num, line_glyph, padded, palette};
+use super::{columns, decimate, entry, finish, finite_range, fmt_num, line_glyph, padded, palette};
 use super::{info_of, tick, value_label, ChartInfo, Frame, Scale};
 use crate::error::Error;
 use crate::pipeline::SignalAnalysis;
@@ -54,26 +54,22 @@ pub fn draw_raw<DB: DrawingBackend>(
     let keep = decimate(values, columns(&chart));
     chart
         .draw_series(LineSeries::new(
-            keep.iter().map(|&i| (i as f64, values[i])),
+            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, values[i]))),
             style,
         ))
-        .map_err(super::plot_error)?
-        .label(raw_name.clone())
-        .legend(line_glyph(style, sc));
+        .map_err(super::plot_error)?;
 
-    // The shade's legend entry after the signal's: an empty series carries it.
-    chart
-        .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
-        .map_err(super::plot_error)?
-        .label(stride_name.clone())
-        .legend(move |(x, y)| {
+    // The shade's legend entry after the signal's.
+    let legend = vec![
+        entry(raw_name, line_glyph(style, sc)),
+        entry(stride_name, move |(x, y)| {
             Rectangle::new(
                 [(x, y - sc.px(5.0)), (x + sc.px(16.0), y + sc.px(5.0))],
                 shade,
             )
-        });
-
-    finish(&mut chart, sc, vec![raw_name, stride_name])
+        }),
+    ];
+    finish(&mut chart, sc, legend)
 }
 
 /// The raw chart as a small multiple: the signal and its shaded stride with a few ticks, no
@@ -130,7 +126,7 @@ pub fn draw_raw_compact<DB: DrawingBackend>(
     let keep = decimate(values, columns(&chart));
     chart
         .draw_series(LineSeries::new(
-            keep.iter().map(|&i| (i as f64, values[i])),
+            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, values[i]))),
             palette::SIGNAL.stroke_width(sc.stroke(1.2)),
         ))
         .map_err(super::plot_error)?;

@@ -3,10 +3,11 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{columns, decimate, finish, finite_range, fmt_num, line_glyph, padded, palette};
+use super::palette;
+use super::{columns, decimate, entry, finish, finite_range_of, fmt_num, line_glyph, padded};
 use super::{plot_error, ChartInfo, Frame};
 use crate::error::Error;
-use crate::model::error_between;
+use crate::model::{error_between, SeriesError};
 
 /// What the series chart says about its signal.
 #[derive(Debug, Clone, Copy)]
@@ -30,6 +31,60 @@ pub fn draw_series<DB: DrawingBackend>(
     period_s: f64,
     components: usize,
 ) -> Result<ChartInfo, Error> {
+    let curves = SeriesCurves {
+        upsampled,
+        reconstructed,
+        error: None,
+    };
+    draw_series_kept(
+        area,
+        labels,
+        curves,
+        &mut UpsampledMemo::default(),
+        period_s,
+        components,
+    )
+}
+
+/// The two curves of the series chart.
+#[derive(Debug, Clone, Copy)]
+pub struct SeriesCurves<'a> {
+    /// The upsampled signal, N samples.
+    pub upsampled: &'a [f64],
+    /// The K-term series on the same grid.
+    pub reconstructed: &'a [f64],
+    /// Their difference, `error_between(reconstructed, upsampled)`, when the caller has it
+    /// (the reconstruction returns it); `None` computes it.
+    pub error: Option<SeriesError>,
+}
+
+/// What the series chart keeps of one upsampled signal between draws (see
+/// [`draw_series_kept`]): its y range and its decimation to the last plot width.
+#[derive(Debug, Clone, Default)]
+pub struct UpsampledMemo {
+    /// The finite range of the upsampled values (`None` inside: none is finite), once known.
+    range: Option<Option<(f64, f64)>>,
+    /// The plot width in columns and the decimation to it.
+    decimated: Option<(usize, Vec<usize>)>,
+}
+
+/// [`draw_series`] for a caller that draws one signal for K after K (the page's slider): the
+/// upsampled signal does not change with K, and scanning its N samples twice (for the y
+/// range and the decimation) would be a fifth of each drawing, so `memo` keeps both. Start
+/// a fresh memo whenever the upsampled values change (another signal or analysis).
+pub fn draw_series_kept<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    labels: SeriesLabels<'_>,
+    curves: SeriesCurves<'_>,
+    memo: &mut UpsampledMemo,
+    period_s: f64,
+    components: usize,
+) -> Result<ChartInfo, Error> {
+    let SeriesCurves {
+        upsampled,
+        reconstructed,
+        error,
+    } = curves;
     if upsampled.is_empty() || upsampled.len() != reconstructed.len() {
         return Err(Error::analysis(format!(
             "plot: the series ({} samples) must be on the upsampled grid ({} samples)",
@@ -42,9 +97,15 @@ pub fn draw_series<DB: DrawingBackend>(
             "plot: the period must be positive, got {period_s} s"
         )));
     }
-    let (lo, hi) = finite_range(upsampled.iter().chain(reconstructed).copied())
-        .ok_or_else(|| Error::analysis(format!("plot: \"{}\" has no finite value", labels.name)))?;
-    let err = error_between(reconstructed, upsampled);
+    let up_range = *memo
+        .range
+        .get_or_insert_with(|| finite_range_of(&[upsampled]));
+    let (lo, hi) = match (up_range, finite_range_of(&[reconstructed])) {
+        (Some((a, b)), Some((c, d))) => Some((a.min(c), b.max(d))),
+        (one, other) => one.or(other),
+    }
+    .ok_or_else(|| Error::analysis(format!("plot: \"{}\" has no finite value", labels.name)))?;
+    let err = error.unwrap_or_else(|| error_between(reconstructed, upsampled));
     let dt = period_s / upsampled.len() as f64;
     let caption = format!(
         "{}: {components}-term series, error RMS {} {u}, max {} {u}",
@@ -65,34 +126,38 @@ pub fn draw_series<DB: DrawingBackend>(
 
     // The signal wide and light under the series narrow and dark: where they agree (most
     // places, for K = 250) both stay visible.
-    let mut names = Vec::new();
-    for (y, colour, width, name) in [
+    if memo.decimated.as_ref().is_none_or(|(c, _)| *c != cols) {
+        memo.decimated = Some((cols, decimate(upsampled, cols)));
+    }
+    let series_keep = decimate(reconstructed, cols);
+    let up_keep = memo.decimated.as_ref().map_or(&[][..], |(_, keep)| keep);
+    let mut legend = Vec::new();
+    for (y, keep, colour, width, name) in [
         (
             upsampled,
+            up_keep,
             palette::SIGNAL.mix(0.55),
             3.0,
             format!("upsampled signal ({} samples)", upsampled.len()),
         ),
         (
             reconstructed,
+            &series_keep[..],
             palette::MODEL.mix(1.0),
             1.25,
             format!("Fourier series, K = {components}"),
         ),
     ] {
         let style = colour.stroke_width(sc.stroke(width));
-        let keep = decimate(y, cols);
         chart
             .draw_series(LineSeries::new(
-                keep.iter().map(|&i| (i as f64 * dt, y[i])),
+                super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64 * dt, y[i]))),
                 style,
             ))
-            .map_err(plot_error)?
-            .label(name.clone())
-            .legend(line_glyph(style, sc));
-        names.push(name);
+            .map_err(plot_error)?;
+        legend.push(entry(name, line_glyph(style, sc)));
     }
-    finish(&mut chart, sc, names)
+    finish(&mut chart, sc, legend)
 }
 
 #[cfg(test)]
@@ -127,6 +192,24 @@ mod tests {
         assert_eq!(count(&s, "polyline", "stroke", &hex(palette::MODEL)), 2);
         assert_eq!(info.series.len(), 2);
         assert_eq!(info.x_range, [0.0, 6.0]);
+    }
+
+    #[test]
+    fn a_kept_memo_and_a_given_error_draw_the_same_chart() {
+        let sa = analysis();
+        let (plain, _) =
+            svg(|a| draw_series(a, labels(), &sa.upsampled, &sa.reconstructed, 6.0, 40));
+        let mut memo = UpsampledMemo::default();
+        for error in [None, Some(sa.error), Some(sa.error)] {
+            let curves = SeriesCurves {
+                upsampled: &sa.upsampled,
+                reconstructed: &sa.reconstructed,
+                error,
+            };
+            let (kept, _) = svg(|a| draw_series_kept(a, labels(), curves, &mut memo, 6.0, 40));
+            assert_eq!(kept, plain);
+        }
+        assert!(memo.decimated.is_some() && memo.range.is_some());
     }
 
     #[test]

@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{finish, line_glyph, palette, plot_error, ChartInfo, Frame};
+use super::{entry, finish, line_glyph, palette, plot_error, ChartInfo, Frame};
 use crate::error::Error;
 use crate::pipeline::SignalAnalysis;
 
@@ -96,7 +96,7 @@ pub fn draw_stems<DB: DrawingBackend>(
     .draw(area)?;
 
     let r_px = sc.px(2.0);
-    let mut names = Vec::new();
+    let mut legend = Vec::new();
     for (harmonic, colour, name) in [
         (
             false,
@@ -121,15 +121,13 @@ pub fn draw_stems<DB: DrawingBackend>(
                     .clone()
                     .map(|(k, &v)| PathElement::new(vec![(k as f64, base), (k as f64, v)], style)),
             )
-            .map_err(plot_error)?
-            .label(name.clone())
-            .legend(line_glyph(style, sc));
+            .map_err(plot_error)?;
         chart
             .draw_series(stems.map(|(k, &v)| Circle::new((k as f64, v), r_px, head)))
             .map_err(plot_error)?;
-        names.push(name);
+        legend.push(entry(name, line_glyph(style, sc)));
     }
-    finish(&mut chart, sc, names)
+    finish(&mut chart, sc, legend)
 }
 
 #[cfg(test)]

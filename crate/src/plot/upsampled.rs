@@ -3,7 +3,8 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{columns, conditioned_label, decimate, finish, finite_range, fmt_num, line_glyph};
+use super::line_glyph;
+use super::{columns, conditioned_label, decimate, entry, finish, finite_range, fmt_num};
 use super::{padded, palette, plot_error, ChartInfo, Frame};
 use crate::error::Error;
 use crate::pipeline::SignalAnalysis;
@@ -67,12 +68,10 @@ pub fn draw_upsampled<DB: DrawingBackend>(
     let keep = decimate(up, columns(&chart));
     chart
         .draw_series(LineSeries::new(
-            keep.iter().map(|&i| (i as f64 * dt_up, up[i])),
+            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64 * dt_up, up[i]))),
             up_style,
         ))
-        .map_err(plot_error)?
-        .label(up_name.clone())
-        .legend(line_glyph(up_style, sc));
+        .map_err(plot_error)?;
 
     let pt_name = format!("conditioned ({m} samples)");
     let pt_style = palette::MODEL.filled();
@@ -85,11 +84,15 @@ pub fn draw_upsampled<DB: DrawingBackend>(
                 .filter(|(_, v)| v.is_finite())
                 .map(|(i, &v)| Circle::new((i as f64 / fps, v), r, pt_style)),
         )
-        .map_err(plot_error)?
-        .label(pt_name.clone())
-        .legend(move |(x, y)| Circle::new((x + sc.px(8.0), y), r, pt_style));
+        .map_err(plot_error)?;
 
-    finish(&mut chart, sc, vec![up_name, pt_name])
+    let legend = vec![
+        entry(up_name, line_glyph(up_style, sc)),
+        entry(pt_name, move |(x, y)| {
+            Circle::new((x + sc.px(8.0), y), r, pt_style)
+        }),
+    ];
+    finish(&mut chart, sc, legend)
 }
 
 #[cfg(test)]

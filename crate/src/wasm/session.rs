@@ -2,6 +2,8 @@
 //! written as SVG). A session shows either a file's analysis or a model alone (from a link or
 //! a model JSON), which has no raw signals: only the spectrum, the series and the walk.
 
+use std::cell::RefCell;
+
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use realfft::num_complex::Complex;
@@ -59,6 +61,9 @@ pub struct Session {
     view: Option<ModelView>,
     /// The last K-term series drawn: (signal, K, values, error).
     series: Option<(usize, usize, Vec<f64>, crate::model::SeriesError)>,
+    /// The series chart's memo of the upsampled signal it last drew: (signal, memo).
+    /// Interior, because drawing borrows the analysis it summarises.
+    upsampled_memo: RefCell<Option<(usize, crate::plot::series::UpsampledMemo)>>,
 }
 
 /// A model without its file: per signal the spectrum and the full series rebuilt from the
@@ -91,6 +96,7 @@ impl Session {
             analysis: None,
             view: None,
             series: None,
+            upsampled_memo: RefCell::new(None),
         }
     }
 
@@ -103,7 +109,7 @@ impl Session {
         self.text = text.to_string();
         self.analysis = Some(analysis);
         self.view = None;
-        self.series = None;
+        self.forget_series();
         Ok(out)
     }
 
@@ -142,7 +148,7 @@ impl Session {
         self.view = Some(view);
         self.analysis = None;
         self.text.clear();
-        self.series = None;
+        self.forget_series();
         Ok(out)
     }
 
@@ -183,7 +189,7 @@ impl Session {
         self.view = Some(view);
         self.analysis = None;
         self.text.clear();
-        self.series = None;
+        self.forget_series();
         Ok(out)
     }
 
@@ -243,7 +249,7 @@ impl Session {
         let out = to_js(&analysis.summary())?;
         self.analysis = Some(analysis);
         self.view = None;
-        self.series = None;
+        self.forget_series();
         Ok(out)
     }
 
@@ -342,6 +348,57 @@ impl Session {
     }
 }
 
+#[wasm_bindgen]
+extern "C" {
+    /// A canvas's 2-D context, for the calls web-sys's features here leave out.
+    #[wasm_bindgen(js_name = CanvasRenderingContext2D)]
+    type Context2d;
+
+    /// `ctx.font = font`.
+    #[wasm_bindgen(method, setter = font)]
+    fn set_font(this: &Context2d, font: &str);
+
+    /// `ctx.measureText(text)`.
+    #[wasm_bindgen(method, js_name = measureText)]
+    fn measure_text(this: &Context2d, text: &str) -> TextAdvance;
+
+    /// The `TextMetrics` of `measureText`; only its width is read.
+    type TextAdvance;
+
+    /// The advance width, CSS px of the context's font (fractional).
+    #[wasm_bindgen(method, getter)]
+    fn width(this: &TextAdvance) -> f64;
+}
+
+/// The charts' text measure on a canvas (see [`crate::plot::with_text_measure`]).
+struct CanvasText {
+    context: Context2d,
+}
+
+impl CanvasText {
+    /// The measure of a canvas's 2-D context (the one plotters' backend draws with).
+    fn of(canvas: &web_sys::HtmlCanvasElement) -> Result<CanvasText, JsError> {
+        let context = canvas
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?
+            .unchecked_into();
+        Ok(CanvasText { context })
+    }
+}
+
+impl crate::plot::TextMeasure for CanvasText {
+    /// `measureText`, rounded as the page rounds the `<span>` plotters measures otherwise (its
+    /// width ceiled to the 1/64 px layout unit, then to a whole pixel), so that the captions
+    /// and legends land where they did.
+    fn width_px(&self, font: &str, text: &str) -> Option<u32> {
+        self.context.set_font(font);
+        let w = self.context.measure_text(text).width();
+        (w.is_finite() && w >= 0.0).then(|| ((w * 64.0).ceil() / 64.0).round() as u32)
+    }
+}
+
 fn chart_kind(c: Chart) -> crate::plot::readout::ChartKind {
     use crate::plot::readout::ChartKind as K;
     match c {
@@ -365,6 +422,12 @@ fn pick(signals: &[SignalAnalysis], signal: usize) -> Result<&SignalAnalysis, Js
 }
 
 impl Session {
+    /// Drops what was computed for the charts of the previous analysis or model.
+    fn forget_series(&mut self) {
+        self.series = None;
+        self.upsampled_memo = RefCell::new(None);
+    }
+
     /// What is on screen: the signals, the frame rate and the model, of the file's analysis
     /// or of the model shown alone.
     fn shown(&self) -> Result<(&[SignalAnalysis], f64, &GaitModel), JsError> {
@@ -420,10 +483,12 @@ impl Session {
     ) -> Result<JsValue, JsError> {
         let chart = Chart::from_name(chart)?;
         self.prepare(chart, signal, components)?;
+        let measure = Box::new(CanvasText::of(&canvas)?);
         let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
             .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
         let root = backend.into_drawing_area();
-        let info = self.draw_on(&root, chart, signal).map_err(js_error)?;
+        let info = crate::plot::with_text_measure(measure, || self.draw_on(&root, chart, signal))
+            .map_err(js_error)?;
         root.present()
             .map_err(|e| JsError::new(&format!("plot: {e}")))?;
         to_js(&info)
@@ -459,7 +524,7 @@ impl Session {
                 crate::plot::stems::draw_stems(root, sa, 100, crate::plot::stems::StemMode::Phase)
             }
             Chart::Series => {
-                let (_, k, values, _) = self
+                let (_, k, values, error) = self
                     .series
                     .as_ref()
                     .ok_or_else(|| crate::Error::analysis("internal: no series"))?;
@@ -469,11 +534,23 @@ impl Session {
                     y_desc: &y_desc,
                     unit: &sa.signal.unit,
                 };
-                crate::plot::series::draw_series(
+                let curves = crate::plot::series::SeriesCurves {
+                    upsampled: &sa.upsampled,
+                    reconstructed: values,
+                    error: Some(*error),
+                };
+                // Kept per signal: the upsampled values change only with the analysis, and
+                // a new analysis starts the memo again (forget_series).
+                let mut kept = self.upsampled_memo.borrow_mut();
+                let memo = match &mut *kept {
+                    Some((s, memo)) if *s == signal => memo,
+                    slot => &mut slot.insert((signal, Default::default())).1,
+                };
+                crate::plot::series::draw_series_kept(
                     root,
                     labels,
-                    &sa.upsampled,
-                    values,
+                    curves,
+                    memo,
                     model.period_s(),
                     *k,
                 )
