@@ -20,11 +20,17 @@ export function chartView(canvas, chart, { draw, readout, onError }) {
     signal: null,
     k: undefined,
     info: null,
-    /** Draws the chart of `signal` (and `k` for the series); returns its ChartInfo. */
-    render(signal, k) {
+    /**
+     * Draws the chart of `signal` (and `k` for the series); returns its ChartInfo. With
+     * `keepSize` a canvas drawn before keeps its backing size: checking it reads the layout,
+     * which after any DOM change in the frame costs a layout of the whole page, and a redraw
+     * of new data in the same place (a K change) cannot have resized it (the watcher in
+     * main.js refits and redraws a canvas whose size changes).
+     */
+    render(signal, k, { keepSize = false } = {}) {
       view.signal = signal;
       view.k = k;
-      fit(canvas);
+      if (!keepSize || !view.info) fit(canvas);
       view.info = draw(chart, canvas, signal, k);
       // For tests and tools: what is drawn, where (backing pixels), and when.
       canvas.dataset.info = JSON.stringify({ plot: view.info.plot, xRange: view.info.xRange });

@@ -163,10 +163,13 @@ async function main() {
     drawSeries();
   }
 
-  /** Stage 5 for app.k; a K change passes `{ time: timed }` to have its compute and draw measured. */
-  function drawSeries({ time = untimed } = {}) {
+  /**
+   * Stage 5 for app.k. A K change passes `{ time: timed, keepSize: true }`: its compute and
+   * draw measured, and its canvas's size not checked again (see chartView's render).
+   */
+  function drawSeries({ time = untimed, keepSize = false } = {}) {
     const err = time('gaitwave:k-change:compute', () => api.seriesError(app.signal, app.k));
-    time('gaitwave:k-change:draw', () => views.series.render(app.signal, app.k));
+    time('gaitwave:k-change:draw', () => views.series.render(app.signal, app.k, { keepSize }));
     ui.showKError(dom, `${errorText(err, current().unit)} (K = ${app.k})`);
   }
 
@@ -744,7 +747,7 @@ async function main() {
       kFrame = 0;
       if (!app.result) return;
       try {
-        timed('gaitwave:k-change', () => drawSeries({ time: timed }));
+        timed('gaitwave:k-change', () => drawSeries({ time: timed, keepSize: true }));
         timed('gaitwave:k-change:walk', () => walk.setComponents(app.k));
       } catch (err) {
         fail(err);
