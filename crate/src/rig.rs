@@ -458,6 +458,25 @@ pub struct Walk {
 impl Walk {
     /// Prepares a walk; `kin` (the clip's kinematics) gives the measured poses when present.
     pub fn new(rig: Rig, model: GaitModel, kin: Option<&Kinematics>) -> Walk {
+        let measured = kin
+            .map(|k| {
+                (0..k.frames())
+                    .filter_map(|f| rig.measured_pose(k, f))
+                    .collect()
+            })
+            .unwrap_or_default();
+        Walk::with_measured(rig, model, measured)
+    }
+
+    /// Plays another model on the same rig (a K change): the clip's measured poses do not
+    /// depend on the model, so they are kept rather than computed again.
+    pub fn set_model(&mut self, model: GaitModel) {
+        let measured = std::mem::take(&mut self.measured);
+        *self = Walk::with_measured(self.rig.clone(), model, measured);
+    }
+
+    /// A walk of `model` with the measured poses already known.
+    fn with_measured(rig: Rig, model: GaitModel, measured: Vec<Pose>) -> Walk {
         let stride_s = model.stride_s();
         let player = Player::new(&model);
         let mut tips: Vec<(Leg, Vec<[f64; 2]>)> = Vec::new();
@@ -475,13 +494,6 @@ impl Walk {
             .iter()
             .flat_map(|(_, v)| v.iter().map(|p| p[1]))
             .fold(f64::INFINITY, f64::min);
-        let measured = kin
-            .map(|k| {
-                (0..k.frames())
-                    .filter_map(|f| rig.measured_pose(k, f))
-                    .collect()
-            })
-            .unwrap_or_default();
         Walk {
             ground_y: if ground_y.is_finite() { ground_y } else { 0.0 },
             rig,

@@ -251,3 +251,25 @@ fn both_views_render_every_leg_and_change_with_time() {
     )
     .unwrap();
 }
+
+#[test]
+fn a_new_model_on_a_walk_keeps_its_measured_poses() {
+    use gaitwave::rig::Walk;
+    let (_, text) = clips()
+        .into_iter()
+        .find(|(s, _)| s.contains("JONES"))
+        .unwrap();
+    let a = analyze(&text, &settings(true)).unwrap();
+    let rig = a.rig.clone().unwrap();
+    let mut three = a.model.clone();
+    for s in &mut three.signals {
+        s.amplitude.truncate(4);
+        s.phase.truncate(4);
+    }
+    three.components = 3;
+    let mut walk = Walk::new(rig.clone(), a.model.clone(), Some(&a.kinematics));
+    walk.set_model(three.clone());
+    // The same as a walk made for that model from scratch, the clip's poses included.
+    assert_eq!(walk, Walk::new(rig, three, Some(&a.kinematics)));
+    assert_eq!(walk.measured.len(), a.kinematics.frames());
+}

@@ -14,8 +14,6 @@ use crate::rig::{Camera, Rig, Walk};
 pub struct Walker {
     /// The model with every component, for `setComponents` to cut from.
     full: GaitModel,
-    /// The clip's kinematics, for the measured poses when the walks are rebuilt.
-    kin: Option<crate::kinematics::Kinematics>,
     /// The walk with the measured right legs (where both sides were tracked).
     measured: Walk,
     /// The walk with the right legs as half-stride twins of the left ones, when they differ.
@@ -35,7 +33,6 @@ impl Walker {
         let camera = default_camera(&measured);
         Walker {
             full: model,
-            kin: kin.cloned(),
             measured,
             twins,
             use_twins: false,
@@ -64,14 +61,16 @@ fn walks(
             .iter()
             .any(|s| s.leg.is_some_and(|l| l.is_left() == left))
     };
-    let twins = (side(true) && side(false)).then(|| {
-        let mut left_only = model.clone();
-        left_only
-            .signals
-            .retain(|s| s.leg.is_some_and(|l| l.is_left()));
-        Walk::new(rig.clone(), left_only, kin)
-    });
+    let twins = (side(true) && side(false)).then(|| Walk::new(rig.clone(), left_only(model), kin));
     (Walk::new(rig.clone(), model.clone(), kin), twins)
+}
+
+/// The model's left legs alone: played on the rig, the right legs become their half-stride
+/// twins (the thesis).
+fn left_only(model: &GaitModel) -> GaitModel {
+    let mut left = model.clone();
+    left.signals.retain(|s| s.leg.is_some_and(|l| l.is_left()));
+    left
 }
 
 /// Looks at the animal's left side from a little above, far enough to see the whole rig.
@@ -189,9 +188,11 @@ impl Walker {
             s.phase.truncate(k + 1);
         }
         model.components = k;
-        let (measured, twins) = walks(&self.measured.rig, &model, self.kin.as_ref());
-        self.measured = measured;
-        self.twins = twins;
+        // The measured poses stay: only the played model changes.
+        if let Some(twins) = &mut self.twins {
+            twins.set_model(left_only(&model));
+        }
+        self.measured.set_model(model);
     }
 
     /// Turns the camera: `orbit(yawDeg, pitchDeg)` adds to its angles (pitch kept in 0..85).
