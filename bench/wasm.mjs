@@ -38,7 +38,12 @@ function median(xs) {
 
 /** Times `f` (each run `batch` calls, after a warm-up) and prints the median per call in us. */
 function measure(id, what, runs, batch, f) {
-  for (let i = 0; i < Math.max(3, 2 * batch); i++) f();
+  // Warm up for at least 20 calls and 0.5 s: V8 compiles wasm with its baseline compiler
+  // first and tiers hot functions up to the optimising one only after a while, so a short
+  // warm-up times a mix of both (a 3-call warm-up gave 7.0 ms for an analyze that takes
+  // 1.5 to 2 ms once tiered up).
+  const warmEnd = performance.now() + 500;
+  for (let i = 0; i < Math.max(20, 2 * batch) || performance.now() < warmEnd; i++) f();
   const times = [];
   for (let r = 0; r < runs; r++) {
     const t0 = performance.now();
@@ -66,8 +71,8 @@ if (!simd.simdEnabled() || scalar.simdEnabled()) {
 const first = simd.analyze(signals, options);
 if (first.signals.length !== 16) throw new Error(`expected 16 signals, got ${first.signals.length}`);
 console.log(`CHECK\tsignal0.rmsError\t${first.signals[0].rmsError.toExponential(12)}\tsignal0.amplitude5\t${first.signals[0].amplitude[5].toExponential(12)}`);
-measure("wasm.analyze", "analyze(text, options), 16 signals, simd128 package (www/pkg)", 31, 1, () => simd.analyze(signals, options));
-measure("wasm_scalar.analyze", "analyze(text, options), 16 signals, scalar package", 31, 1, () => scalar.analyze(signals, options));
+measure("wasm.analyze", "analyze(text, options), 16 signals, simd128 package (www/pkg)", 101, 1, () => simd.analyze(signals, options));
+measure("wasm_scalar.analyze", "analyze(text, options), 16 signals, scalar package", 101, 1, () => scalar.analyze(signals, options));
 
 // 3. One K change on one signal: Session.seriesError with alternating K (the session caches
 // the last (signal, K), so alternating forces a new reconstruction on the N = 32768 grid).

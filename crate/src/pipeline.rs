@@ -99,6 +99,7 @@ pub struct Analysis {
 pub struct Pipeline {
     analyzer: Option<Analyzer>,
     stride_grid: Option<StrideGrid>,
+    plot_analyzer: Option<Analyzer>,
 }
 
 impl Pipeline {
@@ -312,6 +313,74 @@ impl Pipeline {
         Ok((out, error))
     }
 
+    /// The K-term series of signal `signal` for a chart: [`plot_points`] samples over the
+    /// period T (sample i at `i T / points`), by one inverse FFT of that size rather than of
+    /// N, with the error against the spline measured as a lean analysis measures it (the
+    /// stride grid: RMS to about 1e-8, the maximum refined). [`Pipeline::reconstruct`] gives
+    /// the same series on the full N-point grid, for exports.
+    pub fn plot_series(
+        &mut self,
+        analysis: &Analysis,
+        signal: usize,
+        components: usize,
+    ) -> Result<(Vec<f64>, SeriesError)> {
+        let sa = analysis.signals.get(signal).ok_or_else(|| {
+            Error::setting(
+                "signal",
+                format!(
+                    "no signal {signal}: the analysis has {}",
+                    analysis.signals.len()
+                ),
+            )
+        })?;
+        let samples = analysis.settings.samples;
+        if components == 0 || components >= samples / 2 {
+            return Err(Error::setting(
+                "components",
+                format!(
+                    "must be a whole number from 1 to {}, got {components}",
+                    samples / 2 - 1
+                ),
+            ));
+        }
+        let harmonics = stride_harmonics(
+            &sa.conditioned.stride,
+            components / sa.conditioned.repeats.max(1),
+        );
+        let model = SignalModel::from_harmonics(
+            &sa.signal,
+            &sa.conditioned,
+            &harmonics,
+            components,
+            samples,
+            analysis.settings.thesis_exact,
+        );
+        let points = plot_points(components, samples);
+        let analyzer = self.plot_analyzer(points)?;
+        let mut out = vec![0.0; points];
+        analyzer.series_into(&model.amplitude, &model.phase, &mut out);
+        let grid = stride_grid_points(
+            sa.conditioned.stride_frames,
+            components / sa.conditioned.repeats.max(1),
+        );
+        let error = self.stride_grid(grid)?.error(&sa.conditioned, &model);
+        Ok((out, error))
+    }
+
+    /// The analyzer of a chart's series grid, planned once per size.
+    fn plot_analyzer(&mut self, points: usize) -> Result<&mut Analyzer> {
+        if self
+            .plot_analyzer
+            .as_ref()
+            .is_none_or(|a| a.samples() != points)
+        {
+            self.plot_analyzer = Some(Analyzer::new(points)?);
+        }
+        self.plot_analyzer
+            .as_mut()
+            .ok_or_else(|| Error::analysis("internal: no FFT plan"))
+    }
+
     /// Conditioning onwards, on signals already extracted.
     fn run(
         &mut self,
@@ -471,7 +540,7 @@ impl Pipeline {
             if settings.keep_grids {
                 fill_grids(self.analyzer(samples)?, &mut sa, &model);
             } else {
-                let points = stride_grid_points(stride_frames);
+                let points = stride_grid_points(stride_frames, components / settings.repeats);
                 sa.error = self.stride_grid(points)?.error(&sa.conditioned, &model);
             }
             models.push(model);
@@ -530,14 +599,27 @@ impl Pipeline {
     }
 }
 
-/// Points per stride of the grid on which a lean analysis measures each series' error: 128
-/// per frame, as a power of two. The grid's mean square differs from the residual's (by
-/// aliasing) as `(L / G)^4`: 2e-6 of the RMS at 43 points per frame, 1e-8 at 128 (measured on
-/// the JONES clip against the closed-form tail energy).
-fn stride_grid_points(stride_frames: usize) -> usize {
-    (128 * stride_frames)
+/// Points per stride of the grid on which a lean analysis measures each series' error, for a
+/// stride of L frames and a series of H stride harmonics. The residual holds the spline's
+/// harmonics above H, whose amplitudes fall as `(h / L)^-4`; a grid of G points adds aliases
+/// of relative size about `(G / max(L, H))^-4` to its mean square. 80 points per frame or per
+/// harmonic, whichever is more, keep that near 2e-8 (measured on JONES against the closed-form
+/// tail energy: 1.5e-6 of the RMS at 1024 points, 1e-8 at 4096, for L = 24 and H = 50).
+fn stride_grid_points(stride_frames: usize, harmonics: usize) -> usize {
+    (80 * stride_frames.max(harmonics))
         .next_power_of_two()
         .clamp(1024, 1 << 16)
+}
+
+/// Samples over the period of a chart's series ([`Pipeline::plot_series`]): 4096 (two or more
+/// per pixel of any chart the page draws, 16 or more per cycle of the 250th bin), more for a
+/// K that needs them (8 per cycle of bin K), never more than N. A power of two, so that it
+/// divides N and sample j of the series is sample `j N / points` of the upsampled signal.
+pub fn plot_points(components: usize, samples: usize) -> usize {
+    (8 * components)
+        .next_power_of_two()
+        .max(4096)
+        .min(samples.max(2))
 }
 
 /// How many of the grid's largest local maxima of the residual are refined, at most, to find

@@ -253,3 +253,50 @@ fn lean_analysis_matches_the_full_one() {
     }
     assert!(pipeline.complete(&mut lean, 999).is_err());
 }
+
+#[test]
+fn chart_series_is_the_full_series_at_chart_resolution() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+    ))
+    .unwrap();
+    let full_settings = settings(Options {
+        fps: Some(15.0),
+        ..Default::default()
+    });
+    let mut pipeline = gaitwave::pipeline::Pipeline::new();
+    let full = pipeline.analyze(&text, &full_settings).unwrap();
+    let n = full_settings.samples;
+    for (signal, k) in [(0, 250), (3, 7), (5, 1), (7, 3000)] {
+        let (series, error) = pipeline.plot_series(&full, signal, k).unwrap();
+        let (whole, whole_error) = pipeline.reconstruct(&full, signal, k).unwrap();
+        let m = series.len();
+        assert_eq!(m, gaitwave::pipeline::plot_points(k, n));
+        assert!(m <= n && n % m == 0 && (k > 512 || m == 4096), "{m} of {n}");
+        let scale = whole.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        for (j, v) in series.iter().enumerate() {
+            let w = whole[j * (n / m)];
+            assert!(
+                (v - w).abs() <= 1e-9 * scale,
+                "{signal} K {k} sample {j}: {v} vs {w}"
+            );
+        }
+        // The same error as the N-point grid's, as closely as a lean analysis gives it.
+        assert!(
+            (error.rms - whole_error.rms).abs() <= 1e-7 * whole_error.rms.max(1e-12),
+            "{signal} K {k}: rms {} vs {}",
+            error.rms,
+            whole_error.rms
+        );
+        assert!(
+            error.max >= whole_error.max * (1.0 - 1e-9)
+                && error.max <= 1.01 * whole_error.max.max(1e-12),
+            "{signal} K {k}: max {} vs {}",
+            error.max,
+            whole_error.max
+        );
+    }
+    assert!(pipeline.plot_series(&full, 0, 0).is_err());
+    assert!(pipeline.plot_series(&full, 99, 10).is_err());
+}

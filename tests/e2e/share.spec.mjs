@@ -109,7 +109,17 @@ export async function t2_damaged_links_say_so_and_keep_the_model(ctx) {
 }
 
 async function download(page, action) {
-  const [d] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), action()]);
+  let d;
+  try {
+    [d] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), action()]);
+  } catch (e) {
+    // Say what the page said instead of a download (an export error is shown, not thrown).
+    const shown = await page.evaluate(() => {
+      const box = document.getElementById('error');
+      return box && !box.hidden ? document.getElementById('error-text').textContent : '(no error shown)';
+    });
+    throw new Error(`no download: ${String(e.message).split('\n')[0]}; the page says: ${shown}`);
+  }
   const path = await d.path();
   return { name: d.suggestedFilename(), bytes: readFileSync(path), path };
 }

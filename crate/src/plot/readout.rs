@@ -94,17 +94,22 @@ pub fn readout(
             }
         }
         ChartKind::Series => {
-            let i = grid_at(x.max(0.0));
-            let mut s = format!(
-                "t {} s: upsampled {}",
-                fmt_num(x.max(0.0), 3),
-                v(sa.upsampled[i])
-            );
-            if let Some((k, y)) = series {
-                if let Some(y) = y.get(i) {
+            let n = sa.upsampled.len();
+            // With a series on a coarser grid of its own, read both at its nearest sample
+            // (which is also an upsampled sample when its size divides N).
+            let pick = series.filter(|(_, y)| !y.is_empty()).map(|(k, y)| {
+                let m = y.len();
+                let j = ((x.max(0.0) / period_s * m as f64).round() as usize) % m;
+                (k, y[j], j as f64 * period_s / m as f64)
+            });
+            let t = pick.map_or(x.max(0.0), |(_, _, t)| t);
+            let i = grid_at(t);
+            let mut s = format!("t {} s: upsampled {}", fmt_num(t, 3), v(sa.upsampled[i]));
+            if let Some((k, y, _)) = pick {
+                if n > 0 {
                     s += &format!(
                         ", {k}-term series {} (off by {})",
-                        v(*y),
+                        v(y),
                         v(y - sa.upsampled[i])
                     );
                 }

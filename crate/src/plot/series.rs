@@ -22,7 +22,8 @@ pub struct SeriesLabels<'a> {
 
 /// Draws the upsampled signal and the series evaluated on the same N-point grid (the caller
 /// computes it for the K it shows) over one period `0 .. period_s` seconds, sample i at
-/// `i * period_s / N`; the caption gives K and the RMS and max difference.
+/// `i * period_s / N`; the caption gives K and the RMS and max difference. (The page draws
+/// a series at chart resolution with its error through [`draw_series_kept`].)
 pub fn draw_series<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     labels: SeriesLabels<'_>,
@@ -51,7 +52,8 @@ pub fn draw_series<DB: DrawingBackend>(
 pub struct SeriesCurves<'a> {
     /// The upsampled signal, N samples.
     pub upsampled: &'a [f64],
-    /// The K-term series on the same grid.
+    /// The K-term series over the same period: on the same grid, or on a coarser one of its
+    /// own (sample i at `i * period / len`) when `error` is given.
     pub reconstructed: &'a [f64],
     /// Their difference, `error_between(reconstructed, upsampled)`, when the caller has it
     /// (the reconstruction returns it); `None` computes it.
@@ -85,9 +87,12 @@ pub fn draw_series_kept<DB: DrawingBackend>(
         reconstructed,
         error,
     } = curves;
-    if upsampled.is_empty() || upsampled.len() != reconstructed.len() {
+    // The series may come at chart resolution (fewer samples over the same period); its
+    // error can then only come from the caller.
+    let same_grid = upsampled.len() == reconstructed.len();
+    if upsampled.is_empty() || reconstructed.is_empty() || (!same_grid && error.is_none()) {
         return Err(Error::analysis(format!(
-            "plot: the series ({} samples) must be on the upsampled grid ({} samples)",
+            "plot: the series ({} samples) must be on the upsampled grid ({} samples) or come with its error",
             reconstructed.len(),
             upsampled.len()
         )));
@@ -106,7 +111,8 @@ pub fn draw_series_kept<DB: DrawingBackend>(
     }
     .ok_or_else(|| Error::analysis(format!("plot: \"{}\" has no finite value", labels.name)))?;
     let err = error.unwrap_or_else(|| error_between(reconstructed, upsampled));
-    let dt = period_s / upsampled.len() as f64;
+    let dt_up = period_s / upsampled.len() as f64;
+    let dt_series = period_s / reconstructed.len() as f64;
     let caption = format!(
         "{}: {components}-term series, error RMS {} {u}, max {} {u}",
         labels.name,
@@ -132,10 +138,11 @@ pub fn draw_series_kept<DB: DrawingBackend>(
     let series_keep = decimate(reconstructed, cols);
     let up_keep = memo.decimated.as_ref().map_or(&[][..], |(_, keep)| keep);
     let mut legend = Vec::new();
-    for (y, keep, colour, width, name) in [
+    for (y, keep, dt, colour, width, name) in [
         (
             upsampled,
             up_keep,
+            dt_up,
             palette::SIGNAL.mix(0.55),
             3.0,
             format!("upsampled signal ({} samples)", upsampled.len()),
@@ -143,6 +150,7 @@ pub fn draw_series_kept<DB: DrawingBackend>(
         (
             reconstructed,
             &series_keep[..],
+            dt_series,
             palette::MODEL.mix(1.0),
             1.25,
             format!("Fourier series, K = {components}"),

@@ -59,7 +59,7 @@ pub struct Session {
     analysis: Option<crate::pipeline::Analysis>,
     /// A model shown alone (no file), when `analysis` is `None`.
     view: Option<ModelView>,
-    /// The last K-term series drawn: (signal, K, values, error).
+    /// The last K-term series drawn: (signal, K, values at chart resolution, error).
     series: Option<(usize, usize, Vec<f64>, crate::model::SeriesError)>,
     /// The series chart's memo of the upsampled signal it last drew: (signal, memo).
     /// Interior, because drawing borrows the analysis it summarises.
@@ -585,7 +585,7 @@ impl Session {
                     .as_ref()
                     .ok_or_else(|| JsError::new("no file is loaded yet"))?;
                 self.pipeline
-                    .reconstruct(a, signal, components)
+                    .plot_series(a, signal, components)
                     .map_err(js_error)?
             }
             (None, Some(v)) => v.series(signal, components)?,

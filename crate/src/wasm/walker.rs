@@ -20,6 +20,12 @@ pub struct Walker {
     twins: Option<Walk>,
     use_twins: bool,
     camera: Camera,
+    /// The K the page asked for; each walk is brought to it only when it is played, so a
+    /// K change costs one walk, not two.
+    k: usize,
+    /// The K each walk plays now.
+    measured_k: usize,
+    twins_k: usize,
 }
 
 impl Walker {
@@ -31,12 +37,45 @@ impl Walker {
     ) -> Walker {
         let (measured, twins) = walks(&rig, &model, kin);
         let camera = default_camera(&measured);
+        let k = model.components;
         Walker {
             full: model,
             measured,
             twins,
             use_twins: false,
             camera,
+            k,
+            measured_k: k,
+            twins_k: k,
+        }
+    }
+
+    /// The model cut to its first `k` components.
+    fn cut(&self, k: usize) -> GaitModel {
+        let mut model = self.full.clone();
+        for s in &mut model.signals {
+            s.amplitude.truncate(k + 1);
+            s.phase.truncate(k + 1);
+        }
+        model.components = k;
+        model
+    }
+
+    /// Brings the walk that is played (and the measured one when `measured_too`) to the
+    /// asked K. The measured poses stay: only the played model changes.
+    fn sync(&mut self, measured_too: bool) {
+        let k = self.k;
+        if self.use_twins && self.twins.is_some() && self.twins_k != k {
+            let model = left_only(&self.cut(k));
+            if let Some(twins) = &mut self.twins {
+                twins.set_model(model);
+            }
+            self.twins_k = k;
+        }
+        if (measured_too || !self.use_twins || self.twins.is_none()) && self.measured_k != k {
+            let model = self.cut(k);
+            self.measured.set_model(model);
+            self.measured_k = k;
         }
     }
 
@@ -115,6 +154,7 @@ impl Walker {
     #[wasm_bindgen(js_name = setUseTwins)]
     pub fn set_use_twins(&mut self, on: bool) {
         self.use_twins = on;
+        self.sync(false);
     }
 
     /// Draws the side view at `t` seconds: `moving` walks forward at the animal's speed (else
@@ -181,18 +221,8 @@ impl Walker {
     /// K does; K at or above the model's own plays it whole.
     #[wasm_bindgen(js_name = setComponents)]
     pub fn set_components(&mut self, components: usize) {
-        let mut model = self.full.clone();
-        let k = components.clamp(1, model.components.max(1));
-        for s in &mut model.signals {
-            s.amplitude.truncate(k + 1);
-            s.phase.truncate(k + 1);
-        }
-        model.components = k;
-        // The measured poses stay: only the played model changes.
-        if let Some(twins) = &mut self.twins {
-            twins.set_model(left_only(&model));
-        }
-        self.measured.set_model(model);
+        self.k = components.clamp(1, self.full.components.max(1));
+        self.sync(false);
     }
 
     /// Turns the camera: `orbit(yawDeg, pitchDeg)` adds to its angles (pitch kept in 0..85).
@@ -215,6 +245,8 @@ impl Walker {
     /// Puts the camera back where it started.
     #[wasm_bindgen(js_name = resetCamera)]
     pub fn reset_camera(&mut self) {
+        // The camera looks at the measured walk's ground line, which depends on K.
+        self.sync(true);
         self.camera = default_camera(&self.measured);
     }
 
