@@ -75,11 +75,12 @@ measure("wasm.analyze", "analyze(text, options), 16 signals, simd128 package (ww
 measure("wasm_scalar.analyze", "analyze(text, options), 16 signals, scalar package", 101, 1, () => scalar.analyze(signals, options));
 
 // 3. One K change on one signal: Session.seriesError with alternating K (the session caches
-// the last (signal, K), so alternating forces a new reconstruction on the N = 32768 grid).
+// the last (signal, K), so alternating forces a new series: 4096 points over the period, what
+// the page draws, and its error on the stride grid).
 const session = new simd.Session();
 session.load(signals, options);
 let k = 249;
-measure("wasm.k_change", "Session.seriesError(0, k), k alternating 249/250 (N = 32768 grid, no redraw)", 101, 10, () => {
+measure("wasm.k_change", "Session.seriesError(0, k), k alternating 249/250 (series at chart resolution, 4096 points, and its stride-grid error; no redraw)", 101, 10, () => {
   k = k === 249 ? 250 : 249;
   return session.seriesError(0, k);
 });
