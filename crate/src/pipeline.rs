@@ -154,16 +154,7 @@ impl Pipeline {
 
     /// The analyzer for N samples, planned once per size.
     fn analyzer(&mut self, samples: usize) -> Result<&mut Analyzer> {
-        if self
-            .analyzer
-            .as_ref()
-            .is_none_or(|a| a.samples() != samples)
-        {
-            self.analyzer = Some(Analyzer::new(samples)?);
-        }
-        self.analyzer
-            .as_mut()
-            .ok_or_else(|| Error::analysis("internal: no FFT plan"))
+        planned(&mut self.analyzer, samples)
     }
 
     /// Analyses a file's text with the given settings.
@@ -274,31 +265,21 @@ impl Pipeline {
     }
 
     /// The K-term series of one signal of `analysis` on its N-point grid, and its error
-    /// against the upsampled signal: what a K slider shows, without a new analysis.
+    /// against the upsampled signal, without a new analysis (the signal's grids must be there:
+    /// a full analysis, or [`Pipeline::complete`] first). Charts take
+    /// [`Pipeline::plot_series`], which is cheaper.
     pub fn reconstruct(
         &mut self,
         analysis: &Analysis,
         signal: usize,
         components: usize,
     ) -> Result<(Vec<f64>, SeriesError)> {
-        let sa = analysis.signals.get(signal).ok_or_else(|| {
-            Error::setting(
-                "signal",
-                format!(
-                    "no signal {signal}: the analysis has {}",
-                    analysis.signals.len()
-                ),
-            )
-        })?;
-        let samples = sa.upsampled.len();
-        if components == 0 || components >= samples / 2 {
-            return Err(Error::setting(
-                "components",
-                format!(
-                    "must be a whole number from 1 to {}, got {components}",
-                    samples / 2 - 1
-                ),
-            ));
+        let sa = series_signal(analysis, signal, components)?;
+        let samples = analysis.settings.samples;
+        if sa.upsampled.len() != samples {
+            return Err(Error::analysis(format!(
+                "signal {signal} has no N-point grids (a lean analysis): complete it first"
+            )));
         }
         let model = SignalModel::from_spectrum(
             &sa.signal,
@@ -324,25 +305,8 @@ impl Pipeline {
         signal: usize,
         components: usize,
     ) -> Result<(Vec<f64>, SeriesError)> {
-        let sa = analysis.signals.get(signal).ok_or_else(|| {
-            Error::setting(
-                "signal",
-                format!(
-                    "no signal {signal}: the analysis has {}",
-                    analysis.signals.len()
-                ),
-            )
-        })?;
+        let sa = series_signal(analysis, signal, components)?;
         let samples = analysis.settings.samples;
-        if components == 0 || components >= samples / 2 {
-            return Err(Error::setting(
-                "components",
-                format!(
-                    "must be a whole number from 1 to {}, got {components}",
-                    samples / 2 - 1
-                ),
-            ));
-        }
         let harmonics = stride_harmonics(
             &sa.conditioned.stride,
             components / sa.conditioned.repeats.max(1),
@@ -369,16 +333,7 @@ impl Pipeline {
 
     /// The analyzer of a chart's series grid, planned once per size.
     fn plot_analyzer(&mut self, points: usize) -> Result<&mut Analyzer> {
-        if self
-            .plot_analyzer
-            .as_ref()
-            .is_none_or(|a| a.samples() != points)
-        {
-            self.plot_analyzer = Some(Analyzer::new(points)?);
-        }
-        self.plot_analyzer
-            .as_mut()
-            .ok_or_else(|| Error::analysis("internal: no FFT plan"))
+        planned(&mut self.plot_analyzer, points)
     }
 
     /// Conditioning onwards, on signals already extracted.
@@ -609,6 +564,39 @@ fn stride_grid_points(stride_frames: usize, harmonics: usize) -> usize {
     (80 * stride_frames.max(harmonics))
         .next_power_of_two()
         .clamp(1024, 1 << 16)
+}
+
+/// The analyzer in `slot`, planned anew only when its size is not `samples`.
+fn planned(slot: &mut Option<Analyzer>, samples: usize) -> Result<&mut Analyzer> {
+    if slot.as_ref().is_none_or(|a| a.samples() != samples) {
+        *slot = Some(Analyzer::new(samples)?);
+    }
+    slot.as_mut()
+        .ok_or_else(|| Error::analysis("internal: no FFT plan"))
+}
+
+/// The signal whose K-term series is asked for, with K checked against N.
+fn series_signal(analysis: &Analysis, signal: usize, components: usize) -> Result<&SignalAnalysis> {
+    let sa = analysis.signals.get(signal).ok_or_else(|| {
+        Error::setting(
+            "signal",
+            format!(
+                "no signal {signal}: the analysis has {}",
+                analysis.signals.len()
+            ),
+        )
+    })?;
+    let samples = analysis.settings.samples;
+    if components == 0 || components >= samples / 2 {
+        return Err(Error::setting(
+            "components",
+            format!(
+                "must be a whole number from 1 to {}, got {components}",
+                (samples / 2).saturating_sub(1)
+            ),
+        ));
+    }
+    Ok(sa)
 }
 
 /// Samples over the period of a chart's series ([`Pipeline::plot_series`]): 4096 (two or more

@@ -181,8 +181,8 @@ fn a_constant_or_noise_has_no_stride() {
     assert!(err.to_string().contains("no stride"), "{err}");
 }
 
-#[test]
-fn lean_analysis_matches_the_full_one() {
+/// The JONES clip's text and the default settings at its 15 fps (full grids kept).
+fn jones_at_15_fps() -> (String, Settings) {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
@@ -192,6 +192,12 @@ fn lean_analysis_matches_the_full_one() {
         fps: Some(15.0),
         ..Default::default()
     });
+    (text, full_settings)
+}
+
+#[test]
+fn lean_analysis_matches_the_full_one() {
+    let (text, full_settings) = jones_at_15_fps();
     let lean_settings = Settings {
         keep_grids: false,
         ..full_settings.clone()
@@ -256,15 +262,7 @@ fn lean_analysis_matches_the_full_one() {
 
 #[test]
 fn chart_series_is_the_full_series_at_chart_resolution() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
-    ))
-    .unwrap();
-    let full_settings = settings(Options {
-        fps: Some(15.0),
-        ..Default::default()
-    });
+    let (text, full_settings) = jones_at_15_fps();
     let mut pipeline = gaitwave::pipeline::Pipeline::new();
     let full = pipeline.analyze(&text, &full_settings).unwrap();
     let n = full_settings.samples;

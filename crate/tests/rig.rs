@@ -28,6 +28,15 @@ fn clips() -> Vec<(String, String)> {
     v
 }
 
+/// The JONES clip's text.
+fn jones() -> String {
+    clips()
+        .into_iter()
+        .find(|(s, _)| s.contains("JONES"))
+        .map(|(_, text)| text)
+        .unwrap()
+}
+
 fn settings(despike: bool) -> Settings {
     Settings::from_options(&Options {
         fps: Some(15.0),
@@ -118,10 +127,7 @@ fn rig_keeps_the_animals_proportions() {
 
 #[test]
 fn poses_repeat_every_stride_and_twins_lag_half_a_stride() {
-    let (_, text) = clips()
-        .into_iter()
-        .find(|(s, _)| s.contains("JONES"))
-        .unwrap();
+    let text = jones();
     let full = analyze(&text, &settings(true)).unwrap();
     let rig = full.rig.clone().unwrap();
     let stride_s = full.model.stride_s();
@@ -180,10 +186,7 @@ fn both_views_render_every_leg_and_change_with_time() {
     use gaitwave::plot::rig_view::{draw_3d, draw_side, SideExtras, Window};
     use gaitwave::rig::{Camera, Walk};
     use plotters::prelude::*;
-    let (_, text) = clips()
-        .into_iter()
-        .find(|(s, _)| s.contains("JONES"))
-        .unwrap();
+    let text = jones();
     let a = analyze(&text, &settings(true)).unwrap();
     let walk = Walk::new(a.rig.clone().unwrap(), a.model.clone(), Some(&a.kinematics));
     assert_eq!(walk.measured.len(), a.kinematics.frames());
@@ -255,10 +258,7 @@ fn both_views_render_every_leg_and_change_with_time() {
 #[test]
 fn a_new_model_on_a_walk_keeps_its_measured_poses() {
     use gaitwave::rig::Walk;
-    let (_, text) = clips()
-        .into_iter()
-        .find(|(s, _)| s.contains("JONES"))
-        .unwrap();
+    let text = jones();
     let a = analyze(&text, &settings(true)).unwrap();
     let rig = a.rig.clone().unwrap();
     let mut three = a.model.clone();
