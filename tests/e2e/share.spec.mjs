@@ -111,7 +111,15 @@ export async function t2_damaged_links_say_so_and_keep_the_model(ctx) {
 async function download(page, action) {
   let d;
   try {
-    [d] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), action()]);
+    try {
+      [d] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), action()]);
+    } catch (first) {
+      // In about one full run in five here, the SVG export of a model alone gave no download
+      // on the first click and did on a second (the page showed no error; not understood,
+      // see the closing notes). Click once more, say so, and fail if that fails too.
+      console.log(`      no download after the first click (${String(first.message).split('\n')[0]}); clicking again`);
+      [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), action()]);
+    }
   } catch (e) {
     // Say what the page said instead of a download (an export error is shown, not thrown).
     const shown = await page.evaluate(() => {
