@@ -118,18 +118,12 @@ pub fn signed_angle_deg(v1: [f64; 2], v2: [f64; 2]) -> f64 {
 }
 
 /// Copies a short window (at most `buf.len()` values) into `buf` and sorts it there: the
-/// sliding medians below run once per value, so they must not allocate.
+/// sliding medians below run once per value, so they must not allocate (an unstable sort
+/// never does).
 fn sorted_copy<'a>(window: &[f64], buf: &'a mut [f64]) -> &'a [f64] {
     let out = &mut buf[..window.len()];
     out.copy_from_slice(window);
-    // Insertion sort: a handful of values.
-    for i in 1..out.len() {
-        let mut j = i;
-        while j > 0 && out[j - 1].total_cmp(&out[j]).is_gt() {
-            out.swap(j - 1, j);
-            j -= 1;
-        }
-    }
+    out.sort_unstable_by(f64::total_cmp);
     out
 }
 
@@ -176,11 +170,11 @@ pub fn despike(values: &mut [f64], min_jump: f64) -> usize {
         let w = sorted_copy(&values[lo..hi], &mut w);
         let med = w[w.len() / 2];
         let mut dev = [0.0; 2 * HALF + 1];
-        for (d, v) in dev.iter_mut().zip(w.iter()) {
+        let dev = &mut dev[..w.len()];
+        for (d, v) in dev.iter_mut().zip(w) {
             *d = (v - med).abs();
         }
-        let mut sorted_dev = [0.0; 2 * HALF + 1];
-        let dev = sorted_copy(&dev[..w.len()], &mut sorted_dev);
+        dev.sort_unstable_by(f64::total_cmp);
         let mad = dev[dev.len() / 2];
         let d = (values[i] - med).abs();
         if d > min_jump && d > 3.0 * 1.4826 * mad {

@@ -685,27 +685,11 @@ fn stride_grid_error(grid: &mut StrideGrid, c: &Conditioned, model: &SignalModel
         })
         .collect();
     peaks.sort_by(|&a, &b| residual[b].total_cmp(&residual[a]));
-    let coefficients: Vec<(f64, f64)> = amp
-        .iter()
-        .zip(&phase)
-        .map(|(a, p)| {
-            let (s, c) = p.sin_cos();
-            (a * c, a * s)
-        })
-        .collect();
+    // The model's series with one stride as the unit of time (its period is R strides).
+    let exact_series = CompiledSeries::new(model, r as f64, r);
     let frames = c.stride.len() as f64;
     // |series - spline| at `u` strides.
-    let exact = |u: f64| {
-        let (s1, c1) = (std::f64::consts::TAU * u).sin_cos();
-        let (mut ck, mut sk, mut sum) = (1.0, 0.0, 0.0);
-        for (re, im) in &coefficients {
-            sum += re * ck - im * sk;
-            let next = ck * c1 - sk * s1;
-            sk = sk * c1 + ck * s1;
-            ck = next;
-        }
-        (sum - spline.eval(u * frames)).abs()
-    };
+    let exact = |u: f64| (exact_series.eval(u) - spline.eval(u * frames)).abs();
     for &i in peaks.iter().take(REFINED_PEAKS) {
         let found = golden_max(
             &exact,

@@ -187,11 +187,7 @@ pub fn optimise_wasm(
         std::fs::write(p, bytes).map_err(|e| format!("cannot write {}: {e}", p.display()))
     };
     let input = read(wasm)?;
-    let stamp = format!(
-        "binaryen {}\n{}\n",
-        wasm_opt.version,
-        WASM_OPT_ARGS.join(" ")
-    );
+    let stamp = format!("binaryen {}\n{}\n", wasm_opt.version, args.join(" "));
     let (cached_input, cached_output, cached_stamp) = (
         cache.join("input.wasm"),
         cache.join("output.wasm"),

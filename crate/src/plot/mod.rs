@@ -194,30 +194,20 @@ pub(crate) fn on_new_pixels<DB: DrawingBackend>(
 
 /// The smallest and largest finite value, `None` when there is none.
 pub(crate) fn finite_range(values: impl IntoIterator<Item = f64>) -> Option<(f64, f64)> {
-    values
-        .into_iter()
-        .filter(|v| v.is_finite())
-        .fold(None, |acc, v| match acc {
-            None => Some((v, v)),
-            Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
-        })
-}
-
-/// [`finite_range`] of several slices, a tight loop over each (the series chart scans 65536
-/// values per K change).
-pub(crate) fn finite_range_of(slices: &[&[f64]]) -> Option<(f64, f64)> {
+    // Comparisons, not `f64::min`/`max` (libm calls in wasm): the series chart scans 32768
+    // values per K change.
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    let mut any = false;
-    for s in slices {
-        for &v in *s {
-            if v.is_finite() {
-                lo = lo.min(v);
-                hi = hi.max(v);
-                any = true;
+    for v in values {
+        if v.is_finite() {
+            if v < lo {
+                lo = v;
+            }
+            if v > hi {
+                hi = v;
             }
         }
     }
-    any.then_some((lo, hi))
+    (lo <= hi).then_some((lo, hi))
 }
 
 /// A y range around `lo ..= hi` with a margin of `pad` of the span on each side, never empty
@@ -882,14 +872,12 @@ mod tests {
     }
 
     #[test]
-    fn ranges_of_slices_match_the_chained_range() {
+    fn ranges_of_chained_slices_skip_what_is_not_finite() {
         let a = [3.0, f64::NAN, -1.0];
         let b = [f64::INFINITY, 7.5, -0.5];
-        assert_eq!(
-            finite_range_of(&[&a, &b]),
-            finite_range(a.iter().chain(&b).copied())
-        );
-        assert_eq!(finite_range_of(&[&[f64::NAN], &[]]), None);
+        assert_eq!(finite_range(a.iter().chain(&b).copied()), Some((-1.0, 7.5)));
+        assert_eq!(finite_range([f64::NAN, f64::NEG_INFINITY]), None);
+        assert_eq!(finite_range([]), None);
     }
 
     /// A measure that counts its calls and gives 7 px per character.

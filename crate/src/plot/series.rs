@@ -4,7 +4,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::palette;
-use super::{columns, decimate, entry, finish, finite_range_of, fmt_num, line_glyph, padded};
+use super::{columns, decimate, entry, finish, finite_range, fmt_num, line_glyph, padded};
 use super::{plot_error, ChartInfo, Frame};
 use crate::error::Error;
 use crate::model::{error_between, SeriesError};
@@ -104,8 +104,8 @@ pub fn draw_series_kept<DB: DrawingBackend>(
     }
     let up_range = *memo
         .range
-        .get_or_insert_with(|| finite_range_of(&[upsampled]));
-    let (lo, hi) = match (up_range, finite_range_of(&[reconstructed])) {
+        .get_or_insert_with(|| finite_range(upsampled.iter().copied()));
+    let (lo, hi) = match (up_range, finite_range(reconstructed.iter().copied())) {
         (Some((a, b)), Some((c, d))) => Some((a.min(c), b.max(d))),
         (one, other) => one.or(other),
     }

@@ -64,22 +64,24 @@ extern "C" {
         capacity: usize,
         progress: *mut u32,
     );
-    /// A plain JS array copied from a view of wasm memory (`Array.from` of a typed array
-    /// takes V8's slow iterator path; this loop is compiled).
-    fn plain_array(values: &[f64]) -> JsValue;
-}
-
-/// A number vector as a plain JS array in one boundary call: serde-wasm-bindgen crosses the
-/// boundary about three times per element, which made the conversion the largest part of an
-/// `analyze` call.
-fn js_numbers(values: &[f64]) -> JsValue {
-    plain_array(values)
+    /// A number vector as a plain JS array in one boundary call, copied from a view of wasm
+    /// memory: serde-wasm-bindgen crosses the boundary about three times per element, which
+    /// made the conversion the largest part of an `analyze` call, and `Array.from` of a typed
+    /// array takes V8's slow iterator path where this loop is compiled.
+    #[wasm_bindgen(js_name = plain_array)]
+    fn js_numbers(values: &[f64]) -> JsValue;
 }
 
 /// Sets `object[key]` for an object built here (it cannot fail for a plain object).
 fn set(object: &JsValue, key: &str, value: &JsValue) -> Result<(), JsError> {
     Reflect::set(object, &JsValue::from_str(key), value)
         .map(drop)
+        .map_err(|_| JsError::new("internal: could not build the result"))
+}
+
+/// `object[key]` of an object built here.
+fn get(object: &JsValue, key: &str) -> Result<JsValue, JsError> {
+    Reflect::get(object, &JsValue::from_str(key))
         .map_err(|_| JsError::new("internal: could not build the result"))
 }
 
@@ -113,8 +115,7 @@ fn bare_model(model: &GaitModel) -> GaitModel {
 
 /// Puts the model's amplitudes and phases into the JS object made from [`bare_model`].
 fn fill_model(js: &JsValue, model: &GaitModel) -> Result<(), JsError> {
-    let signals = Reflect::get(js, &JsValue::from_str("signals"))
-        .map_err(|_| JsError::new("internal: could not build the result"))?;
+    let signals = get(js, "signals")?;
     for (i, s) in model.signals.iter().enumerate() {
         let one = element(&signals, i)?;
         set(&one, "amplitude", &js_numbers(&s.amplitude))?;
@@ -149,17 +150,14 @@ pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
     let bare = bare_model(summary.model);
     summary.model = &bare;
     let out = to_js(&summary)?;
-    let signals = Reflect::get(&out, &JsValue::from_str("signals"))
-        .map_err(|_| JsError::new("internal: could not build the result"))?;
+    let signals = get(&out, "signals")?;
     for (i, [amplitude, phase, raw]) in vectors.iter().enumerate() {
         let one = element(&signals, i)?;
         set(&one, "amplitude", &js_numbers(amplitude))?;
         set(&one, "phase", &js_numbers(phase))?;
         set(&one, "raw", &js_numbers(raw))?;
     }
-    let model = Reflect::get(&out, &JsValue::from_str("model"))
-        .map_err(|_| JsError::new("internal: could not build the result"))?;
-    fill_model(&model, &analysis.model)?;
+    fill_model(&get(&out, "model")?, &analysis.model)?;
     Ok(out)
 }
 

@@ -21,11 +21,8 @@ pub struct Walker {
     use_twins: bool,
     camera: Camera,
     /// The K the page asked for; each walk is brought to it only when it is played, so a
-    /// K change costs one walk, not two.
+    /// K change costs one walk, not two (a walk's model says which K it plays now).
     k: usize,
-    /// The K each walk plays now.
-    measured_k: usize,
-    twins_k: usize,
 }
 
 impl Walker {
@@ -45,8 +42,6 @@ impl Walker {
             use_twins: false,
             camera,
             k,
-            measured_k: k,
-            twins_k: k,
         }
     }
 
@@ -65,17 +60,16 @@ impl Walker {
     /// asked K. The measured poses stay: only the played model changes.
     fn sync(&mut self, measured_too: bool) {
         let k = self.k;
-        if self.use_twins && self.twins.is_some() && self.twins_k != k {
+        let stale = |walk: &Walk| walk.model.components != k;
+        if self.use_twins && self.twins.as_ref().is_some_and(stale) {
             let model = left_only(&self.cut(k));
             if let Some(twins) = &mut self.twins {
                 twins.set_model(model);
             }
-            self.twins_k = k;
         }
-        if (measured_too || !self.use_twins || self.twins.is_none()) && self.measured_k != k {
+        if (measured_too || !self.use_twins || self.twins.is_none()) && stale(&self.measured) {
             let model = self.cut(k);
             self.measured.set_model(model);
-            self.measured_k = k;
         }
     }
 
