@@ -98,16 +98,22 @@ measure("wasm.pose", "Session.walker().pose(t), four legs, to a JS object", 101,
 });
 
 // 2. One 32768-point forward real FFT: bench/wasm-fft in three builds, and fft.js.
+// gaitwave's FFT (crate/src/fft.rs) in each build, and realfft, which it replaced, in the
+// simd128 build as the reference.
 const fftBuilds = [
-  ["wasm.fft", "fft-simd", "realfft 32768, +simd128 and rustfft wasm_simd"],
-  ["wasm_scalar.fft", "fft-scalar", "realfft 32768, scalar (no simd128, no wasm_simd)"],
-  ["wasm_feature_only.fft", "fft-feature-only", "realfft 32768, rustfft wasm_simd without simd128"],
+  ["wasm.fft", "fft-simd", "gaitwave::fft 32768, +simd128 and rustfft wasm_simd"],
+  ["wasm_scalar.fft", "fft-scalar", "gaitwave::fft 32768, scalar (no simd128, no wasm_simd)"],
+  ["wasm_feature_only.fft", "fft-feature-only", "gaitwave::fft 32768, rustfft wasm_simd without simd128"],
 ];
 for (const [id, dir, what] of fftBuilds) {
   const m = await loadPackage(join(benchDir, dir), "wasm_fft");
   m.fftPlan(N);
   console.log(`INFO\t${id}\tsimd128=${m.simd128()}\twasm_simd=${m.rustfftWasmSimd()}`);
-  measure(id, `${what} (copy in + transform)`, 101, 20, () => m.fftRun(1));
+  measure(id, `${what} (reads the input in place)`, 101, 20, () => m.fftRun(1));
+  if (dir === "fft-simd") {
+    m.realfftPlan(N);
+    measure("wasm.realfft", "realfft 32768, +simd128 and rustfft wasm_simd (copy in + transform)", 101, 20, () => m.realfftRun(1));
+  }
 }
 
 const require = createRequire(join(here, "package.json"));

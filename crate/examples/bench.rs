@@ -168,7 +168,7 @@ fn main() {
         || {
             let a = vec![0.0f64; 32768];
             let b = vec![0.0f64; 32768];
-            let c = vec![realfft::num_complex::Complex::<f64>::new(0.0, 0.0); 16385];
+            let c = vec![gaitwave::fft::Complex::<f64>::new(0.0, 0.0); 16385];
             black_box((&a, &b, &c));
         },
     );
@@ -182,21 +182,33 @@ fn main() {
         },
     );
 
-    // 2. One 32768-point forward real FFT, the code of bench/wasm-fft (copy in, transform).
+    // 2. One 32768-point forward real FFT: gaitwave's (the code bench/wasm-fft compiles for
+    // wasm) and realfft's, which it replaced (copy in + transform, realfft overwrites its input).
     let n = 32768;
-    let fft = realfft::RealFftPlanner::<f64>::new().plan_fft_forward(n);
     let input: Vec<f64> = sa.upsampled.clone();
-    let mut work = fft.make_input_vec();
-    let mut spectrum = fft.make_output_vec();
-    let mut scratch = fft.make_scratch_vec();
+    let mut fft = gaitwave::fft::RealFft::new(n).expect("an even size");
+    let mut spectrum = vec![gaitwave::fft::Complex::new(0.0, 0.0); n / 2 + 1];
     measure(
         "native.fft",
+        "32768-point real FFT (gaitwave::fft::RealFft::forward, reads the input in place)",
+        101,
+        20,
+        || {
+            fft.forward(black_box(&input), &mut spectrum);
+            black_box(&spectrum);
+        },
+    );
+    let reference = realfft::RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let mut work = reference.make_input_vec();
+    let mut scratch = reference.make_scratch_vec();
+    measure(
+        "native.realfft",
         "32768-point real FFT (realfft, copy in + transform)",
         101,
         20,
         || {
             work.copy_from_slice(black_box(&input));
-            let _ = fft.process_with_scratch(&mut work, &mut spectrum, &mut scratch);
+            let _ = reference.process_with_scratch(&mut work, &mut spectrum, &mut scratch);
             black_box(&spectrum);
         },
     );

@@ -106,18 +106,18 @@ fn lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
             .collect();
     }
     let size = (2 * n).next_power_of_two();
-    let mut planner = realfft::RealFftPlanner::<f64>::new();
-    let fwd = planner.plan_fft_forward(size);
-    let inv = planner.plan_fft_inverse(size);
-    let mut buf = fwd.make_input_vec();
+    // `size` is a power of two above 512, so planning cannot fail.
+    let Some(mut fft) = crate::fft::RealFft::new(size) else {
+        return vec![0.0; max_lag + 1];
+    };
+    let mut buf = vec![0.0; size];
     buf[..n].copy_from_slice(x);
-    let mut spec = fwd.make_output_vec();
-    // Sizes match the plans, so neither transform can fail.
-    let _ = fwd.process(&mut buf, &mut spec);
+    let mut spec = vec![crate::fft::Complex::new(0.0, 0.0); size / 2 + 1];
+    fft.forward(&buf, &mut spec);
     for c in spec.iter_mut() {
-        *c = realfft::num_complex::Complex::new(c.norm_sqr(), 0.0);
+        *c = crate::fft::Complex::new(c.norm_sqr(), 0.0);
     }
-    let _ = inv.process(&mut spec, &mut buf);
+    fft.inverse(&spec, &mut buf);
     buf[..=max_lag].iter().map(|v| v / size as f64).collect()
 }
 

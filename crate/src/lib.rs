@@ -46,6 +46,7 @@ pub mod chains;
 pub mod condition;
 pub mod error;
 pub mod export;
+pub mod fft;
 pub mod kinematics;
 pub mod link;
 pub mod model;

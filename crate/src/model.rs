@@ -108,7 +108,7 @@ impl SignalModel {
     pub fn from_harmonics(
         signal: &Signal,
         conditioned: &Conditioned,
-        harmonics: &[realfft::num_complex::Complex<f64>],
+        harmonics: &[crate::fft::Complex<f64>],
         components: usize,
         samples: usize,
         thesis_exact: bool,

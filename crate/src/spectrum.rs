@@ -5,12 +5,8 @@
 //! buffers, so analysing many signals (or one signal many times) allocates nothing per call
 //! beyond the returned spectrum.
 
-use std::sync::Arc;
-
-use realfft::num_complex::Complex;
-use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
-
 use crate::error::{Error, Result};
+use crate::fft::{Complex, RealFft};
 
 /// The spectrum of one upsampled signal.
 #[derive(Debug, Clone, PartialEq)]
@@ -61,12 +57,9 @@ impl Spectrum {
 /// FFT plans and buffers for one size N, reused across signals.
 pub struct Analyzer {
     n: usize,
-    forward: Arc<dyn RealToComplex<f64>>,
-    inverse: Arc<dyn ComplexToReal<f64>>,
+    fft: RealFft,
     real_buf: Vec<f64>,
     complex_buf: Vec<Complex<f64>>,
-    scratch_fwd: Vec<Complex<f64>>,
-    scratch_inv: Vec<Complex<f64>>,
 }
 
 impl std::fmt::Debug for Analyzer {
@@ -86,17 +79,14 @@ impl Analyzer {
                 format!("must be an even number of at least 4, got {samples}"),
             ));
         }
-        let mut planner = RealFftPlanner::<f64>::new();
-        let forward = planner.plan_fft_forward(samples);
-        let inverse = planner.plan_fft_inverse(samples);
         Ok(Analyzer {
             n: samples,
-            real_buf: forward.make_input_vec(),
-            complex_buf: forward.make_output_vec(),
-            scratch_fwd: forward.make_scratch_vec(),
-            scratch_inv: inverse.make_scratch_vec(),
-            forward,
-            inverse,
+            // Checked above: `samples` is even and at least 4.
+            fft: RealFft::new(samples).ok_or_else(|| {
+                Error::setting("samples", format!("cannot plan a real FFT of {samples}"))
+            })?,
+            real_buf: vec![0.0; samples],
+            complex_buf: vec![Complex::new(0.0, 0.0); samples / 2 + 1],
         })
     }
 
@@ -108,13 +98,7 @@ impl Analyzer {
     /// The spectrum of `signal` (exactly N samples).
     pub fn spectrum(&mut self, signal: &[f64]) -> Spectrum {
         debug_assert_eq!(signal.len(), self.n);
-        self.real_buf.copy_from_slice(&signal[..self.n]);
-        // Sizes match by construction, so the FFT cannot fail.
-        let _ = self.forward.process_with_scratch(
-            &mut self.real_buf,
-            &mut self.complex_buf,
-            &mut self.scratch_fwd,
-        );
+        self.fft.forward(&signal[..self.n], &mut self.complex_buf);
         Spectrum {
             samples: self.n,
             bins: self.complex_buf.clone(),
@@ -133,15 +117,8 @@ impl Analyzer {
             let scale = if k == 0 { n } else { n / 2.0 };
             self.complex_buf[k] = Complex::from_polar(amplitude[k] * scale, phase[k]);
         }
-        // The inverse real FFT needs real bins at 0 and N/2.
-        self.complex_buf[0].im = 0.0;
-        let last = self.complex_buf.len() - 1;
-        self.complex_buf[last].im = 0.0;
-        let _ = self.inverse.process_with_scratch(
-            &mut self.complex_buf,
-            &mut self.real_buf,
-            &mut self.scratch_inv,
-        );
+        // The inverse reads bins 0 and N/2 as real, which they are for a cosine series.
+        self.fft.inverse(&self.complex_buf, &mut self.real_buf);
         for (o, v) in out.iter_mut().zip(&self.real_buf) {
             *o = v / n;
         }

@@ -553,6 +553,16 @@ fn report(r: &Results, seconds: f64) -> String {
         ("FFT: fft.js / wasm simd128", "fftjs.fft", "wasm.fft"),
         ("FFT: wasm simd128 / native", "wasm.fft", "native.fft"),
         (
+            "FFT: realfft / gaitwave::fft, wasm simd128",
+            "wasm.realfft",
+            "wasm.fft",
+        ),
+        (
+            "FFT: realfft / gaitwave::fft, native",
+            "native.realfft",
+            "native.fft",
+        ),
+        (
             "FFT: wasm scalar / wasm simd128",
             "wasm_scalar.fft",
             "wasm.fft",

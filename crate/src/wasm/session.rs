@@ -4,9 +4,9 @@
 
 use std::cell::RefCell;
 
+use crate::fft::Complex;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use realfft::num_complex::Complex;
 use wasm_bindgen::prelude::*;
 
 use super::{js_error, model_to_js, options_from_js, summary_to_js, to_js};
