@@ -85,7 +85,7 @@ measure("wasm.k_change", "Session.seriesError(0, k), k alternating 249/250 (seri
   return session.seriesError(0, k);
 });
 
-// 4. One rig pose for four legs (Walker.pose compiles the model and serialises the pose).
+// 4. One rig pose for four legs (Walker.pose plays the compiled walk and serialises the pose).
 const horseSession = new simd.Session();
 const horseResult = horseSession.load(horse, { fps: 24, strideFrames: 30 });
 const walker = horseSession.walker();

@@ -284,7 +284,7 @@ fn main() {
     );
     measure(
         "native.pose_compile",
-        "Rig::pose(model, t), four legs (compiles the Player every call, as wasm Walker.pose does)",
+        "Rig::pose(model, t), four legs (compiles the Player every call; Walker.pose no longer does)",
         101,
         20,
         || {

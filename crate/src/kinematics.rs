@@ -123,7 +123,7 @@ pub fn signed_angle_deg(v1: [f64; 2], v2: [f64; 2]) -> f64 {
 fn sorted_copy<'a>(window: &[f64], buf: &'a mut [f64]) -> &'a [f64] {
     let out = &mut buf[..window.len()];
     out.copy_from_slice(window);
-    out.sort_unstable_by(f64::total_cmp);
+    crate::sort::sort_f64(out);
     out
 }
 
@@ -144,7 +144,7 @@ pub fn unwrap_deg(values: &mut [f64]) {
     // A joint never swings more than half a turn from its usual angle: a run of frames that
     // continuity put a turn away (a long bridged gap) is brought back next to the median.
     let mut sorted = values.to_vec();
-    sorted.sort_by(f64::total_cmp);
+    crate::sort::sort_f64(&mut sorted);
     if let Some(&median) = sorted.get(sorted.len() / 2) {
         for v in values.iter_mut() {
             *v -= 360.0 * ((*v - median) / 360.0).round();
@@ -174,7 +174,7 @@ pub fn despike(values: &mut [f64], min_jump: f64) -> usize {
         for (d, v) in dev.iter_mut().zip(w) {
             *d = (v - med).abs();
         }
-        dev.sort_unstable_by(f64::total_cmp);
+        crate::sort::sort_f64(dev);
         let mad = dev[dev.len() / 2];
         let d = (values[i] - med).abs();
         if d > min_jump && d > 3.0 * 1.4826 * mad {

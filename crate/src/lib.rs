@@ -56,6 +56,7 @@ pub mod plot;
 pub mod resample;
 pub mod rig;
 pub mod settings;
+pub mod sort;
 pub mod spectrum;
 pub mod synthesis;
 pub mod track;

@@ -675,7 +675,7 @@ fn stride_grid_error(grid: &mut StrideGrid, c: &Conditioned, model: &SignalModel
         *d = (s - y).abs();
     }
     let floor = (1.0 - PEAK_MARGIN) * error.max;
-    let mut peaks: Vec<usize> = (0..g)
+    let peaks: Vec<usize> = (0..g)
         .filter(|&i| {
             residual[i] >= floor && {
                 let prev = residual[if i == 0 { g - 1 } else { i - 1 }];
@@ -684,7 +684,11 @@ fn stride_grid_error(grid: &mut StrideGrid, c: &Conditioned, model: &SignalModel
             }
         })
         .collect();
-    peaks.sort_by(|&a, &b| residual[b].total_cmp(&residual[a]));
+    let heights: Vec<f64> = peaks.iter().map(|&i| -residual[i]).collect();
+    let peaks: Vec<usize> = crate::sort::order_by(&heights)
+        .into_iter()
+        .map(|j| peaks[j])
+        .collect();
     // The model's series with one stride as the unit of time (its period is R strides).
     let exact_series = CompiledSeries::new(model, r as f64, r);
     let frames = c.stride.len() as f64;

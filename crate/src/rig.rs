@@ -88,7 +88,7 @@ fn median(mut v: Vec<f64>) -> f64 {
     if v.is_empty() {
         return 0.0;
     }
-    v.sort_by(f64::total_cmp);
+    crate::sort::sort_f64(&mut v);
     let m = v.len() / 2;
     if v.len() % 2 == 0 {
         (v[m - 1] + v[m]) / 2.0

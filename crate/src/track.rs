@@ -126,7 +126,7 @@ pub fn fps_from_times(time_s: &[f64]) -> Option<f64> {
     if steps.is_empty() {
         return None;
     }
-    steps.sort_by(f64::total_cmp);
+    crate::sort::sort_f64(&mut steps);
     let median = steps[steps.len() / 2];
     if median.is_nan() || median <= 0.0 {
         return None;

@@ -185,7 +185,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
     }
     let mut order: Vec<usize> = (0..data.len()).collect();
     if from_images {
-        order.sort_by(|&a, &b| frames[a].total_cmp(&frames[b]));
+        order = crate::sort::order_by(&frames);
         if order.windows(2).any(|w| w[0] > w[1]) {
             warnings.push(
                 "the rows were not in frame order; they were sorted by the frame number \

@@ -159,8 +159,15 @@ pub fn draw_side<DB: DrawingBackend>(
         }
     }
     // Far side first, so the near legs are drawn over it.
-    let mut legs: Vec<_> = pose.legs.iter().collect();
-    legs.sort_by_key(|l| l.leg.is_left());
+    let sides: Vec<f64> = pose
+        .legs
+        .iter()
+        .map(|l| f64::from(u8::from(l.leg.is_left())))
+        .collect();
+    let legs: Vec<_> = crate::sort::order_by(&sides)
+        .into_iter()
+        .map(|i| &pose.legs[i])
+        .collect();
     let body = pose.body();
     for (i, l) in legs.iter().enumerate() {
         if i > 0 && l.leg.is_left() && !legs[i - 1].leg.is_left() {
@@ -264,8 +271,11 @@ pub fn draw_3d<DB: DrawingBackend>(
             .sum::<f64>()
             / pts.len().max(1) as f64
     };
-    let mut legs: Vec<_> = pose.legs.iter().collect();
-    legs.sort_by(|a, b| depth(&b.points).total_cmp(&depth(&a.points)));
+    let nearness: Vec<f64> = pose.legs.iter().map(|l| -depth(&l.points)).collect();
+    let legs: Vec<_> = crate::sort::order_by(&nearness)
+        .into_iter()
+        .map(|i| &pose.legs[i])
+        .collect();
     let body_depth = pose.body().map(|(f, r)| depth(&[f, r]));
     let mut body_drawn = false;
     for l in legs {

@@ -17,6 +17,7 @@ use crate::pipeline::{Analysis, Pipeline};
 use crate::settings::{Options, Settings};
 use crate::synthesis::synthesize as synthesize_model;
 
+mod backend;
 mod session;
 mod walker;
 pub use session::Session;

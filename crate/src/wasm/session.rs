@@ -4,14 +4,15 @@
 
 use std::cell::RefCell;
 
-use crate::fft::Complex;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use wasm_bindgen::prelude::*;
 
+use super::backend::Backend;
 use super::{js_error, model_to_js, options_from_js, summary_to_js, to_js};
 use crate::chains::Leg;
 use crate::condition::Conditioned;
+use crate::fft::Complex;
 use crate::kinematics::{Signal, SignalKind};
 use crate::model::{CompiledSeries, GaitModel, SeriesError, SignalModel};
 use crate::pipeline::{Pipeline, SignalAnalysis};
@@ -225,7 +226,8 @@ impl Session {
         self.prepare(chart, signal, components)?;
         let mut out = String::new();
         {
-            let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
+            let root = Backend::Svg(SVGBackend::with_string(&mut out, (width, height)))
+                .into_drawing_area();
             self.draw_on(&root, chart, signal).map_err(js_error)?;
             root.present()
                 .map_err(|e| JsError::new(&format!("plot: {e}")))?;
@@ -484,9 +486,7 @@ impl Session {
         let chart = Chart::from_name(chart)?;
         self.prepare(chart, signal, components)?;
         let measure = Box::new(CanvasText::of(&canvas)?);
-        let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
-            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
-        let root = backend.into_drawing_area();
+        let root = Backend::canvas(canvas)?.into_drawing_area();
         let info = crate::plot::with_text_measure(measure, || self.draw_on(&root, chart, signal))
             .map_err(js_error)?;
         root.present()

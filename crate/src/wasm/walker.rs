@@ -165,9 +165,7 @@ impl Walker {
     ) -> Result<(), JsError> {
         let t = if t.is_finite() { t } else { 0.0 };
         let walk = self.walk();
-        let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
-            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
-        let area = backend.into_drawing_area();
+        let area = super::backend::Backend::canvas(canvas)?.into_drawing_area();
         let trail_list = if trails {
             walk.trails(t, moving)
         } else {
@@ -195,9 +193,7 @@ impl Walker {
     pub fn draw_3d(&self, canvas: web_sys::HtmlCanvasElement, t: f64) -> Result<(), JsError> {
         let t = if t.is_finite() { t } else { 0.0 };
         let walk = self.walk();
-        let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
-            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
-        let area = backend.into_drawing_area();
+        let area = super::backend::Backend::canvas(canvas)?.into_drawing_area();
         let grid = walk.rig.body_length_px.max(
             walk.rig
                 .legs
@@ -252,12 +248,8 @@ impl Walker {
     /// The pose at `t` seconds: `{ legs: [{ leg, twin, points: [[x, y, z], ...] }] }`, px,
     /// relative to the centre-of-mass locator.
     pub fn pose(&self, t: f64) -> Result<JsValue, JsError> {
-        let walk = self.walk();
-        to_js(
-            &walk
-                .rig
-                .pose(&walk.model, if t.is_finite() { t } else { 0.0 }),
-        )
+        // The walk's compiled model (`Walk::pose`), not a compilation per call.
+        to_js(&self.walk().pose(if t.is_finite() { t } else { 0.0 }))
     }
 
     /// The rig's dimensions: `{ legs: [{ leg, points, segmentPx }], bodyLengthPx, bodyWidthPx,
