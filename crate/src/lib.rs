@@ -26,6 +26,9 @@
 //! | [`synthesis`] | 6, synthesis | [`synthesis::SynthSignal`] |
 //! | [`rig`] | 7, the rig | [`rig::Pose`] |
 //!
+//! Two helpers serve several stages: [`fft`], real FFTs on rustfft (the spectrum, and the
+//! stride proposal's autocorrelation), and [`sort`], the crate's sorts.
+//!
 //! # Conventions
 //!
 //! - **Angles** are degrees everywhere outside the Fourier series (radians only inside it).
