@@ -14,6 +14,7 @@ import { gzipSync } from "node:zlib";
 import { join, dirname, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { createRequire } from "node:module";
+import { execFileSync } from "node:child_process";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, "..");
@@ -61,6 +62,44 @@ async function loadPackage(dir, name) {
   return mod;
 }
 
+// 2. One 32768-point forward real FFT: bench/wasm-fft in three builds, and fft.js. Each FFT
+// is timed in PROCESSES fresh Node processes (bench/fft1.mjs) and its figure is the lowest of
+// their medians, the same rule for every FFT: V8 compiles fft.js differently from one process
+// to the next (340 us in most, 610 us in some), which a single in-process figure cannot show.
+// They run first, before this process loads any wasm: V8 compiles a loaded module on
+// background threads, which took a core from the FFT processes (a 135 us FFT read 245-353 us).
+const PROCESSES = 5;
+function inProcesses(id, what, args) {
+  const medians = [];
+  for (let p = 0; p < PROCESSES; p++) {
+    const out = execFileSync(process.execPath, [join(here, "fft1.mjs"), ...args], { encoding: "utf8" });
+    const m = /^MEDIAN\t(\S+)$/m.exec(out);
+    if (!m) throw new Error(`${id}: bench/fft1.mjs printed ${out}`);
+    medians.push(Number(m[1]));
+    const flags = /^FLAGS\t(.*)$/m.exec(out);
+    if (flags && p === 0) console.log(`INFO\t${id}\t${flags[1]}`);
+  }
+  console.log(`INFO\t${id}.processes\t${medians.map((m) => m.toFixed(1)).join(" ")}`);
+  console.log(`RESULT\t${id}\t${Math.min(...medians).toFixed(3)}\tus\t101\t20\t${what}; lowest median of ${PROCESSES} processes`);
+}
+// gaitwave's FFT (crate/src/fft.rs) in each build, and realfft, which it replaced, in the
+// simd128 build as the reference.
+const fftBuilds = [
+  ["wasm.fft", "fft-simd", "gaitwave::fft 32768, +simd128 and rustfft wasm_simd"],
+  ["wasm_scalar.fft", "fft-scalar", "gaitwave::fft 32768, scalar (no simd128, no wasm_simd)"],
+  ["wasm_feature_only.fft", "fft-feature-only", "gaitwave::fft 32768, rustfft wasm_simd without simd128"],
+];
+for (const [id, dir, what] of fftBuilds) {
+  inProcesses(id, `${what} (reads the input in place)`, ["wasm", join(benchDir, dir), "fft"]);
+  if (dir === "fft-simd") {
+    inProcesses("wasm.realfft", "realfft 32768, +simd128 and rustfft wasm_simd (copy in + transform)", ["wasm", join(benchDir, dir), "realfft"]);
+  }
+}
+
+const require = createRequire(join(here, "package.json"));
+const fftjsVersion = JSON.parse(readFileSync(require.resolve("fft.js/package.json"), "utf8")).version;
+inProcesses("fftjs.fft", `fft.js ${fftjsVersion} realTransform, 32768 (half spectrum, like realfft)`, ["fftjs"]);
+
 const simd = await loadPackage(join(root, "www", "pkg"), "gaitwave");
 const scalar = await loadPackage(join(benchDir, "pkg-scalar"), "gaitwave");
 if (!simd.simdEnabled() || scalar.simdEnabled()) {
@@ -96,40 +135,6 @@ measure("wasm.pose", "Session.walker().pose(t), four legs, to a JS object", 101,
   t += 0.013;
   return walker.pose(t);
 });
-
-// 2. One 32768-point forward real FFT: bench/wasm-fft in three builds, and fft.js.
-// gaitwave's FFT (crate/src/fft.rs) in each build, and realfft, which it replaced, in the
-// simd128 build as the reference.
-const fftBuilds = [
-  ["wasm.fft", "fft-simd", "gaitwave::fft 32768, +simd128 and rustfft wasm_simd"],
-  ["wasm_scalar.fft", "fft-scalar", "gaitwave::fft 32768, scalar (no simd128, no wasm_simd)"],
-  ["wasm_feature_only.fft", "fft-feature-only", "gaitwave::fft 32768, rustfft wasm_simd without simd128"],
-];
-for (const [id, dir, what] of fftBuilds) {
-  const m = await loadPackage(join(benchDir, dir), "wasm_fft");
-  m.fftPlan(N);
-  console.log(`INFO\t${id}\tsimd128=${m.simd128()}\twasm_simd=${m.rustfftWasmSimd()}`);
-  measure(id, `${what} (reads the input in place)`, 101, 20, () => m.fftRun(1));
-  if (dir === "fft-simd") {
-    m.realfftPlan(N);
-    measure("wasm.realfft", "realfft 32768, +simd128 and rustfft wasm_simd (copy in + transform)", 101, 20, () => m.realfftRun(1));
-  }
-}
-
-const require = createRequire(join(here, "package.json"));
-const FFT = require("fft.js");
-const fftjs = new FFT(N);
-const input = new Float64Array(N);
-for (let i = 0; i < N; i++) {
-  const x = (i / N) * 2 * Math.PI;
-  input[i] = 10 * Math.cos(5 * x) + 3 * Math.sin(10 * x + 0.3) + 0.1 * Math.sin(i * 12.9898);
-}
-const out = fftjs.createComplexArray();
-const fftjsVersion = JSON.parse(readFileSync(require.resolve("fft.js/package.json"), "utf8")).version;
-measure("fftjs.fft", `fft.js ${fftjsVersion} realTransform, 32768 (half spectrum, like realfft)`, 101, 20, () => fftjs.realTransform(out, input));
-// Check that fft.js computes the same transform: bin 5 of 10 cos(5 x) is 10 N / 2.
-const bin5 = Math.hypot(out[10], out[11]);
-if (Math.abs(bin5 - (10 * N) / 2) > 1) throw new Error(`fft.js bin 5 is ${bin5}`);
 
 // Sizes of the shipped package's wasm (and of the scalar twin).
 for (const [id, file] of [

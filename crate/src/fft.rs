@@ -55,8 +55,8 @@ pub struct RealFft {
     inverse: Arc<dyn Fft<f64>>,
     /// `w_k = e^(-2 pi i k / N)` for `k = 0 ..= N/4`, the twiddles that join the two halves.
     twiddles: Vec<Complex<f64>>,
-    /// N/2 points: the packed signal, transformed in place (inverse direction only; the
-    /// forward one works in its output).
+    /// N/2 points: the input of either transform, which rustfft's out-of-place transforms
+    /// overwrite.
     work: Vec<Complex<f64>>,
     scratch: Vec<Complex<f64>>,
 }
@@ -80,8 +80,8 @@ impl RealFft {
         let forward = planner.inner.plan_fft_forward(half);
         let inverse = planner.inner.plan_fft_inverse(half);
         let scratch_len = forward
-            .get_inplace_scratch_len()
-            .max(inverse.get_inplace_scratch_len());
+            .get_outofplace_scratch_len()
+            .max(inverse.get_outofplace_scratch_len());
         // Each twiddle from its own angle, not by recurrence, so that none carries the
         // rounding of the ones before it.
         let twiddles = (0..=half / 2)
@@ -116,12 +116,16 @@ impl RealFft {
             output.len(),
             self.n
         );
-        // z[m] = x[2m] + i x[2m+1]: the even samples as real parts, the odd ones as imaginary.
-        for (z, pair) in output.iter_mut().zip(input.chunks_exact(2)) {
-            *z = Complex::new(pair[0], pair[1]);
-        }
-        self.forward
-            .process_with_scratch(&mut output[..half], &mut self.scratch);
+        // z[m] = x[2m] + i x[2m+1]: the even samples as real parts, the odd ones as imaginary,
+        // which is the samples' own memory layout, so the packing is one block copy. The
+        // transform runs out of place (the work buffer is its input and is overwritten):
+        // rustfft's in-place transforms go through scratch and copy back.
+        self.work.copy_from_slice(as_complex(input));
+        self.forward.process_outofplace_with_scratch(
+            &mut self.work,
+            &mut output[..half],
+            &mut self.scratch,
+        );
         // With E and O the DFTs of the even and odd samples, Z[k] = E[k] + i O[k] and
         // conj(Z[M-k]) = E[k] - i O[k] (M = N/2); then X[k] = E[k] + w_k O[k] and
         // X[M-k] = conj(E[k] - w_k O[k]). Bins k and M-k are made together, in place.
@@ -129,19 +133,7 @@ impl RealFft {
         output[0] = Complex::new(z0.re + z0.im, 0.0);
         output[half] = Complex::new(z0.re - z0.im, 0.0);
         let (low, high, middle) = pairs(&mut output[1..half]);
-        for ((x_k, x_mk), w) in low
-            .iter_mut()
-            .zip(high.iter_mut().rev())
-            .zip(&self.twiddles[1..])
-        {
-            let (a, b) = (*x_k, x_mk.conj());
-            let even = (a + b) * 0.5;
-            // (a - b) / 2i, times w_k.
-            let d = (a - b) * 0.5;
-            let odd = Complex::new(d.im, -d.re) * w;
-            *x_k = even + odd;
-            *x_mk = (even - odd).conj();
-        }
+        join_halves(low, high, &self.twiddles[1..]);
         // Bin M/2 pairs with itself: w = -i there, so X[M/2] = conj(Z[M/2]).
         if let Some(x) = middle {
             *x = x.conj();
@@ -180,13 +172,45 @@ impl RealFft {
         if let (Some(z), Some(x)) = (middle, x_middle) {
             *z = x.conj() * 2.0;
         }
-        self.inverse
-            .process_with_scratch(&mut self.work, &mut self.scratch);
-        for (pair, z) in output.chunks_exact_mut(2).zip(&self.work) {
-            pair[0] = z.re;
-            pair[1] = z.im;
-        }
+        // Out of place straight into the samples, seen as N/2 complex numbers.
+        self.inverse.process_outofplace_with_scratch(
+            &mut self.work,
+            as_complex_mut(output),
+            &mut self.scratch,
+        );
     }
+}
+
+/// The forward step's pairs: `low[i]` is bin k = i + 1 and `high[high.len() - 1 - i]` bin
+/// M-k, both of Z on entry and of X on return. (A simd128 version of this loop, one complex
+/// number per vector, measured no faster in Node: 134-142 us against 133-136 us for the whole
+/// 32768-point transform.)
+fn join_halves(low: &mut [Complex<f64>], high: &mut [Complex<f64>], twiddles: &[Complex<f64>]) {
+    for ((x_k, x_mk), w) in low.iter_mut().zip(high.iter_mut().rev()).zip(twiddles) {
+        let (a, b) = (*x_k, x_mk.conj());
+        let even = (a + b) * 0.5;
+        // (a - b) / 2i, times w_k.
+        let d = (a - b) * 0.5;
+        let odd = Complex::new(d.im, -d.re) * w;
+        *x_k = even + odd;
+        *x_mk = (even - odd).conj();
+    }
+}
+
+/// `values` (an even count) as complex numbers, `values[2m] + i values[2m+1]`.
+fn as_complex(values: &[f64]) -> &[Complex<f64>] {
+    debug_assert!(values.len() % 2 == 0);
+    // SAFETY: `Complex<f64>` is `#[repr(C)]` with fields `re`, `im` of type f64, so it has the
+    // size of two f64 and their alignment, and every bit pattern is valid; the slice covers
+    // `values.len() / 2` such pairs inside `values`, borrowed for the same lifetime.
+    unsafe { std::slice::from_raw_parts(values.as_ptr().cast(), values.len() / 2) }
+}
+
+/// [`as_complex`] for writing.
+fn as_complex_mut(values: &mut [f64]) -> &mut [Complex<f64>] {
+    debug_assert!(values.len() % 2 == 0);
+    // SAFETY: as in `as_complex`; the mutable borrow of `values` is handed on whole.
+    unsafe { std::slice::from_raw_parts_mut(values.as_mut_ptr().cast(), values.len() / 2) }
 }
 
 /// Bins 1 .. M-1 of a half spectrum as the bins k below M/2, those above it (so that
@@ -226,6 +250,10 @@ fn split_pairs(bins: &[Complex<f64>]) -> (&[Complex<f64>], &[Complex<f64>], Opti
 mod tests {
     use super::*;
     use std::f64::consts::TAU;
+    // In a wasm test build these run in Node too (`cargo xtask test`, step 4), with rustfft's
+    // wasm SIMD planner, which only a simd128 build plans with.
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// The DFT by its definition, O(N^2): the reference for both directions.
     fn naive_dft(x: &[Complex<f64>], sign: f64) -> Vec<Complex<f64>> {
