@@ -201,11 +201,13 @@ fn preset_patterns() -> Vec<(&'static str, Vec<LegPattern>)> {
 }
 
 /// Lower-case and drop everything but letters and digits, so `Left_Knee`, `left knee` and
-/// `LeftKnee` match.
+/// `LeftKnee` match. Only ASCII letters are lower-cased (other letters must match as they
+/// are): every preset name is ASCII, and Unicode's case tables would add 8.6 KB (gzip -9) to
+/// the wasm module (issue 7).
 pub fn normalise(name: &str) -> String {
     name.chars()
         .filter(|c| c.is_alphanumeric())
-        .flat_map(char::to_lowercase)
+        .map(|c| c.to_ascii_lowercase())
         .collect()
 }
 
@@ -360,6 +362,16 @@ mod tests {
 
     fn names(list: &[&str]) -> Vec<String> {
         list.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn names_normalise_without_case_or_separators() {
+        for n in ["Left_Knee", "left knee", "LeftKnee", "LEFT-KNEE"] {
+            assert_eq!(normalise(n), "leftknee", "{n}");
+        }
+        // Letters outside ASCII are kept as they are (and kept: they are alphanumeric).
+        assert_eq!(normalise("Knöchel_L"), "knöchell");
+        assert_eq!(normalise("Épaule"), "Épaule");
     }
 
     #[test]

@@ -516,7 +516,7 @@ pub fn from_signal_table(table: &SignalTable) -> Result<Kinematics> {
                 (SignalKind::Angle, "deg".to_string())
             }
             ColumnKind::Translation => {
-                let lower = c.name.to_lowercase();
+                let lower = c.name.to_ascii_lowercase();
                 let unit = ["px", "mm", "cm", "m"]
                     .into_iter()
                     .find(|u| lower.ends_with(&format!("_{u}")))
@@ -561,7 +561,7 @@ pub fn from_signal_table(table: &SignalTable) -> Result<Kinematics> {
 /// A leg named inside a column name.
 fn leg_in_name(name: &str) -> Option<Leg> {
     let norm = normalise(name);
-    let lower = name.to_lowercase();
+    let lower = name.to_ascii_lowercase();
     let first_word = lower
         .split(|c: char| !c.is_alphanumeric())
         .find(|w| !w.is_empty());
