@@ -5,13 +5,14 @@
 //   node bench/fft1.mjs fftjs
 //   node bench/fft1.mjs wasm DIR fft|realfft
 //
-// prints `MEDIAN <us>` (and for wasm `FLAGS`, the module's simd128 and wasm_simd): the median of 101 timings of 20 back-to-back transforms of 32768
-// points, after a warm-up of at least 0.5 s.
+// prints `MEDIAN <us>` (and for wasm `FLAGS`, the module's simd128 and wasm_simd): the median
+// of 101 timings of 20 back-to-back transforms of 32768 points (bench/timing.mjs).
 
 import { readFileSync } from "node:fs";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
 import { createRequire } from "node:module";
+import { medianTime } from "./timing.mjs";
 
 const N = 32768;
 const [kind, dir, which] = process.argv.slice(2);
@@ -44,13 +45,4 @@ if (kind === "fftjs") {
   process.exit(2);
 }
 
-const warmEnd = performance.now() + 500;
-for (let i = 0; i < 40 || performance.now() < warmEnd; i++) run();
-const times = [];
-for (let r = 0; r < 101; r++) {
-  const t0 = performance.now();
-  for (let i = 0; i < 20; i++) run();
-  times.push(((performance.now() - t0) * 1000) / 20);
-}
-times.sort((a, b) => a - b);
-console.log(`MEDIAN\t${times[50]}`);
+console.log(`MEDIAN\t${medianTime(101, 20, run)}`);

@@ -15,6 +15,7 @@ import { join, dirname, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { createRequire } from "node:module";
 import { execFileSync } from "node:child_process";
+import { medianTime } from "./timing.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, "..");
@@ -29,29 +30,9 @@ const horse = readFileSync(horsePath, "utf8");
 
 // The analysis options, the same in every runner (xtask/src/bench.rs documents them).
 const options = { fps: 24, strideFrames: 30, startFrame: 10, repeats: 5, samples: 32768, components: 250 };
-const N = 32768;
-
-function median(xs) {
-  const s = [...xs].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-}
-
-/** Times `f` (each run `batch` calls, after a warm-up) and prints the median per call in us. */
+/** Times `f` ([`medianTime`]) and prints the median per call in us. */
 function measure(id, what, runs, batch, f) {
-  // Warm up for at least 20 calls and 0.5 s: V8 compiles wasm with its baseline compiler
-  // first and tiers hot functions up to the optimising one only after a while, so a short
-  // warm-up times a mix of both (a 3-call warm-up gave 7.0 ms for an analyze that takes
-  // 1.5 to 2 ms once tiered up).
-  const warmEnd = performance.now() + 500;
-  for (let i = 0; i < Math.max(20, 2 * batch) || performance.now() < warmEnd; i++) f();
-  const times = [];
-  for (let r = 0; r < runs; r++) {
-    const t0 = performance.now();
-    for (let i = 0; i < batch; i++) f();
-    times.push(((performance.now() - t0) * 1000) / batch);
-  }
-  const m = median(times);
+  const m = medianTime(runs, batch, f);
   console.log(`RESULT\t${id}\t${m.toFixed(3)}\tus\t${runs}\t${batch}\t${what}`);
   return m;
 }
@@ -90,7 +71,7 @@ const fftBuilds = [
   ["wasm_feature_only.fft", "fft-feature-only", "gaitwave::fft 32768, rustfft wasm_simd without simd128"],
 ];
 for (const [id, dir, what] of fftBuilds) {
-  inProcesses(id, `${what} (reads the input in place)`, ["wasm", join(benchDir, dir), "fft"]);
+  inProcesses(id, `${what} (one copy of the input into its buffer)`, ["wasm", join(benchDir, dir), "fft"]);
   if (dir === "fft-simd") {
     inProcesses("wasm.realfft", "realfft 32768, +simd128 and rustfft wasm_simd (copy in + transform)", ["wasm", join(benchDir, dir), "realfft"]);
   }

@@ -190,7 +190,7 @@ fn main() {
     let mut spectrum = vec![gaitwave::fft::Complex::new(0.0, 0.0); n / 2 + 1];
     measure(
         "native.fft",
-        "32768-point real FFT (gaitwave::fft::RealFft::forward, reads the input in place)",
+        "32768-point real FFT (gaitwave::fft::RealFft::forward, one copy of the input into its buffer)",
         101,
         20,
         || {

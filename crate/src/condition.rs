@@ -100,15 +100,13 @@ fn autocorrelation(x: &[f64], max_lag: usize) -> Vec<f64> {
 /// zero-padded real FFT for long ones.
 fn lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
     let n = x.len();
-    if n <= 512 {
+    let size = (2 * n).next_power_of_two();
+    // A power of two of 1024 or more always plans; the direct sum stays the answer otherwise.
+    let fft = (n > 512).then(|| crate::fft::RealFft::new(size)).flatten();
+    let Some(mut fft) = fft else {
         return (0..=max_lag)
             .map(|lag| x[..n - lag].iter().zip(&x[lag..]).map(|(a, b)| a * b).sum())
             .collect();
-    }
-    let size = (2 * n).next_power_of_two();
-    // `size` is a power of two above 512, so planning cannot fail.
-    let Some(mut fft) = crate::fft::RealFft::new(size) else {
-        return vec![0.0; max_lag + 1];
     };
     let mut buf = vec![0.0; size];
     buf[..n].copy_from_slice(x);

@@ -4,7 +4,7 @@
 //!
 //! This is the step realfft performs, written here because realfft can only build its inner
 //! FFT with rustfft's `FftPlanner`, whose run-time choice links rustfft's whole scalar planner
-//! and butterflies into the wasm module (about 200 KB raw, 58 KB gzipped) although a simd128
+//! and butterflies into the wasm module (about 200 KB raw, 60 KB gzipped) although a simd128
 //! build never runs them. Here the wasm32 + simd128 build plans with `FftPlannerWasmSimd`
 //! alone; every other target keeps `FftPlanner` (AVX, SSE, NEON or scalar, chosen at run time).
 //!
@@ -19,33 +19,18 @@ use std::sync::Arc;
 pub use rustfft::num_complex::Complex;
 use rustfft::Fft;
 
-/// The complex FFT planner of this target: rustfft's WebAssembly SIMD planner in a simd128
-/// wasm build, rustfft's run-time-dispatching planner everywhere else.
-struct Planner {
+/// Forward and inverse complex FFTs of `len` points from this target's planner: rustfft's
+/// WebAssembly SIMD planner in a simd128 wasm build, its run-time-dispatching planner
+/// everywhere else.
+fn plan(len: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
+    // The SIMD planner refuses only element types other than f32/f64, or a build without
+    // rustfft's `wasm_simd` feature, which crate/Cargo.toml always enables on wasm32.
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    inner: rustfft::FftPlannerWasmSimd<f64>,
+    let mut planner = rustfft::FftPlannerWasmSimd::new()
+        .expect("rustfft's wasm_simd feature is enabled for wasm32 (Cargo.toml)");
     #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-    inner: rustfft::FftPlanner<f64>,
-}
-
-impl Planner {
-    fn new() -> Self {
-        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-        {
-            // The planner refuses only element types other than f32/f64, or a build without
-            // rustfft's `wasm_simd` feature, which crate/Cargo.toml always enables on wasm32.
-            Planner {
-                inner: rustfft::FftPlannerWasmSimd::new()
-                    .expect("rustfft's wasm_simd feature is enabled for wasm32 (Cargo.toml)"),
-            }
-        }
-        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-        {
-            Planner {
-                inner: rustfft::FftPlanner::new(),
-            }
-        }
-    }
+    let mut planner = rustfft::FftPlanner::new();
+    (planner.plan_fft_forward(len), planner.plan_fft_inverse(len))
 }
 
 /// A forward and an inverse real FFT of one even size N, planned once, with their buffers.
@@ -76,9 +61,7 @@ impl RealFft {
             return None;
         }
         let half = samples / 2;
-        let mut planner = Planner::new();
-        let forward = planner.inner.plan_fft_forward(half);
-        let inverse = planner.inner.plan_fft_inverse(half);
+        let (forward, inverse) = plan(half);
         let scratch_len = forward
             .get_outofplace_scratch_len()
             .max(inverse.get_outofplace_scratch_len());
@@ -117,9 +100,8 @@ impl RealFft {
             self.n
         );
         // z[m] = x[2m] + i x[2m+1]: the even samples as real parts, the odd ones as imaginary,
-        // which is the samples' own memory layout, so the packing is one block copy. The
-        // transform runs out of place (the work buffer is its input and is overwritten):
-        // rustfft's in-place transforms go through scratch and copy back.
+        // which is the samples' own memory layout, so the packing is one block copy into the
+        // work buffer, which the out-of-place transform then overwrites.
         self.work.copy_from_slice(as_complex(input));
         self.forward.process_outofplace_with_scratch(
             &mut self.work,
@@ -156,12 +138,10 @@ impl RealFft {
         // conj(X[M-k])), Z[k] = 2 E[k] + 2i O[k] and Z[M-k] = conj(2 E[k]) + i conj(2 O[k]).
         let (x0, xm) = (input[0].re, input[half].re);
         self.work[0] = Complex::new(x0 + xm, x0 - xm);
-        let (x_low, x_high, x_middle) = split_pairs(&input[1..half]);
         let (low, high, middle) = pairs(&mut self.work[1..half]);
-        let bins = x_low.iter().zip(x_high.iter().rev());
         let out = low.iter_mut().zip(high.iter_mut().rev());
-        for (((z_k, z_mk), (x_k, x_mk)), w) in out.zip(bins).zip(&self.twiddles[1..]) {
-            let (a, b) = (*x_k, x_mk.conj());
+        for (k, ((z_k, z_mk), w)) in (1..).zip(out.zip(&self.twiddles[1..])) {
+            let (a, b) = (input[k], input[half - k].conj());
             let even = a + b;
             let odd = (a - b) * w.conj();
             // i * odd = (-odd.im, odd.re)
@@ -169,8 +149,8 @@ impl RealFft {
             *z_mk = Complex::new(even.re + odd.im, odd.re - even.im);
         }
         // The middle bin: Z[M/2] = 2 conj(X[M/2]).
-        if let (Some(z), Some(x)) = (middle, x_middle) {
-            *z = x.conj() * 2.0;
+        if let Some(z) = middle {
+            *z = input[half / 2].conj() * 2.0;
         }
         // Out of place straight into the samples, seen as N/2 complex numbers.
         self.inverse.process_outofplace_with_scratch(
@@ -229,18 +209,6 @@ fn pairs(
     if rest.len() > count {
         let (middle, high) = rest.split_at_mut(1);
         (low, high, middle.first_mut())
-    } else {
-        (low, rest, None)
-    }
-}
-
-/// [`pairs`] of a shared slice.
-#[allow(clippy::type_complexity)]
-fn split_pairs(bins: &[Complex<f64>]) -> (&[Complex<f64>], &[Complex<f64>], Option<&Complex<f64>>) {
-    let count = bins.len() / 2;
-    let (low, rest) = bins.split_at(count);
-    if rest.len() > count {
-        (low, &rest[1..], rest.first())
     } else {
         (low, rest, None)
     }

@@ -307,10 +307,8 @@ impl Pipeline {
     ) -> Result<(Vec<f64>, SeriesError)> {
         let sa = series_signal(analysis, signal, components)?;
         let samples = analysis.settings.samples;
-        let harmonics = stride_harmonics(
-            &sa.conditioned.stride,
-            components / sa.conditioned.repeats.max(1),
-        );
+        let stride_harmonic_count = components / sa.conditioned.repeats.max(1);
+        let harmonics = stride_harmonics(&sa.conditioned.stride, stride_harmonic_count);
         let model = SignalModel::from_harmonics(
             &sa.signal,
             &sa.conditioned,
@@ -323,10 +321,7 @@ impl Pipeline {
         let analyzer = self.plot_analyzer(points)?;
         let mut out = vec![0.0; points];
         analyzer.series_into(&model.amplitude, &model.phase, &mut out);
-        let grid = stride_grid_points(
-            sa.conditioned.stride_frames,
-            components / sa.conditioned.repeats.max(1),
-        );
+        let grid = stride_grid_points(sa.conditioned.stride_frames, stride_harmonic_count);
         let error = self.stride_grid(grid)?.error(&sa.conditioned, &model);
         Ok((out, error))
     }
@@ -641,68 +636,64 @@ struct StrideGrid {
 }
 
 impl StrideGrid {
-    /// See [`stride_grid_error`].
+    /// The error of a model's series against the spline over one stride (the spline and the
+    /// series both repeat every stride): the RMS on a fine grid (the stride harmonics `R h` of
+    /// the model become bins `h` of the grid, see [`stride_grid_points`]), and the maximum
+    /// refined from the grid's largest peaks by a golden-section search on the exact
+    /// residual, so that it does not depend on the grid.
     fn error(&mut self, c: &Conditioned, model: &SignalModel) -> SeriesError {
-        stride_grid_error(self, c, model)
+        let StrideGrid {
+            analyzer,
+            spline: spline_grid,
+            series,
+            residual,
+        } = self;
+        let g = analyzer.samples();
+        let r = c.repeats.max(1);
+        let spline = PeriodicSpline::new(&c.stride);
+        spline.sample_into(spline_grid);
+        let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
+        let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
+        let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
+        analyzer.series_into(&amp, &phase, series);
+        let mut error = error_between(series, spline_grid);
+        for ((d, s), y) in residual
+            .iter_mut()
+            .zip(series.iter())
+            .zip(spline_grid.iter())
+        {
+            *d = (s - y).abs();
+        }
+        let floor = (1.0 - PEAK_MARGIN) * error.max;
+        let peaks: Vec<usize> = (0..g)
+            .filter(|&i| {
+                residual[i] >= floor && {
+                    let prev = residual[if i == 0 { g - 1 } else { i - 1 }];
+                    let next = residual[if i + 1 == g { 0 } else { i + 1 }];
+                    residual[i] >= prev && residual[i] >= next
+                }
+            })
+            .collect();
+        let heights: Vec<f64> = peaks.iter().map(|&i| -residual[i]).collect();
+        let peaks: Vec<usize> = crate::sort::order_by(&heights)
+            .into_iter()
+            .map(|j| peaks[j])
+            .collect();
+        // The model's series with one stride as the unit of time (its period is R strides).
+        let exact_series = CompiledSeries::new(model, r as f64, r);
+        let frames = c.stride.len() as f64;
+        // |series - spline| at `u` strides.
+        let exact = |u: f64| (exact_series.eval(u) - spline.eval(u * frames)).abs();
+        for &i in peaks.iter().take(REFINED_PEAKS) {
+            let found = golden_max(
+                &exact,
+                (i as f64 - 1.0) / g as f64,
+                (i as f64 + 1.0) / g as f64,
+            );
+            error.max = error.max.max(found);
+        }
+        error
     }
-}
-
-/// The error of a model's series against the spline over one stride (the spline and the
-/// series both repeat every stride): the RMS on a fine grid (the stride harmonics `R h` of the
-/// model become bins `h` of the grid, see [`stride_grid_points`]), and the maximum refined from the grid's largest peaks by a
-/// golden-section search on the exact residual, so that it does not depend on the grid.
-fn stride_grid_error(grid: &mut StrideGrid, c: &Conditioned, model: &SignalModel) -> SeriesError {
-    let StrideGrid {
-        analyzer,
-        spline: spline_grid,
-        series,
-        residual,
-    } = grid;
-    let g = analyzer.samples();
-    let r = c.repeats.max(1);
-    let spline = PeriodicSpline::new(&c.stride);
-    spline.sample_into(spline_grid);
-    let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
-    let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
-    let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
-    analyzer.series_into(&amp, &phase, series);
-    let mut error = error_between(series, spline_grid);
-    for ((d, s), y) in residual
-        .iter_mut()
-        .zip(series.iter())
-        .zip(spline_grid.iter())
-    {
-        *d = (s - y).abs();
-    }
-    let floor = (1.0 - PEAK_MARGIN) * error.max;
-    let peaks: Vec<usize> = (0..g)
-        .filter(|&i| {
-            residual[i] >= floor && {
-                let prev = residual[if i == 0 { g - 1 } else { i - 1 }];
-                let next = residual[if i + 1 == g { 0 } else { i + 1 }];
-                residual[i] >= prev && residual[i] >= next
-            }
-        })
-        .collect();
-    let heights: Vec<f64> = peaks.iter().map(|&i| -residual[i]).collect();
-    let peaks: Vec<usize> = crate::sort::order_by(&heights)
-        .into_iter()
-        .map(|j| peaks[j])
-        .collect();
-    // The model's series with one stride as the unit of time (its period is R strides).
-    let exact_series = CompiledSeries::new(model, r as f64, r);
-    let frames = c.stride.len() as f64;
-    // |series - spline| at `u` strides.
-    let exact = |u: f64| (exact_series.eval(u) - spline.eval(u * frames)).abs();
-    for &i in peaks.iter().take(REFINED_PEAKS) {
-        let found = golden_max(
-            &exact,
-            (i as f64 - 1.0) / g as f64,
-            (i as f64 + 1.0) / g as f64,
-        );
-        error.max = error.max.max(found);
-    }
-    error
 }
 
 /// The largest value of `f` on `[a, b]` by golden-section search (`f` unimodal there). Near

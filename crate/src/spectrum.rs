@@ -56,7 +56,6 @@ impl Spectrum {
 
 /// FFT plans and buffers for one size N, reused across signals.
 pub struct Analyzer {
-    n: usize,
     fft: RealFft,
     real_buf: Vec<f64>,
     complex_buf: Vec<Complex<f64>>,
@@ -65,7 +64,7 @@ pub struct Analyzer {
 impl std::fmt::Debug for Analyzer {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Analyzer")
-            .field("samples", &self.n)
+            .field("samples", &self.samples())
             .finish()
     }
 }
@@ -73,18 +72,17 @@ impl std::fmt::Debug for Analyzer {
 impl Analyzer {
     /// Plans real FFTs of size `samples` (even, at least 4).
     pub fn new(samples: usize) -> Result<Self> {
-        if samples < 4 || samples % 2 != 0 {
-            return Err(Error::setting(
-                "samples",
-                format!("must be an even number of at least 4, got {samples}"),
-            ));
-        }
+        // RealFft takes any even size from 2; a spectrum needs 4 (bins 0, 1 and N/2).
+        let fft = RealFft::new(samples)
+            .filter(|_| samples >= 4)
+            .ok_or_else(|| {
+                Error::setting(
+                    "samples",
+                    format!("must be an even number of at least 4, got {samples}"),
+                )
+            })?;
         Ok(Analyzer {
-            n: samples,
-            // Checked above: `samples` is even and at least 4.
-            fft: RealFft::new(samples).ok_or_else(|| {
-                Error::setting("samples", format!("cannot plan a real FFT of {samples}"))
-            })?,
+            fft,
             real_buf: vec![0.0; samples],
             complex_buf: vec![Complex::new(0.0, 0.0); samples / 2 + 1],
         })
@@ -92,15 +90,16 @@ impl Analyzer {
 
     /// The FFT size N.
     pub fn samples(&self) -> usize {
-        self.n
+        self.fft.samples()
     }
 
     /// The spectrum of `signal` (exactly N samples).
     pub fn spectrum(&mut self, signal: &[f64]) -> Spectrum {
-        debug_assert_eq!(signal.len(), self.n);
-        self.fft.forward(&signal[..self.n], &mut self.complex_buf);
+        let n = self.samples();
+        debug_assert_eq!(signal.len(), n);
+        self.fft.forward(&signal[..n], &mut self.complex_buf);
         Spectrum {
-            samples: self.n,
+            samples: n,
             bins: self.complex_buf.clone(),
         }
     }
@@ -109,9 +108,10 @@ impl Analyzer {
     /// real FFT: `out[i] = a0 + sum_{k=1..K} amplitude[k] cos(2 pi k i / N + phase[k])`, where
     /// `amplitude` and `phase` hold bins `0 ..= K` (K below N/2).
     pub fn series_into(&mut self, amplitude: &[f64], phase: &[f64], out: &mut [f64]) {
-        let n = self.n as f64;
+        let half = self.samples() / 2;
+        let n = self.samples() as f64;
         self.complex_buf.fill(Complex::new(0.0, 0.0));
-        let k_max = amplitude.len().min(phase.len()).min(self.n / 2);
+        let k_max = amplitude.len().min(phase.len()).min(half);
         for k in 0..k_max {
             // Bin 0 counts once in the inverse sum, every other bin twice (with its mirror).
             let scale = if k == 0 { n } else { n / 2.0 };

@@ -4,9 +4,9 @@
 //!
 //! Two FFTs are timed: [`RealFftBench`], the code gaitwave runs (`crate/src/fft.rs`, compiled
 //! into this crate as it is, so the figure is the product's), and [`RealfftBench`], the realfft
-//! crate that code replaced, as the reference. Each run reads a fixed input: gaitwave's FFT
-//! packs it into its output while realfft, which overwrites its input, needs a copy first, so
-//! both figures include one pass over the input.
+//! crate that code replaced, as the reference. Each run reads a fixed input, and both copy it
+//! once: gaitwave's FFT into its own work buffer (it leaves its input as it is), realfft's
+//! caller into realfft's input buffer (realfft overwrites its input).
 
 use realfft::{RealFftPlanner, RealToComplex};
 use std::sync::Arc;
