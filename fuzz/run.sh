@@ -33,7 +33,7 @@ cp "$root"/tests/fixtures/bad/*.csv "$root"/tests/fixtures/bad/*.bin "$root"/tes
 } > "$seeds/good_signals_semicolon.csv"
 printf 'track,frame_idx,instance.score,nose.x,nose.y,nose.score\ntrack_0,0,0.9,1,2,0.9\ntrack_1,0,0.8,3,4,0.7\ntrack_0,1,0.9,1.5,2,0.9\n' \
   > "$seeds/good_sleap.csv"
-horse="$(ls "$root"/../shared/data/niknejad-dlc-horse/*JONES*.csv 2>/dev/null | head -1 || true)"
+horse="$(ls "$root"/tests/fixtures/data/niknejad-dlc-horse/*JONES*.csv 2>/dev/null | head -1 || true)"
 if [ -n "$horse" ]; then
   head -n 43 "$horse" > "$seeds/horse_crop.csv"
 fi

@@ -12,10 +12,10 @@ fn main() {
     if paths.is_empty() {
         let dir = concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/../../shared/data/niknejad-dlc-horse"
+            "/../tests/fixtures/data/niknejad-dlc-horse"
         );
         let mut found: Vec<String> = std::fs::read_dir(dir)
-            .expect("shared/data beside the repository")
+            .expect("tests/fixtures/data")
             .filter_map(|e| e.ok())
             .map(|e| e.path().display().to_string())
             .filter(|p| p.ends_with(".csv"))

@@ -3,7 +3,7 @@ use std::time::Instant;
 fn main() {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+        "/../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
     ))
     .unwrap();
     let s = gaitwave::settings::Settings::from_options(&gaitwave::settings::Options {

@@ -14,7 +14,7 @@ use gaitwave::Error;
 const BAD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/bad");
 const JONES: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+    "/../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
 );
 
 /// Every catalogue file and a stable part of its message (the README's third column).
@@ -121,7 +121,7 @@ fn defaults() -> Settings {
 }
 
 fn jones() -> String {
-    std::fs::read_to_string(JONES).expect("the JONES clip in ../shared/data")
+    std::fs::read_to_string(JONES).expect("the JONES clip in tests/fixtures/data")
 }
 
 /// The JONES clip cut to its first `frames` frames (at run time: never committed).

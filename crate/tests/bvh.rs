@@ -17,7 +17,7 @@ use gaitwave::synthesis::Player;
 
 const JONES: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+    "/../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
 );
 
 fn jones() -> Analysis {
@@ -770,7 +770,7 @@ mod js {
     use wasm_bindgen_test::wasm_bindgen_test;
 
     const JONES: &str = include_str!(
-        "../../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+        "../../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
     );
 
     fn js<T: Serialize>(v: &T) -> JsValue {

@@ -1,11 +1,11 @@
 //! Real data: the five DLC_Horse clips and every DeepLabCut / SLEAP example layout in
-//! ../shared/data (read in place, never copied).
+//! tests/fixtures/data (unchanged copies, see the README there).
 
 use gaitwave::kinematics::SignalKind;
 use gaitwave::pipeline::{analyze, Analysis};
 use gaitwave::settings::{Options, Settings};
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data");
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/data");
 
 fn read(rel: &str) -> String {
     std::fs::read_to_string(format!("{DATA}/{rel}")).unwrap_or_else(|e| panic!("{rel}: {e}"))
@@ -80,7 +80,7 @@ fn every_clip_gives_its_stride_and_a_close_series() {
         // On the whole, one stride repeated explains most of each joint's motion over the clip
         // (a wrong stride or start would leave about 1.4 sd).
         let mean_ratio = ratios.iter().sum::<f64>() / ratios.len() as f64;
-        // tula is noisy on purpose (shared/data/README.md): its glitches are not periodic.
+        // tula is noisy on purpose (tests/fixtures/data/README.md): its glitches are not periodic.
         let bound = if stem.contains("tula") { 1.0 } else { 0.8 };
         assert!(
             mean_ratio < bound,

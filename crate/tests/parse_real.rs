@@ -1,11 +1,11 @@
-//! Parses the third-party example files in `shared/data` (beside the repository) and checks
+//! Parses the third-party example files in `tests/fixtures/data` and checks
 //! concrete facts about each.
 
 use gaitwave::parse::{parse, Content, Layout, ParseOptions, Parsed};
 use gaitwave::track::Tracks;
 
-/// `shared/data`, which sits beside the repository root (the parent of `crate/`).
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data");
+/// `tests/fixtures/data`: unchanged third-party copies, listed with their licences in its README.
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/data");
 
 fn read(rel: &str) -> String {
     let path = format!("{DATA}/{rel}");
@@ -265,8 +265,7 @@ fn every_example_file_parses() {
         "sleap-format-examples",
         "niknejad-dlc-horse",
     ] {
-        let entries =
-            std::fs::read_dir(format!("{DATA}/{dir}")).expect("shared/data beside the repo");
+        let entries = std::fs::read_dir(format!("{DATA}/{dir}")).expect("tests/fixtures/data");
         let mut n = 0;
         for entry in entries {
             let path = entry.unwrap().path();
@@ -312,5 +311,48 @@ fn cropped_real_file_errors_are_positioned() {
     assert_eq!(
         e,
         "line 5, column 2: not a number: \"oops\" (column \"Nostril x\")"
+    );
+}
+
+/// Every copy matches the SHA-256 its README lists, and every CSV there is listed: the copies
+/// are redistributed on the condition that they stay unchanged.
+#[test]
+fn fixtures_match_their_checksums() {
+    use sha2::{Digest, Sha256};
+    let readme = read("README.md");
+    let mut listed = 0;
+    for dir in [
+        "deeplabcut-format-examples",
+        "sleap-format-examples",
+        "niknejad-dlc-horse",
+    ] {
+        for entry in std::fs::read_dir(format!("{DATA}/{dir}")).expect("tests/fixtures/data") {
+            let path = entry.unwrap().path();
+            let name = path.file_name().unwrap().to_str().unwrap().to_owned();
+            let digest = Sha256::digest(std::fs::read(&path).unwrap());
+            let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
+            let row = readme
+                .lines()
+                .find(|l| l.starts_with(&format!("| `{name}`")))
+                .unwrap_or_else(|| panic!("{dir}/{name} is not listed in the README"));
+            assert!(
+                row.contains(&hex),
+                "{dir}/{name} changed: its SHA-256 is {hex}"
+            );
+            listed += 1;
+        }
+    }
+    assert_eq!(listed, 12);
+    // The page's demo is the same clip as the fixture.
+    let demo = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../www/samples/20210201_JONES_WALK_12_1612185743461.csv"
+    );
+    assert_eq!(
+        std::fs::read(demo).unwrap(),
+        std::fs::read(format!(
+            "{DATA}/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+        ))
+        .unwrap()
     );
 }

@@ -17,7 +17,7 @@ use plotters::prelude::*;
 
 const JONES: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+    "/../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
 );
 
 fn analysis() -> Analysis {

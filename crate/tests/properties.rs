@@ -185,7 +185,7 @@ fn a_constant_or_noise_has_no_stride() {
 fn jones_at_15_fps() -> (String, Settings) {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+        "/../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
     ))
     .unwrap();
     let full_settings = settings(Options {

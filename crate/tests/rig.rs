@@ -9,7 +9,7 @@ use gaitwave::settings::{Options, Settings};
 
 const DATA: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../../shared/data/niknejad-dlc-horse"
+    "/../tests/fixtures/data/niknejad-dlc-horse"
 );
 
 fn clips() -> Vec<(String, String)> {

@@ -10,7 +10,7 @@ use gaitwave::pipeline::{analyze, Analysis};
 use gaitwave::settings::{Options, Settings};
 use gaitwave::synthesis::synthesize;
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data");
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/data");
 const JONES: &str = "niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv";
 
 fn horse(rel: &str) -> Analysis {

@@ -10,7 +10,7 @@ use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 const JONES: &str = include_str!(
-    "../../../shared/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+    "../../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
 );
 
 macro_rules! bad {

@@ -22,7 +22,7 @@
 //   ctx.screenshot(label) saves tests/screenshots/<file>--<export>--<label>.png
 //   ctx.screenshotOf(selector, label)  the same for one element (e.g. a stage); returns the path
 //   ctx.screenshotPath(label)  the path ctx.screenshot would use (for a second page's shots)
-//   ctx.data(path)        the absolute path of ../shared/data/<path> beside the repository
+//   ctx.data(path)        the absolute path of tests/fixtures/data/<path>
 //   ctx.fixture(name)     the absolute path of tests/fixtures/<name> (for setInputFiles)
 //   ctx.errors            console errors and page errors seen so far (strings)
 //
@@ -46,8 +46,8 @@ const repo = resolve(here, '..', '..');
 const wwwRoot = join(repo, 'www');
 const screenshotDir = join(repo, 'tests', 'screenshots');
 const fixtureDir = join(repo, 'tests', 'fixtures');
-// The shared third-party inputs (the horse clips) sit beside the repository.
-const sharedDataDir = resolve(repo, '..', 'shared', 'data');
+// The third-party inputs (the horse clips), unchanged copies in the repository.
+const dataDir = resolve(repo, 'tests', 'fixtures', 'data');
 
 // Debian's Chromium; playwright's own browser download reaches outside the registries.
 const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
@@ -163,7 +163,7 @@ async function runTest(browser, baseURL, spec, exportName, fn) {
       return path;
     },
     fixture: (name) => join(fixtureDir, name),
-    data: (path) => join(sharedDataDir, path),
+    data: (path) => join(dataDir, path),
   };
   const ms = Number.isFinite(spec.module.timeout) ? spec.module.timeout : 60000;
   const limit = deadline(ms, `${file}: ${exportName}`);

@@ -14,7 +14,7 @@ const { initSync, analyze, describe, synthesize, simdEnabled } = await import(
 );
 initSync({ module: readFileSync(join(root, "www", "pkg", "gaitwave_bg.wasm")) });
 
-const horses = join(root, "..", "shared", "data", "niknejad-dlc-horse");
+const horses = join(root, "tests", "fixtures", "data", "niknejad-dlc-horse");
 const clip = (stem) =>
   readFileSync(join(horses, readdirSync(horses).find((f) => f.includes(stem) && f.endsWith(".csv"))), "utf8");
 

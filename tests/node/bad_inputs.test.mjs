@@ -15,7 +15,7 @@ const { initSync, analyze, describe } = await import(join(root, "www", "pkg", "g
 const exports = initSync({ module: readFileSync(join(root, "www", "pkg", "gaitwave_bg.wasm")) });
 
 const bad = join(root, "tests", "fixtures", "bad");
-const horses = join(root, "..", "shared", "data", "niknejad-dlc-horse");
+const horses = join(root, "tests", "fixtures", "data", "niknejad-dlc-horse");
 const jones = readFileSync(join(horses, readdirSync(horses).find((f) => f.includes("JONES") && f.endsWith(".csv"))), "utf8");
 
 // file -> expected part, from the README's table (the native test checks the table itself).

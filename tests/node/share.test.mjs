@@ -14,7 +14,7 @@ const pkg = await import(join(root, "www", "pkg", "gaitwave.js"));
 const { initSync, analyze, synthesize, encodeModel, decodeModel, exportJson, importJson, exportCsv } = pkg;
 initSync({ module: readFileSync(join(root, "www", "pkg", "gaitwave_bg.wasm")) });
 
-const horses = join(root, "..", "shared", "data", "niknejad-dlc-horse");
+const horses = join(root, "tests", "fixtures", "data", "niknejad-dlc-horse");
 const jones = readFileSync(
   join(horses, readdirSync(horses).find((f) => f.includes("JONES") && f.endsWith(".csv"))),
   "utf8",
