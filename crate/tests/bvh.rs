@@ -1,7 +1,7 @@
 //! The BVH export on the JONES clip: parsed back (layout, frame count and time, channel count,
 //! the joint angles of a chosen frame against the model), forward kinematics through the
 //! file's hierarchy against the rig's poses, and an import into Blender (Debian's package,
-//! installed when missing) that checks the bones, the action's frame range and the posed
+//! which `cargo xtask test` installs) that checks the bones, the action's frame range and the posed
 //! bones' positions.
 
 use std::process::Command;
@@ -574,64 +574,26 @@ fn blender_present() -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
-fn is_root() -> bool {
-    Command::new("id")
-        .arg("-u")
-        .output()
-        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
-}
-
-/// Ensures Debian's `blender` (about 30-50 s when missing): `apt-get install`, and
-/// `apt-get update` first only when the install fails without it. `Err` says why not.
-fn ensure_blender() -> Result<(), String> {
-    if blender_present() {
-        return Ok(());
-    }
-    if !is_root() {
-        return Err(
-            "blender is not installed and this test is not running as root \
-                    (install it with `apt-get install -y blender`)"
-                .into(),
-        );
-    }
-    let apt = |args: &[&str]| {
-        Command::new("apt-get")
-            .args(args)
-            .env("DEBIAN_FRONTEND", "noninteractive")
-            .status()
-            .is_ok_and(|s| s.success())
-    };
-    let install = ["install", "-y", "blender"];
-    if !apt(&install) {
-        println!("apt-get install blender failed; refreshing the package lists and retrying");
-        if !apt(&["update"]) || !apt(&install) {
-            return Err("apt-get could not install blender".into());
-        }
-    }
-    if blender_present() {
-        Ok(())
-    } else {
-        Err("blender was installed but does not run".into())
-    }
-}
-
 /// The JONES clip's BVH (fps 15, two strides) imported into Blender headless by
 /// `tests/blender/import_bvh.py`: the armature's bones and parents are the file's joints,
 /// the action spans frames 1 to N, the scene runs at 15 fps, and the posed bones of a
 /// chosen frame sit where the rig puts the joints (Blender's Z up: BVH (X, Y, Z) is
-/// Blender (X, -Z, Y)). Skips with a message when blender is missing and cannot be
-/// installed; under CI (`CI` set) that fails instead.
+/// Blender (X, -Z, Y)). The test installs nothing: `cargo xtask test` installs Debian's
+/// `blender` and sets `GAITWAVE_REQUIRE_BLENDER`, under which a missing blender fails the
+/// test; a plain `cargo test` without blender skips it with a message.
 #[test]
 fn jones_bvh_imports_into_blender() {
-    let start = Instant::now();
-    if let Err(why) = ensure_blender() {
-        if std::env::var_os("CI").is_some() {
-            panic!("the Blender import test cannot run under CI: {why}");
-        }
-        println!("SKIPPED jones_bvh_imports_into_blender: {why}");
+    if !blender_present() {
+        assert!(
+            std::env::var_os("GAITWAVE_REQUIRE_BLENDER").is_none(),
+            "blender is required (GAITWAVE_REQUIRE_BLENDER is set) but `blender --version` fails"
+        );
+        println!(
+            "SKIPPED jones_bvh_imports_into_blender: blender is not installed \
+             (`cargo xtask test` installs it; or `apt-get install -y blender`)"
+        );
         return;
     }
-    let installed = start.elapsed();
     let a = jones();
     let rig = a.rig.as_ref().unwrap();
     let fps = 15.0;
@@ -746,11 +708,9 @@ fn jones_bvh_imports_into_blender() {
     }
     println!(
         "Blender import: {} bones, action frames {:?}, posed joints within {worst:.2e} of \
-         leg length; blender ready in {:.1} s, import run {blender_s:.1} s, test total {:.1} s",
+         leg length; import run {blender_s:.1} s",
         bones.len(),
         range,
-        installed.as_secs_f64(),
-        start.elapsed().as_secs_f64()
     );
     assert!(worst < 1e-4, "posed joints off by {worst} of leg length");
 }

@@ -52,7 +52,7 @@ const dataDir = resolve(repo, 'tests', 'fixtures', 'data');
 // Debian's Chromium; playwright's own browser download reaches outside the registries.
 const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
 // --no-sandbox because CI runs as root; the networking flags stop Chromium from trying
-// hosts this machine cannot reach (TOOLCHAIN.md).
+// hosts this machine cannot reach (docs/build.md, trap 7).
 const chromiumArgs = [
   '--headless',
   '--no-sandbox',

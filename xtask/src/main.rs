@@ -11,6 +11,7 @@
 //! - `cargo xtask bench`: the benchmarks of BENCHMARKS.md, printed as medians (never a test).
 
 mod bench;
+mod npm;
 mod server;
 mod tools;
 
@@ -81,8 +82,8 @@ fn serve(port: u16) -> Result {
     server::serve(&repo_root().join("www"), port)
 }
 
-/// Builds the release wasm, generates its JavaScript bindings in `www/pkg/` and shrinks the
-/// module with wasm-opt.
+/// Builds the release wasm, generates its JavaScript bindings in `www/pkg/`, shrinks the
+/// module with wasm-opt and makes the folder an npm package (`package.json`, see [`npm`]).
 ///
 /// The page imports `./pkg/gaitwave.js`; `--target web` makes that an ES module that
 /// fetches `gaitwave_bg.wasm` itself, so no bundler is needed. The name section (function
@@ -121,7 +122,8 @@ fn build_wasm_package() -> Result {
         WASM_OPT_ARGS,
         Path::new("www/pkg/gaitwave_bg.wasm"),
         Path::new("target/wasm-opt/gaitwave"),
-    )
+    )?;
+    npm::write_package(Path::new("www/pkg"))
 }
 
 /// What wasm-opt does to the shipped module (issue 7: `-O3`, `-Os` and `-Oz` came within
@@ -324,8 +326,15 @@ fn step_clippy() -> Result {
 }
 
 /// Step 3: the native unit, integration and doc tests of every workspace member.
+///
+/// Tests install nothing themselves; the one that needs a tool beyond Rust (the BVH import
+/// into Blender) gets it here, and `GAITWAVE_REQUIRE_BLENDER` turns its "skipped: blender
+/// is missing" into a failure.
 fn step_native_tests() -> Result {
-    run(Cmd::new("cargo").args(["test", "--workspace"]))
+    tools::ensure_blender()?;
+    run(Cmd::new("cargo")
+        .args(["test", "--workspace"])
+        .env("GAITWAVE_REQUIRE_BLENDER", "1"))
 }
 
 /// Step 4: the crate's tests compiled to wasm32 and run by `wasm-bindgen-test-runner`.
@@ -338,7 +347,7 @@ fn step_wasm_tests() -> Result {
     tools::ensure_wasm_target()?;
     tools::ensure_wasm_bindgen()?;
     tools::ensure_chromium()?;
-    // No `-q`: the runner rejects `--quiet` (TOOLCHAIN.md, trap 5).
+    // No `-q`: the runner rejects `--quiet` (docs/build.md, trap 5).
     let mut cmd = Cmd::new("cargo").args(["test", "--target", WASM_TARGET, "-p", "gaitwave"]);
     if !tools::browser_present() {
         println!("    chromium/chromedriver missing: browser-only wasm suites are skipped");

@@ -26,7 +26,7 @@ pub fn repo_root() -> PathBuf {
 ///   must be found even on a machine whose `PATH` lacks it, and must win over an older copy
 ///   elsewhere.
 /// - A set `RUSTFLAGS` is reported, because it silently replaces the wasm `+simd128` flag of
-///   `.cargo/config.toml` (TOOLCHAIN.md, trap 2).
+///   `.cargo/config.toml` (docs/build.md, trap 2).
 pub fn prepare_environment() {
     std::env::set_current_dir(repo_root()).expect("the repository root is readable");
     let cargo_bin = cargo_home().join("bin");
@@ -180,7 +180,7 @@ pub fn ensure_wasm_target() -> Result {
 /// `wasm-bindgen` crate in `Cargo.lock`: the CLI refuses modules made by any other version.
 ///
 /// Installed without `--locked`: the CLI's own lock file names a crate version the registry
-/// no longer has (TOOLCHAIN.md, trap 1). Takes about 2.5 minutes, once per machine.
+/// no longer has (docs/build.md, trap 1). Takes about 2.5 minutes, once per machine.
 pub fn ensure_wasm_bindgen() -> Result {
     let lock = std::fs::read_to_string("Cargo.lock")
         .map_err(|e| format!("cannot read Cargo.lock: {e}"))?;
@@ -246,13 +246,47 @@ pub fn browser_present() -> bool {
 
 /// Ensures Debian's `chromium` and `chromium-driver` (about 20 s when missing).
 ///
-/// `apt-get update` runs only when the install fails without it: a fresh image's package
-/// lists may be stale, but refreshing them costs time on every machine where they are not.
 /// Playwright's own browser download is not an option: it reaches outside the registries.
 pub fn ensure_chromium() -> Result {
     if browser_present() {
         return Ok(());
     }
+    apt_install(&["--no-install-recommends", "chromium", "chromium-driver"])?;
+    if browser_present() {
+        Ok(())
+    } else {
+        Err(format!(
+            "chromium installed, but {CHROMIUM} or {CHROMEDRIVER} is missing"
+        ))
+    }
+}
+
+/// Whether `blender` runs (`blender --version`).
+pub fn blender_present() -> bool {
+    output_of(Cmd::new("blender").args(["--version"])).is_some()
+}
+
+/// Ensures Debian's `blender` for the BVH import test (about 50 s and 400 MB when missing).
+/// The test itself installs nothing; it fails when `GAITWAVE_REQUIRE_BLENDER` is set and
+/// blender is missing, which is how `cargo xtask test` runs it.
+pub fn ensure_blender() -> Result {
+    if blender_present() {
+        return Ok(());
+    }
+    apt_install(&["blender"])?;
+    if blender_present() {
+        Ok(())
+    } else {
+        Err("blender installed, but `blender --version` fails".into())
+    }
+}
+
+/// `apt-get install -y <args>` (package names, and options such as
+/// `--no-install-recommends`), as root or through password-less
+/// `sudo`. `apt-get update` runs only when the install fails without it: a fresh image's
+/// package lists may be stale, but refreshing them costs time on every machine where they
+/// are not.
+fn apt_install(args: &[&str]) -> Result {
     let apt = |args: &[&str]| {
         let base = if is_root() {
             Cmd::new("apt-get")
@@ -261,25 +295,14 @@ pub fn ensure_chromium() -> Result {
         };
         base.args(args).env("DEBIAN_FRONTEND", "noninteractive")
     };
-    let install = [
-        "install",
-        "-y",
-        "--no-install-recommends",
-        "chromium",
-        "chromium-driver",
-    ];
+    let mut install = vec!["install", "-y"];
+    install.extend_from_slice(args);
     if run(apt(&install)).is_err() {
         println!("    install failed; refreshing the package lists and trying again");
         run(apt(&["update"]))?;
         run(apt(&install))?;
     }
-    if browser_present() {
-        Ok(())
-    } else {
-        Err(format!(
-            "chromium installed, but {CHROMIUM} or {CHROMEDRIVER} is missing"
-        ))
-    }
+    Ok(())
 }
 
 /// Whether this process runs as root (then `apt-get` needs no `sudo`).
@@ -310,7 +333,7 @@ pub fn ensure_e2e_node_modules() -> Result {
 
 /// Where `wasm-opt` comes from: the npm package `binaryen`, pinned by this folder's
 /// `package-lock.json` (Debian's binaryen 108 makes modules that fail to instantiate,
-/// TOOLCHAIN.md trap 3).
+/// docs/build.md trap 3).
 pub const BINARYEN_DIR: &str = "xtask/binaryen";
 
 /// Whether this run is CI's (`CI` set to anything but `false` or `0`): there a missing tool
