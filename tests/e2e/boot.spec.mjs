@@ -88,7 +88,7 @@ export async function t5_hidpi_backing_store(ctx) {
   const p2 = await context.newPage();
   const errors = [];
   p2.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await p2.goto(ctx.baseURL + '/');
+  await p2.goto(ctx.baseURL + '/?test');
   await ready(p2);
   const sizes = await p2.evaluate(() => {
     const c = document.getElementById('chart-raw');

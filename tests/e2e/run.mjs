@@ -18,7 +18,9 @@
 //   ctx.page              the Playwright Page (https://playwright.dev/docs/api/class-page)
 //   ctx.context           its BrowserContext
 //   ctx.baseURL           e.g. "http://127.0.0.1:40123" (no trailing slash)
-//   ctx.goto(path)        page.goto(baseURL + path), waiting for the load event
+//   ctx.goto(path)        page.goto(baseURL + path), waiting for the load event; the path gets
+//                         the `test` query parameter (`/?test`, `/?test#m=...`), which turns on
+//                         the page's test hooks (www/js/testhooks.js)
 //   ctx.screenshot(label) saves tests/screenshots/<file>--<export>--<label>.png
 //   ctx.screenshotOf(selector, label)  the same for one element (e.g. a stage); returns the path
 //   ctx.screenshotPath(label)  the path ctx.screenshot would use (for a second page's shots)
@@ -117,6 +119,13 @@ async function specFiles() {
   return names.map((n) => join(here, n));
 }
 
+/** `path` with the `test` query parameter, before any `#` (`&test` when it has a query). */
+function withTest(path) {
+  const cut = path.includes('#') ? path.indexOf('#') : path.length;
+  const base = path.slice(0, cut);
+  return `${base}${base.includes('?') ? '&' : '?'}test${path.slice(cut)}`;
+}
+
 /** A file-name-safe version of a test or label name. */
 const slug = (s) => s.replace(/[^A-Za-z0-9._-]+/g, '_');
 
@@ -153,7 +162,7 @@ async function runTest(browser, baseURL, spec, exportName, fn) {
     context,
     baseURL,
     errors,
-    goto: (path) => page.goto(baseURL + path, { waitUntil: 'load' }),
+    goto: (path) => page.goto(baseURL + withTest(path), { waitUntil: 'load' }),
     screenshot: (label) =>
       page.screenshot({ path: join(screenshotDir, `${shotBase}--${slug(label)}.png`), fullPage: true }),
     screenshotPath: (label) => join(screenshotDir, `${shotBase}--${slug(label)}.png`),

@@ -42,7 +42,7 @@ export async function t1_work_survives_a_reload(ctx) {
   await ready(page);
   assert.equal(await page.getAttribute('html', 'data-mode'), 'model');
   await kept(page);
-  await page.goto(`${ctx.baseURL}/`, { waitUntil: 'load' });
+  await page.goto(`${ctx.baseURL}/?test`, { waitUntil: 'load' });
   await ready(page);
   assert.equal(await page.getAttribute('html', 'data-mode'), 'model', 'the model alone came back');
   assert.match(await page.textContent('#status'), /Restored from your last visit/);

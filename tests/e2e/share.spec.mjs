@@ -102,7 +102,7 @@ export async function t2_damaged_links_say_so_and_keep_the_model(ctx) {
   await ctx.screenshotOf('.panel.data', 'damaged-link');
 
   // A fresh page at a damaged link: the message, and the demo instead.
-  await page.goto(`${ctx.baseURL}/#m=${bad.truncated}`, { waitUntil: 'load' });
+  await page.goto(`${ctx.baseURL}/?test#m=${bad.truncated}`, { waitUntil: 'load' });
   await ready(page);
   assert.match(await page.textContent('#error-text'), /^This link could not be opened: /);
   assert.equal(await page.getAttribute('html', 'data-mode'), 'file');

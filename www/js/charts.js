@@ -1,10 +1,11 @@
 // The charts on the page: each canvas knows what it shows (chart, signal, K) and its last
 // ChartInfo, so that hovering reads out the value under the pointer, a resize redraws it, and
 // on the raw chart a drag moves or stretches the shaded stride. Drawing and reading out are
-// functions main.js passes in (they call the wasm session); nothing here imports wasm.
+// functions view.js passes in (they call the wasm session); nothing here imports wasm.
 
 import { fit, ratioOf } from './canvas.js';
 import { cssToData, cssToDataClamped, dataToCss, dragStride, strideHit } from './state.js';
+import { hooks } from './testhooks.js';
 import { showCrosshair, showReadout } from './ui.js';
 
 const HOVER_HINT = 'Hover the chart to read values.';
@@ -25,17 +26,14 @@ export function chartView(canvas, chart, { draw, readout, onError }) {
      * `keepSize` a canvas drawn before keeps its backing size: checking it reads the layout,
      * which after any DOM change in the frame costs a layout of the whole page, and a redraw
      * of new data in the same place (a K change) cannot have resized it (the watcher in
-     * main.js refits and redraws a canvas whose size changes).
+     * view.js refits and redraws a canvas whose size changes).
      */
     render(signal, k, { keepSize = false } = {}) {
       view.signal = signal;
       view.k = k;
       if (!keepSize || !view.info) fit(canvas);
       view.info = draw(chart, canvas, signal, k);
-      // For tests and tools: what is drawn, where (backing pixels), and when.
-      canvas.dataset.info = JSON.stringify({ plot: view.info.plot, xRange: view.info.xRange });
-      canvas.dataset.drawnAt = String(performance.now());
-      canvas.dispatchEvent(new CustomEvent('chartdrawn', { detail: { chart, signal, k } }));
+      hooks.chartDrawn(canvas, view.info, { chart, signal, k });
       return view.info;
     },
     /** Draws again what it showed last (after a resize). */

@@ -2,11 +2,6 @@
 
 import { DEMO } from './state.js';
 
-/** Reads a File as text: `{ name, text }`. */
-export async function readFile(file) {
-  return { name: file.name, text: await file.text() };
-}
-
 /** The bundled demo clip (samples/), as `{ name, text }`. */
 export async function fetchDemo() {
   const response = await fetch(`samples/${DEMO.file}`);

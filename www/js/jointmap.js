@@ -1,8 +1,11 @@
 // The joint map editor: the file's point names on one side, each leg's chain (an ordered list
-// of selects) on the other. DOM only; point names go in as text. Reading it gives the rows
-// that state.chainsFromEditor turns into the `chains` option.
+// of selects) on the other, and the request to fill it in for a file whose points fit no
+// preset. DOM only; point names go in as text. Reading it gives the rows that
+// state.chainsFromEditor turns into the `chains` option.
 
-import { LEGS, legLabel } from './state.js';
+import { editorChains, LEGS, legLabel } from './state.js';
+import * as ui from './ui.js';
+import { noPresetHint } from './words.js';
 
 /** Removes every child of an element. */
 function clear(el) {
@@ -95,4 +98,25 @@ export function read(legsBox) {
     leg: box.dataset.leg,
     points: [...box.querySelectorAll('select')].map((s) => s.value),
   }));
+}
+
+/** The editor of `dom` (dom.js) for a file's `description`, with `chains` (null: its preset's). */
+export function show(dom, description, chains) {
+  render(dom.jmLegs, dom.jmPoints, description.points, editorChains(description, chains));
+}
+
+/**
+ * A file (`pending`: name, description) waits for its joint map: the editor opens with the
+ * hint, scrolled to, its first select focused. `again` (the same file, another individual)
+ * only shows the new points, keeping the rows made so far.
+ */
+export function ask(dom, pending, again) {
+  const { name, description } = pending;
+  show(dom, description, again ? read(dom.jmLegs) : null);
+  if (again) return;
+  ui.showJointmapHint(dom, noPresetHint(name));
+  dom.jointmap.open = true;
+  ui.setStatus(dom, `${name}: waiting for the joint map.`);
+  dom.jointmap.scrollIntoView({ block: 'start' });
+  dom.jmLegs.querySelector('select')?.focus();
 }

@@ -21,8 +21,11 @@ export const DEMO = {
   fps: 15,
 };
 
-/** The most components the K slider offers (the thesis's K). */
+/** The most components the K slider offers (the thesis's K); also K before any is chosen. */
 export const MAX_COMPONENTS = 250;
+
+/** The stages that need the raw signals: not drawn for a model alone or a large file. */
+export const RAW_STAGES = ['raw', 'extension', 'upsampled'];
 
 /** The user's settings before any file is read: the demo's frame rate, the core's defaults. */
 export function initialSettings() {

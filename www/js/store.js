@@ -63,6 +63,22 @@ export async function restore() {
   }
 }
 
+/** The record for what is on screen (main.js's state): its file and settings, or its model. */
+export function workOf({ input, settings, result, link, k }) {
+  if (input.kind === 'model') return { kind: 'model', name: input.name, model: result.model, link, k };
+  // A large file is kept as its Blob: no copy of its text on the main thread.
+  return input.kind === 'big'
+    ? { kind: 'file', name: input.name, blob: input.blob, settings }
+    : { kind: 'file', name: input.name, text: input.text, settings };
+}
+
+/** The input (sources.js) that shows a kept record again, with its `k`; null for none. */
+export function inputOf(work) {
+  if (!work) return null;
+  if (work.kind === 'model') return { kind: 'model', name: work.name, model: work.model, link: work.link || null, k: work.k };
+  return { kind: work.blob ? 'big' : 'file', name: work.name, blob: work.blob || null, text: work.text ?? null, settings: work.settings };
+}
+
 /** Forgets the kept work. */
 export async function forget() {
   try {

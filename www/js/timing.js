@@ -28,8 +28,3 @@ export function timed(name, work) {
     }
   }
 }
-
-/** Runs `work()` untimed: what a caller passes where it may or may not want a measure. */
-export function untimed(_name, work) {
-  return work();
-}

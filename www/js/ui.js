@@ -1,108 +1,7 @@
-// The DOM: element lookups, the text the page shows (always as text, never as markup), and
-// the controls' events turned into calls of the handlers main.js gives. Never calls wasm.
+// What the page shows, in the elements of dom.js: the analysis's facts, messages, the pickers
+// and the state of the controls, always as text (never as markup). No events, no wasm.
 
-import { fmt, groupByLeg, legLabel, shortLabel, signalLabel } from './state.js';
-
-const $ = (id) => {
-  const e = document.getElementById(id);
-  if (!e) throw new Error(`page: no element #${id}`);
-  return e;
-};
-
-/** Every element the page script touches. */
-export function lookup() {
-  return {
-    drop: $('drop'),
-    fileInput: $('file-input'),
-    demoButton: $('demo-button'),
-    error: $('error'),
-    errorText: $('error-text'),
-    errorDismiss: $('error-dismiss'),
-    status: $('status'),
-    settings: $('settings'),
-    fps: $('fps'),
-    cutoff: $('cutoff'),
-    individualField: $('individual-field'),
-    individual: $('individual'),
-    repeats: $('repeats'),
-    despike: $('despike'),
-    closeSeam: $('close-seam'),
-    thesisExact: $('thesis-exact'),
-    summary: $('summary'),
-    sumFile: $('sum-file'),
-    sumLayout: $('sum-layout'),
-    sumFrames: $('sum-frames'),
-    sumStride: $('sum-stride'),
-    sumRepeat: $('sum-repeat'),
-    sumLag: $('sum-lag'),
-    warningsBox: $('warnings-box'),
-    warnings: $('warnings'),
-    jointmap: $('jointmap'),
-    jointmapHint: $('jointmap-hint'),
-    jmPoints: $('jm-points'),
-    jmLegs: $('jm-legs'),
-    jmApply: $('jm-apply'),
-    jmReset: $('jm-reset'),
-    signal: $('signal'),
-    multiples: $('multiples'),
-    multiplesCaption: $('multiples-caption'),
-    strideFrames: $('stride-frames'),
-    strideStart: $('stride-start'),
-    strideReset: $('stride-reset'),
-    strideHint: $('stride-hint'),
-    seamFact: $('seam-fact'),
-    biasFact: $('bias-fact'),
-    kSlider: $('k-slider'),
-    kValue: $('k-value'),
-    kError: $('k-error'),
-    buildInfo: $('build-info'),
-    progress: $('progress'),
-    progressText: $('progress-text'),
-    undo: $('undo'),
-    redo: $('redo'),
-    shareButton: $('share-button'),
-    shareLink: $('share-link'),
-    shareStatus: $('share-status'),
-    exportJson: $('export-json'),
-    modelInput: $('model-input'),
-    exportCsv: $('export-csv'),
-    exportBvh: $('export-bvh'),
-    exportChart: $('export-chart'),
-    exportSvg: $('export-svg'),
-    exportPng: $('export-png'),
-    modelNotice: $('model-notice'),
-    walkNotice: $('walk-notice'),
-    stageRaw: $('stage-raw'),
-    stageExtension: $('stage-extension'),
-    stageUpsampled: $('stage-upsampled'),
-    walk: {
-      section: $('walk'),
-      play: $('walk-play'),
-      speed: $('walk-speed'),
-      speedValue: $('walk-speed-value'),
-      time: $('walk-time'),
-      timeValue: $('walk-time-value'),
-      phase: $('walk-phase'),
-      moving: $('walk-moving'),
-      trails: $('walk-trails'),
-      measured: $('walk-measured'),
-      twins: $('walk-twins'),
-      side: $('walk-side'),
-      persp: $('walk-3d'),
-      reset: $('walk-reset'),
-      info: $('walk-info'),
-      notice: $('walk-notice'),
-    },
-    charts: {
-      raw: $('chart-raw'),
-      extension: $('chart-extension'),
-      upsampled: $('chart-upsampled'),
-      amplitude: $('chart-amplitude'),
-      phase: $('chart-phase'),
-      series: $('chart-series'),
-    },
-  };
-}
+import { RAW_STAGES, fmt, groupByLeg, legLabel, shortLabel, signalLabel } from './state.js';
 
 function clear(el) {
   while (el.firstChild) el.removeChild(el.firstChild);
@@ -121,6 +20,16 @@ export function clearError(dom) {
 
 export function setStatus(dom, text) {
   dom.status.textContent = text;
+}
+
+/**
+ * Before any analysis: the settings and K in their fields, and the thesis's K in stage 5's
+ * words (index.html holds none of these numbers: state.js has them).
+ */
+export function showStart(dom, settings, k, thesisK) {
+  showSettings(dom, settings);
+  showK(dom, k, thesisK);
+  dom.kThesis.textContent = String(thesisK);
 }
 
 /** Copies the settings into the form's fields. */
@@ -209,10 +118,10 @@ export function showSignalPicker(dom, signals, selected) {
 }
 
 /**
- * The small multiples of one leg: a button per signal holding a canvas and its name. Returns
- * the canvases with their signal index, for main.js to draw.
+ * The small multiples of one leg: a button per signal holding a canvas and its name (a click
+ * on one is controls.js's). Returns the canvases with their signal index, for view.js to draw.
  */
-export function showMultiples(dom, signals, selected, onPick) {
+export function showMultiples(dom, signals, selected) {
   clear(dom.multiples);
   const leg = signals[selected] ? signals[selected].leg : null;
   const group = groupByLeg(signals).find((g) => g.leg === (leg || ''));
@@ -233,7 +142,6 @@ export function showMultiples(dom, signals, selected, onPick) {
     label.textContent = shortLabel(signal);
     button.append(canvas, label);
     button.setAttribute('aria-label', `${signalLabel(signal)}: show its stages`);
-    button.addEventListener('click', () => onPick(index));
     dom.multiples.append(button);
     made.push({ canvas, index });
   }
@@ -267,6 +175,11 @@ export function showSignalFacts(dom, result, signal) {
 export function showK(dom, k, max) {
   dom.kSlider.max = String(max);
   dom.kSlider.value = String(k);
+  showKValue(dom, k);
+}
+
+/** The K beside the slider. */
+export function showKValue(dom, k) {
   dom.kValue.textContent = String(k);
 }
 
@@ -319,6 +232,18 @@ export function showJointmapHint(dom, text) {
   dom.jointmapHint.hidden = !text;
 }
 
+/** The file's own controls: its individuals and the joint map (neither for a model alone). */
+export function showInputControls(dom, description, result) {
+  if (!description) {
+    dom.individualField.hidden = true;
+    dom.jointmap.hidden = true;
+    return;
+  }
+  showIndividuals(dom, description.individuals, result.individual);
+  showJointmapHint(dom, '');
+  dom.jointmap.hidden = result.layout === 'signals';
+}
+
 /** The summary of a model shown without its file (from a link or a model JSON). */
 export function showModelSummary(dom, sourceName, model) {
   dom.summary.hidden = false;
@@ -359,6 +284,11 @@ export function showHistory(dom, canUndo, canRedo) {
   dom.redo.disabled = !canRedo;
 }
 
+/** Appends a sentence to the status line. */
+export function addStatus(dom, text) {
+  dom.status.textContent = `${dom.status.textContent} ${text}`;
+}
+
 /** The share line: what happened, and the link in a read-only field (selected when `select`). */
 export function showShare(dom, text, link, select) {
   dom.shareStatus.textContent = text;
@@ -374,7 +304,7 @@ export function showShare(dom, text, link, select) {
 export function setExports(dom, { hasFile, modelOnly }) {
   dom.exportCsv.disabled = !hasFile;
   for (const o of dom.exportChart.options) {
-    o.disabled = modelOnly && ['raw', 'extension', 'upsampled'].includes(o.value);
+    o.disabled = modelOnly && RAW_STAGES.includes(o.value);
   }
   if (dom.exportChart.selectedOptions[0]?.disabled) dom.exportChart.value = 'series';
 }

@@ -5,6 +5,7 @@ export function history(initial, limit = 100) {
   let past = [];
   let present = initial;
   let future = [];
+  let last = { what: null, at: 0 }; // the change recorded last: which control, when (ms)
   return {
     /** The snapshot now. */
     get present() {
@@ -28,6 +29,17 @@ export function history(initial, limit = 100) {
       past = [];
       present = snapshot;
       future = [];
+      last = { what: null, at: 0 };
+    },
+    /**
+     * Records `next`, a change of the control `what` at `at` ms, unless it changes nothing.
+     * The steps of one stride drag (changes under 0.7 s apart) make one undo.
+     */
+    record(next, what, at) {
+      if (JSON.stringify(next) === JSON.stringify(present)) return;
+      if (what === 'Stride' && last.what === 'Stride' && at - last.at < 700) this.amend(next);
+      else this.push(next);
+      last = { what, at };
     },
     /** The snapshot before, made present; null when there is none. */
     undo() {

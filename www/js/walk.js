@@ -3,6 +3,7 @@
 // this module only chooses the time and the camera.
 
 import { fit, watch } from './canvas.js';
+import { hooks } from './testhooks.js';
 import { timed } from './timing.js';
 
 /** Seconds shown on the scrub bar: the clip, or at least four strides. */
@@ -21,7 +22,6 @@ export function walkView(dom, { onError }) {
   let t = 0;
   let last = 0;
   let frame = 0;
-  let drawn = 0;
 
   const options = () => ({
     moving: dom.moving.checked,
@@ -44,9 +44,7 @@ export function walkView(dom, { onError }) {
       onError(err);
       return;
     }
-    drawn += 1;
-    // The frames drawn, a counter the browser tests wait on.
-    document.documentElement.dataset.walkFrames = String(drawn);
+    hooks.count('walkFrames');
     const stride = walker.strideS;
     const phase = stride > 0 ? (((t / stride) % 1) + 1) % 1 : 0;
     dom.timeValue.textContent = `${t.toFixed(2)} s`;

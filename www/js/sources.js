@@ -1,0 +1,121 @@
+// Every kind of input made into an analysis in the session, behind one interface. The kinds:
+// 'file' (a file read and analysed here), 'big' (a large file, read and analysed in the worker;
+// the session then shows its model with the measured rig) and 'model' (a model alone: a link,
+// a model JSON, or one kept from the last visit). For each kind:
+//   open(input)                   -> an outcome `{ input, settings, result, link?, worker? }`,
+//                                    or `{ pending }`: a file whose points fit no preset waits
+//                                    for the joint map (`pending` is the input to open then);
+//   update(input, settings, names) -> the outcome for new settings (not for a model alone);
+//   csv(input, options)           -> the CSV of every stage (not for a model alone).
+// They throw (or reject) with the core's message; the session keeps what it showed then.
+
+import { WORKER_THRESHOLD } from './analyst.js';
+import { analysisOptions } from './state.js';
+import { hooks } from './testhooks.js';
+import { progressText } from './words.js';
+
+/** The input for a new file (a File or Blob, or text): 'big' when the worker should read it. */
+export function newFile(name, { blob = null, text = null }, settings) {
+  if ((blob ? blob.size : text.length) <= WORKER_THRESHOLD) return { kind: 'file', name, blob, text, settings };
+  return { kind: 'big', name, blob: blob || new Blob([text]), settings };
+}
+
+/** True when a tracks file names no chain: the joint map has to, before any analysis. */
+function needsJointmap(description, settings) {
+  return description.layout !== 'signals' && description.chains.length === 0 && !settings.chains;
+}
+
+/**
+ * The sources over the session `api` (wasm.js) and the analysis worker (`analyst()`);
+ * `onProgress(text)` shows a worker request's progress line (`null` hides it).
+ */
+export function sources(api, worker, onProgress) {
+  /** A worker request, with the progress line once it has taken 200 ms (stage and seconds). */
+  async function inWorker(name, op, payload) {
+    const started = performance.now();
+    let stage = op === 'csv' ? 'writing the CSV of' : 'reading';
+    const show = () => onProgress(progressText(stage, name, (performance.now() - started) / 1000));
+    const timer = setInterval(show, 250);
+    const first = setTimeout(show, 200);
+    hooks.set('busy', 'true');
+    try {
+      return await worker.request(op, payload, (s) => {
+        stage = s === 'writing the CSV' ? 'writing the CSV of' : s;
+      });
+    } finally {
+      clearInterval(timer);
+      clearTimeout(first);
+      onProgress(null);
+      hooks.set('busy', null);
+    }
+  }
+
+  const file = {
+    /** `input`: `{ name, text | blob, description?, settings }` (no description: described here). */
+    async open(input) {
+      const text = input.text ?? (await input.blob.text());
+      const description = input.description || api.describe(text, input.settings.individual);
+      const settings = { ...input.settings, individual: input.settings.individual ?? description.individual };
+      if (needsJointmap(description, settings)) {
+        return { pending: { kind: 'file', name: input.name, text, description, settings } };
+      }
+      const result = api.load(text, analysisOptions(settings));
+      return { input: { kind: 'file', name: input.name, text, description }, settings, result };
+    },
+    /** Another individual is described again first (its points name the joint map). */
+    async update(input, settings, names) {
+      const description = settings.individual === input.description.individual
+        ? input.description
+        : api.describe(input.text, settings.individual);
+      const result = api.update(analysisOptions(settings, names));
+      return { input: { ...input, description }, settings, result };
+    },
+    async csv(input, options) {
+      return api.exportCsv(input.text, options);
+    },
+  };
+
+  const big = {
+    /** `input`: `{ name, blob, settings }`; the outcome's `worker` has its start and the worker's ms. */
+    async open(input) {
+      hooks.resetLongestTask();
+      const startedAt = performance.now();
+      const res = await inWorker(input.name, 'analyse', {
+        blob: input.blob,
+        options: analysisOptions(input.settings),
+        individual: input.settings.individual,
+      });
+      const { description, result, rig } = res;
+      if (!result) return { pending: { kind: 'big', name: input.name, blob: input.blob, description, settings: input.settings } };
+      api.loadModel(result.model, rig);
+      return {
+        input: { kind: 'big', name: input.name, blob: input.blob, description },
+        settings: input.settings,
+        result,
+        worker: { startedAt, ms: res.ms },
+      };
+    },
+    /** The worker keeps its file: only the options cross. */
+    async update(input, settings, names) {
+      const res = await inWorker(input.name, 'update', { options: analysisOptions(settings, names) });
+      api.loadModel(res.result.model, res.rig);
+      return { input, settings, result: res.result };
+    },
+    async csv(input, options) {
+      return (await inWorker(input.name, 'csv', { blob: input.blob, options })).csv;
+    },
+  };
+
+  const model = {
+    /** `input`: `{ name, link }` (a link's value), `{ name, file }` (a model JSON) or `{ name, model }`. */
+    async open(input) {
+      const checked = input.link
+        ? api.openLink(input.link)
+        : api.loadModel(input.model ?? api.importJson(await input.file.text()));
+      const result = { model: checked, signals: checked.signals, fps: checked.fps, strideFrames: checked.strideFrames, warnings: [] };
+      return { input: { kind: 'model', name: input.name }, result, link: input.link ?? null };
+    },
+  };
+
+  return { file, big, model };
+}

@@ -1,0 +1,143 @@
+// The analysis on screen: its summary, warnings and signal picker, the stage charts (1 to 5)
+// and the small multiples, K, and the walk. It reads the controller's state (`app`: input,
+// result, signal, k) and never writes it; a chart whose canvas is resized is drawn again.
+
+import { watch } from './canvas.js';
+import { chartView } from './charts.js';
+import { componentsOf, errorText, RAW_STAGES } from './state.js';
+import { hooks } from './testhooks.js';
+import { timed } from './timing.js';
+import * as ui from './ui.js';
+import { message } from './wasm.js';
+import { walkView } from './walk.js';
+import { analysedStatus, DEFAULT_RIG_NOTICE, rawNotice, rigText } from './words.js';
+
+/** The stage charts, each on the canvas `dom.charts[chart]`. */
+const STAGE_CHARTS = ['raw', 'extension', 'upsampled', 'amplitude', 'phase', 'series'];
+
+/**
+ * The view over `dom` (dom.js) drawing with the session `api`; `onError(err, prefix)` shows
+ * a message. Returns `{ show, showSignal, kChanged, raw }` (`raw`: stage 1's chart, whose
+ * stride controls.js lets the user drag).
+ */
+export function analysisView(dom, api, onError) {
+  let app = null; // the state shown last
+  const bindings = {
+    draw: (chart, canvas, signal, k) => api.draw(chart, canvas, signal, k),
+    readout: (chart, signal, x, k) => api.readout(chart, signal, x, k),
+    onError,
+  };
+  const views = Object.fromEntries(STAGE_CHARTS.map((c) => [c, chartView(dom.charts[c], c, bindings)]));
+  const byCanvas = new Map(Object.values(views).map((v) => [v.canvas, v]));
+  let multiples = [];
+  let multiplesLeg; // the leg the small multiples show
+  const walk = walkView(dom.walk, { onError: (err) => onError(err, 'Walk: ') });
+
+  /** True when the raw-signal stages (1 to 3) and the small multiples can be drawn. */
+  const hasRaw = () => Boolean(app) && app.input.kind === 'file';
+  const shown = (v) => hasRaw() || !RAW_STAGES.includes(v.chart);
+  const current = () => app.result.signals[app.signal];
+
+  const sizes = watch((canvases) => {
+    for (const c of canvases) {
+      const v = byCanvas.get(c);
+      if (!v || !shown(v)) continue;
+      try {
+        v.redraw();
+      } catch (err) {
+        onError(err);
+      }
+    }
+  });
+  for (const v of Object.values(views)) sizes.observe(v.canvas);
+
+  // Stage 5 for app.k: its error and its chart. A K change keeps the canvas's size (see
+  // chartView's render: checking it would cost a layout of the whole page).
+  const seriesError = () => api.seriesError(app.signal, app.k);
+  const drawSeries = (keepSize) => views.series.render(app.signal, app.k, { keepSize });
+  const showSeriesError = (err) => ui.showKError(dom, `${errorText(err, current().unit)} (K = ${app.k})`);
+
+  function drawStages() {
+    for (const v of Object.values(views)) if (v !== views.series && shown(v)) v.render(app.signal);
+    drawSeries(false);
+    showSeriesError(seriesError());
+  }
+
+  function buildMultiples() {
+    for (const m of multiples) {
+      sizes.unobserve(m.canvas);
+      byCanvas.delete(m.canvas);
+    }
+    multiples = [];
+    multiplesLeg = undefined;
+    if (!hasRaw()) return;
+    multiples = ui.showMultiples(dom, app.result.signals, app.signal).map(({ canvas, index }) => {
+      const v = chartView(canvas, 'rawCompact', { ...bindings, readout: null });
+      v.signal = index;
+      byCanvas.set(canvas, v);
+      sizes.observe(canvas);
+      return v;
+    });
+    multiplesLeg = current().leg;
+    for (const v of multiples) v.render(v.signal);
+  }
+
+  /** A new walker for the analysis on screen (none for a signals file: no segment lengths). */
+  function showWalk() {
+    let walker;
+    try {
+      walker = api.walker();
+    } catch (err) {
+      walk.setWalker(null);
+      ui.addStatus(dom, message(err));
+      return;
+    }
+    ui.showWalkNotice(dom, api.defaultRig() ? DEFAULT_RIG_NOTICE : '');
+    walk.setWalker(walker, rigText(walker.rig()));
+    walk.setComponents(app.k);
+  }
+
+  /** The selected signal's stages (and the small multiples when its leg changed or `rebuild`). */
+  function showSignal(state, rebuild = false) {
+    app = state;
+    const s = current();
+    if (hasRaw()) ui.showSignalFacts(dom, app.result, s);
+    if (rebuild || multiplesLeg !== s.leg) buildMultiples();
+    else ui.markMultiple(dom, app.signal);
+    dom.signal.value = String(app.signal);
+    drawStages();
+  }
+
+  return {
+    raw: views.raw,
+    /** Everything that shows an analysis, after a load or new settings. */
+    show(state) {
+      app = state;
+      const { input, result: r } = app;
+      if (input.kind === 'model') ui.showModelSummary(dom, input.name, r.model);
+      else ui.showSummary(dom, input.name, r);
+      ui.showRawStages(dom, hasRaw(), rawNotice(input));
+      ui.setExports(dom, { hasFile: input.kind !== 'model', modelOnly: !hasRaw() });
+      ui.showWarnings(dom, r.warnings);
+      ui.showSignalPicker(dom, r.signals, app.signal);
+      ui.setAnalysed(dom, true);
+      ui.showK(dom, app.k, componentsOf(r.signals[0]));
+      showSignal(app, true);
+      hooks.count('analyses');
+      hooks.set('mode', input.kind);
+      ui.setStatus(dom, analysedStatus(input, r));
+      showWalk();
+    },
+    showSignal,
+    /** Stage 5 and the walk for a new K, measured (User Timing, timing.js). */
+    kChanged(state) {
+      app = state;
+      timed('gaitwave:k-change', () => {
+        const err = timed('gaitwave:k-change:compute', seriesError);
+        timed('gaitwave:k-change:draw', () => drawSeries(true));
+        showSeriesError(err);
+      });
+      timed('gaitwave:k-change:walk', () => walk.setComponents(app.k));
+    },
+  };
+}
