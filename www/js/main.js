@@ -62,7 +62,7 @@ async function main() {
       outcome = await kinds[input.kind].open(input);
     } catch (err) {
       fail(err, errorPrefix(input));
-      if (input.kind !== 'model') ui.setStatus(dom, notAnalysed(input.name, app.input?.kind === 'model' ? null : app.input?.name));
+      if (input.kind !== 'model') ui.setStatus(dom, notAnalysed(input.name, app.input));
       return false;
     }
     if (!outcome.pending) return install(outcome, { fresh: true });
@@ -86,15 +86,15 @@ async function main() {
     return install(outcome, { what, record });
   }
 
-  /** Puts an outcome on screen: a new input (`fresh`: a new undo history) or new settings. */
+  /** Puts an outcome on screen: a new input (`fresh`: a new undo history) or new settings (a pending file waits on). */
   function install(outcome, { fresh = false, what = null, record = true }) {
     ui.clearError(dom);
     const wanted = fresh ? readView().signal ?? current()?.name : current()?.name;
     const settings = outcome.settings || app.settings;
     const described = app.input && outcome.input.description !== app.input.description;
     if (fresh) undo.reset(settings);
-    else if (record) undo.record(settings, what, performance.now());
-    Object.assign(app, { input: outcome.input, pending: null, settings, link: outcome.link ?? null, result: outcome.result });
+    else if (record) undo.record(settings, what);
+    Object.assign(app, { input: outcome.input, pending: fresh ? null : app.pending, settings, link: outcome.link ?? null, result: outcome.result });
     app.signal = indexOfSignal(app.result.signals, wanted, fresh ? 0 : app.signal);
     app.k = Math.min(app.k, componentsOf(app.result.signals[0]));
     ui.showSettings(dom, settings);

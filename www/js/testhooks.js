@@ -1,7 +1,7 @@
 // The test hooks, behind one switch: on only when the page's address has a `test` query
 // parameter (`/?test`, `/?test#m=...`); without it every call here does nothing. The browser
 // tests (tests/e2e) read what they write:
-//   <html data-ready>            "true" once the page has shown its first analysis
+//   <html data-ready>            "true" once the page has started (a link, the kept work or the demo)
 //   <html data-analyses>         counts the analyses shown; data-mode: file, big or model
 //   <html data-walk-frames>      counts the walk's frames
 //   <html data-kept>             whether the work was kept for the next visit
@@ -9,6 +9,7 @@
 //   <html data-link-length>      the characters of the model in the last shared link
 //   <html data-longest-task>     the longest main-thread task so far (ms, 'longtask' entries)
 //   <html data-big-ms>, data-big-worker-ms, data-big-longest-task: a large file's timings
+//   <dd id="sum-stride" data-stride>  the stride's frames, as the summary says them
 //   <canvas data-info>           a chart's ChartInfo (plot and x range), data-drawn-at, and a
 //                                `chartdrawn` event when it is drawn.
 // The page's User Timing measures (timing.js) are not hooks: they are on for DevTools too.
@@ -31,11 +32,11 @@ if (on) {
 
 /** The hooks the page calls; each is a no-op without `?test`. */
 export const hooks = {
-  /** Writes `<html data-<key>>`; `null` removes it. */
-  set(key, value) {
+  /** Writes `<html data-<key>>` (or the attribute of element `el`); `null` removes it. */
+  set(key, value, el = root) {
     if (!on) return;
-    if (value == null) delete root.dataset[key];
-    else root.dataset[key] = String(value);
+    if (value == null) delete el.dataset[key];
+    else el.dataset[key] = String(value);
   },
   /** Adds one to the counter `<html data-<key>>`. */
   count(key) {

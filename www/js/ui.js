@@ -2,6 +2,7 @@
 // and the state of the controls, always as text (never as markup). No events, no wasm.
 
 import { RAW_STAGES, fmt, groupByLeg, legLabel, shortLabel, signalLabel } from './state.js';
+import { hooks } from './testhooks.js';
 
 function clear(el) {
   while (el.firstChild) el.removeChild(el.firstChild);
@@ -77,7 +78,7 @@ export function showSummary(dom, fileName, result) {
   const L = result.strideFrames;
   const which = L === proposed ? 'as proposed' : `proposed ${proposed}`;
   dom.sumStride.textContent = `${L} frames (${fmt(L / result.fps)} s), ${which}; repeats with correlation ${fmt(result.strideCorrelation, 2)}`;
-  dom.sumStride.dataset.stride = String(L);
+  hooks.set('stride', L, dom.sumStride);
   const R = result.model && result.model.repeats;
   dom.sumRepeat.textContent = R ? `the stride ${R} times (R), series of ${result.model.components} components (K)` : '';
   dom.sumRepeat.parentElement.hidden = !R;
@@ -251,7 +252,7 @@ export function showModelSummary(dom, sourceName, model) {
   dom.sumLayout.textContent = 'a gait model (no tracks: the stages that need the raw signals are not shown)';
   dom.sumFrames.textContent = `model of a clip at ${fmt(model.fps)} fps`;
   dom.sumStride.textContent = `${model.strideFrames} frames (${fmt(model.strideFrames / model.fps)} s)`;
-  dom.sumStride.dataset.stride = String(model.strideFrames);
+  hooks.set('stride', model.strideFrames, dom.sumStride);
   dom.sumRepeat.textContent = `the stride ${model.repeats} times (R), series of ${model.components} components (K)`;
   dom.sumRepeat.parentElement.hidden = false;
   dom.sumLag.textContent = `${model.signals.length} signals`;

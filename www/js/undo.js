@@ -5,8 +5,8 @@ export function history(initial, limit = 100) {
   let past = [];
   let present = initial;
   let future = [];
-  let last = { what: null, at: 0 }; // the change recorded last: which control, when (ms)
-  return {
+  let last = { what: null, at: 0 }; // the change recorded last: its control, when (ms)
+  const h = {
     /** The snapshot now. */
     get present() {
       return present;
@@ -32,13 +32,14 @@ export function history(initial, limit = 100) {
       last = { what: null, at: 0 };
     },
     /**
-     * Records `next`, a change of the control `what` at `at` ms, unless it changes nothing.
-     * The steps of one stride drag (changes under 0.7 s apart) make one undo.
+     * Records `next`, a change the user made with the control `what`, unless it changes
+     * nothing. The steps of one stride drag (changes under 0.7 s apart) make one undo.
      */
-    record(next, what, at) {
+    record(next, what) {
       if (JSON.stringify(next) === JSON.stringify(present)) return;
-      if (what === 'Stride' && last.what === 'Stride' && at - last.at < 700) this.amend(next);
-      else this.push(next);
+      const at = performance.now();
+      if (what === 'Stride' && last.what === 'Stride' && at - last.at < 700) h.amend(next);
+      else h.push(next);
       last = { what, at };
     },
     /** The snapshot before, made present; null when there is none. */
@@ -61,4 +62,5 @@ export function history(initial, limit = 100) {
       future = [];
     },
   };
+  return h;
 }

@@ -8,10 +8,10 @@ export function analysedStatus(input, r) {
     : `Analysed ${input.name}: ${r.signals.length} signals, ${r.frames} frames at ${r.fps} fps, stride ${r.strideFrames} frames.`;
 }
 
-/** After an input that could not be analysed: what is still on screen (`shown` may be null). */
+/** After a file that could not be analysed: the file still on screen (`shown`: its input), if any. */
 export function notAnalysed(name, shown) {
-  return shown
-    ? `${name} was not analysed (see the message above); still showing ${shown}.`
+  return shown && shown.kind !== 'model'
+    ? `${name} was not analysed (see the message above); still showing ${shown.name}.`
     : `${name} was not analysed (see the message above).`;
 }
 
