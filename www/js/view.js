@@ -89,7 +89,7 @@ export function analysisView(dom, api, onError) {
       walker = api.walker();
     } catch (err) {
       walk.setWalker(null);
-      ui.addStatus(dom, message(err));
+      ui.addStatus(dom, `No walk (${message(err)}).`);
       return;
     }
     ui.showWalkNotice(dom, api.defaultRig() ? DEFAULT_RIG_NOTICE : '');
