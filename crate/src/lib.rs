@@ -25,6 +25,7 @@
 //! | [`model`] | 5, the series | [`model::GaitModel`] |
 //! | [`synthesis`] | 6, synthesis | [`synthesis::SynthSignal`] |
 //! | [`rig`] | 7, the rig | [`rig::Pose`] |
+//! | [`gait`] | gait events (docs/gait-events.md) | [`gait::LegEvents`] |
 //!
 //! Two helpers serve several stages: [`fft`], real FFTs on rustfft (the spectrum, and the
 //! stride proposal's autocorrelation), and [`sort`], the crate's sorts.
@@ -50,6 +51,7 @@ pub mod condition;
 pub mod error;
 pub mod export;
 pub mod fft;
+pub mod gait;
 pub mod kinematics;
 pub mod link;
 pub mod model;

@@ -1,0 +1,219 @@
+//! Gait events (docs/gait-events.md): when each foot is on the ground, the cycles strike to
+//! strike, the limb phases and Hildebrand's name for the gait, and from the cycles a stride
+//! proposal and a mean stride.
+//!
+//! Everything here works on the file's own frames (0-based rows, the count that
+//! `Kinematics::first_row` uses) and on the foot's image coordinates as the file gives them:
+//! the detection uses speeds only, so neither the image's y-down axis nor the walking
+//! direction matters. Data flows one way:
+//!
+//! ```text
+//! FootPath -> stance::detect_stances -> cycles::LegEvents -> cycles::limb_phases / name_gait
+//!                                                         -> stride::propose_stride / mean_stride
+//! ```
+
+pub mod cycles;
+pub mod stance;
+pub mod stride;
+
+pub use cycles::{
+    classify, limb_phases, name_gait, phase_between, Cycle, Gait, GaitName, LegEvents, LimbPhases,
+    Phase,
+};
+pub use stance::{detect_stances, estimate_ground_speed, Stance, StanceOptions};
+pub use stride::{kept_bounds, mean_stride, propose_stride, MeanStride, StrideProposal};
+
+use crate::chains::{Chain, Leg};
+use crate::error::{Error, Result};
+use crate::track::{PointTrack, Tracks};
+
+/// One foot's image position per file frame and whether it is usable there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FootPath {
+    /// Horizontal image coordinate per frame, px (either walking direction).
+    pub x_px: Vec<f64>,
+    /// Vertical image coordinate per frame, px (y down, as in the file; only speeds are used).
+    pub y_px: Vec<f64>,
+    /// True where the foot was seen: both coordinates finite and the likelihood at or above
+    /// the cut-off.
+    pub present: Vec<bool>,
+}
+
+impl FootPath {
+    /// A foot from its coordinates and a presence mask; frames whose coordinates are not
+    /// finite count as missing whatever the mask says.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Track`] when the three columns differ in length.
+    pub fn new(x_px: Vec<f64>, y_px: Vec<f64>, present: Vec<bool>) -> Result<Self> {
+        if x_px.len() != y_px.len() || x_px.len() != present.len() {
+            return Err(Error::track(
+                "foot",
+                format!(
+                    "x, y and presence have {}, {} and {} values",
+                    x_px.len(),
+                    y_px.len(),
+                    present.len()
+                ),
+            ));
+        }
+        let present = present
+            .iter()
+            .zip(x_px.iter().zip(&y_px))
+            .map(|(&p, (x, y))| p && x.is_finite() && y.is_finite())
+            .collect();
+        Ok(FootPath {
+            x_px,
+            y_px,
+            present,
+        })
+    }
+
+    /// A tracked point as a foot: missing where a coordinate is missing or the likelihood is
+    /// below `likelihood_cutoff` (a `NaN` likelihood counts as seen, as in kinematics).
+    pub fn from_track(track: &PointTrack, likelihood_cutoff: f64) -> Self {
+        let present = (0..track.x_px.len())
+            .map(|f| {
+                let lik_ok = track
+                    .likelihood
+                    .as_ref()
+                    .and_then(|l| l.get(f))
+                    .is_none_or(|&v| v.is_nan() || v >= likelihood_cutoff);
+                lik_ok
+                    && track.x_px[f].is_finite()
+                    && track.y_px.get(f).is_some_and(|y| y.is_finite())
+            })
+            .collect();
+        let mut y_px = track.y_px.clone();
+        y_px.resize(track.x_px.len(), f64::NAN);
+        FootPath {
+            x_px: track.x_px.clone(),
+            y_px,
+            present,
+        }
+    }
+
+    /// Number of frames.
+    pub fn frames(&self) -> usize {
+        self.present.len()
+    }
+}
+
+/// Each chain's foot (its last point, the hoof or paw) as a [`FootPath`], leg by leg in chain
+/// order; chains whose tip the tracks lack are left out.
+pub fn feet(tracks: &Tracks, chains: &[Chain], likelihood_cutoff: f64) -> Vec<(Leg, FootPath)> {
+    chains
+        .iter()
+        .filter_map(|c| {
+            let tip = tracks.point(c.points.last()?)?;
+            Some((c.leg, FootPath::from_track(tip, likelihood_cutoff)))
+        })
+        .collect()
+}
+
+/// The events of every leg: feet that coincide are masked ([`mask_coincident`]), then
+/// stances are detected against one ground speed shared by all feet (estimated from them when
+/// `options` gives none), then cycles, duty factors and cycle statistics at `fps`.
+pub fn detect_legs(feet: &[(Leg, FootPath)], fps: f64, options: &StanceOptions) -> Vec<LegEvents> {
+    let masked = mask_coincident(feet);
+    let paths: Vec<&FootPath> = masked.iter().collect();
+    let ground = options
+        .ground_speed_px_per_frame
+        .or_else(|| estimate_ground_speed(&paths, options))
+        .unwrap_or(0.0);
+    let stances: Vec<Vec<Stance>> = masked
+        .iter()
+        .map(|p| detect_stances(p, ground, options))
+        .collect();
+    feet.iter()
+        .zip(stances)
+        .map(|((leg, _), s)| LegEvents::new(*leg, s, fps))
+        .collect()
+}
+
+/// Two feet this close, px, are on one spot: a fifth of a typical swing step (the median
+/// over the feet of their 90th-percentile step); 0 when no foot has a step.
+fn coincidence_px(feet: &[(Leg, FootPath)]) -> f64 {
+    let steps: Vec<f64> = feet
+        .iter()
+        .filter_map(|(_, p)| {
+            let s: Vec<f64> = (1..p.frames())
+                .filter(|&f| p.present[f] && p.present[f - 1])
+                .map(|f| (p.x_px[f] - p.x_px[f - 1]).hypot(p.y_px[f] - p.y_px[f - 1]))
+                .collect();
+            quantile(&s, 0.9)
+        })
+        .collect();
+    0.2 * quantile(&steps, 0.5).unwrap_or(0.0)
+}
+
+/// The feet with the tracker's jumps to another foot masked: where two feet sit on the same
+/// spot (within a fifth of a typical swing step, the median over the feet of their
+/// 90th-percentile step) in one frame or one frame apart, the one whose own path around that frame lies further away is
+/// masked there (both when neither has a path to compare). Two hooves are never on one spot
+/// at once; a tracker that jumps to the other foot is, and it would stop the swinging foot
+/// where the other stands.
+pub fn mask_coincident(feet: &[(Leg, FootPath)]) -> Vec<FootPath> {
+    let mut out: Vec<FootPath> = feet.iter().map(|(_, p)| p.clone()).collect();
+    let near = coincidence_px(feet);
+    if near <= 0.0 {
+        return out;
+    }
+    let n = feet.iter().map(|(_, p)| p.frames()).min().unwrap_or(0);
+    // Which frames of each foot sit on another foot.
+    let mut shared = vec![vec![false; n]; feet.len()];
+    let mut pairs = Vec::new();
+    for a in 0..feet.len() {
+        for b in a + 1..feet.len() {
+            let (pa, pb) = (&feet[a].1, &feet[b].1);
+            for f in 0..n {
+                // The other foot one frame either side too: a jump often lands on a frame
+                // whose own detection of the other foot fell below the cut-off.
+                for g in f.saturating_sub(1)..(f + 2).min(n) {
+                    if pa.present[f]
+                        && pb.present[g]
+                        && (pa.x_px[f] - pb.x_px[g]).hypot(pa.y_px[f] - pb.y_px[g]) <= near
+                    {
+                        shared[a][f] = true;
+                        shared[b][g] = true;
+                        pairs.push(((a, f), (b, g)));
+                    }
+                }
+            }
+        }
+    }
+    // How far a foot's position at `f` lies from the median of its own unshared frames
+    // within three frames either side.
+    let off_path = |i: usize, f: usize| -> Option<f64> {
+        let p = &feet[i].1;
+        let near_frames: Vec<usize> = (f.saturating_sub(3)..(f + 4).min(n))
+            .filter(|&g| g != f && p.present[g] && !shared[i][g])
+            .collect();
+        let xs: Vec<f64> = near_frames.iter().map(|&g| p.x_px[g]).collect();
+        let ys: Vec<f64> = near_frames.iter().map(|&g| p.y_px[g]).collect();
+        Some((p.x_px[f] - quantile(&xs, 0.5)?).hypot(p.y_px[f] - quantile(&ys, 0.5)?))
+    };
+    for ((a, fa), (b, fb)) in pairs {
+        match (off_path(a, fa), off_path(b, fb)) {
+            (Some(da), Some(db)) if da < db => out[b].present[fb] = false,
+            (Some(da), Some(db)) if db < da => out[a].present[fa] = false,
+            _ => {
+                out[a].present[fa] = false;
+                out[b].present[fb] = false;
+            }
+        }
+    }
+    out
+}
+
+/// The value at quantile `q` in [0, 1] of the finite numbers (nearest rank), `None` if none.
+fn quantile(values: &[f64], q: f64) -> Option<f64> {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    crate::sort::sort_f64(&mut v);
+    let i = ((v.len() - 1) as f64 * q.clamp(0.0, 1.0)).round() as usize;
+    Some(v[i.min(v.len() - 1)])
+}

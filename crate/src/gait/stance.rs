@@ -1,0 +1,386 @@
+//! Stance and swing of one foot (docs/gait-events.md, section 1): the foot is in stance while
+//! its speed relative to the ground is near zero.
+//!
+//! The foot's path is cleaned first (outliers against a five-frame median dropped, gaps of at
+//! most [`StanceOptions::max_gap_frames`] bridged, longer gaps split the path into segments);
+//! each step between two frames is then still or moving by hysteresis on its speed relative to
+//! the ground, phases shorter than [`StanceOptions::min_phase_frames`] are merged into their
+//! neighbours, and a swing must carry the foot clearly further than the tracking jitter. Events
+//! are only read inside a segment: a phase cut by a gap or by the clip's ends has no event
+//! there.
+
+use super::{quantile, FootPath};
+
+/// How stances are detected. The defaults suit 15 to 250 fps clips of walking and trotting.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StanceOptions {
+    /// The ground's horizontal speed in the image, px per frame: 0 for a still camera over
+    /// ground, the belt's speed on a treadmill. `None`: the most common foot speed of all feet
+    /// ([`estimate_ground_speed`]), which is either.
+    pub ground_speed_px_per_frame: Option<f64>,
+    /// Gaps (missing or low-likelihood frames) up to this long are bridged by straight lines;
+    /// a longer gap ends the segment, and no event is read across it.
+    pub max_gap_frames: usize,
+    /// A phase (stance or swing) shorter than this many frame steps is merged into its
+    /// neighbours: one step of stance in a swing is tracking jitter.
+    pub min_phase_frames: usize,
+    /// A phase shorter than this fraction of the foot's median phase of its kind (stance or
+    /// swing, over the clip) is merged into its neighbours: a tracker that jumps to the other
+    /// foot for a few frames makes such a stop.
+    pub relative_min_phase: f64,
+    /// A step enters stance when its speed relative to the ground falls below this fraction
+    /// of the foot's swing speed (the 90th percentile of its step speeds).
+    pub still_fraction: f64,
+    /// A step leaves stance when its speed rises above this fraction of the swing speed (the
+    /// gap between the two fractions is the hysteresis).
+    pub moving_fraction: f64,
+}
+
+impl Default for StanceOptions {
+    fn default() -> Self {
+        StanceOptions {
+            ground_speed_px_per_frame: None,
+            max_gap_frames: 3,
+            min_phase_frames: 2,
+            relative_min_phase: 0.4,
+            still_fraction: 0.2,
+            moving_fraction: 0.35,
+        }
+    }
+}
+
+/// One stance of a foot, in file frames.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Stance {
+    /// The foot strike: the first frame with the foot on the ground.
+    pub start_frame: usize,
+    /// The foot off: the first frame with the foot off the ground again (so the stance lasts
+    /// `end_frame - start_frame` frames).
+    pub end_frame: usize,
+    /// The same foot's next strike, when it was seen with no long gap in between: the end of
+    /// the cycle this stance begins.
+    pub next_strike_frame: Option<usize>,
+}
+
+impl Stance {
+    /// The stance's duration, frames.
+    pub fn frames(&self) -> usize {
+        self.end_frame - self.start_frame
+    }
+}
+
+/// A foot's path after cleaning: positions where `ok`, segments of usable frames.
+struct Cleaned {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Maximal runs of usable frames, `(first, last)` inclusive, at least two frames each.
+    segments: Vec<(usize, usize)>,
+}
+
+/// Drops outliers and bridges short gaps (see the module docs).
+fn clean(foot: &FootPath, max_gap_frames: usize) -> Cleaned {
+    let n = foot.frames();
+    let mut ok: Vec<bool> = (0..n)
+        .map(|f| foot.present[f] && foot.x_px[f].is_finite() && foot.y_px[f].is_finite())
+        .collect();
+    let (mut x, mut y) = (foot.x_px.clone(), foot.y_px.clone());
+    // A glitch is a frame far from the median of the seen frames around it. The foot's own
+    // path is monotone in x over ground and turns only at the events on a belt, so the median
+    // moves a clean path by at most one step: the threshold is a step and a half.
+    let steps: Vec<f64> = (1..n)
+        .filter(|&f| ok[f] && ok[f - 1])
+        .map(|f| (x[f] - x[f - 1]).hypot(y[f] - y[f - 1]))
+        .collect();
+    let spike_px = 1.5 * quantile(&steps, 0.9).unwrap_or(0.0);
+    let mut glitch = vec![false; n];
+    for f in 0..n {
+        if !ok[f] {
+            continue;
+        }
+        let window: Vec<usize> = (f.saturating_sub(2)..(f + 3).min(n))
+            .filter(|&g| ok[g])
+            .collect();
+        if window.len() < 4 {
+            continue;
+        }
+        let xs: Vec<f64> = window.iter().map(|&g| x[g]).collect();
+        let ys: Vec<f64> = window.iter().map(|&g| y[g]).collect();
+        let (mx, my) = (quantile(&xs, 0.5), quantile(&ys, 0.5));
+        if let (Some(mx), Some(my)) = (mx, my) {
+            glitch[f] = (x[f] - mx).hypot(y[f] - my) > spike_px.max(1e-9);
+        }
+    }
+    for f in 0..n {
+        ok[f] &= !glitch[f];
+    }
+    // Bridge short gaps between seen frames.
+    let mut f = 0;
+    while f < n {
+        if ok[f] {
+            f += 1;
+            continue;
+        }
+        let start = f;
+        while f < n && !ok[f] {
+            f += 1;
+        }
+        if start > 0 && f < n && f - start <= max_gap_frames {
+            let (a, b) = (start - 1, f);
+            for g in start..f {
+                let u = (g - a) as f64 / (b - a) as f64;
+                x[g] = x[a] + u * (x[b] - x[a]);
+                y[g] = y[a] + u * (y[b] - y[a]);
+                ok[g] = true;
+            }
+        }
+    }
+    let mut segments = Vec::new();
+    let mut f = 0;
+    while f < n {
+        if !ok[f] {
+            f += 1;
+            continue;
+        }
+        let start = f;
+        while f < n && ok[f] {
+            f += 1;
+        }
+        if f - start >= 2 {
+            segments.push((start, f - 1));
+        }
+    }
+    Cleaned { x, y, segments }
+}
+
+/// The ground's horizontal speed, px per frame, as the most common horizontal step of the
+/// feet: the centre of the densest band of steps, a twentieth of the feet's swing step wide.
+/// Feet in stance all move with the ground (still over ground, back at the belt's speed on a
+/// treadmill) while swinging feet spread over many speeds, so the band sits on the ground.
+/// `None` when no foot has two usable frames in a row.
+pub fn estimate_ground_speed(feet: &[&FootPath], options: &StanceOptions) -> Option<f64> {
+    let mut dx: Vec<f64> = Vec::new();
+    for foot in feet {
+        let c = clean(foot, options.max_gap_frames);
+        for &(a, b) in &c.segments {
+            dx.extend((a..b).map(|f| c.x[f + 1] - c.x[f]));
+        }
+    }
+    dx.retain(|v| v.is_finite());
+    if dx.is_empty() {
+        return None;
+    }
+    crate::sort::sort_f64(&mut dx);
+    let abs: Vec<f64> = dx.iter().map(|v| v.abs()).collect();
+    let band = 0.05 * quantile(&abs, 0.9).unwrap_or(0.0);
+    // Two pointers over the sorted steps: the window [dx[i], dx[i] + 2 band] holding most.
+    let (mut best, mut best_range) = (0usize, (0usize, 1usize));
+    let mut j = 0;
+    for i in 0..dx.len() {
+        j = j.max(i);
+        while j < dx.len() && dx[j] - dx[i] <= 2.0 * band {
+            j += 1;
+        }
+        if j - i > best {
+            best = j - i;
+            best_range = (i, j);
+        }
+    }
+    let window = &dx[best_range.0..best_range.1];
+    Some(window[window.len() / 2])
+}
+
+/// One run of steps of the same state within a segment: steps `first ..= last` (step `i` goes
+/// from frame `i` to frame `i + 1`).
+#[derive(Debug, Clone, Copy)]
+struct Run {
+    still: bool,
+    first: usize,
+    last: usize,
+}
+
+impl Run {
+    fn steps(&self) -> usize {
+        self.last + 1 - self.first
+    }
+}
+
+/// Merges run `k` into its neighbours (it takes their state), joining them.
+fn flip(runs: &mut Vec<Run>, k: usize) {
+    let (lo, hi) = (k.saturating_sub(1), (k + 1).min(runs.len() - 1));
+    let merged = Run {
+        still: !runs[k].still,
+        first: runs[lo].first,
+        last: runs[hi].last,
+    };
+    if runs.len() == 1 {
+        runs[0].still = !runs[0].still;
+        return;
+    }
+    runs.splice(lo..=hi, [merged]);
+}
+
+/// Detects the stances of one foot against the ground speed `ground_speed_px_per_frame`
+/// (see [`StanceOptions::ground_speed_px_per_frame`]). Only stances whose strike and foot off
+/// were both seen are returned, in time order. Never fails: a foot that is never seen, never
+/// moves or never stops gives no stance.
+pub fn detect_stances(
+    foot: &FootPath,
+    ground_speed_px_per_frame: f64,
+    options: &StanceOptions,
+) -> Vec<Stance> {
+    let g = if ground_speed_px_per_frame.is_finite() {
+        ground_speed_px_per_frame
+    } else {
+        0.0
+    };
+    let c = clean(foot, options.max_gap_frames);
+    let rel = |i: usize| (c.x[i + 1] - c.x[i] - g, c.y[i + 1] - c.y[i]);
+    let speed = |i: usize| {
+        let (a, b) = rel(i);
+        a.hypot(b)
+    };
+    let all: Vec<f64> = c
+        .segments
+        .iter()
+        .flat_map(|&(a, b)| (a..b).map(speed))
+        .collect();
+    let Some(swing_speed) = quantile(&all, 0.9).filter(|s| *s > 0.0) else {
+        return Vec::new();
+    };
+    let (lo, hi) = (
+        options.still_fraction * swing_speed,
+        options.moving_fraction * swing_speed,
+    );
+    let mut segment_runs: Vec<Vec<Run>> = Vec::new();
+    for &(a, b) in &c.segments {
+        let mut runs: Vec<Run> = Vec::new();
+        let mut still = speed(a) < 0.5 * (lo + hi);
+        for i in a..b {
+            let s = speed(i);
+            if still && s > hi {
+                still = false;
+            } else if !still && s < lo {
+                still = true;
+            }
+            match runs.last_mut() {
+                Some(r) if r.still == still => r.last = i,
+                _ => runs.push(Run {
+                    still,
+                    first: i,
+                    last: i,
+                }),
+            }
+        }
+        // Shortest first, so that a flicker inside a phase goes before a real short phase.
+        while let Some(k) = (0..runs.len())
+            .filter(|&k| runs[k].steps() < options.min_phase_frames && runs.len() > 1)
+            .min_by_key(|&k| runs[k].steps())
+        {
+            flip(&mut runs, k);
+        }
+        segment_runs.push(runs);
+    }
+    // The tracking jitter: the median step speed in stance.
+    let still_speeds: Vec<f64> = segment_runs
+        .iter()
+        .flatten()
+        .filter(|r| r.still)
+        .flat_map(|r| (r.first..=r.last).map(speed))
+        .collect();
+    let jitter = quantile(&still_speeds, 0.5).unwrap_or(0.0);
+    for runs in &mut segment_runs {
+        // A swing must carry the foot past its jitter: several times the random walk that
+        // jitter alone would make over as many steps.
+        while let Some(k) = (0..runs.len()).find(|&k| {
+            let r = runs[k];
+            let (sx, sy) = (r.first..=r.last).fold((0.0, 0.0), |(sx, sy), i| {
+                let (a, b) = rel(i);
+                (sx + a, sy + b)
+            });
+            !r.still
+                && runs.len() > 1
+                && sx.hypot(sy) <= 6.0 * jitter * (r.steps() as f64).sqrt()
+        }) {
+            flip(runs, k);
+        }
+    }
+    merge_short_phases(&mut segment_runs, options.relative_min_phase);
+    let mut stances = Vec::new();
+    for runs in &segment_runs {
+        let strikes: Vec<usize> = (1..runs.len())
+            .filter(|&k| runs[k].still)
+            .map(|k| runs[k].first)
+            .collect();
+        for k in 1..runs.len().saturating_sub(1) {
+            if runs[k].still {
+                let start = runs[k].first;
+                stances.push(Stance {
+                    start_frame: start,
+                    end_frame: runs[k].last + 2,
+                    next_strike_frame: strikes.iter().copied().find(|&s| s > start),
+                });
+            }
+        }
+    }
+    stances
+}
+
+/// A run's duration in frames between its events: a stance of k still steps holds k + 1
+/// frames on the ground, a swing of k moving steps k - 1 frames off it.
+fn duration_frames(r: &Run) -> f64 {
+    if r.still {
+        (r.steps() + 1) as f64
+    } else {
+        r.steps().saturating_sub(1) as f64
+    }
+}
+
+/// Merges the interior phases (both events seen) shorter than `fraction` of the median
+/// interior phase of their kind (see [`StanceOptions::relative_min_phase`]).
+fn merge_short_phases(segment_runs: &mut [Vec<Run>], fraction: f64) {
+    let median = |still: bool| {
+        let d: Vec<f64> = segment_runs
+            .iter()
+            .flat_map(|runs| runs.iter().skip(1).take(runs.len().saturating_sub(2)))
+            .filter(|r| r.still == still)
+            .map(duration_frames)
+            .collect();
+        quantile(&d, 0.5)
+    };
+    let (Some(stance), Some(swing)) = (median(true), median(false)) else {
+        return;
+    };
+    loop {
+        // Of the phases too short, merge the one whose merged phase (it and its two
+        // neighbours) comes closest to the typical length of its kind: where a short stance
+        // and a short swing meet, that tells the tracker's stop from the foot's.
+        let mut best: Option<(f64, usize, usize)> = None;
+        for (si, runs) in segment_runs.iter().enumerate() {
+            for k in 1..runs.len().saturating_sub(1) {
+                let r = &runs[k];
+                let typical = |still: bool| if still { stance } else { swing }.max(1.0);
+                if duration_frames(r) / typical(r.still) >= fraction {
+                    continue;
+                }
+                let merged = Run {
+                    still: !r.still,
+                    first: runs[k - 1].first,
+                    last: runs[k + 1].last,
+                };
+                let fit = (duration_frames(&merged).max(0.5) / typical(merged.still))
+                    .ln()
+                    .abs();
+                if best.is_none_or(|b| fit < b.0) {
+                    best = Some((fit, si, k));
+                }
+            }
+        }
+        let Some((_, si, k)) = best else {
+            return;
+        };
+        flip(&mut segment_runs[si], k);
+    }
+}
+
+#[cfg(test)]
+mod tests;
