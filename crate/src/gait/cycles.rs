@@ -20,6 +20,11 @@ impl Cycle {
     pub fn frames(&self) -> usize {
         self.end_frame - self.start_frame
     }
+
+    /// `(start_frame, end_frame)`.
+    pub fn bounds(&self) -> (usize, usize) {
+        (self.start_frame, self.end_frame)
+    }
 }
 
 /// One leg's gait events and what follows from them.

@@ -21,7 +21,9 @@ pub use cycles::{
     Phase,
 };
 pub use stance::{detect_stances, estimate_ground_speed, Stance, StanceOptions};
-pub use stride::{kept_bounds, mean_stride, propose_stride, MeanStride, StrideProposal};
+pub use stride::{
+    aligned_cycles, kept_bounds, mean_stride, propose_stride, MeanStride, StrideProposal,
+};
 
 use crate::chains::{Chain, Leg};
 use crate::error::{Error, Result};
@@ -216,4 +218,102 @@ fn quantile(values: &[f64], q: f64) -> Option<f64> {
     crate::sort::sort_f64(&mut v);
     let i = ((v.len() - 1) as f64 * q.clamp(0.0, 1.0)).round() as usize;
     Some(v[i.min(v.len() - 1)])
+}
+
+#[cfg(test)]
+mod tests;
+
+/// Synthetic feet for the unit tests: planted stances over ground or on a belt.
+#[cfg(test)]
+pub(crate) mod test_clips {
+    use super::FootPath;
+
+    /// One foot's gait: cycles of `cycle_frames`, stance the first `duty` of each cycle from
+    /// `first_strike` (continuous time, frames), a stride of `stride_px`, `direction` ±1.
+    #[derive(Debug, Clone, Copy)]
+    pub struct Walk {
+        pub cycle_frames: f64,
+        pub duty: f64,
+        pub first_strike: f64,
+        pub stride_px: f64,
+        pub direction: f64,
+        /// The ground's speed in the image, px per frame (0 over ground; a treadmill's belt
+        /// moves the stance foot backward: `-direction * stride_px / cycle_frames`).
+        pub ground_px_per_frame: f64,
+    }
+
+    impl Walk {
+        pub fn over_ground(cycle_frames: f64, first_strike: f64) -> Self {
+            Walk {
+                cycle_frames,
+                duty: 0.6,
+                first_strike,
+                stride_px: 240.0,
+                direction: 1.0,
+                ground_px_per_frame: 0.0,
+            }
+        }
+
+        /// The foot at time `t` frames: (x, y) in image coordinates (y down).
+        pub fn at(&self, t: f64) -> (f64, f64) {
+            let c = (t - self.first_strike) / self.cycle_frames;
+            let k = c.floor();
+            let u = c - k;
+            // Ground-frame x: planted at k strides during stance, eased to k + 1 in swing.
+            let (x, lift) = if u < self.duty {
+                (k, 0.0)
+            } else {
+                let s = (u - self.duty) / (1.0 - self.duty);
+                (
+                    k + 0.5 - 0.5 * (std::f64::consts::PI * s).cos(),
+                    (std::f64::consts::PI * s).sin(),
+                )
+            };
+            (
+                500.0 + self.direction * self.stride_px * x + self.ground_px_per_frame * t,
+                800.0 - 40.0 * lift,
+            )
+        }
+
+        /// The true events within `0..n` frames: (strike, off) as the first frame on the
+        /// ground and the first frame off it.
+        pub fn stances(&self, n: usize) -> Vec<(usize, usize)> {
+            let mut out = Vec::new();
+            let mut k = ((0.0 - self.first_strike) / self.cycle_frames).floor() as i64;
+            loop {
+                let strike = self.first_strike + k as f64 * self.cycle_frames;
+                let off = strike + self.duty * self.cycle_frames;
+                if strike >= n as f64 {
+                    break;
+                }
+                // The foot off must be followed by two steps of swing to be seen as one.
+                if strike > 0.0 && off < n as f64 - 3.0 {
+                    out.push((strike.ceil() as usize, off.ceil() as usize));
+                }
+                k += 1;
+            }
+            out
+        }
+
+        /// The foot over `n` frames, with deterministic noise of about `noise_px`.
+        pub fn path(&self, n: usize, noise_px: f64) -> FootPath {
+            let (mut xs, mut ys) = (Vec::new(), Vec::new());
+            for f in 0..n {
+                let (x, y) = self.at(f as f64);
+                xs.push(x + noise_px * noise(f, 1));
+                ys.push(y + noise_px * noise(f, 2));
+            }
+            FootPath::new(xs, ys, vec![true; n]).unwrap()
+        }
+    }
+
+    /// Deterministic noise in [-1, 1] (a hash, so no random crate is needed).
+    pub fn noise(f: usize, salt: u64) -> f64 {
+        let mut h = (f as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            ^ salt.wrapping_mul(0xD1B5_4A32_D192_ED03);
+        h ^= h >> 29;
+        h = h.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        h ^= h >> 32;
+        (h % 20_001) as f64 / 10_000.0 - 1.0
+    }
 }

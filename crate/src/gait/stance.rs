@@ -297,9 +297,7 @@ pub fn detect_stances(
                 let (a, b) = rel(i);
                 (sx + a, sy + b)
             });
-            !r.still
-                && runs.len() > 1
-                && sx.hypot(sy) <= 6.0 * jitter * (r.steps() as f64).sqrt()
+            !r.still && runs.len() > 1 && sx.hypot(sy) <= 6.0 * jitter * (r.steps() as f64).sqrt()
         }) {
             flip(runs, k);
         }
@@ -307,19 +305,20 @@ pub fn detect_stances(
     merge_short_phases(&mut segment_runs, options.relative_min_phase);
     let mut stances = Vec::new();
     for runs in &segment_runs {
-        let strikes: Vec<usize> = (1..runs.len())
-            .filter(|&k| runs[k].still)
-            .map(|k| runs[k].first)
+        // A stance's strike is seen when a swing precedes it, its foot off when one follows.
+        let strikes: Vec<usize> = runs
+            .iter()
+            .skip(1)
+            .filter(|r| r.still)
+            .map(|r| r.first)
             .collect();
-        for k in 1..runs.len().saturating_sub(1) {
-            if runs[k].still {
-                let start = runs[k].first;
-                stances.push(Stance {
-                    start_frame: start,
-                    end_frame: runs[k].last + 2,
-                    next_strike_frame: strikes.iter().copied().find(|&s| s > start),
-                });
-            }
+        let interior = runs.iter().skip(1).take(runs.len().saturating_sub(2));
+        for r in interior.filter(|r| r.still) {
+            stances.push(Stance {
+                start_frame: r.first,
+                end_frame: r.last + 2,
+                next_strike_frame: strikes.iter().copied().find(|&s| s > r.first),
+            });
         }
     }
     stances

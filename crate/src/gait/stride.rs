@@ -4,7 +4,7 @@
 use std::ops::Range;
 
 use super::cycles::mean_sd;
-use super::{Cycle, LegEvents};
+use super::{Cycle, LegEvents, LimbPhases};
 use crate::chains::Leg;
 use crate::error::{Error, Result};
 use crate::resample::PeriodicSpline;
@@ -59,7 +59,12 @@ pub fn propose_stride(legs: &[LegEvents], kept: Range<usize>) -> Option<StridePr
     if stride_frames < 2 {
         return None;
     }
-    let order = [Leg::RearLeft, Leg::RearRight, Leg::FrontLeft, Leg::FrontRight];
+    let order = [
+        Leg::RearLeft,
+        Leg::RearRight,
+        Leg::FrontLeft,
+        Leg::FrontRight,
+    ];
     let strike = |fits: &dyn Fn(usize) -> bool| {
         order.iter().find_map(|&leg| {
             let e = legs.iter().find(|e| e.leg == leg)?;
@@ -73,8 +78,7 @@ pub fn propose_stride(legs: &[LegEvents], kept: Range<usize>) -> Option<StridePr
     let (start_leg, start_frame) = strike(&|s| s + stride_frames < kept.end)
         .or_else(|| strike(&|s| s + stride_frames <= kept.end))?;
     let cv = sd / mean;
-    let confidence =
-        (1.0 - cv / 0.15).clamp(0.0, 1.0) * (durations.len() as f64 / 4.0).min(1.0);
+    let confidence = (1.0 - cv / 0.15).clamp(0.0, 1.0) * (durations.len() as f64 / 4.0).min(1.0);
     Some(StrideProposal {
         stride_frames,
         mean_cycle_frames: mean,
@@ -182,13 +186,59 @@ pub fn mean_stride(
     })
 }
 
-/// A leg's cycles as index pairs into kept-frame signals: file frames minus `first_row`,
-/// dropping cycles that begin before it.
-pub fn kept_bounds(cycles: &[Cycle], first_row: usize) -> Vec<(usize, usize)> {
+/// Every leg's cycles moved to the phase of leg `to`, for [`mean_stride`]: a cycle of a leg
+/// whose strikes follow `to`'s by the fraction `p` of a cycle (from the limb phases) is moved
+/// back by `p` of its own length (rounded to a frame), so that it, too, starts at a strike
+/// of `to`. The cycles of `to` come first; another leg's moved cycle is added only when it
+/// starts at least half a cycle away from every one already taken (the same stride seen
+/// again adds nothing), and only when it still lies within `kept`. File frames, sorted.
+pub fn aligned_cycles(
+    legs: &[LegEvents],
+    phases: &LimbPhases,
+    to: Leg,
+    kept: Range<usize>,
+) -> Vec<(usize, usize)> {
+    let phase_of = |leg: Leg| {
+        phases
+            .legs
+            .iter()
+            .find(|(l, _)| *l == leg)
+            .map(|(_, p)| p.fraction)
+    };
+    let mut taken: Vec<(usize, usize)> = Vec::new();
+    let Some(base) = phase_of(to) else {
+        return taken;
+    };
+    let own = legs.iter().filter(|e| e.leg == to);
+    let others = legs.iter().filter(|e| e.leg != to);
+    for e in own.chain(others) {
+        let Some(p) = phase_of(e.leg).map(|p| (p - base).rem_euclid(1.0)) else {
+            continue;
+        };
+        for c in &e.cycles {
+            let len = c.frames();
+            let shift = (p * len as f64).round() as usize;
+            let Some(start) = c.start_frame.checked_sub(shift) else {
+                continue;
+            };
+            let end = start + len;
+            let clear = taken.iter().all(|t| 2 * t.0.abs_diff(start) >= len);
+            if start >= kept.start && end < kept.end && clear {
+                taken.push((start, end));
+            }
+        }
+    }
+    taken.sort_unstable();
+    taken
+}
+
+/// Cycles `(start, end)` in file frames as index pairs into kept-frame signals: minus
+/// `first_row`, dropping those that begin before it.
+pub fn kept_bounds(cycles: &[(usize, usize)], first_row: usize) -> Vec<(usize, usize)> {
     cycles
         .iter()
-        .filter(|c| c.start_frame >= first_row)
-        .map(|c| (c.start_frame - first_row, c.end_frame - first_row))
+        .filter(|c| c.0 >= first_row && c.1 >= c.0)
+        .map(|c| (c.0 - first_row, c.1 - first_row))
         .collect()
 }
 
