@@ -18,7 +18,7 @@ pub struct Cycle {
 impl Cycle {
     /// The cycle's duration, frames.
     pub fn frames(&self) -> usize {
-        self.end_frame - self.start_frame
+        self.end_frame.saturating_sub(self.start_frame)
     }
 
     /// `(start_frame, end_frame)`.
@@ -70,10 +70,11 @@ impl LegEvents {
         let cycles: Vec<Cycle> = stances
             .iter()
             .filter_map(|s| {
-                s.next_strike_frame.map(|end| Cycle {
+                let end = s.next_strike_frame.filter(|&e| e > s.start_frame)?;
+                Some(Cycle {
                     start_frame: s.start_frame,
                     end_frame: end,
-                    stance_frames: s.frames(),
+                    stance_frames: s.frames().min(end - s.start_frame),
                 })
             })
             .collect();
@@ -126,6 +127,7 @@ fn lags(reference: &LegEvents, leg: &LegEvents) -> Vec<f64> {
     reference
         .cycles
         .iter()
+        .filter(|c| c.frames() > 0)
         .filter_map(|c| {
             let s = strikes
                 .iter()

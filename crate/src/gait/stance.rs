@@ -65,7 +65,7 @@ pub struct Stance {
 impl Stance {
     /// The stance's duration, frames.
     pub fn frames(&self) -> usize {
-        self.end_frame - self.start_frame
+        self.end_frame.saturating_sub(self.start_frame)
     }
 }
 

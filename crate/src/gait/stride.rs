@@ -143,7 +143,10 @@ pub fn mean_stride(
     let mut resampled: Vec<Vec<f64>> = Vec::new();
     let mut closings = Vec::new();
     for &(a, b) in cycles {
-        if b < a + 2 || b >= values.len() || values[a..=b].iter().any(|v| !v.is_finite()) {
+        if b < a.saturating_add(2)
+            || b >= values.len()
+            || values[a..=b].iter().any(|v| !v.is_finite())
+        {
             continue;
         }
         let n = b - a;
@@ -222,7 +225,9 @@ pub fn aligned_cycles(
                 continue;
             };
             let end = start + len;
-            let clear = taken.iter().all(|t| 2 * t.0.abs_diff(start) >= len);
+            let clear = taken
+                .iter()
+                .all(|t| t.0.abs_diff(start).saturating_mul(2) >= len);
             if start >= kept.start && end < kept.end && clear {
                 taken.push((start, end));
             }

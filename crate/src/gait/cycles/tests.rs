@@ -179,3 +179,28 @@ fn the_right_hind_is_the_reference_when_the_left_has_no_cycle() {
     let lag = p.fore_lag.unwrap().fraction;
     assert!((lag - 0.25).abs() < 0.05, "{lag}");
 }
+
+#[test]
+fn hand_made_events_out_of_order_do_not_panic() {
+    let stances = vec![
+        stance(30, 20, Some(10)),
+        stance(5, 9, Some(5)),
+        stance(40, 50, Some(60)),
+    ];
+    let e = LegEvents::new(Leg::RearLeft, stances, 15.0);
+    assert_eq!(e.cycles.len(), 1);
+    assert_eq!(e.duty_factor, Some(0.5));
+    let mut odd = e.clone();
+    odd.cycles.push(Cycle {
+        start_frame: 7,
+        end_frame: 7,
+        stance_frames: 3,
+    });
+    assert_eq!(odd.cycles[1].frames(), 0);
+    let p = phase_between(&odd, &e).unwrap();
+    assert!(p.fraction.is_finite() && p.cycles == 1);
+    assert_eq!(
+        crate::gait::mean_stride(&[1.0; 4], &[(usize::MAX, 2)], 4).ok(),
+        None
+    );
+}
