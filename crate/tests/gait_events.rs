@@ -287,8 +287,8 @@ fn mean_stride_model_against_the_one_stride_model() {
         );
         periodic.push(r);
         timed.push(rt);
-        // Averaging never makes a clip's model much worse.
-        assert!(r < 1.1 && rt < 1.0, "{}: {r} {rt}", c.stem);
+        // Averaging never makes a clip's model worse.
+        assert!(r < 1.0 && rt < 0.9, "{}: {r} {rt}", c.stem);
     }
     let avg = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
     println!(
@@ -296,8 +296,8 @@ fn mean_stride_model_against_the_one_stride_model() {
         avg(&periodic),
         avg(&timed)
     );
-    // Measured: 0.929 and 0.808. The periodic figure misses the 0.8: both models
+    // Measured: 0.899 and 0.807. The periodic figure misses the 0.8: both models
     // drift against the clip's uneven cycles, which the events alone can undo.
-    assert!(avg(&periodic) < 0.95, "{periodic:?}");
+    assert!(avg(&periodic) < 0.92, "{periodic:?}");
     assert!(avg(&timed) < 0.85, "{timed:?}");
 }

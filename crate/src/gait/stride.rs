@@ -12,7 +12,8 @@ use crate::resample::PeriodicSpline;
 /// A stride length and start proposed from the legs' cycles.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StrideProposal {
-    /// The stride length: the median cycle duration of all legs, rounded, frames.
+    /// The stride length, frames: the mean duration of all legs' cycles within a quarter of
+    /// their median, rounded.
     pub stride_frames: usize,
     /// The mean cycle duration before rounding, frames.
     pub mean_cycle_frames: f64,
@@ -54,8 +55,15 @@ pub fn propose_stride(legs: &[LegEvents], kept: Range<usize>) -> Option<StridePr
     let (Some(mean), Some(sd)) = mean_sd(&durations) else {
         return None;
     };
-    // The median resists a cycle that a missed or an extra event made short or long.
-    let stride_frames = super::quantile(&durations, 0.5)?.round() as usize;
+    // A missed or an extra event makes a cycle far too long or short: the length is the mean
+    // of the cycles within a quarter of the median, which such a cycle cannot move.
+    let median = super::quantile(&durations, 0.5)?;
+    let typical: Vec<f64> = durations
+        .iter()
+        .copied()
+        .filter(|d| (d - median).abs() <= 0.25 * median)
+        .collect();
+    let stride_frames = mean_sd(&typical).0?.round() as usize;
     if stride_frames < 2 {
         return None;
     }
