@@ -232,10 +232,15 @@ pub(crate) mod test_clips {
     /// `first_strike` (continuous time, frames), a stride of `stride_px`, `direction` ±1.
     #[derive(Debug, Clone, Copy)]
     pub struct Walk {
+        /// Cycle duration, frames.
         pub cycle_frames: f64,
+        /// Stance fraction of the cycle.
         pub duty: f64,
+        /// Time of a foot strike, frames (the others every cycle before and after).
         pub first_strike: f64,
+        /// Stride length, px.
         pub stride_px: f64,
+        /// Walking direction in the image, +1 or -1.
         pub direction: f64,
         /// The ground's speed in the image, px per frame (0 over ground; a treadmill's belt
         /// moves the stance foot backward: `-direction * stride_px / cycle_frames`).
@@ -243,6 +248,7 @@ pub(crate) mod test_clips {
     }
 
     impl Walk {
+        /// A walk with a 60 % duty factor and a 240 px stride over ground, towards +x.
         pub fn over_ground(cycle_frames: f64, first_strike: f64) -> Self {
             Walk {
                 cycle_frames,
