@@ -1,15 +1,12 @@
 // Big but valid input stays responsive (issue 6, the page): a 100,000-frame, 60-column
 // DeepLabCut CSV (made here from the demo clip, about 54 MB) is read and analysed in the
 // worker while the page keeps drawing frames and answering clicks, with a progress line.
-import assert from 'node:assert/strict';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+// The file is written into the test's `tempDir`, which is removed when the test ends.
+import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { test, expect, ready, analyses, kept } from './fixtures.mjs';
 
-export const timeout = 300000;
-
-const ready = (page) => page.waitForSelector('html[data-ready="true"]', { timeout: 30000 });
-const analyses = (page) => page.evaluate(() => Number(document.documentElement.dataset.analyses || 0));
+test.describe.configure({ timeout: 300000 });
 
 /**
  * The demo's fully tracked frames over and over to `frames` rows, the x of each repeat moved
@@ -42,14 +39,13 @@ function bigDlc(demoText, frames) {
   return out.join('\n') + '\n';
 }
 
-export async function t1_a_100000_frame_file_keeps_the_page_responsive(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('a 100000-frame file keeps the page responsive', async ({ page, goto, shots, tempDir }) => {
+  await goto('/');
   await ready(page);
   const demo = await page.evaluate(() => fetch('samples/20210201_JONES_WALK_12_1612185743461.csv').then((r) => r.text()));
   const text = bigDlc(demo, 100000);
-  assert.equal(text.split('\n')[3].split(',').length, 61);
-  const file = join(mkdtempSync(join(tmpdir(), 'gaitwave-')), 'big-100000-frames.csv');
+  expect(text.split('\n')[3].split(',').length).toBe(61);
+  const file = join(tempDir, 'big-100000-frames.csv');
   writeFileSync(file, text);
   console.log(`      file: 100000 frames, 60 data columns, ${(text.length / 1048576).toFixed(1)} MB`);
 
@@ -70,8 +66,8 @@ export async function t1_a_100000_frame_file_keeps_the_page_responsive(ctx) {
   const started = Date.now();
   await page.setInputFiles('#file-input', file);
   await page.waitForSelector('#progress:not([hidden])', { timeout: 30000 });
-  assert.match(await page.textContent('#progress-text'), /(Reading|Analysing) big-100000-frames\.csv… \d+\.\d s/);
-  await ctx.screenshotOf('.panel.data', 'progress');
+  expect(await page.textContent('#progress-text')).toMatch(/(Reading|Analysing) big-100000-frames\.csv… \d+\.\d s/);
+  await shots.of('.panel.data', 'progress');
   // While the worker works: frames keep coming and a click is handled at once.
   const samples = [];
   while ((await analyses(page)) === n) {
@@ -80,7 +76,7 @@ export async function t1_a_100000_frame_file_keeps_the_page_responsive(ctx) {
     const pressedBefore = await page.getAttribute('#walk-play', 'aria-pressed');
     await page.click('#walk-play', { timeout: 5000 });
     const clickMs = Date.now() - t0;
-    assert.notEqual(await page.getAttribute('#walk-play', 'aria-pressed'), pressedBefore, 'the click was handled');
+    expect(await page.getAttribute('#walk-play', 'aria-pressed'), 'the click was handled').not.toBe(pressedBefore);
     await page.waitForTimeout(500);
     const f1 = await page.evaluate(() => window.__frames);
     samples.push({ frames: f1 - f0, clickMs });
@@ -94,28 +90,28 @@ export async function t1_a_100000_frame_file_keeps_the_page_responsive(ctx) {
     longest: Number(document.documentElement.dataset.bigLongestTask || 0),
   }));
   console.log('      status: ' + (await page.textContent('#status')));
-  assert.equal(await page.getAttribute('html', 'data-mode'), 'big');
-  assert.match(await page.textContent('#status'), /Analysed big-100000-frames\.csv: 20 signals, 100000 frames at 15 fps/);
-  assert.equal(await page.isVisible('#error'), false, await page.textContent('#error-text'));
-  assert.ok(samples.length >= 2, 'sampled while it ran');
-  for (const s of samples.slice(0, -1)) assert.ok(s.frames >= 5, `frames kept coming (${JSON.stringify(samples)})`);
+  expect(await page.getAttribute('html', 'data-mode')).toBe('big');
+  expect(await page.textContent('#status')).toMatch(/Analysed big-100000-frames\.csv: 20 signals, 100000 frames at 15 fps/);
+  expect(await page.isVisible('#error'), await page.textContent('#error-text')).toBe(false);
+  expect(samples.length >= 2, 'sampled while it ran').toBeTruthy();
+  for (const s of samples.slice(0, -1)) expect(s.frames >= 5, `frames kept coming (${JSON.stringify(samples)})`).toBeTruthy();
   const maxClick = Math.max(...samples.map((s) => s.clickMs));
   console.log(
     `      analysed in ${seconds.toFixed(1)} s (worker ${(stats.workerMs / 1000).toFixed(1)} s); longest main-thread task ` +
       `${stats.longest} ms; longest gap between frames ${stats.gap.toFixed(0)} ms; slowest click ${maxClick} ms; ` +
       `${samples.length} samples`,
   );
-  assert.ok(stats.gap < 2000, `no frame gap of 2 s or more (longest ${stats.gap.toFixed(0)} ms)`);
+  expect(stats.gap < 2000, `no frame gap of 2 s or more (longest ${stats.gap.toFixed(0)} ms)`).toBeTruthy();
   // The model's charts and the walk are there.
   for (const id of ['chart-amplitude', 'chart-series']) {
-    assert.ok(JSON.parse(await page.getAttribute(`#${id}`, 'data-info')).plot.right > 0);
+    expect(JSON.parse(await page.getAttribute(`#${id}`, 'data-info')).plot.right > 0).toBeTruthy();
   }
-  assert.equal(await page.isVisible('#walk-side'), true);
-  await ctx.screenshot('big-file-analysed');
+  expect(await page.isVisible('#walk-side')).toBe(true);
+  await shots.page('big-file-analysed');
   // Kept as a Blob in IndexedDB: a reload analyses it again in the worker.
-  await page.waitForFunction(() => document.documentElement.dataset.kept === 'true', null, { timeout: 60000 });
+  await kept(page, 60000);
   await page.reload({ waitUntil: 'load' });
-  await page.waitForSelector('html[data-ready="true"]', { timeout: 120000 });
-  assert.equal(await page.getAttribute('html', 'data-mode'), 'big');
-  assert.match(await page.textContent('#status'), /Analysed big-100000-frames\.csv: .*Restored from your last visit/);
-}
+  await ready(page, 120000);
+  expect(await page.getAttribute('html', 'data-mode')).toBe('big');
+  expect(await page.textContent('#status')).toMatch(/Analysed big-100000-frames\.csv: .*Restored from your last visit/);
+});

@@ -2,15 +2,11 @@
 // (#m=..., replaceState), a fresh page opened at that address shows the model's walk, spectrum
 // and series without any file; a damaged link gets a message and leaves the model on screen;
 // every export button downloads a non-empty file of its type, and the model JSON loads back.
-import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
+import { test, expect, ready, analyses, walkFrames as frames, withTestSwitch } from './fixtures.mjs';
 
 // A bad link is reported in the alert region only; nothing logs an error.
-export const allowConsoleErrors = [];
-
-const ready = (page) => page.waitForSelector('html[data-ready="true"]', { timeout: 30000 });
-const analyses = (page) => page.evaluate(() => Number(document.documentElement.dataset.analyses || 0));
-const frames = (page) => page.evaluate(() => Number(document.documentElement.dataset.walkFrames || 0));
+test.use({ allowConsoleErrors: [] });
 
 async function share(page) {
   await page.click('#share-button');
@@ -19,57 +15,55 @@ async function share(page) {
   return page.evaluate(() => ({ hash: location.hash, href: location.href, history: history.length }));
 }
 
-export async function t1_share_writes_the_model_and_a_fresh_page_shows_it(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('share writes the model and a fresh page shows it', async ({ page, goto, shots, browser }) => {
+  await goto('/');
   await ready(page);
   const before = await page.evaluate(() => history.length);
   const { hash, href, history: after } = await share(page);
   const m = new URLSearchParams(hash.slice(1)).get('m');
-  assert.ok(m.length > 100 && m.length < 2000, `the demo's model part is ${m.length} characters`);
-  assert.ok(href.length < 2000, `the whole link is ${href.length} characters`);
-  assert.equal(after, before, 'Share replaces the address, it adds no history entry');
-  assert.match(hash, /&signal=.+&k=250$/, 'the view follows the model in the fragment');
-  assert.match(await page.textContent('#share-status'), /Link copied|clipboard is not available/);
-  assert.equal(await page.inputValue('#share-link'), href);
+  expect(m.length > 100 && m.length < 2000, `the demo's model part is ${m.length} characters`).toBeTruthy();
+  expect(href.length < 2000, `the whole link is ${href.length} characters`).toBeTruthy();
+  expect(after, 'Share replaces the address, it adds no history entry').toBe(before);
+  expect(hash, 'the view follows the model in the fragment').toMatch(/&signal=.+&k=250$/);
+  expect(await page.textContent('#share-status')).toMatch(/Link copied|clipboard is not available/);
+  expect(await page.inputValue('#share-link')).toBe(href);
   console.log(`      demo link: ${href.length} characters in all, the model ${m.length}`);
-  await ctx.screenshotOf('#share-panel', 'shared');
+  await shots.of('#share-panel', 'shared');
 
   // A fresh context: no storage, no file; only the link.
-  const fresh = await ctx.context.browser().newContext({ viewport: { width: 1280, height: 900 } });
+  const fresh = await browser.newContext({ viewport: { width: 1280, height: 900 } });
   const other = await fresh.newPage();
   const errors = [];
   other.on('console', (msg) => msg.type() === 'error' && errors.push(msg.text()));
   other.on('pageerror', (err) => errors.push(err.message));
-  await other.goto(href, { waitUntil: 'load' });
+  await other.goto(withTestSwitch(href), { waitUntil: 'load' });
   await ready(other);
-  assert.equal(await other.getAttribute('html', 'data-mode'), 'model');
-  assert.match(await other.textContent('#status'), /Showing the model from a shared link: 20 signals, stride 24 frames/);
-  assert.equal(await other.isVisible('#error'), false);
-  assert.equal(await other.isVisible('#stage-raw'), false, 'no raw signal in a link');
-  assert.equal(await other.isVisible('#model-notice'), true);
+  expect(await other.getAttribute('html', 'data-mode')).toBe('model');
+  expect(await other.textContent('#status')).toMatch(/Showing the model from a shared link: 20 signals, stride 24 frames/);
+  expect(await other.isVisible('#error')).toBe(false);
+  expect(await other.isVisible('#stage-raw'), 'no raw signal in a link').toBe(false);
+  expect(await other.isVisible('#model-notice')).toBe(true);
   for (const id of ['chart-amplitude', 'chart-phase', 'chart-series']) {
     const info = JSON.parse(await other.getAttribute(`#${id}`, 'data-info'));
-    assert.ok(info.plot.right > info.plot.left, `${id} is drawn`);
+    expect(info.plot.right > info.plot.left, `${id} is drawn`).toBeTruthy();
   }
-  assert.match(await other.textContent('#k-error'), /RMS error .* \(K = 250\)/);
+  expect(await other.textContent('#k-error')).toMatch(/RMS error .* \(K = 250\)/);
   // The link carries the rig (format 2): the walk keeps the horse's proportions.
-  assert.equal(await other.isVisible('#walk-notice'), false, 'no default proportions for a link with its rig');
-  assert.match(await other.textContent('#walk-info'), /Rig: front-left 23\d \+ 6\d \+ 3\d px/);
+  expect(await other.isVisible('#walk-notice'), 'no default proportions for a link with its rig').toBe(false);
+  expect(await other.textContent('#walk-info')).toMatch(/Rig: front-left 23\d \+ 6\d \+ 3\d px/);
   await other.locator('#walk').scrollIntoViewIfNeeded();
   const f0 = await frames(other);
   await other.waitForFunction((f) => Number(document.documentElement.dataset.walkFrames || 0) > f + 5, f0);
   // The K slider works on a model alone too.
   await other.locator('#k-slider').fill('20');
   await other.waitForFunction(() => /K = 20\)/.test(document.getElementById('k-error').textContent));
-  await other.screenshot({ path: ctx.screenshotPath('opened-link'), fullPage: true });
-  assert.deepEqual(errors, []);
+  await other.screenshot({ path: shots.path('opened-link'), fullPage: true });
+  expect(errors).toStrictEqual([]);
   await fresh.close();
-}
+});
 
-export async function t2_damaged_links_say_so_and_keep_the_model(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('damaged links say so and keep the model', async ({ page, goto, shots, baseURL }) => {
+  await goto('/');
   await ready(page);
   const { hash } = await share(page);
   const m = new URLSearchParams(hash.slice(1)).get('m');
@@ -90,23 +84,23 @@ export async function t2_damaged_links_say_so_and_keep_the_model(ctx) {
     }, value);
     await page.waitForSelector('#error:not([hidden])');
     const text = await page.textContent('#error-text');
-    assert.match(text, /^This link could not be opened: .{10,}/, `${what}: ${text.slice(0, 200)}`);
+    expect(text, `${what}: ${text.slice(0, 200)}`).toMatch(/^This link could not be opened: .{10,}/);
     console.log(`      ${what}: ${text.slice(0, 140)}`);
-    assert.equal(await analyses(page), n, `${what}: nothing new was shown`);
-    assert.equal(await page.getAttribute('html', 'data-mode'), 'file');
-    assert.match(await page.textContent('#status'), /Analysed 20210201_JONES/);
-    assert.equal(await page.inputValue('#stride-frames'), '24');
+    expect(await analyses(page), `${what}: nothing new was shown`).toBe(n);
+    expect(await page.getAttribute('html', 'data-mode')).toBe('file');
+    expect(await page.textContent('#status')).toMatch(/Analysed 20210201_JONES/);
+    expect(await page.inputValue('#stride-frames')).toBe('24');
     // The address shows again what is on screen.
-    assert.equal(await page.evaluate(() => location.hash.includes('!!') || location.hash.length > 100000), false);
+    expect(await page.evaluate(() => location.hash.includes('!!') || location.hash.length > 100000)).toBe(false);
   }
-  await ctx.screenshotOf('.panel.data', 'damaged-link');
+  await shots.of('.panel.data', 'damaged-link');
 
   // A fresh page at a damaged link: the message, and the demo instead.
-  await page.goto(`${ctx.baseURL}/#m=${bad.truncated}`, { waitUntil: 'load' });
+  await page.goto(withTestSwitch(`${baseURL}/#m=${bad.truncated}`), { waitUntil: 'load' });
   await ready(page);
-  assert.match(await page.textContent('#error-text'), /^This link could not be opened: /);
-  assert.equal(await page.getAttribute('html', 'data-mode'), 'file');
-}
+  expect(await page.textContent('#error-text')).toMatch(/^This link could not be opened: /);
+  expect(await page.getAttribute('html', 'data-mode')).toBe('file');
+});
 
 async function download(page, action) {
   let d;
@@ -132,62 +126,61 @@ async function download(page, action) {
   return { name: d.suggestedFilename(), bytes: readFileSync(path), path };
 }
 
-export async function t3_exports_download_files_of_their_type(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('exports download files of their type', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   const json = await download(page, () => page.click('#export-json'));
-  assert.equal(json.name, 'gaitwave-model.json');
+  expect(json.name).toBe('gaitwave-model.json');
   const doc = JSON.parse(json.bytes.toString('utf8'));
-  assert.ok(JSON.stringify(doc).includes('front-left.LeftKnee.angle'));
+  expect(JSON.stringify(doc).includes('front-left.LeftKnee.angle')).toBeTruthy();
 
   const csv = await download(page, () => page.click('#export-csv'));
-  assert.equal(csv.name, 'gaitwave-signals.csv');
+  expect(csv.name).toBe('gaitwave-signals.csv');
   const text = csv.bytes.toString('utf8');
-  assert.match(text, /time_s/);
-  assert.match(text, /front-left\.LeftKnee\.angle\.raw_deg/);
+  expect(text).toMatch(/time_s/);
+  expect(text).toMatch(/front-left\.LeftKnee\.angle\.raw_deg/);
 
   for (const chart of ['raw', 'amplitude', 'series']) {
     await page.selectOption('#export-chart', chart);
     const svg = await download(page, () => page.click('#export-svg'));
-    assert.equal(svg.name, `gaitwave-${chart}.svg`);
+    expect(svg.name).toBe(`gaitwave-${chart}.svg`);
     const s = svg.bytes.toString('utf8');
-    assert.match(s, /<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/, chart);
-    assert.ok(s.length > 1000, `${chart}: ${s.length} bytes of SVG`);
+    expect(s, chart).toMatch(/<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
+    expect(s.length > 1000, `${chart}: ${s.length} bytes of SVG`).toBeTruthy();
     const png = await download(page, () => page.click('#export-png'));
-    assert.equal(png.name, `gaitwave-${chart}.png`);
-    assert.deepEqual([...png.bytes.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47], 'PNG signature');
-    assert.ok(png.bytes.length > 1000);
+    expect(png.name).toBe(`gaitwave-${chart}.png`);
+    expect([...png.bytes.subarray(0, 4)], 'PNG signature').toStrictEqual([0x89, 0x50, 0x4e, 0x47]);
+    expect(png.bytes.length > 1000).toBeTruthy();
   }
   await page.selectOption('#export-chart', 'walk-side');
   const walkPng = await download(page, () => page.click('#export-png'));
-  assert.deepEqual([...walkPng.bytes.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
+  expect([...walkPng.bytes.subarray(0, 4)]).toStrictEqual([0x89, 0x50, 0x4e, 0x47]);
   const bvh = await download(page, () => page.click('#export-bvh'));
-  assert.equal(bvh.name, 'gaitwave-walk.bvh');
+  expect(bvh.name).toBe('gaitwave-walk.bvh');
   const b = bvh.bytes.toString('utf8');
-  assert.match(b, /^HIERARCHY\nROOT Body\n\{\n/);
-  assert.match(b, /\nMOTION\nFrames: 96\nFrame Time: 0\.0333/, 'two 24-frame strides at 15 fps, written at 30 fps');
-  assert.equal((b.match(/End Site/g) || []).length, 4, 'an End Site on every leg');
+  expect(b).toMatch(/^HIERARCHY\nROOT Body\n\{\n/);
+  expect(b, 'two 24-frame strides at 15 fps, written at 30 fps').toMatch(/\nMOTION\nFrames: 96\nFrame Time: 0\.0333/);
+  expect((b.match(/End Site/g) || []).length, 'an End Site on every leg').toBe(4);
 
   // The model JSON loads back: the model alone, same signals.
   const n = await analyses(page);
   await page.setInputFiles('#model-input', json.path);
   await page.waitForFunction((n) => Number(document.documentElement.dataset.analyses) > n, n);
-  assert.equal(await page.getAttribute('html', 'data-mode'), 'model');
-  assert.match(await page.textContent('#status'), /Showing the model from .*: 20 signals, stride 24 frames/);
-  assert.equal(await page.isDisabled('#export-csv'), true, 'no file: no CSV');
+  expect(await page.getAttribute('html', 'data-mode')).toBe('model');
+  expect(await page.textContent('#status')).toMatch(/Showing the model from .*: 20 signals, stride 24 frames/);
+  expect(await page.isDisabled('#export-csv'), 'no file: no CSV').toBe(true);
   // A model JSON carries no rig: the walk says its proportions are default.
-  assert.match(await page.textContent('#walk-notice'), /Proportions are default/);
-  await ctx.screenshotOf('#walk', 'model-json-walk-default-rig');
+  expect(await page.textContent('#walk-notice')).toMatch(/Proportions are default/);
+  await shots.of('#walk', 'model-json-walk-default-rig');
   // A model alone exports its SVG too.
   await page.selectOption('#export-chart', 'phase');
   const svg = await download(page, () => page.click('#export-svg'));
-  assert.match(svg.bytes.toString('utf8'), /<svg/);
+  expect(svg.bytes.toString('utf8')).toMatch(/<svg/);
   // A bad JSON is refused and the model stays.
   const m = await analyses(page);
   await page.setInputFiles('#model-input', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"format": 99}') });
   await page.waitForSelector('#error:not([hidden])');
-  assert.match(await page.textContent('#error-text'), /^bad\.json: /);
-  assert.equal(await analyses(page), m);
-  await ctx.screenshot('model-json-loaded');
-}
+  expect(await page.textContent('#error-text')).toMatch(/^bad\.json: /);
+  expect(await analyses(page)).toBe(m);
+  await shots.page('model-json-loaded');
+});

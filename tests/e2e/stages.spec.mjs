@@ -3,59 +3,50 @@
 // change is measured: the page's own work (User Timing, `gaitwave:k-change`, split into the
 // series' computation and the chart's drawing) and the time from the input event to the
 // redrawn chart. The figures are printed, never asserted.
-import assert from 'node:assert/strict';
 import { loadavg } from 'node:os';
+import { test, expect, ready, analyses, nextAnalysis, canvasData } from './fixtures.mjs';
 
-const ready = (page) => page.waitForSelector('html[data-ready="true"]', { timeout: 30000 });
-const analyses = (page) => page.evaluate(() => Number(document.documentElement.dataset.analyses || 0));
-const nextAnalysis = (page, n) =>
-  page.waitForFunction((n) => Number(document.documentElement.dataset.analyses || 0) > n, n);
-const canvasData = (page, id) => page.evaluate((id) => document.getElementById(id).toDataURL(), id);
-
-export async function t1_k_slider_changes_the_error(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('K slider changes the error', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   const before = await page.textContent('#k-error');
   const chartBefore = await canvasData(page, 'chart-series');
   await page.locator('#k-slider').fill('3');
   await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 3)'));
   const after = await page.textContent('#k-error');
-  assert.notEqual(after, before);
-  assert.equal(await page.textContent('#k-value'), '3');
-  assert.notEqual(await canvasData(page, 'chart-series'), chartBefore);
+  expect(after).not.toBe(before);
+  expect(await page.textContent('#k-value')).toBe('3');
+  expect(await canvasData(page, 'chart-series')).not.toBe(chartBefore);
   const rms = (t) => Number(/RMS error ([\d.e+-]+)/.exec(t)[1]);
-  assert.ok(rms(after) > rms(before), `${after} vs ${before}`);
-  await ctx.screenshotOf('#stage-series', 'k-3');
-}
+  expect(rms(after) > rms(before), `${after} vs ${before}`).toBeTruthy();
+  await shots.of('#stage-series', 'k-3');
+});
 
-export async function t2_keyboard_reaches_the_k_slider(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('keyboard reaches the K slider', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   let reached = false;
   for (let i = 0; i < 80 && !reached; i++) {
     await page.keyboard.press('Tab');
     reached = await page.evaluate(() => document.activeElement && document.activeElement.id === 'k-slider');
   }
-  assert.ok(reached, 'Tab reaches the K slider');
+  expect(reached, 'Tab reaches the K slider').toBeTruthy();
   // The focus is visible.
   const outline = await page.evaluate(() => getComputedStyle(document.activeElement).outlineStyle);
-  assert.notEqual(outline, 'none');
+  expect(outline).not.toBe('none');
   const before = await page.textContent('#k-error');
   await page.keyboard.press('ArrowLeft');
   await page.keyboard.press('ArrowLeft');
   await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 248)'));
-  assert.equal(await page.inputValue('#k-slider'), '248');
-  assert.notEqual(await page.textContent('#k-error'), before);
+  expect(await page.inputValue('#k-slider')).toBe('248');
+  expect(await page.textContent('#k-error')).not.toBe(before);
   await page.keyboard.press('Home');
   await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 1)'));
-  await ctx.screenshotOf('#stage-series', 'keyboard-k-1');
-}
+  await shots.of('#stage-series', 'keyboard-k-1');
+});
 
-export async function t3_stride_start_field_changes_the_plots(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('stride start field changes the plots', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   const ids = ['chart-raw', 'chart-extension', 'chart-upsampled', 'chart-amplitude', 'chart-series'];
   const before = await Promise.all(ids.map((id) => canvasData(page, id)));
@@ -65,28 +56,27 @@ export async function t3_stride_start_field_changes_the_plots(ctx) {
   await page.press('#stride-start', 'Enter');
   await page.locator('#stride-start').blur();
   await nextAnalysis(page, n);
-  assert.equal(await page.inputValue('#stride-start'), String(start - 20));
-  assert.equal(await page.isVisible('#error'), false);
+  expect(await page.inputValue('#stride-start')).toBe(String(start - 20));
+  expect(await page.isVisible('#error')).toBe(false);
   const after = await Promise.all(ids.map((id) => canvasData(page, id)));
-  ids.forEach((id, i) => assert.notEqual(after[i], before[i], `${id} redrawn differently`));
+  ids.forEach((id, i) => expect(after[i], `${id} redrawn differently`).not.toBe(before[i]));
   // The length field: every signal takes the new length.
   const n2 = await analyses(page);
   await page.fill('#stride-frames', '22');
   await page.locator('#stride-frames').blur();
   await nextAnalysis(page, n2);
-  assert.equal(await page.getAttribute('#sum-stride', 'data-stride'), '22');
-  await ctx.screenshotOf('#stage-raw', 'start-moved');
+  expect(await page.getAttribute('#sum-stride', 'data-stride')).toBe('22');
+  await shots.of('#stage-raw', 'start-moved');
   // Back to the proposal.
   const n3 = await analyses(page);
   await page.click('#stride-reset');
   await nextAnalysis(page, n3);
-  assert.equal(await page.inputValue('#stride-frames'), '24');
-  assert.equal(await page.inputValue('#stride-start'), String(start));
-}
+  expect(await page.inputValue('#stride-frames')).toBe('24');
+  expect(await page.inputValue('#stride-start')).toBe(String(start));
+});
 
-export async function t4_dragging_the_stride_changes_the_plots(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('dragging the stride changes the plots', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   const raw = page.locator('#chart-raw');
   await raw.scrollIntoViewIfNeeded();
@@ -110,9 +100,9 @@ export async function t4_dragging_the_stride_changes_the_plots(ctx) {
   await page.mouse.up();
   await nextAnalysis(page, n);
   await page.waitForFunction((s) => document.getElementById('stride-start').value === String(s), start - 30);
-  assert.equal(await page.inputValue('#stride-frames'), '24', 'a body drag keeps the length');
-  assert.notEqual(await canvasData(page, 'chart-raw'), rawBefore);
-  assert.notEqual(await canvasData(page, 'chart-extension'), extBefore);
+  expect(await page.inputValue('#stride-frames'), 'a body drag keeps the length').toBe('24');
+  expect(await canvasData(page, 'chart-raw')).not.toBe(rawBefore);
+  expect(await canvasData(page, 'chart-extension')).not.toBe(extBefore);
   // Dragging the right edge changes the length.
   const s2 = start - 30;
   const n2 = await analyses(page);
@@ -122,37 +112,35 @@ export async function t4_dragging_the_stride_changes_the_plots(ctx) {
   await page.mouse.up();
   await nextAnalysis(page, n2);
   await page.waitForFunction(() => document.getElementById('stride-frames').value === '26');
-  assert.equal(await page.inputValue('#stride-start'), String(s2));
-  await ctx.screenshotOf('#stage-raw', 'after-drag');
+  expect(await page.inputValue('#stride-start')).toBe(String(s2));
+  await shots.of('#stage-raw', 'after-drag');
   // And the keyboard on the focused chart: ArrowRight moves the start by one frame.
   const n3 = await analyses(page);
   await raw.focus();
   await page.keyboard.press('ArrowRight');
   await nextAnalysis(page, n3);
-  assert.equal(await page.inputValue('#stride-start'), String(s2 + 1));
-}
+  expect(await page.inputValue('#stride-start')).toBe(String(s2 + 1));
+});
 
-export async function t5_small_multiple_selects_the_signal(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('small multiple selects the signal', async ({ page, goto }) => {
+  await goto('/');
   await ready(page);
   const before = await page.inputValue('#signal');
   await page.locator('#multiples .multiple').nth(1).click();
   await page.waitForFunction((b) => document.getElementById('signal').value !== b, before);
-  assert.equal(await page.getAttribute('#multiples .multiple >> nth=1', 'aria-pressed'), 'true');
-  assert.match(await page.textContent('#seam-fact'), /LeftKnee/);
+  expect(await page.getAttribute('#multiples .multiple >> nth=1', 'aria-pressed')).toBe('true');
+  expect(await page.textContent('#seam-fact')).toMatch(/LeftKnee/);
   // The picker switches leg, and the small multiples follow.
   const rear = await page.evaluate(() =>
     [...document.querySelectorAll('#signal option')].find((o) => o.textContent.startsWith('LeftHock')).value,
   );
   await page.selectOption('#signal', rear);
   await page.waitForFunction(() => document.getElementById('multiples-caption').textContent.startsWith('Rear left'));
-  assert.match(await page.locator('#multiples .multiple[aria-pressed="true"]').textContent(), /LeftHock/);
-}
+  expect(await page.locator('#multiples .multiple[aria-pressed="true"]').textContent()).toMatch(/LeftHock/);
+});
 
-export async function t6_k_change_work_and_redraw_time(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('K change work and redraw time', async ({ page, goto }) => {
+  await goto('/');
   await ready(page);
   await page.locator('#chart-series').scrollIntoViewIfNeeded();
   const moves = 50;
@@ -191,11 +179,11 @@ export async function t6_k_change_work_and_redraw_time(ctx) {
   };
   const ms = (xs) => median(xs).toFixed(2);
   for (const [name, list] of Object.entries(r.seen)) {
-    assert.equal(list.length, moves, `${name}: one measure per K change`);
+    expect(list.length, `${name}: one measure per K change`).toBe(moves);
   }
-  assert.equal(r.inputToFrame.length, moves);
-  assert.ok(r.errors.at(-1).includes(`(K = ${r.k})`), r.errors.at(-1));
-  assert.ok(new Set(r.errors).size > moves / 2, 'the printed error follows K');
+  expect(r.inputToFrame.length).toBe(moves);
+  expect(r.errors.at(-1).includes(`(K = ${r.k})`), r.errors.at(-1)).toBeTruthy();
+  expect(new Set(r.errors).size > moves / 2, 'the printed error follows K').toBeTruthy();
   const load = loadavg()[0].toFixed(2);
   const w = r.seen;
   console.log(
@@ -204,4 +192,4 @@ export async function t6_k_change_work_and_redraw_time(ctx) {
       `then the walk's new model ${ms(w['gaitwave:k-change:walk'])} ms; ` +
       `input event -> chart redrawn ${ms(r.inputToFrame)} ms (includes the wait for the next animation frame)`,
   );
-}
+});

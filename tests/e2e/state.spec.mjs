@@ -1,58 +1,58 @@
 // www/js/state.js is pure: its helpers checked in Node, without the page.
-import assert from 'node:assert/strict';
+import { test, expect } from './fixtures.mjs';
 import * as state from '../../www/js/state.js';
 
-export function options_send_only_known_start_frames() {
+test('options send only known start frames', () => {
   const s = { ...state.initialSettings(), strideFrames: 22, startFrames: { a: 3, gone: 5 } };
   const o = state.analysisOptions(s, ['a', 'b']);
-  assert.deepEqual(o.startFrame, { a: 3 });
-  assert.equal(o.strideFrames, 22);
-  assert.equal(o.fps, 15);
-  assert.equal('chains' in o, false);
-  assert.equal('startFrame' in state.analysisOptions(s, null), false);
-}
+  expect(o.startFrame).toStrictEqual({ a: 3 });
+  expect(o.strideFrames).toBe(22);
+  expect(o.fps).toBe(15);
+  expect('chains' in o).toBe(false);
+  expect('startFrame' in state.analysisOptions(s, null)).toBe(false);
+});
 
-export function pixels_map_to_frames_and_back() {
+test('pixels map to frames and back', () => {
   const info = { xRange: [0, 100], plot: { left: 100, right: 1100, top: 10, bottom: 500 } };
   // A 2x canvas: CSS px 300 is backing px 600, half-way along the axis.
-  assert.equal(state.cssToData(info, 300, 2), 50);
-  assert.equal(state.cssToData(info, 10, 2), null);
-  assert.equal(state.dataToCss(info, 50, 2), 300);
-  assert.equal(state.cssToDataClamped(info, 10, 2), 0);
-}
+  expect(state.cssToData(info, 300, 2)).toBe(50);
+  expect(state.cssToData(info, 10, 2)).toBe(null);
+  expect(state.dataToCss(info, 50, 2)).toBe(300);
+  expect(state.cssToDataClamped(info, 10, 2)).toBe(0);
+});
 
-export function drags_stay_inside_the_clip() {
+test('drags stay inside the clip', () => {
   const g = { start: 10, length: 24 };
-  assert.deepEqual(state.dragStride('body', g, -30, 128), { start: 0, length: 24 });
-  assert.deepEqual(state.dragStride('body', g, 500, 128), { start: 103, length: 24 });
-  assert.deepEqual(state.dragStride('edge', g, 2.4, 128), { start: 10, length: 26 });
-  assert.deepEqual(state.dragStride('edge', g, -100, 128), { start: 10, length: state.MIN_STRIDE });
+  expect(state.dragStride('body', g, -30, 128)).toStrictEqual({ start: 0, length: 24 });
+  expect(state.dragStride('body', g, 500, 128)).toStrictEqual({ start: 103, length: 24 });
+  expect(state.dragStride('edge', g, 2.4, 128)).toStrictEqual({ start: 10, length: 26 });
+  expect(state.dragStride('edge', g, -100, 128)).toStrictEqual({ start: 10, length: state.MIN_STRIDE });
   const info = { xRange: [0, 100], plot: { left: 0, right: 1000, top: 0, bottom: 1 } };
-  assert.equal(state.strideHit(info, 1, 340, g), 'edge');
-  assert.equal(state.strideHit(info, 1, 200, g), 'body');
-  assert.equal(state.strideHit(info, 1, 50, g), 'outside');
-}
+  expect(state.strideHit(info, 1, 340, g)).toBe('edge');
+  expect(state.strideHit(info, 1, 200, g)).toBe('body');
+  expect(state.strideHit(info, 1, 50, g)).toBe('outside');
+});
 
-export function joint_map_rows_become_chains() {
+test('joint map rows become chains', () => {
   const { chains, problems } = state.chainsFromEditor([
     { leg: 'front-left', points: ['a', '', 'b', 'c'] },
     { leg: 'front-right', points: [] },
     { leg: 'rear-left', points: ['x'] },
   ]);
-  assert.deepEqual(chains[0], { leg: 'front-left', points: ['a', 'b', 'c'] });
-  assert.equal(chains.length, 2);
-  assert.equal(problems.length, 1);
-  assert.match(problems[0], /Rear left/);
-  assert.equal(state.chainsFromEditor([]).problems.length, 1);
-}
+  expect(chains[0]).toStrictEqual({ leg: 'front-left', points: ['a', 'b', 'c'] });
+  expect(chains.length).toBe(2);
+  expect(problems.length).toBe(1);
+  expect(problems[0]).toMatch(/Rear left/);
+  expect(state.chainsFromEditor([]).problems.length).toBe(1);
+});
 
-export function small_helpers() {
-  assert.equal(state.median([3, 1, 2]), 2);
-  assert.equal(state.median([4, 1, 2, 3]), 2.5);
-  assert.equal(state.fmt(15), '15');
-  assert.equal(state.fmt(0.41234), '0.412');
-  assert.equal(state.clampInt('7.6', 0, 5), 5);
-  assert.equal(state.clampInt('x', 0, 5), null);
+test('small helpers', () => {
+  expect(state.median([3, 1, 2])).toBe(2);
+  expect(state.median([4, 1, 2, 3])).toBe(2.5);
+  expect(state.fmt(15)).toBe('15');
+  expect(state.fmt(0.41234)).toBe('0.412');
+  expect(state.clampInt('7.6', 0, 5)).toBe(5);
+  expect(state.clampInt('x', 0, 5)).toBe(null);
   const groups = state.groupByLeg([{ leg: 'rear-left' }, { leg: 'front-left' }, { leg: 'rear-left' }]);
-  assert.deepEqual(groups.map((g) => [g.leg, g.items.map((i) => i.index)]), [['front-left', [1]], ['rear-left', [0, 2]]]);
-}
+  expect(groups.map((g) => [g.leg, g.items.map((i) => i.index)])).toStrictEqual([['front-left', [1]], ['rear-left', [0, 2]]]);
+});

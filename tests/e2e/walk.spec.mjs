@@ -2,12 +2,9 @@
 // dragging the 3-D view changes it, the K slider changes the walk; the frame rate, one frame's
 // own work (User Timing, `gaitwave:walk-frame`) and the animation frames' cadence with the walk
 // playing and paused are measured and printed, never asserted.
-import assert from 'node:assert/strict';
 import { loadavg } from 'node:os';
+import { test, expect, ready, canvasData as pixels, walkFrames as frames, dataFile } from './fixtures.mjs';
 
-const ready = (page) => page.waitForSelector('html[data-ready="true"]', { timeout: 30000 });
-const pixels = (page, id) => page.evaluate((i) => document.getElementById(i).toDataURL(), id);
-const frames = (page) => page.evaluate(() => Number(document.documentElement.dataset.walkFrames || 0));
 /** Waits until the walk has drawn `n` more frames (counted from now). */
 async function waitFrames(page, n) {
   const from = await frames(page);
@@ -24,36 +21,34 @@ async function drawnAfter(page, action) {
   });
 }
 
-export async function t1_views_animate_while_playing_and_stop_when_paused(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('views animate while playing and stop when paused', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   await page.locator('#walk').scrollIntoViewIfNeeded();
   await waitFrames(page, 3);
   const side1 = await pixels(page, 'walk-side');
   const persp1 = await pixels(page, 'walk-3d');
   await waitFrames(page, 5);
-  assert.notEqual(await pixels(page, 'walk-side'), side1, 'the side view moves while playing');
-  assert.notEqual(await pixels(page, 'walk-3d'), persp1, 'the 3-D view moves while playing');
-  assert.match(await page.textContent('#walk-phase'), /of the stride/);
-  await ctx.screenshotOf('#walk', 'walk-playing');
+  expect(await pixels(page, 'walk-side'), 'the side view moves while playing').not.toBe(side1);
+  expect(await pixels(page, 'walk-3d'), 'the 3-D view moves while playing').not.toBe(persp1);
+  expect(await page.textContent('#walk-phase')).toMatch(/of the stride/);
+  await shots.of('#walk', 'walk-playing');
   await page.click('#walk-play');
-  assert.equal(await page.getAttribute('#walk-play', 'aria-pressed'), 'false');
+  expect(await page.getAttribute('#walk-play', 'aria-pressed')).toBe('false');
   await page.waitForTimeout(100);
   const pausedSide = await pixels(page, 'walk-side');
   const pausedCount = await frames(page);
   await page.waitForTimeout(400);
-  assert.equal(await frames(page), pausedCount, 'no frame drawn while paused');
-  assert.equal(await pixels(page, 'walk-side'), pausedSide, 'the side view holds still while paused');
+  expect(await frames(page), 'no frame drawn while paused').toBe(pausedCount);
+  expect(await pixels(page, 'walk-side'), 'the side view holds still while paused').toBe(pausedSide);
   // Scrubbing while paused shows another instant.
   await drawnAfter(page, () => page.locator('#walk-time').fill('1.3'));
-  assert.notEqual(await pixels(page, 'walk-side'), pausedSide);
-  assert.match(await page.textContent('#walk-time-value'), /^1\.30 s$/);
-}
+  expect(await pixels(page, 'walk-side')).not.toBe(pausedSide);
+  expect(await page.textContent('#walk-time-value')).toMatch(/^1\.30 s$/);
+});
 
-export async function t2_dragging_and_keys_orbit_the_3d_view(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('dragging and keys orbit the 3-D view', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   await page.click('#walk-play'); // pause, so only the camera changes the picture
   const canvas = page.locator('#walk-3d');
@@ -67,48 +62,46 @@ export async function t2_dragging_and_keys_orbit_the_3d_view(ctx) {
   await page.mouse.up();
   await page.waitForTimeout(100);
   const dragged = await pixels(page, 'walk-3d');
-  assert.notEqual(dragged, before, 'dragging orbits the camera');
-  await ctx.screenshotOf('#walk-3d', 'walk-3d-orbited');
+  expect(dragged, 'dragging orbits the camera').not.toBe(before);
+  await shots.of('#walk-3d', 'walk-3d-orbited');
   await canvas.focus();
   await drawnAfter(page, () => page.keyboard.press('ArrowLeft'));
-  assert.notEqual(await pixels(page, 'walk-3d'), dragged, 'arrow keys orbit');
+  expect(await pixels(page, 'walk-3d'), 'arrow keys orbit').not.toBe(dragged);
   await drawnAfter(page, () => page.click('#walk-reset'));
-  assert.equal(await pixels(page, 'walk-3d'), before, 'reset puts the camera back');
-}
+  expect(await pixels(page, 'walk-3d'), 'reset puts the camera back').toBe(before);
+});
 
-export async function t3_k_slider_changes_the_walk(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('K slider changes the walk', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   await page.click('#walk-play');
   await page.waitForTimeout(100);
   await drawnAfter(page, () => page.locator('#walk-time').fill('0.7'));
   const full = await pixels(page, 'walk-side');
   await drawnAfter(page, () => page.locator('#k-slider').fill('5'));
-  assert.notEqual(await pixels(page, 'walk-side'), full, '1 harmonic walks differently from 50');
-  await ctx.screenshotOf('#walk-side', 'walk-side-k5');
+  expect(await pixels(page, 'walk-side'), '1 harmonic walks differently from 50').not.toBe(full);
+  await shots.of('#walk-side', 'walk-side-k5');
   // The thesis's half-stride twins change the right legs.
   await drawnAfter(page, () => page.locator('#k-slider').fill('250'));
   const measured = await pixels(page, 'walk-side');
   await drawnAfter(page, () => page.check('#walk-twins'));
-  assert.notEqual(await pixels(page, 'walk-side'), measured, 'twins differ from the measured right legs');
-}
+  expect(await pixels(page, 'walk-side'), 'twins differ from the measured right legs').not.toBe(measured);
+});
 
-export async function t4_uploaded_clip_walks(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('uploaded clip walks', async ({ page, goto, shots }) => {
+  await goto('/');
   await ready(page);
   const analyses = await page.evaluate(() => document.documentElement.dataset.analyses);
   await page.fill('#fps', '15');
-  await page.setInputFiles('#file-input', ctx.data('niknejad-dlc-horse/20210201_rico_walk_0_1612214095930.csv'));
+  await page.setInputFiles('#file-input', dataFile('niknejad-dlc-horse/20210201_rico_walk_0_1612214095930.csv'));
   await page.waitForFunction((n) => document.documentElement.dataset.analyses !== n, analyses);
-  assert.match(await page.textContent('#walk-info'), /Rig: front-left/);
+  expect(await page.textContent('#walk-info')).toMatch(/Rig: front-left/);
   await waitFrames(page, 3);
   const a = await pixels(page, 'walk-side');
   await waitFrames(page, 5);
-  assert.notEqual(await pixels(page, 'walk-side'), a);
-  await ctx.screenshotOf('#walk', 'walk-rico');
-}
+  expect(await pixels(page, 'walk-side')).not.toBe(a);
+  await shots.of('#walk', 'walk-rico');
+});
 
 /**
  * For `ms` milliseconds: the intervals between the page's animation frames (a rAF loop of the
@@ -150,9 +143,8 @@ function spread(xs) {
   return `${at(0.05).toFixed(2)} / ${at(0.5).toFixed(2)} / ${at(0.95).toFixed(2)} ms`;
 }
 
-export async function t5_frame_rate(ctx) {
-  const { page } = ctx;
-  await ctx.goto('/');
+test('frame rate', async ({ page, goto }) => {
+  await goto('/');
   await ready(page);
   await page.locator('#walk').scrollIntoViewIfNeeded();
   await waitFrames(page, 10);
@@ -160,12 +152,12 @@ export async function t5_frame_rate(ctx) {
   const playing = await sample(page, 3000);
   const loadPlaying = load();
   await page.click('#walk-play');
-  assert.equal(await page.getAttribute('#walk-play', 'aria-pressed'), 'false');
+  expect(await page.getAttribute('#walk-play', 'aria-pressed')).toBe('false');
   await page.waitForTimeout(100);
   const paused = await sample(page, 3000);
   const loadPaused = load();
-  assert.ok(playing.work.length > 10, `walk frames measured (${playing.work.length})`);
-  assert.equal(paused.work.length, 0, 'no walk frame while paused');
+  expect(playing.work.length > 10, `walk frames measured (${playing.work.length})`).toBeTruthy();
+  expect(paused.work.length, 'no walk frame while paused').toBe(0);
   console.log(
     `walk (load ${loadPlaying}): one frame's work (gaitwave:walk-frame: poses + both views) p5 / median / p95 ` +
       `${spread(playing.work)} over ${playing.work.length} frames`,
@@ -178,5 +170,5 @@ export async function t5_frame_rate(ctx) {
     `walk paused (load ${loadPaused}): rAF interval p5 / median / p95 ${spread(paused.intervals)} ` +
       `(${paused.rafFps.toFixed(1)} callbacks/s; headless Chromium's own cadence)`,
   );
-  assert.ok(playing.walkFps > 5, `the walk animates (${playing.walkFps.toFixed(1)} fps)`);
-}
+  expect(playing.walkFps > 5, `the walk animates (${playing.walkFps.toFixed(1)} fps)`).toBeTruthy();
+});

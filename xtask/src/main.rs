@@ -7,6 +7,8 @@
 //!
 //! - `cargo xtask build`: the wasm package in `www/pkg/`.
 //! - `cargo xtask serve [--port N]`: build, then serve `www/` on `127.0.0.1:N` (default 8000).
+//! - `cargo xtask serve-only [--port N]`: serve `www/` as it is, without building (the browser
+//!   tests start it; `--port 0` picks a free port and prints it).
 //! - `cargo xtask test`: every check, in order, stopping at the first failure.
 //! - `cargo xtask bench`: the benchmarks of BENCHMARKS.md, printed as medians (never a test).
 
@@ -35,6 +37,7 @@ usage: cargo xtask <command>
 commands:
   build               build the wasm package into www/pkg/
   serve [--port N]    build, then serve www/ on http://127.0.0.1:N/ (default 8000)
+  serve-only [--port N]  serve www/ without building (the browser tests' server; 0 = free port)
   test                fmt, clippy, native tests, wasm tests, wasm build, browser tests
   bench               benchmarks: wasm (Node), native, NumPy/SciPy and fft.js (BENCHMARKS.md)
 ";
@@ -45,6 +48,7 @@ fn main() -> ExitCode {
     let outcome = match args.first().map(String::as_str) {
         Some("build") if args.len() == 1 => build_wasm_package(),
         Some("serve") => parse_port(&args[1..]).and_then(serve),
+        Some("serve-only") => parse_port(&args[1..]).and_then(serve_only),
         Some("test") if args.len() == 1 => test_all(),
         Some("bench") if args.len() == 1 => bench::bench(),
         Some("help" | "-h" | "--help") => {
@@ -79,6 +83,19 @@ fn parse_port(args: &[String]) -> Result<u16> {
 fn serve(port: u16) -> Result {
     build_wasm_package()?;
     server::serve(&repo_root().join("www"), port)
+}
+
+/// `cargo xtask serve-only`: serve `www/` as it is until interrupted. The browser tests'
+/// `webServer` (tests/playwright.config.mjs) runs it with `--port 0` and reads the port from
+/// the line it prints; a missing `www/pkg` is reported here rather than as 404s in the page.
+fn serve_only(port: u16) -> Result {
+    let www = repo_root().join("www");
+    if !www.join("pkg").join("gaitwave.js").is_file() {
+        return Err(
+            "www/pkg/gaitwave.js is missing: build it first with `cargo xtask build`".into(),
+        );
+    }
+    server::serve(&www, port)
 }
 
 /// Builds the release wasm, generates its JavaScript bindings in `www/pkg/` and shrinks the
@@ -352,11 +369,21 @@ fn step_node_api() -> Result {
     run(Cmd::new("node").args(["--test", "tests/node/"]))
 }
 
-/// Step 7: the page in headless Chromium, driven by playwright-core (`tests/e2e/run.mjs`).
+/// Step 7: the page in headless Chromium: `tests/e2e/*.spec.mjs` run by @playwright/test
+/// (`tests/playwright.config.mjs`, whose `webServer` is `cargo xtask serve-only`). Its last
+/// line is `N passed, N failed`; a failure exits non-zero.
 fn step_browser_e2e() -> Result {
     tools::ensure_chromium()?;
     tools::ensure_e2e_node_modules()?;
-    run(Cmd::new("node").args(["tests/e2e/run.mjs"]))
+    // Playwright's transform cache would otherwise sit in /tmp; node_modules is git-ignored.
+    let cache = repo_root().join("tests/node_modules/.cache/playwright-transform");
+    run(Cmd::new("node")
+        .args(["node_modules/@playwright/test/cli.js", "test"])
+        .env(
+            "PLAYWRIGHT_TRANSFORM_CACHE_DIR",
+            cache.to_str().expect("the repository path is UTF-8"),
+        )
+        .current_dir("tests"))
 }
 
 #[cfg(test)]

@@ -198,20 +198,38 @@ mod tests {
     use std::io::Read;
     use std::net::SocketAddr;
 
-    /// A fresh directory with a small site, served on a free port.
-    fn site(name: &str) -> (PathBuf, SocketAddr) {
+    /// A small site in a fresh temporary directory, served on a free port. Dropping it
+    /// removes the directory, also when the test panics (the serving thread only ever reads
+    /// from it, so a request after that is a 404, not a crash).
+    struct Site {
+        root: PathBuf,
+        addr: SocketAddr,
+    }
+
+    impl Drop for Site {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.root);
+        }
+    }
+
+    fn site(name: &str) -> Site {
         let root = std::env::temp_dir().join(format!("xtask-serve-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&root);
+        // The guard exists before the first write, so a failed write leaves nothing behind.
+        let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+        let site = Site {
+            root,
+            addr: listener.local_addr().unwrap(),
+        };
+        let root = &site.root;
         std::fs::create_dir_all(root.join("pkg")).unwrap();
         std::fs::write(root.join("index.html"), "<title>Gaitwave</title>").unwrap();
         std::fs::write(root.join("pkg/gaitwave_bg.wasm"), b"\0asm\x01\0\0\0").unwrap();
         std::fs::write(root.join("pkg/gaitwave.js"), "export {};").unwrap();
         std::fs::write(root.join("pkg/index.html"), "pkg index").unwrap();
-        let listener = TcpListener::bind("127.0.0.1:0").unwrap();
-        let addr = listener.local_addr().unwrap();
         let served = root.clone();
         std::thread::spawn(move || serve_on(listener, served));
-        (root, addr)
+        site
     }
 
     /// Sends one raw request and returns (status line, headers, body).
@@ -236,7 +254,8 @@ mod tests {
 
     #[test]
     fn serves_index_wasm_and_modules_with_their_types() {
-        let (_root, addr) = site("types");
+        let site = site("types");
+        let addr = site.addr;
         let (status, headers, body) = request(addr, "GET", "/");
         assert_eq!(status, "HTTP/1.1 200 OK");
         assert!(headers.contains("Content-Type: text/html; charset=utf-8"));
@@ -256,7 +275,8 @@ mod tests {
 
     #[test]
     fn head_sends_the_length_but_no_body() {
-        let (_root, addr) = site("head");
+        let site = site("head");
+        let addr = site.addr;
         let (status, headers, body) = request(addr, "HEAD", "/index.html");
         assert_eq!(status, "HTTP/1.1 200 OK");
         assert!(headers.contains("Content-Length: 23"));
@@ -265,7 +285,8 @@ mod tests {
 
     #[test]
     fn refuses_traversal_missing_files_and_other_methods() {
-        let (_root, addr) = site("refuse");
+        let site = site("refuse");
+        let addr = site.addr;
         for target in ["/../Cargo.toml", "/pkg/../../x", "/%2e%2e/x", "/a\\..\\b"] {
             let (status, _, _) = request(addr, "GET", target);
             assert_eq!(status, "HTTP/1.1 403 Forbidden", "{target}");

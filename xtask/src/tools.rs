@@ -287,25 +287,38 @@ fn is_root() -> bool {
     output_of(Cmd::new("id").args(["-u"])).is_some_and(|uid| uid.trim() == "0")
 }
 
-/// Ensures `tests/node_modules` (playwright-core, from the npm registry only).
+/// Ensures `tests/node_modules` (@playwright/test, from the npm registry only) at the version
+/// `tests/package-lock.json` locks; `npm ci` installs exactly what the lock file records.
 ///
-/// `npm ci` installs exactly what `tests/package-lock.json` records; `npm install` is the
-/// fallback should the lock file be missing. Node.js and npm themselves come with the machine.
+/// `PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1`: the tests drive Debian's Chromium, and Playwright's
+/// own browser download reaches outside the registries. Node.js and npm come with the machine.
 pub fn ensure_e2e_node_modules() -> Result {
-    if Path::new("tests/node_modules/playwright-core/package.json").exists() {
+    let lock = std::fs::read_to_string("tests/package-lock.json")
+        .map_err(|e| format!("cannot read tests/package-lock.json: {e}"))?;
+    let wanted = npm_locked_version(&lock, "@playwright/test")
+        .ok_or("tests/package-lock.json does not lock `@playwright/test`")?;
+    let installed = || {
+        std::fs::read_to_string("tests/node_modules/@playwright/test/package.json")
+            .ok()
+            .and_then(|json| json_string_field(&json, "version"))
+    };
+    if installed().as_deref() == Some(wanted.as_str()) {
         return Ok(());
     }
     if output_of(Cmd::new("node").args(["--version"])).is_none() {
         return Err("Node.js (`node`) is not on PATH; the browser tests need Node 20".into());
     }
-    let verb = if Path::new("tests/package-lock.json").exists() {
-        "ci"
-    } else {
-        "install"
-    };
     run(Cmd::new("npm")
-        .args([verb, "--no-audit", "--no-fund"])
-        .current_dir("tests"))
+        .args(["ci", "--no-audit", "--no-fund"])
+        .env("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1")
+        .current_dir("tests"))?;
+    if installed().as_deref() == Some(wanted.as_str()) {
+        Ok(())
+    } else {
+        Err(format!(
+            "`npm ci` in tests/ did not install @playwright/test {wanted}"
+        ))
+    }
 }
 
 /// Where `wasm-opt` comes from: the npm package `binaryen`, pinned by this folder's
@@ -448,6 +461,13 @@ source = "registry+https://github.com/rust-lang/crates.io-index"
             Some("132.0.0")
         );
         assert_eq!(npm_locked_version(lock, "playwright-core"), None);
+    }
+
+    #[test]
+    fn the_e2e_lock_pins_playwright_test() {
+        let lock = std::fs::read_to_string(repo_root().join("tests/package-lock.json")).unwrap();
+        let version = npm_locked_version(&lock, "@playwright/test").unwrap();
+        assert!(version.starts_with("1."), "{version}");
     }
 
     #[test]
