@@ -60,7 +60,11 @@ export default defineConfig({
     // playwright-core's library defaults, which the tests were written against.
     actionTimeout: 30000,
     navigationTimeout: 30000,
-    trace: 'retain-on-failure',
+    // A failed test keeps its trace (actions, DOM snapshots, console, network), without the
+    // trace's screencast: on this 2-core machine that alone took the big file's worker from
+    // 2.8-4.3 s to 7.2-7.4 s, gave the page 56-104 ms main-thread tasks (0 without) and the
+    // walk 48 instead of 60 fps, figures the specs print. The failure screenshot is still taken.
+    trace: { mode: 'retain-on-failure', screenshots: false },
     screenshot: { mode: 'only-on-failure', fullPage: true },
     video: 'off',
   },
