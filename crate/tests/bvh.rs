@@ -609,7 +609,10 @@ fn jones_bvh_imports_into_blender() {
     )
     .unwrap();
     let bvh = parse(&text);
-    let dir = std::env::temp_dir().join(format!("gaitwave-bvh-{}", std::process::id()));
+    // Inside target/ (cargo's scratch folder for integration tests): nothing is left outside the
+    // repository even when the test fails before it removes the folder.
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("gaitwave-bvh-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("jones.bvh");
     std::fs::write(&path, &text).unwrap();

@@ -149,7 +149,10 @@ fn numpy_snippet_evaluates_the_json() {
         return;
     }
     let a = horse(JONES);
-    let dir = std::env::temp_dir().join(format!("gaitwave-json-{}", std::process::id()));
+    // Inside target/ (cargo's scratch folder for integration tests): nothing is left outside the
+    // repository even when the test fails before it removes the folder.
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("gaitwave-json-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("model.json");
     std::fs::write(&path, json::to_json(&a.model)).unwrap();

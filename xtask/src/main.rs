@@ -365,7 +365,17 @@ fn step_wasm_tests() -> Result {
     tools::ensure_wasm_bindgen()?;
     tools::ensure_chromium()?;
     // No `-q`: the runner rejects `--quiet` (docs/build.md, trap 5).
-    let mut cmd = Cmd::new("cargo").args(["test", "--target", WASM_TARGET, "-p", "gaitwave"]);
+    // Chromium, started by chromedriver for the browser suites, leaves its profile folders
+    // in the temporary directory; this one is inside target/, so nothing stays outside the
+    // repository.
+    let tmp = repo_root().join("target").join("tmp");
+    std::fs::create_dir_all(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
+    let mut cmd = Cmd::new("cargo")
+        .args(["test", "--target", WASM_TARGET, "-p", "gaitwave"])
+        .env(
+            "TMPDIR",
+            tmp.to_str().expect("the repository path is UTF-8"),
+        );
     if !tools::browser_present() {
         println!("    chromium/chromedriver missing: browser-only wasm suites are skipped");
         cmd = cmd.env("WASM_BINDGEN_TEST_ONLY_NODE", "1");
