@@ -148,8 +148,16 @@ test.describe(() => {
 
   test('page runs under its CSP', async ({ page, goto }) => {
     await watchCsp(page);
-    await goto('/');
+    const response = await goto('/');
     await ready(page);
+    // The server sends the policy as a header too (www/_headers), with what a meta tag cannot
+    // carry: no other origin may frame the page.
+    const served = await response.allHeaders();
+    expect(served['content-security-policy'], 'CSP header').toContain("frame-ancestors 'none'");
+    expect(served['content-security-policy'], 'CSP header').toContain("worker-src 'self'");
+    expect(served['x-content-type-options']).toBe('nosniff');
+    expect(served['referrer-policy']).toBe('no-referrer');
+    expect(served['cross-origin-opener-policy']).toBe('same-origin');
     const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content');
     for (const part of ["default-src 'self'", "script-src 'self' 'wasm-unsafe-eval'", "style-src 'self'", "object-src 'none'", "base-uri 'none'", "form-action 'none'", "connect-src 'self'"]) {
       expect(csp.includes(part), `CSP has ${part}`).toBeTruthy();
@@ -172,6 +180,7 @@ test.describe(() => {
     expect(inline, 'an inline script is refused').toBe(undefined);
     const violations = await page.evaluate(() => window.__csp);
     expect(violations.filter((v) => !v.startsWith('script-src')), 'nothing but the inline test was refused').toStrictEqual([]);
-    expect(violations.filter((v) => v.startsWith('script-src')).length).toBe(1);
+    // Refused once by each policy in force: the header's and the meta tag's.
+    expect(violations.filter((v) => v.startsWith('script-src')).length).toBe(2);
   });
 });

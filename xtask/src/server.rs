@@ -3,12 +3,14 @@
 //! It exists so that serving the page needs nothing beyond the Rust toolchain (no Python, no
 //! npm package). It answers GET and HEAD for files under one directory, with the Content-Type
 //! browsers insist on (`application/wasm` for `WebAssembly.instantiateStreaming`, a JavaScript
-//! type for ES modules). It is for local development: loopback only, one thread per
-//! connection, no caching, `Connection: close`.
+//! type for ES modules), and the page's security headers from `www/_headers` (the file static
+//! hosts read; see [`site_headers`]). It is for local development: loopback only, one thread
+//! per connection, no caching, `Connection: close`.
 
 use std::io::{BufRead, BufReader, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Duration;
 
 use crate::Result;
@@ -31,17 +33,44 @@ pub fn serve(root: &Path, port: u16) -> Result {
 
 /// Serves `root` on an already bound listener until the process ends.
 pub fn serve_on(listener: TcpListener, root: PathBuf) {
+    let headers = Arc::new(site_headers(&root));
     for stream in listener.incoming() {
         let Ok(stream) = stream else { continue };
         let root = root.clone();
+        let headers = Arc::clone(&headers);
         // A thread per connection: browsers open several at once, and one slow or idle
         // connection must not hold up the others.
         std::thread::spawn(move || {
-            if let Err(e) = handle(stream, &root) {
+            if let Err(e) = handle(stream, &root, &headers) {
                 eprintln!("serve: {e}");
             }
         });
     }
+}
+
+/// The headers of the `/*` block of `root/_headers` (the format static hosts read: a path
+/// pattern on its own line, then indented `Name: value` lines; `#` starts a comment), sent
+/// with every response. Without the file, only `X-Content-Type-Options: nosniff`.
+pub fn site_headers(root: &Path) -> Vec<(String, String)> {
+    let text = std::fs::read_to_string(root.join("_headers")).unwrap_or_default();
+    let mut headers = Vec::new();
+    let mut in_block = false;
+    for line in text.lines() {
+        if line.trim_start().starts_with('#') || line.trim().is_empty() {
+            continue;
+        }
+        if !line.starts_with([' ', '\t']) {
+            in_block = line.trim() == "/*";
+            continue;
+        }
+        if let (true, Some((name, value))) = (in_block, line.split_once(':')) {
+            headers.push((name.trim().to_owned(), value.trim().to_owned()));
+        }
+    }
+    if headers.is_empty() {
+        headers.push(("X-Content-Type-Options".into(), "nosniff".into()));
+    }
+    headers
 }
 
 /// An HTTP response: status code, reason, Content-Type and body.
@@ -64,7 +93,7 @@ impl Response {
 }
 
 /// Reads one request from `stream` and writes one response.
-fn handle(stream: TcpStream, root: &Path) -> std::io::Result<()> {
+fn handle(stream: TcpStream, root: &Path, headers: &[(String, String)]) -> std::io::Result<()> {
     stream.set_read_timeout(Some(Duration::from_secs(10)))?;
     let mut reader = BufReader::new(stream.try_clone()?);
     let mut request_line = String::new();
@@ -81,23 +110,27 @@ fn handle(stream: TcpStream, root: &Path) -> std::io::Result<()> {
         _ => Response::error(405, "Method Not Allowed"),
     };
     println!("serve: {method} {target} {}", response.status);
-    write_response(stream, &response, method == "HEAD")
+    write_response(stream, &response, headers, method == "HEAD")
 }
 
 /// Writes the status line, the headers and (unless HEAD) the body.
 fn write_response(
     mut stream: TcpStream,
     response: &Response,
+    headers: &[(String, String)],
     head_only: bool,
 ) -> std::io::Result<()> {
     let mut head = format!(
         "HTTP/1.1 {} {}\r\nContent-Type: {}\r\nContent-Length: {}\r\n\
-         Cache-Control: no-store\r\nX-Content-Type-Options: nosniff\r\nConnection: close\r\n",
+         Cache-Control: no-store\r\nConnection: close\r\n",
         response.status,
         response.reason,
         response.content_type,
         response.body.len()
     );
+    for (name, value) in headers {
+        head.push_str(&format!("{name}: {value}\r\n"));
+    }
     if response.status == 405 {
         head.push_str("Allow: GET, HEAD\r\n");
     }
@@ -227,6 +260,11 @@ mod tests {
         std::fs::write(root.join("pkg/gaitwave_bg.wasm"), b"\0asm\x01\0\0\0").unwrap();
         std::fs::write(root.join("pkg/gaitwave.js"), "export {};").unwrap();
         std::fs::write(root.join("pkg/index.html"), "pkg index").unwrap();
+        std::fs::copy(
+            crate::tools::repo_root().join("www/_headers"),
+            root.join("_headers"),
+        )
+        .unwrap();
         let served = root.clone();
         std::thread::spawn(move || serve_on(listener, served));
         site
@@ -315,5 +353,58 @@ mod tests {
         ] {
             assert_eq!(content_type(Path::new(name)), want, "{name}");
         }
+    }
+
+    #[test]
+    fn sends_the_security_headers_of_www_headers() {
+        let site = site("headers");
+        for target in ["/", "/pkg/gaitwave.js", "/missing"] {
+            let (_, headers, _) = request(site.addr, "GET", target);
+            for expected in [
+                "X-Content-Type-Options: nosniff",
+                "Referrer-Policy: no-referrer",
+                "Cross-Origin-Opener-Policy: same-origin",
+                "X-Frame-Options: DENY",
+            ] {
+                assert!(
+                    headers.contains(expected),
+                    "{target}: no {expected} in {headers}"
+                );
+            }
+            let csp = headers
+                .lines()
+                .find_map(|l| l.strip_prefix("Content-Security-Policy: "))
+                .unwrap_or_else(|| panic!("{target}: no CSP in {headers}"));
+            assert!(csp.contains("frame-ancestors 'none'") && csp.contains("worker-src 'self'"));
+        }
+    }
+
+    /// The header's policy is the page's meta policy plus what only a header can carry, so
+    /// the two cannot drift apart.
+    #[test]
+    fn header_policy_is_the_meta_policy_plus_frame_ancestors() {
+        let www = crate::tools::repo_root().join("www");
+        let headers = site_headers(&www);
+        let csp = &headers
+            .iter()
+            .find(|(n, _)| n == "Content-Security-Policy")
+            .expect("www/_headers has a CSP")
+            .1;
+        let html = std::fs::read_to_string(www.join("index.html")).unwrap();
+        let meta = html
+            .split("http-equiv=\"Content-Security-Policy\" content=\"")
+            .nth(1)
+            .and_then(|rest| rest.split('"').next())
+            .expect("index.html has a CSP meta tag");
+        assert_eq!(csp, &format!("{meta}; frame-ancestors 'none'"));
+    }
+
+    #[test]
+    fn without_a_headers_file_only_nosniff() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+        assert_eq!(
+            site_headers(&dir),
+            vec![("X-Content-Type-Options".to_owned(), "nosniff".to_owned())]
+        );
     }
 }
