@@ -58,6 +58,7 @@ pub mod pipeline;
 pub mod plot;
 pub mod resample;
 pub mod rig;
+pub mod session;
 pub mod settings;
 pub mod sort;
 pub mod spectrum;

@@ -64,7 +64,7 @@ pub const LINK_FORMAT: u8 = 1;
 /// The format byte of a link that also carries the rig's dimensions.
 pub const LINK_FORMAT_WITH_RIG: u8 = 2;
 /// Most legs a rig in a link may have, and most points per leg.
-pub const MAX_RIG_POINTS: usize = 64;
+pub const MAX_RIG_POINTS: usize = crate::rig::MAX_LEG_POINTS;
 /// The step of the rig's lengths in a link, px.
 pub const RIG_STEP_PX: f64 = 0.1;
 /// Stride harmonics a link keeps by default: all 50 of a default model (K = 250, R = 5);

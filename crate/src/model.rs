@@ -114,13 +114,11 @@ impl SignalModel {
         thesis_exact: bool,
     ) -> Self {
         let r = conditioned.repeats.max(1);
-        let mut amplitude = vec![0.0; components + 1];
-        let mut phase = vec![0.0; components + 1];
+        let bins = harmonics.len().saturating_sub(1) * r + 1;
+        let mut amplitude = vec![0.0; bins];
+        let mut phase = vec![0.0; bins];
         for (h, c) in harmonics.iter().enumerate() {
             let k = r * h;
-            if k > components {
-                break;
-            }
             amplitude[k] = match (thesis_exact, h) {
                 (true, 0) => 0.0,
                 (true, _) => samples as f64 * c.norm(),
@@ -129,7 +127,24 @@ impl SignalModel {
             };
             phase[k] = c.im.atan2(c.re);
         }
-        Self::with_coefficients(signal, conditioned, amplitude, phase)
+        let mut model = Self::with_coefficients(signal, conditioned, amplitude, phase);
+        model.set_components(components);
+        model
+    }
+
+    /// Keeps bins `0 ..= components`: the bins above are dropped, missing ones are zero (they
+    /// carry nothing). The one place a model is cut to K: the pipeline's closed form, a K
+    /// change of the walk and of a model shown alone all come here.
+    pub fn set_components(&mut self, components: usize) {
+        self.amplitude.resize(components + 1, 0.0);
+        self.phase.resize(components + 1, 0.0);
+    }
+
+    /// A copy with bins `0 ..= components` (see [`SignalModel::set_components`]).
+    pub fn with_components(&self, components: usize) -> SignalModel {
+        let mut cut = self.clone();
+        cut.set_components(components);
+        cut
     }
 
     /// The series `y(t) = sum_k amplitude[k] cos(w k t + phase[k])` at `t_s` seconds from the
@@ -223,6 +238,20 @@ impl GaitModel {
     /// Duration T of the periodic extension, seconds: `R L / fps`.
     pub fn period_s(&self) -> f64 {
         (self.repeats * self.stride_frames) as f64 / self.fps
+    }
+
+    /// The model with every signal cut to bins `0 ..= components`
+    /// ([`SignalModel::set_components`]), so that it plays what K does.
+    pub fn with_components(&self, components: usize) -> GaitModel {
+        GaitModel {
+            signals: self
+                .signals
+                .iter()
+                .map(|s| s.with_components(components))
+                .collect(),
+            components,
+            ..*self
+        }
     }
 
     /// Duration of one stride, seconds: `L / fps`.

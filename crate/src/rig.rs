@@ -14,6 +14,13 @@ use crate::kinematics::{Kinematics, SignalKind};
 use crate::model::GaitModel;
 use crate::synthesis::{PlayedVoice, Player};
 
+/// Most points a leg of a rig from outside may have ([`Rig::validate`]).
+pub const MAX_LEG_POINTS: usize = 64;
+
+/// The largest size of a rig's number from outside, px: far beyond any video, small enough
+/// that poses stay drawable.
+pub const MAX_RIG_PX: f64 = 1e7;
+
 /// One leg of the rig: its points' names and the lengths between them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -191,8 +198,14 @@ impl Rig {
         })
     }
 
-    /// Checks a rig from outside (a link, JS) before its numbers become positions: finite,
-    /// positive lengths, one more point than segments, each leg once.
+    /// Checks a rig from outside (a link, JS, a page's worker) before its numbers become
+    /// positions: finite numbers of at most [`MAX_RIG_PX`] in size, lengths not negative,
+    /// segments positive, one more point than segments, at most [`MAX_LEG_POINTS`] points a
+    /// leg, each leg once (so at most four).
+    ///
+    /// # Errors
+    ///
+    /// A setting error naming the field (`rig.legs`, `rig.bodyLengthPx`, ...) and the rule.
     pub fn validate(&self) -> Result<()> {
         let rig = self;
         let bad = |what: &str, msg: String| Err(Error::setting(format!("rig.{what}"), msg));
@@ -201,14 +214,33 @@ impl Rig {
             ("bodyWidthPx", rig.body_width_px),
             ("speedPxPerS", rig.speed_px_per_s),
         ] {
-            if !v.is_finite() || (name != "speedPxPerS" && v < 0.0) {
+            if !v.is_finite() || (name != "speedPxPerS" && v < 0.0) || v.abs() > MAX_RIG_PX {
                 return bad(
                     name,
-                    format!("must be a finite number (not negative for lengths), got {v}"),
+                    format!(
+                        "must be a finite number of at most {MAX_RIG_PX} px in size \
+                         (not negative for lengths), got {v}"
+                    ),
                 );
             }
         }
+        if rig.legs.len() > Leg::ALL.len() {
+            return bad(
+                "legs",
+                format!("has {} legs, more than {}", rig.legs.len(), Leg::ALL.len()),
+            );
+        }
         for (i, l) in rig.legs.iter().enumerate() {
+            if l.points.len() > MAX_LEG_POINTS {
+                return bad(
+                    "legs",
+                    format!(
+                        "{}: has {} points, more than {MAX_LEG_POINTS}",
+                        l.leg,
+                        l.points.len()
+                    ),
+                );
+            }
             if rig.legs[..i].iter().any(|m| m.leg == l.leg) {
                 return bad("legs", format!("{}: appears twice", l.leg));
             }
@@ -224,10 +256,17 @@ impl Rig {
                     ),
                 );
             }
-            if let Some(s) = l.segment_px.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
+            if let Some(s) = l
+                .segment_px
+                .iter()
+                .find(|s| !(s.is_finite() && **s > 0.0 && **s <= MAX_RIG_PX))
+            {
                 return bad(
                     "legs",
-                    format!("{}: segment lengths must be positive, got {s}", l.leg),
+                    format!(
+                        "{}: segment lengths must be positive and at most {MAX_RIG_PX} px, got {s}",
+                        l.leg
+                    ),
                 );
             }
         }
@@ -423,6 +462,64 @@ mod tests {
             cam.project([0.0, 0.0, 2000.0]).is_none(),
             "behind the camera"
         );
+    }
+
+    fn one_leg_rig() -> Rig {
+        Rig {
+            legs: vec![RigLeg {
+                leg: Leg::FrontLeft,
+                points: vec!["a".into(), "b".into(), "c".into()],
+                segment_px: vec![40.0, 30.0],
+            }],
+            body_length_px: 0.0,
+            body_width_px: 35.0,
+            speed_px_per_s: -12.0,
+        }
+    }
+
+    #[test]
+    fn the_validator_holds_every_rule_of_a_rig_from_outside() {
+        assert!(one_leg_rig().validate().is_ok());
+        let refused = |change: &dyn Fn(&mut Rig), needle: &str| {
+            let mut rig = one_leg_rig();
+            change(&mut rig);
+            let e = rig.validate().unwrap_err().to_string();
+            assert!(e.contains(needle), "{e}");
+        };
+        // The structure: each leg once, one more point than segments, not empty.
+        refused(&|r| r.legs.push(r.legs[0].clone()), "twice");
+        refused(
+            &|r| r.legs[0].points.pop().map(drop).unwrap(),
+            "one more point",
+        );
+        refused(&|r| r.legs[0].segment_px[1] = -3.0, "positive");
+        refused(&|r| r.body_width_px = -1.0, "bodyWidthPx");
+        refused(&|r| r.speed_px_per_s = f64::NAN, "speedPxPerS");
+        // The caps the page's session had on its own: four legs, 64 points, 1e7 px.
+        refused(
+            &|r| {
+                for leg in [Leg::FrontRight, Leg::RearLeft, Leg::RearRight] {
+                    r.legs.push(RigLeg {
+                        leg,
+                        ..r.legs[0].clone()
+                    });
+                }
+                r.legs.push(RigLeg {
+                    leg: Leg::FrontLeft,
+                    ..r.legs[0].clone()
+                });
+            },
+            "more than 4",
+        );
+        refused(
+            &|r| {
+                r.legs[0].points = (0..65).map(|i| i.to_string()).collect();
+                r.legs[0].segment_px = vec![1.0; 64];
+            },
+            "more than 64",
+        );
+        refused(&|r| r.legs[0].segment_px[0] = 2e7, "at most");
+        refused(&|r| r.speed_px_per_s = -2e7, "speedPxPerS");
     }
 
     #[test]

@@ -27,6 +27,7 @@ use serde::Serialize;
 use crate::error::Error;
 use crate::kinematics::Signal;
 
+pub mod charts;
 pub mod extension;
 pub mod raw;
 pub mod readout;

@@ -5,18 +5,21 @@
 
 use wasm_bindgen::prelude::*;
 
+use super::convert::check_keys;
 use super::{js_error, model_to_js, options_from_js, to_js, PIPELINE};
 use crate::export::{bvh, csv, json};
 use crate::link;
 use crate::model::GaitModel;
 use crate::rig::Rig;
 
-/// Reads and validates a model object (the `model` of an `analyze` result, or a copy).
-fn model_from_js(model: JsValue) -> Result<GaitModel, JsError> {
+/// What the exports say of a model argument that is no object.
+const NOT_A_MODEL: &str = "model: must be the model object of an analyze result (or decodeModel's)";
+
+/// Reads and validates a model object (the `model` of an `analyze` result, or a copy);
+/// `not_object` is the message for a value that is no object.
+pub(crate) fn model_from_js(model: JsValue, not_object: &str) -> Result<GaitModel, JsError> {
     if !model.is_object() {
-        return Err(JsError::new(
-            "model: must be the model object of an analyze result (or decodeModel's)",
-        ));
+        return Err(JsError::new(not_object));
     }
     let model: GaitModel =
         serde_wasm_bindgen::from_value(model).map_err(|e| JsError::new(&format!("model: {e}")))?;
@@ -42,7 +45,7 @@ fn rig_from_js(rig: JsValue) -> Result<Rig, JsError> {
 #[wasm_bindgen(js_name = encodeWalk)]
 pub fn encode_walk(model: JsValue, rig: JsValue) -> Result<String, JsError> {
     Ok(link::encode_walk(
-        &model_from_js(model)?,
+        &model_from_js(model, NOT_A_MODEL)?,
         &rig_from_js(rig)?,
     ))
 }
@@ -63,18 +66,15 @@ pub fn decode_walk(text: &str) -> Result<JsValue, JsError> {
 /// A walker for a model alone (from a link or a model JSON): `walkerFor(model, rig)`.
 #[wasm_bindgen(js_name = walkerFor)]
 pub fn walker_for(model: JsValue, rig: JsValue) -> Result<super::Walker, JsError> {
-    Ok(super::Walker::new(
-        rig_from_js(rig)?,
-        model_from_js(model)?,
-        None,
-    ))
+    let rig = rig_from_js(rig)?;
+    Ok(crate::session::Walker::new(rig, model_from_js(model, NOT_A_MODEL)?, None).into())
 }
 
 /// The model as the link fragment's value: `encodeModel(model)`; the page writes
 /// `#m=` before it. Quantised as README ("Sharing and exports") states.
 #[wasm_bindgen(js_name = encodeModel)]
 pub fn encode_model(model: JsValue) -> Result<String, JsError> {
-    Ok(link::encode(&model_from_js(model)?))
+    Ok(link::encode(&model_from_js(model, NOT_A_MODEL)?))
 }
 
 /// A model from a link: `decodeModel(text)` takes the fragment value with or without `#m=`
@@ -88,7 +88,7 @@ pub fn decode_model(text: &str) -> Result<JsValue, JsError> {
 /// The model as documented JSON (docs/model-json.md): `exportJson(model)`.
 #[wasm_bindgen(js_name = exportJson)]
 pub fn export_json(model: JsValue) -> Result<String, JsError> {
-    Ok(json::to_json(&model_from_js(model)?))
+    Ok(json::to_json(&model_from_js(model, NOT_A_MODEL)?))
 }
 
 /// A model from its JSON (an `exportJson` document or `JSON.stringify(result.model)`):
@@ -116,28 +116,18 @@ pub fn export_csv(text: &str, options: JsValue) -> Result<String, JsError> {
 /// px). A model alone has no segment lengths, hence the rig.
 #[wasm_bindgen(js_name = exportBvh)]
 pub fn export_bvh(model: JsValue, rig: JsValue, options: JsValue) -> Result<String, JsError> {
-    let model = model_from_js(model)?;
+    let model = model_from_js(model, NOT_A_MODEL)?;
     let rig = rig_from_js(rig)?;
-    let known = bvh::OPTION_FIELDS.join(", ");
     let options: bvh::BvhOptions = if options.is_undefined() || options.is_null() {
         bvh::BvhOptions::default()
     } else {
-        if !options.is_object() || js_sys::Array::is_array(&options) {
-            return Err(JsError::new(
-                "options: must be an object such as { fps: 30, frames: 48 }",
-            ));
-        }
-        for key in js_sys::Object::keys(&js_sys::Object::from(options.clone())).iter() {
-            let key = key.as_string().unwrap_or_default();
-            if !bvh::OPTION_FIELDS.contains(&key.as_str()) {
-                return Err(JsError::new(&format!(
-                    "options: unknown option \"{}\" (known options: {known})",
-                    crate::chains::clip(&key)
-                )));
-            }
-        }
-        serde_wasm_bindgen::from_value(options)
-            .map_err(|e| JsError::new(&format!("options: {e} (known options: {known})")))?
+        check_keys(&options, &bvh::OPTION_FIELDS, "{ fps: 30, frames: 48 }")?;
+        serde_wasm_bindgen::from_value(options).map_err(|e| {
+            JsError::new(&format!(
+                "options: {e} (known options: {})",
+                bvh::OPTION_FIELDS.join(", ")
+            ))
+        })?
     };
     bvh::to_bvh(&model, &rig, &options).map_err(js_error)
 }

@@ -1,0 +1,215 @@
+//! A model shown alone (from a link or a model JSON): what stages 4 and 5 draw, rebuilt from
+//! the model's amplitudes and phases, since there is no file to analyse.
+
+use crate::condition::Conditioned;
+use crate::error::{Error, Result};
+use crate::fft::Complex;
+use crate::kinematics::Signal;
+use crate::model::{error_between, CompiledSeries, GaitModel, SeriesError};
+use crate::pipeline::SignalAnalysis;
+use crate::rig::Rig;
+use crate::spectrum::Spectrum;
+
+use super::default_rig::default_rig;
+
+/// The most components a model shown alone may have (its series grid grows with K).
+pub const VIEW_MAX_COMPONENTS: usize = 8192;
+
+/// A model without its file: per signal the spectrum and the full series rebuilt from the
+/// model (stages 4 and 5), and a rig, of default proportions unless one was given.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelView {
+    /// The model shown.
+    pub model: GaitModel,
+    /// Per signal: the series at full K on the view's grid as `upsampled` (and
+    /// `reconstructed`), its spectrum; no raw values, no conditioned stride.
+    pub signals: Vec<SignalAnalysis>,
+    /// The rig it walks on, `None` when no leg has a joint angle.
+    pub rig: Option<Rig>,
+    /// True when the rig has default proportions (none was given).
+    pub default_rig: bool,
+}
+
+impl ModelView {
+    /// Rebuilds what stages 4 and 5 draw from a validated model, on a rig of default
+    /// proportions ([`default_rig`]).
+    ///
+    /// # Errors
+    ///
+    /// A model of more than [`VIEW_MAX_COMPONENTS`] components, or of no signal.
+    pub fn new(model: GaitModel) -> Result<ModelView> {
+        if model.components > VIEW_MAX_COMPONENTS {
+            return Err(Error::analysis(format!(
+                "model: {} components is more than this page shows ({VIEW_MAX_COMPONENTS})",
+                model.components
+            )));
+        }
+        if model.signals.is_empty() {
+            return Err(Error::analysis("model: has no signals"));
+        }
+        let samples = view_samples(&model);
+        let period = model.period_s();
+        let signals = model
+            .signals
+            .iter()
+            .map(|s| {
+                let compiled = CompiledSeries::new(s, period, model.repeats);
+                let upsampled: Vec<f64> = (0..samples)
+                    .map(|i| compiled.eval(i as f64 * period / samples as f64))
+                    .collect();
+                let n = samples as f64;
+                // The bins whose amplitudes and phases the spectrum's scaling gives back.
+                let bins = s
+                    .amplitude
+                    .iter()
+                    .zip(&s.phase)
+                    .enumerate()
+                    .map(|(k, (a, p))| {
+                        let scale = if k == 0 { n } else { n / 2.0 };
+                        Complex::from_polar(a * scale, *p)
+                    })
+                    .collect();
+                SignalAnalysis {
+                    signal: Signal {
+                        name: s.name.clone(),
+                        leg: s.leg,
+                        joint: s.joint.clone(),
+                        kind: s.kind,
+                        unit: s.unit.clone(),
+                        values: Vec::new(),
+                        filled_frames: 0,
+                    },
+                    conditioned: Conditioned {
+                        stride_frames: model.stride_frames,
+                        start_frame: s.start_frame,
+                        repeats: model.repeats,
+                        bias: s.bias,
+                        seam_jump: f64::NAN,
+                        seam_corrected: false,
+                        stride: Vec::new(),
+                        extended: Vec::new(),
+                    },
+                    reconstructed: upsampled.clone(),
+                    upsampled,
+                    spectrum: Spectrum { samples, bins },
+                    error: SeriesError { rms: 0.0, max: 0.0 },
+                    clip_error: SeriesError { rms: 0.0, max: 0.0 },
+                }
+            })
+            .collect();
+        let rig = default_rig(&model);
+        Ok(ModelView {
+            model,
+            signals,
+            rig,
+            default_rig: true,
+        })
+    }
+
+    /// The same view on a known rig (a link of format 2, a worker's analysis).
+    pub fn with_rig(mut self, rig: Rig) -> ModelView {
+        self.rig = Some(rig);
+        self.default_rig = false;
+        self
+    }
+
+    /// The K-term series of one signal on the view's grid, and its error against the series
+    /// at the model's full K.
+    ///
+    /// # Errors
+    ///
+    /// No signal `signal`, or K not from 1 to the model's K.
+    pub fn series(&self, signal: usize, components: usize) -> Result<(Vec<f64>, SeriesError)> {
+        let sa = super::pick(&self.signals, signal)?;
+        if components == 0 || components > self.model.components {
+            return Err(Error::analysis(format!(
+                "components: must be a whole number from 1 to {}, got {components}",
+                self.model.components
+            )));
+        }
+        let cut = self.model.signals[signal].with_components(components);
+        let period = self.model.period_s();
+        let compiled = CompiledSeries::new(&cut, period, self.model.repeats);
+        let n = sa.upsampled.len();
+        let values: Vec<f64> = (0..n)
+            .map(|i| compiled.eval(i as f64 * period / n as f64))
+            .collect();
+        let error = error_between(&values, &sa.upsampled);
+        Ok((values, error))
+    }
+}
+
+/// Grid points for a model's series: at least 4096 and 4 per component, even.
+fn view_samples(model: &GaitModel) -> usize {
+    (4 * model.components + 4).max(4096).next_multiple_of(2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::session::testing::four_leg_model;
+
+    #[test]
+    fn the_spectrum_gives_the_model_back_and_the_grid_is_the_series() {
+        let model = four_leg_model();
+        let view = ModelView::new(model.clone()).unwrap();
+        assert!(view.default_rig && view.rig.is_some());
+        let period = model.period_s();
+        for (sa, s) in view.signals.iter().zip(&model.signals) {
+            assert_eq!(sa.signal.name, s.name);
+            assert!(sa.signal.values.is_empty() && sa.conditioned.seam_jump.is_nan());
+            assert_eq!(sa.upsampled.len(), 4096);
+            for k in 0..s.amplitude.len() {
+                assert!((sa.spectrum.amplitude(k) - s.amplitude[k].abs()).abs() < 1e-9);
+                if s.amplitude[k] > 0.0 {
+                    let d = (sa.spectrum.phase(k) - s.phase[k]).rem_euclid(std::f64::consts::TAU);
+                    assert!(d.min(std::f64::consts::TAU - d) < 1e-9, "bin {k}");
+                }
+            }
+            for i in [0, 100, 4095] {
+                let t = i as f64 * period / 4096.0;
+                assert!((sa.upsampled[i] - s.series(period, t)).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn a_cut_series_misses_what_the_dropped_bins_carry() {
+        let view = ModelView::new(four_leg_model()).unwrap();
+        let k = view.model.components;
+        let (_, full) = view.series(0, k).unwrap();
+        assert!(full.max < 1e-12, "{full:?}");
+        // Bin 10 (the second stride harmonic at R = 5) is 3 deg: cut below it, the series
+        // is off by exactly that much at the worst instant.
+        let (values, cut) = view.series(0, 9).unwrap();
+        assert_eq!(values.len(), 4096);
+        assert!((cut.max - 3.0).abs() < 1e-3, "{cut:?}");
+        assert!((cut.rms - 3.0 / 2f64.sqrt()).abs() < 1e-3, "{cut:?}");
+        for bad in [0, k + 1] {
+            let e = view.series(0, bad).unwrap_err().to_string();
+            assert!(
+                e.starts_with("components: must be a whole number from 1"),
+                "{e}"
+            );
+        }
+        assert!(view
+            .series(99, 5)
+            .unwrap_err()
+            .to_string()
+            .contains("no signal 99"));
+    }
+
+    #[test]
+    fn oversized_and_empty_models_are_refused() {
+        let mut model = four_leg_model();
+        model.components = VIEW_MAX_COMPONENTS + 1;
+        let e = ModelView::new(model).unwrap_err().to_string();
+        assert!(e.contains("more than this page shows"), "{e}");
+        let mut model = four_leg_model();
+        model.signals.clear();
+        assert_eq!(
+            ModelView::new(model).unwrap_err().to_string(),
+            "model: has no signals"
+        );
+    }
+}

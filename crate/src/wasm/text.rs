@@ -1,0 +1,117 @@
+//! Text across the boundary: a file's text from JS into Rust by the browser's encoder, and
+//! the canvas's own text measure for the charts' captions and legends.
+
+use js_sys::JsString;
+use wasm_bindgen::prelude::*;
+
+use super::{encode_utf8, js_error};
+use crate::parse::MAX_TEXT_BYTES;
+
+/// The file's text from JS: a string, refused before it is copied into wasm memory when it
+/// has more UTF-16 units than the parser's byte limit (it then has at least as many bytes).
+pub fn text_from_js(text: &JsValue) -> Result<String, JsError> {
+    let Some(s) = text.dyn_ref::<JsString>() else {
+        let kind = if text.is_null() {
+            "null".to_string()
+        } else {
+            text.js_typeof().as_string().unwrap_or_default()
+        };
+        return Err(JsError::new(&format!(
+            "text: must be the file's text as a string, got {kind}"
+        )));
+    };
+    let units = usize::try_from(s.length()).unwrap_or(usize::MAX);
+    if units > MAX_TEXT_BYTES {
+        return Err(js_error(crate::Error::layout(format!(
+            "the file is {units} characters; the limit is {MAX_TEXT_BYTES} bytes (64 MiB)"
+        ))));
+    }
+    Ok(utf8_from_js(s, units))
+}
+
+/// The UTF-8 bytes of a JS string of `units` UTF-16 units, by the browser's native encoder.
+/// wasm-bindgen's own string passing copies ASCII in a JavaScript loop, which took 4 ns per
+/// character (0.48 ms of a 115 KB clip) in Node; `encodeInto` takes a fraction of that. The
+/// buffer starts at one byte per unit (an ASCII file fits at once) and grows only by what the
+/// rest can need, so a large file with a few accented names is not given three times its size.
+fn utf8_from_js(text: &JsString, units: usize) -> String {
+    let memory = wasm_bindgen::memory();
+    let mut bytes: Vec<u8> = Vec::with_capacity(units);
+    let mut read = 0usize;
+    let mut progress = [0u32; 2];
+    while read < units {
+        let spare = bytes.capacity() - bytes.len();
+        // SAFETY: `spare` bytes after `len` are allocated; the encoder writes at most that
+        // many, and says how many, before `set_len` exposes them.
+        encode_utf8(
+            text,
+            u32::try_from(read).unwrap_or(u32::MAX),
+            &memory,
+            unsafe { bytes.as_mut_ptr().add(bytes.len()) },
+            spare,
+            progress.as_mut_ptr(),
+        );
+        let (r, w) = (progress[0] as usize, progress[1] as usize);
+        unsafe { bytes.set_len(bytes.len() + w.min(spare)) };
+        read += r;
+        if r == 0 && spare >= 4 {
+            // Room for any character and none read: nothing more will come.
+            break;
+        }
+        // Every UTF-16 unit takes at most 3 bytes; make room for the next million units.
+        bytes.reserve(3 * (units - read).min(1 << 20));
+    }
+    // The encoder writes well-formed UTF-8 (a lone surrogate becomes U+FFFD).
+    String::from_utf8(bytes).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// A canvas's 2-D context, for the calls web-sys's features here leave out.
+    #[wasm_bindgen(js_name = CanvasRenderingContext2D)]
+    type Context2d;
+
+    /// `ctx.font = font`.
+    #[wasm_bindgen(method, setter = font)]
+    fn set_font(this: &Context2d, font: &str);
+
+    /// `ctx.measureText(text)`.
+    #[wasm_bindgen(method, js_name = measureText)]
+    fn measure_text(this: &Context2d, text: &str) -> TextAdvance;
+
+    /// The `TextMetrics` of `measureText`; only its width is read.
+    type TextAdvance;
+
+    /// The advance width, CSS px of the context's font (fractional).
+    #[wasm_bindgen(method, getter)]
+    fn width(this: &TextAdvance) -> f64;
+}
+
+/// The charts' text measure on a canvas (see [`crate::plot::with_text_measure`]).
+pub(crate) struct CanvasText {
+    context: Context2d,
+}
+
+impl CanvasText {
+    /// The measure of a canvas's 2-D context (the one plotters' backend draws with).
+    pub(crate) fn of(canvas: &web_sys::HtmlCanvasElement) -> Result<CanvasText, JsError> {
+        let context = canvas
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .ok_or_else(|| JsError::new("canvas: no 2-D context"))?
+            .unchecked_into();
+        Ok(CanvasText { context })
+    }
+}
+
+impl crate::plot::TextMeasure for CanvasText {
+    /// `measureText`, rounded as the page rounds the `<span>` plotters measures otherwise (its
+    /// width ceiled to the 1/64 px layout unit, then to a whole pixel), so that the captions
+    /// and legends land where they did.
+    fn width_px(&self, font: &str, text: &str) -> Option<u32> {
+        self.context.set_font(font);
+        let w = self.context.measure_text(text).width();
+        (w.is_finite() && w >= 0.0).then(|| ((w * 64.0).ceil() / 64.0).round() as u32)
+    }
+}
