@@ -238,9 +238,9 @@ fn main() {
             {
                 let root = SVGBackend::with_string(&mut svg, (800, 300)).into_drawing_area();
                 let labels = SeriesLabels {
-                    name: &sa.signal.name,
+                    name: &sa.signal.id.name,
                     y_desc: &y_desc,
-                    unit: &sa.signal.unit,
+                    unit: &sa.signal.id.unit,
                 };
                 draw_series(
                     &root,

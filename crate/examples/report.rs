@@ -48,7 +48,7 @@ fn main() {
                 let angles: Vec<_> = a
                     .signals
                     .iter()
-                    .filter(|s| s.signal.kind == gaitwave::kinematics::SignalKind::Angle)
+                    .filter(|s| s.signal.id.kind == gaitwave::kinematics::SignalKind::Angle)
                     .collect();
                 let max_rms = angles.iter().map(|s| s.error.rms).fold(0.0, f64::max);
                 let max_max = angles.iter().map(|s| s.error.max).fold(0.0, f64::max);
@@ -94,9 +94,10 @@ fn main() {
                                     kin.signals
                                         .iter()
                                         .find(|s| {
-                                            s.leg == Some(chain.leg)
-                                                && &s.joint == j
-                                                && s.kind == gaitwave::kinematics::SignalKind::Angle
+                                            s.id.leg == Some(chain.leg)
+                                                && &s.id.joint == j
+                                                && s.id.kind
+                                                    == gaitwave::kinematics::SignalKind::Angle
                                         })
                                         .expect("angle")
                                         .values[f]

@@ -37,7 +37,7 @@ fn main() {
     let vals: Vec<&[f64]> = k
         .signals
         .iter()
-        .filter(|s| s.kind == gaitwave::kinematics::SignalKind::Angle)
+        .filter(|s| s.id.kind == gaitwave::kinematics::SignalKind::Angle)
         .map(|s| s.values.as_slice())
         .collect();
     let t = Instant::now();

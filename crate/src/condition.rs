@@ -2,6 +2,7 @@
 //! periodic extension that the FFT needs.
 
 use crate::error::{Error, Result};
+use crate::kinematics::{Signal, SignalKind};
 
 /// The shortest stride proposed automatically, frames.
 pub const MIN_STRIDE_FRAMES: usize = 4;
@@ -172,6 +173,85 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
     Some(StrideEstimate {
         stride_frames: lag,
         correlation: pearson[lag],
+    })
+}
+
+/// The least autocorrelation at a proposed stride that counts as the signals repeating: white
+/// noise and clips shorter than about two strides peak below it, the horse clips above 0.39.
+pub const MIN_STRIDE_CORRELATION: f64 = 0.3;
+
+/// The stride a run takes, and what the autocorrelation proposed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StrideChoice {
+    /// The stride length used, frames.
+    pub stride_frames: usize,
+    /// The stride the autocorrelation proposes (also when the caller set the stride).
+    pub estimate: Option<StrideEstimate>,
+    /// Said when the clip holds fewer than two strides of it.
+    pub warning: Option<String>,
+}
+
+/// The stride policy: the caller's stride when `given`, else the one [`detect_stride`]
+/// proposes from the joint angles (from every signal when there are no angles), refused when
+/// it repeats below [`MIN_STRIDE_CORRELATION`]. `n_frames` is the clip's kept frames.
+///
+/// # Errors
+///
+/// No stride proposed, one that repeats too weakly, or a stride longer than the clip.
+pub fn choose_stride(
+    signals: &[Signal],
+    n_frames: usize,
+    given: Option<usize>,
+) -> Result<StrideChoice> {
+    // Angles carry the gait; translations join only when there are no angles.
+    let angle_values: Vec<&[f64]> = signals
+        .iter()
+        .filter(|s| s.id.kind == SignalKind::Angle)
+        .map(|s| s.values.as_slice())
+        .collect();
+    let all_values: Vec<&[f64]> = signals.iter().map(|s| s.values.as_slice()).collect();
+    let estimate = detect_stride(if angle_values.is_empty() {
+        &all_values
+    } else {
+        &angle_values
+    });
+    let stride_frames = match (given, estimate) {
+        (Some(l), _) => l,
+        (None, Some(e)) => {
+            // Noise, or a clip too short to show a stride twice, peaks this low.
+            if e.correlation < MIN_STRIDE_CORRELATION {
+                return Err(Error::analysis(format!(
+                    "no clear stride: the signals of these {n_frames} frames repeat only weakly \
+                     (autocorrelation {:.2} at {} frames, below {MIN_STRIDE_CORRELATION}); \
+                     a clip needs at least two strides of a steady walk (set strideFrames by hand to analyse it anyway)",
+                    e.correlation, e.stride_frames
+                )));
+            }
+            e.stride_frames
+        }
+        (None, None) => {
+            return Err(Error::analysis(format!(
+                "no stride found: the signals of these {n_frames} frames do not repeat; \
+                 a clip needs at least two strides of a steady walk (set strideFrames by hand)"
+            )))
+        }
+    };
+    if stride_frames > n_frames {
+        return Err(Error::setting(
+            "strideFrames",
+            format!("{stride_frames} frames is longer than the clip's {n_frames} usable frames"),
+        ));
+    }
+    let warning = (2 * stride_frames > n_frames).then(|| {
+        format!(
+            "the clip holds only {:.1} strides of {stride_frames} frames: the stride cannot be checked against a second one",
+            n_frames as f64 / stride_frames as f64
+        )
+    });
+    Ok(StrideChoice {
+        stride_frames,
+        estimate,
+        warning,
     })
 }
 
@@ -410,5 +490,68 @@ mod tests {
         let err = condition(&[0.0; 10], 8, 4, 5, false).unwrap_err();
         assert!(err.to_string().contains("startFrame"), "{err}");
         assert!(condition(&[0.0; 10], 1, 0, 5, false).is_err());
+    }
+
+    fn signal(kind: SignalKind, values: Vec<f64>) -> Signal {
+        Signal {
+            id: crate::kinematics::SignalId {
+                name: format!("{}", kind.name()),
+                leg: None,
+                joint: "j".into(),
+                kind,
+                unit: "deg".into(),
+            },
+            values,
+            filled_frames: 0,
+        }
+    }
+
+    #[test]
+    fn the_stride_policy_takes_the_angles_and_refuses_what_does_not_repeat() {
+        // The angle walks in strides of 24 frames; the translation in 17, and is ignored.
+        let n = 120;
+        let signals = [
+            signal(SignalKind::Angle, gait(n, 24.0, 0.3)),
+            signal(SignalKind::X, gait(n, 17.0, 0.0)),
+        ];
+        let c = choose_stride(&signals, n, None).unwrap();
+        assert_eq!(c.stride_frames, 24);
+        assert_eq!(c.estimate.unwrap().stride_frames, 24);
+        assert!(c.warning.is_none());
+        // Without angles the translations decide.
+        let c = choose_stride(&signals[1..], n, None).unwrap();
+        assert_eq!(c.stride_frames, 17);
+        // The caller's stride wins, with the proposal kept beside it; past half the clip it
+        // is said, past the clip refused.
+        let c = choose_stride(&signals, n, Some(70)).unwrap();
+        assert_eq!(
+            (c.stride_frames, c.estimate.unwrap().stride_frames),
+            (70, 24)
+        );
+        assert!(c.warning.unwrap().contains("only 1.7 strides"));
+        let e = choose_stride(&signals, n, Some(121))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("longer than the clip's 120 usable frames"),
+            "{e}"
+        );
+        // Noise repeats weakly.
+        let mut state: u64 = 7;
+        let noise: Vec<f64> = (0..n)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (state >> 11) as f64 / (1u64 << 53) as f64
+            })
+            .collect();
+        let e = choose_stride(&[signal(SignalKind::Angle, noise)], n, None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("no clear stride") || e.starts_with("no stride found"),
+            "{e}"
+        );
     }
 }

@@ -30,9 +30,11 @@ impl SignalKind {
     }
 }
 
-/// One scalar per kept frame: a joint angle or a root translation component.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Signal {
+/// What a signal is, from kinematics to synthesis: every stage's per-signal type carries one
+/// (flattened into its JSON and JS objects, so the fields sit beside the stage's own).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SignalId {
     /// Unique name: `<leg>.<joint>.<kind>` for tracked chains, the column header for signal files.
     pub name: String,
     /// The leg it belongs to, when known.
@@ -43,6 +45,13 @@ pub struct Signal {
     pub kind: SignalKind,
     /// Unit of the values: `deg`, `px`, or the unit a signals file names.
     pub unit: String,
+}
+
+/// One scalar per kept frame: a joint angle or a root translation component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Signal {
+    /// What the signal is.
+    pub id: SignalId,
     /// Values per kept frame, gaps filled.
     pub values: Vec<f64>,
     /// How many of the values were filled in (missing in the file).
@@ -398,11 +407,13 @@ pub fn from_tracks(
                     .max()
                     .unwrap_or(0);
             signals.push(Signal {
-                name: format!("{}.{}.angle", c.leg, pts[j].name),
-                leg: Some(c.leg),
-                joint: pts[j].name.clone(),
-                kind: SignalKind::Angle,
-                unit: "deg".into(),
+                id: SignalId {
+                    name: format!("{}.{}.angle", c.leg, pts[j].name),
+                    leg: Some(c.leg),
+                    joint: pts[j].name.clone(),
+                    kind: SignalKind::Angle,
+                    unit: "deg".into(),
+                },
                 values,
                 filled_frames: filled,
             });
@@ -410,11 +421,13 @@ pub fn from_tracks(
         let root = pts[0];
         for (kind, axis) in [(SignalKind::X, 0), (SignalKind::Y, 1)] {
             signals.push(Signal {
-                name: format!("{}.{}.{}", c.leg, root.name, kind.name()),
-                leg: Some(c.leg),
-                joint: root.name.clone(),
-                kind,
-                unit: "px".into(),
+                id: SignalId {
+                    name: format!("{}.{}.{}", c.leg, root.name, kind.name()),
+                    leg: Some(c.leg),
+                    joint: root.name.clone(),
+                    kind,
+                    unit: "px".into(),
+                },
                 values: (0..n).map(|f| at(root, f)[axis] - com[f][axis]).collect(),
                 filled_frames: root.filled_frames,
             });
@@ -531,11 +544,13 @@ pub fn from_signal_table(table: &SignalTable) -> Result<Kinematics> {
             }
         };
         signals.push(Signal {
-            name: c.name.clone(),
-            leg: leg_in_name(&c.name),
-            joint: c.name.clone(),
-            kind,
-            unit,
+            id: SignalId {
+                name: c.name.clone(),
+                leg: leg_in_name(&c.name),
+                joint: c.name.clone(),
+                kind,
+                unit,
+            },
             values,
             filled_frames: filled,
         });
@@ -692,14 +707,14 @@ mod tests {
         let k = from_tracks(&hanging_leg(4, 5.0), &leg_chain(), 0.6, None).unwrap();
         assert_eq!(k.facing, Some(Facing::PlusX));
         let root = &k.signals[0];
-        assert_eq!(root.name, "front-left.shoulder.angle");
+        assert_eq!(root.id.name, "front-left.shoulder.angle");
         // Straight down: the backward horizontal turned a quarter counter-clockwise.
         assert!((root.values[0] - 90.0).abs() < 1e-9, "{}", root.values[0]);
         // At the knee, parent up and child forward: from up (90) to forward (0) is -90 = 270.
         let knee = &k.signals[1];
         assert!((knee.values[0] - 270.0).abs() < 1e-9, "{}", knee.values[0]);
         assert_eq!(k.signals.len(), 4);
-        assert_eq!(k.signals[2].kind, SignalKind::X);
+        assert_eq!(k.signals[2].id.kind, SignalKind::X);
     }
 
     #[test]
@@ -716,7 +731,7 @@ mod tests {
         assert_eq!(b.facing, Some(Facing::MinusX));
         for (sa, sb) in a.signals.iter().zip(&b.signals) {
             for (va, vb) in sa.values.iter().zip(&sb.values) {
-                assert!((va - vb).abs() < 1e-9, "{} {va} {vb}", sa.name);
+                assert!((va - vb).abs() < 1e-9, "{} {va} {vb}", sa.id.name);
             }
         }
     }

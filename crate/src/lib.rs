@@ -62,6 +62,7 @@ pub mod session;
 pub mod settings;
 pub mod sort;
 pub mod spectrum;
+pub mod summary;
 pub mod synthesis;
 pub mod track;
 #[cfg(target_arch = "wasm32")]

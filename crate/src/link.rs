@@ -55,7 +55,7 @@ use base64::Engine;
 
 use crate::chains::Leg;
 use crate::error::{Error, Result};
-use crate::kinematics::SignalKind;
+use crate::kinematics::{SignalId, SignalKind};
 use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
 use crate::rig::{Rig, RigLeg};
 
@@ -135,29 +135,29 @@ fn model_payload(model: &GaitModel, options: &LinkOptions) -> Vec<u8> {
     put_u(&mut w, h_max as u64);
     put_u(&mut w, model.signals.len() as u64);
     for s in &model.signals {
-        let leg_code = s
-            .leg
-            .and_then(|l| Leg::ALL.iter().position(|&x| x == l))
-            .map_or(0, |i| i as u8 + 1);
-        let kind_code = kind_code(s.kind);
-        let standard = s
-            .leg
-            .is_some_and(|l| s.name == format!("{l}.{}.{}", s.joint, s.kind.name()));
+        let leg_code =
+            s.id.leg
+                .and_then(|l| Leg::ALL.iter().position(|&x| x == l))
+                .map_or(0, |i| i as u8 + 1);
+        let kind_code = kind_code(s.id.kind);
+        let standard =
+            s.id.leg
+                .is_some_and(|l| s.id.name == format!("{l}.{}.{}", s.id.joint, s.id.kind.name()));
         let name_mode: u8 = if standard {
             0
-        } else if s.name == s.joint {
+        } else if s.id.name == s.id.joint {
             1
         } else {
             2
         };
-        let unit_default = s.unit == default_unit(s.kind);
+        let unit_default = s.id.unit == default_unit(s.id.kind);
         w.push(leg_code | (kind_code << 3) | (name_mode << 5) | (u8::from(unit_default) << 7));
-        put_str(&mut w, &s.joint);
+        put_str(&mut w, &s.id.joint);
         if name_mode == 2 {
-            put_str(&mut w, &s.name);
+            put_str(&mut w, &s.id.name);
         }
         if !unit_default {
-            put_str(&mut w, &s.unit);
+            put_str(&mut w, &s.id.unit);
         }
         put_u(&mut w, s.start_frame as u64);
         let step = step_for(s, r, h_max, options);
@@ -379,7 +379,7 @@ fn coefficient(s: &SignalModel, k: usize) -> (f64, f64) {
 
 /// The rounding step of one signal, in its unit.
 fn step_for(s: &SignalModel, r: usize, h_max: usize, options: &LinkOptions) -> f64 {
-    let step = match s.unit.as_str() {
+    let step = match s.id.unit.as_str() {
         "deg" => options.angle_step_deg,
         "px" => options.length_step_px,
         _ => {
@@ -570,7 +570,7 @@ fn read_payload(r: &mut Reader) -> Result<GaitModel> {
                 )))
             }
         };
-        if signals.iter().any(|s| s.name == name) {
+        if signals.iter().any(|s| s.id.name == name) {
             return Err(damaged(format!(
                 "two signals are named \"{}\"",
                 crate::chains::clip(&name)
@@ -600,11 +600,13 @@ fn read_payload(r: &mut Reader) -> Result<GaitModel> {
             phase[repeats * h] = im.atan2(re);
         }
         signals.push(SignalModel {
-            name,
-            leg,
-            joint,
-            kind,
-            unit,
+            id: SignalId {
+                name,
+                leg,
+                joint,
+                kind,
+                unit,
+            },
             bias,
             start_frame,
             amplitude,
@@ -685,11 +687,13 @@ mod tests {
                 }
             }
             signals.push(SignalModel {
-                name,
-                leg,
-                joint,
-                kind,
-                unit,
+                id: SignalId {
+                    name,
+                    leg,
+                    joint,
+                    kind,
+                    unit,
+                },
                 bias: (rng.unit() - 0.5) * 720.0,
                 start_frame: rng.below(500),
                 amplitude,
@@ -729,8 +733,22 @@ mod tests {
             assert_eq!(d.components, h * m.repeats, "case {case}");
             for (a, b) in m.signals.iter().zip(&d.signals) {
                 assert_eq!(
-                    (&a.name, a.leg, &a.joint, a.kind, &a.unit, a.start_frame),
-                    (&b.name, b.leg, &b.joint, b.kind, &b.unit, b.start_frame),
+                    (
+                        &a.id.name,
+                        a.id.leg,
+                        &a.id.joint,
+                        a.id.kind,
+                        &a.id.unit,
+                        a.start_frame
+                    ),
+                    (
+                        &b.id.name,
+                        b.id.leg,
+                        &b.id.joint,
+                        b.id.kind,
+                        &b.id.unit,
+                        b.start_frame
+                    ),
                     "case {case}"
                 );
                 let step = f64::from(step_for(a, m.repeats, h, &LinkOptions::default()) as f32);
@@ -738,7 +756,7 @@ mod tests {
                 for i in 0..40 {
                     let t = i as f64 * 0.173;
                     let e = (m.value(a, t, 0.0) - d.value(b, t, 0.0)).abs();
-                    assert!(e <= bound(step, h), "case {case} {}: {e}", a.name);
+                    assert!(e <= bound(step, h), "case {case} {}: {e}", a.id.name);
                 }
             }
             // The decoded model survives another trip: its links carry the same model.
@@ -828,7 +846,7 @@ mod tests {
         let mut w = header(15.0, 24, 5, 10, 0, 2, 1);
         signal(&mut w, "knee", 0.01, 2, 100);
         let m = decode(&wrap(&w)).unwrap();
-        assert_eq!(m.signals[0].name, "front-left.knee.angle");
+        assert_eq!(m.signals[0].id.name, "front-left.knee.angle");
         assert!((m.signals[0].amplitude[5] - 1.0).abs() < 1e-6);
         assert_eq!(m.components, 10);
     }
@@ -1027,9 +1045,9 @@ mod tests {
         let mut m = small_model();
         m.signals[0].amplitude[0] = f64::NAN;
         m.signals[0].bias = f64::INFINITY;
-        m.signals[1].unit = "m".into();
+        m.signals[1].id.unit = "m".into();
         m.signals[1].amplitude.iter_mut().for_each(|a| *a = 0.0);
-        m.signals[1].name = "x".repeat(1000);
+        m.signals[1].id.name = "x".repeat(1000);
         let s = encode(&m);
         // Whatever came out reads back as Ok or a clear Err.
         let _ = decode(&s);

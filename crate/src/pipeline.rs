@@ -4,12 +4,13 @@
 //! every stage's output so that the page can plot any of them and a later change (K, the
 //! stride) need not start from the text again.
 
-use serde::Serialize;
-
-use crate::chains::{detect_preset, validate_chains, Chain, Leg};
-use crate::condition::{condition, detect_stride, propose_start, Conditioned, StrideEstimate};
+use crate::chains::{detect_preset, validate_chains, Chain};
+use crate::condition::{
+    choose_stride, condition, propose_start, Conditioned, StrideChoice, StrideEstimate,
+};
 use crate::error::{Error, Result};
-use crate::kinematics::{self, Kinematics, Signal, SignalKind};
+use crate::kinematics::{self, Kinematics, Signal};
+use crate::model::stride_error::{stride_grid_points, StrideGrid};
 use crate::model::{
     error_between, reconstruct_into, CompiledSeries, GaitModel, SeriesError, SignalModel,
     MODEL_FORMAT,
@@ -17,26 +18,14 @@ use crate::model::{
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
 use crate::rig::Rig;
-use crate::settings::{Settings, StartFrame, DEFAULT_FPS, MAX_UPSAMPLED_VALUES};
+use crate::settings::{Settings, StartFrame, MAX_UPSAMPLED_VALUES};
 use crate::spectrum::{stride_harmonics, Analyzer, Spectrum};
+use crate::summary::FileDescription;
 use crate::synthesis::{side_lags, SideLag};
-use crate::track::fps_from_times;
+use crate::track::resolve_fps;
 
-/// The least autocorrelation at a proposed stride that counts as the signals repeating: white
-/// noise and clips shorter than about two strides peak below it, the horse clips above 0.39.
-pub const MIN_STRIDE_CORRELATION: f64 = 0.3;
-
-/// Where the frame rate came from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub enum FpsSource {
-    /// The caller's `fps`.
-    Given,
-    /// The file's time column.
-    TimeColumn,
-    /// Nobody said: [`DEFAULT_FPS`] was assumed.
-    Assumed,
-}
+pub use crate::condition::MIN_STRIDE_CORRELATION;
+pub use crate::track::FpsSource;
 
 /// One signal through every stage.
 #[derive(Debug, Clone, PartialEq)]
@@ -114,14 +103,9 @@ impl Pipeline {
         if self
             .stride_grid
             .as_ref()
-            .is_none_or(|g| g.analyzer.samples() != points)
+            .is_none_or(|g| g.points() != points)
         {
-            self.stride_grid = Some(StrideGrid {
-                analyzer: Analyzer::new(points)?,
-                spline: vec![0.0; points],
-                series: vec![0.0; points],
-                residual: vec![0.0; points],
-            });
+            self.stride_grid = Some(StrideGrid::new(points)?);
         }
         self.stride_grid
             .as_mut()
@@ -198,27 +182,8 @@ impl Pipeline {
         };
         warnings.extend(kin.warnings.iter().cloned());
 
-        let time_fps = kin.time_s.as_deref().and_then(fps_from_times);
-        let (fps, fps_source) = match (settings.fps, time_fps) {
-            (Some(f), Some(t)) => {
-                if (f - t).abs() > 0.01 * t {
-                    warnings.push(format!(
-                        "the file's time column says {t:.3} fps, but fps is set to {f}: using {f}"
-                    ));
-                }
-                (f, FpsSource::Given)
-            }
-            (Some(f), None) => (f, FpsSource::Given),
-            (None, Some(t)) if t.is_finite() && t > 0.0 && t <= 10_000.0 => {
-                (t, FpsSource::TimeColumn)
-            }
-            _ => {
-                warnings.push(format!(
-                    "no frame rate given and none in the file: assumed {DEFAULT_FPS} fps (set fps to the video's frame rate)"
-                ));
-                (DEFAULT_FPS, FpsSource::Assumed)
-            }
-        };
+        let (fps, fps_source, fps_warning) = resolve_fps(settings.fps, kin.time_s.as_deref());
+        warnings.extend(fps_warning);
         let context = Context {
             layout: parsed.layout,
             individuals: parsed.individuals,
@@ -370,54 +335,12 @@ impl Pipeline {
                 ),
             ));
         }
-        // Angles carry the gait; translations join only when there are no angles.
-        let angle_values: Vec<&[f64]> = kin
-            .signals
-            .iter()
-            .filter(|s| s.kind == SignalKind::Angle)
-            .map(|s| s.values.as_slice())
-            .collect();
-        let all_values: Vec<&[f64]> = kin.signals.iter().map(|s| s.values.as_slice()).collect();
-        let estimate = detect_stride(if angle_values.is_empty() {
-            &all_values
-        } else {
-            &angle_values
-        });
-        let stride_frames = match (settings.stride_frames, estimate) {
-            (Some(l), _) => l,
-            (None, Some(e)) => {
-                // Noise, or a clip too short to show a stride twice, peaks this low.
-                if e.correlation < MIN_STRIDE_CORRELATION {
-                    return Err(Error::analysis(format!(
-                        "no clear stride: the signals of these {n_frames} frames repeat only weakly \
-                         (autocorrelation {:.2} at {} frames, below {MIN_STRIDE_CORRELATION}); \
-                         a clip needs at least two strides of a steady walk (set strideFrames by hand to analyse it anyway)",
-                        e.correlation, e.stride_frames
-                    )));
-                }
-                e.stride_frames
-            }
-            (None, None) => {
-                return Err(Error::analysis(format!(
-                    "no stride found: the signals of these {n_frames} frames do not repeat; \
-                     a clip needs at least two strides of a steady walk (set strideFrames by hand)"
-                )))
-            }
-        };
-        if stride_frames > n_frames {
-            return Err(Error::setting(
-                "strideFrames",
-                format!(
-                    "{stride_frames} frames is longer than the clip's {n_frames} usable frames"
-                ),
-            ));
-        }
-        if 2 * stride_frames > n_frames {
-            warnings.push(format!(
-                "the clip holds only {:.1} strides of {stride_frames} frames: the stride cannot be checked against a second one",
-                n_frames as f64 / stride_frames as f64
-            ));
-        }
+        let StrideChoice {
+            stride_frames,
+            estimate,
+            warning,
+        } = choose_stride(&kin.signals, n_frames, settings.stride_frames)?;
+        warnings.extend(warning);
         let m = settings.repeats * stride_frames;
         if settings.samples < 2 * m {
             return Err(Error::setting(
@@ -432,7 +355,7 @@ impl Pipeline {
         if let StartFrame::PerSignal(map) = &settings.start_frame {
             if let Some(name) = map
                 .keys()
-                .find(|k| !kin.signals.iter().any(|s| &s.name == *k))
+                .find(|k| !kin.signals.iter().any(|s| &s.id.name == *k))
             {
                 return Err(Error::setting(
                     format!("startFrame.{}", crate::chains::clip(name)),
@@ -450,7 +373,9 @@ impl Pipeline {
             let start = match &settings.start_frame {
                 StartFrame::Auto => proposed(),
                 StartFrame::All(s) => *s,
-                StartFrame::PerSignal(map) => map.get(&sig.name).copied().unwrap_or_else(proposed),
+                StartFrame::PerSignal(map) => {
+                    map.get(&sig.id.name).copied().unwrap_or_else(proposed)
+                }
             };
             let conditioned = condition(
                 &sig.values,
@@ -461,7 +386,7 @@ impl Pipeline {
             )
             .map_err(|e| match e {
                 Error::Setting { name, message } => {
-                    Error::setting(name, format!("signal \"{}\": {message}", sig.name))
+                    Error::setting(name, format!("signal \"{}\": {message}", sig.id.name))
                 }
                 other => other,
             })?;
@@ -549,18 +474,6 @@ impl Pipeline {
     }
 }
 
-/// Points per stride of the grid on which a lean analysis measures each series' error, for a
-/// stride of L frames and a series of H stride harmonics. The residual holds the spline's
-/// harmonics above H, whose amplitudes fall as `(h / L)^-4`; a grid of G points adds aliases
-/// of relative size about `(G / max(L, H))^-4` to its mean square. 80 points per frame or per
-/// harmonic, whichever is more, keep that near 2e-8 (measured on JONES against the closed-form
-/// tail energy: 1.5e-6 of the RMS at 1024 points, 1e-8 at 4096, for L = 24 and H = 50).
-fn stride_grid_points(stride_frames: usize, harmonics: usize) -> usize {
-    (80 * stride_frames.max(harmonics))
-        .next_power_of_two()
-        .clamp(1024, 1 << 16)
-}
-
 /// The analyzer in `slot`, planned anew only when its size is not `samples`.
 fn planned(slot: &mut Option<Analyzer>, samples: usize) -> Result<&mut Analyzer> {
     if slot.as_ref().is_none_or(|a| a.samples() != samples) {
@@ -605,14 +518,6 @@ pub fn plot_points(components: usize, samples: usize) -> usize {
         .min(samples.max(2))
 }
 
-/// How many of the grid's largest local maxima of the residual are refined, at most, to find
-/// its maximum. Only peaks within [`PEAK_MARGIN`] of the largest can hide the true maximum (a
-/// grid of 128 points per frame misses a peak's top by far less), so usually one or two are.
-const REFINED_PEAKS: usize = 4;
-
-/// See [`REFINED_PEAKS`].
-const PEAK_MARGIN: f64 = 0.02;
-
 /// The N-point grids of one signal: the spline through the R-stride extension, its FFT, and
 /// the model's series by one inverse FFT, with the series' error measured on them.
 fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalModel) {
@@ -626,102 +531,6 @@ fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalMo
     sa.reconstructed = reconstructed;
 }
 
-/// The one-stride grid of a lean analysis: its FFT plan and buffers, reused for every signal.
-#[derive(Debug)]
-struct StrideGrid {
-    analyzer: Analyzer,
-    spline: Vec<f64>,
-    series: Vec<f64>,
-    residual: Vec<f64>,
-}
-
-impl StrideGrid {
-    /// The error of a model's series against the spline over one stride (the spline and the
-    /// series both repeat every stride): the RMS on a fine grid (the stride harmonics `R h` of
-    /// the model become bins `h` of the grid, see [`stride_grid_points`]), and the maximum
-    /// refined from the grid's largest peaks by a golden-section search on the exact
-    /// residual, so that it does not depend on the grid.
-    fn error(&mut self, c: &Conditioned, model: &SignalModel) -> SeriesError {
-        let StrideGrid {
-            analyzer,
-            spline: spline_grid,
-            series,
-            residual,
-        } = self;
-        let g = analyzer.samples();
-        let r = c.repeats.max(1);
-        let spline = PeriodicSpline::new(&c.stride);
-        spline.sample_into(spline_grid);
-        let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
-        let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
-        let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
-        analyzer.series_into(&amp, &phase, series);
-        let mut error = error_between(series, spline_grid);
-        for ((d, s), y) in residual
-            .iter_mut()
-            .zip(series.iter())
-            .zip(spline_grid.iter())
-        {
-            *d = (s - y).abs();
-        }
-        let floor = (1.0 - PEAK_MARGIN) * error.max;
-        let peaks: Vec<usize> = (0..g)
-            .filter(|&i| {
-                residual[i] >= floor && {
-                    let prev = residual[if i == 0 { g - 1 } else { i - 1 }];
-                    let next = residual[if i + 1 == g { 0 } else { i + 1 }];
-                    residual[i] >= prev && residual[i] >= next
-                }
-            })
-            .collect();
-        let heights: Vec<f64> = peaks.iter().map(|&i| -residual[i]).collect();
-        let peaks: Vec<usize> = crate::sort::order_by(&heights)
-            .into_iter()
-            .map(|j| peaks[j])
-            .collect();
-        // The model's series with one stride as the unit of time (its period is R strides).
-        let exact_series = CompiledSeries::new(model, r as f64, r);
-        let frames = c.stride.len() as f64;
-        // |series - spline| at `u` strides.
-        let exact = |u: f64| (exact_series.eval(u) - spline.eval(u * frames)).abs();
-        for &i in peaks.iter().take(REFINED_PEAKS) {
-            let found = golden_max(
-                &exact,
-                (i as f64 - 1.0) / g as f64,
-                (i as f64 + 1.0) / g as f64,
-            );
-            error.max = error.max.max(found);
-        }
-        error
-    }
-}
-
-/// The largest value of `f` on `[a, b]` by golden-section search (`f` unimodal there). Near
-/// a smooth peak the value's error falls as the square of the interval, so 30 steps take a
-/// peak missed by 1e-3 (a coarse grid) to about 1e-16.
-fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    const INV_PHI: f64 = 0.618_033_988_749_894_9;
-    let mut x1 = b - INV_PHI * (b - a);
-    let mut x2 = a + INV_PHI * (b - a);
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..30 {
-        if f1 < f2 {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = a + INV_PHI * (b - a);
-            f2 = f(x2);
-        } else {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = b - INV_PHI * (b - a);
-            f1 = f(x1);
-        }
-    }
-    f1.max(f2)
-}
-
 /// What a run keeps from reading the file.
 struct Context {
     layout: Layout,
@@ -730,189 +539,6 @@ struct Context {
     preset: Option<&'static str>,
     fps: f64,
     fps_source: FpsSource,
-}
-
-/// One signal as the JS API returns it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct SignalSummary {
-    /// Unique name.
-    pub name: String,
-    /// Leg, when known.
-    pub leg: Option<Leg>,
-    /// Joint.
-    pub joint: String,
-    /// `angle`, `x` or `y`.
-    pub kind: SignalKind,
-    /// Unit of the values.
-    pub unit: String,
-    /// The stride's first frame.
-    pub start_frame: usize,
-    /// The bias removed.
-    pub bias: f64,
-    /// The seam jump `|x[s + L] - x[s]|` (`null` when the clip ends at the seam).
-    pub seam_jump: Option<f64>,
-    /// Amplitudes of bins `0 ..= K`.
-    pub amplitude: Vec<f64>,
-    /// Phases of bins `0 ..= K`, radians.
-    pub phase: Vec<f64>,
-    /// RMS error of the K-term series against the upsampled signal.
-    pub rms_error: f64,
-    /// Max error of the K-term series against the upsampled signal.
-    pub max_error: f64,
-    /// RMS difference between the model and the raw signal over the whole clip.
-    pub clip_rms_error: f64,
-    /// Frames filled in by interpolation.
-    pub filled_frames: usize,
-    /// The raw signal per kept frame, gaps filled.
-    pub raw: Vec<f64>,
-}
-
-/// One leg of the rig as the JS API reports it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct LegSummary {
-    /// Which leg.
-    pub leg: Leg,
-    /// The chain's points, root to tip (empty for a twin or a signals file).
-    pub points: Vec<String>,
-    /// True when measured, false when it is the half-stride twin of the opposite leg.
-    pub measured: bool,
-}
-
-/// The JS API's `analyze` result.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct AnalysisSummary<'a> {
-    /// Layout detected.
-    pub layout: Layout,
-    /// Frames per second used.
-    pub fps: f64,
-    /// Where the frame rate came from.
-    pub fps_source: FpsSource,
-    /// Kept frames.
-    pub frames: usize,
-    /// The file row of the first kept frame.
-    pub first_row: usize,
-    /// Stride length used, frames.
-    pub stride_frames: usize,
-    /// Stride proposed from the autocorrelation, frames.
-    pub proposed_stride_frames: Option<usize>,
-    /// The autocorrelation at the proposed stride.
-    pub stride_correlation: Option<f64>,
-    /// Preset matched.
-    pub preset: Option<&'static str>,
-    /// Individuals in the file.
-    pub individuals: &'a [String],
-    /// Individual analysed.
-    pub individual: Option<&'a str>,
-    /// Signals.
-    pub signals: Vec<SignalSummary>,
-    /// Legs of the rig.
-    pub legs: Vec<LegSummary>,
-    /// Measured left/right lags, with the thesis's half stride beside them.
-    pub side_lags: &'a [SideLag],
-    /// Half a stride, frames (the lag the thesis assumes).
-    pub half_stride_frames: f64,
-    /// Warnings.
-    pub warnings: &'a [String],
-    /// The model.
-    pub model: &'a GaitModel,
-}
-
-impl Analysis {
-    /// The result as the JS API returns it.
-    pub fn summary(&self) -> AnalysisSummary<'_> {
-        let signals = self
-            .signals
-            .iter()
-            .zip(&self.model.signals)
-            .map(|(sa, sm)| SignalSummary {
-                name: sa.signal.name.clone(),
-                leg: sa.signal.leg,
-                joint: sa.signal.joint.clone(),
-                kind: sa.signal.kind,
-                unit: sa.signal.unit.clone(),
-                start_frame: sa.conditioned.start_frame,
-                bias: sa.conditioned.bias,
-                seam_jump: sa
-                    .conditioned
-                    .seam_jump
-                    .is_finite()
-                    .then_some(sa.conditioned.seam_jump),
-                amplitude: sm.amplitude.clone(),
-                phase: sm.phase.clone(),
-                rms_error: sa.error.rms,
-                max_error: sa.error.max,
-                clip_rms_error: sa.clip_error.rms,
-                filled_frames: sa.signal.filled_frames,
-                raw: sa.signal.values.clone(),
-            })
-            .collect();
-        let measured: Vec<Leg> = self.model.signals.iter().filter_map(|s| s.leg).collect();
-        let legs = Leg::ALL
-            .into_iter()
-            .filter_map(|leg| {
-                let chain = self.kinematics.chains.iter().find(|c| c.leg == leg);
-                if measured.contains(&leg) {
-                    Some(LegSummary {
-                        leg,
-                        points: chain.map(|c| c.points.clone()).unwrap_or_default(),
-                        measured: true,
-                    })
-                } else if measured.contains(&leg.opposite()) {
-                    Some(LegSummary {
-                        leg,
-                        points: Vec::new(),
-                        measured: false,
-                    })
-                } else {
-                    None
-                }
-            })
-            .collect();
-        AnalysisSummary {
-            layout: self.layout,
-            fps: self.fps,
-            fps_source: self.fps_source,
-            frames: self.kinematics.frames(),
-            first_row: self.kinematics.first_row,
-            stride_frames: self.stride_frames,
-            proposed_stride_frames: self.stride_estimate.map(|e| e.stride_frames),
-            stride_correlation: self.stride_estimate.map(|e| e.correlation),
-            preset: self.preset,
-            individuals: &self.individuals,
-            individual: self.individual.as_deref(),
-            signals,
-            legs,
-            side_lags: &self.side_lags,
-            half_stride_frames: self.stride_frames as f64 / 2.0,
-            warnings: &self.warnings,
-            model: &self.model,
-        }
-    }
-}
-
-/// What a file holds, before any analysis: what the page's joint map needs.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct FileDescription {
-    /// The detected layout.
-    pub layout: Layout,
-    /// Point names (tracks files) or signal columns (signals files), in file order.
-    pub points: Vec<String>,
-    /// Kept frames in the file.
-    pub frames: usize,
-    /// Individuals of a multi-animal file.
-    pub individuals: Vec<String>,
-    /// The individual read.
-    pub individual: Option<String>,
-    /// The preset whose names fit, if any.
-    pub preset: Option<&'static str>,
-    /// The preset's chains (empty when none fits or for signals files).
-    pub chains: Vec<Chain>,
-    /// Warnings of reading.
-    pub warnings: Vec<String>,
 }
 
 /// Reads a file and says what it holds, without analysing it.

@@ -305,7 +305,7 @@ impl Rig {
             let mine: Vec<&PlayedVoice> = player
                 .voices
                 .iter()
-                .filter(|v| v.leg == Some(leg))
+                .filter(|v| v.id.leg == Some(leg))
                 .collect();
             if mine.is_empty() {
                 continue;
@@ -320,7 +320,7 @@ impl Rig {
             let Some(dims) = dims else { continue };
             let value = |kind: SignalKind, joint: Option<&str>| -> Option<f64> {
                 mine.iter()
-                    .find(|v| v.kind == kind && joint.is_none_or(|j| v.joint == j))
+                    .find(|v| v.id.kind == kind && joint.is_none_or(|j| v.id.joint == j))
                     .map(|v| v.value(t_s))
             };
             let root = [

@@ -6,23 +6,16 @@ use std::f64::consts::TAU;
 use serde::Serialize;
 
 use crate::chains::Leg;
-use crate::kinematics::SignalKind;
+use crate::kinematics::{SignalId, SignalKind};
 use crate::model::{CompiledSeries, GaitModel, SignalModel};
 
 /// One synthesized signal over the requested times.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SynthSignal {
-    /// The signal's name; a twin takes its source's name with the leg replaced.
-    pub name: String,
-    /// The leg it drives.
-    pub leg: Option<Leg>,
-    /// The joint.
-    pub joint: String,
-    /// Angle or translation component.
-    pub kind: SignalKind,
-    /// Unit of the values.
-    pub unit: String,
+    /// What it is; a twin takes its source's name with the leg replaced, and the leg it drives.
+    #[serde(flatten)]
+    pub id: SignalId,
     /// True for a half-stride twin of the opposite leg, false for a measured signal.
     pub twin: bool,
     /// The values, one per requested time.
@@ -45,28 +38,28 @@ pub struct Voice<'a> {
 /// The rig's voices: every model signal, plus a half-stride twin on the opposite leg for each
 /// leg whose opposite was not tracked.
 pub fn voices(model: &GaitModel) -> Vec<Voice<'_>> {
-    let measured: Vec<Leg> = model.signals.iter().filter_map(|s| s.leg).collect();
+    let measured: Vec<Leg> = model.signals.iter().filter_map(|s| s.id.leg).collect();
     let mut out: Vec<Voice> = model
         .signals
         .iter()
         .map(|s| Voice {
             source: s,
-            leg: s.leg,
-            name: s.name.clone(),
+            leg: s.id.leg,
+            name: s.id.name.clone(),
             delay_s: 0.0,
         })
         .collect();
     let half_stride_s = model.stride_s() / 2.0;
     for s in &model.signals {
-        let Some(leg) = s.leg else { continue };
+        let Some(leg) = s.id.leg else { continue };
         let twin = leg.opposite();
         if measured.contains(&twin) {
             continue;
         }
         let prefix = format!("{leg}.");
-        let name = match s.name.strip_prefix(&prefix) {
+        let name = match s.id.name.strip_prefix(&prefix) {
             Some(rest) => format!("{twin}.{rest}"),
-            None => format!("{twin}.{}", s.name),
+            None => format!("{twin}.{}", s.id.name),
         };
         out.push(Voice {
             source: s,
@@ -81,16 +74,8 @@ pub fn voices(model: &GaitModel) -> Vec<Voice<'_>> {
 /// One voice of a [`Player`]: what it is and its compiled series.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlayedVoice {
-    /// The voice's name (a twin's with its leg replaced).
-    pub name: String,
-    /// The leg it drives.
-    pub leg: Option<Leg>,
-    /// The joint.
-    pub joint: String,
-    /// Angle or translation component.
-    pub kind: SignalKind,
-    /// Unit of the values.
-    pub unit: String,
+    /// What it plays: a twin's name with its leg replaced, and the leg it drives.
+    pub id: SignalId,
     /// True for a half-stride twin.
     pub twin: bool,
     bias: f64,
@@ -120,15 +105,15 @@ impl Player {
         let voices = voices(model)
             .into_iter()
             .map(|v| PlayedVoice {
-                leg: v.leg,
-                joint: v.source.joint.clone(),
-                kind: v.source.kind,
-                unit: v.source.unit.clone(),
+                id: SignalId {
+                    name: v.name,
+                    leg: v.leg,
+                    ..v.source.id.clone()
+                },
                 twin: v.delay_s != 0.0,
                 bias: v.source.bias,
                 shift_s: v.source.start_frame as f64 / model.fps + v.delay_s,
                 series: CompiledSeries::new(v.source, period, model.repeats),
-                name: v.name,
             })
             .collect();
         Player { voices }
@@ -142,11 +127,7 @@ pub fn synthesize(model: &GaitModel, times_s: &[f64]) -> Vec<SynthSignal> {
         .into_iter()
         .map(|v| SynthSignal {
             values: times_s.iter().map(|&t| v.value(t)).collect(),
-            name: v.name,
-            leg: v.leg,
-            joint: v.joint,
-            kind: v.kind,
-            unit: v.unit,
+            id: v.id,
             twin: v.twin,
         })
         .collect()
@@ -180,7 +161,7 @@ pub fn side_lags(model: &GaitModel) -> Vec<SideLag> {
         model
             .signals
             .iter()
-            .filter(|s| s.leg == Some(leg) && s.kind == SignalKind::Angle)
+            .filter(|s| s.id.leg == Some(leg) && s.id.kind == SignalKind::Angle)
             .collect()
     };
     let mut out = Vec::new();
@@ -226,11 +207,13 @@ mod tests {
 
     fn signal(name: &str, leg: Leg, start: usize, phase1: f64) -> SignalModel {
         SignalModel {
-            name: name.into(),
-            leg: Some(leg),
-            joint: "knee".into(),
-            kind: SignalKind::Angle,
-            unit: "deg".into(),
+            id: SignalId {
+                name: name.into(),
+                leg: Some(leg),
+                joint: "knee".into(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+            },
             bias: 90.0,
             start_frame: start,
             // Repeats 2: the stride's first harmonic is bin 2.
@@ -262,7 +245,7 @@ mod tests {
         let times: Vec<f64> = (0..40).map(|i| i as f64 * 0.037).collect();
         let out = synthesize(&m, &times);
         assert_eq!(out.len(), 2);
-        assert_eq!(out[1].name, "front-right.knee.angle");
+        assert_eq!(out[1].id.name, "front-right.knee.angle");
         assert!(out[1].twin && !out[0].twin);
         let half = m.stride_s() / 2.0;
         let late: Vec<f64> = times.iter().map(|t| t - half).collect();

@@ -4,7 +4,10 @@
 //! `NaN`. Coordinates are as the file gives them: image coordinates, y pointing down.
 //! Kinematics flips y; nothing here does.
 
+use serde::Serialize;
+
 use crate::error::{Error, Result};
+use crate::settings::DEFAULT_FPS;
 
 /// One tracked point over the frames of a clip.
 #[derive(Debug, Clone, PartialEq)]
@@ -114,6 +117,43 @@ impl SignalTable {
     }
 }
 
+/// Where the frame rate came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum FpsSource {
+    /// The caller's `fps`.
+    Given,
+    /// The file's time column.
+    TimeColumn,
+    /// Nobody said: [`DEFAULT_FPS`] was assumed.
+    Assumed,
+}
+
+/// The frame rate to use: the caller's (warning when the file's time column disagrees by more
+/// than 1 %), else the time column's when it is a rate (in (0, 10000]), else [`DEFAULT_FPS`]
+/// with a warning. Returns the rate, where it came from and the warning, if any.
+pub fn resolve_fps(given: Option<f64>, time_s: Option<&[f64]>) -> (f64, FpsSource, Option<String>) {
+    match (given, time_s.and_then(fps_from_times)) {
+        (Some(f), Some(t)) => {
+            let warning = ((f - t).abs() > 0.01 * t).then(|| {
+                format!("the file's time column says {t:.3} fps, but fps is set to {f}: using {f}")
+            });
+            (f, FpsSource::Given, warning)
+        }
+        (Some(f), None) => (f, FpsSource::Given, None),
+        (None, Some(t)) if t.is_finite() && t > 0.0 && t <= 10_000.0 => {
+            (t, FpsSource::TimeColumn, None)
+        }
+        _ => (
+            DEFAULT_FPS,
+            FpsSource::Assumed,
+            Some(format!(
+                "no frame rate given and none in the file: assumed {DEFAULT_FPS} fps (set fps to the video's frame rate)"
+            )),
+        ),
+    }
+}
+
 /// Estimates a frame rate from a time column: the median of the row-to-row steps.
 ///
 /// Returns `None` when there are fewer than two finite times or the steps are not positive.
@@ -144,6 +184,22 @@ pub fn fps_from_times(time_s: &[f64]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_frame_rate_is_the_callers_then_the_files_then_assumed() {
+        let times: Vec<f64> = (0..10).map(|i| i as f64 / 25.0).collect();
+        let (f, source, warning) = resolve_fps(Some(30.0), Some(&times));
+        assert_eq!((f, source), (30.0, FpsSource::Given));
+        assert!(warning.unwrap().contains("says 25.000 fps"));
+        assert_eq!(resolve_fps(Some(25.1), Some(&times)).2, None);
+        let (f, source, warning) = resolve_fps(None, Some(&times));
+        assert!((f - 25.0).abs() < 1e-9 && source == FpsSource::TimeColumn && warning.is_none());
+        let (f, source, warning) = resolve_fps(None, None);
+        assert_eq!((f, source), (DEFAULT_FPS, FpsSource::Assumed));
+        assert!(warning.unwrap().starts_with("no frame rate given"));
+        // A time column of one instant is no rate.
+        assert_eq!(resolve_fps(None, Some(&[0.0, 0.0])).1, FpsSource::Assumed);
+    }
 
     fn point(name: &str, n: usize) -> PointTrack {
         PointTrack {

@@ -427,7 +427,9 @@ fn jones_bvh_parses_back_and_reproduces_the_rig() {
                 .voices
                 .iter()
                 .find(|v| {
-                    v.leg == Some(leg.leg) && v.kind == SignalKind::Angle && v.joint == *point
+                    v.id.leg == Some(leg.leg)
+                        && v.id.kind == SignalKind::Angle
+                        && v.id.joint == *point
                 })
                 .unwrap();
             let want = voice.value(t) + if j == 0 { -90.0 } else { 180.0 };
@@ -459,7 +461,8 @@ fn twins_in_place_scale_and_defaults() {
     let rig = a.rig.as_ref().unwrap();
     // Left legs only: the right legs are played as half-stride twins.
     let mut left = a.model.clone();
-    left.signals.retain(|s| s.leg.is_some_and(|l| l.is_left()));
+    left.signals
+        .retain(|s| s.id.leg.is_some_and(|l| l.is_left()));
     let text = to_bvh(
         &left,
         rig,

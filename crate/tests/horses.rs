@@ -56,11 +56,11 @@ fn every_clip_gives_its_stride_and_a_close_series() {
         for s in &a.signals {
             let spectrum_len = s.spectrum.bins.len();
             assert_eq!(spectrum_len, 32768 / 2 + 1);
-            if s.signal.kind == SignalKind::Angle {
+            if s.signal.id.kind == SignalKind::Angle {
                 assert!(
                     s.error.rms < 0.5,
                     "{stem} {}: RMS {} deg at K = 250",
-                    s.signal.name,
+                    s.signal.id.name,
                     s.error.rms
                 );
                 // The one-stride model follows the clip: far better than the signal's spread.
@@ -71,7 +71,7 @@ fn every_clip_gives_its_stride_and_a_close_series() {
                 assert!(
                     s.clip_error.rms < 1.5 * sd,
                     "{stem} {}: clip RMS {} vs sd {sd}",
-                    s.signal.name,
+                    s.signal.id.name,
                     s.clip_error.rms
                 );
                 ratios.push(s.clip_error.rms / sd);

@@ -1,7 +1,7 @@
 //! The upsampling, spectrum and series against SciPy / NumPy (tests/fixtures/oracle/, made by
 //! tests/fixtures/make_oracle.py), so that CI needs no Python.
 
-use gaitwave::kinematics::SignalKind;
+use gaitwave::kinematics::{SignalId, SignalKind};
 use gaitwave::model::{reconstruct_into, SignalModel};
 use gaitwave::resample::upsample;
 use gaitwave::spectrum::Analyzer;
@@ -111,11 +111,13 @@ fn truncated_series_error_matches_numpy_irfft() {
         let mut a = Analyzer::new(c.samples).unwrap();
         let s = a.spectrum(&up);
         let model = SignalModel {
-            name: c.name.clone(),
-            leg: None,
-            joint: c.name.clone(),
-            kind: SignalKind::Angle,
-            unit: "deg".into(),
+            id: SignalId {
+                name: c.name.clone(),
+                leg: None,
+                joint: c.name.clone(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+            },
             bias: 0.0,
             start_frame: 0,
             amplitude: s.amplitudes(c.k),

@@ -34,7 +34,7 @@ fn analysis() -> Analysis {
 fn angle(a: &Analysis) -> &SignalAnalysis {
     a.signals
         .iter()
-        .find(|s| s.signal.unit == "deg")
+        .find(|s| s.signal.id.unit == "deg")
         .expect("an angle signal")
 }
 
@@ -101,9 +101,9 @@ fn render_all(a: &Analysis, size: (u32, u32)) -> Vec<(&'static str, String, Char
     let period = sa.conditioned.extended.len() as f64 / a.fps;
     let y_desc = conditioned_label(&sa.signal);
     let labels = SeriesLabels {
-        name: &sa.signal.name,
+        name: &sa.signal.id.name,
         y_desc: &y_desc,
-        unit: &sa.signal.unit,
+        unit: &sa.signal.id.unit,
     };
     let mut out = Vec::new();
     let mut add = |name, (s, i)| out.push((name, s, i));
@@ -165,7 +165,7 @@ fn raw_chart_of_jones() {
     let c = &sa.conditioned;
     assert!(s.contains(&format!(
         "{}: raw signal, stride of {} frames from frame {}",
-        sa.signal.name, c.stride_frames, c.start_frame
+        sa.signal.id.name, c.stride_frames, c.start_frame
     )));
     assert!(has_text(&s, &info.series[0]) && has_text(&s, &info.series[1]));
     assert_eq!(count(&s, "polyline", "stroke", &hex(palette::SIGNAL)), 2);
@@ -248,7 +248,7 @@ fn series_chart_of_jones_and_a_short_series() {
     let period = sa.conditioned.extended.len() as f64 / a.fps;
     let y_desc = conditioned_label(&sa.signal);
     let labels = SeriesLabels {
-        name: &sa.signal.name,
+        name: &sa.signal.id.name,
         y_desc: &y_desc,
         unit: "deg",
     };
@@ -263,7 +263,7 @@ fn series_chart_of_jones_and_a_short_series() {
     let (s, info) = svg((600, 300), |ar| {
         draw_series(ar, labels, &sa.upsampled, &short, period, k)
     });
-    assert!(s.contains(&format!("{}: 5-term series, error RMS", sa.signal.name)));
+    assert!(s.contains(&format!("{}: 5-term series, error RMS", sa.signal.id.name)));
     assert!(has_text(&s, "Fourier series, K = 5"));
     assert!(has_text(&s, "upsampled signal (32768 samples)"));
     assert!(has_text(&s, "time (s)"));
@@ -307,7 +307,7 @@ fn decimation_of_the_real_upsampled_signal_keeps_min_and_max() {
         assert!(keep.len() <= 2 * 540 + 2);
         let max = y.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let min = y.iter().copied().fold(f64::INFINITY, f64::min);
-        assert!(keep.iter().any(|&i| y[i] == max), "{}", sa.signal.name);
-        assert!(keep.iter().any(|&i| y[i] == min), "{}", sa.signal.name);
+        assert!(keep.iter().any(|&i| y[i] == max), "{}", sa.signal.id.name);
+        assert!(keep.iter().any(|&i| y[i] == min), "{}", sa.signal.id.name);
     }
 }

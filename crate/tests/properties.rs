@@ -43,7 +43,7 @@ fn harmonics_in_harmonics_out() {
     assert_eq!(a.fps, FPS, "fps from the time column");
     assert_eq!(a.stride_frames, L);
     let s = &a.signals[0];
-    assert_eq!(s.signal.leg, Some(gaitwave::chains::Leg::FrontLeft));
+    assert_eq!(s.signal.id.leg, Some(gaitwave::chains::Leg::FrontLeft));
     let r = a.model.repeats;
     for (h, amp, _) in HARMONICS {
         let got = a.model.signals[0].amplitude[r * h];
@@ -55,7 +55,7 @@ fn harmonics_in_harmonics_out() {
         assert!(a.model.signals[0].amplitude[k] < 1e-9, "bin {k}");
     }
     // The radians column is an angle in degrees after reading.
-    assert_eq!(a.signals[1].signal.unit, "deg");
+    assert_eq!(a.signals[1].signal.id.unit, "deg");
     assert!((a.model.signals[1].amplitude[r] - 20.0).abs() < 0.02);
 }
 
@@ -73,16 +73,16 @@ fn synthesis_at_the_frames_reproduces_the_signal() {
             assert!(
                 (v - want).abs() < tol,
                 "{} frame {}: {v} vs {want}",
-                sm.name,
+                sm.id.name,
                 s + i
             );
         }
-        assert!(sa.error.max < 1e-4, "{}: {}", sm.name, sa.error.max);
+        assert!(sa.error.max < 1e-4, "{}: {}", sm.id.name, sa.error.max);
         // And, the input being periodic, every frame of the clip.
         assert!(
             sa.clip_error.rms < 1e-4,
             "{}: {}",
-            sm.name,
+            sm.id.name,
             sa.clip_error.rms
         );
     }

@@ -60,7 +60,9 @@ fn forward_kinematics_reproduces_every_measured_frame() {
                 kin.signals
                     .iter()
                     .find(|s| {
-                        s.leg == Some(chain.leg) && s.joint == joint && s.kind == SignalKind::Angle
+                        s.id.leg == Some(chain.leg)
+                            && s.id.joint == joint
+                            && s.id.kind == SignalKind::Angle
                     })
                     .unwrap()
             };
@@ -144,7 +146,9 @@ fn poses_repeat_every_stride_and_twins_lag_half_a_stride() {
     }
     // Keep only the left legs' signals: the right legs become half-stride twins.
     let mut one_side = full.model.clone();
-    one_side.signals.retain(|s| s.leg.is_some_and(Leg::is_left));
+    one_side
+        .signals
+        .retain(|s| s.id.leg.is_some_and(Leg::is_left));
     let t = 1.234;
     let pose = rig.pose(&one_side, t);
     let earlier = rig.pose(&one_side, t - stride_s / 2.0);

@@ -32,14 +32,14 @@ fn walk_error(a: &GaitModel, b: &GaitModel) -> (f64, f64) {
     assert_eq!(wa.len(), wb.len());
     let (mut angle, mut length) = (0.0f64, 0.0f64);
     for (x, y) in wa.iter().zip(&wb) {
-        assert_eq!(x.name, y.name);
+        assert_eq!(x.id.name, y.id.name);
         let d = x
             .values
             .iter()
             .zip(&y.values)
             .map(|(p, q)| (p - q).abs())
             .fold(0.0, f64::max);
-        match x.kind {
+        match x.id.kind {
             SignalKind::Angle => angle = angle.max(d),
             _ => length = length.max(d),
         }
@@ -68,10 +68,24 @@ fn jones_link_fits_the_budget_and_every_clip_stays_close() {
         assert_eq!(d.signals.len(), 20);
         for (x, y) in a.model.signals.iter().zip(&d.signals) {
             assert_eq!(
-                (&x.name, x.leg, &x.joint, x.kind, &x.unit, x.start_frame),
-                (&y.name, y.leg, &y.joint, y.kind, &y.unit, y.start_frame)
+                (
+                    &x.id.name,
+                    x.id.leg,
+                    &x.id.joint,
+                    x.id.kind,
+                    &x.id.unit,
+                    x.start_frame
+                ),
+                (
+                    &y.id.name,
+                    y.id.leg,
+                    &y.id.joint,
+                    y.id.kind,
+                    &y.id.unit,
+                    y.start_frame
+                )
             );
-            assert!((x.bias - y.bias).abs() <= 0.01, "{}", x.name);
+            assert!((x.bias - y.bias).abs() <= 0.01, "{}", x.id.name);
         }
         let (angle, length) = walk_error(&a.model, &d);
         println!(
@@ -174,7 +188,7 @@ fn numpy_snippet_evaluates_the_json() {
     assert_eq!(lines.len(), a.model.signals.len());
     for (line, s) in lines.iter().zip(&a.model.signals) {
         let mut fields = line.split_whitespace();
-        assert_eq!(fields.next(), Some(s.name.as_str()));
+        assert_eq!(fields.next(), Some(s.id.name.as_str()));
         let values: Vec<f64> = fields.map(|v| v.parse().unwrap()).collect();
         assert_eq!(values.len(), 4 * a.model.stride_frames);
         for (f, v) in values.iter().enumerate() {
@@ -182,7 +196,7 @@ fn numpy_snippet_evaluates_the_json() {
             assert!(
                 (v - want).abs() < 1e-6,
                 "{} frame {f}: {v} vs {want}",
-                s.name
+                s.id.name
             );
         }
     }
@@ -211,8 +225,8 @@ fn csv_has_every_stage_and_reads_back_as_a_signals_file() {
     let fps = a.model.fps;
     let period = a.model.period_s();
     for (sa, sm) in a.signals.iter().zip(&a.model.signals) {
-        let unit = &sm.unit;
-        let name = &sm.name;
+        let unit = &sm.id.unit;
+        let name = &sm.id.name;
         assert_eq!(col(&format!("{name}.raw_{unit}")), sa.signal.values);
         let cond = col(&format!("{name}.conditioned_{unit}"));
         let rec = col(&format!("{name}.reconstructed_{unit}"));

@@ -54,14 +54,14 @@ pub fn to_csv(analysis: &Analysis) -> String {
     let mut header = vec!["time_s".to_string()];
     let mut columns: Vec<Vec<f64>> = Vec::new();
     for (sa, sm) in analysis.signals.iter().zip(&model.signals) {
-        let unit = unit_suffix(&sm.unit);
+        let unit = unit_suffix(&sm.id.unit);
         let l = sa.conditioned.stride.len().max(1);
         let s = sm.start_frame as i64;
         let local = |f: usize| (f as i64 - s) as f64 / fps;
         header.extend(
             ["raw", "conditioned", "reconstructed", "synthesized"]
                 .iter()
-                .map(|stage| format!("{}.{stage}_{unit}", sm.name)),
+                .map(|stage| format!("{}.{stage}_{unit}", sm.id.name)),
         );
         columns.push(sa.signal.values.clone());
         columns.push(
@@ -83,7 +83,7 @@ pub fn to_csv(analysis: &Analysis) -> String {
         header.push(format!(
             "{}.synthesized_{}",
             v.name,
-            unit_suffix(&v.source.unit)
+            unit_suffix(&v.source.id.unit)
         ));
         columns.push(
             (0..frames)

@@ -161,7 +161,7 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
 fn check_consistency(model: &GaitModel) -> Result<()> {
     let mut names = std::collections::BTreeSet::new();
     for s in &model.signals {
-        let name = crate::chains::clip(&s.name);
+        let name = crate::chains::clip(&s.id.name);
         if s.amplitude.len() != model.components + 1 {
             return Err(Error::track(
                 name,
@@ -173,7 +173,7 @@ fn check_consistency(model: &GaitModel) -> Result<()> {
                 ),
             ));
         }
-        if !names.insert(s.name.as_str()) {
+        if !names.insert(s.id.name.as_str()) {
             return Err(Error::track(
                 name,
                 "appears twice: signal names must be unique",
@@ -197,7 +197,7 @@ fn clip_json(v: &serde_json::Value) -> String {
 mod tests {
     use super::*;
     use crate::chains::Leg;
-    use crate::kinematics::SignalKind;
+    use crate::kinematics::{SignalId, SignalKind};
 
     fn model() -> GaitModel {
         GaitModel {
@@ -208,11 +208,13 @@ mod tests {
             components: 5,
             thesis_exact: false,
             signals: vec![SignalModel {
-                name: "front-left.LeftKnee.angle".into(),
-                leg: Some(Leg::FrontLeft),
-                joint: "LeftKnee".into(),
-                kind: SignalKind::Angle,
-                unit: "deg".into(),
+                id: SignalId {
+                    name: "front-left.LeftKnee.angle".into(),
+                    leg: Some(Leg::FrontLeft),
+                    joint: "LeftKnee".into(),
+                    kind: SignalKind::Angle,
+                    unit: "deg".into(),
+                },
                 bias: 171.25,
                 start_frame: 3,
                 amplitude: vec![0.1, 0.0, 0.0, 0.0, 0.0, 12.5],

@@ -64,13 +64,13 @@ pub fn draw_extension<DB: DrawingBackend>(
     .ok_or_else(|| {
         Error::analysis(format!(
             "plot: signal \"{}\" has no finite value",
-            sa.signal.name
+            sa.signal.id.name
         ))
     })?;
     let last = raw.len().saturating_sub(1).max(1) as f64;
     let caption = format!(
         "{}: periodic extension of the stride (frames {s} .. {}) over the clip",
-        sa.signal.name,
+        sa.signal.id.name,
         s + l
     );
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
@@ -109,7 +109,7 @@ pub fn draw_extension<DB: DrawingBackend>(
         Some(j) => format!(
             "seam jump {} {}{}",
             fmt_num(j.abs(), 2),
-            sa.signal.unit,
+            sa.signal.id.unit,
             if c.seam_corrected {
                 " (spread over the stride)"
             } else {

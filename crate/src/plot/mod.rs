@@ -224,12 +224,12 @@ pub(crate) fn padded(lo: f64, hi: f64, pad: f64) -> Range<f64> {
 
 /// The axis label of a signal's values: its quantity and unit, `angle (deg)`.
 pub fn value_label(signal: &Signal) -> String {
-    format!("{} ({})", signal.kind.name(), signal.unit)
+    format!("{} ({})", signal.id.kind.name(), signal.id.unit)
 }
 
 /// The axis label of a conditioned signal (bias removed): `angle - bias (deg)`.
 pub fn conditioned_label(signal: &Signal) -> String {
-    format!("{} - bias ({})", signal.kind.name(), signal.unit)
+    format!("{} - bias ({})", signal.id.kind.name(), signal.id.unit)
 }
 
 /// A number for a caption: at most `digits` decimals, trailing zeros dropped (`15`, `2.4`).
@@ -663,7 +663,7 @@ pub(crate) fn line_glyph(
 #[cfg(test)]
 pub(crate) mod fixture {
     use crate::condition::condition;
-    use crate::kinematics::{Signal, SignalKind};
+    use crate::kinematics::{Signal, SignalId, SignalKind};
     use crate::model::{error_between, SeriesError};
     use crate::pipeline::SignalAnalysis;
     use crate::resample::PeriodicSpline;
@@ -681,11 +681,13 @@ pub(crate) mod fixture {
             })
             .collect();
         let signal = Signal {
-            name: "front-left.knee.angle".into(),
-            leg: None,
-            joint: "knee".into(),
-            kind: SignalKind::Angle,
-            unit: "deg".into(),
+            id: SignalId {
+                name: "front-left.knee.angle".into(),
+                leg: None,
+                joint: "knee".into(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+            },
             values,
             filled_frames: 0,
         };

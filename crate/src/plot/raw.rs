@@ -19,14 +19,14 @@ pub fn draw_raw<DB: DrawingBackend>(
     let (lo, hi) = finite_range(values.iter().copied()).ok_or_else(|| {
         Error::analysis(format!(
             "plot: signal \"{}\" has no finite value",
-            sa.signal.name
+            sa.signal.id.name
         ))
     })?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
     let last = values.len().saturating_sub(1).max(1) as f64;
     let caption = format!(
         "{}: raw signal, stride of {l} frames from frame {s}",
-        sa.signal.name
+        sa.signal.id.name
     );
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
     let y_desc = value_label(&sa.signal);
@@ -83,7 +83,7 @@ pub fn draw_raw_compact<DB: DrawingBackend>(
     let (lo, hi) = finite_range(values.iter().copied()).ok_or_else(|| {
         Error::analysis(format!(
             "plot: signal \"{}\" has no finite value",
-            sa.signal.name
+            sa.signal.id.name
         ))
     })?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);

@@ -31,7 +31,7 @@ pub fn readout(
     series: Option<(usize, &[f64])>,
     x: f64,
 ) -> String {
-    let unit = &sa.signal.unit;
+    let unit = &sa.signal.id.unit;
     let v = |x: f64| format!("{} {unit}", fmt_num(x, 2));
     let raw = &sa.signal.values;
     let c = &sa.conditioned;
@@ -131,7 +131,7 @@ mod tests {
         let text = readout(ChartKind::Raw, &sa, testing::FPS, 1.0, None, s as f64 + 0.2);
         assert!(text.starts_with(&format!("frame {s} (")), "{text}");
         assert!(text.contains("stride sample 0"), "{text}");
-        assert!(text.contains(&sa.signal.unit), "{text}");
+        assert!(text.contains(&sa.signal.id.unit), "{text}");
     }
 
     #[test]

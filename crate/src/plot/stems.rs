@@ -52,7 +52,7 @@ pub fn draw_stems<DB: DrawingBackend>(
     if bins == 0 {
         return Err(Error::analysis(format!(
             "plot: signal \"{}\" has an empty spectrum",
-            sa.signal.name
+            sa.signal.id.name
         )));
     }
     let r = sa.conditioned.repeats;
@@ -62,7 +62,7 @@ pub fn draw_stems<DB: DrawingBackend>(
             StemMode::Phase => spectrum.phase(k),
         })
         .collect();
-    let unit = &sa.signal.unit;
+    let unit = &sa.signal.id.unit;
     let (caption, y_desc, base, y) = match mode {
         StemMode::Amplitude => {
             let top = values.iter().copied().fold(DB_FLOOR, f64::max);
@@ -71,7 +71,7 @@ pub fn draw_stems<DB: DrawingBackend>(
             (
                 format!(
                     "{}: amplitude of bins 0 .. {} (dB re 1 {unit})",
-                    sa.signal.name,
+                    sa.signal.id.name,
                     bins - 1
                 ),
                 format!("amplitude (dB re 1 {unit})"),
@@ -80,7 +80,7 @@ pub fn draw_stems<DB: DrawingBackend>(
             )
         }
         StemMode::Phase => (
-            format!("{}: phase of bins 0 .. {}", sa.signal.name, bins - 1),
+            format!("{}: phase of bins 0 .. {}", sa.signal.id.name, bins - 1),
             "phase (rad)".to_string(),
             0.0,
             -PI - 0.3..PI + 0.3,

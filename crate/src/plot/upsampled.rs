@@ -28,7 +28,7 @@ pub fn draw_upsampled<DB: DrawingBackend>(
     if m == 0 || up.is_empty() {
         return Err(Error::analysis(format!(
             "plot: signal \"{}\" has no conditioned samples",
-            sa.signal.name
+            sa.signal.id.name
         )));
     }
     let period = m as f64 / fps;
@@ -36,12 +36,12 @@ pub fn draw_upsampled<DB: DrawingBackend>(
     let (lo, hi) = finite_range(c.extended.iter().chain(up).copied()).ok_or_else(|| {
         Error::analysis(format!(
             "plot: signal \"{}\" has no finite conditioned value",
-            sa.signal.name
+            sa.signal.id.name
         ))
     })?;
     let caption = format!(
         "{}: conditioned ({} x {} frames) and upsampled to {} samples",
-        sa.signal.name,
+        sa.signal.id.name,
         c.repeats,
         c.stride_frames,
         up.len()

@@ -25,8 +25,8 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
         let points: Vec<String> = model
             .signals
             .iter()
-            .filter(|s| s.leg == Some(leg) && s.kind == SignalKind::Angle)
-            .map(|s| s.joint.clone())
+            .filter(|s| s.id.leg == Some(leg) && s.id.kind == SignalKind::Angle)
+            .map(|s| s.id.joint.clone())
             .collect();
         if points.is_empty() {
             continue;
@@ -40,7 +40,9 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
         let xs: Vec<f64> = model
             .signals
             .iter()
-            .filter(|s| s.kind == SignalKind::X && s.leg.is_some_and(|l| l.is_front() == front))
+            .filter(|s| {
+                s.id.kind == SignalKind::X && s.id.leg.is_some_and(|l| l.is_front() == front)
+            })
             .map(mean_of)
             .collect();
         (!xs.is_empty()).then(|| xs.iter().sum::<f64>() / xs.len() as f64)
@@ -131,11 +133,11 @@ mod tests {
     #[test]
     fn without_both_ends_the_body_is_the_default_and_without_angles_no_rig() {
         let mut model = four_leg_model();
-        model.signals.retain(|s| s.kind == SignalKind::Angle);
+        model.signals.retain(|s| s.id.kind == SignalKind::Angle);
         let rig = default_rig(&model).unwrap();
         assert_eq!(rig.body_length_px, 0.0);
         assert!((rig.body_width_px - DEFAULT_LEG_PER_BODY * DEFAULT_BODY_PX / 2.0).abs() < 1e-9);
-        model.signals.retain(|s| s.kind != SignalKind::Angle);
+        model.signals.retain(|s| s.id.kind != SignalKind::Angle);
         assert!(default_rig(&model).is_none());
     }
 }

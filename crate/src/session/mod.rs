@@ -308,9 +308,9 @@ impl Session {
                     .ok_or_else(|| Error::analysis("internal: no series"))?;
                 let y_desc = conditioned_label(&sa.signal);
                 let labels = SeriesLabels {
-                    name: &sa.signal.name,
+                    name: &sa.signal.id.name,
                     y_desc: &y_desc,
-                    unit: &sa.signal.unit,
+                    unit: &sa.signal.id.unit,
                 };
                 let curves = SeriesCurves {
                     upsampled: &sa.upsampled,

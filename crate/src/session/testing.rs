@@ -2,7 +2,7 @@
 //! translation each, R = 5, K = 20, so that it needs no data file.
 
 use crate::chains::Leg;
-use crate::kinematics::SignalKind;
+use crate::kinematics::{SignalId, SignalKind};
 use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
 
 /// One signal: bins 0, 5 and 10 (the stride's mean and first two harmonics) carry energy.
@@ -21,16 +21,18 @@ fn signal(
     amplitude[10] = 3.0;
     phase[10] = 0.4 + shift;
     SignalModel {
-        name: format!("{leg}.{joint}.{}", kind.name()),
-        leg: Some(leg),
-        joint: joint.to_string(),
-        kind,
-        unit: if kind == SignalKind::Angle {
-            "deg"
-        } else {
-            "px"
-        }
-        .to_string(),
+        id: SignalId {
+            name: format!("{leg}.{joint}.{}", kind.name()),
+            leg: Some(leg),
+            joint: joint.to_string(),
+            kind,
+            unit: if kind == SignalKind::Angle {
+                "deg"
+            } else {
+                "px"
+            }
+            .to_string(),
+        },
         bias,
         start_frame: 2,
         amplitude,

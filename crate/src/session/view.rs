@@ -71,11 +71,7 @@ impl ModelView {
                     .collect();
                 SignalAnalysis {
                     signal: Signal {
-                        name: s.name.clone(),
-                        leg: s.leg,
-                        joint: s.joint.clone(),
-                        kind: s.kind,
-                        unit: s.unit.clone(),
+                        id: s.id.clone(),
                         values: Vec::new(),
                         filled_frames: 0,
                     },
@@ -156,7 +152,7 @@ mod tests {
         assert!(view.default_rig && view.rig.is_some());
         let period = model.period_s();
         for (sa, s) in view.signals.iter().zip(&model.signals) {
-            assert_eq!(sa.signal.name, s.name);
+            assert_eq!(sa.signal.id.name, s.id.name);
             assert!(sa.signal.values.is_empty() && sa.conditioned.seam_jump.is_nan());
             assert_eq!(sa.upsampled.len(), 4096);
             for k in 0..s.amplitude.len() {

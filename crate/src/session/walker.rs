@@ -215,7 +215,7 @@ fn walks(rig: &Rig, model: &GaitModel, kin: Option<&Kinematics>) -> (Walk, Optio
         model
             .signals
             .iter()
-            .any(|s| s.leg.is_some_and(|l| l.is_left() == left))
+            .any(|s| s.id.leg.is_some_and(|l| l.is_left() == left))
     };
     let twins = (side(true) && side(false)).then(|| Walk::new(rig.clone(), left_only(model), kin));
     (Walk::new(rig.clone(), model.clone(), kin), twins)
@@ -225,7 +225,8 @@ fn walks(rig: &Rig, model: &GaitModel, kin: Option<&Kinematics>) -> (Walk, Optio
 /// twins (the thesis).
 fn left_only(model: &GaitModel) -> GaitModel {
     let mut left = model.clone();
-    left.signals.retain(|s| s.leg.is_some_and(|l| l.is_left()));
+    left.signals
+        .retain(|s| s.id.leg.is_some_and(|l| l.is_left()));
     left
 }
 

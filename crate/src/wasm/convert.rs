@@ -74,11 +74,7 @@ fn bare_model(model: &GaitModel) -> GaitModel {
             .signals
             .iter()
             .map(|s| SignalModel {
-                name: s.name.clone(),
-                leg: s.leg,
-                joint: s.joint.clone(),
-                kind: s.kind,
-                unit: s.unit.clone(),
+                id: s.id.clone(),
                 bias: s.bias,
                 start_frame: s.start_frame,
                 amplitude: Vec::new(),

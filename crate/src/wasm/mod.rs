@@ -77,14 +77,15 @@ pub fn synthesize(model: JsValue, times_s: &[f64]) -> Result<Array, JsError> {
     for s in synthesize_model(&model, times_s) {
         let obj: JsValue = Object::new().into();
         let fields = [
-            ("name", JsValue::from_str(&s.name)),
+            ("name", JsValue::from_str(&s.id.name)),
             (
                 "leg",
-                s.leg.map_or(JsValue::NULL, |l| JsValue::from_str(l.name())),
+                s.id.leg
+                    .map_or(JsValue::NULL, |l| JsValue::from_str(l.name())),
             ),
-            ("joint", JsValue::from_str(&s.joint)),
-            ("kind", JsValue::from_str(s.kind.name())),
-            ("unit", JsValue::from_str(&s.unit)),
+            ("joint", JsValue::from_str(&s.id.joint)),
+            ("kind", JsValue::from_str(s.id.kind.name())),
+            ("unit", JsValue::from_str(&s.id.unit)),
             ("twin", JsValue::from_bool(s.twin)),
             ("values", Float64Array::from(s.values.as_slice()).into()),
         ];

@@ -3,11 +3,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::chains::Leg;
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
-use crate::kinematics::{Signal, SignalKind};
+use crate::kinematics::{Signal, SignalId};
 use crate::spectrum::{Analyzer, Spectrum};
+
+pub mod stride_error;
 
 /// The model's format version, bumped when its meaning changes.
 pub const MODEL_FORMAT: u32 = 1;
@@ -16,16 +17,9 @@ pub const MODEL_FORMAT: u32 = 1;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SignalModel {
-    /// The signal's name (`front-left.LeftKnee.angle`).
-    pub name: String,
-    /// The leg it drives, when known.
-    pub leg: Option<Leg>,
-    /// The joint it is measured at.
-    pub joint: String,
-    /// Angle or translation component.
-    pub kind: SignalKind,
-    /// Unit of the values (`deg`, `px`, ...).
-    pub unit: String,
+    /// What the signal is (`front-left.LeftKnee.angle`, its leg, joint, kind and unit).
+    #[serde(flatten)]
+    pub id: SignalId,
     /// The bias removed in conditioning, added back in synthesis.
     pub bias: f64,
     /// The stride's first frame: the signal plays back `start_frame / fps` seconds late.
@@ -87,11 +81,7 @@ impl SignalModel {
         phase: Vec<f64>,
     ) -> Self {
         SignalModel {
-            name: signal.name.clone(),
-            leg: signal.leg,
-            joint: signal.joint.clone(),
-            kind: signal.kind,
-            unit: signal.unit.clone(),
+            id: signal.id.clone(),
             bias: conditioned.bias,
             start_frame: conditioned.start_frame,
             amplitude,
@@ -293,7 +283,7 @@ impl GaitModel {
                 s.bias.is_finite() && s.amplitude.iter().chain(&s.phase).all(|v| v.is_finite());
             if !ok_len || !finite {
                 return Err(Error::track(
-                    crate::chains::clip(&s.name),
+                    crate::chains::clip(&s.id.name),
                     "has a model with unequal amplitude and phase lists or non-finite numbers",
                 ));
             }
@@ -345,15 +335,18 @@ pub fn error_between(a: &[f64], b: &[f64]) -> SeriesError {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kinematics::SignalKind;
     use std::f64::consts::PI;
 
     fn model(amplitude: Vec<f64>, phase: Vec<f64>) -> SignalModel {
         SignalModel {
-            name: "s".into(),
-            leg: None,
-            joint: "s".into(),
-            kind: SignalKind::Angle,
-            unit: "deg".into(),
+            id: SignalId {
+                name: "s".into(),
+                leg: None,
+                joint: "s".into(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+            },
             bias: 10.0,
             start_frame: 3,
             amplitude,
