@@ -182,7 +182,7 @@ fn main() {
         },
     );
 
-    // 2. One 32768-point forward real FFT: gaitwave's (the code bench/wasm-fft compiles for
+    // 2. One 32768-point forward real FFT: gaitwave's (the code bench/wasm-fft runs in
     // wasm) and realfft's, which it replaced (copy in + transform, realfft overwrites its input).
     let n = 32768;
     let input: Vec<f64> = sa.upsampled.clone();

@@ -293,6 +293,10 @@ pub fn detect_preset(point_names: &[String]) -> Option<Preset> {
 }
 
 /// Checks caller-given chains against the file's point names.
+///
+/// # Errors
+///
+/// A chain naming a point the file does not have, a leg given twice, or a chain of fewer than two points.
 pub fn validate_chains(chains: &[Chain], point_names: &[String]) -> Result<()> {
     if chains.is_empty() {
         return Err(Error::setting("chains", "is empty: give at least one leg"));

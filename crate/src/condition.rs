@@ -1,4 +1,4 @@
-//! Conditioning (METHOD.md section 2): one stride per signal, its seam, its bias, and the
+//! Conditioning (docs/method.md, section 2): one stride per signal, its seam, its bias, and the
 //! periodic extension that the FFT needs.
 
 use crate::error::{Error, Result};
@@ -322,6 +322,10 @@ fn min_max(values: &[f64]) -> (f64, f64) {
 
 /// Conditions one signal: takes `stride_frames` values from `start_frame`, optionally spreads
 /// the seam jump linearly over them, removes the mid-range bias and repeats the stride.
+///
+/// # Errors
+///
+/// A stride or start that does not fit the signal (a setting error naming `strideFrames` or `startFrame`).
 pub fn condition(
     values: &[f64],
     stride_frames: usize,
@@ -495,7 +499,7 @@ mod tests {
     fn signal(kind: SignalKind, values: Vec<f64>) -> Signal {
         Signal {
             id: crate::kinematics::SignalId {
-                name: format!("{}", kind.name()),
+                name: kind.name().to_string(),
                 leg: None,
                 joint: "j".into(),
                 kind,

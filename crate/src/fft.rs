@@ -1,6 +1,6 @@
 //! Real FFTs of even length N through one complex FFT of N/2 points, for [`crate::spectrum`]
-//! and the stride proposal in [`crate::condition`]. The file depends on rustfft alone, so that
-//! bench/wasm-fft can compile this very code for its FFT figures.
+//! and the stride proposal in [`crate::condition`]. bench/wasm-fft times this very code for its
+//! FFT figures (it depends on the crate without its JS API).
 //!
 //! This is the step realfft performs, written here because realfft can only build its inner
 //! FFT with rustfft's `FftPlanner`, whose run-time choice links rustfft's whole scalar planner
@@ -24,11 +24,19 @@ use rustfft::Fft;
 /// everywhere else.
 fn plan(len: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
     // The SIMD planner refuses only element types other than f32/f64, or a build without
-    // rustfft's `wasm_simd` feature, which crate/Cargo.toml always enables on wasm32.
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    // rustfft's `wasm_simd` feature, which the feature `wasm-simd` enables (crate/Cargo.toml).
+    #[cfg(all(
+        target_arch = "wasm32",
+        target_feature = "simd128",
+        feature = "wasm-simd"
+    ))]
     let mut planner = rustfft::FftPlannerWasmSimd::new()
-        .expect("rustfft's wasm_simd feature is enabled for wasm32 (Cargo.toml)");
-    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        .expect("rustfft's wasm_simd feature is enabled with wasm-simd (Cargo.toml)");
+    #[cfg(not(all(
+        target_arch = "wasm32",
+        target_feature = "simd128",
+        feature = "wasm-simd"
+    )))]
     let mut planner = rustfft::FftPlanner::new();
     (planner.plan_fft_forward(len), planner.plan_fft_inverse(len))
 }

@@ -1,4 +1,4 @@
-//! Tracks to signals (METHOD.md section 1): missing points, trimming, facing, signed angles,
+//! Tracks to signals (docs/method.md, section 1): missing points, trimming, facing, signed angles,
 //! unwrapping and root translation against the centre of mass.
 
 use serde::{Deserialize, Serialize};
@@ -231,7 +231,7 @@ fn longest_gap(present: &[bool]) -> usize {
     best
 }
 
-/// Turns tracks into signals through chains (METHOD.md section 1).
+/// Turns tracks into signals through chains (docs/method.md, section 1).
 ///
 /// A point is missing where x or y is missing or its likelihood is below `likelihood_cutoff`.
 /// Frames at either end where more than half of the chains' points are missing (the animal
@@ -239,6 +239,10 @@ fn longest_gap(present: &[bool]) -> usize {
 ///
 /// With `despike_deg` set, angle spikes larger than that many degrees are replaced (see
 /// [`despike`]) and counted in the warnings.
+///
+/// # Errors
+///
+/// A chain point never tracked above the cut-off, or a clip left with too few frames.
 pub fn from_tracks(
     tracks: &Tracks,
     chains: &[Chain],
@@ -494,6 +498,10 @@ fn detect_facing(paths: &[PointPath], chains: &[Chain], n: usize) -> Facing {
 
 /// Turns a signals table into signals: legs are read from the column names where they carry
 /// one (`front-left`, `fl_`, `left_front` ...), gaps are filled as for tracks.
+///
+/// # Errors
+///
+/// A signals table with no usable column.
 pub fn from_signal_table(table: &SignalTable) -> Result<Kinematics> {
     let n_all = table.frames();
     let any_at = |f: usize| table.columns.iter().any(|c| c.values[f].is_finite());

@@ -1,20 +1,39 @@
 //! Gaitwave: Fourier gait modeling of tracked quadruped joints.
 //!
 //! The crate turns the tracked joints of a walking animal into a Fourier model of each joint's
-//! motion, following `shared/METHOD.md` (after Cureton, 2013). Data flows one way:
+//! motion, following `docs/method.md` (after Cureton, 2013). Data flows one way:
 //!
 //! ```text
 //! parse -> kinematics -> condition -> resample -> spectrum -> model -> synthesis
 //! ```
 //!
 //! and [`pipeline`] composes the stages, keeping every stage's output in an
-//! [`pipeline::Analysis`]. Downstream of synthesis, [`rig`] turns a model back into poses by
-//! forward kinematics, and [`plot`] draws any stage (and the walking rig) on any plotters
-//! `DrawingBackend`: a canvas in the page, SVG in tests. [`settings`] holds every user knob
-//! with its default and validation. Only the `wasm` module (built for `wasm32` alone) touches
-//! wasm-bindgen, web-sys and js-sys; everything else is plain Rust, tested natively.
+//! [`pipeline::Analysis`]; [`summary`] is that analysis as the JS API returns it. Downstream
+//! of synthesis, [`rig`] turns a model back into poses by forward kinematics, and [`plot`]
+//! draws any stage (and the walking rig) on any plotters `DrawingBackend`: a canvas in the
+//! page, SVG in tests. [`session`] keeps what a page shows between calls (a file's analysis or
+//! a model alone, its charts and its walk). [`settings`] holds every user knob with its
+//! default and validation. Only the `wasm` module (built for `wasm32` with the default feature
+//! `js`) touches wasm-bindgen, web-sys and js-sys; everything else is plain Rust, tested
+//! natively. `docs/architecture.md` says which module to read for which change.
 //!
-//! | module | stage (METHOD.md section) | output |
+//! The items a Rust caller needs most are re-exported here:
+//!
+//! ```no_run
+//! let text = std::fs::read_to_string("clip.csv").unwrap();
+//! let settings = gaitwave::Settings::from_options(&gaitwave::Options {
+//!     fps: Some(15.0),
+//!     ..Default::default()
+//! })
+//! .unwrap();
+//! let analysis = gaitwave::analyze(&text, &settings).unwrap();
+//! let walk = gaitwave::synthesize(&analysis.model, &[0.0, 0.1, 0.2]);
+//! let link = gaitwave::encode_link(&analysis.model);
+//! let json = gaitwave::to_json(&analysis.model);
+//! # let _ = (walk, link, json);
+//! ```
+//!
+//! | module | stage (docs/method.md section) | output |
 //! | --- | --- | --- |
 //! | [`parse`] | text to tracks or signals | [`parse::Parsed`] |
 //! | [`chains`] | legs as point lists, presets | [`chains::Chain`] |
@@ -25,6 +44,8 @@
 //! | [`model`] | 5, the series | [`model::GaitModel`] |
 //! | [`synthesis`] | 6, synthesis | [`synthesis::SynthSignal`] |
 //! | [`rig`] | 7, the rig | [`rig::Pose`] |
+//! | [`pipeline`] | the stages composed | [`pipeline::Analysis`] |
+//! | [`session`] | what a page shows | [`session::Session`] |
 //!
 //! Two helpers serve several stages: [`fft`], real FFTs on rustfft (the spectrum, and the
 //! stride proposal's autocorrelation), and [`sort`], the crate's sorts.
@@ -65,7 +86,20 @@ pub mod spectrum;
 pub mod summary;
 pub mod synthesis;
 pub mod track;
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(target_arch = "wasm32", feature = "js"))]
 pub mod wasm;
 
+pub use chains::{Chain, Leg};
 pub use error::{Error, Result};
+pub use export::bvh::{to_bvh, BvhOptions};
+pub use export::csv::to_csv;
+pub use export::json::{from_json, to_json};
+pub use kinematics::{SignalId, SignalKind};
+pub use link::{decode as decode_link, decode_walk, encode as encode_link, encode_walk};
+pub use model::{GaitModel, SeriesError, SignalModel};
+pub use pipeline::{analyze, describe, Analysis, Pipeline, SignalAnalysis};
+pub use rig::{Pose, Rig, Walk};
+pub use session::Session;
+pub use settings::{Options, Settings};
+pub use summary::{AnalysisSummary, FileDescription, LegSummary, SignalSummary};
+pub use synthesis::{side_lags, synthesize, Player, SideLag, SynthSignal};

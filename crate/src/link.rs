@@ -31,7 +31,7 @@
 //!
 //! # What is kept
 //!
-//! With R repeats only bins `R h` carry the stride's energy (METHOD.md section 4), so the link
+//! With R repeats only bins `R h` carry the stride's energy (docs/method.md, section 4), so the link
 //! keeps the stride harmonics `h = 1 ..= H` (bins `R`, `2R`, ... `RH`) and bin 0, and drops the
 //! bins in between (they hold only rounding noise for a model made by the pipeline). Each kept
 //! bin is written as its complex coefficient `amplitude * e^(i phase)`, real and imaginary parts
@@ -220,11 +220,19 @@ fn pack(format: u8, payload: &[u8]) -> String {
 }
 
 /// Decodes a link fragment (with or without a leading `#m=`, or a whole URL holding one).
+///
+/// # Errors
+///
+/// A damaged, truncated, unknown-version or oversized link, or a model that does not validate.
 pub fn decode(link: &str) -> Result<GaitModel> {
     decode_walk(link).map(|(model, _)| model)
 }
 
 /// Decodes a link into its model and, for a format 2 link, the rig's dimensions.
+///
+/// # Errors
+///
+/// As [`decode`], and a rig that does not validate ([`Rig::validate`]).
 pub fn decode_walk(link: &str) -> Result<(GaitModel, Option<Rig>)> {
     let bad = |msg: String| Err(Error::setting("link", msg));
     if link.len() > MAX_LINK_CHARS {

@@ -115,6 +115,10 @@ impl Pipeline {
     /// Makes the N-point grids of signal `signal` (upsampled, spectrum, series at the model's
     /// K) when the analysis was run without them, and measures its error on them. Does
     /// nothing when they are there.
+    ///
+    /// # Errors
+    ///
+    /// No signal `signal`, or an N the FFT refuses.
     pub fn complete(&mut self, analysis: &mut Analysis, signal: usize) -> Result<()> {
         let samples = analysis.settings.samples;
         let (Some(sa), Some(model)) = (
@@ -142,6 +146,10 @@ impl Pipeline {
     }
 
     /// Analyses a file's text with the given settings.
+    ///
+    /// # Errors
+    ///
+    /// What the text, the settings or the data refuse: a parse, layout, track, setting or analysis error saying what and where.
     pub fn analyze(&mut self, text: &str, settings: &Settings) -> Result<Analysis> {
         let parsed = parse(
             text,
@@ -198,6 +206,10 @@ impl Pipeline {
     /// Analyses again with new settings. When only conditioning settings changed (stride,
     /// start, repeats, samples, components, seam, thesis mode), the signals of `previous`
     /// are reused and the text is not read again; otherwise `text` is analysed afresh.
+    ///
+    /// # Errors
+    ///
+    /// As [`Pipeline::analyze`].
     pub fn rerun(
         &mut self,
         previous: &Analysis,
@@ -233,6 +245,10 @@ impl Pipeline {
     /// against the upsampled signal, without a new analysis (the signal's grids must be there:
     /// a full analysis, or [`Pipeline::complete`] first). Charts take
     /// [`Pipeline::plot_series`], which is cheaper.
+    ///
+    /// # Errors
+    ///
+    /// No signal `signal`, K not below N/2, or a lean analysis whose grids were not made.
     pub fn reconstruct(
         &mut self,
         analysis: &Analysis,
@@ -264,6 +280,10 @@ impl Pipeline {
     /// N, with the error against the spline measured as a lean analysis measures it (the
     /// stride grid: RMS to about 1e-8, the maximum refined). [`Pipeline::reconstruct`] gives
     /// the same series on the full N-point grid, for exports.
+    ///
+    /// # Errors
+    ///
+    /// No signal `signal`, or K not below N/2.
     pub fn plot_series(
         &mut self,
         analysis: &Analysis,
@@ -542,6 +562,10 @@ struct Context {
 }
 
 /// Reads a file and says what it holds, without analysing it.
+///
+/// # Errors
+///
+/// What the parser refuses ([`parse`]).
 pub fn describe(text: &str, individual: Option<String>) -> Result<FileDescription> {
     let parsed = parse(text, &ParseOptions { individual })?;
     let (points, frames, is_tracks) = match &parsed.content {
@@ -570,6 +594,10 @@ pub fn describe(text: &str, individual: Option<String>) -> Result<FileDescriptio
 }
 
 /// Analyses a file's text with the given settings (one-off; keep a [`Pipeline`] to reuse plans).
+///
+/// # Errors
+///
+/// As [`Pipeline::analyze`].
 pub fn analyze(text: &str, settings: &Settings) -> Result<Analysis> {
     Pipeline::new().analyze(text, settings)
 }

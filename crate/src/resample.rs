@@ -1,4 +1,4 @@
-//! Upsampling (METHOD.md section 3): a periodic cubic spline through the conditioned samples,
+//! Upsampling (docs/method.md, section 3): a periodic cubic spline through the conditioned samples,
 //! evaluated at `N` points with the endpoint excluded.
 //!
 //! The knots are uniformly spaced (one per frame), so the spline is computed in units of one

@@ -1,4 +1,4 @@
-//! The rig (METHOD.md section 7): segment lengths from the tracks, and forward kinematics from
+//! The rig (docs/method.md, section 7): segment lengths from the tracks, and forward kinematics from
 //! a leg's root translation and joint angles back to positions, in 2-D (side view) and 3-D.
 //!
 //! Coordinates: x forward, y up (the frame kinematics measured the angles in), z across the
@@ -135,6 +135,10 @@ pub fn forward_kinematics(root: [f64; 2], angles_deg: &[f64], segment_px: &[f64]
 impl Rig {
     /// Measures the rig from a clip's kinematics: the median length of every segment over the
     /// kept frames, the body length between the front and rear roots, the forward speed.
+    ///
+    /// # Errors
+    ///
+    /// A signals file's kinematics (no chains) or a chain point without a path.
     pub fn from_kinematics(kin: &Kinematics, fps: f64) -> Result<Rig> {
         if kin.chains.is_empty() {
             return Err(Error::analysis(

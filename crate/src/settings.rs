@@ -166,6 +166,10 @@ fn whole(name: &str, v: f64, lo: usize, hi: usize) -> Result<usize> {
 
 impl Settings {
     /// Checks options and fills in defaults.
+    ///
+    /// # Errors
+    ///
+    /// A setting error naming the first option out of range.
     pub fn from_options(o: &Options) -> Result<Settings> {
         let d = Settings::default();
         if let Some(fps) = o.fps {

@@ -1,4 +1,4 @@
-//! The spectrum (METHOD.md section 4): a real FFT of the upsampled signal, scaled so that the
+//! The spectrum (docs/method.md, section 4): a real FFT of the upsampled signal, scaled so that the
 //! amplitudes are those of the cosine series.
 //!
 //! [`Analyzer`] plans the forward and inverse real FFTs of one size once and keeps their
@@ -71,6 +71,10 @@ impl std::fmt::Debug for Analyzer {
 
 impl Analyzer {
     /// Plans real FFTs of size `samples` (even, at least 4).
+    ///
+    /// # Errors
+    ///
+    /// A setting error for an N that is odd or below 2.
     pub fn new(samples: usize) -> Result<Self> {
         // RealFft takes any even size from 2; a spectrum needs 4 (bins 0, 1 and N/2).
         let fft = RealFft::new(samples)

@@ -1,4 +1,4 @@
-//! Synthesis (METHOD.md section 6): every leg's signals at any time, the half-stride twins of
+//! Synthesis (docs/method.md, section 6): every leg's signals at any time, the half-stride twins of
 //! legs that were not tracked, and the left/right lag measured where both were.
 
 use std::f64::consts::TAU;

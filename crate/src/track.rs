@@ -35,6 +35,10 @@ pub struct Tracks {
 
 impl Tracks {
     /// Builds tracks, checking that every column has one value per frame and names are unique.
+    ///
+    /// # Errors
+    ///
+    /// Point lists of unequal lengths or two points of one name.
     pub fn new(
         frame_index: Vec<f64>,
         time_s: Option<Vec<f64>>,

@@ -139,7 +139,7 @@ fn truncated_series_error_matches_numpy_irfft() {
             err.max,
             c.max_error_k250
         );
-        // The inverse FFT is the series of METHOD.md section 5 evaluated on the grid.
+        // The inverse FFT is the series of docs/method.md, section 5 evaluated on the grid.
         let period = 1.0;
         for i in (0..c.samples).step_by(c.samples / 16) {
             let direct = model.series(period, i as f64 / c.samples as f64);

@@ -2,20 +2,18 @@
 //! benchmark (`bench/wasm.mjs`) can time one FFT from JavaScript. The crate exposes the same
 //! work to Rust so that the native figures run identical code.
 //!
-//! Two FFTs are timed: [`RealFftBench`], the code gaitwave runs (`crate/src/fft.rs`, compiled
-//! into this crate as it is, so the figure is the product's), and [`RealfftBench`], the realfft
-//! crate that code replaced, as the reference. Each run reads a fixed input, and both copy it
+//! Two FFTs are timed: [`RealFftBench`], the code gaitwave runs (`gaitwave::fft`, the crate
+//! itself as a dependency without its JS API, so the figure is the product's), and
+//! [`RealfftBench`], the realfft crate that code replaced, as the reference. Each run reads a fixed input, and both copy it
 //! once: gaitwave's FFT into its own work buffer (it leaves its input as it is), realfft's
 //! caller into realfft's input buffer (realfft overwrites its input).
 
 use realfft::{RealFftPlanner, RealToComplex};
 use std::sync::Arc;
 
-#[path = "../../../crate/src/fft.rs"]
-#[allow(dead_code)]
-mod fft;
+use gaitwave::fft;
 
-pub use fft::Complex;
+pub use gaitwave::fft::Complex;
 
 /// The fixed input of size `n`: a few harmonics and a deterministic pseudo-random ripple (no
 /// `rand` dependency).

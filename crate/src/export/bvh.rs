@@ -156,6 +156,10 @@ fn side_z(rig: &Rig, leg: Leg) -> f64 {
 }
 
 /// The synthesized walk of `model` on `rig` as BVH text (layout in the module notes).
+///
+/// # Errors
+///
+/// A model or rig that does not validate, or options out of range.
 pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<String> {
     model.validate()?;
     rig.validate()?;

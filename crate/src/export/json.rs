@@ -72,6 +72,10 @@ pub fn to_json(model: &GaitModel) -> String {
 }
 
 /// Reads a model JSON document (or an `analyze` result's `model`), checking it.
+///
+/// # Errors
+///
+/// Bad JSON (with its line and column), a newer format, or a model that does not validate.
 pub fn from_json(text: &str) -> Result<GaitModel> {
     if text.len() > MAX_JSON_BYTES {
         return Err(Error::layout(format!(

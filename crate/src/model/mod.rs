@@ -1,4 +1,4 @@
-//! The Fourier model (METHOD.md section 5): per signal a bias, a time shift and K cosine
+//! The Fourier model (docs/method.md, section 5): per signal a bias, a time shift and K cosine
 //! components, and the series that evaluates it.
 
 use serde::{Deserialize, Serialize};
@@ -159,7 +159,7 @@ impl SignalModel {
 /// A signal's series compiled for fast evaluation at many times: the coefficients
 /// `amplitude[k] e^{i phase[k]}` on the bins that carry energy.
 ///
-/// With R repeats only every R-th bin carries energy (METHOD.md section 4); the others hold
+/// With R repeats only every R-th bin carries energy (docs/method.md, section 4); the others hold
 /// rounding noise (about 1e-14 of the largest). Bins below 1e-12 of the largest amplitude are
 /// dropped, and when every bin left is a multiple of R the series steps R bins at a time.
 #[derive(Debug, Clone, PartialEq)]
@@ -257,6 +257,10 @@ impl GaitModel {
     }
 
     /// Checks a model from outside (a link, a file, JS) before it is used.
+    ///
+    /// # Errors
+    ///
+    /// A setting error naming the field (`model.fps`, ...) or a track error naming the signal.
     pub fn validate(&self) -> Result<()> {
         let bad = |what: &str, msg: String| Err(Error::setting(format!("model.{what}"), msg));
         if self.format != MODEL_FORMAT {
@@ -392,17 +396,44 @@ mod tests {
         assert!((c2.eval(0.4) - m2.series(1.7, 0.4)).abs() < 1e-12);
     }
 
-    #[test]
-    fn value_adds_bias_and_time_shift() {
-        let gm = GaitModel {
+    /// A model of one signal: 10 fps, strides of 4 frames, R = 2, K = 1.
+    fn gait(signal: SignalModel) -> GaitModel {
+        GaitModel {
             format: MODEL_FORMAT,
             fps: 10.0,
             stride_frames: 4,
             repeats: 2,
             components: 1,
             thesis_exact: false,
-            signals: vec![model(vec![0.0, 1.0], vec![0.0, 0.0])],
-        };
+            signals: vec![signal],
+        }
+    }
+
+    #[test]
+    fn a_cut_keeps_the_low_bins_and_pads_with_zeros() {
+        let m = model(
+            vec![0.5, 2.0, 0.0, -1.0, 0.25],
+            vec![0.0, 0.3, 1.0, -2.0, 3.0],
+        );
+        let cut = m.with_components(2);
+        assert_eq!(
+            (cut.amplitude, cut.phase),
+            (vec![0.5, 2.0, 0.0], vec![0.0, 0.3, 1.0])
+        );
+        let long = m.with_components(6);
+        assert_eq!(long.amplitude[..5], m.amplitude[..]);
+        assert_eq!(long.amplitude[5..], [0.0, 0.0]);
+        assert_eq!(long.series(2.0, 0.37), m.series(2.0, 0.37));
+        let whole = gait(m);
+        let two = whole.with_components(2);
+        assert_eq!(two.components, 2);
+        assert_eq!(two.signals[0].amplitude.len(), 3);
+        assert_eq!((two.fps, two.repeats), (whole.fps, whole.repeats));
+    }
+
+    #[test]
+    fn value_adds_bias_and_time_shift() {
+        let gm = gait(model(vec![0.0, 1.0], vec![0.0, 0.0]));
         let s = &gm.signals[0];
         // At t = start / fps the series is at its own t = 0: bias + amplitude.
         assert!((gm.value(s, 0.3, 0.0) - 11.0).abs() < 1e-12);
@@ -412,15 +443,7 @@ mod tests {
 
     #[test]
     fn validation_rejects_non_finite_and_mismatched_models() {
-        let mut gm = GaitModel {
-            format: MODEL_FORMAT,
-            fps: 10.0,
-            stride_frames: 4,
-            repeats: 2,
-            components: 1,
-            thesis_exact: false,
-            signals: vec![model(vec![f64::NAN, 1.0], vec![0.0, 0.0])],
-        };
+        let mut gm = gait(model(vec![f64::NAN, 1.0], vec![0.0, 0.0]));
         assert!(gm.validate().is_err());
         gm.signals[0].amplitude = vec![1.0];
         assert!(gm.validate().is_err());

@@ -1,5 +1,5 @@
 //! The lean analysis's error estimate: how far a model's series is from the spline through
-//! its stride, measured on one stride's grid instead of the N-point grid (METHOD.md section 5).
+//! its stride, measured on one stride's grid instead of the N-point grid (docs/method.md, section 5).
 
 use super::{error_between, CompiledSeries, SeriesError, SignalModel};
 use crate::condition::Conditioned;

@@ -88,6 +88,10 @@ pub struct Parsed {
 }
 
 /// Reads a file's text, detecting its layout.
+///
+/// # Errors
+///
+/// Text of no layout Gaitwave reads, or a cell or row that cannot be read (with its line and column).
 pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
     if text.len() > MAX_TEXT_BYTES {
         return Err(Error::layout(format!(

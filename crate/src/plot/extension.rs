@@ -39,6 +39,10 @@ pub fn seam_frames(sa: &SignalAnalysis) -> Vec<usize> {
 /// Draws the raw signal, the periodic extension over it and, at every seam, a vertical
 /// segment as long as the seam jump: from where the extension wraps to (`x[s]`) to where the
 /// raw signal went on (`x[s + L]`), with short caps so that a small jump stays visible.
+///
+/// # Errors
+///
+/// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_extension<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,

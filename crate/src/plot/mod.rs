@@ -1,4 +1,4 @@
-//! Charts of every stage (the thesis figures of METHOD.md section 8), drawn with plotters.
+//! Charts of every stage (the thesis figures of docs/method.md, section 8), drawn with plotters.
 //!
 //! Each chart is a function generic over plotters' [`DrawingBackend`]: it draws into a
 //! [`DrawingArea`] the caller gives (an SVG string in tests, a canvas on the page) and returns a

@@ -10,6 +10,10 @@ use crate::pipeline::SignalAnalysis;
 
 /// Draws one signal's raw values per frame, with frames `s .. s + L` (the stride the
 /// conditioning took) shaded. `fps` only labels the x axis: frames are what the student picks.
+///
+/// # Errors
+///
+/// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_raw<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,
@@ -75,6 +79,10 @@ pub fn draw_raw<DB: DrawingBackend>(
 /// The raw chart as a small multiple: the signal and its shaded stride with a few ticks, no
 /// caption, axis titles or legend (the page names the signal beside it). Returns the same
 /// [`ChartInfo`] as [`draw_raw`], `series` naming the signal and the stride.
+///
+/// # Errors
+///
+/// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_raw_compact<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,

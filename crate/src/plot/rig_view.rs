@@ -107,6 +107,10 @@ pub struct SideExtras<'a> {
 }
 
 /// Draws the side view (x forward to the right, y up) of `pose` in `window`.
+///
+/// # Errors
+///
+/// The backend's drawing errors.
 pub fn draw_side<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     pose: &Pose,
@@ -220,6 +224,10 @@ fn draw_body_side<DB: DrawingBackend>(
 
 /// Draws the perspective view of `pose` through `camera`, with a ground grid at `ground_y`
 /// of half-size `grid_px` around the animal.
+///
+/// # Errors
+///
+/// The backend's drawing errors.
 pub fn draw_3d<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     pose: &Pose,

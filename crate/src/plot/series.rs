@@ -24,6 +24,10 @@ pub struct SeriesLabels<'a> {
 /// computes it for the K it shows) over one period `0 .. period_s` seconds, sample i at
 /// `i * period_s / N`; the caption gives K and the RMS and max difference. (The page draws
 /// a series at chart resolution with its error through [`draw_series_kept`].)
+///
+/// # Errors
+///
+/// Curves of different lengths, an empty period, or the backend's drawing errors.
 pub fn draw_series<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     labels: SeriesLabels<'_>,
@@ -74,6 +78,10 @@ pub struct UpsampledMemo {
 /// upsampled signal does not change with K, and scanning its N samples twice (for the y
 /// range and the decimation) would be a fifth of each drawing, so `memo` keeps both. Start
 /// a fresh memo whenever the upsampled values change (another signal or analysis).
+///
+/// # Errors
+///
+/// Curves of different lengths, an empty period, or the backend's drawing errors.
 pub fn draw_series_kept<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     labels: SeriesLabels<'_>,

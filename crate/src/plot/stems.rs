@@ -41,6 +41,10 @@ pub fn is_harmonic(k: usize, repeats: usize) -> bool {
 
 /// Draws bins `0 .. bins` of the signal's spectrum as stems, the stride harmonics in their
 /// own colour. Amplitude stems rise from the floor, phase stems from zero.
+///
+/// # Errors
+///
+/// A spectrum with no bins, or the backend's drawing errors.
 pub fn draw_stems<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,

@@ -12,6 +12,10 @@ use crate::pipeline::SignalAnalysis;
 /// Draws the `R * L` conditioned samples as points at `i / fps` seconds and the N upsampled
 /// samples as a line at `i * T / N` seconds (`T = R * L / fps`, the endpoint excluded as the
 /// upsampling excludes it), over `0 .. T`.
+///
+/// # Errors
+///
+/// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_upsampled<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,
