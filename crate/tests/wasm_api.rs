@@ -155,3 +155,32 @@ fn bad_input_throws_errors_and_the_module_keeps_working() {
     let a = analyze(JONES, opts(r#"{"fps": 15}"#)).expect("still working");
     assert_eq!(get(&a, "strideFrames").as_f64(), Some(24.0));
 }
+
+#[wasm_bindgen_test]
+fn charts_lists_every_chart_a_session_draws() {
+    let list: Array = gaitwave::wasm::charts()
+        .expect("a list")
+        .dyn_into()
+        .expect("an array");
+    let names: Vec<String> = list
+        .iter()
+        .map(|c| get(&c, "name").as_string().expect("a name"))
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "raw",
+            "rawCompact",
+            "extension",
+            "upsampled",
+            "amplitude",
+            "phase",
+            "series"
+        ]
+    );
+    let first = list.get(0);
+    assert_eq!(get(&first, "needsFile").as_bool(), Some(true));
+    assert_eq!(get(&first, "stage").as_f64(), Some(1.0));
+    assert_eq!(get(&list.get(4), "needsFile").as_bool(), Some(false));
+    assert!(get(&first, "title").as_string().is_some());
+}

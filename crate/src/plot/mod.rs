@@ -25,7 +25,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
 use crate::error::Error;
-use crate::kinematics::Signal;
+use crate::kinematics::{Signal, SignalId};
 
 pub mod charts;
 pub mod extension;
@@ -229,7 +229,12 @@ pub fn value_label(signal: &Signal) -> String {
 
 /// The axis label of a conditioned signal (bias removed): `angle - bias (deg)`.
 pub fn conditioned_label(signal: &Signal) -> String {
-    format!("{} - bias ({})", signal.id.kind.name(), signal.id.unit)
+    conditioned_label_of(&signal.id)
+}
+
+/// [`conditioned_label`] of a signal known by its identity alone (a model shown alone).
+pub fn conditioned_label_of(id: &SignalId) -> String {
+    format!("{} - bias ({})", id.kind.name(), id.unit)
 }
 
 /// A number for a caption: at most `digits` decimals, trailing zeros dropped (`15`, `2.4`).

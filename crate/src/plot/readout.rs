@@ -1,6 +1,6 @@
 //! Hover read-outs: the values under the cursor of each chart, in words, with units.
 
-use crate::pipeline::SignalAnalysis;
+use crate::plot::charts::ChartInput;
 use crate::plot::fmt_num;
 use crate::plot::stems::amplitude_db;
 
@@ -22,26 +22,32 @@ pub enum ChartKind {
 }
 
 /// What the chart shows at data x (frames, seconds or a bin, by chart). `series` is the
-/// K-term series on the upsampled grid with its K, when the caller has one.
-pub fn readout(
+/// K-term series on the upsampled grid with its K, when the caller has one. The charts of
+/// stages 1 and 2 read nothing without the file (`input.clip`).
+pub fn readout<'a>(
     chart: ChartKind,
-    sa: &SignalAnalysis,
+    input: impl Into<ChartInput<'a>>,
     fps: f64,
     period_s: f64,
     series: Option<(usize, &[f64])>,
     x: f64,
 ) -> String {
-    let unit = &sa.signal.id.unit;
+    let input = input.into();
+    let unit = &input.id().unit;
     let v = |x: f64| format!("{} {unit}", fmt_num(x, 2));
-    let raw = &sa.signal.values;
-    let c = &sa.conditioned;
-    let frame_at = |x: f64| (x.round().max(0.0) as usize).min(raw.len().saturating_sub(1));
+    let upsampled = input.upsampled;
     let grid_at = |t: f64| -> usize {
-        let n = sa.upsampled.len();
+        let n = upsampled.len();
         ((t / period_s * n as f64).round().max(0.0) as usize) % n.max(1)
     };
     match chart {
         ChartKind::Raw | ChartKind::Extension => {
+            let Some(sa) = input.clip else {
+                return String::new();
+            };
+            let raw = &sa.signal.values;
+            let c = &sa.conditioned;
+            let frame_at = |x: f64| (x.round().max(0.0) as usize).min(raw.len().saturating_sub(1));
             if raw.is_empty() {
                 return String::new();
             }
@@ -65,13 +71,14 @@ pub fn readout(
             format!(
                 "t {} s: upsampled {} (sample {i} of {})",
                 fmt_num(x.max(0.0), 3),
-                v(sa.upsampled[i]),
-                sa.upsampled.len()
+                v(upsampled[i]),
+                upsampled.len()
             )
         }
         ChartKind::Amplitude | ChartKind::Phase => {
-            let k = (x.round().max(0.0) as usize).min(sa.spectrum.bins.len().saturating_sub(1));
-            let r = c.repeats.max(1);
+            let spectrum = input.spectrum.spectrum;
+            let k = (x.round().max(0.0) as usize).min(spectrum.bins.len().saturating_sub(1));
+            let r = input.spectrum.repeats.max(1);
             let harmonic = if k % r == 0 && k > 0 {
                 format!(" (stride harmonic {})", k / r)
             } else if k == 0 {
@@ -79,7 +86,7 @@ pub fn readout(
             } else {
                 String::new()
             };
-            let a = sa.spectrum.amplitude(k);
+            let a = spectrum.amplitude(k);
             if chart == ChartKind::Amplitude {
                 format!(
                     "bin {k}{harmonic}: amplitude {} = {} dB",
@@ -89,12 +96,12 @@ pub fn readout(
             } else {
                 format!(
                     "bin {k}{harmonic}: phase {} rad",
-                    fmt_num(sa.spectrum.phase(k), 3)
+                    fmt_num(spectrum.phase(k), 3)
                 )
             }
         }
         ChartKind::Series => {
-            let n = sa.upsampled.len();
+            let n = upsampled.len();
             // With a series on a coarser grid of its own, read both at its nearest sample
             // (which is also an upsampled sample when its size divides N).
             let pick = series.filter(|(_, y)| !y.is_empty()).map(|(k, y)| {
@@ -104,13 +111,13 @@ pub fn readout(
             });
             let t = pick.map_or(x.max(0.0), |(_, _, t)| t);
             let i = grid_at(t);
-            let mut s = format!("t {} s: upsampled {}", fmt_num(t, 3), v(sa.upsampled[i]));
+            let mut s = format!("t {} s: upsampled {}", fmt_num(t, 3), v(upsampled[i]));
             if let Some((k, y, _)) = pick {
                 if n > 0 {
                     s += &format!(
                         ", {k}-term series {} (off by {})",
                         v(y),
-                        v(y - sa.upsampled[i])
+                        v(y - upsampled[i])
                     );
                 }
             }

@@ -7,7 +7,7 @@ use plotters::prelude::*;
 
 use super::{entry, finish, line_glyph, palette, plot_error, ChartInfo, Frame};
 use crate::error::Error;
-use crate::pipeline::SignalAnalysis;
+use crate::plot::charts::SpectrumInput;
 
 /// The lowest amplitude drawn, dB: bins between the stride harmonics hold only rounding
 /// noise (near -300 dB), which would squash the scale of the harmonics that matter.
@@ -45,28 +45,31 @@ pub fn is_harmonic(k: usize, repeats: usize) -> bool {
 /// # Errors
 ///
 /// A spectrum with no bins, or the backend's drawing errors.
-pub fn draw_stems<DB: DrawingBackend>(
+pub fn draw_stems<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    sa: &SignalAnalysis,
+    input: impl Into<SpectrumInput<'a>>,
     bins: usize,
     mode: StemMode,
 ) -> Result<ChartInfo, Error> {
-    let spectrum = &sa.spectrum;
+    let SpectrumInput {
+        id,
+        spectrum,
+        repeats: r,
+    } = input.into();
     let bins = bins.min(spectrum.bins.len());
     if bins == 0 {
         return Err(Error::analysis(format!(
             "plot: signal \"{}\" has an empty spectrum",
-            sa.signal.id.name
+            id.name
         )));
     }
-    let r = sa.conditioned.repeats;
     let values: Vec<f64> = (0..bins)
         .map(|k| match mode {
             StemMode::Amplitude => amplitude_db(spectrum.amplitude(k)),
             StemMode::Phase => spectrum.phase(k),
         })
         .collect();
-    let unit = &sa.signal.id.unit;
+    let unit = &id.unit;
     let (caption, y_desc, base, y) = match mode {
         StemMode::Amplitude => {
             let top = values.iter().copied().fold(DB_FLOOR, f64::max);
@@ -75,7 +78,7 @@ pub fn draw_stems<DB: DrawingBackend>(
             (
                 format!(
                     "{}: amplitude of bins 0 .. {} (dB re 1 {unit})",
-                    sa.signal.id.name,
+                    id.name,
                     bins - 1
                 ),
                 format!("amplitude (dB re 1 {unit})"),
@@ -84,7 +87,7 @@ pub fn draw_stems<DB: DrawingBackend>(
             )
         }
         StemMode::Phase => (
-            format!("{}: phase of bins 0 .. {}", sa.signal.id.name, bins - 1),
+            format!("{}: phase of bins 0 .. {}", id.name, bins - 1),
             "phase (rad)".to_string(),
             0.0,
             -PI - 0.3..PI + 0.3,

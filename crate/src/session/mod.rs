@@ -13,11 +13,10 @@ use plotters::prelude::*;
 
 use crate::error::{Error, Result};
 use crate::model::{GaitModel, SeriesError};
-use crate::pipeline::{Analysis, Pipeline, SignalAnalysis};
-use crate::plot::charts::Chart;
+use crate::pipeline::{Analysis, Pipeline};
+use crate::plot::charts::{Chart, ChartInput};
 use crate::plot::series::{draw_series_kept, SeriesCurves, SeriesLabels, UpsampledMemo};
-use crate::plot::stems::{draw_stems, StemMode};
-use crate::plot::{conditioned_label, ChartInfo};
+use crate::plot::{conditioned_label_of, ChartInfo};
 use crate::rig::Rig;
 use crate::settings::Settings;
 
@@ -31,9 +30,6 @@ pub use walker::Walker;
 
 /// The smallest and largest side of an SVG export, px.
 pub const SVG_SIDE_PX: std::ops::RangeInclusive<u32> = 16..=8192;
-
-/// Bins the stem charts show.
-const STEM_BINS: usize = 100;
 
 /// What a page has on screen: one file's analysis or one model alone, and the series last
 /// computed for a chart. A failed call leaves what was shown in place.
@@ -234,15 +230,14 @@ impl Session {
             return Err(Error::analysis("readout: x must be finite"));
         }
         self.prepare(chart, signal, components)?;
-        let (signals, fps, model) = self.shown()?;
-        let sa = pick(signals, signal)?;
+        let (input, fps, model) = self.input(signal)?;
         let series = self
             .series
             .as_ref()
             .map(|s| (s.components, s.values.as_slice()));
         Ok(crate::plot::readout::readout(
             chart.readout_kind(),
-            sa,
+            input,
             fps,
             model.period_s(),
             series,
@@ -256,11 +251,15 @@ impl Session {
         self.upsampled_memo = RefCell::new(None);
     }
 
-    /// What is shown: the signals, the frame rate and the model.
-    fn shown(&self) -> Result<(&[SignalAnalysis], f64, &GaitModel)> {
+    /// What the charts of signal `signal` draw from, the frame rate and the model: the file's
+    /// analysis of it, or the model alone's spectrum and series.
+    fn input(&self, signal: usize) -> Result<(ChartInput<'_>, f64, &GaitModel)> {
         match (&self.analysis, &self.view) {
-            (Some(a), _) => Ok((&a.signals, a.fps, &a.model)),
-            (None, Some(v)) => Ok((&v.signals, v.model.fps, &v.model)),
+            (Some(a), _) => Ok((pick(&a.signals, signal)?.into(), a.fps, &a.model)),
+            (None, Some(v)) => {
+                let input = pick(&v.signals, signal)?.input(v.model.repeats);
+                Ok((input, v.model.fps, &v.model))
+            }
             (None, None) => Err(no_file()),
         }
     }
@@ -271,14 +270,12 @@ impl Session {
             self.complete(signal)?;
         }
         if self.model_only() && chart.needs_clip() {
-            return Err(Error::analysis(
-                "a model alone (from a link or a model JSON) has no raw signal: stages 1 to 3 need the file",
-            ));
+            return Err(crate::plot::charts::needs_file());
         }
         if chart == Chart::Series {
             let k = match components {
                 Some(k) => k,
-                None => self.shown()?.2.components,
+                None => self.model().ok_or_else(no_file)?.components,
             };
             self.ensure_series(signal, k)?;
         }
@@ -292,28 +289,22 @@ impl Session {
         chart: Chart,
         signal: usize,
     ) -> Result<ChartInfo> {
-        let (signals, fps, model) = self.shown()?;
-        let sa = pick(signals, signal)?;
+        let (input, fps, model) = self.input(signal)?;
         match chart {
-            Chart::Raw => crate::plot::raw::draw_raw(root, sa, fps),
-            Chart::RawCompact => crate::plot::raw::draw_raw_compact(root, sa),
-            Chart::Extension => crate::plot::extension::draw_extension(root, sa, fps),
-            Chart::Upsampled => crate::plot::upsampled::draw_upsampled(root, sa, fps),
-            Chart::Amplitude => draw_stems(root, sa, STEM_BINS, StemMode::Amplitude),
-            Chart::Phase => draw_stems(root, sa, STEM_BINS, StemMode::Phase),
             Chart::Series => {
                 let series = self
                     .series
                     .as_ref()
                     .ok_or_else(|| Error::analysis("internal: no series"))?;
-                let y_desc = conditioned_label(&sa.signal);
+                let id = input.id();
+                let y_desc = conditioned_label_of(id);
                 let labels = SeriesLabels {
-                    name: &sa.signal.id.name,
+                    name: &id.name,
                     y_desc: &y_desc,
-                    unit: &sa.signal.id.unit,
+                    unit: &id.unit,
                 };
                 let curves = SeriesCurves {
-                    upsampled: &sa.upsampled,
+                    upsampled: input.upsampled,
                     reconstructed: &series.values,
                     error: Some(series.error),
                 };
@@ -333,6 +324,7 @@ impl Session {
                     series.components,
                 )
             }
+            other => other.draw(root, &input, fps),
         }
     }
 
@@ -391,7 +383,7 @@ fn no_file() -> Error {
 }
 
 /// One signal of a list, or an error naming how many there are.
-fn pick(signals: &[SignalAnalysis], signal: usize) -> Result<&SignalAnalysis> {
+fn pick<T>(signals: &[T], signal: usize) -> Result<&T> {
     signals.get(signal).ok_or_else(|| {
         Error::analysis(format!(
             "signal: no signal {signal}, the analysis has {}",

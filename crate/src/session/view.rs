@@ -1,12 +1,11 @@
 //! A model shown alone (from a link or a model JSON): what stages 4 and 5 draw, rebuilt from
 //! the model's amplitudes and phases, since there is no file to analyse.
 
-use crate::condition::Conditioned;
 use crate::error::{Error, Result};
 use crate::fft::Complex;
-use crate::kinematics::Signal;
+use crate::kinematics::SignalId;
 use crate::model::{error_between, CompiledSeries, GaitModel, SeriesError};
-use crate::pipeline::SignalAnalysis;
+use crate::plot::charts::{ChartInput, SpectrumInput};
 use crate::rig::Rig;
 use crate::spectrum::Spectrum;
 
@@ -21,13 +20,39 @@ pub const VIEW_MAX_COMPONENTS: usize = 8192;
 pub struct ModelView {
     /// The model shown.
     pub model: GaitModel,
-    /// Per signal: the series at full K on the view's grid as `upsampled` (and
-    /// `reconstructed`), its spectrum; no raw values, no conditioned stride.
-    pub signals: Vec<SignalAnalysis>,
+    /// Per signal: what its charts draw.
+    pub signals: Vec<ViewSignal>,
     /// The rig it walks on, `None` when no leg has a joint angle.
     pub rig: Option<Rig>,
     /// True when the rig has default proportions (none was given).
     pub default_rig: bool,
+}
+
+/// One signal of a model alone: the spectrum its amplitudes and phases are, and its series at
+/// full K on the view's grid (what the series chart compares a cut series with).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ViewSignal {
+    /// The signal.
+    pub id: SignalId,
+    /// Bins `0 ..= K` of the spectrum of the series on the grid.
+    pub spectrum: Spectrum,
+    /// The series at the model's K, over one period.
+    pub series: Vec<f64>,
+}
+
+impl ViewSignal {
+    /// What its charts draw: no raw signal, so stages 4 and 5 only.
+    pub fn input(&self, repeats: usize) -> ChartInput<'_> {
+        ChartInput {
+            spectrum: SpectrumInput {
+                id: &self.id,
+                spectrum: &self.spectrum,
+                repeats,
+            },
+            upsampled: &self.series,
+            clip: None,
+        }
+    }
 }
 
 impl ModelView {
@@ -54,7 +79,7 @@ impl ModelView {
             .iter()
             .map(|s| {
                 let compiled = CompiledSeries::new(s, period, model.repeats);
-                let upsampled: Vec<f64> = (0..samples)
+                let series: Vec<f64> = (0..samples)
                     .map(|i| compiled.eval(i as f64 * period / samples as f64))
                     .collect();
                 let n = samples as f64;
@@ -69,27 +94,10 @@ impl ModelView {
                         Complex::from_polar(a * scale, *p)
                     })
                     .collect();
-                SignalAnalysis {
-                    signal: Signal {
-                        id: s.id.clone(),
-                        values: Vec::new(),
-                        filled_frames: 0,
-                    },
-                    conditioned: Conditioned {
-                        stride_frames: model.stride_frames,
-                        start_frame: s.start_frame,
-                        repeats: model.repeats,
-                        bias: s.bias,
-                        seam_jump: f64::NAN,
-                        seam_corrected: false,
-                        stride: Vec::new(),
-                        extended: Vec::new(),
-                    },
-                    reconstructed: upsampled.clone(),
-                    upsampled,
+                ViewSignal {
+                    id: s.id.clone(),
                     spectrum: Spectrum { samples, bins },
-                    error: SeriesError { rms: 0.0, max: 0.0 },
-                    clip_error: SeriesError { rms: 0.0, max: 0.0 },
+                    series,
                 }
             })
             .collect();
@@ -116,7 +124,7 @@ impl ModelView {
     ///
     /// No signal `signal`, or K not from 1 to the model's K.
     pub fn series(&self, signal: usize, components: usize) -> Result<(Vec<f64>, SeriesError)> {
-        let sa = super::pick(&self.signals, signal)?;
+        let v = super::pick(&self.signals, signal)?;
         if components == 0 || components > self.model.components {
             return Err(Error::analysis(format!(
                 "components: must be a whole number from 1 to {}, got {components}",
@@ -126,11 +134,11 @@ impl ModelView {
         let cut = self.model.signals[signal].with_components(components);
         let period = self.model.period_s();
         let compiled = CompiledSeries::new(&cut, period, self.model.repeats);
-        let n = sa.upsampled.len();
+        let n = v.series.len();
         let values: Vec<f64> = (0..n)
             .map(|i| compiled.eval(i as f64 * period / n as f64))
             .collect();
-        let error = error_between(&values, &sa.upsampled);
+        let error = error_between(&values, &v.series);
         Ok((values, error))
     }
 }
@@ -152,9 +160,9 @@ mod tests {
         assert!(view.default_rig && view.rig.is_some());
         let period = model.period_s();
         for (sa, s) in view.signals.iter().zip(&model.signals) {
-            assert_eq!(sa.signal.id.name, s.id.name);
-            assert!(sa.signal.values.is_empty() && sa.conditioned.seam_jump.is_nan());
-            assert_eq!(sa.upsampled.len(), 4096);
+            assert_eq!(sa.id, s.id);
+            assert!(sa.input(model.repeats).clip.is_none());
+            assert_eq!(sa.series.len(), 4096);
             for k in 0..s.amplitude.len() {
                 assert!((sa.spectrum.amplitude(k) - s.amplitude[k].abs()).abs() < 1e-9);
                 if s.amplitude[k] > 0.0 {
@@ -164,7 +172,7 @@ mod tests {
             }
             for i in [0, 100, 4095] {
                 let t = i as f64 * period / 4096.0;
-                assert!((sa.upsampled[i] - s.series(period, t)).abs() < 1e-9);
+                assert!((sa.series[i] - s.series(period, t)).abs() < 1e-9);
             }
         }
     }

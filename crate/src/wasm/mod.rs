@@ -97,6 +97,14 @@ pub fn synthesize(model: JsValue, times_s: &[f64]) -> Result<Array, JsError> {
     Ok(out)
 }
 
+/// The charts `Session.draw`, `Session.svg` and `Session.readout` take, in menu order:
+/// `charts()` gives `[{ name, title, stage, needsFile }]` (`stage` 1 to 5 as in
+/// docs/method.md; `needsFile` true for the charts a model shown alone cannot draw).
+#[wasm_bindgen]
+pub fn charts() -> Result<JsValue, JsError> {
+    to_js(&crate::plot::charts::listing())
+}
+
 /// True when this module was built with WebAssembly SIMD (the fast FFT path).
 #[wasm_bindgen(js_name = simdEnabled)]
 pub fn simd_enabled() -> bool {
