@@ -31,7 +31,8 @@ impl SignalKind {
 }
 
 /// What a signal is, from kinematics to synthesis: every stage's per-signal type carries one
-/// (flattened into its JSON and JS objects, so the fields sit beside the stage's own).
+/// (written flat into its JSON and JS objects, beside the stage's own fields, by
+/// [`serialize_with_id`]).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SignalId {
@@ -46,6 +47,33 @@ pub struct SignalId {
     /// Unit of the values: `deg`, `px`, or the unit a signals file names.
     pub unit: String,
 }
+
+/// Implements `Serialize` for a struct that carries a [`SignalId`] in `id`: the identity's five
+/// fields first, then the listed fields under their API names, all in one flat object (as
+/// `#[serde(flatten)]` would, but without its buffered map, which cost the wasm module 6 KB
+/// gzipped).
+macro_rules! serialize_with_id {
+    ($ty:ty, $name:literal, $($field:ident => $key:literal),* $(,)?) => {
+        impl serde::Serialize for $ty {
+            fn serialize<S: serde::Serializer>(
+                &self,
+                serializer: S,
+            ) -> std::result::Result<S::Ok, S::Error> {
+                use serde::ser::SerializeStruct;
+                let keys: &[&str] = &[$($key),*];
+                let mut out = serializer.serialize_struct($name, 5 + keys.len())?;
+                out.serialize_field("name", &self.id.name)?;
+                out.serialize_field("leg", &self.id.leg)?;
+                out.serialize_field("joint", &self.id.joint)?;
+                out.serialize_field("kind", &self.id.kind)?;
+                out.serialize_field("unit", &self.id.unit)?;
+                $(out.serialize_field($key, &self.$field)?;)*
+                out.end()
+            }
+        }
+    };
+}
+pub(crate) use serialize_with_id;
 
 /// One scalar per kept frame: a joint angle or a root translation component.
 #[derive(Debug, Clone, PartialEq)]

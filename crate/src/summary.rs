@@ -12,11 +12,9 @@ use crate::synthesis::SideLag;
 use crate::track::FpsSource;
 
 /// One signal as the JS API returns it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SignalSummary {
     /// Name, leg, joint, kind and unit.
-    #[serde(flatten)]
     pub id: SignalId,
     /// The stride's first frame.
     pub start_frame: usize,
@@ -39,6 +37,21 @@ pub struct SignalSummary {
     /// The raw signal per kept frame, gaps filled.
     pub raw: Vec<f64>,
 }
+
+crate::kinematics::serialize_with_id!(
+    SignalSummary,
+    "SignalSummary",
+    start_frame => "startFrame",
+    bias => "bias",
+    seam_jump => "seamJump",
+    amplitude => "amplitude",
+    phase => "phase",
+    rms_error => "rmsError",
+    max_error => "maxError",
+    clip_rms_error => "clipRmsError",
+    filled_frames => "filledFrames",
+    raw => "raw",
+);
 
 /// One leg of the rig as the JS API reports it.
 #[derive(Debug, Clone, PartialEq, Serialize)]

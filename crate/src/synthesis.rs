@@ -10,17 +10,22 @@ use crate::kinematics::{SignalId, SignalKind};
 use crate::model::{CompiledSeries, GaitModel, SignalModel};
 
 /// One synthesized signal over the requested times.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SynthSignal {
     /// What it is; a twin takes its source's name with the leg replaced, and the leg it drives.
-    #[serde(flatten)]
     pub id: SignalId,
     /// True for a half-stride twin of the opposite leg, false for a measured signal.
     pub twin: bool,
     /// The values, one per requested time.
     pub values: Vec<f64>,
 }
+
+crate::kinematics::serialize_with_id!(
+    SynthSignal,
+    "SynthSignal",
+    twin => "twin",
+    values => "values",
+);
 
 /// What to synthesize and from where.
 #[derive(Debug, Clone, PartialEq)]

@@ -3,9 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::chains::Leg;
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
-use crate::kinematics::{Signal, SignalId};
+use crate::kinematics::{Signal, SignalId, SignalKind};
 use crate::spectrum::{Analyzer, Spectrum};
 
 pub mod stride_error;
@@ -14,11 +15,10 @@ pub mod stride_error;
 pub const MODEL_FORMAT: u32 = 1;
 
 /// One signal's Fourier model.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(from = "FlatSignalModel")]
 pub struct SignalModel {
     /// What the signal is (`front-left.LeftKnee.angle`, its leg, joint, kind and unit).
-    #[serde(flatten)]
     pub id: SignalId,
     /// The bias removed in conditioning, added back in synthesis.
     pub bias: f64,
@@ -28,6 +28,48 @@ pub struct SignalModel {
     pub amplitude: Vec<f64>,
     /// Phases of bins `0 ..= K`, radians.
     pub phase: Vec<f64>,
+}
+
+crate::kinematics::serialize_with_id!(
+    SignalModel,
+    "SignalModel",
+    bias => "bias",
+    start_frame => "startFrame",
+    amplitude => "amplitude",
+    phase => "phase",
+);
+
+/// A [`SignalModel`] as its JSON and JS objects spell it: every field flat.
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase")]
+struct FlatSignalModel {
+    name: String,
+    leg: Option<Leg>,
+    joint: String,
+    kind: SignalKind,
+    unit: String,
+    bias: f64,
+    start_frame: usize,
+    amplitude: Vec<f64>,
+    phase: Vec<f64>,
+}
+
+impl From<FlatSignalModel> for SignalModel {
+    fn from(f: FlatSignalModel) -> Self {
+        SignalModel {
+            id: SignalId {
+                name: f.name,
+                leg: f.leg,
+                joint: f.joint,
+                kind: f.kind,
+                unit: f.unit,
+            },
+            bias: f.bias,
+            start_frame: f.start_frame,
+            amplitude: f.amplitude,
+            phase: f.phase,
+        }
+    }
 }
 
 /// A whole animal's gait model: what synthesis needs, and nothing of the raw tracks.
@@ -339,7 +381,6 @@ pub fn error_between(a: &[f64], b: &[f64]) -> SeriesError {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::SignalKind;
     use std::f64::consts::PI;
 
     fn model(amplitude: Vec<f64>, phase: Vec<f64>) -> SignalModel {
