@@ -182,7 +182,7 @@ fn main() {
         },
     );
 
-    // 2. One 32768-point forward real FFT: gaitwave's (the code bench/wasm-fft compiles for
+    // 2. One 32768-point forward real FFT: gaitwave's (the code bench/wasm-fft runs in
     // wasm) and realfft's, which it replaced (copy in + transform, realfft overwrites its input).
     let n = 32768;
     let input: Vec<f64> = sa.upsampled.clone();
@@ -238,9 +238,9 @@ fn main() {
             {
                 let root = SVGBackend::with_string(&mut svg, (800, 300)).into_drawing_area();
                 let labels = SeriesLabels {
-                    name: &sa.signal.name,
+                    name: &sa.signal.id.name,
                     y_desc: &y_desc,
-                    unit: &sa.signal.unit,
+                    unit: &sa.signal.id.unit,
                 };
                 draw_series(
                     &root,

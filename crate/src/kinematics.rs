@@ -1,4 +1,4 @@
-//! Tracks to signals (METHOD.md section 1): missing points, trimming, facing, signed angles,
+//! Tracks to signals (docs/method.md, section 1): missing points, trimming, facing, signed angles,
 //! unwrapping and root translation against the centre of mass.
 
 use serde::{Deserialize, Serialize};
@@ -30,9 +30,12 @@ impl SignalKind {
     }
 }
 
-/// One scalar per kept frame: a joint angle or a root translation component.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Signal {
+/// What a signal is, from kinematics to synthesis: every stage's per-signal type carries one
+/// (written flat into its JSON and JS objects, beside the stage's own fields, by
+/// [`serialize_with_id`]).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SignalId {
     /// Unique name: `<leg>.<joint>.<kind>` for tracked chains, the column header for signal files.
     pub name: String,
     /// The leg it belongs to, when known.
@@ -43,6 +46,40 @@ pub struct Signal {
     pub kind: SignalKind,
     /// Unit of the values: `deg`, `px`, or the unit a signals file names.
     pub unit: String,
+}
+
+/// Implements `Serialize` for a struct that carries a [`SignalId`] in `id`: the identity's five
+/// fields first, then the listed fields under their API names, all in one flat object (as
+/// `#[serde(flatten)]` would, but without its buffered map, which cost the wasm module 6 KB
+/// gzipped).
+macro_rules! serialize_with_id {
+    ($ty:ty, $name:literal, $($field:ident => $key:literal),* $(,)?) => {
+        impl serde::Serialize for $ty {
+            fn serialize<S: serde::Serializer>(
+                &self,
+                serializer: S,
+            ) -> std::result::Result<S::Ok, S::Error> {
+                use serde::ser::SerializeStruct;
+                let keys: &[&str] = &[$($key),*];
+                let mut out = serializer.serialize_struct($name, 5 + keys.len())?;
+                out.serialize_field("name", &self.id.name)?;
+                out.serialize_field("leg", &self.id.leg)?;
+                out.serialize_field("joint", &self.id.joint)?;
+                out.serialize_field("kind", &self.id.kind)?;
+                out.serialize_field("unit", &self.id.unit)?;
+                $(out.serialize_field($key, &self.$field)?;)*
+                out.end()
+            }
+        }
+    };
+}
+pub(crate) use serialize_with_id;
+
+/// One scalar per kept frame: a joint angle or a root translation component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Signal {
+    /// What the signal is.
+    pub id: SignalId,
     /// Values per kept frame, gaps filled.
     pub values: Vec<f64>,
     /// How many of the values were filled in (missing in the file).
@@ -222,7 +259,7 @@ fn longest_gap(present: &[bool]) -> usize {
     best
 }
 
-/// Turns tracks into signals through chains (METHOD.md section 1).
+/// Turns tracks into signals through chains (docs/method.md, section 1).
 ///
 /// A point is missing where x or y is missing or its likelihood is below `likelihood_cutoff`.
 /// Frames at either end where more than half of the chains' points are missing (the animal
@@ -230,6 +267,10 @@ fn longest_gap(present: &[bool]) -> usize {
 ///
 /// With `despike_deg` set, angle spikes larger than that many degrees are replaced (see
 /// [`despike`]) and counted in the warnings.
+///
+/// # Errors
+///
+/// A chain point never tracked above the cut-off, or a clip left with too few frames.
 pub fn from_tracks(
     tracks: &Tracks,
     chains: &[Chain],
@@ -398,11 +439,13 @@ pub fn from_tracks(
                     .max()
                     .unwrap_or(0);
             signals.push(Signal {
-                name: format!("{}.{}.angle", c.leg, pts[j].name),
-                leg: Some(c.leg),
-                joint: pts[j].name.clone(),
-                kind: SignalKind::Angle,
-                unit: "deg".into(),
+                id: SignalId {
+                    name: format!("{}.{}.angle", c.leg, pts[j].name),
+                    leg: Some(c.leg),
+                    joint: pts[j].name.clone(),
+                    kind: SignalKind::Angle,
+                    unit: "deg".into(),
+                },
                 values,
                 filled_frames: filled,
             });
@@ -410,11 +453,13 @@ pub fn from_tracks(
         let root = pts[0];
         for (kind, axis) in [(SignalKind::X, 0), (SignalKind::Y, 1)] {
             signals.push(Signal {
-                name: format!("{}.{}.{}", c.leg, root.name, kind.name()),
-                leg: Some(c.leg),
-                joint: root.name.clone(),
-                kind,
-                unit: "px".into(),
+                id: SignalId {
+                    name: format!("{}.{}.{}", c.leg, root.name, kind.name()),
+                    leg: Some(c.leg),
+                    joint: root.name.clone(),
+                    kind,
+                    unit: "px".into(),
+                },
                 values: (0..n).map(|f| at(root, f)[axis] - com[f][axis]).collect(),
                 filled_frames: root.filled_frames,
             });
@@ -481,6 +526,10 @@ fn detect_facing(paths: &[PointPath], chains: &[Chain], n: usize) -> Facing {
 
 /// Turns a signals table into signals: legs are read from the column names where they carry
 /// one (`front-left`, `fl_`, `left_front` ...), gaps are filled as for tracks.
+///
+/// # Errors
+///
+/// A signals table with no usable column.
 pub fn from_signal_table(table: &SignalTable) -> Result<Kinematics> {
     let n_all = table.frames();
     let any_at = |f: usize| table.columns.iter().any(|c| c.values[f].is_finite());
@@ -531,11 +580,13 @@ pub fn from_signal_table(table: &SignalTable) -> Result<Kinematics> {
             }
         };
         signals.push(Signal {
-            name: c.name.clone(),
-            leg: leg_in_name(&c.name),
-            joint: c.name.clone(),
-            kind,
-            unit,
+            id: SignalId {
+                name: c.name.clone(),
+                leg: leg_in_name(&c.name),
+                joint: c.name.clone(),
+                kind,
+                unit,
+            },
             values,
             filled_frames: filled,
         });
@@ -692,14 +743,14 @@ mod tests {
         let k = from_tracks(&hanging_leg(4, 5.0), &leg_chain(), 0.6, None).unwrap();
         assert_eq!(k.facing, Some(Facing::PlusX));
         let root = &k.signals[0];
-        assert_eq!(root.name, "front-left.shoulder.angle");
+        assert_eq!(root.id.name, "front-left.shoulder.angle");
         // Straight down: the backward horizontal turned a quarter counter-clockwise.
         assert!((root.values[0] - 90.0).abs() < 1e-9, "{}", root.values[0]);
         // At the knee, parent up and child forward: from up (90) to forward (0) is -90 = 270.
         let knee = &k.signals[1];
         assert!((knee.values[0] - 270.0).abs() < 1e-9, "{}", knee.values[0]);
         assert_eq!(k.signals.len(), 4);
-        assert_eq!(k.signals[2].kind, SignalKind::X);
+        assert_eq!(k.signals[2].id.kind, SignalKind::X);
     }
 
     #[test]
@@ -716,7 +767,7 @@ mod tests {
         assert_eq!(b.facing, Some(Facing::MinusX));
         for (sa, sb) in a.signals.iter().zip(&b.signals) {
             for (va, vb) in sa.values.iter().zip(&sb.values) {
-                assert!((va - vb).abs() < 1e-9, "{} {va} {vb}", sa.name);
+                assert!((va - vb).abs() < 1e-9, "{} {va} {vb}", sa.id.name);
             }
         }
     }

@@ -334,13 +334,13 @@ fuzz_target!(|input: Input| {
     if let Ok(a) = pipeline.analyze(&input.text, &settings) {
         assert!(a.fps.is_finite() && a.fps > 0.0);
         for s in &a.model.signals {
-            assert!(s.bias.is_finite(), "{}: bias {}", s.name, s.bias);
-            assert!(s.amplitude.iter().all(|v| v.is_finite()), "{}", s.name);
-            assert!(s.phase.iter().all(|v| v.is_finite()), "{}", s.name);
+            assert!(s.bias.is_finite(), "{}: bias {}", s.id.name, s.bias);
+            assert!(s.amplitude.iter().all(|v| v.is_finite()), "{}", s.id.name);
+            assert!(s.phase.iter().all(|v| v.is_finite()), "{}", s.id.name);
         }
         for sa in &a.signals {
-            assert!(sa.error.rms.is_finite(), "{}", sa.signal.name);
-            assert!(sa.clip_error.rms.is_finite(), "{}", sa.signal.name);
+            assert!(sa.error.rms.is_finite(), "{}", sa.signal.id.name);
+            assert!(sa.clip_error.rms.is_finite(), "{}", sa.signal.id.name);
         }
         assert!(a.model.validate().is_ok(), "{:?}", a.model.validate());
         // The JS summary serialises.

@@ -39,6 +39,10 @@ pub fn seam_frames(sa: &SignalAnalysis) -> Vec<usize> {
 /// Draws the raw signal, the periodic extension over it and, at every seam, a vertical
 /// segment as long as the seam jump: from where the extension wraps to (`x[s]`) to where the
 /// raw signal went on (`x[s + L]`), with short caps so that a small jump stays visible.
+///
+/// # Errors
+///
+/// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_extension<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,
@@ -64,13 +68,13 @@ pub fn draw_extension<DB: DrawingBackend>(
     .ok_or_else(|| {
         Error::analysis(format!(
             "plot: signal \"{}\" has no finite value",
-            sa.signal.name
+            sa.signal.id.name
         ))
     })?;
     let last = raw.len().saturating_sub(1).max(1) as f64;
     let caption = format!(
         "{}: periodic extension of the stride (frames {s} .. {}) over the clip",
-        sa.signal.name,
+        sa.signal.id.name,
         s + l
     );
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
@@ -109,7 +113,7 @@ pub fn draw_extension<DB: DrawingBackend>(
         Some(j) => format!(
             "seam jump {} {}{}",
             fmt_num(j.abs(), 2),
-            sa.signal.unit,
+            sa.signal.id.unit,
             if c.seam_corrected {
                 " (spread over the stride)"
             } else {

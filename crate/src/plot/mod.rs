@@ -1,4 +1,4 @@
-//! Charts of every stage (the thesis figures of METHOD.md section 8), drawn with plotters.
+//! Charts of every stage (the thesis figures of docs/method.md, section 8), drawn with plotters.
 //!
 //! Each chart is a function generic over plotters' [`DrawingBackend`]: it draws into a
 //! [`DrawingArea`] the caller gives (an SVG string in tests, a canvas on the page) and returns a
@@ -25,8 +25,9 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
 use crate::error::Error;
-use crate::kinematics::Signal;
+use crate::kinematics::{Signal, SignalId};
 
+pub mod charts;
 pub mod extension;
 pub mod raw;
 pub mod readout;
@@ -223,12 +224,17 @@ pub(crate) fn padded(lo: f64, hi: f64, pad: f64) -> Range<f64> {
 
 /// The axis label of a signal's values: its quantity and unit, `angle (deg)`.
 pub fn value_label(signal: &Signal) -> String {
-    format!("{} ({})", signal.kind.name(), signal.unit)
+    format!("{} ({})", signal.id.kind.name(), signal.id.unit)
 }
 
 /// The axis label of a conditioned signal (bias removed): `angle - bias (deg)`.
 pub fn conditioned_label(signal: &Signal) -> String {
-    format!("{} - bias ({})", signal.kind.name(), signal.unit)
+    conditioned_label_of(&signal.id)
+}
+
+/// [`conditioned_label`] of a signal known by its identity alone (a model shown alone).
+pub fn conditioned_label_of(id: &SignalId) -> String {
+    format!("{} - bias ({})", id.kind.name(), id.unit)
 }
 
 /// A number for a caption: at most `digits` decimals, trailing zeros dropped (`15`, `2.4`).
@@ -662,7 +668,7 @@ pub(crate) fn line_glyph(
 #[cfg(test)]
 pub(crate) mod fixture {
     use crate::condition::condition;
-    use crate::kinematics::{Signal, SignalKind};
+    use crate::kinematics::{Signal, SignalId, SignalKind};
     use crate::model::{error_between, SeriesError};
     use crate::pipeline::SignalAnalysis;
     use crate::resample::PeriodicSpline;
@@ -680,11 +686,13 @@ pub(crate) mod fixture {
             })
             .collect();
         let signal = Signal {
-            name: "front-left.knee.angle".into(),
-            leg: None,
-            joint: "knee".into(),
-            kind: SignalKind::Angle,
-            unit: "deg".into(),
+            id: SignalId {
+                name: "front-left.knee.angle".into(),
+                leg: None,
+                joint: "knee".into(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+            },
             values,
             filled_frames: 0,
         };
