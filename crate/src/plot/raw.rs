@@ -10,6 +10,10 @@ use crate::pipeline::SignalAnalysis;
 
 /// Draws one signal's raw values per frame, with frames `s .. s + L` (the stride the
 /// conditioning took) shaded. `fps` only labels the x axis: frames are what the student picks.
+///
+/// # Errors
+///
+/// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_raw<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,
@@ -19,14 +23,14 @@ pub fn draw_raw<DB: DrawingBackend>(
     let (lo, hi) = finite_range(values.iter().copied()).ok_or_else(|| {
         Error::analysis(format!(
             "plot: signal \"{}\" has no finite value",
-            sa.signal.name
+            sa.signal.id.name
         ))
     })?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
     let last = values.len().saturating_sub(1).max(1) as f64;
     let caption = format!(
         "{}: raw signal, stride of {l} frames from frame {s}",
-        sa.signal.name
+        sa.signal.id.name
     );
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
     let y_desc = value_label(&sa.signal);
@@ -75,6 +79,10 @@ pub fn draw_raw<DB: DrawingBackend>(
 /// The raw chart as a small multiple: the signal and its shaded stride with a few ticks, no
 /// caption, axis titles or legend (the page names the signal beside it). Returns the same
 /// [`ChartInfo`] as [`draw_raw`], `series` naming the signal and the stride.
+///
+/// # Errors
+///
+/// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_raw_compact<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,
@@ -83,7 +91,7 @@ pub fn draw_raw_compact<DB: DrawingBackend>(
     let (lo, hi) = finite_range(values.iter().copied()).ok_or_else(|| {
         Error::analysis(format!(
             "plot: signal \"{}\" has no finite value",
-            sa.signal.name
+            sa.signal.id.name
         ))
     })?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);

@@ -41,6 +41,10 @@ pub fn is_harmonic(k: usize, repeats: usize) -> bool {
 
 /// Draws bins `0 .. bins` of the signal's spectrum as stems, the stride harmonics in their
 /// own colour. Amplitude stems rise from the floor, phase stems from zero.
+///
+/// # Errors
+///
+/// A spectrum with no bins, or the backend's drawing errors.
 pub fn draw_stems<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,
@@ -52,7 +56,7 @@ pub fn draw_stems<DB: DrawingBackend>(
     if bins == 0 {
         return Err(Error::analysis(format!(
             "plot: signal \"{}\" has an empty spectrum",
-            sa.signal.name
+            sa.signal.id.name
         )));
     }
     let r = sa.conditioned.repeats;
@@ -62,7 +66,7 @@ pub fn draw_stems<DB: DrawingBackend>(
             StemMode::Phase => spectrum.phase(k),
         })
         .collect();
-    let unit = &sa.signal.unit;
+    let unit = &sa.signal.id.unit;
     let (caption, y_desc, base, y) = match mode {
         StemMode::Amplitude => {
             let top = values.iter().copied().fold(DB_FLOOR, f64::max);
@@ -71,7 +75,7 @@ pub fn draw_stems<DB: DrawingBackend>(
             (
                 format!(
                     "{}: amplitude of bins 0 .. {} (dB re 1 {unit})",
-                    sa.signal.name,
+                    sa.signal.id.name,
                     bins - 1
                 ),
                 format!("amplitude (dB re 1 {unit})"),
@@ -80,7 +84,7 @@ pub fn draw_stems<DB: DrawingBackend>(
             )
         }
         StemMode::Phase => (
-            format!("{}: phase of bins 0 .. {}", sa.signal.name, bins - 1),
+            format!("{}: phase of bins 0 .. {}", sa.signal.id.name, bins - 1),
             "phase (rad)".to_string(),
             0.0,
             -PI - 0.3..PI + 0.3,

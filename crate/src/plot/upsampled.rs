@@ -12,6 +12,10 @@ use crate::pipeline::SignalAnalysis;
 /// Draws the `R * L` conditioned samples as points at `i / fps` seconds and the N upsampled
 /// samples as a line at `i * T / N` seconds (`T = R * L / fps`, the endpoint excluded as the
 /// upsampling excludes it), over `0 .. T`.
+///
+/// # Errors
+///
+/// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_upsampled<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     sa: &SignalAnalysis,
@@ -28,7 +32,7 @@ pub fn draw_upsampled<DB: DrawingBackend>(
     if m == 0 || up.is_empty() {
         return Err(Error::analysis(format!(
             "plot: signal \"{}\" has no conditioned samples",
-            sa.signal.name
+            sa.signal.id.name
         )));
     }
     let period = m as f64 / fps;
@@ -36,12 +40,12 @@ pub fn draw_upsampled<DB: DrawingBackend>(
     let (lo, hi) = finite_range(c.extended.iter().chain(up).copied()).ok_or_else(|| {
         Error::analysis(format!(
             "plot: signal \"{}\" has no finite conditioned value",
-            sa.signal.name
+            sa.signal.id.name
         ))
     })?;
     let caption = format!(
         "{}: conditioned ({} x {} frames) and upsampled to {} samples",
-        sa.signal.name,
+        sa.signal.id.name,
         c.repeats,
         c.stride_frames,
         up.len()

@@ -1,13 +1,14 @@
-//! The Fourier model (METHOD.md section 5): per signal a bias, a time shift and K cosine
+//! The Fourier model (docs/method.md, section 5): per signal a bias, a time shift and K cosine
 //! components, and the series that evaluates it.
 
 use serde::{Deserialize, Serialize};
 
-use crate::chains::Leg;
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
-use crate::kinematics::{Signal, SignalKind};
+use crate::kinematics::{Signal, SignalId};
 use crate::spectrum::{Analyzer, Spectrum};
+
+pub mod stride_error;
 
 /// The model's format version, bumped when its meaning changes.
 pub const MODEL_FORMAT: u32 = 1;
@@ -16,16 +17,9 @@ pub const MODEL_FORMAT: u32 = 1;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SignalModel {
-    /// The signal's name (`front-left.LeftKnee.angle`).
-    pub name: String,
-    /// The leg it drives, when known.
-    pub leg: Option<Leg>,
-    /// The joint it is measured at.
-    pub joint: String,
-    /// Angle or translation component.
-    pub kind: SignalKind,
-    /// Unit of the values (`deg`, `px`, ...).
-    pub unit: String,
+    /// What the signal is (`front-left.LeftKnee.angle`, its leg, joint, kind and unit).
+    #[serde(flatten)]
+    pub id: SignalId,
     /// The bias removed in conditioning, added back in synthesis.
     pub bias: f64,
     /// The stride's first frame: the signal plays back `start_frame / fps` seconds late.
@@ -87,11 +81,7 @@ impl SignalModel {
         phase: Vec<f64>,
     ) -> Self {
         SignalModel {
-            name: signal.name.clone(),
-            leg: signal.leg,
-            joint: signal.joint.clone(),
-            kind: signal.kind,
-            unit: signal.unit.clone(),
+            id: signal.id.clone(),
             bias: conditioned.bias,
             start_frame: conditioned.start_frame,
             amplitude,
@@ -114,13 +104,11 @@ impl SignalModel {
         thesis_exact: bool,
     ) -> Self {
         let r = conditioned.repeats.max(1);
-        let mut amplitude = vec![0.0; components + 1];
-        let mut phase = vec![0.0; components + 1];
+        let bins = harmonics.len().saturating_sub(1) * r + 1;
+        let mut amplitude = vec![0.0; bins];
+        let mut phase = vec![0.0; bins];
         for (h, c) in harmonics.iter().enumerate() {
             let k = r * h;
-            if k > components {
-                break;
-            }
             amplitude[k] = match (thesis_exact, h) {
                 (true, 0) => 0.0,
                 (true, _) => samples as f64 * c.norm(),
@@ -129,7 +117,24 @@ impl SignalModel {
             };
             phase[k] = c.im.atan2(c.re);
         }
-        Self::with_coefficients(signal, conditioned, amplitude, phase)
+        let mut model = Self::with_coefficients(signal, conditioned, amplitude, phase);
+        model.set_components(components);
+        model
+    }
+
+    /// Keeps bins `0 ..= components`: the bins above are dropped, missing ones are zero (they
+    /// carry nothing). The one place a model is cut to K: the pipeline's closed form, a K
+    /// change of the walk and of a model shown alone all come here.
+    pub fn set_components(&mut self, components: usize) {
+        self.amplitude.resize(components + 1, 0.0);
+        self.phase.resize(components + 1, 0.0);
+    }
+
+    /// A copy with bins `0 ..= components` (see [`SignalModel::set_components`]).
+    pub fn with_components(&self, components: usize) -> SignalModel {
+        let mut cut = self.clone();
+        cut.set_components(components);
+        cut
     }
 
     /// The series `y(t) = sum_k amplitude[k] cos(w k t + phase[k])` at `t_s` seconds from the
@@ -154,7 +159,7 @@ impl SignalModel {
 /// A signal's series compiled for fast evaluation at many times: the coefficients
 /// `amplitude[k] e^{i phase[k]}` on the bins that carry energy.
 ///
-/// With R repeats only every R-th bin carries energy (METHOD.md section 4); the others hold
+/// With R repeats only every R-th bin carries energy (docs/method.md, section 4); the others hold
 /// rounding noise (about 1e-14 of the largest). Bins below 1e-12 of the largest amplitude are
 /// dropped, and when every bin left is a multiple of R the series steps R bins at a time.
 #[derive(Debug, Clone, PartialEq)]
@@ -225,6 +230,20 @@ impl GaitModel {
         (self.repeats * self.stride_frames) as f64 / self.fps
     }
 
+    /// The model with every signal cut to bins `0 ..= components`
+    /// ([`SignalModel::set_components`]), so that it plays what K does.
+    pub fn with_components(&self, components: usize) -> GaitModel {
+        GaitModel {
+            signals: self
+                .signals
+                .iter()
+                .map(|s| s.with_components(components))
+                .collect(),
+            components,
+            ..*self
+        }
+    }
+
     /// Duration of one stride, seconds: `L / fps`.
     pub fn stride_s(&self) -> f64 {
         self.stride_frames as f64 / self.fps
@@ -238,6 +257,10 @@ impl GaitModel {
     }
 
     /// Checks a model from outside (a link, a file, JS) before it is used.
+    ///
+    /// # Errors
+    ///
+    /// A setting error naming the field (`model.fps`, ...) or a track error naming the signal.
     pub fn validate(&self) -> Result<()> {
         let bad = |what: &str, msg: String| Err(Error::setting(format!("model.{what}"), msg));
         if self.format != MODEL_FORMAT {
@@ -264,7 +287,7 @@ impl GaitModel {
                 s.bias.is_finite() && s.amplitude.iter().chain(&s.phase).all(|v| v.is_finite());
             if !ok_len || !finite {
                 return Err(Error::track(
-                    crate::chains::clip(&s.name),
+                    crate::chains::clip(&s.id.name),
                     "has a model with unequal amplitude and phase lists or non-finite numbers",
                 ));
             }
@@ -316,15 +339,18 @@ pub fn error_between(a: &[f64], b: &[f64]) -> SeriesError {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kinematics::SignalKind;
     use std::f64::consts::PI;
 
     fn model(amplitude: Vec<f64>, phase: Vec<f64>) -> SignalModel {
         SignalModel {
-            name: "s".into(),
-            leg: None,
-            joint: "s".into(),
-            kind: SignalKind::Angle,
-            unit: "deg".into(),
+            id: SignalId {
+                name: "s".into(),
+                leg: None,
+                joint: "s".into(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+            },
             bias: 10.0,
             start_frame: 3,
             amplitude,
@@ -370,17 +396,44 @@ mod tests {
         assert!((c2.eval(0.4) - m2.series(1.7, 0.4)).abs() < 1e-12);
     }
 
-    #[test]
-    fn value_adds_bias_and_time_shift() {
-        let gm = GaitModel {
+    /// A model of one signal: 10 fps, strides of 4 frames, R = 2, K = 1.
+    fn gait(signal: SignalModel) -> GaitModel {
+        GaitModel {
             format: MODEL_FORMAT,
             fps: 10.0,
             stride_frames: 4,
             repeats: 2,
             components: 1,
             thesis_exact: false,
-            signals: vec![model(vec![0.0, 1.0], vec![0.0, 0.0])],
-        };
+            signals: vec![signal],
+        }
+    }
+
+    #[test]
+    fn a_cut_keeps_the_low_bins_and_pads_with_zeros() {
+        let m = model(
+            vec![0.5, 2.0, 0.0, -1.0, 0.25],
+            vec![0.0, 0.3, 1.0, -2.0, 3.0],
+        );
+        let cut = m.with_components(2);
+        assert_eq!(
+            (cut.amplitude, cut.phase),
+            (vec![0.5, 2.0, 0.0], vec![0.0, 0.3, 1.0])
+        );
+        let long = m.with_components(6);
+        assert_eq!(long.amplitude[..5], m.amplitude[..]);
+        assert_eq!(long.amplitude[5..], [0.0, 0.0]);
+        assert_eq!(long.series(2.0, 0.37), m.series(2.0, 0.37));
+        let whole = gait(m);
+        let two = whole.with_components(2);
+        assert_eq!(two.components, 2);
+        assert_eq!(two.signals[0].amplitude.len(), 3);
+        assert_eq!((two.fps, two.repeats), (whole.fps, whole.repeats));
+    }
+
+    #[test]
+    fn value_adds_bias_and_time_shift() {
+        let gm = gait(model(vec![0.0, 1.0], vec![0.0, 0.0]));
         let s = &gm.signals[0];
         // At t = start / fps the series is at its own t = 0: bias + amplitude.
         assert!((gm.value(s, 0.3, 0.0) - 11.0).abs() < 1e-12);
@@ -390,15 +443,7 @@ mod tests {
 
     #[test]
     fn validation_rejects_non_finite_and_mismatched_models() {
-        let mut gm = GaitModel {
-            format: MODEL_FORMAT,
-            fps: 10.0,
-            stride_frames: 4,
-            repeats: 2,
-            components: 1,
-            thesis_exact: false,
-            signals: vec![model(vec![f64::NAN, 1.0], vec![0.0, 0.0])],
-        };
+        let mut gm = gait(model(vec![f64::NAN, 1.0], vec![0.0, 0.0]));
         assert!(gm.validate().is_err());
         gm.signals[0].amplitude = vec![1.0];
         assert!(gm.validate().is_err());
