@@ -2,6 +2,7 @@
 //! periodic extension that the FFT needs.
 
 use crate::error::{Error, Result};
+use crate::gait::StrideProposal;
 use crate::kinematics::{Signal, SignalKind};
 
 /// The shortest stride proposed automatically, frames.
@@ -180,28 +181,48 @@ pub fn detect_stride(signals: &[&[f64]]) -> Option<StrideEstimate> {
 /// noise and clips shorter than about two strides peak below it, the horse clips above 0.39.
 pub const MIN_STRIDE_CORRELATION: f64 = 0.3;
 
+/// Where the stride length came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum StrideSource {
+    /// The caller's `strideFrames`.
+    Given,
+    /// The gait events' cycles ([`crate::gait::propose_stride`]).
+    Cycles,
+    /// The signals' autocorrelation ([`detect_stride`]).
+    Autocorrelation,
+}
+
 /// The stride a run takes, and what the autocorrelation proposed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StrideChoice {
     /// The stride length used, frames.
     pub stride_frames: usize,
+    /// Where it came from.
+    pub source: StrideSource,
     /// The stride the autocorrelation proposes (also when the caller set the stride).
     pub estimate: Option<StrideEstimate>,
-    /// Said when the clip holds fewer than two strides of it.
-    pub warning: Option<String>,
+    /// What the student should know: fewer than two strides in the clip, signals that repeat
+    /// only weakly, the two proposals disagreeing.
+    pub warnings: Vec<String>,
 }
 
-/// The stride policy: the caller's stride when `given`, else the one [`detect_stride`]
-/// proposes from the joint angles (from every signal when there are no angles), refused when
-/// it repeats below [`MIN_STRIDE_CORRELATION`]. `n_frames` is the clip's kept frames.
+/// The stride policy: the caller's stride when `given`; else the one the gait events' cycles
+/// propose (`cycles`); else the one [`detect_stride`] proposes from the joint angles (from
+/// every signal when there are no angles), refused when it repeats below
+/// [`MIN_STRIDE_CORRELATION`]. Where the cycles propose the stride, weak repetition is a
+/// warning with both measures of confidence, and an autocorrelation that disagrees with the
+/// cycles is said. `n_frames` is the clip's kept frames.
 ///
 /// # Errors
 ///
-/// No stride proposed, one that repeats too weakly, or a stride longer than the clip.
+/// No stride proposed (neither cycles nor a clear autocorrelation peak), or a stride longer
+/// than the clip.
 pub fn choose_stride(
     signals: &[Signal],
     n_frames: usize,
     given: Option<usize>,
+    cycles: Option<&StrideProposal>,
 ) -> Result<StrideChoice> {
     // Angles carry the gait; translations join only when there are no angles.
     let angle_values: Vec<&[f64]> = signals
@@ -215,24 +236,59 @@ pub fn choose_stride(
     } else {
         &angle_values
     });
-    let stride_frames = match (given, estimate) {
-        (Some(l), _) => l,
-        (None, Some(e)) => {
+    let mut warnings = Vec::new();
+    let (stride_frames, source) = match (given, cycles, estimate) {
+        (Some(l), _, _) => (l, StrideSource::Given),
+        (None, Some(p), e) => {
+            let from = format!(
+                "the stride of {} frames comes from {} foot-strike cycles (mean {:.1} frames, \
+                 CV {:.0} %, confidence {:.2})",
+                p.stride_frames,
+                p.cycles,
+                p.mean_cycle_frames,
+                100.0 * p.cycle_cv,
+                p.confidence
+            );
+            match e {
+                Some(e) if e.correlation < MIN_STRIDE_CORRELATION => warnings.push(format!(
+                    "the signals repeat only weakly (autocorrelation {:.2} at {} frames, below \
+                     {MIN_STRIDE_CORRELATION}): {from}; check it against the footfalls",
+                    e.correlation, e.stride_frames
+                )),
+                Some(e) if !p.agrees_with(e.stride_frames) => warnings.push(format!(
+                    "{from}, the autocorrelation proposes {} frames (correlation {:.2}): the \
+                     cycles' stride is used; set the stride by hand to take the other",
+                    e.stride_frames, e.correlation
+                )),
+                None => warnings.push(format!(
+                    "the signals do not repeat: {from}; check it against the footfalls"
+                )),
+                Some(_) if p.confidence < 0.5 => {
+                    warnings.push(format!("{from}: the cycles vary or are few"))
+                }
+                Some(_) => {}
+            }
+            (p.stride_frames, StrideSource::Cycles)
+        }
+        (None, None, Some(e)) => {
             // Noise, or a clip too short to show a stride twice, peaks this low.
             if e.correlation < MIN_STRIDE_CORRELATION {
                 return Err(Error::analysis(format!(
                     "no clear stride: the signals of these {n_frames} frames repeat only weakly \
-                     (autocorrelation {:.2} at {} frames, below {MIN_STRIDE_CORRELATION}); \
-                     a clip needs at least two strides of a steady walk (set strideFrames by hand to analyse it anyway)",
+                     (autocorrelation {:.2} at {} frames, below {MIN_STRIDE_CORRELATION}) and \
+                     the feet give fewer than two foot-strike cycles; a clip needs at least two \
+                     strides of a steady walk (set the stride by hand, strideFrames, to analyse \
+                     it anyway)",
                     e.correlation, e.stride_frames
                 )));
             }
-            e.stride_frames
+            (e.stride_frames, StrideSource::Autocorrelation)
         }
-        (None, None) => {
+        (None, None, None) => {
             return Err(Error::analysis(format!(
-                "no stride found: the signals of these {n_frames} frames do not repeat; \
-                 a clip needs at least two strides of a steady walk (set strideFrames by hand)"
+                "no stride found: the signals of these {n_frames} frames do not repeat and the \
+                 feet give fewer than two foot-strike cycles; a clip needs at least two strides \
+                 of a steady walk (set the stride by hand, strideFrames)"
             )))
         }
     };
@@ -242,16 +298,17 @@ pub fn choose_stride(
             format!("{stride_frames} frames is longer than the clip's {n_frames} usable frames"),
         ));
     }
-    let warning = (2 * stride_frames > n_frames).then(|| {
-        format!(
+    if 2 * stride_frames > n_frames {
+        warnings.push(format!(
             "the clip holds only {:.1} strides of {stride_frames} frames: the stride cannot be checked against a second one",
             n_frames as f64 / stride_frames as f64
-        )
-    });
+        ));
+    }
     Ok(StrideChoice {
         stride_frames,
+        source,
         estimate,
-        warning,
+        warnings,
     })
 }
 
@@ -518,22 +575,22 @@ mod tests {
             signal(SignalKind::Angle, gait(n, 24.0, 0.3)),
             signal(SignalKind::X, gait(n, 17.0, 0.0)),
         ];
-        let c = choose_stride(&signals, n, None).unwrap();
+        let c = choose_stride(&signals, n, None, None).unwrap();
         assert_eq!(c.stride_frames, 24);
         assert_eq!(c.estimate.unwrap().stride_frames, 24);
-        assert!(c.warning.is_none());
+        assert!(c.warnings.is_empty());
         // Without angles the translations decide.
-        let c = choose_stride(&signals[1..], n, None).unwrap();
+        let c = choose_stride(&signals[1..], n, None, None).unwrap();
         assert_eq!(c.stride_frames, 17);
         // The caller's stride wins, with the proposal kept beside it; past half the clip it
         // is said, past the clip refused.
-        let c = choose_stride(&signals, n, Some(70)).unwrap();
+        let c = choose_stride(&signals, n, Some(70), None).unwrap();
         assert_eq!(
             (c.stride_frames, c.estimate.unwrap().stride_frames),
             (70, 24)
         );
-        assert!(c.warning.unwrap().contains("only 1.7 strides"));
-        let e = choose_stride(&signals, n, Some(121))
+        assert!(c.warnings[0].contains("only 1.7 strides"));
+        let e = choose_stride(&signals, n, Some(121), None)
             .unwrap_err()
             .to_string();
         assert!(
@@ -550,12 +607,51 @@ mod tests {
                 (state >> 11) as f64 / (1u64 << 53) as f64
             })
             .collect();
-        let e = choose_stride(&[signal(SignalKind::Angle, noise)], n, None)
+        let e = choose_stride(&[signal(SignalKind::Angle, noise.clone())], n, None, None)
             .unwrap_err()
             .to_string();
         assert!(
             e.starts_with("no clear stride") || e.starts_with("no stride found"),
             "{e}"
         );
+        // Where the feet give cycles, they propose the stride: weak repetition is a warning
+        // with both confidences, a disagreeing autocorrelation is said, the caller still wins.
+        let proposal = |stride_frames: usize| crate::gait::StrideProposal {
+            stride_frames,
+            mean_cycle_frames: stride_frames as f64 + 0.2,
+            start_frame: 3,
+            start_leg: crate::chains::Leg::RearLeft,
+            cycles: 6,
+            cycle_cv: 0.04,
+            confidence: 0.73,
+        };
+        let c = choose_stride(
+            &[signal(SignalKind::Angle, noise)],
+            n,
+            None,
+            Some(&proposal(30)),
+        )
+        .unwrap();
+        assert_eq!((c.stride_frames, c.source), (30, StrideSource::Cycles));
+        assert_eq!(c.warnings.len(), 1, "{:?}", c.warnings);
+        assert!(
+            c.warnings[0].starts_with("the signals repeat only weakly (autocorrelation")
+                && c.warnings[0].contains("6 foot-strike cycles")
+                && c.warnings[0].contains("confidence 0.73"),
+            "{}",
+            c.warnings[0]
+        );
+        let c = choose_stride(&signals, n, None, Some(&proposal(24))).unwrap();
+        assert_eq!((c.stride_frames, c.source), (24, StrideSource::Cycles));
+        assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+        let c = choose_stride(&signals, n, None, Some(&proposal(30))).unwrap();
+        assert_eq!(c.stride_frames, 30);
+        assert!(
+            c.warnings[0].contains("the autocorrelation proposes 24 frames"),
+            "{:?}",
+            c.warnings
+        );
+        let c = choose_stride(&signals, n, Some(26), Some(&proposal(30))).unwrap();
+        assert_eq!((c.stride_frames, c.source), (26, StrideSource::Given));
     }
 }

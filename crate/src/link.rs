@@ -7,7 +7,8 @@
 //! LEB128 varint (`u`) or a zigzag-signed one (`s`):
 //!
 //! ```text
-//! fps f64 LE | strideFrames u | repeats u | components u | flags u8 (bit 0 thesisExact)
+//! fps f64 LE | strideFrames u | repeats u | components u | flags u8 (bit 0 thesisExact, bit 1
+//! strideModel "mean"; links written before bit 1 existed read as "one")
 //! harmonics H u | signal count u
 //! per signal: tag u8 | joint str | [name str] | [unit str] | startFrame u | step f32 LE
 //!             bias s | a0 s | kept harmonics h u | h x (re s, im s)
@@ -56,7 +57,7 @@ use base64::Engine;
 use crate::chains::Leg;
 use crate::error::{Error, Result};
 use crate::kinematics::{SignalId, SignalKind};
-use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
+use crate::model::{GaitModel, SignalModel, StrideModel, MODEL_FORMAT};
 use crate::rig::{Rig, RigLeg};
 
 /// The format byte this version writes and reads.
@@ -131,7 +132,7 @@ fn model_payload(model: &GaitModel, options: &LinkOptions) -> Vec<u8> {
     put_u(&mut w, model.stride_frames as u64);
     put_u(&mut w, model.repeats as u64);
     put_u(&mut w, model.components as u64);
-    w.push(u8::from(model.thesis_exact));
+    w.push(u8::from(model.thesis_exact) | u8::from(model.stride_model == StrideModel::Mean) << 1);
     put_u(&mut w, h_max as u64);
     put_u(&mut w, model.signals.len() as u64);
     for s in &model.signals {
@@ -526,7 +527,7 @@ fn read_payload(r: &mut Reader) -> Result<GaitModel> {
     let repeats = r.count("repeats", 64)?;
     let components = r.count("components", crate::settings::MAX_SAMPLES)?;
     let flags = r.u8("the flags")?;
-    if flags > 1 {
+    if flags > 3 {
         return Err(damaged(format!("unknown flags {flags:#x}")));
     }
     let harmonics = r.count("the harmonic count", MAX_BINS)?;
@@ -628,6 +629,11 @@ fn read_payload(r: &mut Reader) -> Result<GaitModel> {
         repeats,
         components: bins,
         thesis_exact: flags & 1 == 1,
+        stride_model: if flags & 2 == 2 {
+            StrideModel::Mean
+        } else {
+            StrideModel::One
+        },
         signals,
     })
 }
@@ -715,6 +721,11 @@ mod tests {
             repeats,
             components,
             thesis_exact: rng.below(2) == 1,
+            stride_model: if rng.below(2) == 1 {
+                StrideModel::Mean
+            } else {
+                StrideModel::One
+            },
             signals,
         }
     }
@@ -737,6 +748,7 @@ mod tests {
                 (d.stride_frames, d.repeats, d.thesis_exact, d.signals.len()),
                 (m.stride_frames, m.repeats, m.thesis_exact, m.signals.len())
             );
+            assert_eq!(d.stride_model, m.stride_model, "case {case}");
             let h = (m.components / m.repeats).min(DEFAULT_HARMONICS);
             assert_eq!(d.components, h * m.repeats, "case {case}");
             for (a, b) in m.signals.iter().zip(&d.signals) {
@@ -857,6 +869,30 @@ mod tests {
         assert_eq!(m.signals[0].id.name, "front-left.knee.angle");
         assert!((m.signals[0].amplitude[5] - 1.0).abs() < 1e-6);
         assert_eq!(m.components, 10);
+    }
+
+    #[test]
+    fn links_before_the_stride_model_read_as_one_stride() {
+        // Flags 0 and 1 are what every link written before `strideModel` holds.
+        for (flags, thesis, model) in [
+            (0, false, StrideModel::One),
+            (1, true, StrideModel::One),
+            (2, false, StrideModel::Mean),
+            (3, true, StrideModel::Mean),
+        ] {
+            let mut w = header(15.0, 24, 5, 10, flags, 2, 1);
+            signal(&mut w, "knee", 0.01, 2, 100);
+            let m = decode(&wrap(&w)).unwrap();
+            assert_eq!(
+                (m.thesis_exact, m.stride_model),
+                (thesis, model),
+                "flags {flags}"
+            );
+            assert_eq!(decode(&encode(&m)).unwrap().stride_model, model);
+        }
+        let mut w = header(15.0, 24, 5, 10, 4, 2, 1);
+        signal(&mut w, "knee", 0.01, 2, 100);
+        assert!(err(&wrap(&w)).contains("unknown flags 0x4"));
     }
 
     #[test]

@@ -7,13 +7,15 @@
 use crate::chains::{detect_preset, validate_chains, Chain};
 use crate::condition::{
     choose_stride, condition, propose_start, Conditioned, StrideChoice, StrideEstimate,
+    StrideSource,
 };
 use crate::error::{Error, Result};
+use crate::gait::{self, GaitEvents, MeanStride, StrideProposal};
 use crate::kinematics::{self, Kinematics, Signal};
 use crate::model::stride_error::{stride_grid_points, StrideGrid};
 use crate::model::{
     error_between, reconstruct_into, CompiledSeries, GaitModel, SeriesError, SignalModel,
-    MODEL_FORMAT,
+    StrideModel, MODEL_FORMAT,
 };
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
@@ -44,6 +46,9 @@ pub struct SignalAnalysis {
     pub error: SeriesError,
     /// The model (bias and time shift added) against the raw signal over every kept frame.
     pub clip_error: SeriesError,
+    /// With `strideModel` "mean": the cycles' mean stride and its SD per frame, which the
+    /// conditioned stride was made from.
+    pub mean_stride: Option<MeanStride>,
 }
 
 /// A whole analysis: every stage's output and the model.
@@ -67,6 +72,16 @@ pub struct Analysis {
     pub stride_estimate: Option<StrideEstimate>,
     /// The stride length used, frames.
     pub stride_frames: usize,
+    /// Where the stride length came from.
+    pub stride_source: StrideSource,
+    /// The gait events: stances, cycles, limb phases, the gait's name (empty for a signals
+    /// file).
+    pub gait: GaitEvents,
+    /// The stride the cycles propose, when they give at least two.
+    pub stride_proposal: Option<StrideProposal>,
+    /// The cycles averaged by the mean-stride model, as kept-frame bounds `[start, end)`
+    /// (empty for the one-stride model).
+    pub mean_cycles: Vec<(usize, usize)>,
     /// Every signal through every stage.
     pub signals: Vec<SignalAnalysis>,
     /// The model.
@@ -159,6 +174,7 @@ impl Pipeline {
         )?;
         let mut warnings = parsed.warnings.clone();
         let mut preset = None;
+        let mut feet_chains = None;
         let kin = match &parsed.content {
             Content::Tracks(tracks) => {
                 let names: Vec<String> = tracks.points.iter().map(|p| p.name.clone()).collect();
@@ -179,12 +195,14 @@ impl Pipeline {
                         p.chains
                     }
                 };
-                kinematics::from_tracks(
+                let kin = kinematics::from_tracks(
                     tracks,
                     &chains,
                     settings.likelihood_cutoff,
                     settings.despike_deg,
-                )?
+                )?;
+                feet_chains = Some(chains);
+                kin
             }
             Content::Signals(table) => kinematics::from_signal_table(table)?,
         };
@@ -192,7 +210,16 @@ impl Pipeline {
 
         let (fps, fps_source, fps_warning) = resolve_fps(settings.fps, kin.time_s.as_deref());
         warnings.extend(fps_warning);
+        // The events read the raw tracks (not the gap-filled paths), once per file, frame
+        // rate, cut-off and chains.
+        let gait = match (&parsed.content, &feet_chains) {
+            (Content::Tracks(tracks), Some(chains)) => {
+                GaitEvents::detect(tracks, chains, settings.likelihood_cutoff, fps)
+            }
+            _ => GaitEvents::default(),
+        };
         let context = Context {
+            gait,
             layout: parsed.layout,
             individuals: parsed.individuals,
             individual: parsed.individual,
@@ -204,8 +231,9 @@ impl Pipeline {
     }
 
     /// Analyses again with new settings. When only conditioning settings changed (stride,
-    /// start, repeats, samples, components, seam, thesis mode), the signals of `previous`
-    /// are reused and the text is not read again; otherwise `text` is analysed afresh.
+    /// start, repeats, samples, components, seam, thesis mode, stride model), the signals and
+    /// gait events of `previous` are reused and the text is not read again; otherwise `text`
+    /// is analysed afresh.
     ///
     /// # Errors
     ///
@@ -226,6 +254,7 @@ impl Pipeline {
             return self.analyze(text, settings);
         }
         let context = Context {
+            gait: previous.gait.clone(),
             layout: previous.layout,
             individuals: previous.individuals.clone(),
             individual: previous.individual.clone(),
@@ -326,6 +355,7 @@ impl Pipeline {
     ) -> Result<Analysis> {
         let early_warnings = warnings.clone();
         let Context {
+            gait,
             layout,
             individuals,
             individual,
@@ -355,12 +385,48 @@ impl Pipeline {
                 ),
             ));
         }
+        let kept = kin.first_row..kin.first_row + n_frames;
+        let stride_proposal = gait::propose_stride(&gait.legs, kept.clone());
         let StrideChoice {
             stride_frames,
+            source: stride_source,
             estimate,
-            warning,
-        } = choose_stride(&kin.signals, n_frames, settings.stride_frames)?;
-        warnings.extend(warning);
+            warnings: stride_warnings,
+        } = choose_stride(
+            &kin.signals,
+            n_frames,
+            settings.stride_frames,
+            stride_proposal.as_ref(),
+        )?;
+        warnings.extend(stride_warnings);
+        let mean_cycles = match settings.stride_model {
+            StrideModel::One => Vec::new(),
+            StrideModel::Mean => {
+                let cycles = gait.mean_cycles(kept);
+                if cycles.len() < 2 {
+                    warnings.push(format!(
+                        "the mean stride needs at least two foot-strike cycles and the feet give \
+                         {}: the model is one stride of the clip (strideModel \"one\")",
+                        cycles.len()
+                    ));
+                    Vec::new()
+                } else {
+                    if settings.start_frame != StartFrame::Auto {
+                        warnings.push(
+                            "the mean stride starts at a foot strike: the start frames set are \
+                             not used (they apply to strideModel \"one\")"
+                                .to_string(),
+                        );
+                    }
+                    cycles
+                }
+            }
+        };
+        let stride_model = if mean_cycles.is_empty() {
+            StrideModel::One
+        } else {
+            StrideModel::Mean
+        };
         let m = settings.repeats * stride_frames;
         if settings.samples < 2 * m {
             return Err(Error::setting(
@@ -389,27 +455,49 @@ impl Pipeline {
         let mut signals = Vec::with_capacity(kin.signals.len());
         let mut models = Vec::with_capacity(kin.signals.len());
         for sig in &kin.signals {
-            let proposed = || propose_start(&sig.values, stride_frames).unwrap_or(0);
-            let start = match &settings.start_frame {
-                StartFrame::Auto => proposed(),
-                StartFrame::All(s) => *s,
-                StartFrame::PerSignal(map) => {
-                    map.get(&sig.id.name).copied().unwrap_or_else(proposed)
-                }
-            };
-            let conditioned = condition(
-                &sig.values,
-                stride_frames,
-                start,
-                settings.repeats,
-                settings.close_seam,
-            )
-            .map_err(|e| match e {
+            let named = |e: Error| match e {
                 Error::Setting { name, message } => {
                     Error::setting(name, format!("signal \"{}\": {message}", sig.id.name))
                 }
+                Error::Analysis { message } => {
+                    Error::analysis(format!("signal \"{}\": {message}", sig.id.name))
+                }
                 other => other,
-            })?;
+            };
+            let (conditioned, mean_stride) = if let Some(&(first_strike, _)) = mean_cycles.first() {
+                // The cycles' mean stride stands in for the clip: one stride and its closing
+                // value, starting at the reference foot's strike.
+                let ms =
+                    gait::mean_stride(&sig.values, &mean_cycles, stride_frames).map_err(named)?;
+                let mut c = condition(
+                    &ms.with_closing(),
+                    stride_frames,
+                    0,
+                    settings.repeats,
+                    settings.close_seam,
+                )
+                .map_err(named)?;
+                c.start_frame = first_strike;
+                (c, Some(ms))
+            } else {
+                let proposed = || propose_start(&sig.values, stride_frames).unwrap_or(0);
+                let start = match &settings.start_frame {
+                    StartFrame::Auto => proposed(),
+                    StartFrame::All(s) => *s,
+                    StartFrame::PerSignal(map) => {
+                        map.get(&sig.id.name).copied().unwrap_or_else(proposed)
+                    }
+                };
+                let c = condition(
+                    &sig.values,
+                    stride_frames,
+                    start,
+                    settings.repeats,
+                    settings.close_seam,
+                )
+                .map_err(named)?;
+                (c, None)
+            };
             // The model from the closed form: no spline sampling, no N-point FFT.
             let harmonics = stride_harmonics(&conditioned.stride, components / settings.repeats);
             let model = SignalModel::from_harmonics(
@@ -431,6 +519,7 @@ impl Pipeline {
                 reconstructed: Vec::new(),
                 error: SeriesError { rms: 0.0, max: 0.0 },
                 clip_error: SeriesError { rms: 0.0, max: 0.0 },
+                mean_stride,
             };
             if settings.keep_grids {
                 fill_grids(self.analyzer(samples)?, &mut sa, &model);
@@ -448,6 +537,7 @@ impl Pipeline {
             repeats: settings.repeats,
             components,
             thesis_exact: settings.thesis_exact,
+            stride_model,
             signals: models,
         };
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
@@ -484,6 +574,10 @@ impl Pipeline {
             kinematics: kin,
             stride_estimate: estimate,
             stride_frames,
+            stride_source,
+            gait,
+            stride_proposal,
+            mean_cycles,
             signals,
             side_lags,
             model,
@@ -553,6 +647,7 @@ fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalMo
 
 /// What a run keeps from reading the file.
 struct Context {
+    gait: GaitEvents,
     layout: Layout,
     individuals: Vec<String>,
     individual: Option<String>,

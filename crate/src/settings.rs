@@ -10,6 +10,7 @@ use serde::Deserialize;
 
 use crate::chains::Chain;
 use crate::error::{Error, Result};
+use crate::model::StrideModel;
 
 /// Frame rate assumed when neither the caller nor the file gives one (the thesis's 24 fps).
 pub const DEFAULT_FPS: f64 = 24.0;
@@ -68,11 +69,14 @@ pub struct Options {
     pub close_seam: Option<bool>,
     /// Replace angle spikes (tracking glitches) larger than this many degrees; 0 turns it off.
     pub despike_deg: Option<f64>,
+    /// `"one"` (one stride of the clip, the default) or `"mean"` (the mean of the cycles the
+    /// gait events find).
+    pub stride_model: Option<String>,
 }
 
 impl Options {
     /// The options' names as a caller spells them.
-    pub const FIELDS: [&'static str; 12] = [
+    pub const FIELDS: [&'static str; 13] = [
         "fps",
         "strideFrames",
         "startFrame",
@@ -85,6 +89,7 @@ impl Options {
         "thesisExact",
         "closeSeam",
         "despikeDeg",
+        "strideModel",
     ];
 }
 
@@ -127,6 +132,8 @@ pub struct Settings {
     pub close_seam: bool,
     /// Spike threshold for angles, degrees (`None`: keep every value).
     pub despike_deg: Option<f64>,
+    /// One stride of the clip, or the mean of its cycles.
+    pub stride_model: StrideModel,
     /// Keep every signal's N-point grids (upsampled, spectrum, series). Off, the model and
     /// its errors come from the closed form and a grid per signal is made on demand
     /// ([`crate::pipeline::Pipeline::complete`]): what the interactive page wants.
@@ -148,6 +155,7 @@ impl Default for Settings {
             thesis_exact: false,
             close_seam: false,
             despike_deg: Some(DEFAULT_DESPIKE_DEG),
+            stride_model: StrideModel::One,
             keep_grids: true,
         }
     }
@@ -246,6 +254,20 @@ impl Settings {
                     ))
                 }
             },
+            stride_model: match o.stride_model.as_deref() {
+                None | Some("one") => StrideModel::One,
+                Some("mean") => StrideModel::Mean,
+                Some(v) => {
+                    return Err(Error::setting(
+                        "strideModel",
+                        format!(
+                            "must be \"one\" (one stride of the clip) or \"mean\" (the mean of its \
+                             cycles), got \"{}\"",
+                            crate::chains::clip(v)
+                        ),
+                    ))
+                }
+            },
             keep_grids: d.keep_grids,
         })
     }
@@ -315,6 +337,13 @@ mod tests {
                 },
                 "repeats",
             ),
+            (
+                Options {
+                    stride_model: Some("median".into()),
+                    ..Default::default()
+                },
+                "strideModel",
+            ),
         ];
         for (o, name) in cases {
             let err = Settings::from_options(&o).unwrap_err();
@@ -330,6 +359,7 @@ mod tests {
                 "chains" => "[]",
                 "startFrame" => "3",
                 "individual" => "\"a\"",
+                "strideModel" => "\"mean\"",
                 "thesisExact" | "closeSeam" => "true",
                 _ => "1",
             };
@@ -337,6 +367,26 @@ mod tests {
             assert!(serde_json::from_str::<Options>(&json).is_ok(), "{json}");
         }
         assert!(serde_json::from_str::<Options>("{\"fsp\": 1}").is_err());
+    }
+
+    #[test]
+    fn stride_model_is_one_unless_asked() {
+        let mean = Options {
+            stride_model: Some("mean".into()),
+            ..Default::default()
+        };
+        assert_eq!(
+            Settings::from_options(&mean).unwrap().stride_model,
+            StrideModel::Mean
+        );
+        assert_eq!(Settings::default().stride_model, StrideModel::One);
+        let e = Settings::from_options(&Options {
+            stride_model: Some("Mean".into()),
+            ..Default::default()
+        })
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("strideModel") && e.contains("\"Mean\""), "{e}");
     }
 
     #[test]

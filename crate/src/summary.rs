@@ -4,6 +4,8 @@
 use serde::Serialize;
 
 use crate::chains::{Chain, Leg};
+use crate::condition::StrideSource;
+use crate::gait::{Gait, LegEvents, LimbPhases, Phase, StrideProposal};
 use crate::kinematics::SignalId;
 use crate::model::GaitModel;
 use crate::parse::Layout;
@@ -38,6 +40,163 @@ pub struct SignalSummary {
     pub filled_frames: usize,
     /// The raw signal per kept frame, gaps filled.
     pub raw: Vec<f64>,
+    /// With `strideModel` "mean": the cycles' mean stride, one value per stride frame (the
+    /// raw values the model was made from; absent for the one-stride model).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stride_mean: Option<Vec<f64>>,
+    /// With `strideModel` "mean": the SD across the cycles at each stride frame.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stride_sd: Option<Vec<f64>>,
+}
+
+/// A stance: foot strike to foot off, 0-based file frames (the count `firstRow` uses).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StanceSummary {
+    /// The foot strike: the first frame with the foot on the ground.
+    pub start: usize,
+    /// The foot off: the first frame off the ground again.
+    pub end: usize,
+}
+
+/// A cycle: foot strike to the same foot's next strike, 0-based file frames.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct CycleSummary {
+    /// Its foot strike.
+    pub start: usize,
+    /// The next foot strike.
+    pub end: usize,
+    /// Frames on the ground in it.
+    pub stance_frames: usize,
+}
+
+/// One limb phase: when a foot strike follows another, as a fraction of the cycle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PhaseSummary {
+    /// The lag as a fraction of the cycle, in [0, 1).
+    pub fraction: f64,
+    /// Cycles it was measured over.
+    pub cycles: usize,
+    /// 1 when every cycle gave the same lag, towards 0 as they scatter.
+    pub consistency: f64,
+}
+
+impl From<Phase> for PhaseSummary {
+    fn from(p: Phase) -> Self {
+        PhaseSummary {
+            fraction: p.fraction,
+            cycles: p.cycles,
+            consistency: p.consistency,
+        }
+    }
+}
+
+/// A leg's phase after the reference leg.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LegPhaseSummary {
+    /// Which leg.
+    pub leg: Leg,
+    /// Its phase.
+    #[serde(flatten)]
+    pub phase: PhaseSummary,
+}
+
+/// The limb phases from the events, with the pairs the thesis assumes at one half.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LimbPhasesSummary {
+    /// The leg every phase is measured from (the left hind, else the right hind).
+    pub reference: Leg,
+    /// Each leg's phase after the reference.
+    pub legs: Vec<LegPhaseSummary>,
+    /// Right hind after left hind (the thesis assumes 0.5).
+    pub hind_pair: Option<PhaseSummary>,
+    /// Right fore after left fore (the thesis assumes 0.5).
+    pub fore_pair: Option<PhaseSummary>,
+    /// Left fore after left hind.
+    pub left_lateral: Option<PhaseSummary>,
+    /// Right fore after right hind.
+    pub right_lateral: Option<PhaseSummary>,
+    /// Hildebrand's lag of the fore footfall behind the hind of the same side.
+    pub fore_lag: Option<PhaseSummary>,
+}
+
+impl From<&LimbPhases> for LimbPhasesSummary {
+    fn from(p: &LimbPhases) -> Self {
+        LimbPhasesSummary {
+            reference: p.reference,
+            legs: p
+                .legs
+                .iter()
+                .map(|&(leg, phase)| LegPhaseSummary {
+                    leg,
+                    phase: phase.into(),
+                })
+                .collect(),
+            hind_pair: p.hind_pair.map(Into::into),
+            fore_pair: p.fore_pair.map(Into::into),
+            left_lateral: p.left_lateral.map(Into::into),
+            right_lateral: p.right_lateral.map(Into::into),
+            fore_lag: p.fore_lag.map(Into::into),
+        }
+    }
+}
+
+/// The gait named by Hildebrand's two numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct GaitSummary {
+    /// "lateral-sequence walk", "running trot", ...
+    pub name: &'static str,
+    /// The hind legs' mean duty factor (over one half: a walk).
+    pub hind_duty_factor: f64,
+    /// The fore footfall's lag behind the hind of the same side, fraction of the cycle.
+    pub fore_lag_fraction: f64,
+}
+
+impl From<Gait> for GaitSummary {
+    fn from(g: Gait) -> Self {
+        GaitSummary {
+            name: g.name.name(),
+            hind_duty_factor: g.hind_duty_factor,
+            fore_lag_fraction: g.fore_lag_fraction,
+        }
+    }
+}
+
+/// The stride the cycles propose.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct StrideFromCycles {
+    /// Its length, frames (the rounded mean of the typical cycles).
+    pub stride_frames: usize,
+    /// The mean cycle before rounding, frames.
+    pub mean_cycle_frames: f64,
+    /// Its first frame, a foot strike, 0-based file frame.
+    pub start_frame: usize,
+    /// The leg of that strike.
+    pub start_leg: Leg,
+    /// Cycles (all legs) it rests on.
+    pub cycles: usize,
+    /// Their coefficient of variation.
+    pub cycle_cv: f64,
+    /// Its confidence in [0, 1].
+    pub confidence: f64,
+}
+
+impl From<StrideProposal> for StrideFromCycles {
+    fn from(p: StrideProposal) -> Self {
+        StrideFromCycles {
+            stride_frames: p.stride_frames,
+            mean_cycle_frames: p.mean_cycle_frames,
+            start_frame: p.start_frame,
+            start_leg: p.start_leg,
+            cycles: p.cycles,
+            cycle_cv: p.cycle_cv,
+            confidence: p.confidence,
+        }
+    }
 }
 
 /// One leg of the rig as the JS API reports it.
@@ -50,6 +209,62 @@ pub struct LegSummary {
     pub points: Vec<String>,
     /// True when measured, false when it is the half-stride twin of the opposite leg.
     pub measured: bool,
+    /// Its stances with both events seen (empty without a tracked foot).
+    pub stances: Vec<StanceSummary>,
+    /// Its cycles, strike to strike.
+    pub cycles: Vec<CycleSummary>,
+    /// Stance time over cycle time; `null` without a cycle.
+    pub duty_factor: Option<f64>,
+    /// Mean cycle duration, frames.
+    pub cycle_mean_frames: Option<f64>,
+    /// SD of the cycle durations, frames (`null` below two cycles).
+    pub cycle_sd_frames: Option<f64>,
+    /// CV of the cycle durations.
+    pub cycle_cv: Option<f64>,
+    /// Mean cycle duration, seconds (depends on the frame rate).
+    pub cycle_mean_s: Option<f64>,
+    /// SD of the cycle durations, seconds (depends on the frame rate).
+    pub cycle_sd_s: Option<f64>,
+}
+
+impl LegSummary {
+    /// A leg with its chain's points and, when its foot was tracked, its events.
+    fn new(leg: Leg, points: Vec<String>, measured: bool, events: Option<&LegEvents>) -> Self {
+        LegSummary {
+            leg,
+            points,
+            measured,
+            stances: events
+                .map(|e| {
+                    e.stances
+                        .iter()
+                        .map(|s| StanceSummary {
+                            start: s.start_frame,
+                            end: s.end_frame,
+                        })
+                        .collect()
+                })
+                .unwrap_or_default(),
+            cycles: events
+                .map(|e| {
+                    e.cycles
+                        .iter()
+                        .map(|c| CycleSummary {
+                            start: c.start_frame,
+                            end: c.end_frame,
+                            stance_frames: c.stance_frames,
+                        })
+                        .collect()
+                })
+                .unwrap_or_default(),
+            duty_factor: events.and_then(|e| e.duty_factor),
+            cycle_mean_frames: events.and_then(|e| e.cycle_mean_frames),
+            cycle_sd_frames: events.and_then(|e| e.cycle_sd_frames),
+            cycle_cv: events.and_then(|e| e.cycle_cv),
+            cycle_mean_s: events.and_then(|e| e.cycle_mean_s),
+            cycle_sd_s: events.and_then(|e| e.cycle_sd_s),
+        }
+    }
 }
 
 /// The JS API's `analyze` result.
@@ -72,6 +287,16 @@ pub struct AnalysisSummary<'a> {
     pub proposed_stride_frames: Option<usize>,
     /// The autocorrelation at the proposed stride.
     pub stride_correlation: Option<f64>,
+    /// Where the stride used came from: "given", "cycles" or "autocorrelation".
+    pub stride_source: StrideSource,
+    /// The stride the gait events' cycles propose (`null` below two cycles).
+    pub stride_from_cycles: Option<StrideFromCycles>,
+    /// The limb phases from the events (`null` when no hind foot gives a cycle).
+    pub limb_phases: Option<LimbPhasesSummary>,
+    /// The gait's name and Hildebrand's two numbers (`null` when they cannot be measured).
+    pub gait: Option<GaitSummary>,
+    /// The cycles the mean-stride model averaged, 0-based file frames (empty for one stride).
+    pub mean_cycles: Vec<StanceSummary>,
     /// Preset matched.
     pub preset: Option<&'static str>,
     /// Individuals in the file.
@@ -115,6 +340,8 @@ impl Analysis {
                 clip_rms_error: sa.clip_error.rms,
                 filled_frames: sa.signal.filled_frames,
                 raw: sa.signal.values.clone(),
+                stride_mean: sa.mean_stride.as_ref().map(|m| m.mean.clone()),
+                stride_sd: sa.mean_stride.as_ref().map(|m| m.sd.clone()),
             })
             .collect();
         let measured: Vec<Leg> = self.model.signals.iter().filter_map(|s| s.id.leg).collect();
@@ -122,18 +349,16 @@ impl Analysis {
             .into_iter()
             .filter_map(|leg| {
                 let chain = self.kinematics.chains.iter().find(|c| c.leg == leg);
+                let events = self.gait.legs.iter().find(|e| e.leg == leg);
                 if measured.contains(&leg) {
-                    Some(LegSummary {
+                    Some(LegSummary::new(
                         leg,
-                        points: chain.map(|c| c.points.clone()).unwrap_or_default(),
-                        measured: true,
-                    })
+                        chain.map(|c| c.points.clone()).unwrap_or_default(),
+                        true,
+                        events,
+                    ))
                 } else if measured.contains(&leg.opposite()) {
-                    Some(LegSummary {
-                        leg,
-                        points: Vec::new(),
-                        measured: false,
-                    })
+                    Some(LegSummary::new(leg, Vec::new(), false, None))
                 } else {
                     None
                 }
@@ -148,6 +373,18 @@ impl Analysis {
             stride_frames: self.stride_frames,
             proposed_stride_frames: self.stride_estimate.map(|e| e.stride_frames),
             stride_correlation: self.stride_estimate.map(|e| e.correlation),
+            stride_source: self.stride_source,
+            stride_from_cycles: self.stride_proposal.map(Into::into),
+            limb_phases: self.gait.phases.as_ref().map(Into::into),
+            gait: self.gait.gait.map(Into::into),
+            mean_cycles: self
+                .mean_cycles
+                .iter()
+                .map(|&(a, b)| StanceSummary {
+                    start: a + self.kinematics.first_row,
+                    end: b + self.kinematics.first_row,
+                })
+                .collect(),
             preset: self.preset,
             individuals: &self.individuals,
             individual: self.individual.as_deref(),

@@ -230,6 +230,7 @@ mod tests {
             repeats: 2,
             components: 4,
             thesis_exact: false,
+            stride_model: crate::model::StrideModel::One,
             signals,
         }
     }

@@ -137,7 +137,7 @@ fn study(stem: &'static str) -> Clip {
     let start = bounds[0].0;
     let mut errors = Vec::new();
     for (i, sa) in a.signals.iter().enumerate() {
-        if sa.signal.kind != SignalKind::Angle {
+        if sa.signal.id.kind != SignalKind::Angle {
             continue;
         }
         let v = &sa.signal.values;

@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
+use crate::model::{GaitModel, SignalModel, StrideModel, MODEL_FORMAT};
 
 /// The value of the document's `schema` field.
 pub const SCHEMA: &str = "gaitwave-model";
@@ -28,6 +28,7 @@ struct Document<'a> {
     repeats: usize,
     components: usize,
     thesis_exact: bool,
+    stride_model: StrideModel,
     period_s: f64,
     stride_s: f64,
     signals: &'a [SignalModel],
@@ -46,6 +47,8 @@ struct Incoming {
     components: usize,
     thesis_exact: bool,
     #[serde(default)]
+    stride_model: StrideModel,
+    #[serde(default)]
     period_s: Option<f64>,
     #[serde(default)]
     stride_s: Option<f64>,
@@ -62,6 +65,7 @@ pub fn to_json(model: &GaitModel) -> String {
         repeats: model.repeats,
         components: model.components,
         thesis_exact: model.thesis_exact,
+        stride_model: model.stride_model,
         period_s: model.period_s(),
         stride_s: model.stride_s(),
         signals: &model.signals,
@@ -140,6 +144,7 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
         repeats: doc.repeats,
         components: doc.components,
         thesis_exact: doc.thesis_exact,
+        stride_model: doc.stride_model,
         signals: doc.signals,
     };
     model.validate()?;
@@ -211,6 +216,7 @@ mod tests {
             repeats: 5,
             components: 5,
             thesis_exact: false,
+            stride_model: StrideModel::One,
             signals: vec![SignalModel {
                 id: SignalId {
                     name: "front-left.LeftKnee.angle".into(),

@@ -134,6 +134,48 @@ pub fn detect_legs(feet: &[(Leg, FootPath)], fps: f64, options: &StanceOptions) 
         .collect()
 }
 
+/// What the events give for one clip: every leg's events, the limb phases and the gait's
+/// name. The pipeline makes it once per file, frame rate, cut-off and chains.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct GaitEvents {
+    /// Per leg with a tracked foot, in chain order.
+    pub legs: Vec<LegEvents>,
+    /// The legs' phases against the reference hind leg, when it has cycles.
+    pub phases: Option<LimbPhases>,
+    /// Hildebrand's name for the gait and its two numbers, when both hind and fore cycles
+    /// allow it.
+    pub gait: Option<Gait>,
+}
+
+impl GaitEvents {
+    /// The events of every chain's foot in `tracks` (its last point), at `fps`, with frames
+    /// below `likelihood_cutoff` missing; default [`StanceOptions`].
+    pub fn detect(tracks: &Tracks, chains: &[Chain], likelihood_cutoff: f64, fps: f64) -> Self {
+        let legs = detect_legs(
+            &feet(tracks, chains, likelihood_cutoff),
+            fps,
+            &StanceOptions::default(),
+        );
+        let phases = limb_phases(&legs);
+        let gait = phases.as_ref().and_then(|p| classify(&legs, p));
+        GaitEvents { legs, phases, gait }
+    }
+
+    /// The cycles a mean stride averages: every leg's cycles moved to the reference leg's
+    /// strikes ([`aligned_cycles`]) within the kept file frames `kept`, as indices into the
+    /// kept-frame signals ([`kept_bounds`]). Empty without limb phases.
+    pub fn mean_cycles(&self, kept: std::ops::Range<usize>) -> Vec<(usize, usize)> {
+        let Some(phases) = &self.phases else {
+            return Vec::new();
+        };
+        let first_row = kept.start;
+        kept_bounds(
+            &aligned_cycles(&self.legs, phases, phases.reference, kept),
+            first_row,
+        )
+    }
+}
+
 /// Two feet this close, px, are on one spot: a fifth of a typical swing step (the median
 /// over the feet of their 90th-percentile step); 0 when no foot has a step.
 fn coincidence_px(feet: &[(Leg, FootPath)]) -> f64 {

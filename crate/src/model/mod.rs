@@ -13,6 +13,28 @@ pub mod stride_error;
 /// The model's format version, bumped when its meaning changes.
 pub const MODEL_FORMAT: u32 = 1;
 
+/// Which stride the model is made from (the setting `strideModel`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StrideModel {
+    /// One stride of the clip, as in the thesis (docs/method.md, section 3).
+    #[default]
+    One,
+    /// Every cycle from the gait events time-normalised to the stride and averaged
+    /// (docs/gait-events.md, section 5).
+    Mean,
+}
+
+impl StrideModel {
+    /// The setting's value as a caller spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            StrideModel::One => "one",
+            StrideModel::Mean => "mean",
+        }
+    }
+}
+
 /// One signal's Fourier model.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -46,6 +68,9 @@ pub struct GaitModel {
     pub components: usize,
     /// True when the model reproduces the thesis listing (bin 0 dropped, amplitudes unscaled).
     pub thesis_exact: bool,
+    /// The stride it was made from; models written before the setting existed are "one".
+    #[serde(default)]
+    pub stride_model: StrideModel,
     /// The signals.
     pub signals: Vec<SignalModel>,
 }
@@ -405,6 +430,7 @@ mod tests {
             repeats: 2,
             components: 1,
             thesis_exact: false,
+            stride_model: StrideModel::One,
             signals: vec![signal],
         }
     }

@@ -711,6 +711,7 @@ pub(crate) mod fixture {
             reconstructed,
             error,
             clip_error: SeriesError { rms: 0.0, max: 0.0 },
+            mean_stride: None,
         }
     }
 

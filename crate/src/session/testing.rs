@@ -71,6 +71,7 @@ pub fn four_leg_model() -> GaitModel {
         repeats: 5,
         components: 20,
         thesis_exact: false,
+        stride_model: crate::model::StrideModel::One,
         signals,
     };
     debug_assert!(model.validate().is_ok());

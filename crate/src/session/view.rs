@@ -90,6 +90,7 @@ impl ModelView {
                     spectrum: Spectrum { samples, bins },
                     error: SeriesError { rms: 0.0, max: 0.0 },
                     clip_error: SeriesError { rms: 0.0, max: 0.0 },
+                    mean_stride: None,
                 }
             })
             .collect();
