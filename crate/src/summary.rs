@@ -277,6 +277,8 @@ pub struct AnalysisSummary<'a> {
     pub fps: f64,
     /// Where the frame rate came from.
     pub fps_source: FpsSource,
+    /// Whether the file has a time column (without one, seconds and speeds rest on `fps`).
+    pub has_time_column: bool,
     /// Kept frames.
     pub frames: usize,
     /// The file row of the first kept frame.
@@ -368,6 +370,7 @@ impl Analysis {
             layout: self.layout,
             fps: self.fps,
             fps_source: self.fps_source,
+            has_time_column: self.kinematics.time_s.is_some(),
             frames: self.kinematics.frames(),
             first_row: self.kinematics.first_row,
             stride_frames: self.stride_frames,

@@ -210,11 +210,43 @@ fn csv_has_every_stage_and_reads_back_as_a_signals_file() {
     let body: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
     assert_eq!(body.len(), frames + 1);
     let header: Vec<&str> = body[0].split(',').collect();
-    assert_eq!(header.len(), 1 + 4 * a.signals.len());
+    // Four stages per signal, then one stance column per leg (all four hooves give events).
+    let signal_columns = 1 + 4 * a.signals.len();
+    assert_eq!(header.len(), signal_columns + 4);
     assert_eq!(header[0], "time_s");
-    assert!(header[1..]
+    assert!(header[1..signal_columns]
         .iter()
         .all(|h| h.ends_with("_deg") || h.ends_with("_px")));
+    assert_eq!(
+        header[signal_columns..],
+        [
+            "front-left.stance",
+            "front-right.stance",
+            "rear-left.stance",
+            "rear-right.stance"
+        ]
+    );
+    // The stance columns: 1 from each strike to its foot off, 0 on to the next strike.
+    let first = a.kinematics.first_row;
+    for (j, e) in a.gait.legs.iter().enumerate() {
+        let cells: Vec<&str> = body[1..]
+            .iter()
+            .map(|r| r.split(',').nth(signal_columns + j).unwrap())
+            .collect();
+        for s in &e.stances {
+            for f in s.start_frame..s.end_frame {
+                assert_eq!(cells[f - first], "1", "{:?} frame {f}", e.leg);
+            }
+            if let Some(next) = s.next_strike_frame {
+                for f in s.end_frame..next {
+                    assert_eq!(cells[f - first], "0", "{:?} frame {f}", e.leg);
+                }
+            }
+        }
+        // Before the first strike nothing is known.
+        let strike = e.stances[0].start_frame;
+        assert!(cells[..strike - first].iter().all(|c| c.is_empty()));
+    }
     let col = |name: &str| -> Vec<f64> {
         let i = header.iter().position(|h| *h == name).unwrap();
         body[1..]
@@ -254,7 +286,7 @@ fn csv_has_every_stage_and_reads_back_as_a_signals_file() {
         .analyze(&text, &settings)
         .unwrap();
     assert_eq!(again.kinematics.frames(), frames);
-    assert_eq!(again.kinematics.signals.len(), 4 * a.signals.len());
+    assert_eq!(again.kinematics.signals.len(), 4 * a.signals.len() + 4);
     assert_eq!(again.fps, fps);
 }
 
@@ -288,6 +320,7 @@ fn csv_adds_twins_of_untracked_legs() {
     let twins: Vec<&str> = header
         .split(',')
         .filter(|h| h.starts_with("front-right.") || h.starts_with("rear-right."))
+        .filter(|h| !h.ends_with(".stance"))
         .collect();
     assert_eq!(twins.len(), a.signals.len());
     assert!(twins.iter().all(|h| h.contains(".synthesized_")));

@@ -98,3 +98,54 @@ test("text reaches the core intact: accents, CJK, emoji, lone surrogates, megaby
   assert.deepEqual(b.points, ["Épaule_deg", "Coude🐴_deg"]);
   assert.equal(b.frames, 100);
 });
+
+test("gait events: stances, cycles, duty factors, limb phases and the gait's name", () => {
+  for (const stem of ["JONES", "cojac", "bob", "rico", "tula"]) {
+    const a = analyze(clip(stem), { fps: 15 });
+    assert.equal(a.strideSource, "cycles", stem);
+    assert.equal(a.strideFromCycles.strideFrames, a.strideFrames, stem);
+    assert.ok(a.strideFromCycles.confidence > 0 && a.strideFromCycles.confidence <= 1);
+    assert.equal(a.gait.name, "lateral-sequence walk", stem);
+    assert.ok(a.gait.hindDutyFactor > 0.5 && a.gait.foreLagFraction > 0.125 && a.gait.foreLagFraction < 0.375);
+    assert.ok(["rear-left", "rear-right"].includes(a.limbPhases.reference));
+    assert.ok(Math.abs(a.limbPhases.forePair.fraction - 0.5) < 0.1, `${stem}: fore pair`);
+    let cycles = 0;
+    for (const leg of a.legs) {
+      for (const s of leg.stances) {
+        // 0-based file frames, the count firstRow uses, strike before foot off.
+        assert.ok(Number.isInteger(s.start) && s.start >= a.firstRow && s.start < s.end);
+        assert.ok(s.end <= a.firstRow + a.frames);
+      }
+      for (const c of leg.cycles) assert.ok(c.start < c.end && c.stanceFrames < c.end - c.start);
+      cycles += leg.cycles.length;
+      if (leg.cycles.length > 0) {
+        assert.ok(leg.dutyFactor > 0.6 && leg.dutyFactor < 0.9, `${stem} ${leg.leg}: ${leg.dutyFactor}`);
+        assert.ok(Math.abs(leg.cycleMeanS - leg.cycleMeanFrames / 15) < 1e-12);
+      }
+      if (leg.cycles.length > 1) assert.ok(Math.abs(leg.cycleCv - leg.cycleSdFrames / leg.cycleMeanFrames) < 1e-12);
+    }
+    assert.ok(cycles >= 2, stem);
+    assert.equal(a.model.strideModel, "one");
+    assert.deepEqual(a.meanCycles, []);
+  }
+});
+
+test("strideModel mean: the cycles' mean stride with its SD, recorded in the model", () => {
+  const one = analyze(clip("JONES"), { fps: 15 });
+  const mean = analyze(clip("JONES"), { fps: 15, strideModel: "mean" });
+  assert.equal(mean.model.strideModel, "mean");
+  assert.ok(mean.meanCycles.length >= 2);
+  assert.equal("strideSd" in one.signals[0], false);
+  const angles = (a) => a.signals.filter((s) => s.kind === "angle");
+  const avg = (a) => angles(a).reduce((t, s) => t + s.clipRmsError, 0) / angles(a).length;
+  assert.ok(avg(mean) < avg(one), `${avg(mean)} vs ${avg(one)}`);
+  for (const s of mean.signals) {
+    assert.equal(s.strideSd.length, mean.strideFrames);
+    assert.equal(s.strideMean.length, mean.strideFrames);
+    assert.equal(s.startFrame, mean.meanCycles[0].start - mean.firstRow);
+  }
+  // The mean stride model plays like any other.
+  const out = synthesize(mean.model, new Float64Array([0, 0.5]));
+  assert.equal(out.length, mean.signals.length);
+  assert.throws(() => analyze(clip("JONES"), { fps: 15, strideModel: "median" }), /strideModel/);
+});

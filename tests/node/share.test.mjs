@@ -117,8 +117,14 @@ test("CSV has every stage with units, one row per frame", () => {
   const rows = lines.filter((l) => !l.startsWith("#"));
   const header = rows[0].split(",");
   assert.equal(header[0], "time_s");
-  assert.equal(header.length, 1 + 4 * 20);
-  assert.ok(header.slice(1).every((h) => /_(deg|px)$/.test(h)), "units in every header");
+  // Four stages per signal, then the stance flag of each leg whose foot gave events.
+  assert.equal(header.length, 1 + 4 * 20 + 4);
+  assert.ok(header.slice(1, 1 + 4 * 20).every((h) => /_(deg|px)$/.test(h)), "units in every header");
+  assert.deepEqual(header.slice(1 + 4 * 20), a.legs.map((l) => `${l.leg}.stance`));
+  const stance = rows.slice(1).map((r) => r.split(",")[header.indexOf("rear-left.stance")]);
+  const rl = a.legs.find((l) => l.leg === "rear-left");
+  for (const s of rl.stances) for (let f = s.start; f < s.end; f++) assert.equal(stance[f - a.firstRow], "1");
+  for (const c of rl.cycles) assert.equal(stance[c.start + c.stanceFrames - a.firstRow], "0");
   assert.ok(header.includes("front-left.LeftKnee.angle.raw_deg"));
   assert.equal(rows.length - 1, a.frames);
   // Raw is the analysis's raw signal, synthesized is synthesize() at the frame times.

@@ -9,7 +9,9 @@ import { wire } from './controls.js';
 import { lookup } from './dom.js';
 import { exporters } from './exports.js';
 import { fetchDemo } from './files.js';
+import { footfallView } from './footfall.js';
 import * as jointmap from './jointmap.js';
+import { gaitPrompts, wantsStride } from './prompts.js';
 import { newFile, sources } from './sources.js';
 import { chainsFromEditor, componentsOf, DEMO, indexOfSignal, initialSettings, MAX_COMPONENTS, settingsForNewFile } from './state.js';
 import * as store from './store.js';
@@ -25,8 +27,10 @@ async function main() {
   const dom = lookup();
   // `input` is what the analysis on screen came from (sources.js: kind 'file', 'big' or
   // 'model'); `pending` a file waiting for its joint map; `link` the model's value in the
-  // address (a shared or opened link), or null.
-  const app = { settings: initialSettings(), input: null, pending: null, result: null, signal: 0, k: readView().k || MAX_COMPONENTS, link: null };
+  // address (a shared or opened link), or null; `failed` the input whose opening failed last
+  // (settings touched then apply to it, not to the analysis still on screen); `upload` the
+  // name of the file the user gave last (its frame rate is asked for).
+  const app = { settings: initialSettings(), input: null, pending: null, failed: null, upload: null, result: null, signal: 0, k: readView().k || MAX_COMPONENTS, link: null };
   ui.showStart(dom, app.settings, app.k, MAX_COMPONENTS);
   ui.setAnalysed(dom, false);
   let api;
@@ -50,6 +54,11 @@ async function main() {
     }
   };
   const view = analysisView(dom, api, fail);
+  const footfall = footfallView();
+  const prompts = gaitPrompts(dom, {
+    setting: (key, value, what) => setting(key, value, what),
+    fps: (fps) => setting('fps', fps, 'Frame rate (fps)'),
+  });
   const kinds = sources(api, analyst(), (text) => ui.showProgress(dom, text));
   const current = () => (app.result ? app.result.signals[app.signal] : null);
   const canReanalyse = () => Boolean(app.input && kinds[app.input.kind].update);
@@ -63,6 +72,12 @@ async function main() {
     } catch (err) {
       fail(err, errorPrefix(input));
       if (input.kind !== 'model') ui.setStatus(dom, notAnalysed(input.name, app.input));
+      // A file read but given no stride takes the next settings (and the stride control).
+      const text = dom.errorText.textContent;
+      const readable = input.kind !== 'model' && wantsStride(text);
+      if (readable) app.failed = input;
+      else if (app.failed && app.failed.name !== input.name) app.failed = null;
+      prompts.failed(text, readable && ((L) => open({ ...input, settings: { ...input.settings, strideFrames: L } })));
       return false;
     }
     if (!outcome.pending) return install(outcome, { fresh: true });
@@ -81,6 +96,7 @@ async function main() {
       outcome = await kinds[app.input.kind].update(app.input, settings, app.result.signals.map((s) => s.name));
     } catch (err) {
       fail(err, what ? `${what}: ` : '');
+      prompts.failed(dom.errorText.textContent, (L) => reanalyse({ ...settings, strideFrames: L }, 'Stride'));
       return false;
     }
     return install(outcome, { what, record });
@@ -89,6 +105,9 @@ async function main() {
   /** Puts an outcome on screen: a new input (`fresh`: a new undo history) or new settings (a pending file waits on). */
   function install(outcome, { fresh = false, what = null, record = true }) {
     ui.clearError(dom);
+    prompts.cleared();
+    const upload = fresh && outcome.input.name === app.upload;
+    if (fresh) Object.assign(app, { failed: null, upload: null });
     const wanted = fresh ? readView().signal ?? current()?.name : current()?.name;
     const settings = outcome.settings || app.settings;
     const described = app.input && outcome.input.description !== app.input.description;
@@ -107,6 +126,8 @@ async function main() {
       view.show(app);
       writeAddress();
     });
+    drawing(() => footfall.show(app.input.kind === 'model' ? null : app.result));
+    prompts.installed(app.result, { fresh, upload, settings });
     if (outcome.worker) {
       hooks.analysedInWorker(outcome.worker.startedAt, outcome.worker.ms);
       ui.addStatus(dom, inBackground(outcome.worker.ms));
@@ -146,6 +167,12 @@ async function main() {
 
   /** A setting's new value: analysed when the input can be, else kept for the next file. */
   async function setting(key, value, what = '') {
+    // A file that failed to open, or waits for its joint map, takes the setting.
+    if (app.failed) return open({ ...app.failed, settings: { ...app.failed.settings, [key]: value } });
+    if (app.pending) {
+      app.pending = { ...app.pending, settings: { ...app.pending.settings, [key]: value } };
+      return true;
+    }
     const next = { ...app.settings, [key]: value };
     if (canReanalyse()) return reanalyse(next, what);
     app.settings = next;
@@ -170,7 +197,10 @@ async function main() {
   });
   wire(dom, view.raw, {
     ...exports,
-    file: (file) => openNew(file.name, { blob: file }),
+    file: (file) => {
+      app.upload = file.name;
+      return openNew(file.name, { blob: file });
+    },
     demo: loadDemo,
     modelFile: (file) => open({ kind: 'model', name: file.name, file }),
     setting,

@@ -37,6 +37,7 @@ export function initialSettings() {
     closeSeam: false,
     thesisExact: false,
     despikeDeg: 10,
+    strideModel: 'one', // or 'mean': the cycles' mean stride
     chains: null, // null: the preset the core finds
     strideFrames: null, // null: the proposed stride
     startFrames: {}, // signal name -> the start frame the user picked
@@ -61,6 +62,7 @@ export function analysisOptions(settings, signalNames = null) {
     closeSeam: settings.closeSeam,
     thesisExact: settings.thesisExact,
     despikeDeg: settings.despikeDeg,
+    strideModel: settings.strideModel || 'one',
   };
   if (settings.individual != null) o.individual = settings.individual;
   if (settings.chains) o.chains = settings.chains;

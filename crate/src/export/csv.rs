@@ -16,7 +16,11 @@
 //! | `synthesized` | `b + y((f - s) / fps)`: the model's walk against `raw`, as `synthesize` gives it |
 //!
 //! A leg that was not tracked but gets a half-stride twin of its opposite leg adds one
-//! `<twin signal>.synthesized_<unit>` column per signal. The upsampled signal is not a column:
+//! `<twin signal>.synthesized_<unit>` column per signal. Last, each leg whose foot gave gait
+//! events (docs/gait-events.md) has a `<leg>.stance` column: 1 while the foot is on the
+//! ground (from a foot strike to the foot off), 0 while it swings (from the foot off to the
+//! next strike), empty where no event says which (before the first event, across a long gap,
+//! after the last). The upsampled signal is not a column:
 //! at the frames it equals `conditioned` (the spline passes through the samples).
 
 use crate::pipeline::Analysis;
@@ -45,6 +49,7 @@ pub fn to_csv(analysis: &Analysis) -> String {
         "# <signal>.conditioned_<unit>: the conditioned stride (bias removed) repeated every stride from the signal's start frame s: stride[(f - s) mod L]".into(),
         "# <signal>.reconstructed_<unit>: the K-term Fourier series y((f - s) / fps), bias not added".into(),
         "# <signal>.synthesized_<unit>: bias + y((f - s) / fps), the synthesized walk".into(),
+        "# <leg>.stance: 1 with the foot on the ground, 0 in swing, empty where the gait events do not say".into(),
         "# units: _deg degrees, _px pixels of the video (y up, forward +x), _s seconds".into(),
     ] {
         out.push_str(&line);
@@ -91,6 +96,10 @@ pub fn to_csv(analysis: &Analysis) -> String {
                 .collect(),
         );
     }
+    for (leg, column) in stance_columns(analysis) {
+        header.push(format!("{}.stance", leg.name()));
+        columns.push(column);
+    }
 
     let mut w = ::csv::WriterBuilder::new()
         .terminator(::csv::Terminator::Any(b'\n'))
@@ -111,6 +120,34 @@ pub fn to_csv(analysis: &Analysis) -> String {
     let body = w.into_inner().unwrap_or_default();
     out.push_str(&String::from_utf8_lossy(&body));
     out
+}
+
+/// Per leg with at least one stance, its stance flag per kept frame: 1 in stance, 0 in a
+/// swing between two events, `NaN` (an empty cell) where no event says.
+fn stance_columns(analysis: &Analysis) -> Vec<(crate::chains::Leg, Vec<f64>)> {
+    let first = analysis.kinematics.first_row;
+    let frames = analysis.kinematics.frames();
+    analysis
+        .gait
+        .legs
+        .iter()
+        .filter(|e| !e.stances.is_empty())
+        .map(|e| {
+            let mut column = vec![f64::NAN; frames];
+            let mut mark = |from: usize, to: usize, v: f64| {
+                for f in from.max(first)..to.min(first + frames) {
+                    column[f - first] = v;
+                }
+            };
+            for s in &e.stances {
+                mark(s.start_frame, s.end_frame, 1.0);
+                if let Some(next) = s.next_strike_frame {
+                    mark(s.end_frame, next, 0.0);
+                }
+            }
+            (e.leg, column)
+        })
+        .collect()
 }
 
 /// A unit as a header suffix: letters, digits and `_` only (`deg`, `px`, `mm`, ...).
