@@ -58,18 +58,6 @@ pub struct StanceSummary {
     pub end: usize,
 }
 
-/// A cycle: foot strike to the same foot's next strike, 0-based file frames.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct CycleSummary {
-    /// Its foot strike.
-    pub start: usize,
-    /// The next foot strike.
-    pub end: usize,
-    /// Frames on the ground in it.
-    pub stance_frames: usize,
-}
-
 /// One limb phase: when a foot strike follows another, as a fraction of the cycle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -165,40 +153,6 @@ impl From<Gait> for GaitSummary {
     }
 }
 
-/// The stride the cycles propose.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct StrideFromCycles {
-    /// Its length, frames (the rounded mean of the typical cycles).
-    pub stride_frames: usize,
-    /// The mean cycle before rounding, frames.
-    pub mean_cycle_frames: f64,
-    /// Its first frame, a foot strike, 0-based file frame.
-    pub start_frame: usize,
-    /// The leg of that strike.
-    pub start_leg: Leg,
-    /// Cycles (all legs) it rests on.
-    pub cycles: usize,
-    /// Their coefficient of variation.
-    pub cycle_cv: f64,
-    /// Its confidence in [0, 1].
-    pub confidence: f64,
-}
-
-impl From<StrideProposal> for StrideFromCycles {
-    fn from(p: StrideProposal) -> Self {
-        StrideFromCycles {
-            stride_frames: p.stride_frames,
-            mean_cycle_frames: p.mean_cycle_frames,
-            start_frame: p.start_frame,
-            start_leg: p.start_leg,
-            cycles: p.cycles,
-            cycle_cv: p.cycle_cv,
-            confidence: p.confidence,
-        }
-    }
-}
-
 /// One leg of the rig as the JS API reports it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -209,22 +163,11 @@ pub struct LegSummary {
     pub points: Vec<String>,
     /// True when measured, false when it is the half-stride twin of the opposite leg.
     pub measured: bool,
-    /// Its stances with both events seen (empty without a tracked foot).
-    pub stances: Vec<StanceSummary>,
-    /// Its cycles, strike to strike.
-    pub cycles: Vec<CycleSummary>,
-    /// Stance time over cycle time; `null` without a cycle.
-    pub duty_factor: Option<f64>,
-    /// Mean cycle duration, frames.
-    pub cycle_mean_frames: Option<f64>,
-    /// SD of the cycle durations, frames (`null` below two cycles).
-    pub cycle_sd_frames: Option<f64>,
-    /// CV of the cycle durations.
-    pub cycle_cv: Option<f64>,
-    /// Mean cycle duration, seconds (depends on the frame rate).
-    pub cycle_mean_s: Option<f64>,
-    /// SD of the cycle durations, seconds (depends on the frame rate).
-    pub cycle_sd_s: Option<f64>,
+    /// Its events: `stances` `[{ start, end }]`, `cycles` `[{ start, end, stanceFrames }]`,
+    /// `dutyFactor`, `cycleMeanFrames`, `cycleSdFrames`, `cycleCv`, `cycleMeanS`, `cycleSdS`
+    /// (empty lists and nulls without a tracked foot; see [`LegEvents`]).
+    #[serde(flatten)]
+    pub events: LegEvents,
 }
 
 impl LegSummary {
@@ -234,35 +177,9 @@ impl LegSummary {
             leg,
             points,
             measured,
-            stances: events
-                .map(|e| {
-                    e.stances
-                        .iter()
-                        .map(|s| StanceSummary {
-                            start: s.start_frame,
-                            end: s.end_frame,
-                        })
-                        .collect()
-                })
-                .unwrap_or_default(),
-            cycles: events
-                .map(|e| {
-                    e.cycles
-                        .iter()
-                        .map(|c| CycleSummary {
-                            start: c.start_frame,
-                            end: c.end_frame,
-                            stance_frames: c.stance_frames,
-                        })
-                        .collect()
-                })
-                .unwrap_or_default(),
-            duty_factor: events.and_then(|e| e.duty_factor),
-            cycle_mean_frames: events.and_then(|e| e.cycle_mean_frames),
-            cycle_sd_frames: events.and_then(|e| e.cycle_sd_frames),
-            cycle_cv: events.and_then(|e| e.cycle_cv),
-            cycle_mean_s: events.and_then(|e| e.cycle_mean_s),
-            cycle_sd_s: events.and_then(|e| e.cycle_sd_s),
+            events: events
+                .cloned()
+                .unwrap_or_else(|| LegEvents::new(leg, Vec::new(), f64::NAN)),
         }
     }
 }
@@ -292,7 +209,7 @@ pub struct AnalysisSummary<'a> {
     /// Where the stride used came from: "given", "cycles" or "autocorrelation".
     pub stride_source: StrideSource,
     /// The stride the gait events' cycles propose (`null` below two cycles).
-    pub stride_from_cycles: Option<StrideFromCycles>,
+    pub stride_from_cycles: Option<StrideProposal>,
     /// The limb phases from the events (`null` when no hind foot gives a cycle).
     pub limb_phases: Option<LimbPhasesSummary>,
     /// The gait's name and Hildebrand's two numbers (`null` when they cannot be measured).
@@ -377,7 +294,7 @@ impl Analysis {
             proposed_stride_frames: self.stride_estimate.map(|e| e.stride_frames),
             stride_correlation: self.stride_estimate.map(|e| e.correlation),
             stride_source: self.stride_source,
-            stride_from_cycles: self.stride_proposal.map(Into::into),
+            stride_from_cycles: self.stride_proposal,
             limb_phases: self.gait.phases.as_ref().map(Into::into),
             gait: self.gait.gait.map(Into::into),
             mean_cycles: self

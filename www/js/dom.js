@@ -1,7 +1,8 @@
 // The page's elements: every one the scripts touch, looked up once by id (a missing one is a
 // clear error at start, not a null later).
 
-const $ = (id) => {
+/** The element of id `id` (modules with elements of their own look them up with it too). */
+export const $ = (id) => {
   const e = document.getElementById(id);
   if (!e) throw new Error(`page: no element #${id}`);
   return e;

@@ -5,6 +5,7 @@
 // writes the controller's state.
 
 import { fit } from './canvas.js';
+import { $ } from './dom.js';
 import { legLabel } from './state.js';
 
 /** Hildebrand's row order: the left hind, the left fore, the right fore, the right hind. */
@@ -14,11 +15,6 @@ const fmt = (v, digits = 2) => (v == null || !Number.isFinite(v) ? '–' : v.toF
 
 /** The section's elements, looked up once (a missing one is an error at start). */
 function elements() {
-  const $ = (id) => {
-    const e = document.getElementById(id);
-    if (!e) throw new Error(`page: no element #${id}`);
-    return e;
-  };
   return {
     section: $('footfall'),
     canvas: $('footfall-chart'),

@@ -5,6 +5,8 @@
 // the user is looking. Its elements are index.html's `#stride-model`, `#fps-prompt*` and
 // `#error-stride*`.
 
+import { $ } from './dom.js';
+
 /** Messages of the core that a stride set by hand answers. */
 const NO_STRIDE = /^(?:.*: )?(no clear stride|no stride found)/;
 
@@ -14,11 +16,6 @@ export function wantsStride(text) {
 }
 
 function elements() {
-  const $ = (id) => {
-    const e = document.getElementById(id);
-    if (!e) throw new Error(`page: no element #${id}`);
-    return e;
-  };
   return {
     strideModel: $('stride-model'),
     fpsPrompt: $('fps-prompt'),

@@ -4,12 +4,16 @@
 use super::Stance;
 use crate::chains::Leg;
 
-/// One gait cycle of a leg: foot strike to the same foot's next strike, file frames.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// One gait cycle of a leg: foot strike to the same foot's next strike, file frames (in the
+/// JS API `{ start, end, stanceFrames }`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
 pub struct Cycle {
     /// The foot strike that begins it.
+    #[serde(rename = "start")]
     pub start_frame: usize,
     /// The next foot strike (the first frame of the next cycle).
+    #[serde(rename = "end")]
     pub end_frame: usize,
     /// How long the foot was on the ground in it, frames.
     pub stance_frames: usize,
@@ -27,10 +31,13 @@ impl Cycle {
     }
 }
 
-/// One leg's gait events and what follows from them.
-#[derive(Debug, Clone, PartialEq)]
+/// One leg's gait events and what follows from them. Serialised (camelCase) without the
+/// leg, which the JS API's leg object around it names.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
 pub struct LegEvents {
     /// Which leg.
+    #[serde(skip)]
     pub leg: Leg,
     /// Its stances with both events seen, in time order.
     pub stances: Vec<Stance>,

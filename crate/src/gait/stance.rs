@@ -49,16 +49,19 @@ impl Default for StanceOptions {
     }
 }
 
-/// One stance of a foot, in file frames.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// One stance of a foot, in file frames (in the JS API `{ start, end }`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub struct Stance {
     /// The foot strike: the first frame with the foot on the ground.
+    #[serde(rename = "start")]
     pub start_frame: usize,
     /// The foot off: the first frame with the foot off the ground again (so the stance lasts
     /// `end_frame - start_frame` frames).
+    #[serde(rename = "end")]
     pub end_frame: usize,
     /// The same foot's next strike, when it was seen with no long gap in between: the end of
     /// the cycle this stance begins.
+    #[serde(skip)]
     pub next_strike_frame: Option<usize>,
 }
 

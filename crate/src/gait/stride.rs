@@ -9,8 +9,10 @@ use crate::chains::Leg;
 use crate::error::{Error, Result};
 use crate::resample::PeriodicSpline;
 
-/// A stride length and start proposed from the legs' cycles.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A stride length and start proposed from the legs' cycles (the JS API's
+/// `strideFromCycles`, camelCase).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
 pub struct StrideProposal {
     /// The stride length, frames: the mean duration of all legs' cycles within a quarter of
     /// their median, rounded.
