@@ -14,11 +14,9 @@ use crate::synthesis::SideLag;
 use crate::track::FpsSource;
 
 /// One signal as the JS API returns it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SignalSummary {
     /// Name, leg, joint, kind and unit.
-    #[serde(flatten)]
     pub id: SignalId,
     /// The stride's first frame.
     pub start_frame: usize,
@@ -41,11 +39,10 @@ pub struct SignalSummary {
     /// The raw signal per kept frame, gaps filled.
     pub raw: Vec<f64>,
     /// With `strideModel` "mean": the cycles' mean stride, one value per stride frame (the
-    /// raw values the model was made from; absent for the one-stride model).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// raw values the model was made from; `null` for the one-stride model).
     pub stride_mean: Option<Vec<f64>>,
-    /// With `strideModel` "mean": the SD across the cycles at each stride frame.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// With `strideModel` "mean": the SD across the cycles at each stride frame (`null` for
+    /// the one-stride model).
     pub stride_sd: Option<Vec<f64>>,
 }
 
@@ -80,14 +77,17 @@ impl From<Phase> for PhaseSummary {
     }
 }
 
-/// A leg's phase after the reference leg.
+/// A leg's phase after the reference leg: `{ leg, fraction, cycles, consistency }`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LegPhaseSummary {
     /// Which leg.
     pub leg: Leg,
-    /// Its phase.
-    #[serde(flatten)]
-    pub phase: PhaseSummary,
+    /// The lag as a fraction of the reference's cycle, in [0, 1).
+    pub fraction: f64,
+    /// Cycles it was measured over.
+    pub cycles: usize,
+    /// 1 when every cycle gave the same lag, towards 0 as they scatter.
+    pub consistency: f64,
 }
 
 /// The limb phases from the events, with the pairs the thesis assumes at one half.
@@ -117,9 +117,11 @@ impl From<&LimbPhases> for LimbPhasesSummary {
             legs: p
                 .legs
                 .iter()
-                .map(|&(leg, phase)| LegPhaseSummary {
+                .map(|&(leg, p)| LegPhaseSummary {
                     leg,
-                    phase: phase.into(),
+                    fraction: p.fraction,
+                    cycles: p.cycles,
+                    consistency: p.consistency,
                 })
                 .collect(),
             hind_pair: p.hind_pair.map(Into::into),
@@ -153,9 +155,26 @@ impl From<Gait> for GaitSummary {
     }
 }
 
-/// One leg of the rig as the JS API reports it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+crate::kinematics::serialize_with_id!(
+    SignalSummary,
+    "SignalSummary",
+    start_frame => "startFrame",
+    bias => "bias",
+    seam_jump => "seamJump",
+    amplitude => "amplitude",
+    phase => "phase",
+    rms_error => "rmsError",
+    max_error => "maxError",
+    clip_rms_error => "clipRmsError",
+    filled_frames => "filledFrames",
+    raw => "raw",
+    stride_mean => "strideMean",
+    stride_sd => "strideSd",
+);
+
+/// One leg of the rig as the JS API reports it: `leg`, `points`, `measured`, then its events'
+/// fields in one flat object.
+#[derive(Debug, Clone, PartialEq)]
 pub struct LegSummary {
     /// Which leg.
     pub leg: Leg,
@@ -166,8 +185,29 @@ pub struct LegSummary {
     /// Its events: `stances` `[{ start, end }]`, `cycles` `[{ start, end, stanceFrames }]`,
     /// `dutyFactor`, `cycleMeanFrames`, `cycleSdFrames`, `cycleCv`, `cycleMeanS`, `cycleSdS`
     /// (empty lists and nulls without a tracked foot; see [`LegEvents`]).
-    #[serde(flatten)]
     pub events: LegEvents,
+}
+
+// Written by hand rather than with `#[serde(flatten)]`, whose buffered map costs the wasm
+// module kilobytes (see `kinematics::serialize_with_id`).
+impl Serialize for LegSummary {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let e = &self.events;
+        let mut out = serializer.serialize_struct("LegSummary", 11)?;
+        out.serialize_field("leg", &self.leg)?;
+        out.serialize_field("points", &self.points)?;
+        out.serialize_field("measured", &self.measured)?;
+        out.serialize_field("stances", &e.stances)?;
+        out.serialize_field("cycles", &e.cycles)?;
+        out.serialize_field("dutyFactor", &e.duty_factor)?;
+        out.serialize_field("cycleMeanFrames", &e.cycle_mean_frames)?;
+        out.serialize_field("cycleSdFrames", &e.cycle_sd_frames)?;
+        out.serialize_field("cycleCv", &e.cycle_cv)?;
+        out.serialize_field("cycleMeanS", &e.cycle_mean_s)?;
+        out.serialize_field("cycleSdS", &e.cycle_sd_s)?;
+        out.end()
+    }
 }
 
 impl LegSummary {
@@ -380,7 +420,9 @@ mod tests {
                 "maxError",
                 "clipRmsError",
                 "filledFrames",
-                "raw"
+                "raw",
+                "strideMean",
+                "strideSd"
             ]
         );
         assert_eq!(

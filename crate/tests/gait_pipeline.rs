@@ -115,7 +115,7 @@ fn horse_clips_carry_their_events_into_the_summary() {
         let hind = json["limbPhases"]["hindPair"]["fraction"].as_f64();
         assert_eq!(hind, phases.hind_pair.map(|p| p.fraction), "{stem}");
         assert_eq!(json["model"]["strideModel"], "one");
-        assert!(json["signals"][0].get("strideSd").is_none());
+        assert!(json["signals"][0]["strideSd"].is_null());
         assert!(json["meanCycles"].as_array().unwrap().is_empty());
     }
 }

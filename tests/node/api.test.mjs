@@ -135,7 +135,8 @@ test("strideModel mean: the cycles' mean stride with its SD, recorded in the mod
   const mean = analyze(clip("JONES"), { fps: 15, strideModel: "mean" });
   assert.equal(mean.model.strideModel, "mean");
   assert.ok(mean.meanCycles.length >= 2);
-  assert.equal("strideSd" in one.signals[0], false);
+  assert.equal(one.signals[0].strideSd, null);
+  assert.equal(one.signals[0].strideMean, null);
   const angles = (a) => a.signals.filter((s) => s.kind === "angle");
   const avg = (a) => angles(a).reduce((t, s) => t + s.clipRmsError, 0) / angles(a).length;
   assert.ok(avg(mean) < avg(one), `${avg(mean)} vs ${avg(one)}`);

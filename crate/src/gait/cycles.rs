@@ -31,13 +31,10 @@ impl Cycle {
     }
 }
 
-/// One leg's gait events and what follows from them. Serialised (camelCase) without the
-/// leg, which the JS API's leg object around it names.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-#[serde(rename_all = "camelCase")]
+/// One leg's gait events and what follows from them.
+#[derive(Debug, Clone, PartialEq)]
 pub struct LegEvents {
     /// Which leg.
-    #[serde(skip)]
     pub leg: Leg,
     /// Its stances with both events seen, in time order.
     pub stances: Vec<Stance>,
