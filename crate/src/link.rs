@@ -635,6 +635,8 @@ fn read_payload(r: &mut Reader) -> Result<GaitModel> {
             StrideModel::One
         },
         signals,
+        // A link carries what plays the model; the events stay in the model JSON.
+        events: None,
     })
 }
 
@@ -727,6 +729,7 @@ mod tests {
                 StrideModel::One
             },
             signals,
+            events: None,
         }
     }
 

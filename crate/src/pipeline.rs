@@ -14,8 +14,8 @@ use crate::gait::{self, GaitEvents, MeanStride, StrideProposal};
 use crate::kinematics::{self, Kinematics, Signal};
 use crate::model::stride_error::{stride_grid_points, StrideGrid};
 use crate::model::{
-    error_between, reconstruct_into, CompiledSeries, GaitModel, SeriesError, SignalModel,
-    StrideModel, MODEL_FORMAT,
+    error_between, reconstruct_into, CompiledSeries, GaitModel, ModelEvents, ModelLegEvents,
+    SeriesError, SignalModel, StrideModel, MODEL_FORMAT,
 };
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::resample::PeriodicSpline;
@@ -539,6 +539,7 @@ impl Pipeline {
             thesis_exact: settings.thesis_exact,
             stride_model,
             signals: models,
+            events: model_events(&gait, kin.first_row, &mean_cycles),
         };
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
             let series = CompiledSeries::new(sm, model.period_s(), model.repeats);
@@ -643,6 +644,45 @@ fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalMo
     sa.error = reconstruct_into(analyzer, model, &upsampled, &mut reconstructed);
     sa.upsampled = upsampled;
     sa.reconstructed = reconstructed;
+}
+
+/// The events as the model records them, in kept frames (`startFrame`'s count); `None` when
+/// no foot gave a stance.
+fn model_events(
+    gait: &GaitEvents,
+    first_row: usize,
+    mean_cycles: &[(usize, usize)],
+) -> Option<ModelEvents> {
+    if gait.legs.iter().all(|l| l.stances.is_empty()) {
+        return None;
+    }
+    let kept = |spans: Vec<(usize, usize)>| -> Vec<[usize; 2]> {
+        gait::kept_bounds(&spans, first_row)
+            .into_iter()
+            .map(|(a, b)| [a, b])
+            .collect()
+    };
+    Some(ModelEvents {
+        gait: gait.gait.map(|g| g.name.name().to_string()),
+        hind_duty_factor: gait.gait.map(|g| g.hind_duty_factor),
+        fore_lag_fraction: gait.gait.map(|g| g.fore_lag_fraction),
+        legs: gait
+            .legs
+            .iter()
+            .map(|l| ModelLegEvents {
+                leg: l.leg,
+                duty_factor: l.duty_factor,
+                stances: kept(
+                    l.stances
+                        .iter()
+                        .map(|s| (s.start_frame, s.end_frame))
+                        .collect(),
+                ),
+                cycles: kept(l.cycles.iter().map(|c| c.bounds()).collect()),
+            })
+            .collect(),
+        mean_cycles: mean_cycles.iter().map(|&(a, b)| [a, b]).collect(),
+    })
 }
 
 /// What a run keeps from reading the file.

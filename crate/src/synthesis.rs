@@ -237,6 +237,7 @@ mod tests {
             thesis_exact: false,
             stride_model: crate::model::StrideModel::One,
             signals,
+            events: None,
         }
     }
 

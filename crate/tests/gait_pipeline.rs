@@ -164,8 +164,35 @@ fn mean_stride_model_on_the_horse_clips() {
         let back = gaitwave::export::json::from_json(&gaitwave::export::json::to_json(&mean.model))
             .unwrap();
         assert_eq!(back.stride_model, StrideModel::Mean);
+        // The model JSON records the events in kept frames, startFrame's count.
+        let events = mean.model.events.as_ref().unwrap();
+        assert_eq!(back.events.as_ref(), Some(events));
+        assert_eq!(events.gait.as_deref(), Some("lateral-sequence walk"));
+        assert_eq!(
+            events.mean_cycles[0][0], mean.model.signals[0].start_frame,
+            "{stem}"
+        );
+        let first = mean.kinematics.first_row;
+        for (l, e) in events.legs.iter().zip(&mean.gait.legs) {
+            assert_eq!(l.leg, e.leg);
+            assert_eq!(l.duty_factor, e.duty_factor);
+            let want: Vec<[usize; 2]> = e
+                .stances
+                .iter()
+                .map(|s| [s.start_frame - first, s.end_frame - first])
+                .collect();
+            assert_eq!(l.stances, want, "{stem}");
+        }
+        // A link carries what plays the model, not the events.
         let link = gaitwave::link::decode(&gaitwave::link::encode(&mean.model)).unwrap();
         assert_eq!(link.stride_model, StrideModel::Mean);
+        assert!(link.events.is_none());
+        let mut bad = mean.model.clone();
+        bad.events.as_mut().unwrap().legs[0].stances[0] = [9, 9];
+        let e = gaitwave::export::json::from_json(&gaitwave::export::json::to_json(&bad))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("model.events"), "{e}");
     }
     let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
     println!("average mean/one clipRmsError ratio: {avg:.3}");

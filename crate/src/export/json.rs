@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::model::{GaitModel, SignalModel, StrideModel, MODEL_FORMAT};
+use crate::model::{GaitModel, ModelEvents, SignalModel, StrideModel, MODEL_FORMAT};
 
 /// The value of the document's `schema` field.
 pub const SCHEMA: &str = "gaitwave-model";
@@ -32,6 +32,8 @@ struct Document<'a> {
     period_s: f64,
     stride_s: f64,
     signals: &'a [SignalModel],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    events: Option<&'a ModelEvents>,
 }
 
 /// The document as read: every field of [`GaitModel`], the derived ones optional.
@@ -53,6 +55,8 @@ struct Incoming {
     #[serde(default)]
     stride_s: Option<f64>,
     signals: Vec<SignalModel>,
+    #[serde(default)]
+    events: Option<ModelEvents>,
 }
 
 /// The model as pretty-printed JSON (numbers written so that they read back exactly).
@@ -69,6 +73,7 @@ pub fn to_json(model: &GaitModel) -> String {
         period_s: model.period_s(),
         stride_s: model.stride_s(),
         signals: &model.signals,
+        events: model.events.as_ref(),
     };
     // Serialising plain structs of numbers and strings cannot fail; non-finite numbers become
     // `null`, which `from_json` refuses.
@@ -146,6 +151,7 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
         thesis_exact: doc.thesis_exact,
         stride_model: doc.stride_model,
         signals: doc.signals,
+        events: doc.events,
     };
     model.validate()?;
     check_consistency(&model)?;
@@ -230,6 +236,7 @@ mod tests {
                 amplitude: vec![0.1, 0.0, 0.0, 0.0, 0.0, 12.5],
                 phase: vec![0.0, 0.0, 0.0, 0.0, 0.0, -1.25],
             }],
+            events: None,
         }
     }
 

@@ -115,6 +115,41 @@ pub struct GaitModel {
     pub stride_model: StrideModel,
     /// The signals.
     pub signals: Vec<SignalModel>,
+    /// The gait events of the clip it was made from, when the clip's feet gave any: what the
+    /// footfalls were, not needed to play the model (a link does not carry them).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub events: Option<ModelEvents>,
+}
+
+/// A clip's gait events as a model records them (docs/model-json.md), frames counted like
+/// `startFrame`: from the clip's first kept frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct ModelEvents {
+    /// Hildebrand's name of the gait ("lateral-sequence walk", ...), when it could be named.
+    pub gait: Option<String>,
+    /// The hind legs' mean duty factor.
+    pub hind_duty_factor: Option<f64>,
+    /// The fore footfall's lag behind the hind footfall of the same side, fraction of the cycle.
+    pub fore_lag_fraction: Option<f64>,
+    /// Per leg whose foot was tracked.
+    pub legs: Vec<ModelLegEvents>,
+    /// The cycles the mean stride averaged, `[start, end)` (empty for one stride).
+    pub mean_cycles: Vec<[usize; 2]>,
+}
+
+/// One leg's events in a model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct ModelLegEvents {
+    /// Which leg.
+    pub leg: crate::chains::Leg,
+    /// Stance time over cycle time, when it has a cycle.
+    pub duty_factor: Option<f64>,
+    /// Its stances, `[foot strike, foot off)`.
+    pub stances: Vec<[usize; 2]>,
+    /// Its cycles, `[foot strike, next foot strike)`.
+    pub cycles: Vec<[usize; 2]>,
 }
 
 impl SignalModel {
@@ -307,6 +342,7 @@ impl GaitModel {
                 .map(|s| s.with_components(components))
                 .collect(),
             components,
+            events: self.events.clone(),
             ..*self
         }
     }
@@ -347,6 +383,29 @@ impl GaitModel {
         }
         if self.repeats == 0 || self.repeats > 64 {
             return bad("repeats", format!("must be 1 to 64, got {}", self.repeats));
+        }
+        if let Some(e) = &self.events {
+            let spans = e
+                .legs
+                .iter()
+                .flat_map(|l| l.stances.iter().chain(&l.cycles))
+                .chain(&e.mean_cycles);
+            if spans.clone().any(|[a, b]| a >= b) {
+                return bad(
+                    "events",
+                    "every stance and cycle must end after it starts".to_string(),
+                );
+            }
+            let numbers = [e.hind_duty_factor, e.fore_lag_fraction]
+                .into_iter()
+                .chain(e.legs.iter().map(|l| l.duty_factor))
+                .flatten();
+            if numbers.clone().any(|v| !(0.0..=1.0).contains(&v)) {
+                return bad(
+                    "events",
+                    "duty factors and the fore lag must be fractions from 0 to 1".to_string(),
+                );
+            }
         }
         for s in &self.signals {
             let ok_len = s.amplitude.len() == s.phase.len() && s.amplitude.len() <= 1 << 20;
@@ -473,6 +532,7 @@ mod tests {
             thesis_exact: false,
             stride_model: StrideModel::One,
             signals: vec![signal],
+            events: None,
         }
     }
 

@@ -73,6 +73,7 @@ pub fn four_leg_model() -> GaitModel {
         thesis_exact: false,
         stride_model: crate::model::StrideModel::One,
         signals,
+        events: None,
     };
     debug_assert!(model.validate().is_ok());
     model

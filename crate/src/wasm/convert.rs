@@ -81,6 +81,7 @@ fn bare_model(model: &GaitModel) -> GaitModel {
                 phase: Vec::new(),
             })
             .collect(),
+        events: model.events.clone(),
         ..*model
     }
 }
