@@ -173,3 +173,26 @@ test("a walk link carries the rig, and a walker plays a model without its file",
   walker.free();
   session.free();
 });
+
+test("the link and the model JSON keep the stride model, the JSON the events", () => {
+  const mean = analyze(jones, { fps: 15, strideModel: "mean" });
+  assert.equal(decodeModel(encodeModel(mean.model)).strideModel, "mean");
+  assert.equal(decodeModel(encodeModel(a.model)).strideModel, "one");
+  // A link carries what plays the model; the events stay in the JSON.
+  assert.equal(decodeModel(encodeModel(mean.model)).events, undefined);
+  const doc = JSON.parse(exportJson(mean.model));
+  assert.equal(doc.strideModel, "mean");
+  assert.equal(doc.events.gait, "lateral-sequence walk");
+  assert.deepEqual(doc.events.meanCycles, mean.meanCycles.map((c) => [c.start - mean.firstRow, c.end - mean.firstRow]));
+  const rl = mean.legs.find((l) => l.leg === "rear-left");
+  assert.deepEqual(
+    doc.events.legs.find((l) => l.leg === "rear-left").stances,
+    rl.stances.map((s) => [s.start - mean.firstRow, s.end - mean.firstRow]),
+  );
+  assert.deepEqual(importJson(exportJson(mean.model)), mean.model);
+  // A model JSON written before strideModel existed reads as one stride.
+  const old = JSON.parse(exportJson(a.model));
+  delete old.strideModel;
+  delete old.events;
+  assert.equal(importJson(JSON.stringify(old)).strideModel, "one");
+});
