@@ -37,13 +37,16 @@ test('the stride model is one stride or the mean of the cycles', async ({ page, 
   expect(await page.inputValue('#stride-model')).toBe('one');
   expect(await page.textContent('#footfall-numbers')).toMatch(/one stride of the clip/);
   const before = await canvasData(page, 'footfall-chart');
+  const rawBefore = await canvasData(page, 'chart-raw');
   const n = await analyses(page);
   await page.selectOption('#stride-model', 'mean');
   await nextAnalysis(page, n);
   await page.waitForFunction(() => /the mean of \d+ cycles/.test(document.getElementById('footfall-numbers').textContent));
   expect(await page.isVisible('#error')).toBe(false);
-  // The averaged cycles are shaded behind the bars.
+  // The averaged cycles are shaded behind the bars; the raw chart gets their mean and SD band.
   expect(await canvasData(page, 'footfall-chart')).not.toBe(before);
+  expect(await canvasData(page, 'chart-raw')).not.toBe(rawBefore);
+  await shots.of('#chart-raw', 'mean-band');
   await shots.of('#footfall', 'mean-stride');
   // Undo goes back to one stride.
   const m = await analyses(page);

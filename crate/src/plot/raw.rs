@@ -10,6 +10,8 @@ use crate::pipeline::SignalAnalysis;
 
 /// Draws one signal's raw values per frame, with frames `s .. s + L` (the stride the
 /// conditioning took) shaded. `fps` only labels the x axis: frames are what the student picks.
+/// For a mean-stride model (`sa.mean_stride`), the cycles' mean and its SD band are laid over
+/// the clip every stride from `s`, as the model repeats them.
 ///
 /// # Errors
 ///
@@ -28,10 +30,16 @@ pub fn draw_raw<DB: DrawingBackend>(
     })?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
     let last = values.len().saturating_sub(1).max(1) as f64;
-    let caption = format!(
-        "{}: raw signal, stride of {l} frames from frame {s}",
-        sa.signal.id.name
-    );
+    let caption = match &sa.mean_stride {
+        Some(ms) => format!(
+            "{}: raw signal, mean stride of {} cycles ({l} frames) from frame {s}",
+            sa.signal.id.name, ms.cycles
+        ),
+        None => format!(
+            "{}: raw signal, stride of {l} frames from frame {s}",
+            sa.signal.id.name
+        ),
+    };
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
     let y_desc = value_label(&sa.signal);
     let y = padded(lo, hi, 0.08);
@@ -53,6 +61,49 @@ pub fn draw_raw<DB: DrawingBackend>(
         .draw(&Rectangle::new([(x0, y.start), (x1, y.end)], shade))
         .map_err(super::plot_error)?;
 
+    // The mean stride's SD band and mean, under the raw signal.
+    let mut mean_legend = Vec::new();
+    if let Some(ms) = sa
+        .mean_stride
+        .as_ref()
+        .filter(|m| m.mean.len() == l && l > 0)
+    {
+        let at = |f: usize| (f + l - s % l) % l;
+        let frames = 0..values.len();
+        let upper = frames
+            .clone()
+            .map(|f| (f as f64, ms.mean[at(f)] + ms.sd[at(f)]));
+        let lower = frames
+            .clone()
+            .rev()
+            .map(|f| (f as f64, ms.mean[at(f)] - ms.sd[at(f)]));
+        let band = palette::MODEL.mix(0.2).filled();
+        chart
+            .plotting_area()
+            .draw(&Polygon::new(upper.chain(lower).collect::<Vec<_>>(), band))
+            .map_err(super::plot_error)?;
+        let mean_style = palette::MODEL.stroke_width(sc.stroke(1.5));
+        chart
+            .draw_series(LineSeries::new(
+                frames.map(|f| (f as f64, ms.mean[at(f)])),
+                mean_style,
+            ))
+            .map_err(super::plot_error)?;
+        mean_legend.push(entry(
+            format!("mean of {} cycles", ms.cycles),
+            line_glyph(mean_style, sc),
+        ));
+        mean_legend.push(entry(
+            "± 1 SD across the cycles".to_string(),
+            move |(x, y)| {
+                Rectangle::new(
+                    [(x, y - sc.px(5.0)), (x + sc.px(16.0), y + sc.px(5.0))],
+                    band,
+                )
+            },
+        ));
+    }
+
     let raw_name = format!("raw signal ({} frames)", values.len());
     let style = palette::SIGNAL.stroke_width(sc.stroke(1.5));
     let keep = decimate(values, columns(&chart));
@@ -64,7 +115,7 @@ pub fn draw_raw<DB: DrawingBackend>(
         .map_err(super::plot_error)?;
 
     // The shade's legend entry after the signal's.
-    let legend = vec![
+    let mut legend = vec![
         entry(raw_name, line_glyph(style, sc)),
         entry(stride_name, move |(x, y)| {
             Rectangle::new(
@@ -73,6 +124,7 @@ pub fn draw_raw<DB: DrawingBackend>(
             )
         }),
     ];
+    legend.extend(mean_legend);
     finish(&mut chart, sc, legend)
 }
 
@@ -174,6 +226,26 @@ mod tests {
         // A mouse over the stride's first frame reads frame 7 back.
         let x = info.x_at(info.px_of(7.0)).unwrap();
         assert!((x - 7.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_mean_stride_draws_its_mean_and_sd_band() {
+        let mut sa = analysis();
+        let values = sa.signal.values.clone();
+        let cycles: Vec<(usize, usize)> = (0..4).map(|c| (7 + 18 * c, 25 + 18 * c)).collect();
+        sa.mean_stride = Some(crate::gait::mean_stride(&values, &cycles, 18).unwrap());
+        let (s, info) = svg(|a| draw_raw(a, &sa, FPS));
+        let info = info.unwrap();
+        assert!(s.contains("raw signal, mean stride of 4 cycles (18 frames) from frame 7"));
+        assert!(s.contains("mean of 4 cycles"));
+        assert!(s.contains("1 SD across the cycles"));
+        assert_eq!(info.series.len(), 4);
+        // The mean and its legend glyph; the band is one polygon.
+        assert_eq!(count(&s, "polyline", "stroke", &hex(palette::MODEL)), 2);
+        assert_eq!(count(&s, "polygon", "fill", &hex(palette::MODEL)), 1);
+        // The one-stride chart has neither.
+        let (plain, _) = svg(|a| draw_raw(a, &analysis(), FPS));
+        assert!(!plain.contains("mean of"));
     }
 
     #[test]
