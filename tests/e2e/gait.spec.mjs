@@ -91,10 +91,18 @@ test('a clip with no stride offers a stride control in the message', async ({ pa
   expect(box.y >= 0 && box.y + box.height <= viewport.height).toBeTruthy();
   await shots.of('#error', 'stride-control');
   expect(await analyses(page)).toBe(n);
+  // A setting touched now applies to the refused file, not to the demo still on screen.
+  await page.fill('#fps', '14');
+  await page.press('#fps', 'Tab');
+  await page.waitForFunction(() => /^short_clip_dlc\.csv: no clear stride/.test(document.getElementById('error-text').textContent));
+  expect(await analyses(page)).toBe(n);
+  expect(await page.inputValue('#stride-frames')).toBe('24');
+  await page.waitForSelector('#error-stride:not([hidden])');
   await page.fill('#error-stride-frames', '8');
   await page.click('#error-stride-apply');
   await nextAnalysis(page, n);
   expect(await page.isVisible('#error')).toBe(false);
   expect(await page.textContent('#status')).toMatch(/Analysed short_clip_dlc\.csv/);
   expect(await page.inputValue('#stride-frames')).toBe('8');
+  expect(await page.textContent('#sum-frames')).toMatch(/at 14 fps/);
 });

@@ -107,7 +107,9 @@ async function main() {
     ui.clearError(dom);
     prompts.cleared();
     const upload = fresh && outcome.input.name === app.upload;
-    if (fresh) Object.assign(app, { failed: null, upload: null });
+    // Whatever is shown now is what the next settings apply to.
+    app.failed = null;
+    if (fresh) app.upload = null;
     const wanted = fresh ? readView().signal ?? current()?.name : current()?.name;
     const settings = outcome.settings || app.settings;
     const described = app.input && outcome.input.description !== app.input.description;
