@@ -4,6 +4,8 @@
 use serde::Serialize;
 
 use crate::chains::{Chain, Leg};
+use crate::condition::StrideSource;
+use crate::gait::{Gait, LegEvents, LimbPhases, Phase, StrideProposal};
 use crate::kinematics::SignalId;
 use crate::model::GaitModel;
 use crate::parse::Layout;
@@ -36,6 +38,121 @@ pub struct SignalSummary {
     pub filled_frames: usize,
     /// The raw signal per kept frame, gaps filled.
     pub raw: Vec<f64>,
+    /// With `strideModel` "mean": the cycles' mean stride, one value per stride frame (the
+    /// raw values the model was made from; `null` for the one-stride model).
+    pub stride_mean: Option<Vec<f64>>,
+    /// With `strideModel` "mean": the SD across the cycles at each stride frame (`null` for
+    /// the one-stride model).
+    pub stride_sd: Option<Vec<f64>>,
+}
+
+/// A stance: foot strike to foot off, 0-based file frames (the count `firstRow` uses).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StanceSummary {
+    /// The foot strike: the first frame with the foot on the ground.
+    pub start: usize,
+    /// The foot off: the first frame off the ground again.
+    pub end: usize,
+}
+
+/// One limb phase: when a foot strike follows another, as a fraction of the cycle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PhaseSummary {
+    /// The lag as a fraction of the cycle, in [0, 1).
+    pub fraction: f64,
+    /// Cycles it was measured over.
+    pub cycles: usize,
+    /// 1 when every cycle gave the same lag, towards 0 as they scatter.
+    pub consistency: f64,
+}
+
+impl From<Phase> for PhaseSummary {
+    fn from(p: Phase) -> Self {
+        PhaseSummary {
+            fraction: p.fraction,
+            cycles: p.cycles,
+            consistency: p.consistency,
+        }
+    }
+}
+
+/// A leg's phase after the reference leg: `{ leg, fraction, cycles, consistency }`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LegPhaseSummary {
+    /// Which leg.
+    pub leg: Leg,
+    /// The lag as a fraction of the reference's cycle, in [0, 1).
+    pub fraction: f64,
+    /// Cycles it was measured over.
+    pub cycles: usize,
+    /// 1 when every cycle gave the same lag, towards 0 as they scatter.
+    pub consistency: f64,
+}
+
+/// The limb phases from the events, with the pairs the thesis assumes at one half.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LimbPhasesSummary {
+    /// The leg every phase is measured from (the left hind, else the right hind).
+    pub reference: Leg,
+    /// Each leg's phase after the reference.
+    pub legs: Vec<LegPhaseSummary>,
+    /// Right hind after left hind (the thesis assumes 0.5).
+    pub hind_pair: Option<PhaseSummary>,
+    /// Right fore after left fore (the thesis assumes 0.5).
+    pub fore_pair: Option<PhaseSummary>,
+    /// Left fore after left hind.
+    pub left_lateral: Option<PhaseSummary>,
+    /// Right fore after right hind.
+    pub right_lateral: Option<PhaseSummary>,
+    /// Hildebrand's lag of the fore footfall behind the hind of the same side.
+    pub fore_lag: Option<PhaseSummary>,
+}
+
+impl From<&LimbPhases> for LimbPhasesSummary {
+    fn from(p: &LimbPhases) -> Self {
+        LimbPhasesSummary {
+            reference: p.reference,
+            legs: p
+                .legs
+                .iter()
+                .map(|&(leg, p)| LegPhaseSummary {
+                    leg,
+                    fraction: p.fraction,
+                    cycles: p.cycles,
+                    consistency: p.consistency,
+                })
+                .collect(),
+            hind_pair: p.hind_pair.map(Into::into),
+            fore_pair: p.fore_pair.map(Into::into),
+            left_lateral: p.left_lateral.map(Into::into),
+            right_lateral: p.right_lateral.map(Into::into),
+            fore_lag: p.fore_lag.map(Into::into),
+        }
+    }
+}
+
+/// The gait named by Hildebrand's two numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct GaitSummary {
+    /// "lateral-sequence walk", "running trot", ...
+    pub name: &'static str,
+    /// The hind legs' mean duty factor (over one half: a walk).
+    pub hind_duty_factor: f64,
+    /// The fore footfall's lag behind the hind of the same side, fraction of the cycle.
+    pub fore_lag_fraction: f64,
+}
+
+impl From<Gait> for GaitSummary {
+    fn from(g: Gait) -> Self {
+        GaitSummary {
+            name: g.name.name(),
+            hind_duty_factor: g.hind_duty_factor,
+            fore_lag_fraction: g.fore_lag_fraction,
+        }
+    }
 }
 
 crate::kinematics::serialize_with_id!(
@@ -51,11 +168,13 @@ crate::kinematics::serialize_with_id!(
     clip_rms_error => "clipRmsError",
     filled_frames => "filledFrames",
     raw => "raw",
+    stride_mean => "strideMean",
+    stride_sd => "strideSd",
 );
 
-/// One leg of the rig as the JS API reports it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+/// One leg of the rig as the JS API reports it: `leg`, `points`, `measured`, then its events'
+/// fields in one flat object.
+#[derive(Debug, Clone, PartialEq)]
 pub struct LegSummary {
     /// Which leg.
     pub leg: Leg,
@@ -63,6 +182,46 @@ pub struct LegSummary {
     pub points: Vec<String>,
     /// True when measured, false when it is the half-stride twin of the opposite leg.
     pub measured: bool,
+    /// Its events: `stances` `[{ start, end }]`, `cycles` `[{ start, end, stanceFrames }]`,
+    /// `dutyFactor`, `cycleMeanFrames`, `cycleSdFrames`, `cycleCv`, `cycleMeanS`, `cycleSdS`
+    /// (empty lists and nulls without a tracked foot; see [`LegEvents`]).
+    pub events: LegEvents,
+}
+
+// Written by hand rather than with `#[serde(flatten)]`, whose buffered map costs the wasm
+// module kilobytes (see `kinematics::serialize_with_id`).
+impl Serialize for LegSummary {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let e = &self.events;
+        let mut out = serializer.serialize_struct("LegSummary", 11)?;
+        out.serialize_field("leg", &self.leg)?;
+        out.serialize_field("points", &self.points)?;
+        out.serialize_field("measured", &self.measured)?;
+        out.serialize_field("stances", &e.stances)?;
+        out.serialize_field("cycles", &e.cycles)?;
+        out.serialize_field("dutyFactor", &e.duty_factor)?;
+        out.serialize_field("cycleMeanFrames", &e.cycle_mean_frames)?;
+        out.serialize_field("cycleSdFrames", &e.cycle_sd_frames)?;
+        out.serialize_field("cycleCv", &e.cycle_cv)?;
+        out.serialize_field("cycleMeanS", &e.cycle_mean_s)?;
+        out.serialize_field("cycleSdS", &e.cycle_sd_s)?;
+        out.end()
+    }
+}
+
+impl LegSummary {
+    /// A leg with its chain's points and, when its foot was tracked, its events.
+    fn new(leg: Leg, points: Vec<String>, measured: bool, events: Option<&LegEvents>) -> Self {
+        LegSummary {
+            leg,
+            points,
+            measured,
+            events: events
+                .cloned()
+                .unwrap_or_else(|| LegEvents::new(leg, Vec::new(), f64::NAN)),
+        }
+    }
 }
 
 /// The JS API's `analyze` result.
@@ -75,6 +234,8 @@ pub struct AnalysisSummary<'a> {
     pub fps: f64,
     /// Where the frame rate came from.
     pub fps_source: FpsSource,
+    /// Whether the file has a time column (without one, seconds and speeds rest on `fps`).
+    pub has_time_column: bool,
     /// Kept frames.
     pub frames: usize,
     /// The file row of the first kept frame.
@@ -85,6 +246,16 @@ pub struct AnalysisSummary<'a> {
     pub proposed_stride_frames: Option<usize>,
     /// The autocorrelation at the proposed stride.
     pub stride_correlation: Option<f64>,
+    /// Where the stride used came from: "given", "cycles" or "autocorrelation".
+    pub stride_source: StrideSource,
+    /// The stride the gait events' cycles propose (`null` below two cycles).
+    pub stride_from_cycles: Option<StrideProposal>,
+    /// The limb phases from the events (`null` when no hind foot gives a cycle).
+    pub limb_phases: Option<LimbPhasesSummary>,
+    /// The gait's name and Hildebrand's two numbers (`null` when they cannot be measured).
+    pub gait: Option<GaitSummary>,
+    /// The cycles the mean-stride model averaged, 0-based file frames (empty for one stride).
+    pub mean_cycles: Vec<StanceSummary>,
     /// Preset matched.
     pub preset: Option<&'static str>,
     /// Individuals in the file.
@@ -128,6 +299,8 @@ impl Analysis {
                 clip_rms_error: sa.clip_error.rms,
                 filled_frames: sa.signal.filled_frames,
                 raw: sa.signal.values.clone(),
+                stride_mean: sa.mean_stride.as_ref().map(|m| m.mean.clone()),
+                stride_sd: sa.mean_stride.as_ref().map(|m| m.sd.clone()),
             })
             .collect();
         let measured: Vec<Leg> = self.model.signals.iter().filter_map(|s| s.id.leg).collect();
@@ -135,18 +308,16 @@ impl Analysis {
             .into_iter()
             .filter_map(|leg| {
                 let chain = self.kinematics.chains.iter().find(|c| c.leg == leg);
+                let events = self.gait.legs.iter().find(|e| e.leg == leg);
                 if measured.contains(&leg) {
-                    Some(LegSummary {
+                    Some(LegSummary::new(
                         leg,
-                        points: chain.map(|c| c.points.clone()).unwrap_or_default(),
-                        measured: true,
-                    })
+                        chain.map(|c| c.points.clone()).unwrap_or_default(),
+                        true,
+                        events,
+                    ))
                 } else if measured.contains(&leg.opposite()) {
-                    Some(LegSummary {
-                        leg,
-                        points: Vec::new(),
-                        measured: false,
-                    })
+                    Some(LegSummary::new(leg, Vec::new(), false, None))
                 } else {
                     None
                 }
@@ -156,11 +327,24 @@ impl Analysis {
             layout: self.layout,
             fps: self.fps,
             fps_source: self.fps_source,
+            has_time_column: self.kinematics.time_s.is_some(),
             frames: self.kinematics.frames(),
             first_row: self.kinematics.first_row,
             stride_frames: self.stride_frames,
             proposed_stride_frames: self.stride_estimate.map(|e| e.stride_frames),
             stride_correlation: self.stride_estimate.map(|e| e.correlation),
+            stride_source: self.stride_source,
+            stride_from_cycles: self.stride_proposal,
+            limb_phases: self.gait.phases.as_ref().map(Into::into),
+            gait: self.gait.gait.map(Into::into),
+            mean_cycles: self
+                .mean_cycles
+                .iter()
+                .map(|&(a, b)| StanceSummary {
+                    start: a + self.kinematics.first_row,
+                    end: b + self.kinematics.first_row,
+                })
+                .collect(),
             preset: self.preset,
             individuals: &self.individuals,
             individual: self.individual.as_deref(),
@@ -236,7 +420,9 @@ mod tests {
                 "maxError",
                 "clipRmsError",
                 "filledFrames",
-                "raw"
+                "raw",
+                "strideMean",
+                "strideSd"
             ]
         );
         assert_eq!(

@@ -235,7 +235,9 @@ mod tests {
             repeats: 2,
             components: 4,
             thesis_exact: false,
+            stride_model: crate::model::StrideModel::One,
             signals,
+            events: None,
         }
     }
 

@@ -117,8 +117,14 @@ test("CSV has every stage with units, one row per frame", () => {
   const rows = lines.filter((l) => !l.startsWith("#"));
   const header = rows[0].split(",");
   assert.equal(header[0], "time_s");
-  assert.equal(header.length, 1 + 4 * 20);
-  assert.ok(header.slice(1).every((h) => /_(deg|px)$/.test(h)), "units in every header");
+  // Four stages per signal, then the stance flag of each leg whose foot gave events.
+  assert.equal(header.length, 1 + 4 * 20 + 4);
+  assert.ok(header.slice(1, 1 + 4 * 20).every((h) => /_(deg|px)$/.test(h)), "units in every header");
+  assert.deepEqual(header.slice(1 + 4 * 20), a.legs.map((l) => `${l.leg}.stance`));
+  const stance = rows.slice(1).map((r) => r.split(",")[header.indexOf("rear-left.stance")]);
+  const rl = a.legs.find((l) => l.leg === "rear-left");
+  for (const s of rl.stances) for (let f = s.start; f < s.end; f++) assert.equal(stance[f - a.firstRow], "1");
+  for (const c of rl.cycles) assert.equal(stance[c.start + c.stanceFrames - a.firstRow], "0");
   assert.ok(header.includes("front-left.LeftKnee.angle.raw_deg"));
   assert.equal(rows.length - 1, a.frames);
   // Raw is the analysis's raw signal, synthesized is synthesize() at the frame times.
@@ -166,4 +172,27 @@ test("a walk link carries the rig, and a walker plays a model without its file",
   fromLink.free();
   walker.free();
   session.free();
+});
+
+test("the link and the model JSON keep the stride model, the JSON the events", () => {
+  const mean = analyze(jones, { fps: 15, strideModel: "mean" });
+  assert.equal(decodeModel(encodeModel(mean.model)).strideModel, "mean");
+  assert.equal(decodeModel(encodeModel(a.model)).strideModel, "one");
+  // A link carries what plays the model; the events stay in the JSON.
+  assert.equal(decodeModel(encodeModel(mean.model)).events, undefined);
+  const doc = JSON.parse(exportJson(mean.model));
+  assert.equal(doc.strideModel, "mean");
+  assert.equal(doc.events.gait, "lateral-sequence walk");
+  assert.deepEqual(doc.events.meanCycles, mean.meanCycles.map((c) => [c.start - mean.firstRow, c.end - mean.firstRow]));
+  const rl = mean.legs.find((l) => l.leg === "rear-left");
+  assert.deepEqual(
+    doc.events.legs.find((l) => l.leg === "rear-left").stances,
+    rl.stances.map((s) => [s.start - mean.firstRow, s.end - mean.firstRow]),
+  );
+  assert.deepEqual(importJson(exportJson(mean.model)), mean.model);
+  // A model JSON written before strideModel existed reads as one stride.
+  const old = JSON.parse(exportJson(a.model));
+  delete old.strideModel;
+  delete old.events;
+  assert.equal(importJson(JSON.stringify(old)).strideModel, "one");
 });

@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
+use crate::model::{GaitModel, ModelEvents, SignalModel, StrideModel, MODEL_FORMAT};
 
 /// The value of the document's `schema` field.
 pub const SCHEMA: &str = "gaitwave-model";
@@ -28,9 +28,12 @@ struct Document<'a> {
     repeats: usize,
     components: usize,
     thesis_exact: bool,
+    stride_model: StrideModel,
     period_s: f64,
     stride_s: f64,
     signals: &'a [SignalModel],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    events: Option<&'a ModelEvents>,
 }
 
 /// The document as read: every field of [`GaitModel`], the derived ones optional.
@@ -46,10 +49,14 @@ struct Incoming {
     components: usize,
     thesis_exact: bool,
     #[serde(default)]
+    stride_model: StrideModel,
+    #[serde(default)]
     period_s: Option<f64>,
     #[serde(default)]
     stride_s: Option<f64>,
     signals: Vec<SignalModel>,
+    #[serde(default)]
+    events: Option<ModelEvents>,
 }
 
 /// The model as pretty-printed JSON (numbers written so that they read back exactly).
@@ -62,9 +69,11 @@ pub fn to_json(model: &GaitModel) -> String {
         repeats: model.repeats,
         components: model.components,
         thesis_exact: model.thesis_exact,
+        stride_model: model.stride_model,
         period_s: model.period_s(),
         stride_s: model.stride_s(),
         signals: &model.signals,
+        events: model.events.as_ref(),
     };
     // Serialising plain structs of numbers and strings cannot fail; non-finite numbers become
     // `null`, which `from_json` refuses.
@@ -140,7 +149,9 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
         repeats: doc.repeats,
         components: doc.components,
         thesis_exact: doc.thesis_exact,
+        stride_model: doc.stride_model,
         signals: doc.signals,
+        events: doc.events,
     };
     model.validate()?;
     check_consistency(&model)?;
@@ -211,6 +222,7 @@ mod tests {
             repeats: 5,
             components: 5,
             thesis_exact: false,
+            stride_model: StrideModel::One,
             signals: vec![SignalModel {
                 id: SignalId {
                     name: "front-left.LeftKnee.angle".into(),
@@ -224,6 +236,7 @@ mod tests {
                 amplitude: vec![0.1, 0.0, 0.0, 0.0, 0.0, 12.5],
                 phase: vec![0.0, 0.0, 0.0, 0.0, 0.0, -1.25],
             }],
+            events: None,
         }
     }
 

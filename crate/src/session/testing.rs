@@ -71,7 +71,9 @@ pub fn four_leg_model() -> GaitModel {
         repeats: 5,
         components: 20,
         thesis_exact: false,
+        stride_model: crate::model::StrideModel::One,
         signals,
+        events: None,
     };
     debug_assert!(model.validate().is_ok());
     model
