@@ -22,12 +22,7 @@ pub fn draw_raw<DB: DrawingBackend>(
     fps: f64,
 ) -> Result<ChartInfo, Error> {
     let values = &sa.signal.values;
-    let (lo, hi) = finite_range(values.iter().copied()).ok_or_else(|| {
-        Error::analysis(format!(
-            "plot: signal \"{}\" has no finite value",
-            sa.signal.id.name
-        ))
-    })?;
+    let (lo, hi) = value_range(sa)?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
     let last = values.len().saturating_sub(1).max(1) as f64;
     let caption = match &sa.mean_stride {
@@ -140,12 +135,7 @@ pub fn draw_raw_compact<DB: DrawingBackend>(
     sa: &SignalAnalysis,
 ) -> Result<ChartInfo, Error> {
     let values = &sa.signal.values;
-    let (lo, hi) = finite_range(values.iter().copied()).ok_or_else(|| {
-        Error::analysis(format!(
-            "plot: signal \"{}\" has no finite value",
-            sa.signal.id.name
-        ))
-    })?;
+    let (lo, hi) = value_range(sa)?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
     let last = values.len().saturating_sub(1).max(1) as f64;
     let y = padded(lo, hi, 0.08);
@@ -197,6 +187,16 @@ pub fn draw_raw_compact<DB: DrawingBackend>(
             format!("selected stride (frames {s} .. {})", s + l),
         ],
     ))
+}
+
+/// The finite range of a signal's values, or an error naming the signal (a chart of nothing).
+fn value_range(sa: &SignalAnalysis) -> Result<(f64, f64), Error> {
+    finite_range(sa.signal.values.iter().copied()).ok_or_else(|| {
+        Error::analysis(format!(
+            "plot: signal \"{}\" has no finite value",
+            sa.signal.id.name
+        ))
+    })
 }
 
 #[cfg(test)]
