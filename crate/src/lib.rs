@@ -58,9 +58,11 @@ pub mod pipeline;
 pub mod plot;
 pub mod resample;
 pub mod rig;
+pub mod session;
 pub mod settings;
 pub mod sort;
 pub mod spectrum;
+pub mod summary;
 pub mod synthesis;
 pub mod track;
 #[cfg(target_arch = "wasm32")]

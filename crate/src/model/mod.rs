@@ -3,11 +3,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::chains::Leg;
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
-use crate::kinematics::{Signal, SignalKind};
+use crate::kinematics::{Signal, SignalId};
 use crate::spectrum::{Analyzer, Spectrum};
+
+pub mod stride_error;
 
 /// The model's format version, bumped when its meaning changes.
 pub const MODEL_FORMAT: u32 = 1;
@@ -16,16 +17,9 @@ pub const MODEL_FORMAT: u32 = 1;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SignalModel {
-    /// The signal's name (`front-left.LeftKnee.angle`).
-    pub name: String,
-    /// The leg it drives, when known.
-    pub leg: Option<Leg>,
-    /// The joint it is measured at.
-    pub joint: String,
-    /// Angle or translation component.
-    pub kind: SignalKind,
-    /// Unit of the values (`deg`, `px`, ...).
-    pub unit: String,
+    /// What the signal is (`front-left.LeftKnee.angle`, its leg, joint, kind and unit).
+    #[serde(flatten)]
+    pub id: SignalId,
     /// The bias removed in conditioning, added back in synthesis.
     pub bias: f64,
     /// The stride's first frame: the signal plays back `start_frame / fps` seconds late.
@@ -87,11 +81,7 @@ impl SignalModel {
         phase: Vec<f64>,
     ) -> Self {
         SignalModel {
-            name: signal.name.clone(),
-            leg: signal.leg,
-            joint: signal.joint.clone(),
-            kind: signal.kind,
-            unit: signal.unit.clone(),
+            id: signal.id.clone(),
             bias: conditioned.bias,
             start_frame: conditioned.start_frame,
             amplitude,
@@ -114,13 +104,11 @@ impl SignalModel {
         thesis_exact: bool,
     ) -> Self {
         let r = conditioned.repeats.max(1);
-        let mut amplitude = vec![0.0; components + 1];
-        let mut phase = vec![0.0; components + 1];
+        let bins = harmonics.len().saturating_sub(1) * r + 1;
+        let mut amplitude = vec![0.0; bins];
+        let mut phase = vec![0.0; bins];
         for (h, c) in harmonics.iter().enumerate() {
             let k = r * h;
-            if k > components {
-                break;
-            }
             amplitude[k] = match (thesis_exact, h) {
                 (true, 0) => 0.0,
                 (true, _) => samples as f64 * c.norm(),
@@ -129,7 +117,24 @@ impl SignalModel {
             };
             phase[k] = c.im.atan2(c.re);
         }
-        Self::with_coefficients(signal, conditioned, amplitude, phase)
+        let mut model = Self::with_coefficients(signal, conditioned, amplitude, phase);
+        model.set_components(components);
+        model
+    }
+
+    /// Keeps bins `0 ..= components`: the bins above are dropped, missing ones are zero (they
+    /// carry nothing). The one place a model is cut to K: the pipeline's closed form, a K
+    /// change of the walk and of a model shown alone all come here.
+    pub fn set_components(&mut self, components: usize) {
+        self.amplitude.resize(components + 1, 0.0);
+        self.phase.resize(components + 1, 0.0);
+    }
+
+    /// A copy with bins `0 ..= components` (see [`SignalModel::set_components`]).
+    pub fn with_components(&self, components: usize) -> SignalModel {
+        let mut cut = self.clone();
+        cut.set_components(components);
+        cut
     }
 
     /// The series `y(t) = sum_k amplitude[k] cos(w k t + phase[k])` at `t_s` seconds from the
@@ -225,6 +230,20 @@ impl GaitModel {
         (self.repeats * self.stride_frames) as f64 / self.fps
     }
 
+    /// The model with every signal cut to bins `0 ..= components`
+    /// ([`SignalModel::set_components`]), so that it plays what K does.
+    pub fn with_components(&self, components: usize) -> GaitModel {
+        GaitModel {
+            signals: self
+                .signals
+                .iter()
+                .map(|s| s.with_components(components))
+                .collect(),
+            components,
+            ..*self
+        }
+    }
+
     /// Duration of one stride, seconds: `L / fps`.
     pub fn stride_s(&self) -> f64 {
         self.stride_frames as f64 / self.fps
@@ -264,7 +283,7 @@ impl GaitModel {
                 s.bias.is_finite() && s.amplitude.iter().chain(&s.phase).all(|v| v.is_finite());
             if !ok_len || !finite {
                 return Err(Error::track(
-                    crate::chains::clip(&s.name),
+                    crate::chains::clip(&s.id.name),
                     "has a model with unequal amplitude and phase lists or non-finite numbers",
                 ));
             }
@@ -316,15 +335,18 @@ pub fn error_between(a: &[f64], b: &[f64]) -> SeriesError {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kinematics::SignalKind;
     use std::f64::consts::PI;
 
     fn model(amplitude: Vec<f64>, phase: Vec<f64>) -> SignalModel {
         SignalModel {
-            name: "s".into(),
-            leg: None,
-            joint: "s".into(),
-            kind: SignalKind::Angle,
-            unit: "deg".into(),
+            id: SignalId {
+                name: "s".into(),
+                leg: None,
+                joint: "s".into(),
+                kind: SignalKind::Angle,
+                unit: "deg".into(),
+            },
             bias: 10.0,
             start_frame: 3,
             amplitude,
