@@ -50,6 +50,7 @@ pub mod condition;
 pub mod error;
 pub mod export;
 pub mod fft;
+pub mod harmonics;
 pub mod kinematics;
 pub mod link;
 pub mod model;

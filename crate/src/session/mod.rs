@@ -22,6 +22,7 @@ use crate::rig::Rig;
 use crate::settings::Settings;
 
 pub mod default_rig;
+pub mod studio;
 pub mod view;
 pub mod walker;
 

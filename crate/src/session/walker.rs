@@ -10,6 +10,8 @@ use crate::model::GaitModel;
 use crate::plot::rig_view::{draw_3d, draw_side, SideExtras, Window};
 use crate::rig::{Camera, Pose, Rig, Walk};
 
+mod edits;
+
 /// The model walking on its rig: one instant is drawn (or posed) per call, so an animation
 /// loop only chooses the time.
 #[derive(Debug, Clone, PartialEq)]

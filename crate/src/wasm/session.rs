@@ -10,6 +10,8 @@ use crate::plot::charts::Chart;
 use crate::rig::Rig;
 use crate::session::{check_svg_size, Session as Core};
 
+mod studio;
+
 /// The page's handle: one file's analysis kept in Rust between calls, so that moving a
 /// slider recomputes only what changed. A failed call leaves the previous analysis in place.
 #[wasm_bindgen]

@@ -7,6 +7,8 @@ use super::backend::Backend;
 use super::{js_error, to_js};
 use crate::session::Walker as Core;
 
+mod studio;
+
 /// The model walking on its rig. Made by `Session.walker()`; `drawSide` and `draw3d` render
 /// one instant, so the page's animation loop only chooses the time.
 #[wasm_bindgen]

@@ -1,0 +1,291 @@
+//! The session's studio: one signal's stride harmonics ([`crate::harmonics`]) with the
+//! student's edits, the partial sums the page draws over one stride, and the edited model cut
+//! to H harmonics that the walk, the exports and the link carry.
+
+use serde::Serialize;
+
+use super::{pick, Session};
+use crate::error::{Error, Result};
+use crate::harmonics::{
+    apply_edits, edit_harmonics, first_stride, ErrorCurve, HarmonicEdit, Harmonics,
+};
+use crate::model::GaitModel;
+use crate::settings::DEFAULT_SAMPLES;
+
+/// The most points a studio curve is sampled at.
+pub const MAX_STUDIO_SAMPLES: usize = 4096;
+
+/// What the studio shows of one signal, edits applied.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct StudioSignal {
+    /// The signal's name.
+    pub name: String,
+    /// Its unit (`deg`, `px`).
+    pub unit: String,
+    /// Repeats R: harmonic h is bin `R h`.
+    pub repeats: usize,
+    /// Stride length L, frames.
+    pub stride_frames: usize,
+    /// The highest harmonic the model holds (`K / R`).
+    pub max_harmonic: usize,
+    /// Each harmonic's amplitude, edits applied (the series' scale, also in thesis mode).
+    pub amplitude: Vec<f64>,
+    /// Each harmonic's amplitude before any edit.
+    pub full_amplitude: Vec<f64>,
+    /// Each harmonic's phase, edits applied, radians.
+    pub phase: Vec<f64>,
+    /// The frames of one stride the curves are sampled at.
+    pub frames: Vec<f64>,
+    /// The signal over one stride (the upsampled signal of a file; the full series of a model
+    /// alone), bias removed.
+    pub reference: Vec<f64>,
+    /// Error and energy of the partial sums against H.
+    pub curve: ErrorCurve,
+    /// The factor put on the model's amplitudes: `2 / N` for a thesis-exact model (whose
+    /// `|X|` are unscaled), else 1.
+    pub amplitude_scale: f64,
+    /// True when the model is thesis-exact (bin 0 dropped, `|X|` unscaled).
+    pub thesis_exact: bool,
+}
+
+/// The partial sums of one moment of the studio, over one stride.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct StudioCurves {
+    /// The partial sum of harmonics `0 ..= H`.
+    pub partial: Vec<f64>,
+    /// The focused harmonic's own cosine, when one is focused.
+    pub cosine: Option<Vec<f64>>,
+    /// The running partial sum `0 ..= focus`, when one is focused.
+    pub up_to_focus: Option<Vec<f64>>,
+}
+
+impl Session {
+    /// One signal's harmonics for the studio, `edits` applied, sampled at `samples` points of
+    /// one stride.
+    ///
+    /// # Errors
+    ///
+    /// Nothing shown, no signal `signal`, or `samples` not from 8 to [`MAX_STUDIO_SAMPLES`].
+    pub fn studio(
+        &mut self,
+        signal: usize,
+        edits: &[HarmonicEdit],
+        samples: usize,
+    ) -> Result<StudioSignal> {
+        check_samples(samples)?;
+        if self.analysis.is_some() {
+            self.complete(signal)?;
+        }
+        let (full, scale) = self.harmonics_of(signal)?;
+        let (signals, _, model) = self.shown()?;
+        let sa = pick(signals, signal)?;
+        let name = sa.signal.id.name.clone();
+        let edited = edit_harmonics(&full, &name, edits);
+        // A model alone has its own series as the signal: scaled like its amplitudes.
+        let view_scale = if self.analysis.is_some() { 1.0 } else { scale };
+        let reference: Vec<f64> = first_stride(&sa.upsampled, model.repeats, samples)
+            .into_iter()
+            .map(|v| v * view_scale)
+            .collect();
+        Ok(StudioSignal {
+            unit: sa.signal.id.unit.clone(),
+            repeats: full.repeats,
+            stride_frames: full.stride_frames,
+            max_harmonic: full.max_harmonic(),
+            curve: edited.error_curve(&full, &reference),
+            amplitude: edited.amplitude.clone(),
+            full_amplitude: full.amplitude.clone(),
+            phase: edited.phase,
+            frames: full.frames(samples),
+            reference,
+            amplitude_scale: scale,
+            thesis_exact: model.thesis_exact,
+            name,
+        })
+    }
+
+    /// The partial sum up to harmonic `up_to` of one signal, and with `focus` that harmonic's
+    /// cosine and the running sum up to it, `edits` applied, at `samples` points of a stride.
+    ///
+    /// # Errors
+    ///
+    /// As [`Session::studio`].
+    pub fn studio_curves(
+        &self,
+        signal: usize,
+        up_to: usize,
+        focus: Option<usize>,
+        edits: &[HarmonicEdit],
+        samples: usize,
+    ) -> Result<StudioCurves> {
+        check_samples(samples)?;
+        let (full, _) = self.harmonics_of(signal)?;
+        let name = &self.shown()?.2.signals[signal].id.name;
+        let h = edit_harmonics(&full, name, edits);
+        Ok(StudioCurves {
+            partial: h.partial_sum(up_to, samples),
+            cosine: focus.map(|f| h.cosine(f, samples)),
+            up_to_focus: focus.map(|f| h.partial_sum(f, samples)),
+        })
+    }
+
+    /// The model on screen with `edits` applied, cut to `components` bins (`R H`).
+    ///
+    /// # Errors
+    ///
+    /// Nothing shown, or an edit [`apply_edits`] refuses.
+    pub fn studio_model(&self, edits: &[HarmonicEdit], components: usize) -> Result<GaitModel> {
+        let model = self.model().ok_or_else(super::no_file)?;
+        apply_edits(model, edits, components)
+    }
+
+    /// The link fragment's value for the edited model cut to `components` bins, with the rig
+    /// when [`Session::share_link`] would carry it.
+    ///
+    /// # Errors
+    ///
+    /// As [`Session::studio_model`].
+    pub fn studio_link(&self, edits: &[HarmonicEdit], components: usize) -> Result<String> {
+        let model = self.studio_model(edits, components)?;
+        let rig = match (&self.analysis, &self.view) {
+            (Some(a), _) => a.rig.as_ref(),
+            (None, Some(v)) => v.rig.as_ref().filter(|_| !v.default_rig),
+            (None, None) => None,
+        };
+        Ok(match rig {
+            Some(rig) => crate::link::encode_walk(&model, rig),
+            None => crate::link::encode(&model),
+        })
+    }
+
+    /// The unedited harmonics of one signal and the factor put on its amplitudes.
+    fn harmonics_of(&self, signal: usize) -> Result<(Harmonics, f64)> {
+        let (_, _, model) = self.shown()?;
+        let s = model.signals.get(signal).ok_or_else(|| {
+            Error::analysis(format!(
+                "signal: no signal {signal}, the model has {}",
+                model.signals.len()
+            ))
+        })?;
+        let samples = self
+            .analysis
+            .as_ref()
+            .map_or(DEFAULT_SAMPLES, |a| a.settings.samples);
+        let scale = if model.thesis_exact {
+            2.0 / samples as f64
+        } else {
+            1.0
+        };
+        Ok((
+            Harmonics::of(s, model.stride_frames, model.repeats, scale),
+            scale,
+        ))
+    }
+}
+
+/// Checks a studio curve's number of points.
+fn check_samples(samples: usize) -> Result<()> {
+    if (8..=MAX_STUDIO_SAMPLES).contains(&samples) {
+        return Ok(());
+    }
+    Err(Error::analysis(format!(
+        "studio: samples must be 8 to {MAX_STUDIO_SAMPLES}, got {samples}"
+    )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::session::testing::four_leg_model;
+    use crate::settings::{Options, Settings};
+
+    const JONES: &str = include_str!(
+        "../../../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+    );
+
+    fn jones(thesis_exact: bool) -> Session {
+        let o = Options {
+            fps: Some(15.0),
+            thesis_exact: Some(thesis_exact),
+            ..Default::default()
+        };
+        let settings = Settings {
+            keep_grids: false,
+            ..Settings::from_options(&o).unwrap()
+        };
+        let mut s = Session::new();
+        s.load(JONES, &settings).unwrap();
+        s
+    }
+
+    #[test]
+    fn a_file_s_harmonics_rebuild_its_stride_and_a_handful_hold_most_of_the_energy() {
+        let mut s = jones(false);
+        let st = s.studio(0, &[], 256).unwrap();
+        assert_eq!(st.repeats, 5);
+        assert_eq!(st.max_harmonic, 50);
+        assert_eq!(st.curve.rms.len(), 51);
+        // Errors fall from H = 0 to 50, and by H = 50 the series is the signal.
+        assert!(
+            st.curve.rms[50] < 0.05 * st.curve.rms[0],
+            "{:?}",
+            &st.curve.rms[..6]
+        );
+        assert!(
+            st.curve.energy_pct[6] > 95.0,
+            "{:?}",
+            &st.curve.energy_pct[..8]
+        );
+        assert!((st.curve.energy_pct[50] - 100.0).abs() < 1e-9);
+        let c = s.studio_curves(0, 50, Some(1), &[], 256).unwrap();
+        let e = crate::model::error_between(&c.partial, &st.reference);
+        assert!((e.rms - st.curve.rms[50]).abs() < 1e-9);
+        assert_eq!(c.cosine.unwrap().len(), 256);
+    }
+
+    #[test]
+    fn thesis_mode_is_scaled_back_to_the_series() {
+        let mut plain = jones(false);
+        let mut thesis = jones(true);
+        let a = plain.studio(0, &[], 128).unwrap();
+        let b = thesis.studio(0, &[], 128).unwrap();
+        assert!(b.thesis_exact && b.amplitude_scale < 1e-3);
+        // Same harmonics once scaled, but no mean.
+        assert!((a.amplitude[1] - b.amplitude[1]).abs() < 1e-6 * a.amplitude[1]);
+        assert_eq!(b.amplitude[0], 0.0);
+        assert!(
+            b.curve.rms[50] < a.curve.rms[0],
+            "a sane error, not N/2 times too large"
+        );
+    }
+
+    #[test]
+    fn edits_reach_the_curves_the_model_and_the_link() {
+        let mut s = Session::new();
+        s.show_model(four_leg_model(), None).unwrap();
+        let name = s.model().unwrap().signals[1].id.name.clone();
+        let off = vec![HarmonicEdit {
+            signal: name,
+            harmonic: 1,
+            off: true,
+            gain: 1.0,
+            shift_rad: 0.0,
+        }];
+        let st = s.studio(1, &off, 64).unwrap();
+        assert_eq!(st.amplitude[1], 0.0);
+        assert_eq!(st.full_amplitude[1], 20.0);
+        let plain = s.studio_curves(1, 4, None, &[], 64).unwrap();
+        let edited = s.studio_curves(1, 4, None, &off, 64).unwrap();
+        assert_ne!(plain.partial, edited.partial);
+        let m = s.studio_model(&off, 10).unwrap();
+        assert_eq!((m.components, m.signals[1].amplitude[5]), (10, 0.0));
+        let link = s.studio_link(&off, 10).unwrap();
+        let (back, _) = crate::link::decode_walk(&link).unwrap();
+        assert_eq!(back.components, 10);
+        assert!(back.signals[1].amplitude[5].abs() < 1e-6);
+        assert!(s.studio(1, &[], 4).is_err());
+        assert!(s.studio(99, &[], 64).is_err());
+    }
+}

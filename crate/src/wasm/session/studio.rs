@@ -1,0 +1,88 @@
+//! The studio's calls on the page's session: [`crate::session::studio`] with JS values in and
+//! out. `edits` is always an array of `{ signal, harmonic, off?, gain?, shiftRad? }`
+//! ([`HarmonicEdit`]), `undefined` or `null` for none.
+
+use wasm_bindgen::prelude::*;
+
+use super::super::{js_error, model_to_js, to_js, Walker};
+use super::Session;
+use crate::harmonics::HarmonicEdit;
+
+/// The edits of a JS value.
+fn edits_from_js(edits: JsValue) -> Result<Vec<HarmonicEdit>, JsError> {
+    if edits.is_undefined() || edits.is_null() {
+        return Ok(Vec::new());
+    }
+    serde_wasm_bindgen::from_value(edits).map_err(|e| JsError::new(&format!("edits: {e}")))
+}
+
+#[wasm_bindgen]
+impl Session {
+    /// One signal's stride harmonics for the studio: `studio(signal, edits, samples)` gives
+    /// `{ name, unit, repeats, strideFrames, maxHarmonic, amplitude, fullAmplitude, phase,
+    /// frames, reference, curve: { rms, max, energyPct }, amplitudeScale, thesisExact }`.
+    pub fn studio(
+        &mut self,
+        signal: usize,
+        edits: JsValue,
+        samples: usize,
+    ) -> Result<JsValue, JsError> {
+        let edits = edits_from_js(edits)?;
+        to_js(
+            &self
+                .core
+                .studio(signal, &edits, samples)
+                .map_err(js_error)?,
+        )
+    }
+
+    /// The partial sum up to harmonic `upTo` over one stride, and with `focus` that harmonic's
+    /// cosine and the sum up to it: `studioCurves(signal, upTo, focus?, edits, samples)` gives
+    /// `{ partial, cosine, upToFocus }` (the last two `null` without a focus).
+    #[wasm_bindgen(js_name = studioCurves)]
+    pub fn studio_curves(
+        &self,
+        signal: usize,
+        up_to: usize,
+        focus: Option<usize>,
+        edits: JsValue,
+        samples: usize,
+    ) -> Result<JsValue, JsError> {
+        let edits = edits_from_js(edits)?;
+        to_js(
+            &self
+                .core
+                .studio_curves(signal, up_to, focus, &edits, samples)
+                .map_err(js_error)?,
+        )
+    }
+
+    /// The model on screen with `edits` applied, cut to `k` bins: `studioModel(edits, k)`.
+    #[wasm_bindgen(js_name = studioModel)]
+    pub fn studio_model(&self, edits: JsValue, components: usize) -> Result<JsValue, JsError> {
+        let edits = edits_from_js(edits)?;
+        model_to_js(
+            &self
+                .core
+                .studio_model(&edits, components)
+                .map_err(js_error)?,
+        )
+    }
+
+    /// The link fragment's value for the edited model cut to `k` bins: `studioLink(edits, k)`.
+    #[wasm_bindgen(js_name = studioLink)]
+    pub fn studio_link(&self, edits: JsValue, components: usize) -> Result<String, JsError> {
+        let edits = edits_from_js(edits)?;
+        self.core.studio_link(&edits, components).map_err(js_error)
+    }
+
+    /// Plays the edited model (every component; the walker keeps its K) on `walker`:
+    /// `editWalk(walker, edits)`.
+    #[wasm_bindgen(js_name = editWalk)]
+    pub fn edit_walk(&self, walker: &mut Walker, edits: JsValue) -> Result<(), JsError> {
+        let edits = edits_from_js(edits)?;
+        let full = self.core.model().map_or(0, |m| m.components);
+        let model = self.core.studio_model(&edits, full).map_err(js_error)?;
+        walker.core_mut().set_model(model).map_err(js_error)
+    }
+}
