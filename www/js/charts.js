@@ -82,6 +82,8 @@ export function strideEditing(view, { getStride, onStride }) {
     const ratio = ratioOf(canvas);
     let mode = strideHit(view.info, ratio, e.offsetX, s);
     let grabbed = { start: s.start, length: s.length };
+    // A finger moves the stride by its handles only: a tap or a scroll beside it is the page's.
+    if (mode === 'outside' && e.pointerType !== 'mouse' && e.pointerType !== 'pen') return;
     if (mode === 'outside') {
       // A press beside the stride moves it there, then drags on.
       grabbed = dragStride('body', { start: Math.round(frameAt(e)), length: s.length }, 0, s.frames);

@@ -100,6 +100,12 @@ export function wire(dom, raw, on) {
     kFrame();
   });
   dom.kSlider.addEventListener('change', on.kDone);
+  // The studio's slider counts stride harmonics H: it sets K = R·H (on.kOfH).
+  dom.studio.hSlider.addEventListener('input', () => {
+    on.k(on.kOfH(Number(dom.studio.hSlider.value)));
+    kFrame();
+  });
+  dom.studio.hSlider.addEventListener('change', on.kDone);
 
   dom.undo.addEventListener('click', on.undo);
   dom.redo.addEventListener('click', on.redo);
@@ -117,6 +123,8 @@ export function wire(dom, raw, on) {
   dom.exportCsv.addEventListener('click', on.csv);
   dom.exportBvh.addEventListener('click', on.bvh);
   dom.exportSvg.addEventListener('click', on.svg);
+  dom.exportChart.addEventListener('change', on.chartChosen);
+  on.chartChosen();
   dom.exportPng.addEventListener('click', on.png);
   window.addEventListener('hashchange', on.hashchange);
 }

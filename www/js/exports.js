@@ -1,8 +1,10 @@
 // Share and export what is on screen: the link (the model in the address, copied), the model
-// JSON, the CSV of every stage, the BVH of the walk, and a chart's SVG or PNG. Reading a model
-// JSON back in is a load (main.js), not an export.
+// JSON, the CSV of every stage, the BVH of the walk, and a chart's SVG or PNG. The link and
+// the model's exports follow the studio: H harmonics (K = R·H bins) and its edits, said in the
+// file (JSON, CSV) and in the share line. Reading a model JSON back in is a load (main.js).
 
 import { copyText, saveCanvasPng, saveText } from './downloads.js';
+import { editsOf } from './studio.js';
 import { analysisOptions } from './state.js';
 import { hooks } from './testhooks.js';
 import * as ui from './ui.js';
@@ -23,30 +25,41 @@ export function exporters(dom, api, { app, csvOf, shared, fail }) {
       fail(err, `${what}: `);
     }
   };
+  const edits = () => editsOf(app);
   const modelOnScreen = () => {
-    const model = api.model();
-    if (!model) throw new Error('nothing to export yet');
-    return model;
+    if (!api.model()) throw new Error('nothing to export yet');
+    return api.studioModel(edits(), app.k);
+  };
+  /** Says what the last export held (the studio's H and edits). */
+  const said = (what) => {
+    dom.exportNote.textContent = `${what}: ${api.studioNote(edits(), app.k)}.`;
   };
   const canvasOf = (chart) =>
     chart === 'walk-side' ? dom.walk.side : chart === 'walk-3d' ? dom.walk.persp : dom.charts[chart];
 
   return {
     share: guarded('Share', async () => {
-      const m = api.shareLink();
+      const m = api.studioLink(edits(), app.k);
       shared(m);
       const link = currentLink();
       hooks.set('linkLength', m.length);
       const copied = await copyText(link);
       ui.showShare(dom, shareText(copied, link, m), link, !copied);
+      said('The link');
     }),
     json: guarded('Model JSON', () => {
-      saveText('gaitwave-model.json', 'application/json', api.exportJson(modelOnScreen()));
+      modelOnScreen();
+      saveText('gaitwave-model.json', 'application/json', api.studioJson(edits(), app.k));
+      said('Model JSON');
     }),
     csv: guarded('CSV', async () => {
       if (!app.input || app.input.kind === 'model') return;
       const names = app.result.signals.map((s) => s.name);
-      saveText('gaitwave-signals.csv', 'text/csv', await csvOf(analysisOptions(app.settings, names)));
+      // A file analysed here: the session's own analysis with the studio's model; a large
+      // file's CSV comes from the worker, with the whole model.
+      const text = app.input.kind === 'file' ? api.studioCsv(edits(), app.k) : await csvOf(analysisOptions(app.settings, names));
+      saveText('gaitwave-signals.csv', 'text/csv', text);
+      if (app.input.kind === 'file') said('CSV');
     }),
     bvh: guarded('BVH', () => {
       const model = modelOnScreen();
@@ -56,16 +69,24 @@ export function exporters(dom, api, { app, csvOf, shared, fail }) {
       // Two strides at 30 frames per second: a loop an animator can cycle.
       const frames = Math.max(2, Math.round((2 * model.strideFrames * 30) / model.fps));
       saveText('gaitwave-walk.bvh', 'text/plain', api.exportBvh(model, rig, { fps: 30, frames }));
+      said('BVH (a format without comments, so the walk alone says it)');
     }),
     svg: guarded('SVG', () => {
       const chart = dom.exportChart.value;
-      if (chart.startsWith('walk')) throw new Error('the walk views are exported as PNG only (their SVG is not in the module yet)');
+      if (chart.startsWith('walk')) return; // the button is disabled for them (chartChosen)
       const canvas = canvasOf(chart);
       const width = Math.max(600, Math.round(canvas.clientWidth || 600));
       const height = Math.max(300, Math.round(width * ((canvas.clientHeight || 300) / (canvas.clientWidth || 600))));
       const svg = api.svg(chart, app.signal, chart === 'series' ? app.k : undefined, width, height);
       saveText(`gaitwave-${chart}.svg`, 'image/svg+xml', svg);
     }),
+    /** A chart chosen: the SVG button serves the stage charts only, and says why not. */
+    chartChosen() {
+      const walk = dom.exportChart.value.startsWith('walk');
+      dom.exportSvg.disabled = walk;
+      dom.exportSvg.title = walk ? 'The walk views are drawn frame by frame on canvas: PNG only.' : '';
+      dom.exportReason.textContent = walk ? 'SVG: the walk views are drawn frame by frame on canvas, so they export as PNG only.' : '';
+    },
     png: guarded('PNG', () => {
       const chart = dom.exportChart.value;
       return saveCanvasPng(`gaitwave-${chart}.png`, canvasOf(chart));

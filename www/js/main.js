@@ -7,6 +7,7 @@
 import { analyst } from './analyst.js';
 import { wire } from './controls.js';
 import { lookup } from './dom.js';
+import { historySteps } from './edits.js';
 import { exporters } from './exports.js';
 import { fetchDemo } from './files.js';
 import * as jointmap from './jointmap.js';
@@ -42,14 +43,8 @@ async function main() {
   const undo = history(app.settings);
   const fail = (err, prefix = '') => ui.showError(dom, prefix + message(err));
   /** Runs `work`, a drawing step: a failure is shown, the state stays. */
-  const drawing = (work) => {
-    try {
-      work();
-    } catch (err) {
-      fail(err);
-    }
-  };
-  const view = analysisView(dom, api, fail);
+  const drawing = (work) => { try { work(); } catch (err) { fail(err); } }; // prettier-ignore
+  const view = analysisView(dom, api, fail, (edits, record) => steps.edited(edits, record));
   const kinds = sources(api, analyst(), (text) => ui.showProgress(dom, text));
   const current = () => (app.result ? app.result.signals[app.signal] : null);
   const canReanalyse = () => Boolean(app.input && kinds[app.input.kind].update);
@@ -152,12 +147,14 @@ async function main() {
     return true;
   }
 
-  /** Undo (`back`) or redo of the settings; the step is taken back when it cannot be analysed. */
-  async function stepHistory(back) {
-    const settings = canReanalyse() && (back ? undo.undo() : undo.redo());
-    if (settings && !(await reanalyse(settings, back ? 'Undo' : 'Redo', false))) back ? undo.redo() : undo.undo();
-    ui.showHistory(dom, undo.canUndo, undo.canRedo);
-  }
+  // Undo and redo of the settings and the studio's harmonic edits (edits.js).
+  const steps = historySteps(app, undo, {
+    reanalyse,
+    canReanalyse,
+    show: () => drawing(() => view.editsChanged(app)),
+    showHistory: () => ui.showHistory(dom, undo.canUndo, undo.canRedo),
+    keep: keepWork,
+  });
 
   const exports = exporters(dom, api, {
     app,
@@ -210,10 +207,11 @@ async function main() {
       app.k = k;
       ui.showKValue(dom, k);
     },
+    kOfH: (h) => Math.max(1, h * (app.result?.model.repeats || 1)),
     kFrame: () => app.result && drawing(() => view.kChanged(app)),
     kDone: () => current() && writeAddress(),
-    undo: () => stepHistory(true),
-    redo: () => stepHistory(false),
+    undo: () => steps.step(true),
+    redo: () => steps.step(false),
     // A link pasted into the address bar of the open page.
     async hashchange() {
       const { m } = readView();

@@ -43,9 +43,15 @@ export function initialSettings() {
   };
 }
 
-/** Settings for a newly read file: the user's knobs stay, the file's own choices reset. */
+/** Settings for a newly read file: the user's knobs stay, the file's own choices (and harmonic edits) reset. */
 export function settingsForNewFile(settings, individual = null) {
-  return { ...settings, individual, chains: null, strideFrames: null, startFrames: {} };
+  return { ...settings, individual, chains: null, strideFrames: null, startFrames: {}, edits: [] };
+}
+
+/** True when two settings snapshots differ in their harmonic edits alone (studio.js). */
+export function onlyEditsDiffer(a, b) {
+  const rest = (s) => JSON.stringify({ ...s, edits: null });
+  return rest(a) === rest(b) && JSON.stringify(a.edits || []) !== JSON.stringify(b.edits || []);
 }
 
 /**

@@ -1,11 +1,12 @@
-// The analysis on screen: its summary, warnings and signal picker, the stage charts (1 to 5)
-// and the small multiples, K, and the walk. It reads the controller's state (`app`: input,
+// The analysis on screen: its summary, warnings and signal picker, the studio (studio.js),
+// the stage charts (1 to 5) and the small multiples, K, and the walk. It reads the controller's state (`app`: input,
 // result, signal, k) and never writes it; a chart whose canvas is resized is drawn again.
 
 import { watch } from './canvas.js';
 import { chartView } from './charts.js';
 import { componentsOf, errorText, RAW_STAGES } from './state.js';
 import { hooks } from './testhooks.js';
+import { studioView } from './studio.js';
 import { timed } from './timing.js';
 import * as ui from './ui.js';
 import { message } from './wasm.js';
@@ -17,10 +18,11 @@ const STAGE_CHARTS = ['raw', 'extension', 'upsampled', 'amplitude', 'phase', 'se
 
 /**
  * The view over `dom` (dom.js) drawing with the session `api`; `onError(err, prefix)` shows
- * a message. Returns `{ show, showSignal, kChanged, raw }` (`raw`: stage 1's chart, whose
- * stride controls.js lets the user drag).
+ * a message, `onEdits(edits, record)` takes the studio's harmonic edits. Returns `{ show,
+ * showSignal, kChanged, editsChanged, raw }` (`raw`: stage 1's chart, whose stride
+ * controls.js lets the user drag).
  */
-export function analysisView(dom, api, onError) {
+export function analysisView(dom, api, onError, onEdits) {
   let app = null; // the state shown last
   const bindings = {
     draw: (chart, canvas, signal, k) => api.draw(chart, canvas, signal, k),
@@ -32,6 +34,7 @@ export function analysisView(dom, api, onError) {
   let multiples = [];
   let multiplesLeg; // the leg the small multiples show
   const walk = walkView(dom.walk, { onError: (err) => onError(err, 'Walk: ') });
+  const studio = studioView(dom, api, { walk, onEdits, onError: (err) => onError(err, 'Studio: ') });
 
   /** True when the raw-signal stages (1 to 3) and the small multiples can be drawn. */
   const hasRaw = () => Boolean(app) && app.input.kind === 'file';
@@ -95,6 +98,7 @@ export function analysisView(dom, api, onError) {
     ui.showWalkNotice(dom, api.defaultRig() ? DEFAULT_RIG_NOTICE : '');
     walk.setWalker(walker, rigText(walker.rig()));
     walk.setComponents(app.k);
+    studio.walkerChanged();
   }
 
   /** The selected signal's stages (and the small multiples when its leg changed or `rebuild`). */
@@ -105,6 +109,7 @@ export function analysisView(dom, api, onError) {
     if (rebuild || multiplesLeg !== s.leg) buildMultiples();
     else ui.markMultiple(dom, app.signal);
     dom.signal.value = String(app.signal);
+    studio.show(app);
     drawStages();
   }
 
@@ -138,6 +143,13 @@ export function analysisView(dom, api, onError) {
         showSeriesError(err);
       });
       timed('gaitwave:k-change:walk', () => walk.setComponents(app.k));
+      dom.kSlider.value = String(app.k);
+      timed('gaitwave:h-step', () => studio.kChanged(app));
+    },
+    /** The studio's harmonic edits changed (a stem, undo or redo): it and the walk follow. */
+    editsChanged(state) {
+      app = state;
+      studio.editsChanged(app);
     },
   };
 }

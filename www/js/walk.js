@@ -13,7 +13,7 @@ function spanOf(walker) {
 
 /**
  * Wires the walk section. `dom` holds the section's elements (see ui.lookup); `onError` shows
- * a message. Returns `{ setWalker, setComponents, frames }`.
+ * a message. Returns `{ setWalker, setComponents, edit }`.
  */
 export function walkView(dom, { onError }) {
   let walker = null;
@@ -162,6 +162,12 @@ export function walkView(dom, { onError }) {
       dom.info.textContent = info || '';
       for (const c of [dom.side, dom.persp]) fit(c);
       last = 0;
+      schedule();
+    },
+    /** Runs `change(walker)` (the studio's edits) and draws the result. */
+    edit(change) {
+      if (!walker) return;
+      change(walker);
       schedule();
     },
     /** Plays the model with its first K components. */

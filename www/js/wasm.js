@@ -74,6 +74,22 @@ export async function start() {
     exportCsv: (text, options) => exportCsv(text, options),
     /** The synthesized walk as BVH (`rig` from `Walker.rig()`; options `{ fps, frames }`). */
     exportBvh: (model, rig, options) => exportBvh(model, rig, options),
+    /** The studio (studio.js): one signal's stride harmonics, `edits` applied (Session.studio). */
+    studio: (signal, edits, samples) => session.studio(signal, edits, samples),
+    /** The partial sum up to H over one stride, and a focused harmonic's cosine and running sum. */
+    studioCurves: (signal, upTo, focus, edits, samples) => session.studioCurves(signal, upTo, focus, edits, samples),
+    /** The model on screen, edits applied, cut to K bins (what exports and the link carry). */
+    studioModel: (edits, k) => session.studioModel(edits, k),
+    /** The link fragment's value for that model. */
+    studioLink: (edits, k) => session.studioLink(edits, k),
+    /** Its model JSON, with a `studio` object saying what it holds. */
+    studioJson: (edits, k) => session.studioJson(edits, k),
+    /** The CSV of every stage with that model, a `#` line saying so (a file only). */
+    studioCsv: (edits, k) => session.studioCsv(edits, k),
+    /** The sentence saying what an export of the screen holds. */
+    studioNote: (edits, k) => session.studioNote(edits, k),
+    /** Plays the edited model on a Walker. */
+    editWalk: (walker, edits) => session.editWalk(walker, edits),
     /** Frees the Rust side (the page calls it on pagehide). */
     free: () => {
       if (session) session.free();

@@ -49,6 +49,9 @@ struct Incoming {
     period_s: Option<f64>,
     #[serde(default)]
     stride_s: Option<f64>,
+    /// The studio's note on an edited export (informational, see `Session::studio_json`).
+    #[serde(default)]
+    studio: Option<serde_json::Value>,
     signals: Vec<SignalModel>,
 }
 
@@ -128,7 +131,7 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
         }
     }
     let doc: Incoming = serde_json::from_str(text).map_err(json_error)?;
-    let _ = doc.schema;
+    let _ = (doc.schema, doc.studio);
     let model = GaitModel {
         format: doc.format,
         fps: doc.fps,

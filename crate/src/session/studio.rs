@@ -160,6 +160,74 @@ impl Session {
         })
     }
 
+    /// A sentence for an export's header: the H kept, the bins that is, and the edits.
+    ///
+    /// # Errors
+    ///
+    /// Nothing shown.
+    pub fn studio_note(&self, edits: &[HarmonicEdit], components: usize) -> Result<String> {
+        let model = self.model().ok_or_else(super::no_file)?;
+        let r = model.repeats.max(1);
+        let k = components.min(model.components);
+        let mut note = format!(
+            "as on screen: H = {} stride harmonics (K = {k} of the model's {} FFT bins, R = {r})",
+            k / r,
+            model.components
+        );
+        let said: Vec<String> = edits
+            .iter()
+            .map(|e| match e.off {
+                true => format!("{} harmonic {} off", e.signal, e.harmonic),
+                false => format!(
+                    "{} harmonic {} x{:.3} {:+.3} rad",
+                    e.signal, e.harmonic, e.gain, e.shift_rad
+                ),
+            })
+            .collect();
+        if said.is_empty() {
+            note.push_str("; no harmonic edited");
+        } else {
+            note.push_str(&format!("; edited: {}", said.join(", ")));
+        }
+        Ok(note)
+    }
+
+    /// The model JSON (`docs/model-json.md`) of the edited model cut to `components` bins,
+    /// with a `studio` object saying so (`harmonics`, `components`, `edits`, `note`).
+    ///
+    /// # Errors
+    ///
+    /// As [`Session::studio_model`].
+    pub fn studio_json(&self, edits: &[HarmonicEdit], components: usize) -> Result<String> {
+        let model = self.studio_model(edits, components)?;
+        let studio = serde_json::json!({
+            "harmonics": model.components / model.repeats.max(1),
+            "components": model.components,
+            "edits": edits,
+            "note": self.studio_note(edits, components)?,
+        });
+        let json = crate::export::json::to_json(&model);
+        // The note first, so that a reader sees it before the numbers.
+        Ok(match json.strip_prefix("{\n") {
+            Some(rest) => format!("{{\n  \"studio\": {studio},\n{rest}"),
+            None => json,
+        })
+    }
+
+    /// The CSV of every stage (`crate::export::csv`) with the edited model cut to
+    /// `components` bins in its model columns, and a `#` line saying so.
+    ///
+    /// # Errors
+    ///
+    /// No file shown (a model alone has no stages to write), or an edit refused.
+    pub fn studio_csv(&self, edits: &[HarmonicEdit], components: usize) -> Result<String> {
+        let a = self.analysis.as_ref().ok_or_else(super::no_file)?;
+        let mut edited = a.clone();
+        edited.model = self.studio_model(edits, components)?;
+        let note = self.studio_note(edits, components)?;
+        Ok(format!("# {note}\n{}", crate::export::csv::to_csv(&edited)))
+    }
+
     /// The unedited harmonics of one signal and the factor put on its amplitudes.
     fn harmonics_of(&self, signal: usize) -> Result<(Harmonics, f64)> {
         let (_, _, model) = self.shown()?;
@@ -243,6 +311,21 @@ mod tests {
         let e = crate::model::error_between(&c.partial, &st.reference);
         assert!((e.rms - st.curve.rms[50]).abs() < 1e-9);
         assert_eq!(c.cosine.unwrap().len(), 256);
+        let name = st.name.clone();
+        let off = [HarmonicEdit {
+            signal: name,
+            harmonic: 1,
+            off: true,
+            gain: 1.0,
+            shift_rad: 0.0,
+        }];
+        let csv = s.studio_csv(&off, 20).unwrap();
+        assert!(
+            csv.starts_with("# as on screen: H = 4 stride harmonics (K = 20"),
+            "{}",
+            &csv[..90]
+        );
+        assert_ne!(csv, s.studio_csv(&[], 250).unwrap());
     }
 
     #[test]
@@ -285,6 +368,12 @@ mod tests {
         let (back, _) = crate::link::decode_walk(&link).unwrap();
         assert_eq!(back.components, 10);
         assert!(back.signals[1].amplitude[5].abs() < 1e-6);
+        let json = s.studio_json(&off, 10).unwrap();
+        assert!(json.starts_with("{\n  \"studio\": {"), "{}", &json[..80]);
+        assert!(json.contains("harmonic 1 off") && json.contains("H = 2 stride harmonics"));
+        let back = crate::export::json::from_json(&json).unwrap();
+        assert_eq!(back.components, 10);
+        assert!(s.studio_csv(&off, 10).is_err(), "a model alone has no CSV");
         assert!(s.studio(1, &[], 4).is_err());
         assert!(s.studio(99, &[], 64).is_err());
     }

@@ -76,6 +76,29 @@ impl Session {
         self.core.studio_link(&edits, components).map_err(js_error)
     }
 
+    /// The model JSON of the edited model cut to `k` bins, with a `studio` object saying so:
+    /// `studioJson(edits, k)`.
+    #[wasm_bindgen(js_name = studioJson)]
+    pub fn studio_json(&self, edits: JsValue, components: usize) -> Result<String, JsError> {
+        let edits = edits_from_js(edits)?;
+        self.core.studio_json(&edits, components).map_err(js_error)
+    }
+
+    /// The CSV of every stage with the edited model cut to `k` bins in its model columns and
+    /// a `#` line saying so: `studioCsv(edits, k)` (a file only).
+    #[wasm_bindgen(js_name = studioCsv)]
+    pub fn studio_csv(&self, edits: JsValue, components: usize) -> Result<String, JsError> {
+        let edits = edits_from_js(edits)?;
+        self.core.studio_csv(&edits, components).map_err(js_error)
+    }
+
+    /// A sentence saying what an export of the screen holds: `studioNote(edits, k)`.
+    #[wasm_bindgen(js_name = studioNote)]
+    pub fn studio_note(&self, edits: JsValue, components: usize) -> Result<String, JsError> {
+        let edits = edits_from_js(edits)?;
+        self.core.studio_note(&edits, components).map_err(js_error)
+    }
+
     /// Plays the edited model (every component; the walker keeps its K) on `walker`:
     /// `editWalk(walker, edits)`.
     #[wasm_bindgen(js_name = editWalk)]

@@ -1,0 +1,272 @@
+// The studio's three charts drawn on canvas: the spectrum of stride harmonics (kept stems lit,
+// the cut-off at H dashed, turned-off stems hollow), the partial sum against the signal over
+// one stride (with a focused harmonic's cosine and the running sum up to it), and the error
+// and energy against H. Every number comes from the session (`Session.studio`,
+// `Session.studioCurves`); this module only scales and strokes them. Legends sit in a strip
+// above each plot, so they never cover data.
+
+import { fit, ratioOf } from './canvas.js';
+import { fmt } from './state.js';
+
+const INK = '#282830';
+const SOFT = '#555a66';
+const GRID = '#e4e6ea';
+const SIGNAL = '#1f77b4';
+const MODEL = '#e67300';
+const SUM = '#2a9d55';
+const CUT = '#c81e2d';
+const GREY = '#b8bdc7';
+
+/** Plot margins in CSS px: the legend strip on top, axes left and below (and right when asked). */
+const MARGIN = { top: 28, left: 54, bottom: 34, right: 16 };
+
+/** The canvas ready to draw in CSS px; returns `{ ctx, w, h, plot }` (plot: `{ x, y, w, h }`). */
+function begin(canvas, right = MARGIN.right) {
+  fit(canvas);
+  const ratio = ratioOf(canvas);
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+  const w = canvas.width / ratio;
+  const h = canvas.height / ratio;
+  ctx.clearRect(0, 0, w, h);
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(0, 0, w, h);
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.lineJoin = 'round';
+  const plot = { x: MARGIN.left, y: MARGIN.top, w: Math.max(10, w - MARGIN.left - right), h: Math.max(10, h - MARGIN.top - MARGIN.bottom) };
+  return { ctx, w, h, plot };
+}
+
+/** The legend: `[label, colour, dash?]` items in the strip above the plot. */
+function legend(ctx, plot, items) {
+  let x = plot.x;
+  ctx.textBaseline = 'middle';
+  ctx.textAlign = 'left';
+  for (const [label, colour, dash] of items) {
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = 2.5;
+    ctx.setLineDash(dash || []);
+    ctx.beginPath();
+    ctx.moveTo(x, 12);
+    ctx.lineTo(x + 18, 12);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = INK;
+    ctx.fillText(label, x + 23, 12);
+    x += 23 + ctx.measureText(label).width + 16;
+  }
+}
+
+/** Nice tick values from lo to hi, about `n` of them. */
+function ticks(lo, hi, n = 5) {
+  const span = hi - lo || 1;
+  const raw = span / n;
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 2.5, 5, 10].map((m) => m * mag).find((s) => s >= raw) || raw;
+  const out = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) out.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+  return out;
+}
+
+/** Axes, grid and labels for data ranges `xr`, `yr`; returns the data-to-CSS maps. */
+function axes(ctx, plot, xr, yr, { xLabel, yLabel, xTicks }) {
+  const X = (v) => plot.x + ((v - xr[0]) / (xr[1] - xr[0] || 1)) * plot.w;
+  const Y = (v) => plot.y + plot.h - ((v - yr[0]) / (yr[1] - yr[0] || 1)) * plot.h;
+  ctx.lineWidth = 1;
+  ctx.strokeStyle = GRID;
+  ctx.fillStyle = SOFT;
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  for (const v of ticks(yr[0], yr[1])) {
+    ctx.beginPath();
+    ctx.moveTo(plot.x, Y(v));
+    ctx.lineTo(plot.x + plot.w, Y(v));
+    ctx.stroke();
+    ctx.fillText(fmt(v), plot.x - 5, Y(v));
+  }
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (const v of xTicks || ticks(xr[0], xr[1], 8)) ctx.fillText(fmt(v), X(v), plot.y + plot.h + 4);
+  ctx.fillText(xLabel, plot.x + plot.w / 2, plot.y + plot.h + 18);
+  ctx.save();
+  ctx.translate(12, plot.y + plot.h / 2);
+  ctx.rotate(-Math.PI / 2);
+  ctx.fillText(yLabel, 0, -6);
+  ctx.restore();
+  ctx.strokeStyle = SOFT;
+  ctx.strokeRect(plot.x, plot.y, plot.w, plot.h);
+  return { X, Y };
+}
+
+/** A polyline of `ys` at `xs`. */
+function line(ctx, X, Y, xs, ys, colour, width, dash) {
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = width;
+  ctx.setLineDash(dash || []);
+  ctx.beginPath();
+  ys.forEach((v, i) => (i ? ctx.lineTo(X(xs[i]), Y(v)) : ctx.moveTo(X(xs[i]), Y(v))));
+  ctx.stroke();
+  ctx.setLineDash([]);
+}
+
+/** The range of several arrays, widened by a margin. */
+function rangeOf(arrays) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const a of arrays) for (const v of a || []) if (Number.isFinite(v)) (lo = Math.min(lo, v)), (hi = Math.max(hi, v));
+  if (!Number.isFinite(lo)) return [0, 1];
+  const pad = (hi - lo) * 0.06 || 1;
+  return [lo - pad, hi + pad];
+}
+
+/** Which edits say of harmonic h: `{ off, gain }`. */
+export function editOf(edits, name, h) {
+  const e = edits.find((x) => x.signal === name && x.harmonic === h);
+  return { off: Boolean(e && e.off), gain: e ? e.gain ?? 1 : 1 };
+}
+
+/**
+ * The spectrum of `st` (Session.studio) with H kept and `focus` marked. Returns the geometry
+ * pointer and keyboard code needs: `{ hAt(cssX), ampAt(cssY) }`.
+ */
+export function drawSpectrum(canvas, st, H, focus, edits) {
+  const { ctx, plot } = begin(canvas);
+  const hMax = Math.max(1, st.maxHarmonic);
+  const top = Math.max(...st.fullAmplitude.slice(1), ...st.amplitude.slice(1), 1e-12) * 1.08;
+  const { X, Y } = axes(ctx, plot, [0.5, hMax + 0.5], [0, top], {
+    xLabel: `stride harmonic h (bin ${st.repeats}·h)`,
+    yLabel: `amplitude (${st.unit})`,
+    xTicks: [1, ...ticks(0, hMax, 10).filter((v) => v >= 5 && Number.isInteger(v))],
+  });
+  const band = plot.w / hMax;
+  if (focus != null && focus >= 1 && focus <= hMax) {
+    ctx.fillStyle = 'rgba(230, 115, 0, 0.12)';
+    ctx.fillRect(X(focus) - band / 2, plot.y, band, plot.h);
+  }
+  const width = Math.max(1.5, Math.min(6, band * 0.45));
+  for (let h = 1; h <= hMax; h++) {
+    const { off, gain } = editOf(edits, st.name, h);
+    const kept = h <= H && !off;
+    const colour = off ? CUT : kept ? SIGNAL : GREY;
+    if (gain !== 1 && !off) {
+      ctx.strokeStyle = GREY;
+      ctx.lineWidth = 1;
+      ctx.setLineDash([3, 3]);
+      ctx.strokeRect(X(h) - width / 2, Y(st.fullAmplitude[h]), width, Y(0) - Y(st.fullAmplitude[h]));
+      ctx.setLineDash([]);
+    }
+    const a = off ? st.fullAmplitude[h] : st.amplitude[h];
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = width;
+    ctx.globalAlpha = off ? 0.35 : 1;
+    ctx.beginPath();
+    ctx.moveTo(X(h), Y(0));
+    ctx.lineTo(X(h), Y(a));
+    ctx.stroke();
+    ctx.globalAlpha = 1;
+    ctx.beginPath();
+    ctx.arc(X(h), Y(a), Math.max(2.5, width * 0.6), 0, 2 * Math.PI);
+    if (off) {
+      ctx.fillStyle = '#fff';
+      ctx.fill();
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+    } else {
+      ctx.fillStyle = colour;
+      ctx.fill();
+    }
+    if (h === focus) {
+      ctx.strokeStyle = MODEL;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(X(h), Y(a), Math.max(6, width), 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+  }
+  // The cut-off, between harmonic H and H + 1.
+  const cx = plot.x + H * band;
+  ctx.strokeStyle = CUT;
+  ctx.lineWidth = 1.5;
+  ctx.setLineDash([6, 4]);
+  ctx.beginPath();
+  ctx.moveTo(cx, plot.y);
+  ctx.lineTo(cx, plot.y + plot.h);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.fillStyle = CUT;
+  ctx.textBaseline = 'top';
+  ctx.textAlign = cx > plot.x + plot.w - 150 ? 'right' : 'left';
+  ctx.fillText(`cut-off: H = ${H} (bin ${st.repeats * H})`, cx + (ctx.textAlign === 'left' ? 5 : -5), plot.y + 4);
+  legend(ctx, plot, [
+    ['kept', SIGNAL],
+    ['above the cut-off', GREY],
+    ['turned off', CUT, [2, 2]],
+  ]);
+  return {
+    hAt: (x) => {
+      const h = Math.round(0.5 + (x - plot.x) / band);
+      return x < plot.x - band || x > plot.x + plot.w + band ? null : Math.min(hMax, Math.max(1, h));
+    },
+    ampAt: (y) => Math.max(0, ((plot.y + plot.h - y) / plot.h) * top),
+  };
+}
+
+/** The partial sum up to H (`curves`: Session.studioCurves) against the signal over one stride. */
+export function drawSeries(canvas, st, curves, H, focus) {
+  const { ctx, plot } = begin(canvas);
+  const mean = st.amplitude[0] * Math.cos(st.phase[0]);
+  const lone = curves.cosine && curves.cosine.map((v) => v + mean);
+  const yr = rangeOf([st.reference, curves.partial, lone, curves.upToFocus]);
+  const { X, Y } = axes(ctx, plot, [0, st.strideFrames], yr, {
+    xLabel: 'frame of the stride',
+    yLabel: `${st.unit}, bias removed`,
+  });
+  line(ctx, X, Y, st.frames, st.reference, '#9aa0aa', 3);
+  if (curves.upToFocus && focus !== H) line(ctx, X, Y, st.frames, curves.upToFocus, SUM, 1.8, [6, 4]);
+  if (lone) line(ctx, X, Y, st.frames, lone, MODEL, 1.5);
+  line(ctx, X, Y, st.frames, curves.partial, SIGNAL, 2.2);
+  const items = [
+    ['signal', '#9aa0aa'],
+    [`sum of H = ${H}`, SIGNAL],
+  ];
+  if (lone) items.push([`harmonic ${focus} alone (on the mean)`, MODEL]);
+  if (curves.upToFocus && focus !== H) items.push([`sum up to ${focus}`, SUM, [6, 4]]);
+  legend(ctx, plot, items);
+}
+
+/** RMS and max error (left axis) and the energy share (right axis) against H, H marked. */
+export function drawErrorCurve(canvas, st, H) {
+  const { ctx, plot } = begin(canvas, 48);
+  const hs = st.curve.rms.map((_, i) => i);
+  const top = Math.max(...st.curve.max, ...st.curve.rms, 1e-12) * 1.05;
+  const { X, Y } = axes(ctx, plot, [0, st.maxHarmonic || 1], [0, top], {
+    xLabel: 'number of harmonics H',
+    yLabel: `error (${st.unit})`,
+  });
+  const E = (v) => plot.y + plot.h - (v / 100) * plot.h;
+  ctx.fillStyle = SOFT;
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'middle';
+  for (const v of [0, 25, 50, 75, 100]) ctx.fillText(`${v} %`, plot.x + plot.w + 5, E(v));
+  line(ctx, X, Y, hs, st.curve.max, SIGNAL, 1.5, [5, 3]);
+  line(ctx, X, Y, hs, st.curve.rms, SIGNAL, 2.2);
+  line(ctx, X, E, hs, st.curve.energyPct, MODEL, 2.2);
+  ctx.strokeStyle = CUT;
+  ctx.lineWidth = 1.5;
+  ctx.beginPath();
+  ctx.moveTo(X(H), plot.y);
+  ctx.lineTo(X(H), plot.y + plot.h);
+  ctx.stroke();
+  for (const [y, c] of [[Y(st.curve.rms[H]), SIGNAL], [E(st.curve.energyPct[H]), MODEL]]) {
+    ctx.fillStyle = c;
+    ctx.beginPath();
+    ctx.arc(X(H), y, 4, 0, 2 * Math.PI);
+    ctx.fill();
+  }
+  legend(ctx, plot, [
+    ['RMS error', SIGNAL],
+    ['max error', SIGNAL, [5, 3]],
+    ['energy held (%)', MODEL],
+    [`H = ${H}`, CUT],
+  ]);
+}

@@ -1,0 +1,226 @@
+// The studio, the page's first screen: the harmonics slider (H stride harmonics, bin R·H), the
+// spectrum of stride harmonics, the partial sum against the signal over one stride, the error
+// and energy against H, beside the walk. Hovering, tapping or focusing a stem draws its cosine
+// and the running sum up to it; a click, Enter or Space turns it off or on; a vertical drag or
+// Page Up / Page Down scales it. Edits go to the controller (`onEdits`), which records them
+// for undo and hands them back through `edits(app)`; the maths is the session's
+// (`Session.studio`, `studioCurves`, `editWalk`). It reads the controller's state, never
+// writes it.
+
+import { watch } from './canvas.js';
+import { editOf, drawErrorCurve, drawSeries, drawSpectrum } from './studio-draw.js';
+import { fmt } from './state.js';
+import { hooks } from './testhooks.js';
+import { timed } from './timing.js';
+import { studioData, thesisNotice } from './studio-words.js';
+
+/** Points per stride of the studio's curves. */
+const SAMPLES = 256;
+/** A pointer moved this far (CSS px) vertically on a stem drags its amplitude. */
+const DRAG_PX = 4;
+
+/** The stride harmonics H that K bins of an R-repeat model hold. */
+export const harmonicsOf = (k, repeats) => Math.floor(k / Math.max(1, repeats));
+
+/** The edits of `app` that name a signal of its analysis (a new joint map may rename them). */
+export function editsOf(app) {
+  const names = new Set(app.result ? app.result.signals.map((s) => s.name) : []);
+  return (app.settings.edits || []).filter((e) => names.has(e.signal));
+}
+
+/**
+ * `edits` with harmonic `h` of signal `name` changed by `change` (`{ off }` or `{ gain }`); an
+ * edit back to the plain harmonic is dropped, so the list only holds what differs.
+ */
+export function withEdit(edits, name, h, change) {
+  const now = editOf(edits, name, h);
+  const next = { signal: name, harmonic: h, off: now.off, gain: now.gain, ...change };
+  const rest = edits.filter((e) => !(e.signal === name && e.harmonic === h));
+  return next.off || Math.abs(next.gain - 1) > 1e-9 ? [...rest, next] : rest;
+}
+
+/**
+ * The studio over `dom` (dom.js's `studio` and the K slider) with the session `api`. `walk`
+ * is walk.js's view (its `edit(fn)` reaches the walker); `onEdits(edits, record)` hands a new
+ * edit list to the controller; `onError(err)` shows a message. Returns `{ show, kChanged,
+ * editsChanged, walkerChanged }`.
+ */
+export function studioView(dom, api, { walk, onEdits, onError }) {
+  const s = dom.studio;
+  let app = null;
+  let st = null; // Session.studio of the signal shown, edits applied
+  let geometry = null; // the spectrum's drawSpectrum result
+  let focus = null; // the harmonic pointed at or focused
+  let drag = null;
+
+  const H = () => Math.min(st.maxHarmonic, harmonicsOf(app.k, st.repeats));
+  const edits = () => editsOf(app);
+
+  function drawCurves() {
+    const curves = timed('gaitwave:h-step:compute', () => api.studioCurves(app.signal, H(), focus ?? undefined, edits(), SAMPLES));
+    timed('gaitwave:h-step:draw', () => drawSeries(s.series, st, curves, H(), focus));
+    hooks.set('drawnAt', performance.now(), s.series);
+  }
+
+  function drawSpectrumNow() {
+    geometry = drawSpectrum(s.spectrum, st, H(), focus, edits());
+    hooks.set('drawnAt', performance.now(), s.spectrum);
+  }
+
+  /** The words beside the slider and under the charts, for H now. */
+  function showNumbers() {
+    const h = H();
+    const c = st.curve;
+    s.hValue.textContent = String(h);
+    s.hSlider.value = String(h);
+    s.hBin.textContent = `bin R·H = ${st.repeats}·${h} = ${st.repeats * h} of the FFT (K = ${app.k})`;
+    s.hError.textContent = `RMS ${fmt(c.rms[h])} ${st.unit} · max ${fmt(c.max[h])} ${st.unit} · ${fmt(c.energyPct[h])} % of the energy`;
+    s.errorCaption.textContent =
+      `With H = ${h} harmonics the series misses the signal by ${fmt(c.rms[h])} ${st.unit} RMS and holds ` +
+      `${fmt(c.energyPct[h])} % of its energy; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %.`;
+    s.seriesCaption.textContent =
+      `Grey: ${st.name} over one stride of ${st.strideFrames} frames; blue: the sum of the mean and harmonics 1 to ${h}.`;
+    hooks.set('harmonics', h, s.hSlider);
+  }
+
+  function showReadout() {
+    if (focus == null) {
+      s.readout.textContent = 'Hover, tap or focus a stem: its cosine is drawn below. Click turns it off or on; drag it up or down to scale it.';
+      return;
+    }
+    const e = editOf(edits(), st.name, focus);
+    const share = st.curve.energyPct[focus] - st.curve.energyPct[focus - 1];
+    const state = e.off ? 'turned off' : focus > H() ? 'above the cut-off' : 'kept';
+    const scaled = e.gain !== 1 && !e.off ? ` (×${fmt(e.gain)} of ${fmt(st.fullAmplitude[focus])})` : '';
+    s.readout.textContent =
+      `Harmonic ${focus} (bin ${st.repeats * focus}, ${fmt(st.strideFrames / focus)} frames a cycle): ` +
+      `amplitude ${fmt(st.amplitude[focus])} ${st.unit}${scaled}, phase ${fmt(st.phase[focus])} rad, ` +
+      `${fmt(share)} % of the energy; ${state}.`;
+  }
+
+  function drawAll() {
+    showNumbers();
+    drawSpectrumNow();
+    drawCurves();
+    drawErrorCurve(s.error, st, H());
+    showReadout();
+  }
+
+  /** Reads the signal's harmonics again (a new analysis, signal or edit list). */
+  function refresh() {
+    st = api.studio(app.signal, edits(), SAMPLES);
+    s.hSlider.max = String(st.maxHarmonic);
+    if (focus != null && focus > st.maxHarmonic) focus = null;
+    drawAll();
+  }
+
+  const guarded = (work) => {
+    try {
+      work();
+    } catch (err) {
+      onError(err);
+    }
+  };
+
+  /** A new focus: the spectrum, the series and the read-out follow. */
+  function setFocus(h) {
+    if (!st || h === focus) return;
+    focus = h;
+    guarded(() => {
+      drawSpectrumNow();
+      drawCurves();
+      showReadout();
+    });
+  }
+
+  const edit = (h, change, record = true) => onEdits(withEdit(edits(), st.name, h, change), record);
+  const toggle = (h) => edit(h, { off: !editOf(edits(), st.name, h).off });
+  const scale = (h, gain, record) => edit(h, { off: false, gain: Math.min(10, Math.max(0, gain)) }, record);
+
+  // The spectrum: pointer, touch and keyboard.
+  const hAt = (e) => geometry && geometry.hAt(e.offsetX);
+  s.spectrum.addEventListener('pointermove', (e) => {
+    if (drag && e.pointerId === drag.id) {
+      if (Math.abs(e.offsetY - drag.y0) < DRAG_PX && !drag.moved) return;
+      drag.moved = true;
+      const full = st.fullAmplitude[drag.h];
+      if (full > 0) scale(drag.h, geometry.ampAt(e.offsetY) / full, false);
+      return;
+    }
+    if (e.pointerType === 'mouse') setFocus(hAt(e));
+  });
+  s.spectrum.addEventListener('pointerleave', (e) => {
+    if (e.pointerType === 'mouse' && !drag && document.activeElement !== s.spectrum) setFocus(null);
+  });
+  s.spectrum.addEventListener('pointerdown', (e) => {
+    const h = hAt(e);
+    if (h == null || !st) return;
+    // A finger's first tap picks the stem (nothing is reachable by hover alone); the next toggles.
+    if (e.pointerType !== 'mouse' && h !== focus) {
+      setFocus(h);
+      return;
+    }
+    drag = { id: e.pointerId, h, y0: e.offsetY, moved: false };
+    if (e.pointerType === 'mouse') s.spectrum.setPointerCapture(e.pointerId);
+  });
+  const endDrag = (e, cancelled) => {
+    if (!drag || e.pointerId !== drag.id) return;
+    const d = drag;
+    drag = null;
+    if (cancelled) return;
+    if (d.moved) scale(d.h, editOf(edits(), st.name, d.h).gain, true);
+    else toggle(d.h);
+  };
+  s.spectrum.addEventListener('pointerup', (e) => endDrag(e, false));
+  s.spectrum.addEventListener('pointercancel', (e) => endDrag(e, true));
+  s.spectrum.addEventListener('focus', () => setFocus(focus ?? 1));
+  s.spectrum.addEventListener('blur', () => setFocus(null));
+  s.spectrum.addEventListener('keydown', (e) => {
+    if (!st) return;
+    const h = focus ?? 1;
+    const moves = { ArrowLeft: h - 1, ArrowRight: h + 1, Home: 1, End: st.maxHarmonic };
+    if (e.key in moves) setFocus(Math.min(st.maxHarmonic, Math.max(1, moves[e.key])));
+    else if (e.key === 'Enter' || e.key === ' ') toggle(h);
+    else if (e.key === 'PageUp' || e.key === 'PageDown') {
+      scale(h, editOf(edits(), st.name, h).gain * (e.key === 'PageUp' ? 1.25 : 0.8), true);
+    } else return;
+    e.preventDefault();
+  });
+
+  const sizes = watch(() => st && guarded(drawAll));
+  for (const c of [s.spectrum, s.series, s.error]) sizes.observe(c);
+
+  return {
+    /** A new analysis or signal on screen (`state`: the controller's app). */
+    show(state) {
+      app = state;
+      focus = null;
+      s.data.textContent = studioData(app);
+      s.thesis.textContent = thesisNotice(app.result.model);
+      s.thesis.hidden = !app.result.model.thesisExact;
+      refresh();
+    },
+    /** H (or K) moved: the series, the spectrum's cut-off and the numbers follow. */
+    kChanged(state) {
+      app = state;
+      if (!st) return;
+      showNumbers();
+      drawCurves();
+      drawSpectrumNow();
+      drawErrorCurve(s.error, st, H());
+      showReadout();
+    },
+    /** The edit list changed (a stem, undo or redo): the charts and the walk follow. */
+    editsChanged(state) {
+      app = state;
+      timed('gaitwave:edit', () => {
+        refresh();
+        walk.edit((walker) => api.editWalk(walker, edits()));
+      });
+    },
+    /** The walk has a new walker: it plays the edits too. */
+    walkerChanged() {
+      if (app && edits().length > 0) walk.edit((walker) => api.editWalk(walker, edits()));
+    },
+  };
+}
