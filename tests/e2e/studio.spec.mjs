@@ -57,3 +57,176 @@ test('on a phone the studio fits the first two screens and the charts let the pa
   await page.evaluate(() => window.scrollTo(0, 844));
   await page.screenshot({ path: shots.path('phone-390x844-screen-2') });
 });
+
+/** CSS px of stem h on the spectrum (the margins of studio-draw.js: 54 left, 16 right, 28 top, 34 bottom). */
+async function stemAt(page, h, amplitudeShare = 0.5) {
+  const box = await page.locator(spectrum).boundingBox();
+  const w = box.width - 54 - 16;
+  const hMax = Number(await slider(page).getAttribute('max'));
+  return { x: box.x + 54 + ((h - 0.5) * w) / hMax, y: box.y + box.height - 34 - amplitudeShare * 10, box };
+}
+
+test('each slider step repaints the series and the walk, and the bin and error follow', async ({ page, goto, shots }) => {
+  await page.setViewportSize({ width: 1440, height: 900 });
+  await goto('/');
+  await ready(page);
+  await page.click('#walk-play'); // paused: only the step changes the walk
+  const s = slider(page);
+  await s.focus();
+  await page.keyboard.press('Home');
+  await page.waitForFunction(() => document.getElementById('h-value').textContent === '0');
+  expect(await page.textContent('#h-bin')).toMatch(/5·0 = 0 of the FFT/);
+  let seriesBefore = await canvasData(page, 'studio-series');
+  let walkBefore = await canvasData(page, 'walk-side');
+  const errors = [];
+  for (let h = 1; h <= 6; h++) {
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction((h) => document.getElementById('h-value').textContent === String(h), h);
+    await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+    const seriesNow = await canvasData(page, 'studio-series');
+    const walkNow = await canvasData(page, 'walk-side');
+    expect(seriesNow, `H = ${h} repaints the series`).not.toBe(seriesBefore);
+    expect(walkNow, `H = ${h} repaints the walk`).not.toBe(walkBefore);
+    expect(await page.textContent('#h-bin')).toContain(`5·${h} = ${5 * h} of the FFT`);
+    expect(await page.inputValue('#k-slider'), 'K = R·H below').toBe(String(5 * h));
+    errors.push(Number(/RMS ([\d.e+-]+)/.exec(await page.textContent('#h-error'))[1]));
+    [seriesBefore, walkBefore] = [seriesNow, walkNow];
+  }
+  for (let i = 1; i < errors.length; i++) expect(errors[i] <= errors[i - 1], `RMS falls with H: ${errors}`).toBeTruthy();
+  const energy = Number(/([\d.]+) % of the energy/.exec(await page.textContent('#h-error'))[1]);
+  expect(energy > 95, `6 harmonics hold ${energy} % of the energy`).toBeTruthy();
+  expect(await page.textContent('#studio-error-caption')).toMatch(/With H = 6 harmonics/);
+  await page.screenshot({ path: shots.path('studio-h6') });
+});
+
+test('stems read out by pointer and keys, toggle with undo, and scale by a drag', async ({ page, goto, shots }) => {
+  await page.setViewportSize({ width: 1440, height: 900 });
+  await goto('/');
+  await ready(page);
+  await page.click('#walk-play');
+  // Hover: harmonic 2's cosine and the sum up to it are drawn, and the read-out names it.
+  const series0 = await canvasData(page, 'studio-series');
+  const stem2 = await stemAt(page, 2);
+  await page.mouse.move(stem2.x, stem2.y);
+  await page.waitForFunction(() => /^Harmonic 2 \(bin 10/.test(document.getElementById('studio-readout').textContent));
+  expect(await canvasData(page, 'studio-series'), 'the hovered cosine is drawn').not.toBe(series0);
+  expect(await page.textContent('#studio-readout')).toMatch(/amplitude [\d.]+ deg, phase [-\d.]+ rad, [\d.]+ % of the energy; kept\./);
+  // Keyboard: focus the spectrum, arrows move between stems.
+  await page.locator(spectrum).focus();
+  await page.keyboard.press('Home');
+  await page.waitForFunction(() => /^Harmonic 1 \(/.test(document.getElementById('studio-readout').textContent));
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => /^Harmonic 2 \(/.test(document.getElementById('studio-readout').textContent));
+  await page.keyboard.press('ArrowLeft');
+  await page.waitForFunction(() => /^Harmonic 1 \(/.test(document.getElementById('studio-readout').textContent));
+  // Enter turns harmonic 1 off: the walk, the series and the error follow; undo brings it back.
+  const walk0 = await canvasData(page, 'walk-side');
+  const error0 = await page.textContent('#h-error');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => /turned off\.$/.test(document.getElementById('studio-readout').textContent));
+  await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+  expect(await canvasData(page, 'walk-side'), 'harmonic 1 off changes the walk').not.toBe(walk0);
+  expect(await page.textContent('#h-error')).not.toBe(error0);
+  const energyOff = Number(/([\d.]+) % of the energy/.exec(await page.textContent('#h-error'))[1]);
+  expect(energyOff < 60, `without harmonic 1: ${energyOff} %`).toBeTruthy();
+  await page.screenshot({ path: shots.path('harmonic-1-off') });
+  expect(await page.isDisabled('#undo')).toBe(false);
+  await page.click('#undo');
+  await page.waitForFunction((e) => document.getElementById('h-error').textContent === e, error0);
+  await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+  expect(await canvasData(page, 'walk-side'), 'undo gives the walk back').toBe(walk0);
+  await page.click('#redo');
+  await page.waitForFunction((e) => document.getElementById('h-error').textContent !== e, error0);
+  await page.click('#undo');
+  await page.waitForFunction((e) => document.getElementById('h-error').textContent === e, error0);
+  // A click toggles too.
+  await page.mouse.click(stem2.x, stem2.y);
+  await page.waitForFunction(() => /^Harmonic 2 .*turned off\.$/.test(document.getElementById('studio-readout').textContent));
+  await page.mouse.click(stem2.x, stem2.y);
+  await page.waitForFunction(() => /^Harmonic 2 .*kept\.$/.test(document.getElementById('studio-readout').textContent));
+  // A drag up scales harmonic 2.
+  const walk1 = await canvasData(page, 'walk-side');
+  await page.mouse.move(stem2.x, stem2.y);
+  await page.mouse.down();
+  await page.mouse.move(stem2.x, stem2.y - 60, { steps: 6 });
+  await page.mouse.up();
+  await page.waitForFunction(() => /×[\d.]+ of/.test(document.getElementById('studio-readout').textContent));
+  const gain = Number(/×([\d.]+) of/.exec(await page.textContent('#studio-readout'))[1]);
+  expect(gain > 1, `dragged up: ×${gain}`).toBeTruthy();
+  await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+  expect(await canvasData(page, 'walk-side'), 'a scaled harmonic changes the walk').not.toBe(walk1);
+  // Page Down scales it back down by keys.
+  await page.locator(spectrum).focus();
+  await page.keyboard.press('Home');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => /^Harmonic 2 .*×[\d.]+ of/.test(document.getElementById('studio-readout').textContent));
+  await page.keyboard.press('PageDown');
+  await page.waitForFunction((g) => /×([\d.]+) of/.exec(document.getElementById('studio-readout').textContent)[1] !== String(g), gain);
+  const lower = Number(/×([\d.]+) of/.exec(await page.textContent('#studio-readout'))[1]);
+  expect(Math.abs(lower - 0.8 * gain) < 0.01, `Page Down: ×${gain} -> ×${lower}`).toBeTruthy();
+  await shots.of('#studio', 'stems-edited');
+});
+
+test('exports and the link follow the screen and say so; SVG is off for the walk views', async ({ page, goto }) => {
+  await goto('/');
+  await ready(page);
+  await slider(page).fill('4');
+  await page.waitForFunction(() => document.getElementById('h-value').textContent === '4');
+  await page.locator(spectrum).focus();
+  await page.keyboard.press('Home');
+  await page.keyboard.press('Enter'); // harmonic 1 of the first signal off
+  await page.waitForFunction(() => /turned off\.$/.test(document.getElementById('studio-readout').textContent));
+  const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+  const doc = JSON.parse(await streamText(json));
+  expect(doc.studio.harmonics).toBe(4);
+  expect(doc.components).toBe(20);
+  expect(doc.studio.note).toMatch(/H = 4 stride harmonics \(K = 20 .*harmonic 1 off/);
+  expect(doc.signals[0].amplitude.length).toBe(21);
+  expect(doc.signals[0].amplitude[5]).toBe(0);
+  expect(await page.textContent('#export-note')).toMatch(/^Model JSON: as on screen: H = 4/);
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  expect(await streamText(csv)).toMatch(/^# as on screen: H = 4 stride harmonics \(K = 20/);
+  const [bvh] = await Promise.all([page.waitForEvent('download'), page.click('#export-bvh')]);
+  const full = await page.evaluate(() => document.documentElement.dataset.linkLength);
+  expect(full).toBeUndefined();
+  await page.click('#share-button');
+  await page.waitForFunction(() => location.hash.startsWith('#m='));
+  const short = Number(await page.evaluate(() => document.documentElement.dataset.linkLength));
+  expect(await page.textContent('#export-note')).toMatch(/^The link: as on screen: H = 4/);
+  // The link opens what the screen showed: 4 harmonics, harmonic 1 off.
+  const link = await page.evaluate(() => location.href);
+  const other = await page.context().newPage();
+  await other.goto(link);
+  await ready(other);
+  expect(await other.getAttribute('html', 'data-mode')).toBe('model');
+  expect(await other.inputValue('#h-slider')).toBe('4');
+  expect(await other.getAttribute('#h-slider', 'max')).toBe('4');
+  await other.close();
+  expect(short < 20000, `${short} characters`).toBeTruthy();
+  expect((await streamText(bvh)).startsWith('HIERARCHY')).toBeTruthy();
+  // SVG cannot serve the walk views: disabled, with its reason.
+  await page.selectOption('#export-chart', 'walk-side');
+  expect(await page.isDisabled('#export-svg')).toBe(true);
+  expect(await page.textContent('#export-reason')).toMatch(/PNG only/);
+  await page.selectOption('#export-chart', 'series');
+  expect(await page.isDisabled('#export-svg')).toBe(false);
+});
+
+test('thesis mode says what differs and its studio error is the series\' own', async ({ page, goto, shots }) => {
+  await goto('/');
+  await ready(page);
+  const plain = Number(/RMS ([\d.e+-]+)/.exec(await page.textContent('#h-error'))[1]);
+  await page.click('.advanced summary');
+  await page.check('#thesis-exact');
+  await page.waitForSelector('#studio-thesis:not([hidden])');
+  expect(await page.textContent('#studio-thesis')).toMatch(/without the 2\/N.*drops bin 0/);
+  const rms = Number(/RMS ([\d.e+-]+)/.exec(await page.textContent('#h-error'))[1]);
+  expect(rms < 100, `thesis mode's studio RMS ${rms} deg (plain ${plain})`).toBeTruthy();
+  await shots.of('#studio', 'thesis-mode');
+});
+
+/** A download's text. */
+async function streamText(download) {
+  const { readFile } = await import('node:fs/promises');
+  return readFile(await download.path(), 'utf8');
+}
