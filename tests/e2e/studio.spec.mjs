@@ -230,3 +230,79 @@ async function streamText(download) {
   const { readFile } = await import('node:fs/promises');
   return readFile(await download.path(), 'utf8');
 }
+
+test('timing: slider step -> series and walk repainted; stem toggle and drag -> walk repainted', async ({ page, goto }) => {
+  await page.setViewportSize({ width: 1440, height: 900 });
+  await goto('/');
+  await ready(page);
+  await page.click('#walk-play'); // paused: each walk frame drawn is the change's
+  const moves = 50;
+  const r = await page.evaluate(async (moves) => {
+    const seen = [];
+    const observer = new PerformanceObserver((list) => seen.push(...list.getEntries()));
+    observer.observe({ type: 'measure' });
+    const frame = () => new Promise((res) => requestAnimationFrame(res));
+    const entries = () => [...seen, ...performance.getEntriesByType('measure')];
+    /** Waits for the first `name` measure starting at or after `t`; returns it. */
+    async function measured(name, t) {
+      for (let i = 0; i < 600; i++) {
+        const e = entries().find((x) => x.name === name && x.startTime >= t);
+        if (e) return e;
+        await frame();
+      }
+      throw new Error(`no ${name} after ${t}`);
+    }
+    const end = (e) => e.startTime + e.duration;
+    /** From `t0`: the studio's own work (`work`) done, then the next walk frame drawn. */
+    async function repainted(work, t0) {
+      const w = await measured(work, t0);
+      const walk = await measured('gaitwave:walk-frame', end(w));
+      return { work: w.duration, series: end(w) - t0, walk: end(walk) - t0 };
+    }
+    const out = { step: [], toggle: [], drag: [] };
+    const slider = document.getElementById('h-slider');
+    for (let i = 0; i < moves; i++) {
+      const h = 1 + ((i * 7) % 50);
+      slider.value = String(h === Number(slider.value) ? h + 1 : h);
+      const t0 = performance.now();
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      out.step.push(await repainted('gaitwave:h-step', t0));
+    }
+    const spectrum = document.getElementById('studio-spectrum');
+    spectrum.focus();
+    for (let i = 0; i < moves; i++) {
+      const t0 = performance.now();
+      spectrum.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
+      out.toggle.push(await repainted('gaitwave:edit', t0));
+    }
+    const box = spectrum.getBoundingClientRect();
+    const stemX = box.left + 54 + (2 - 0.5) * ((box.width - 70) / Number(slider.max));
+    const y0 = box.bottom - 40;
+    const pointer = (type, y) =>
+      spectrum.dispatchEvent(new PointerEvent(type, { pointerId: 1, pointerType: 'mouse', isPrimary: true, button: 0, buttons: type === 'pointerup' ? 0 : 1, clientX: stemX, clientY: y, bubbles: true }));
+    for (let i = 0; i < moves; i++) {
+      pointer('pointerdown', y0);
+      const t0 = performance.now();
+      pointer('pointermove', y0 - 10 - (i % 20));
+      out.drag.push(await repainted('gaitwave:edit', t0));
+      pointer('pointerup', y0 - 10 - (i % 20));
+      await frame();
+    }
+    observer.disconnect();
+    return { out, readout: document.getElementById('studio-readout').textContent };
+  }, moves);
+  const median = (xs) => {
+    const s = [...xs].sort((a, b) => a - b);
+    const m = s.length >> 1;
+    return (s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2).toFixed(2);
+  };
+  const of = (list, key) => median(list.map((x) => x[key]));
+  for (const [what, list] of Object.entries(r.out)) expect(list.length, what).toBe(moves);
+  expect(r.readout, 'the drag scaled harmonic 2').toMatch(/^Harmonic 2 .*×[\d.]+ of/);
+  const { step, toggle, drag } = r.out;
+  console.log(
+    `      studio (median of ${moves}): slider step: work ${of(step, 'work')} ms, input -> series repainted ${of(step, 'series')} ms, ` +
+      `-> walk repainted ${of(step, 'walk')} ms; stem toggle: work ${of(toggle, 'work')} ms, -> walk repainted ${of(toggle, 'walk')} ms; ` +
+      `stem drag: work ${of(drag, 'work')} ms, -> walk repainted ${of(drag, 'walk')} ms`,
+  );
+});

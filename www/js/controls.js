@@ -100,10 +100,11 @@ export function wire(dom, raw, on) {
     kFrame();
   });
   dom.kSlider.addEventListener('change', on.kDone);
-  // The studio's slider counts stride harmonics H: it sets K = R·H (on.kOfH).
+  // The studio's slider counts stride harmonics H: it sets K = R·H (on.kOfH). Each step is
+  // drawn at once (a slider's steps come at most once a frame, and every one should show).
   dom.studio.hSlider.addEventListener('input', () => {
     on.k(on.kOfH(Number(dom.studio.hSlider.value)));
-    kFrame();
+    on.kFrame();
   });
   dom.studio.hSlider.addEventListener('change', on.kDone);
 

@@ -160,6 +160,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
       setFocus(h);
       return;
     }
+    setFocus(h);
     drag = { id: e.pointerId, h, y0: e.offsetY, moved: false };
     if (e.pointerType === 'mouse') s.spectrum.setPointerCapture(e.pointerId);
   });
@@ -213,10 +214,8 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
     /** The edit list changed (a stem, undo or redo): the charts and the walk follow. */
     editsChanged(state) {
       app = state;
-      timed('gaitwave:edit', () => {
-        refresh();
-        walk.edit((walker) => api.editWalk(walker, edits()));
-      });
+      timed('gaitwave:edit', refresh);
+      walk.edit((walker) => api.editWalk(walker, edits()));
     },
     /** The walk has a new walker: it plays the edits too. */
     walkerChanged() {

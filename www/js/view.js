@@ -134,17 +134,18 @@ export function analysisView(dom, api, onError, onEdits) {
       showWalk();
     },
     showSignal,
-    /** Stage 5 and the walk for a new K, measured (User Timing, timing.js). */
+    /** The studio, the walk and stage 5 for a new K, measured (User Timing, timing.js). */
     kChanged(state) {
       app = state;
+      // The first screen first: the studio's series, then the walk; stage 5 below.
+      timed('gaitwave:h-step', () => studio.kChanged(app));
+      timed('gaitwave:k-change:walk', () => walk.setComponents(app.k));
+      dom.kSlider.value = String(app.k);
       timed('gaitwave:k-change', () => {
         const err = timed('gaitwave:k-change:compute', seriesError);
         timed('gaitwave:k-change:draw', () => drawSeries(true));
         showSeriesError(err);
       });
-      timed('gaitwave:k-change:walk', () => walk.setComponents(app.k));
-      dom.kSlider.value = String(app.k);
-      timed('gaitwave:h-step', () => studio.kChanged(app));
     },
     /** The studio's harmonic edits changed (a stem, undo or redo): it and the walk follow. */
     editsChanged(state) {

@@ -164,17 +164,18 @@ export function walkView(dom, { onError }) {
       last = 0;
       schedule();
     },
-    /** Runs `change(walker)` (the studio's edits) and draws the result. */
+    /** Runs `change(walker)` (the studio's edits) and draws the result at once. */
     edit(change) {
       if (!walker) return;
       change(walker);
-      schedule();
+      draw();
     },
     /** Plays the model with its first K components. */
     setComponents(k) {
       if (!walker) return;
       walker.setComponents(k);
-      schedule();
+      // Drawn now, not at the next frame: a slider's step is already handled in a frame.
+      draw();
     },
   };
 }
