@@ -80,14 +80,12 @@ export async function start() {
     studioCurves: (signal, upTo, focus, edits, samples) => session.studioCurves(signal, upTo, focus, edits, samples),
     /** The model on screen, edits applied, cut to K bins (what exports and the link carry). */
     studioModel: (edits, k) => session.studioModel(edits, k),
-    /** The link fragment's value for that model. */
-    studioLink: (edits, k) => session.studioLink(edits, k),
-    /** Its model JSON, with a `studio` object saying what it holds. */
-    studioJson: (edits, k) => session.studioJson(edits, k),
-    /** The CSV of every stage with that model, a `#` line saying so (a file only). */
-    studioCsv: (edits, k) => session.studioCsv(edits, k),
-    /** The sentence saying what an export of the screen holds. */
-    studioNote: (edits, k) => session.studioNote(edits, k),
+    /** Texts of that model: the link fragment's value, its model JSON (with a `studio` object
+     * saying what it holds), the CSV of every stage with it (a file only), and that sentence. */
+    studioLink: (edits, k) => session.studioText('link', edits, k),
+    studioJson: (edits, k) => session.studioText('json', edits, k),
+    studioCsv: (edits, k) => session.studioText('csv', edits, k),
+    studioNote: (edits, k) => session.studioText('note', edits, k),
     /** Plays the edited model on a Walker. */
     editWalk: (walker, edits) => session.editWalk(walker, edits),
     /** Frees the Rust side (the page calls it on pagehide). */

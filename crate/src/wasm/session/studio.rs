@@ -69,34 +69,31 @@ impl Session {
         )
     }
 
-    /// The link fragment's value for the edited model cut to `k` bins: `studioLink(edits, k)`.
-    #[wasm_bindgen(js_name = studioLink)]
-    pub fn studio_link(&self, edits: JsValue, components: usize) -> Result<String, JsError> {
+    /// A text of the edited model cut to `k` bins: `studioText(kind, edits, k)`, kind one of
+    /// `link` (the link fragment's value), `json` (the model JSON with a `studio` object saying
+    /// what it holds), `csv` (every stage with that model, a `#` line saying so; a file only)
+    /// and `note` (the sentence saying what an export of the screen holds).
+    #[wasm_bindgen(js_name = studioText)]
+    pub fn studio_text(
+        &self,
+        kind: &str,
+        edits: JsValue,
+        components: usize,
+    ) -> Result<String, JsError> {
         let edits = edits_from_js(edits)?;
-        self.core.studio_link(&edits, components).map_err(js_error)
-    }
-
-    /// The model JSON of the edited model cut to `k` bins, with a `studio` object saying so:
-    /// `studioJson(edits, k)`.
-    #[wasm_bindgen(js_name = studioJson)]
-    pub fn studio_json(&self, edits: JsValue, components: usize) -> Result<String, JsError> {
-        let edits = edits_from_js(edits)?;
-        self.core.studio_json(&edits, components).map_err(js_error)
-    }
-
-    /// The CSV of every stage with the edited model cut to `k` bins in its model columns and
-    /// a `#` line saying so: `studioCsv(edits, k)` (a file only).
-    #[wasm_bindgen(js_name = studioCsv)]
-    pub fn studio_csv(&self, edits: JsValue, components: usize) -> Result<String, JsError> {
-        let edits = edits_from_js(edits)?;
-        self.core.studio_csv(&edits, components).map_err(js_error)
-    }
-
-    /// A sentence saying what an export of the screen holds: `studioNote(edits, k)`.
-    #[wasm_bindgen(js_name = studioNote)]
-    pub fn studio_note(&self, edits: JsValue, components: usize) -> Result<String, JsError> {
-        let edits = edits_from_js(edits)?;
-        self.core.studio_note(&edits, components).map_err(js_error)
+        let core = &self.core;
+        match kind {
+            "link" => core.studio_link(&edits, components),
+            "json" => core.studio_json(&edits, components),
+            "csv" => core.studio_csv(&edits, components),
+            "note" => core.studio_note(&edits, components),
+            _ => {
+                return Err(JsError::new(&format!(
+                    "studioText: kind must be link, json, csv or note, got {kind:?}"
+                )))
+            }
+        }
+        .map_err(js_error)
     }
 
     /// Plays the edited model (every component; the walker keeps its K) on `walker`:
