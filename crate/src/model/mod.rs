@@ -1,11 +1,12 @@
-//! The Fourier model (METHOD.md section 5): per signal a bias, a time shift and K cosine
+//! The Fourier model (docs/method.md, section 5): per signal a bias, a time shift and K cosine
 //! components, and the series that evaluates it.
 
 use serde::{Deserialize, Serialize};
 
+use crate::chains::Leg;
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
-use crate::kinematics::{Signal, SignalId};
+use crate::kinematics::{Signal, SignalId, SignalKind};
 use crate::spectrum::{Analyzer, Spectrum};
 
 pub mod stride_error;
@@ -14,11 +15,10 @@ pub mod stride_error;
 pub const MODEL_FORMAT: u32 = 1;
 
 /// One signal's Fourier model.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(from = "FlatSignalModel")]
 pub struct SignalModel {
     /// What the signal is (`front-left.LeftKnee.angle`, its leg, joint, kind and unit).
-    #[serde(flatten)]
     pub id: SignalId,
     /// The bias removed in conditioning, added back in synthesis.
     pub bias: f64,
@@ -28,6 +28,48 @@ pub struct SignalModel {
     pub amplitude: Vec<f64>,
     /// Phases of bins `0 ..= K`, radians.
     pub phase: Vec<f64>,
+}
+
+crate::kinematics::serialize_with_id!(
+    SignalModel,
+    "SignalModel",
+    bias => "bias",
+    start_frame => "startFrame",
+    amplitude => "amplitude",
+    phase => "phase",
+);
+
+/// A [`SignalModel`] as its JSON and JS objects spell it: every field flat.
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase")]
+struct FlatSignalModel {
+    name: String,
+    leg: Option<Leg>,
+    joint: String,
+    kind: SignalKind,
+    unit: String,
+    bias: f64,
+    start_frame: usize,
+    amplitude: Vec<f64>,
+    phase: Vec<f64>,
+}
+
+impl From<FlatSignalModel> for SignalModel {
+    fn from(f: FlatSignalModel) -> Self {
+        SignalModel {
+            id: SignalId {
+                name: f.name,
+                leg: f.leg,
+                joint: f.joint,
+                kind: f.kind,
+                unit: f.unit,
+            },
+            bias: f.bias,
+            start_frame: f.start_frame,
+            amplitude: f.amplitude,
+            phase: f.phase,
+        }
+    }
 }
 
 /// A whole animal's gait model: what synthesis needs, and nothing of the raw tracks.
@@ -159,7 +201,7 @@ impl SignalModel {
 /// A signal's series compiled for fast evaluation at many times: the coefficients
 /// `amplitude[k] e^{i phase[k]}` on the bins that carry energy.
 ///
-/// With R repeats only every R-th bin carries energy (METHOD.md section 4); the others hold
+/// With R repeats only every R-th bin carries energy (docs/method.md, section 4); the others hold
 /// rounding noise (about 1e-14 of the largest). Bins below 1e-12 of the largest amplitude are
 /// dropped, and when every bin left is a multiple of R the series steps R bins at a time.
 #[derive(Debug, Clone, PartialEq)]
@@ -257,6 +299,10 @@ impl GaitModel {
     }
 
     /// Checks a model from outside (a link, a file, JS) before it is used.
+    ///
+    /// # Errors
+    ///
+    /// A setting error naming the field (`model.fps`, ...) or a track error naming the signal.
     pub fn validate(&self) -> Result<()> {
         let bad = |what: &str, msg: String| Err(Error::setting(format!("model.{what}"), msg));
         if self.format != MODEL_FORMAT {
@@ -335,7 +381,6 @@ pub fn error_between(a: &[f64], b: &[f64]) -> SeriesError {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::SignalKind;
     use std::f64::consts::PI;
 
     fn model(amplitude: Vec<f64>, phase: Vec<f64>) -> SignalModel {
@@ -392,17 +437,44 @@ mod tests {
         assert!((c2.eval(0.4) - m2.series(1.7, 0.4)).abs() < 1e-12);
     }
 
-    #[test]
-    fn value_adds_bias_and_time_shift() {
-        let gm = GaitModel {
+    /// A model of one signal: 10 fps, strides of 4 frames, R = 2, K = 1.
+    fn gait(signal: SignalModel) -> GaitModel {
+        GaitModel {
             format: MODEL_FORMAT,
             fps: 10.0,
             stride_frames: 4,
             repeats: 2,
             components: 1,
             thesis_exact: false,
-            signals: vec![model(vec![0.0, 1.0], vec![0.0, 0.0])],
-        };
+            signals: vec![signal],
+        }
+    }
+
+    #[test]
+    fn a_cut_keeps_the_low_bins_and_pads_with_zeros() {
+        let m = model(
+            vec![0.5, 2.0, 0.0, -1.0, 0.25],
+            vec![0.0, 0.3, 1.0, -2.0, 3.0],
+        );
+        let cut = m.with_components(2);
+        assert_eq!(
+            (cut.amplitude, cut.phase),
+            (vec![0.5, 2.0, 0.0], vec![0.0, 0.3, 1.0])
+        );
+        let long = m.with_components(6);
+        assert_eq!(long.amplitude[..5], m.amplitude[..]);
+        assert_eq!(long.amplitude[5..], [0.0, 0.0]);
+        assert_eq!(long.series(2.0, 0.37), m.series(2.0, 0.37));
+        let whole = gait(m);
+        let two = whole.with_components(2);
+        assert_eq!(two.components, 2);
+        assert_eq!(two.signals[0].amplitude.len(), 3);
+        assert_eq!((two.fps, two.repeats), (whole.fps, whole.repeats));
+    }
+
+    #[test]
+    fn value_adds_bias_and_time_shift() {
+        let gm = gait(model(vec![0.0, 1.0], vec![0.0, 0.0]));
         let s = &gm.signals[0];
         // At t = start / fps the series is at its own t = 0: bias + amplitude.
         assert!((gm.value(s, 0.3, 0.0) - 11.0).abs() < 1e-12);
@@ -412,15 +484,7 @@ mod tests {
 
     #[test]
     fn validation_rejects_non_finite_and_mismatched_models() {
-        let mut gm = GaitModel {
-            format: MODEL_FORMAT,
-            fps: 10.0,
-            stride_frames: 4,
-            repeats: 2,
-            components: 1,
-            thesis_exact: false,
-            signals: vec![model(vec![f64::NAN, 1.0], vec![0.0, 0.0])],
-        };
+        let mut gm = gait(model(vec![f64::NAN, 1.0], vec![0.0, 0.0]));
         assert!(gm.validate().is_err());
         gm.signals[0].amplitude = vec![1.0];
         assert!(gm.validate().is_err());

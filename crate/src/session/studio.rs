@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use super::{pick, Session};
+use super::Session;
 use crate::error::{Error, Result};
 use crate::harmonics::{
     apply_edits, edit_harmonics, first_stride, ErrorCurve, HarmonicEdit, Harmonics,
@@ -79,18 +79,18 @@ impl Session {
             self.complete(signal)?;
         }
         let (full, scale) = self.harmonics_of(signal)?;
-        let (signals, _, model) = self.shown()?;
-        let sa = pick(signals, signal)?;
-        let name = sa.signal.id.name.clone();
+        let (input, _, model) = self.input(signal)?;
+        let id = input.spectrum.id;
+        let name = id.name.clone();
         let edited = edit_harmonics(&full, &name, edits);
         // A model alone has its own series as the signal: scaled like its amplitudes.
         let view_scale = if self.analysis.is_some() { 1.0 } else { scale };
-        let reference: Vec<f64> = first_stride(&sa.upsampled, model.repeats, samples)
+        let reference: Vec<f64> = first_stride(input.upsampled, model.repeats, samples)
             .into_iter()
             .map(|v| v * view_scale)
             .collect();
         Ok(StudioSignal {
-            unit: sa.signal.id.unit.clone(),
+            unit: id.unit.clone(),
             repeats: full.repeats,
             stride_frames: full.stride_frames,
             max_harmonic: full.max_harmonic(),
@@ -122,7 +122,7 @@ impl Session {
     ) -> Result<StudioCurves> {
         check_samples(samples)?;
         let (full, _) = self.harmonics_of(signal)?;
-        let name = &self.shown()?.2.signals[signal].id.name;
+        let name = &self.input(signal)?.0.spectrum.id.name;
         let h = edit_harmonics(&full, name, edits);
         Ok(StudioCurves {
             partial: h.partial_sum(up_to, samples),
@@ -230,7 +230,7 @@ impl Session {
 
     /// The unedited harmonics of one signal and the factor put on its amplitudes.
     fn harmonics_of(&self, signal: usize) -> Result<(Harmonics, f64)> {
-        let (_, _, model) = self.shown()?;
+        let model = self.model().ok_or_else(super::no_file)?;
         let s = model.signals.get(signal).ok_or_else(|| {
             Error::analysis(format!(
                 "signal: no signal {signal}, the model has {}",
