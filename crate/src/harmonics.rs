@@ -131,6 +131,30 @@ impl Harmonics {
     }
 }
 
+impl Harmonics {
+    /// The harmonics `0 ..= up_to` as rotating arms at frame `u` of the stride (epicycles):
+    /// arm h is `A_h e^{i (2 pi h u / L + phi_h)}`, and the tips of the arms laid end to end,
+    /// `[re, im]`, start with the mean's arm on the real axis. The last tip's real part is the
+    /// partial sum at u.
+    pub fn phasor_tips(&self, u_frames: f64, up_to: usize) -> Vec<[f64; 2]> {
+        let l = self.stride_frames.max(1) as f64;
+        let mut tip = [0.0, 0.0];
+        (0..=up_to.min(self.max_harmonic()))
+            .map(|h| {
+                let angle = TAU * h as f64 * u_frames / l + self.phase[h];
+                let (sin, cos) = angle.sin_cos();
+                let a = self.amplitude[h];
+                tip = if h == 0 {
+                    [a * cos, 0.0]
+                } else {
+                    [tip[0] + a * cos, tip[1] + a * sin]
+                };
+                tip
+            })
+            .collect()
+    }
+}
+
 /// The error and energy of the partial sums against H (index H = 0 ..= H_max).
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -411,6 +435,24 @@ mod tests {
         // Between samples it interpolates.
         let s = first_stride(&values, 3, 20);
         assert!((s[1] - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_last_phasor_tip_is_the_partial_sum() {
+        let (_, h) = knee();
+        let sum = h.partial_sum(2, 20);
+        for (j, u) in h.frames(20).iter().enumerate() {
+            let tips = h.phasor_tips(*u, 2);
+            assert_eq!(tips.len(), 3);
+            assert!((tips[2][0] - sum[j]).abs() < 1e-9, "u {u}");
+        }
+        // Arm 1 turns once a stride: a quarter stride later it has turned a quarter turn.
+        let a = h.phasor_tips(0.0, 1);
+        let b = h.phasor_tips(h.stride_frames as f64 / 4.0, 1);
+        let arm = |t: &Vec<[f64; 2]>| (t[1][0] - t[0][0], t[1][1] - t[0][1]);
+        let (ax, ay) = arm(&a);
+        let (bx, by) = arm(&b);
+        assert!((ax * bx + ay * by).abs() < 1e-9, "perpendicular");
     }
 
     #[test]

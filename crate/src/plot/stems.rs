@@ -39,6 +39,20 @@ pub fn is_harmonic(k: usize, repeats: usize) -> bool {
     repeats > 0 && k > 0 && k % repeats == 0
 }
 
+/// How far below the largest amplitude a bin's phase is noise, dB: its phase is that of
+/// rounding errors and is drawn at 0 rather than as a random value.
+pub const NOISE_DB: f64 = 80.0;
+
+/// The phase a phase chart draws for a bin of `amplitude` in a spectrum whose largest
+/// amplitude is `largest`: the phase itself, or 0 for a bin [`NOISE_DB`] or more below.
+pub fn shown_phase(phase: f64, amplitude: f64, largest: f64) -> f64 {
+    if amplitude > largest * 10f64.powf(-NOISE_DB / 20.0) {
+        phase
+    } else {
+        0.0
+    }
+}
+
 /// Draws bins `0 .. bins` of the signal's spectrum as stems, the stride harmonics in their
 /// own colour. Amplitude stems rise from the floor, phase stems from zero.
 ///
@@ -63,10 +77,11 @@ pub fn draw_stems<'a, DB: DrawingBackend>(
             id.name
         )));
     }
+    let largest = (0..bins).map(|k| spectrum.amplitude(k)).fold(0.0, f64::max);
     let values: Vec<f64> = (0..bins)
         .map(|k| match mode {
             StemMode::Amplitude => amplitude_db(spectrum.amplitude(k)),
-            StemMode::Phase => spectrum.phase(k),
+            StemMode::Phase => shown_phase(spectrum.phase(k), spectrum.amplitude(k), largest),
         })
         .collect();
     let unit = &id.unit;
@@ -87,7 +102,11 @@ pub fn draw_stems<'a, DB: DrawingBackend>(
             )
         }
         StemMode::Phase => (
-            format!("{}: phase of bins 0 .. {}", id.name, bins - 1),
+            format!(
+                "{}: phase of bins 0 .. {} (bins {NOISE_DB} dB below the largest at 0)",
+                id.name,
+                bins - 1
+            ),
             "phase (rad)".to_string(),
             0.0,
             -PI - 0.3..PI + 0.3,
@@ -187,6 +206,17 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn noise_phases_are_drawn_at_zero() {
+        assert_eq!(shown_phase(1.2, 1.0, 10.0), 1.2);
+        // 80 dB is 1e-4 of the largest amplitude.
+        assert_eq!(shown_phase(1.2, 1.1e-3, 10.0), 1.2);
+        assert_eq!(shown_phase(1.2, 0.9e-3, 10.0), 0.0);
+        assert_eq!(shown_phase(-2.0, 0.0, 0.0), 0.0);
+        let (s, _) = svg(|a| draw_stems(a, &analysis(), 100, StemMode::Phase));
+        assert!(s.contains("(bins 80 dB below the largest at 0)"));
     }
 
     #[test]

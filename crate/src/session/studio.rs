@@ -61,6 +61,34 @@ pub struct StudioCurves {
     pub up_to_focus: Option<Vec<f64>>,
 }
 
+/// One signal's harmonics as rotating arms at one instant ([`Harmonics::phasor_tips`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Phasor {
+    /// The signal played (a twin's name has its leg replaced).
+    pub name: String,
+    /// The tips of the arms `0 ..= H`, `[re, im]`, in the signal's unit.
+    pub tips: Vec<[f64; 2]>,
+    /// Harmonic 1's angle at the clip's time 0, radians: where the leg is in its cycle.
+    pub phase_at_zero_rad: f64,
+}
+
+/// The selected signal and its opposite leg's, as phasors at one instant of the walk.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PhasorPair {
+    /// The selected signal.
+    pub this: Phasor,
+    /// The same joint of the opposite leg (measured, or the half-stride twin).
+    pub opposite: Option<Phasor>,
+    /// True when the opposite leg is the half-stride twin (it was not tracked).
+    pub twin: bool,
+    /// How far the opposite leg lags, as a fraction of the stride (0 to 1), from harmonic 1.
+    pub lag_stride: f64,
+    /// The largest reach of either set of arms (for a common scale).
+    pub reach: f64,
+}
+
 impl Session {
     /// One signal's harmonics for the studio, `edits` applied, sampled at `samples` points of
     /// one stride.
@@ -128,6 +156,84 @@ impl Session {
             partial: h.partial_sum(up_to, samples),
             cosine: focus.map(|f| h.cosine(f, samples)),
             up_to_focus: focus.map(|f| h.partial_sum(f, samples)),
+        })
+    }
+
+    /// The harmonics `0 ..= up_to` of `signal` and of the same joint of the opposite leg as
+    /// rotating arms at `t_s` seconds of the walk, `edits` applied: the opposite leg's signal
+    /// is the one at the same place among its leg's signals, or, when that leg was not
+    /// tracked, the half-stride twin the walk plays.
+    ///
+    /// # Errors
+    ///
+    /// Nothing shown, no signal `signal`, or a time that is not finite.
+    pub fn studio_phasors(
+        &self,
+        signal: usize,
+        t_s: f64,
+        up_to: usize,
+        edits: &[HarmonicEdit],
+    ) -> Result<PhasorPair> {
+        if !t_s.is_finite() {
+            return Err(Error::analysis("studio: the time must be finite"));
+        }
+        let model = self.model().ok_or_else(super::no_file)?;
+        let s = model.signals.get(signal).ok_or_else(|| {
+            Error::analysis(format!(
+                "signal: no signal {signal}, the model has {}",
+                model.signals.len()
+            ))
+        })?;
+        let l = model.stride_frames as f64;
+        let arms = |index: usize, name: String, delay_frames: f64| -> Result<Phasor> {
+            let sm = &model.signals[index];
+            let h = edit_harmonics(&self.harmonics_of(index)?.0, &sm.id.name, edits);
+            let shift = sm.start_frame as f64 + delay_frames;
+            let u = (t_s * model.fps - shift).rem_euclid(l);
+            let phase1 = h.phase.get(1).copied().unwrap_or(0.0);
+            Ok(Phasor {
+                name,
+                tips: h.phasor_tips(u, up_to),
+                phase_at_zero_rad: (phase1 - std::f64::consts::TAU * shift / l)
+                    .rem_euclid(std::f64::consts::TAU),
+            })
+        };
+        let this = arms(signal, s.id.name.clone(), 0.0)?;
+        let (opposite, twin) = match s.id.leg {
+            None => (None, false),
+            Some(leg) => {
+                let other = leg.opposite();
+                let place = model.signals[..signal]
+                    .iter()
+                    .filter(|x| x.id.leg == Some(leg))
+                    .count();
+                let measured: Vec<usize> = (0..model.signals.len())
+                    .filter(|&i| model.signals[i].id.leg == Some(other))
+                    .collect();
+                match measured.get(place) {
+                    Some(&i) => (Some(arms(i, model.signals[i].id.name.clone(), 0.0)?), false),
+                    None if measured.is_empty() => {
+                        let name = s.id.name.replacen(leg.name(), other.name(), 1);
+                        (Some(arms(signal, name, l / 2.0)?), true)
+                    }
+                    None => (None, false),
+                }
+            }
+        };
+        let lag_stride = opposite.as_ref().map_or(0.0, |o| {
+            ((this.phase_at_zero_rad - o.phase_at_zero_rad) / std::f64::consts::TAU).rem_euclid(1.0)
+        });
+        let reach = std::iter::once(&this)
+            .chain(opposite.as_ref())
+            .flat_map(|p| p.tips.iter())
+            .map(|t| t[0].hypot(t[1]))
+            .fold(0.0, f64::max);
+        Ok(PhasorPair {
+            this,
+            opposite,
+            twin,
+            lag_stride,
+            reach,
         })
     }
 
@@ -326,6 +432,37 @@ mod tests {
             &csv[..90]
         );
         assert_ne!(csv, s.studio_csv(&[], 250).unwrap());
+    }
+
+    #[test]
+    fn the_opposite_leg_lags_about_half_a_stride() {
+        let s = jones(false);
+        let m = s.model().unwrap();
+        let knee = m
+            .signals
+            .iter()
+            .position(|x| x.id.name.contains("LeftKnee"))
+            .unwrap();
+        let p = s.studio_phasors(knee, 1.3, 5, &[]).unwrap();
+        let o = p.opposite.as_ref().expect("the right leg was tracked");
+        assert!(o.name.contains("Right"), "{}", o.name);
+        assert!(!p.twin);
+        assert!((p.lag_stride - 0.5).abs() < 0.15, "lag {}", p.lag_stride);
+        assert_eq!(p.this.tips.len(), 6);
+        assert!(p.reach > 1.0);
+        assert!(s.studio_phasors(knee, f64::NAN, 5, &[]).is_err());
+    }
+
+    #[test]
+    fn an_untracked_opposite_leg_is_the_half_stride_twin() {
+        let mut s = Session::new();
+        let mut m = four_leg_model();
+        m.signals.retain(|x| x.id.leg.is_some_and(|l| l.is_left()));
+        s.show_model(m, None).unwrap();
+        let p = s.studio_phasors(0, 0.4, 4, &[]).unwrap();
+        assert!(p.twin);
+        assert!((p.lag_stride - 0.5).abs() < 1e-9, "{}", p.lag_stride);
+        assert!(p.opposite.unwrap().name.starts_with("front-right."));
     }
 
     #[test]

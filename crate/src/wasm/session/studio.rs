@@ -96,6 +96,26 @@ impl Session {
         .map_err(js_error)
     }
 
+    /// The selected signal and the same joint of the opposite leg as rotating arms at `t`
+    /// seconds of the walk: `studioPhasors(signal, t, upTo, edits)` gives `{ this, opposite,
+    /// twin, lagStride, reach }`, each phasor `{ name, tips: [[re, im], ...], phaseAtZeroRad }`.
+    #[wasm_bindgen(js_name = studioPhasors)]
+    pub fn studio_phasors(
+        &self,
+        signal: usize,
+        t: f64,
+        up_to: usize,
+        edits: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let edits = edits_from_js(edits)?;
+        to_js(
+            &self
+                .core
+                .studio_phasors(signal, t, up_to, &edits)
+                .map_err(js_error)?,
+        )
+    }
+
     /// Plays the edited model (every component; the walker keeps its K) on `walker`:
     /// `editWalk(walker, edits)`.
     #[wasm_bindgen(js_name = editWalk)]
