@@ -225,6 +225,30 @@ test('thesis mode says what differs and its studio error is the series\' own', a
   await shots.of('#studio', 'thesis-mode');
 });
 
+test('phasors turn with the walk, the opposite leg half a turn behind', async ({ page, goto, shots }) => {
+  await goto('/');
+  await ready(page);
+  const knee = await page.evaluate(() => [...document.querySelectorAll('#signal option')].find((o) => o.textContent.startsWith('LeftKnee')).value);
+  await page.selectOption('#signal', knee);
+  await slider(page).fill('4');
+  await page.waitForFunction(() => /lags by/.test(document.getElementById('studio-phasors-caption').textContent));
+  const caption = await page.textContent('#studio-phasors-caption');
+  const lag = Number(/turns the same wheels ([\d.]+) of a stride later/.exec(caption)[1]);
+  expect(Math.abs(lag - 0.5) < 0.15, caption).toBeTruthy();
+  expect(await page.getAttribute('#studio-phasors', 'aria-label')).toMatch(/Phasors/);
+  const a = await canvasData(page, 'studio-phasors');
+  await page.waitForTimeout(300);
+  expect(await canvasData(page, 'studio-phasors'), 'the arms turn while the walk plays').not.toBe(a);
+  await page.click('#walk-play');
+  await page.locator('#walk-time').fill('0.5');
+  await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+  const b = await canvasData(page, 'studio-phasors');
+  await page.locator('#walk-time').fill('0.9');
+  await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+  expect(await canvasData(page, 'studio-phasors'), 'scrubbing the walk turns the arms').not.toBe(b);
+  await shots.of('.studio-row', 'error-and-phasors');
+});
+
 /** A download's text. */
 async function streamText(download) {
   const { readFile } = await import('node:fs/promises');

@@ -107,6 +107,8 @@ export function lookup() {
       seriesCaption: $('studio-series-caption'),
       error: $('studio-error'),
       errorCaption: $('studio-error-caption'),
+      phasors: $('studio-phasors'),
+      phasorsCaption: $('studio-phasors-caption'),
     },
     charts: {
       raw: $('chart-raw'),

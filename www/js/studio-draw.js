@@ -40,6 +40,8 @@ function begin(canvas, right = MARGIN.right) {
 /** The legend: `[label, colour, dash?]` items in the strip above the plot. */
 function legend(ctx, plot, items) {
   let x = plot.x;
+  const width = items.reduce((w, [label]) => w + 39 + ctx.measureText(label).width, 0);
+  if (width > plot.w + 40) ctx.font = `${Math.max(8, Math.floor((12 * (plot.w + 40)) / width))}px system-ui, sans-serif`;
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'left';
   for (const [label, colour, dash] of items) {
@@ -55,6 +57,7 @@ function legend(ctx, plot, items) {
     ctx.fillText(label, x + 23, 12);
     x += 23 + ctx.measureText(label).width + 16;
   }
+  ctx.font = '12px system-ui, sans-serif';
 }
 
 /** Nice tick values from lo to hi, about `n` of them. */
@@ -227,10 +230,10 @@ export function drawSeries(canvas, st, curves, H, focus) {
   line(ctx, X, Y, st.frames, curves.partial, SIGNAL, 2.2);
   const items = [
     ['signal', '#9aa0aa'],
-    [`sum of H = ${H}`, SIGNAL],
+    [`sum to H = ${H}`, SIGNAL],
   ];
-  if (lone) items.push([`harmonic ${focus} alone (on the mean)`, MODEL]);
-  if (curves.upToFocus && focus !== H) items.push([`sum up to ${focus}`, SUM, [6, 4]]);
+  if (lone) items.push([`harmonic ${focus} alone`, MODEL]);
+  if (curves.upToFocus && focus !== H) items.push([`sum to ${focus}`, SUM, [6, 4]]);
   legend(ctx, plot, items);
 }
 
@@ -265,8 +268,8 @@ export function drawErrorCurve(canvas, st, H) {
   }
   legend(ctx, plot, [
     ['RMS error', SIGNAL],
-    ['max error', SIGNAL, [5, 3]],
-    ['energy held (%)', MODEL],
+    ['max', SIGNAL, [5, 3]],
+    ['energy (%)', MODEL],
     [`H = ${H}`, CUT],
   ]);
 }

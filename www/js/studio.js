@@ -4,10 +4,12 @@
 // and the running sum up to it; a click, Enter or Space turns it off or on; a vertical drag or
 // Page Up / Page Down scales it. Edits go to the controller (`onEdits`), which records them
 // for undo and hands them back through `edits(app)`; the maths is the session's
-// (`Session.studio`, `studioCurves`, `editWalk`). It reads the controller's state, never
+// (`Session.studio`, `studioCurves`, `editWalk`, `studioPhasors`: the arms turn with each walk
+// frame, phasors.js). It reads the controller's state, never
 // writes it.
 
 import { watch } from './canvas.js';
+import { drawPhasors } from './phasors.js';
 import { editOf, drawErrorCurve, drawSeries, drawSpectrum } from './studio-draw.js';
 import { fmt } from './state.js';
 import { hooks } from './testhooks.js';
@@ -52,6 +54,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
   let geometry = null; // the spectrum's drawSpectrum result
   let focus = null; // the harmonic pointed at or focused
   let drag = null;
+  let phasorsFailed = false;
 
   const H = () => Math.min(st.maxHarmonic, harmonicsOf(app.k, st.repeats));
   const edits = () => editsOf(app);
@@ -79,7 +82,8 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
       `With H = ${h} harmonics the series misses the signal by ${fmt(c.rms[h])} ${st.unit} RMS and holds ` +
       `${fmt(c.energyPct[h])} % of its energy; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %.`;
     s.seriesCaption.textContent =
-      `Grey: ${st.name} over one stride of ${st.strideFrames} frames; blue: the sum of the mean and harmonics 1 to ${h}.`;
+      `Grey: ${st.name} over one stride of ${st.strideFrames} frames; blue: the sum of the mean and harmonics 1 to ${h}` +
+      `; orange, a focused harmonic alone (on the mean); green dashed, the sum up to it.`;
     hooks.set('harmonics', h, s.hSlider);
   }
 
@@ -216,6 +220,18 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
       app = state;
       timed('gaitwave:edit', refresh);
       walk.edit((walker) => api.editWalk(walker, edits()));
+    },
+    /** The walk drew instant `t`: the phasors turn with it (a failure stops them, once said). */
+    frame(t) {
+      if (!st || phasorsFailed) return;
+      try {
+        const pair = api.studioPhasors(app.signal, t, H(), edits());
+        const said = drawPhasors(s.phasors, pair, st.unit);
+        if (s.phasorsCaption.textContent !== said) s.phasorsCaption.textContent = said;
+      } catch (err) {
+        phasorsFailed = true;
+        onError(err);
+      }
     },
     /** The walk has a new walker: it plays the edits too. */
     walkerChanged() {

@@ -33,7 +33,7 @@ export function analysisView(dom, api, onError, onEdits) {
   const byCanvas = new Map(Object.values(views).map((v) => [v.canvas, v]));
   let multiples = [];
   let multiplesLeg; // the leg the small multiples show
-  const walk = walkView(dom.walk, { onError: (err) => onError(err, 'Walk: ') });
+  const walk = walkView(dom.walk, { onError: (err) => onError(err, 'Walk: '), onFrame: (t) => studio.frame(t) });
   const studio = studioView(dom, api, { walk, onEdits, onError: (err) => onError(err, 'Studio: ') });
 
   /** True when the raw-signal stages (1 to 3) and the small multiples can be drawn. */

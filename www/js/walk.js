@@ -13,9 +13,9 @@ function spanOf(walker) {
 
 /**
  * Wires the walk section. `dom` holds the section's elements (see ui.lookup); `onError` shows
- * a message. Returns `{ setWalker, setComponents, edit }`.
+ * a message; `onFrame(t)`, when given, hears each instant drawn (the studio's phasors). Returns `{ setWalker, setComponents, edit }`.
  */
-export function walkView(dom, { onError }) {
+export function walkView(dom, { onError, onFrame = null }) {
   let walker = null;
   let playing = !matchMedia('(prefers-reduced-motion: reduce)').matches;
   let speed = 1;
@@ -45,6 +45,7 @@ export function walkView(dom, { onError }) {
       return;
     }
     hooks.count('walkFrames');
+    if (onFrame) onFrame(t);
     const stride = walker.strideS;
     const phase = stride > 0 ? (((t / stride) % 1) + 1) % 1 : 0;
     dom.timeValue.textContent = `${t.toFixed(2)} s`;

@@ -86,6 +86,8 @@ export async function start() {
     studioJson: (edits, k) => session.studioText('json', edits, k),
     studioCsv: (edits, k) => session.studioText('csv', edits, k),
     studioNote: (edits, k) => session.studioText('note', edits, k),
+    /** The signal and its opposite leg's as rotating arms at `t` s of the walk. */
+    studioPhasors: (signal, t, upTo, edits) => session.studioPhasors(signal, t, upTo, edits),
     /** Plays the edited model on a Walker. */
     editWalk: (walker, edits) => session.editWalk(walker, edits),
     /** Frees the Rust side (the page calls it on pagehide). */
