@@ -4,7 +4,7 @@
 // scale by pointer and keyboard, with undo; the error and energy chart follows H; the exports
 // and the link follow the screen; thesis mode is explained. Two timings are printed, never
 // asserted: slider step -> repainted series and walk, stem toggle and drag -> repainted walk.
-import { test, expect, ready, canvasData } from './fixtures.mjs';
+import { test, expect, ready, canvasData, withTestSwitch } from './fixtures.mjs';
 
 const spectrum = '[role="img"][aria-label*="spectrum" i]';
 const series = '[role="img"][aria-label*="series" i]';
@@ -247,6 +247,33 @@ test('phasors turn with the walk, the opposite leg half a turn behind', async ({
   await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
   expect(await canvasData(page, 'studio-phasors'), 'scrubbing the walk turns the arms').not.toBe(b);
   await shots.of('.studio-row', 'error-and-phasors');
+});
+
+test('on a touch screen a tap reads out a stem and a chart, and never moves the stride', async ({ browser, baseURL, shots }) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  await page.goto(withTestSwitch(`${baseURL}/`));
+  await ready(page);
+  // First tap picks the stem (its read-out and cosine), the second turns it off.
+  const stem = await stemAt(page, 3);
+  await page.locator(spectrum).scrollIntoViewIfNeeded();
+  const again = await stemAt(page, 3);
+  await page.touchscreen.tap(again.x, again.y);
+  await page.waitForFunction(() => /^Harmonic 3 .*kept\.$/.test(document.getElementById('studio-readout').textContent));
+  await page.touchscreen.tap(again.x, again.y);
+  await page.waitForFunction(() => /^Harmonic 3 .*turned off\.$/.test(document.getElementById('studio-readout').textContent));
+  expect(stem.box.width > 300).toBeTruthy();
+  // A tap on the raw chart beside the stride reads out the value there and leaves the stride.
+  const start = await page.inputValue('#stride-start');
+  const raw = page.locator('#chart-raw');
+  await raw.scrollIntoViewIfNeeded();
+  const box = await raw.boundingBox();
+  await page.touchscreen.tap(box.x + box.width * 0.3, box.y + box.height * 0.5);
+  await page.waitForFunction(() => /^frame \d+/.test(document.getElementById('readout-raw').textContent));
+  await page.waitForTimeout(300);
+  expect(await page.inputValue('#stride-start'), 'a tap does not move the stride').toBe(start);
+  await page.screenshot({ path: shots.path('touch-tap') });
+  await context.close();
 });
 
 /** A download's text. */

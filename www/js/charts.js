@@ -59,7 +59,11 @@ export function chartView(canvas, chart, { draw, readout, onError }) {
       }
     };
     canvas.addEventListener('pointermove', hover);
-    canvas.addEventListener('pointerleave', () => {
+    // A tap reads out too: nothing is reachable by hover alone.
+    canvas.addEventListener('pointerdown', hover);
+    canvas.addEventListener('pointerleave', (e) => {
+      // A finger leaves at every lift: its read-out stays until the next tap.
+      if (e.pointerType === 'touch') return;
       showCrosshair(canvas, null);
       showReadout(canvas, HOVER_HINT);
     });
