@@ -164,6 +164,23 @@ test('stems read out by pointer and keys, toggle with undo, and scale by a drag'
   await page.waitForFunction((g) => /×([\d.]+) of/.exec(document.getElementById('studio-readout').textContent)[1] !== String(g), gain);
   const lower = Number(/×([\d.]+) of/.exec(await page.textContent('#studio-readout'))[1]);
   expect(Math.abs(lower - 0.8 * gain) < 0.01, `Page Down: ×${gain} -> ×${lower}`).toBeTruthy();
+  // ] turns its phase by 15 degrees: the read-out says so and the walk follows.
+  const walk2 = await canvasData(page, 'walk-side');
+  await page.keyboard.press(']');
+  await page.waitForFunction(() => /phase turned 0\.262 rad/.test(document.getElementById('studio-readout').textContent));
+  await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+  expect(await canvasData(page, 'walk-side'), 'a turned phase changes the walk').not.toBe(walk2);
+  await page.keyboard.press('[');
+  await page.waitForFunction(() => !/phase turned/.test(document.getElementById('studio-readout').textContent));
+  // Shift and a sideways drag turn it too.
+  const s2 = await stemAt(page, 2);
+  await page.mouse.move(s2.x, s2.y);
+  await page.keyboard.down('Shift');
+  await page.mouse.down();
+  await page.mouse.move(s2.x + 30, s2.y, { steps: 4 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  await page.waitForFunction(() => /^Harmonic 2 .*phase turned [\d.]+ rad/.test(document.getElementById('studio-readout').textContent));
   await shots.of('#studio', 'stems-edited');
 });
 

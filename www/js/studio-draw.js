@@ -122,10 +122,10 @@ function rangeOf(arrays) {
   return [lo - pad, hi + pad];
 }
 
-/** Which edits say of harmonic h: `{ off, gain }`. */
+/** Which edits say of harmonic h: `{ off, gain, shiftRad }`. */
 export function editOf(edits, name, h) {
   const e = edits.find((x) => x.signal === name && x.harmonic === h);
-  return { off: Boolean(e && e.off), gain: e ? e.gain ?? 1 : 1 };
+  return { off: Boolean(e && e.off), gain: e ? e.gain ?? 1 : 1, shiftRad: e ? e.shiftRad ?? 0 : 0 };
 }
 
 /**

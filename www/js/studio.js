@@ -2,7 +2,7 @@
 // spectrum of stride harmonics, the partial sum against the signal over one stride, the error
 // and energy against H, beside the walk. Hovering, tapping or focusing a stem draws its cosine
 // and the running sum up to it; a click, Enter or Space turns it off or on; a vertical drag or
-// Page Up / Page Down scales it. Edits go to the controller (`onEdits`), which records them
+// Page Up / Page Down scales it; a sideways drag with Shift, or [ and ], turns its phase. Edits go to the controller (`onEdits`), which records them
 // for undo and hands them back through `edits(app)`; the maths is the session's
 // (`Session.studio`, `studioCurves`, `editWalk`, `studioPhasors`: the arms turn with each walk
 // frame, phasors.js). It reads the controller's state, never
@@ -31,14 +31,15 @@ export function editsOf(app) {
 }
 
 /**
- * `edits` with harmonic `h` of signal `name` changed by `change` (`{ off }` or `{ gain }`); an
+ * `edits` with harmonic `h` of signal `name` changed by `change` (`{ off }`, `{ gain }` or
+ * `{ shiftRad }`); an
  * edit back to the plain harmonic is dropped, so the list only holds what differs.
  */
 export function withEdit(edits, name, h, change) {
   const now = editOf(edits, name, h);
-  const next = { signal: name, harmonic: h, off: now.off, gain: now.gain, ...change };
+  const next = { signal: name, harmonic: h, ...now, ...change };
   const rest = edits.filter((e) => !(e.signal === name && e.harmonic === h));
-  return next.off || Math.abs(next.gain - 1) > 1e-9 ? [...rest, next] : rest;
+  return next.off || Math.abs(next.gain - 1) > 1e-9 || Math.abs(next.shiftRad) > 1e-9 ? [...rest, next] : rest;
 }
 
 /**
@@ -55,6 +56,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
   let focus = null; // the harmonic pointed at or focused
   let drag = null;
   let phasorsFailed = false;
+  const hint = s.readout.textContent; // the page's own words for the spectrum
 
   const H = () => Math.min(st.maxHarmonic, harmonicsOf(app.k, st.repeats));
   const edits = () => editsOf(app);
@@ -89,13 +91,15 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
 
   function showReadout() {
     if (focus == null) {
-      s.readout.textContent = 'Hover, tap or focus a stem: its cosine is drawn below. Click turns it off or on; drag it up or down to scale it.';
+      s.readout.textContent = hint;
       return;
     }
     const e = editOf(edits(), st.name, focus);
     const share = st.curve.energyPct[focus] - st.curve.energyPct[focus - 1];
     const state = e.off ? 'turned off' : focus > H() ? 'above the cut-off' : 'kept';
-    const scaled = e.gain !== 1 && !e.off ? ` (×${fmt(e.gain)} of ${fmt(st.fullAmplitude[focus])})` : '';
+    const scaled =
+      (e.gain !== 1 && !e.off ? ` (×${fmt(e.gain)} of ${fmt(st.fullAmplitude[focus])})` : '') +
+      (e.shiftRad ? ` (phase turned ${fmt(e.shiftRad)} rad)` : '');
     s.readout.textContent =
       `Harmonic ${focus} (bin ${st.repeats * focus}, ${fmt(st.strideFrames / focus)} frames a cycle): ` +
       `amplitude ${fmt(st.amplitude[focus])} ${st.unit}${scaled}, phase ${fmt(st.phase[focus])} rad, ` +
@@ -145,10 +149,13 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
   const hAt = (e) => geometry && geometry.hAt(e.offsetX);
   s.spectrum.addEventListener('pointermove', (e) => {
     if (drag && e.pointerId === drag.id) {
-      if (Math.abs(e.offsetY - drag.y0) < DRAG_PX && !drag.moved) return;
+      const dx = e.offsetX - drag.x0;
+      if (Math.max(Math.abs(e.offsetY - drag.y0), Math.abs(dx)) < DRAG_PX && !drag.moved) return;
       drag.moved = true;
       const full = st.fullAmplitude[drag.h];
-      if (full > 0) scale(drag.h, geometry.ampAt(e.offsetY) / full, false);
+      // With Shift, a sideways drag turns the harmonic's phase (a full turn over 240 px).
+      if (e.shiftKey) edit(drag.h, { shiftRad: drag.shift0 + (dx / 240) * 2 * Math.PI }, false);
+      else if (full > 0) scale(drag.h, geometry.ampAt(e.offsetY) / full, false);
       return;
     }
     if (e.pointerType === 'mouse') setFocus(hAt(e));
@@ -165,7 +172,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
       return;
     }
     setFocus(h);
-    drag = { id: e.pointerId, h, y0: e.offsetY, moved: false };
+    drag = { id: e.pointerId, h, x0: e.offsetX, y0: e.offsetY, shift0: editOf(edits(), st.name, h).shiftRad, moved: false };
     if (e.pointerType === 'mouse') s.spectrum.setPointerCapture(e.pointerId);
   });
   const endDrag = (e, cancelled) => {
@@ -173,7 +180,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
     const d = drag;
     drag = null;
     if (cancelled) return;
-    if (d.moved) scale(d.h, editOf(edits(), st.name, d.h).gain, true);
+    if (d.moved) edit(d.h, {}, true); // the drag's last step, recorded
     else toggle(d.h);
   };
   s.spectrum.addEventListener('pointerup', (e) => endDrag(e, false));
@@ -186,7 +193,9 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
     const moves = { ArrowLeft: h - 1, ArrowRight: h + 1, Home: 1, End: st.maxHarmonic };
     if (e.key in moves) setFocus(Math.min(st.maxHarmonic, Math.max(1, moves[e.key])));
     else if (e.key === 'Enter' || e.key === ' ') toggle(h);
-    else if (e.key === 'PageUp' || e.key === 'PageDown') {
+    else if (e.key === '[' || e.key === ']') {
+      edit(h, { shiftRad: editOf(edits(), st.name, h).shiftRad + ((e.key === ']' ? 1 : -1) * Math.PI) / 12 });
+    } else if (e.key === 'PageUp' || e.key === 'PageDown') {
       scale(h, editOf(edits(), st.name, h).gain * (e.key === 'PageUp' ? 1.25 : 0.8), true);
     } else return;
     e.preventDefault();
