@@ -3,8 +3,8 @@
 // behind (the half-stride lag as a phase). The arms' tips are the session's
 // (`Session.studioPhasors`); this module draws them and the value the last tip stands for.
 
-import { fit, ratioOf } from './canvas.js';
 import { fmt } from './state.js';
+import { begin } from './studio-draw.js';
 
 const ARM = '#1f77b4';
 const OTHER = '#e67300';
@@ -61,15 +61,7 @@ function wheel(ctx, p, { cx, cy, scale, colour, label }) {
  * leg right, on one scale. Returns the sentence for the caption.
  */
 export function drawPhasors(canvas, pair, unit) {
-  fit(canvas);
-  const ratio = ratioOf(canvas);
-  const ctx = canvas.getContext('2d');
-  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-  const w = canvas.width / ratio;
-  const h = canvas.height / ratio;
-  ctx.fillStyle = '#fff';
-  ctx.fillRect(0, 0, w, h);
-  ctx.font = '12px system-ui, sans-serif';
+  const { ctx, w, h } = begin(canvas);
   const half = pair.opposite ? w / 2 : w;
   const scale = Math.max(1e-9, Math.min(half / 2 - 12, h / 2 - 24) / Math.max(pair.reach, 1e-12));
   const cy = h / 2 + 8;

@@ -21,7 +21,7 @@ const GREY = '#b8bdc7';
 const MARGIN = { top: 28, left: 54, bottom: 34, right: 16 };
 
 /** The canvas ready to draw in CSS px; returns `{ ctx, w, h, plot }` (plot: `{ x, y, w, h }`). */
-function begin(canvas, right = MARGIN.right) {
+export function begin(canvas, right = MARGIN.right) {
   fit(canvas);
   const ratio = ratioOf(canvas);
   const ctx = canvas.getContext('2d');

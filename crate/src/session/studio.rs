@@ -177,13 +177,7 @@ impl Session {
         if !t_s.is_finite() {
             return Err(Error::analysis("studio: the time must be finite"));
         }
-        let model = self.model().ok_or_else(super::no_file)?;
-        let s = model.signals.get(signal).ok_or_else(|| {
-            Error::analysis(format!(
-                "signal: no signal {signal}, the model has {}",
-                model.signals.len()
-            ))
-        })?;
+        let (model, s) = self.model_signal(signal)?;
         let l = model.stride_frames as f64;
         let arms = |index: usize, name: String, delay_frames: f64| -> Result<Phasor> {
             let sm = &model.signals[index];
@@ -334,8 +328,8 @@ impl Session {
         Ok(format!("# {note}\n{}", crate::export::csv::to_csv(&edited)))
     }
 
-    /// The unedited harmonics of one signal and the factor put on its amplitudes.
-    fn harmonics_of(&self, signal: usize) -> Result<(Harmonics, f64)> {
+    /// The model on screen and its signal `signal`.
+    fn model_signal(&self, signal: usize) -> Result<(&GaitModel, &crate::model::SignalModel)> {
         let model = self.model().ok_or_else(super::no_file)?;
         let s = model.signals.get(signal).ok_or_else(|| {
             Error::analysis(format!(
@@ -343,6 +337,12 @@ impl Session {
                 model.signals.len()
             ))
         })?;
+        Ok((model, s))
+    }
+
+    /// The unedited harmonics of one signal and the factor put on its amplitudes.
+    fn harmonics_of(&self, signal: usize) -> Result<(Harmonics, f64)> {
+        let (model, s) = self.model_signal(signal)?;
         let samples = self
             .analysis
             .as_ref()

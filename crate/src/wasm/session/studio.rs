@@ -16,6 +16,11 @@ fn edits_from_js(edits: JsValue) -> Result<Vec<HarmonicEdit>, JsError> {
     serde_wasm_bindgen::from_value(edits).map_err(|e| JsError::new(&format!("edits: {e}")))
 }
 
+/// A core result as a JS value, or its error as a JS `Error`.
+fn js<T: serde::Serialize>(result: crate::Result<T>) -> Result<JsValue, JsError> {
+    to_js(&result.map_err(js_error)?)
+}
+
 #[wasm_bindgen]
 impl Session {
     /// One signal's stride harmonics for the studio: `studio(signal, edits, samples)` gives
@@ -28,12 +33,7 @@ impl Session {
         samples: usize,
     ) -> Result<JsValue, JsError> {
         let edits = edits_from_js(edits)?;
-        to_js(
-            &self
-                .core
-                .studio(signal, &edits, samples)
-                .map_err(js_error)?,
-        )
+        js(self.core.studio(signal, &edits, samples))
     }
 
     /// The partial sum up to harmonic `upTo` over one stride, and with `focus` that harmonic's
@@ -49,12 +49,9 @@ impl Session {
         samples: usize,
     ) -> Result<JsValue, JsError> {
         let edits = edits_from_js(edits)?;
-        to_js(
-            &self
-                .core
-                .studio_curves(signal, up_to, focus, &edits, samples)
-                .map_err(js_error)?,
-        )
+        js(self
+            .core
+            .studio_curves(signal, up_to, focus, &edits, samples))
     }
 
     /// The model on screen with `edits` applied, cut to `k` bins: `studioModel(edits, k)`.
@@ -108,12 +105,7 @@ impl Session {
         edits: JsValue,
     ) -> Result<JsValue, JsError> {
         let edits = edits_from_js(edits)?;
-        to_js(
-            &self
-                .core
-                .studio_phasors(signal, t, up_to, &edits)
-                .map_err(js_error)?,
-        )
+        js(self.core.studio_phasors(signal, t, up_to, &edits))
     }
 
     /// Plays the edited model (every component; the walker keeps its K) on `walker`:
