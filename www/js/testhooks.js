@@ -12,6 +12,7 @@
 //   <dd id="sum-stride" data-stride>  the stride's frames, as the summary says them
 //   <canvas data-info>           a chart's ChartInfo (plot and x range), data-drawn-at, and a
 //                                `chartdrawn` event when it is drawn.
+//   <input id="h-slider" data-harmonics>  the H the studio shows; its canvases carry data-drawn-at
 // The page's User Timing measures (timing.js) are not hooks: they are on for DevTools too.
 
 const on = new URLSearchParams(location.search).has('test');
