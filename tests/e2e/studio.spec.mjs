@@ -212,6 +212,13 @@ test('exports and the link follow the screen and say so; SVG is off for the walk
   expect(await page.textContent('#export-note')).toMatch(/^The link: as on screen: H = 4/);
   // The link opens what the screen showed: 4 harmonics, harmonic 1 off.
   const link = await page.evaluate(() => location.href);
+  // A further edit moves the link in the address along (and undo moves it back).
+  await page.locator(spectrum).focus();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction((l) => location.href !== l, link);
+  await page.click('#undo');
+  await page.waitForFunction((l) => location.href === l, link);
   const other = await page.context().newPage();
   await other.goto(link);
   await ready(other);

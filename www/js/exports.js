@@ -47,6 +47,10 @@ export function exporters(dom, api, { app, csvOf, shared, fail }) {
       ui.showShare(dom, shareText(copied, link, m), link, !copied);
       said('The link');
     }),
+    /** After an edit: a link in the address (shared or opened) carries the edited model. */
+    relink() {
+      if (app.link) shared(api.studioLink(edits(), app.k));
+    },
     json: guarded('Model JSON', () => {
       modelOnScreen();
       saveText('gaitwave-model.json', 'application/json', api.studioJson(edits(), app.k));

@@ -151,7 +151,7 @@ async function main() {
   const steps = historySteps(app, undo, {
     reanalyse,
     canReanalyse,
-    show: () => drawing(() => view.editsChanged(app)),
+    show: () => drawing(() => (view.editsChanged(app), exports.relink())), // a shared link follows too
     showHistory: () => ui.showHistory(dom, undo.canUndo, undo.canRedo),
     keep: keepWork,
   });
