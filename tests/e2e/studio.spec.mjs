@@ -246,6 +246,17 @@ test('thesis mode says what differs and its studio error is the series\' own', a
   expect(await page.textContent('#studio-thesis')).toMatch(/without the 2\/N.*drops bin 0/);
   const rms = Number(/RMS ([\d.e+-]+)/.exec(await page.textContent('#h-error'))[1]);
   expect(rms < 100, `thesis mode's studio RMS ${rms} deg (plain ${plain})`).toBeTruthy();
+  // Its walk still plays (scaled back like the studio's series): two instants differ on screen.
+  await page.click('#walk-play');
+  const at = async (t) => {
+    await page.locator('#walk-time').fill(String(t));
+    await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
+    return canvasData(page, 'walk-side');
+  };
+  expect(await at(0.3), 'the thesis walk moves on screen').not.toBe(await at(0.9));
+  const persp = async (t) => (await at(t), canvasData(page, 'walk-3d'));
+  expect(await persp(0.3), 'and in the 3-D view').not.toBe(await persp(0.9));
+  expect(await page.textContent('#studio-thesis')).toMatch(/the walk here are the series' own/);
   await shots.of('#studio', 'thesis-mode');
 });
 

@@ -20,8 +20,8 @@ export function thesisNotice(model) {
   return (
     'Thesis mode: the model keeps the listing\'s unscaled |X[k]| (without the 2/N of the series) and ' +
     'drops bin 0, the mean. Its amplitudes are N/2 times too large to add up to the signal, which is ' +
-    'why stage 5 and the walk show an error of that size. The studio divides them by N/2 again, so ' +
-    'the stems, the partial sums and the error here are the series\' own; the sum lacks only the mean ' +
-    '(a constant offset). Untick "Exactly as the thesis" to walk the scaled model.'
+    'why stage 5 below shows an error of that size. The studio and the walk divide them by N/2 again, ' +
+    'so the stems, the partial sums, the error and the walk here are the series\' own; the sum lacks ' +
+    'only the mean (a small constant offset). The exports keep the thesis\'s numbers.'
   );
 }

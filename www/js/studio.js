@@ -242,9 +242,9 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
         onError(err);
       }
     },
-    /** The walk has a new walker: it plays the edits too. */
+    /** The walk has a new walker: it plays the edits too (and a thesis model scaled back). */
     walkerChanged() {
-      if (app && edits().length > 0) walk.edit((walker) => api.editWalk(walker, edits()));
+      if (app && (edits().length > 0 || app.result.model.thesisExact)) walk.edit((walker) => api.editWalk(walker, edits()));
     },
   };
 }

@@ -241,6 +241,25 @@ impl Session {
         apply_edits(model, edits, components)
     }
 
+    /// The model the studio's walk plays: every component with `edits` applied, and a
+    /// thesis-exact model's unscaled `|X|` scaled back by `2 / N` (its bin 0 stays dropped),
+    /// so that it walks like the series the studio draws instead of leaving the screen.
+    ///
+    /// # Errors
+    ///
+    /// As [`Session::studio_model`].
+    pub fn walk_model(&self, edits: &[HarmonicEdit]) -> Result<GaitModel> {
+        let full = self.model().map_or(0, |m| m.components);
+        let mut model = self.studio_model(edits, full)?;
+        if model.thesis_exact {
+            let scale = self.harmonics_of(0)?.1;
+            for s in &mut model.signals {
+                s.amplitude.iter_mut().for_each(|a| *a *= scale);
+            }
+        }
+        Ok(model)
+    }
+
     /// The link fragment's value for the edited model cut to `components` bins, with the rig
     /// when [`Session::share_link`] would carry it.
     ///

@@ -2,7 +2,7 @@
 //! ([`crate::harmonics::apply_edits`]) reach the walk without a new walker, so the camera and
 //! the twins' choice stay.
 
-use super::{left_only, Walker};
+use super::{default_camera, left_only, Walker};
 use crate::error::{Error, Result};
 use crate::model::GaitModel;
 
@@ -34,6 +34,9 @@ impl Walker {
         if let Some(twins) = &mut self.twins {
             twins.set_model(left_only(&self.full.with_components(k)));
         }
+        // The camera looks where the new walk's ground is (a thesis model scaled back walks
+        // far from where its unscaled one did); its angles and distance stay the user's.
+        self.camera.target = default_camera(&self.measured).target;
         Ok(())
     }
 }
@@ -79,5 +82,13 @@ mod tests {
         let mut other = model.clone();
         other.stride_frames += 1;
         assert!(walker.set_model(other).is_err());
+        // The camera's target follows the walk's ground; its angles stay.
+        walker.orbit(10.0, 5.0);
+        let turned = *walker.camera();
+        walker.set_model(model.clone()).unwrap();
+        assert_eq!(
+            (walker.camera().yaw_deg, walker.camera().pitch_deg),
+            (turned.yaw_deg, turned.pitch_deg)
+        );
     }
 }

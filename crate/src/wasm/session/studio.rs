@@ -108,13 +108,13 @@ impl Session {
         js(self.core.studio_phasors(signal, t, up_to, &edits))
     }
 
-    /// Plays the edited model (every component; the walker keeps its K) on `walker`:
+    /// Plays the edited model (every component, a thesis-exact one scaled back to the
+    /// series, [`crate::session::Session::walk_model`]; the walker keeps its K) on `walker`:
     /// `editWalk(walker, edits)`.
     #[wasm_bindgen(js_name = editWalk)]
     pub fn edit_walk(&self, walker: &mut Walker, edits: JsValue) -> Result<(), JsError> {
         let edits = edits_from_js(edits)?;
-        let full = self.core.model().map_or(0, |m| m.components);
-        let model = self.core.studio_model(&edits, full).map_err(js_error)?;
+        let model = self.core.walk_model(&edits).map_err(js_error)?;
         walker.core_mut().set_model(model).map_err(js_error)
     }
 }
