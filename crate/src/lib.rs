@@ -73,6 +73,7 @@ pub mod error;
 pub mod export;
 pub mod fft;
 pub mod gait;
+pub mod harmonics;
 pub mod kinematics;
 pub mod link;
 pub mod model;

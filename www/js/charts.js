@@ -59,7 +59,11 @@ export function chartView(canvas, chart, { draw, readout, onError }) {
       }
     };
     canvas.addEventListener('pointermove', hover);
-    canvas.addEventListener('pointerleave', () => {
+    // A tap reads out too: nothing is reachable by hover alone.
+    canvas.addEventListener('pointerdown', hover);
+    canvas.addEventListener('pointerleave', (e) => {
+      // A finger leaves at every lift: its read-out stays until the next tap.
+      if (e.pointerType === 'touch') return;
       showCrosshair(canvas, null);
       showReadout(canvas, HOVER_HINT);
     });
@@ -82,6 +86,8 @@ export function strideEditing(view, { getStride, onStride }) {
     const ratio = ratioOf(canvas);
     let mode = strideHit(view.info, ratio, e.offsetX, s);
     let grabbed = { start: s.start, length: s.length };
+    // A finger moves the stride by its handles only: a tap or a scroll beside it is the page's.
+    if (mode === 'outside' && e.pointerType !== 'mouse' && e.pointerType !== 'pen') return;
     if (mode === 'outside') {
       // A press beside the stride moves it there, then drags on.
       grabbed = dragStride('body', { start: Math.round(frameAt(e)), length: s.length }, 0, s.frames);

@@ -74,6 +74,22 @@ export async function start() {
     exportCsv: (text, options) => exportCsv(text, options),
     /** The synthesized walk as BVH (`rig` from `Walker.rig()`; options `{ fps, frames }`). */
     exportBvh: (model, rig, options) => exportBvh(model, rig, options),
+    /** The studio (studio.js): one signal's stride harmonics, `edits` applied (Session.studio). */
+    studio: (signal, edits, samples) => session.studio(signal, edits, samples),
+    /** The partial sum up to H over one stride, and a focused harmonic's cosine and running sum. */
+    studioCurves: (signal, upTo, focus, edits, samples) => session.studioCurves(signal, upTo, focus, edits, samples),
+    /** The model on screen, edits applied, cut to K bins (what exports and the link carry). */
+    studioModel: (edits, k) => session.studioModel(edits, k),
+    /** Texts of that model: the link fragment's value, its model JSON (with a `studio` object
+     * saying what it holds), the CSV of every stage with it (a file only), and that sentence. */
+    studioLink: (edits, k) => session.studioText('link', edits, k),
+    studioJson: (edits, k) => session.studioText('json', edits, k),
+    studioCsv: (edits, k) => session.studioText('csv', edits, k),
+    studioNote: (edits, k) => session.studioText('note', edits, k),
+    /** The signal and its opposite leg's as rotating arms at `t` s of the walk. */
+    studioPhasors: (signal, t, upTo, edits) => session.studioPhasors(signal, t, upTo, edits),
+    /** Plays the edited model on a Walker. */
+    editWalk: (walker, edits) => session.editWalk(walker, edits),
     /** Frees the Rust side (the page calls it on pagehide). */
     free: () => {
       if (session) session.free();
