@@ -2,7 +2,8 @@
 // state (`app`), and runs the one load path (`open`: a file, a large file, a link or a model
 // JSON) and the one re-analysis path (`reanalyse`), both ending in `install`. It starts with a
 // link, else the work kept from the last visit, else the demo. What the page shows is view.js's,
-// what each kind of input does sources.js's, the controls' events controls.js's.
+// what each kind of input does sources.js's, the controls' events controls.js's, and what each
+// control asks of the controller handlers.js's.
 
 import { analyst } from './analyst.js';
 import { wire } from './controls.js';
@@ -10,11 +11,12 @@ import { lookup } from './dom.js';
 import { historySteps } from './edits.js';
 import { exporters } from './exports.js';
 import { fetchDemo } from './files.js';
+import { handlers } from './handlers.js';
 import { footfallView } from './footfall.js';
 import * as jointmap from './jointmap.js';
 import { gaitPrompts, wantsStride } from './prompts.js';
 import { newFile, sources } from './sources.js';
-import { chainsFromEditor, componentsOf, DEMO, indexOfSignal, initialSettings, MAX_COMPONENTS, settingsForNewFile } from './state.js';
+import { componentsOf, DEMO, indexOfSignal, initialSettings, MAX_COMPONENTS, settingsForNewFile } from './state.js';
 import * as store from './store.js';
 import { hooks } from './testhooks.js';
 import * as ui from './ui.js';
@@ -196,59 +198,7 @@ async function main() {
   });
   wire(dom, view.raw, {
     ...exports,
-    file: (file) => {
-      app.upload = file.name;
-      return openNew(file.name, { blob: file });
-    },
-    demo: loadDemo,
-    modelFile: (file) => open({ kind: 'model', name: file.name, file }),
-    setting,
-    async individual(individual) {
-      const p = app.pending;
-      if (p) return open({ ...p, description: null, settings: { ...p.settings, individual } }, { again: true });
-      if (!(await reanalyse({ ...app.settings, individual, startFrames: {} }, 'Individual'))) {
-        dom.individual.value = app.result?.individual ?? '';
-      }
-    },
-    applyJointmap(rows) {
-      const { chains, problems } = chainsFromEditor(rows);
-      if (problems.length > 0) return ui.showError(dom, `Joint map: ${problems.join('; ')}.`);
-      if (app.pending) open({ ...app.pending, settings: { ...app.pending.settings, chains } });
-      else reanalyse({ ...app.settings, chains, startFrames: {} }, 'Joint map');
-    },
-    resetJointmap() {
-      const description = (app.pending || app.input)?.description;
-      if (description) jointmap.show(dom, description, null);
-    },
-    signal(index) {
-      if (!app.result || index === app.signal) return;
-      app.signal = index;
-      drawing(() => {
-        view.showSignal(app);
-        writeAddress();
-      });
-    },
-    stride: () => current() && { start: current().startFrame, length: app.result.strideFrames, frames: app.result.frames },
-    setStride({ start, length }) {
-      const s = current();
-      if (!s || (start === s.startFrame && length === app.result.strideFrames)) return;
-      reanalyse({ ...app.settings, strideFrames: length, startFrames: { ...app.settings.startFrames, [s.name]: start } }, 'Stride');
-    },
-    resetStride: () => reanalyse({ ...app.settings, strideFrames: null, startFrames: {} }, 'Stride'),
-    k(k) {
-      app.k = k;
-      ui.showKValue(dom, k);
-    },
-    kOfH: (h) => Math.max(1, h * (app.result?.model.repeats || 1)),
-    kFrame: () => app.result && drawing(() => view.kChanged(app)),
-    kDone: () => current() && writeAddress(),
-    undo: () => steps.step(true),
-    redo: () => steps.step(false),
-    // A link pasted into the address bar of the open page.
-    async hashchange() {
-      const { m } = readView();
-      if (m && m !== app.link && !(await openLink(m))) restoreAddress();
-    },
+    ...handlers({ app, dom, view, drawing, writeAddress, current, open, openNew, openLink, restoreAddress, loadDemo, reanalyse, setting, steps }),
   });
 
   // Start: a link wins, then the work kept from the last visit, then the demo. -----------------
