@@ -139,16 +139,19 @@ test('stems read out by pointer and keys, toggle with undo, and scale by a drag'
   await page.waitForFunction((e) => document.getElementById('h-error').textContent !== e, error0);
   await page.click('#undo');
   await page.waitForFunction((e) => document.getElementById('h-error').textContent === e, error0);
-  // A click toggles too.
-  await page.mouse.click(stem2.x, stem2.y);
+  // A click toggles too. Clicking undo and redo may have scrolled them into view, so the
+  // stem is found again where it is now.
+  await page.locator(spectrum).scrollIntoViewIfNeeded();
+  const stem2again = await stemAt(page, 2);
+  await page.mouse.click(stem2again.x, stem2again.y);
   await page.waitForFunction(() => /^Harmonic 2 .*turned off\.$/.test(document.getElementById('studio-readout').textContent));
-  await page.mouse.click(stem2.x, stem2.y);
+  await page.mouse.click(stem2again.x, stem2again.y);
   await page.waitForFunction(() => /^Harmonic 2 .*kept\.$/.test(document.getElementById('studio-readout').textContent));
   // A drag up scales harmonic 2.
   const walk1 = await canvasData(page, 'walk-side');
-  await page.mouse.move(stem2.x, stem2.y);
+  await page.mouse.move(stem2again.x, stem2again.y);
   await page.mouse.down();
-  await page.mouse.move(stem2.x, stem2.y - 60, { steps: 6 });
+  await page.mouse.move(stem2again.x, stem2again.y - 60, { steps: 6 });
   await page.mouse.up();
   await page.waitForFunction(() => /×[\d.]+ of/.test(document.getElementById('studio-readout').textContent));
   const gain = Number(/×([\d.]+) of/.exec(await page.textContent('#studio-readout'))[1]);
