@@ -295,3 +295,45 @@ fn csv_adds_twins_of_untracked_legs() {
     assert_eq!(twins.len(), a.signals.len());
     assert!(twins.iter().all(|h| h.contains(".synthesized_")));
 }
+
+#[test]
+fn csv_names_that_read_as_formulas_are_neutralised_and_numbers_stay_numbers() {
+    // Issue 15, case 7: a signal named `=HYPERLINK(...)` was written as is.
+    let mut a = horse(JONES);
+    let names = [
+        "=HYPERLINK(\"http://x\",\"y\")",
+        "+1",
+        "-2+3",
+        "@SUM(A1)",
+        "\tcmd",
+        "\rcmd",
+        "plain, with comma",
+    ];
+    for (s, name) in a.model.signals.iter_mut().zip(names) {
+        s.id.name = name.to_string();
+    }
+    let text = csv::to_csv(&a);
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header = lines.next().unwrap();
+    for want in [
+        "\"'=HYPERLINK(\"\"http://x\"\",\"\"y\"\").raw_",
+        "\"'+1.raw_",
+        "\"'-2+3.conditioned_",
+        "\"'@SUM(A1).reconstructed_",
+        "\"'\tcmd.synthesized_",
+        "\"plain, with comma.raw_",
+    ] {
+        assert!(header.contains(want), "{want} not in {header}");
+    }
+    assert!(header.starts_with("time_s,"), "{header}");
+    assert!(!header.contains(",=") && !header.contains(",+") && !header.contains(",@"));
+    // Negative numbers are not touched: every body cell parses as a number (or is empty).
+    let mut negative = 0;
+    for row in lines {
+        for cell in row.split(',') {
+            assert!(cell.is_empty() || cell.parse::<f64>().is_ok(), "{cell}");
+            negative += usize::from(cell.starts_with('-'));
+        }
+    }
+    assert!(negative > 0);
+}

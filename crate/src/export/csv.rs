@@ -92,11 +92,13 @@ pub fn to_csv(analysis: &Analysis) -> String {
         );
     }
 
+    let cells: Vec<String> = header.iter().map(|h| text_cell(h)).collect();
+    out.push_str(&cells.join(","));
+    out.push('\n');
     let mut w = ::csv::WriterBuilder::new()
         .terminator(::csv::Terminator::Any(b'\n'))
         .from_writer(Vec::new());
     // Writing to a Vec cannot fail.
-    let _ = w.write_record(&header);
     let mut row = Vec::with_capacity(header.len());
     for f in 0..frames {
         row.clear();
@@ -124,6 +126,21 @@ fn unit_suffix(unit: &str) -> String {
     } else {
         s
     }
+}
+
+/// A text cell (a name from the file, in the header) as one CSV field, neutralised as OWASP
+/// recommends against formula injection: a cell a spreadsheet would read as a formula (one
+/// starting with `=`, `+`, `-`, `@`, a tab or a carriage return) gets a leading `'` and is
+/// quoted; any cell holding a comma, quote or line break is quoted, its quotes doubled.
+/// Numbers never pass through here, so they stay numbers (docs/exports.md).
+fn text_cell(text: &str) -> String {
+    let formula = text.starts_with(['=', '+', '-', '@', '\t', '\r']);
+    let special = text.contains([',', '"', '\n', '\r']);
+    if !formula && !special {
+        return text.to_string();
+    }
+    let quote = if formula { "'" } else { "" };
+    format!("\"{quote}{}\"", text.replace('"', "\"\""))
 }
 
 /// A number as the shortest text that reads back to the same f64; empty for a non-finite one.

@@ -4,15 +4,22 @@
 use crate::error::{Error, Result};
 use crate::fft::Complex;
 use crate::kinematics::SignalId;
-use crate::model::{error_between, CompiledSeries, GaitModel, SeriesError};
+use crate::model::{error_between, GaitModel, SeriesError};
 use crate::plot::charts::{ChartInput, SpectrumInput};
 use crate::rig::Rig;
-use crate::spectrum::Spectrum;
+use crate::spectrum::{Analyzer, Spectrum};
 
 use super::default_rig::default_rig;
 
 /// The most components a model shown alone may have (its series grid grows with K).
 pub const VIEW_MAX_COMPONENTS: usize = 8192;
+
+/// The most grid values (signals x grid points) a model shown alone may need: 2^23, 64 MB of
+/// series. The page shows one signal's series at a time on its grid, so this is what a
+/// 1024-signal link of the default grid (4096 points) or 256 signals at K = 8191 take; the
+/// link decoder's caps (1024 signals, 2^21 bins in all) stay within it but for a model of
+/// few signals at the largest K, which is refused here before any series is built.
+pub const VIEW_MAX_GRID_VALUES: usize = 1 << 23;
 
 /// A model without its file: per signal the spectrum and the full series rebuilt from the
 /// model (stages 4 and 5), and a rig, of default proportions unless one was given.
@@ -73,16 +80,25 @@ impl ModelView {
             return Err(Error::analysis("model: has no signals"));
         }
         let samples = view_samples(&model);
-        let period = model.period_s();
+        // Checked before any work: what the series below will hold.
+        let values = model.signals.len().saturating_mul(samples);
+        if values > VIEW_MAX_GRID_VALUES {
+            return Err(Error::analysis(format!(
+                "model: {} signals on a {samples}-point grid is {values} values, more than this \
+                 page shows ({VIEW_MAX_GRID_VALUES})",
+                model.signals.len()
+            )));
+        }
+        // The series on the grid is the inverse real FFT of the spectrum cut to K
+        // (docs/method.md, section 5): N log N per signal, not N K.
+        let mut analyzer = Analyzer::new(samples)?;
+        let n = samples as f64;
         let signals = model
             .signals
             .iter()
             .map(|s| {
-                let compiled = CompiledSeries::new(s, period, model.repeats);
-                let series: Vec<f64> = (0..samples)
-                    .map(|i| compiled.eval(i as f64 * period / samples as f64))
-                    .collect();
-                let n = samples as f64;
+                let mut series = vec![0.0; samples];
+                analyzer.series_into(&s.amplitude, &s.phase, &mut series);
                 // The bins whose amplitudes and phases the spectrum's scaling gives back.
                 let bins = s
                     .amplitude
@@ -132,12 +148,10 @@ impl ModelView {
             )));
         }
         let cut = self.model.signals[signal].with_components(components);
-        let period = self.model.period_s();
-        let compiled = CompiledSeries::new(&cut, period, self.model.repeats);
-        let n = v.series.len();
-        let values: Vec<f64> = (0..n)
-            .map(|i| compiled.eval(i as f64 * period / n as f64))
-            .collect();
+        // One inverse FFT on the view's grid, as in `new`; planning it is small beside it.
+        let mut analyzer = Analyzer::new(v.series.len())?;
+        let mut values = vec![0.0; v.series.len()];
+        analyzer.series_into(&cut.amplitude, &cut.phase, &mut values);
         let error = error_between(&values, &v.series);
         Ok((values, error))
     }
@@ -201,6 +215,79 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("no signal 99"));
+    }
+
+    /// `signals` signals of the four-leg model's ids with every bin `0 ..= k` non-zero, R = 1.
+    fn dense_model(signals: usize, k: usize) -> GaitModel {
+        let base = four_leg_model();
+        let signals = (0..signals)
+            .map(|i| {
+                let mut s = base.signals[i % base.signals.len()].clone();
+                s.id.name = format!("{}.{i}", s.id.name);
+                s.amplitude = (0..=k).map(|b| 1.0 / (1 + b + i) as f64).collect();
+                s.phase = (0..=k).map(|b| (b * 7 + i) as f64 * 0.1).collect();
+                s
+            })
+            .collect();
+        GaitModel {
+            repeats: 1,
+            components: k,
+            signals,
+            ..base
+        }
+    }
+
+    #[test]
+    fn the_grid_by_inverse_fft_is_the_direct_sum() {
+        // K = 1000: a 4096-point grid; K = 2000: 8004 points, not a power of two.
+        for k in [1000, 2000] {
+            let model = dense_model(3, k);
+            let view = ModelView::new(model.clone()).unwrap();
+            let period = model.period_s();
+            for (sa, s) in view.signals.iter().zip(&model.signals) {
+                let n = sa.series.len();
+                assert_eq!(n, view_samples(&model));
+                for i in [0, 1, 777, n / 2, n - 1] {
+                    let direct = s.series(period, i as f64 * period / n as f64);
+                    assert!((sa.series[i] - direct).abs() < 1e-9, "K {k}, point {i}");
+                }
+            }
+            let (cut, _) = view.series(1, 10).unwrap();
+            let cut_model = model.signals[1].with_components(10);
+            let i = 1234;
+            let direct = cut_model.series(period, i as f64 * period / cut.len() as f64);
+            assert!((cut[i] - direct).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn the_hostile_link_opens_fast() {
+        // Issue 15, case 1: 60 signals x 8192 non-zero harmonics took 113 s by direct sums
+        // (60 x 8193 x 32772 terms); by inverse FFT it is 60 FFTs of 32772 points.
+        let model = dense_model(60, VIEW_MAX_COMPONENTS);
+        let start = std::time::Instant::now();
+        let view = ModelView::new(model).unwrap();
+        let (values, _) = view.series(59, 4000).unwrap();
+        let took = start.elapsed();
+        assert_eq!(values.len(), 32772);
+        assert!(values.iter().all(|v| v.is_finite()));
+        // A debug build: the direct sums took minutes here.
+        assert!(took.as_secs_f64() < 30.0, "{took:?}");
+    }
+
+    #[test]
+    fn the_grid_work_is_capped_before_it_is_done() {
+        // 256 signals at K = 8192: 256 x 32772 grid values, past 2^23.
+        let model = dense_model(256, VIEW_MAX_COMPONENTS);
+        let e = ModelView::new(model).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "model: 256 signals on a 32772-point grid is 8389632 values, more than this page \
+             shows (8388608)"
+        );
+        // 1024 signals on the smallest grid: 2^22 values, shown.
+        let model = dense_model(1024, 8);
+        assert_eq!(ModelView::new(model).unwrap().signals.len(), 1024);
     }
 
     #[test]
