@@ -143,7 +143,19 @@ impl Kinematics {
 }
 
 /// Signed angle from `v1` to `v2` in degrees, in [0, 360).
+///
+/// Each vector is first divided by its largest component (which leaves the angle as it is), so
+/// that the products below cannot overflow, whatever the coordinates' size.
 pub fn signed_angle_deg(v1: [f64; 2], v2: [f64; 2]) -> f64 {
+    let unit = |v: [f64; 2]| {
+        let m = v[0].abs().max(v[1].abs());
+        if m > 0.0 && m.is_finite() {
+            [v[0] / m, v[1] / m]
+        } else {
+            v
+        }
+    };
+    let (v1, v2) = (unit(v1), unit(v2));
     let cross = v1[0] * v2[1] - v1[1] * v2[0];
     let dot = v1[0] * v2[0] + v1[1] * v2[1];
     let a = cross.atan2(dot).to_degrees();
@@ -657,6 +669,17 @@ fn leg_in_name(name: &str) -> Option<Leg> {
 mod tests {
     use super::*;
     use crate::track::PointTrack;
+
+    #[test]
+    fn angles_do_not_overflow() {
+        // Issue 15, case 2: at 1e153 px and beyond, cross and dot overflowed to NaN.
+        for scale in [1.0, 1e153, 1e200, 1e300, 1e-300] {
+            let a = signed_angle_deg([scale, 0.0], [0.0, scale]);
+            assert!((a - 90.0).abs() < 1e-9, "{scale}: {a}");
+            let b = signed_angle_deg([-scale, scale], [scale, 0.0]);
+            assert!((b - 225.0).abs() < 1e-9, "{scale}: {b}");
+        }
+    }
 
     #[test]
     fn angles_are_signed_and_stable() {

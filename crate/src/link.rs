@@ -79,12 +79,12 @@ pub const LENGTH_STEP_PX: f64 = 0.02;
 pub const MAX_LINK_CHARS: usize = 1 << 20;
 /// The largest payload [`decode`] inflates, bytes: past it the link is refused.
 pub const MAX_PAYLOAD_BYTES: usize = 1 << 20;
-/// The most signals a link may hold.
-pub const MAX_SIGNALS: usize = 1024;
-/// The most bins (`R H`) per signal a link may expand to.
-pub const MAX_BINS: usize = 1 << 16;
-/// The most bins over all signals a decoded model may hold (bounds its memory to 32 MiB).
-pub const MAX_TOTAL_BINS: usize = 1 << 21;
+/// The most signals a link may hold: every model's cap ([`crate::model::MAX_SIGNALS`]).
+pub const MAX_SIGNALS: usize = crate::model::MAX_SIGNALS;
+/// The most bins (`R H`) per signal a link may expand to ([`crate::model::MAX_BINS`]).
+pub const MAX_BINS: usize = crate::model::MAX_BINS;
+/// The most bins over all signals a decoded model may hold ([`crate::model::MAX_TOTAL_BINS`]).
+pub const MAX_TOTAL_BINS: usize = crate::model::MAX_TOTAL_BINS;
 /// The longest name, joint or unit in a link, bytes.
 pub const MAX_STRING_BYTES: usize = 256;
 /// The largest start frame a link may give.
@@ -112,14 +112,84 @@ impl Default for LinkOptions {
 }
 
 /// Encodes a model for the link fragment with the default precision (the caller adds `#m=`).
-pub fn encode(model: &GaitModel) -> String {
+///
+/// # Errors
+///
+/// A model [`decode`] would refuse ([`check_encodable`]).
+pub fn encode(model: &GaitModel) -> Result<String> {
     encode_with(model, &LinkOptions::default())
 }
 
 /// Encodes a model keeping what `options` says.
-pub fn encode_with(model: &GaitModel, options: &LinkOptions) -> String {
+///
+/// # Errors
+///
+/// A model [`decode`] would refuse ([`check_encodable`]).
+pub fn encode_with(model: &GaitModel, options: &LinkOptions) -> Result<String> {
+    check_encodable(model)?;
     let w = model_payload(model, options);
-    pack(LINK_FORMAT, &w)
+    opens(pack(LINK_FORMAT, &w))
+}
+
+/// Refuses a model whose link [`decode`] would refuse, before it is written: what
+/// `GaitModel::validate` refuses (non-finite numbers, fps, counts past the caps the decoder
+/// reads with), names, joints and units over [`MAX_STRING_BYTES`] (the writer would cut them,
+/// and two long names with the same start would come back as one name twice), duplicate
+/// names and start frames past [`MAX_START_FRAME`].
+///
+/// # Errors
+///
+/// A setting error naming the model's field, or a track error naming the signal.
+pub fn check_encodable(model: &GaitModel) -> Result<()> {
+    model.validate()?;
+    let mut names = std::collections::HashSet::new();
+    for s in &model.signals {
+        let clip = crate::chains::clip(&s.id.name);
+        for (what, text) in [
+            ("name", &s.id.name),
+            ("joint", &s.id.joint),
+            ("unit", &s.id.unit),
+        ] {
+            if text.len() > MAX_STRING_BYTES {
+                return Err(Error::track(
+                    clip,
+                    format!(
+                        "its {what} is {} bytes long, more than the {MAX_STRING_BYTES} a link holds",
+                        text.len()
+                    ),
+                ));
+            }
+        }
+        if s.start_frame > MAX_START_FRAME {
+            return Err(Error::track(
+                clip,
+                format!(
+                    "starts at frame {}, past the {MAX_START_FRAME} a link holds",
+                    s.start_frame
+                ),
+            ));
+        }
+        if !names.insert(s.id.name.as_str()) {
+            return Err(Error::track(
+                clip,
+                "is the name of two signals: a link needs one",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The link written, once the decoder has read it back: whatever check above misses, a link
+/// that would not open is never handed out (the encoder and the decoder share one set of
+/// limits by construction).
+fn opens(link: String) -> Result<String> {
+    match decode_walk(&link) {
+        Ok(_) => Ok(link),
+        Err(e) => Err(Error::setting(
+            "link",
+            format!("this model cannot be shared as a link, which would not open: {e}"),
+        )),
+    }
 }
 
 /// The payload of format 1: the model alone.
@@ -188,7 +258,32 @@ fn model_payload(model: &GaitModel, options: &LinkOptions) -> Vec<u8> {
 }
 
 /// Encodes a model and the rig it walks on (format 2), with the default precision.
-pub fn encode_walk(model: &GaitModel, rig: &Rig) -> String {
+///
+/// # Errors
+///
+/// A model [`decode`] would refuse ([`check_encodable`]), or a rig `Rig::validate` refuses
+/// (70-point legs, a 1e300 px segment).
+pub fn encode_walk(model: &GaitModel, rig: &Rig) -> Result<String> {
+    check_encodable(model)?;
+    rig.validate()?;
+    for l in &rig.legs {
+        if let Some(p) = l.points.iter().find(|p| p.len() > MAX_STRING_BYTES) {
+            return Err(Error::setting(
+                "rig.legs",
+                format!(
+                    "{}: the point \"{}\" is {} bytes long, more than the {MAX_STRING_BYTES} a link holds",
+                    l.leg,
+                    crate::chains::clip(p),
+                    p.len()
+                ),
+            ));
+        }
+    }
+    opens(pack(LINK_FORMAT_WITH_RIG, &walk_payload(model, rig)))
+}
+
+/// The payload of format 2: the model, then the rig.
+fn walk_payload(model: &GaitModel, rig: &Rig) -> Vec<u8> {
     let mut w = model_payload(model, &LinkOptions::default());
     let q = |v: f64| (v.max(0.0) / RIG_STEP_PX).round() as u64;
     put_u(&mut w, rig.legs.len() as u64);
@@ -209,7 +304,7 @@ pub fn encode_walk(model: &GaitModel, rig: &Rig) -> String {
     put_u(&mut w, q(rig.body_length_px));
     put_u(&mut w, q(rig.body_width_px));
     put_s(&mut w, (rig.speed_px_per_s / RIG_STEP_PX).round() as i64);
-    pack(LINK_FORMAT_WITH_RIG, &w)
+    w
 }
 
 /// Format byte, deflate, base64.
@@ -272,24 +367,29 @@ pub fn decode_walk(link: &str) -> Result<(GaitModel, Option<Rig>)> {
              {LINK_FORMAT_WITH_RIG} (the link may come from a newer version, or be damaged)"
         ));
     }
-    let payload =
-        match miniz_oxide::inflate::decompress_to_vec_with_limit(deflated, MAX_PAYLOAD_BYTES) {
-            Ok(p) => p,
-            Err(e) => {
-                use miniz_oxide::inflate::TINFLStatus;
-                let why = match e.status {
-                    TINFLStatus::HasMoreOutput => format!(
-                        "expands to more than {MAX_PAYLOAD_BYTES} bytes, more than any model link"
-                    ),
-                    TINFLStatus::FailedCannotMakeProgress | TINFLStatus::NeedsMoreInput => {
-                        "is truncated (its compressed data ends early); copy the whole link again"
-                            .to_string()
-                    }
-                    _ => "is damaged (its compressed data is invalid)".to_string(),
-                };
-                return bad(why);
-            }
-        };
+    let payload = match inflate(deflated, MAX_PAYLOAD_BYTES) {
+        Ok((p, used)) if used == deflated.len() => p,
+        Ok((_, used)) => {
+            return bad(format!(
+                "is damaged ({} bytes after the end of its compressed data)",
+                deflated.len() - used
+            ))
+        }
+        Err(status) => {
+            use miniz_oxide::inflate::TINFLStatus;
+            let why = match status {
+                TINFLStatus::HasMoreOutput => format!(
+                    "expands to more than {MAX_PAYLOAD_BYTES} bytes, more than any model link"
+                ),
+                TINFLStatus::FailedCannotMakeProgress | TINFLStatus::NeedsMoreInput => {
+                    "is truncated (its compressed data ends early); copy the whole link again"
+                        .to_string()
+                }
+                _ => "is damaged (its compressed data is invalid)".to_string(),
+            };
+            return bad(why);
+        }
+    };
     let mut reader = Reader {
         bytes: &payload,
         pos: 0,
@@ -316,6 +416,38 @@ pub fn decode_walk(link: &str) -> Result<(GaitModel, Option<Rig>)> {
         r.validate()?;
     }
     Ok((model, rig))
+}
+
+/// Inflates raw deflate data into at most `limit` bytes, with how many input bytes the stream
+/// took (miniz_oxide's `decompress_to_vec_with_limit` does not say, so bytes after the stream
+/// would pass unseen); the same loop as that function's.
+fn inflate(
+    deflated: &[u8],
+    limit: usize,
+) -> std::result::Result<(Vec<u8>, usize), miniz_oxide::inflate::TINFLStatus> {
+    use miniz_oxide::inflate::core::{decompress, inflate_flags, DecompressorOxide};
+    use miniz_oxide::inflate::TINFLStatus;
+    let flags = inflate_flags::TINFL_FLAG_USING_NON_WRAPPING_OUTPUT_BUF;
+    let mut out = vec![0; deflated.len().saturating_mul(2).clamp(64, limit.max(64))];
+    let mut state = Box::<DecompressorOxide>::default();
+    let (mut used, mut out_pos) = (0, 0);
+    loop {
+        let (status, read, written) =
+            decompress(&mut state, &deflated[used..], &mut out, out_pos, flags);
+        used = (used + read).min(deflated.len());
+        out_pos += written;
+        match status {
+            TINFLStatus::Done => {
+                out.truncate(out_pos);
+                return Ok((out, used));
+            }
+            TINFLStatus::HasMoreOutput if out.len() < limit => {
+                let grown = out.len().saturating_mul(2).min(limit);
+                out.resize(grown, 0);
+            }
+            other => return Err(other),
+        }
+    }
 }
 
 /// Reads the rig block of a format 2 payload.
@@ -729,7 +861,7 @@ mod tests {
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
         for case in 0..300 {
             let m = random_model(&mut rng);
-            let link = encode(&m);
+            let link = encode(&m).unwrap();
             let d = decode(&link).unwrap_or_else(|e| panic!("case {case}: {e}"));
             d.validate().unwrap();
             assert_eq!(d.fps, m.fps);
@@ -768,7 +900,7 @@ mod tests {
                 }
             }
             // The decoded model survives another trip: its links carry the same model.
-            let again = decode(&encode(&d)).unwrap();
+            let again = decode(&encode(&d).unwrap()).unwrap();
             assert_eq!(again.signals.len(), d.signals.len());
             for (a, b) in d.signals.iter().zip(&again.signals) {
                 let step = f64::from(step_for(a, d.repeats, h, &LinkOptions::default()) as f32);
@@ -836,7 +968,7 @@ mod tests {
     #[test]
     fn prefixes_and_urls_are_accepted() {
         let m = small_model();
-        let s = encode(&m);
+        let s = encode(&m).unwrap();
         let d = decode(&s).unwrap();
         for variant in [
             format!("#m={s}"),
@@ -886,12 +1018,12 @@ mod tests {
     #[test]
     fn a_walk_link_carries_the_rig() {
         let (m, rig) = (small_model(), small_rig());
-        let s = encode_walk(&m, &rig);
+        let s = encode_walk(&m, &rig).unwrap();
         assert_eq!(URL_SAFE_NO_PAD.decode(&s).unwrap()[0], LINK_FORMAT_WITH_RIG);
         let (back, back_rig) = decode_walk(&s).unwrap();
         assert_eq!(
             back,
-            decode(&encode(&m)).unwrap(),
+            decode(&encode(&m).unwrap()).unwrap(),
             "the same model as format 1"
         );
         let r = back_rig.expect("a rig");
@@ -901,7 +1033,7 @@ mod tests {
         }
         assert!((r.speed_px_per_s - rig.speed_px_per_s).abs() <= RIG_STEP_PX / 2.0 + 1e-12);
         // A format 1 link has no rig; every cut of a format 2 link is refused.
-        assert!(decode_walk(&encode(&m)).unwrap().1.is_none());
+        assert!(decode_walk(&encode(&m).unwrap()).unwrap().1.is_none());
         for cut in 0..s.len() {
             let _ = decode_walk(&s[..cut]);
         }
@@ -912,22 +1044,30 @@ mod tests {
         let m = small_model();
         let mut twice = small_rig();
         twice.legs.push(twice.legs[0].clone());
-        assert!(decode_walk(&encode_walk(&m, &twice))
+        // The decoder refuses them in a link written past the encoder's checks...
+        let unchecked = |rig: &Rig| pack(LINK_FORMAT_WITH_RIG, &walk_payload(&m, rig));
+        assert!(decode_walk(&unchecked(&twice))
+            .unwrap_err()
+            .to_string()
+            .contains("twice"));
+        // ... and the encoder refuses to write them.
+        assert!(encode_walk(&m, &twice)
             .unwrap_err()
             .to_string()
             .contains("twice"));
         let mut one_point = small_rig();
         one_point.legs[0].points.truncate(1);
         one_point.legs[0].segment_px.clear();
-        assert!(decode_walk(&encode_walk(&m, &one_point))
+        assert!(decode_walk(&unchecked(&one_point))
             .unwrap_err()
             .to_string()
             .contains("fewer than 2"));
+        assert!(encode_walk(&m, &one_point).is_err());
     }
 
     #[test]
     fn unknown_formats_are_refused() {
-        let s = encode(&small_model());
+        let s = encode(&small_model()).unwrap();
         let mut b = URL_SAFE_NO_PAD.decode(&s).unwrap();
         for f in [0u8, 3, 255] {
             b[0] = f;
@@ -938,7 +1078,7 @@ mod tests {
 
     #[test]
     fn truncated_and_corrupt_links_are_refused() {
-        let s = encode(&small_model());
+        let s = encode(&small_model()).unwrap();
         // Every cut of the text gives an error, never a panic.
         for cut in 0..s.len() {
             let _ = decode(&s[..cut]).map(|_| panic!("cut at {cut} decoded"));
@@ -1056,11 +1196,199 @@ mod tests {
         m.signals[1].id.unit = "m".into();
         m.signals[1].amplitude.iter_mut().for_each(|a| *a = 0.0);
         m.signals[1].id.name = "x".repeat(1000);
-        let s = encode(&m);
-        // Whatever came out reads back as Ok or a clear Err.
-        let _ = decode(&s);
+        // A non-finite model is refused, not written with NaN as 0 (issue 15, case 2).
+        let e = encode(&m).unwrap_err().to_string();
+        assert!(e.contains("non-finite"), "{e}");
+        m.signals[0].amplitude[0] = 0.0;
+        m.signals[0].bias = 0.0;
+        // Whatever payload the writer makes of an odd model reads back as Ok or a clear Err.
+        let _ = decode(&pack(
+            LINK_FORMAT,
+            &model_payload(&m, &LinkOptions::default()),
+        ));
         m.repeats = 0;
         m.components = 0;
-        let _ = decode(&encode(&m));
+        assert!(encode(&m).is_err());
+        let _ = decode(&pack(
+            LINK_FORMAT,
+            &model_payload(&m, &LinkOptions::default()),
+        ));
+    }
+
+    /// A string of exactly `bytes` bytes (two-byte letters and one ASCII digit run), unique by
+    /// `i`, and long names of one start differ only at their end.
+    fn long_text(i: usize, bytes: usize, rng: &mut Rng) -> String {
+        let tail = format!("#{i}");
+        let mut t = String::new();
+        while t.len() + 2 + tail.len() <= bytes {
+            t.push(['é', 'ü', 'ß'][rng.below(3)]);
+        }
+        while t.len() + tail.len() < bytes {
+            t.push('a');
+        }
+        t + &tail
+    }
+
+    /// A model and a rig at the limits the decoder reads: `signals` signals with names and
+    /// joints of 256 bytes, start frames up to 10^7, K up to the total-bin cap, legs of 64
+    /// points and segments up to the rig's size cap.
+    fn model_at_limits(rng: &mut Rng, signals: usize) -> (GaitModel, Rig) {
+        let repeats = 1 + rng.below(64);
+        let per_signal = (MAX_TOTAL_BINS / signals).min(MAX_BINS + 1) - 1;
+        let components = (per_signal / repeats) * repeats;
+        let mut model = small_model();
+        model.repeats = repeats;
+        model.components = components;
+        model.fps = [crate::settings::MIN_FPS, crate::settings::MAX_FPS, 29.97][rng.below(3)];
+        model.signals = (0..signals)
+            .map(|i| {
+                let mut s = small_model().signals[0].clone();
+                s.id.leg = None;
+                s.id.name = long_text(i, MAX_STRING_BYTES, rng);
+                s.id.joint = long_text(i + 1, MAX_STRING_BYTES - rng.below(2), rng);
+                s.id.unit = long_text(0, MAX_STRING_BYTES, rng);
+                s.start_frame = MAX_START_FRAME - rng.below(2);
+                s.amplitude = vec![0.0; components + 1];
+                s.phase = vec![0.0; components + 1];
+                // A few harmonics, so that the payload stays far below its 1 MiB cap.
+                for h in [1, 2, 1 + rng.below(DEFAULT_HARMONICS)] {
+                    if h * repeats <= components {
+                        s.amplitude[h * repeats] = 1.0 + rng.unit() * 90.0;
+                        s.phase[h * repeats] = rng.unit() * 3.0;
+                    }
+                }
+                s
+            })
+            .collect();
+        let leg = |l: Leg, rng: &mut Rng| RigLeg {
+            leg: l,
+            points: (0..crate::rig::MAX_LEG_POINTS)
+                .map(|p| long_text(p, 1 + rng.below(MAX_STRING_BYTES), rng))
+                .collect(),
+            segment_px: (1..crate::rig::MAX_LEG_POINTS)
+                .map(|_| 1.0 + rng.unit() * (crate::rig::MAX_RIG_PX - 1.0))
+                .collect(),
+        };
+        let rig = Rig {
+            legs: Leg::ALL.iter().map(|&l| leg(l, rng)).collect(),
+            body_length_px: crate::rig::MAX_RIG_PX,
+            body_width_px: rng.unit() * 100.0,
+            speed_px_per_s: -crate::rig::MAX_RIG_PX,
+        };
+        (model, rig)
+    }
+
+    #[test]
+    fn models_at_the_limits_round_trip() {
+        let mut rng = Rng(0x5eed_0f_1175);
+        for (case, signals) in [1, 7, 300, MAX_SIGNALS].into_iter().enumerate() {
+            let (m, rig) = model_at_limits(&mut rng, signals);
+            let link = encode_walk(&m, &rig).unwrap_or_else(|e| panic!("case {case}: {e}"));
+            let (d, r) = decode_walk(&link).unwrap();
+            assert_eq!(d.signals.len(), signals);
+            assert_eq!(d.repeats, m.repeats);
+            for (a, b) in m.signals.iter().zip(&d.signals) {
+                assert_eq!(a.id, b.id, "case {case}");
+                assert_eq!(a.start_frame, b.start_frame);
+                for k in 0..=d.components {
+                    let e = (a.amplitude[k] - b.amplitude[k]).abs();
+                    assert!(e < 0.02, "case {case} bin {k}: {e}");
+                }
+            }
+            let r = r.unwrap();
+            for (a, b) in rig.legs.iter().zip(&r.legs) {
+                assert_eq!(a.points, b.points);
+                for (x, y) in a.segment_px.iter().zip(&b.segment_px) {
+                    assert!((x - y).abs() <= RIG_STEP_PX / 2.0 + 1e-6 * x, "{x} {y}");
+                }
+            }
+            assert!((r.body_length_px - rig.body_length_px).abs() <= RIG_STEP_PX / 2.0);
+            assert!((r.speed_px_per_s - rig.speed_px_per_s).abs() <= RIG_STEP_PX / 2.0);
+        }
+    }
+
+    #[test]
+    fn the_encoder_refuses_what_the_decoder_would() {
+        // Issue 15, case 5: each of these was written, and the link never opened (or, for
+        // the segment, opened as 1.8e18 px).
+        let mut rng = Rng(7);
+        let (m, rig) = model_at_limits(&mut rng, 3);
+        let refused = |m: &GaitModel, rig: &Rig| encode_walk(m, rig).unwrap_err().to_string();
+        let (mut many, _) = model_at_limits(&mut rng, MAX_SIGNALS);
+        many.signals.push(many.signals[0].clone());
+        many.signals[MAX_SIGNALS].id.name = "one more".into();
+        many.signals
+            .iter_mut()
+            .for_each(|s| s.amplitude.truncate(2));
+        many.signals.iter_mut().for_each(|s| s.phase.truncate(2));
+        many.components = 1;
+        let e = encode(&many).unwrap_err().to_string();
+        assert_eq!(e, "setting model.signals: has 1025 signals, more than 1024");
+        // Two names over 256 bytes with the same start.
+        let mut long = m.clone();
+        let start = "x".repeat(MAX_STRING_BYTES);
+        long.signals[0].id.name = format!("{start}a");
+        long.signals[1].id.name = format!("{start}b");
+        let e = refused(&long, &rig);
+        assert!(
+            e.contains("its name is 257 bytes long, more than the 256 a link holds"),
+            "{e}"
+        );
+        let mut joint = m.clone();
+        joint.signals[2].id.joint = "j".repeat(300);
+        assert!(refused(&joint, &rig).contains("its joint is 300 bytes"));
+        let mut late = m.clone();
+        late.signals[0].start_frame = MAX_START_FRAME + 1;
+        assert!(refused(&late, &rig).contains("past the 10000000 a link holds"));
+        let mut twice = m.clone();
+        twice.signals[1].id.name = twice.signals[0].id.name.clone();
+        assert!(refused(&twice, &rig).contains("is the name of two signals"));
+        // A rig leg of 70 points, a segment of 1e300 px.
+        let mut points = rig.clone();
+        points.legs[0].points = (0..70).map(|i| format!("p{i}")).collect();
+        points.legs[0].segment_px = vec![10.0; 69];
+        let e = refused(&m, &points);
+        assert!(e.contains("has 70 points, more than 64"), "{e}");
+        let mut huge = rig.clone();
+        huge.legs[1].segment_px[0] = 1e300;
+        let e = refused(&m, &huge);
+        assert!(
+            e.contains("rig.legs: front-right: segment lengths must be positive"),
+            "{e}"
+        );
+        assert!(e.ends_with("got 1e300"), "{e}");
+        let mut named = rig.clone();
+        named.legs[2].points[3] = "p".repeat(MAX_STRING_BYTES + 1);
+        assert!(refused(&m, &named).contains("is 257 bytes long"));
+        // A NaN model is refused, not written as 0.
+        let mut nan = m.clone();
+        nan.signals[0].amplitude[1] = f64::NAN;
+        assert!(refused(&nan, &rig).contains("non-finite"));
+        // And the model at the limits itself is written.
+        assert!(encode_walk(&m, &rig).is_ok());
+    }
+
+    #[test]
+    fn bytes_after_the_deflate_stream_are_refused() {
+        let s = encode(&small_model()).unwrap();
+        let mut b = URL_SAFE_NO_PAD.decode(&s).unwrap();
+        assert!(decode(&URL_SAFE_NO_PAD.encode(&b)).is_ok());
+        for extra in [&[0u8][..], &[1, 2, 3], &[0xff; 40]] {
+            let mut c = b.clone();
+            c.extend_from_slice(extra);
+            assert_eq!(
+                err(&URL_SAFE_NO_PAD.encode(&c)),
+                format!(
+                    "setting link: is damaged ({} bytes after the end of its compressed data)",
+                    extra.len()
+                )
+            );
+        }
+        // A walk link too.
+        b = URL_SAFE_NO_PAD
+            .decode(encode_walk(&small_model(), &small_rig()).unwrap())
+            .unwrap();
+        b.push(0);
+        assert!(err(&URL_SAFE_NO_PAD.encode(&b)).contains("1 bytes after the end"));
     }
 }

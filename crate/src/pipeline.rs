@@ -450,6 +450,8 @@ impl Pipeline {
             thesis_exact: settings.thesis_exact,
             signals: models,
         };
+        // The last guard: whatever the numbers did on the way, no NaN leaves an analysis.
+        model.check_finite()?;
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
             let series = CompiledSeries::new(sm, model.period_s(), model.repeats);
             // At frame f the series depends only on (f - start) modulo its period in frames

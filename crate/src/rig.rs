@@ -223,7 +223,8 @@ impl Rig {
                     name,
                     format!(
                         "must be a finite number of at most {MAX_RIG_PX} px in size \
-                         (not negative for lengths), got {v}"
+                         (not negative for lengths), got {}",
+                        crate::settings::short_number(v)
                     ),
                 );
             }
@@ -268,8 +269,9 @@ impl Rig {
                 return bad(
                     "legs",
                     format!(
-                        "{}: segment lengths must be positive and at most {MAX_RIG_PX} px, got {s}",
-                        l.leg
+                        "{}: segment lengths must be positive and at most {MAX_RIG_PX} px, got {}",
+                        l.leg,
+                        crate::settings::short_number(*s)
                     ),
                 );
             }

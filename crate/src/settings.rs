@@ -11,6 +11,28 @@ use serde::Deserialize;
 use crate::chains::Chain;
 use crate::error::{Error, Result};
 
+/// The lowest frame rate accepted anywhere (options, a time column, a model): one frame in
+/// 1000 s. Below it a stride lasts so long that times overflow to infinity (fps `5e-324` gave a
+/// NaN walk).
+pub const MIN_FPS: f64 = 1e-3;
+/// The highest frame rate accepted anywhere.
+pub const MAX_FPS: f64 = 10_000.0;
+
+/// True for a frame rate in [`MIN_FPS`, `MAX_FPS`] (false for NaN).
+pub fn fps_in_range(fps: f64) -> bool {
+    (MIN_FPS..=MAX_FPS).contains(&fps)
+}
+
+/// A number as an error message shows it: plainly, or in exponent form when plain digits
+/// would run to hundreds of characters (`5e-324`, `1e300`).
+pub fn short_number(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-6..1e15).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Frame rate assumed when neither the caller nor the file gives one (the thesis's 24 fps).
 pub const DEFAULT_FPS: f64 = 24.0;
 /// Repeats R of the periodic extension.
@@ -173,10 +195,10 @@ impl Settings {
     pub fn from_options(o: &Options) -> Result<Settings> {
         let d = Settings::default();
         if let Some(fps) = o.fps {
-            if !(fps.is_finite() && fps > 0.0 && fps <= 10_000.0) {
+            if !fps_in_range(fps) {
                 return Err(Error::setting(
                     "fps",
-                    format!("must be a frame rate above 0 and at most 10000 frames per second, got {fps}"),
+                    format!("must be a frame rate of at least {MIN_FPS} and at most {MAX_FPS} frames per second, got {}", short_number(fps)),
                 ));
             }
         }
@@ -276,6 +298,21 @@ mod tests {
             (
                 Options {
                     fps: Some(f64::NAN),
+                    ..Default::default()
+                },
+                "fps",
+            ),
+            (
+                // Issue 15, case 2: the smallest double gave a NaN walk.
+                Options {
+                    fps: Some(5e-324),
+                    ..Default::default()
+                },
+                "fps",
+            ),
+            (
+                Options {
+                    fps: Some(0.000_999),
                     ..Default::default()
                 },
                 "fps",

@@ -125,6 +125,62 @@ impl Player {
     }
 }
 
+/// The most times one [`synthesize`] call from outside (JS) takes.
+pub const MAX_SYNTH_TIMES: usize = 1_000_000;
+/// The most terms (bins carrying energy, over every voice, times the times) one call from
+/// outside evaluates: 2^28, about a second of WebAssembly. A 24-signal model of 250 bins
+/// takes 44,000 times at once; a page asks for a few thousand.
+pub const MAX_SYNTH_TERMS: usize = 1 << 28;
+
+/// Checks, before any work, what a [`synthesize`] call from outside asks: a valid model,
+/// finite times, at most [`MAX_SYNTH_TIMES`] of them and [`MAX_SYNTH_TERMS`] terms.
+///
+/// # Errors
+///
+/// What [`GaitModel::validate`] refuses, a setting error `timesS` otherwise.
+pub fn check_synthesis(model: &GaitModel, times_s: &[f64]) -> crate::error::Result<()> {
+    use crate::error::Error;
+    model.validate()?;
+    if times_s.len() > MAX_SYNTH_TIMES {
+        return Err(Error::setting(
+            "timesS",
+            format!(
+                "has {} times, more than the {MAX_SYNTH_TIMES} one call takes",
+                times_s.len()
+            ),
+        ));
+    }
+    if let Some(t) = times_s.iter().find(|t| !t.is_finite()) {
+        return Err(Error::setting(
+            "timesS",
+            format!("every time must be finite, got {t}"),
+        ));
+    }
+    let bins: usize = voices(model)
+        .iter()
+        .map(|v| {
+            v.source
+                .amplitude
+                .iter()
+                .filter(|a| **a != 0.0)
+                .count()
+                .max(1)
+        })
+        .sum();
+    let terms = bins.saturating_mul(times_s.len());
+    if terms > MAX_SYNTH_TERMS {
+        return Err(Error::setting(
+            "timesS",
+            format!(
+                "{} times of {bins} terms are {terms} terms, more than the {MAX_SYNTH_TERMS} \
+                 one call evaluates: ask for fewer times at once",
+                times_s.len()
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Every voice of the rig at each of `times_s` (seconds from the first kept raw frame).
 pub fn synthesize(model: &GaitModel, times_s: &[f64]) -> Vec<SynthSignal> {
     Player::new(model)

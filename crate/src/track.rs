@@ -134,7 +134,7 @@ pub enum FpsSource {
 }
 
 /// The frame rate to use: the caller's (warning when the file's time column disagrees by more
-/// than 1 %), else the time column's when it is a rate (in (0, 10000]), else [`DEFAULT_FPS`]
+/// than 1 %), else the time column's when it is a rate (in `[MIN_FPS, MAX_FPS]`, [`crate::settings`]), else [`DEFAULT_FPS`]
 /// with a warning. Returns the rate, where it came from and the warning, if any.
 pub fn resolve_fps(given: Option<f64>, time_s: Option<&[f64]>) -> (f64, FpsSource, Option<String>) {
     match (given, time_s.and_then(fps_from_times)) {
@@ -145,7 +145,7 @@ pub fn resolve_fps(given: Option<f64>, time_s: Option<&[f64]>) -> (f64, FpsSourc
             (f, FpsSource::Given, warning)
         }
         (Some(f), None) => (f, FpsSource::Given, None),
-        (None, Some(t)) if t.is_finite() && t > 0.0 && t <= 10_000.0 => {
+        (None, Some(t)) if crate::settings::fps_in_range(t) => {
             (t, FpsSource::TimeColumn, None)
         }
         _ => (

@@ -67,6 +67,14 @@ const CATALOGUE: &[(&str, &str)] = &[
         "overflow_1e309.csv",
         "line 4, column 3: not a finite number: \"1e309\"",
     ),
+    (
+        "coords_1e153.csv",
+        "line 2, column 2: a number too large (at most 1e100 in size): \"1.8e+153\"",
+    ),
+    (
+        "coords_times_1e200.csv",
+        "line 2, column 2: a number too large (at most 1e100 in size): \"1.8e+203\"",
+    ),
     ("nan_everywhere.csv", "above the likelihood cut-off"),
     (
         "duplicate_columns.csv",
@@ -222,7 +230,8 @@ fn chain(leg: Leg, points: &[&str]) -> Chain {
 fn bad_options_name_the_setting() {
     let o = Options::default;
     let cases: Vec<(&str, Options, &str)> = vec![
-        ("fps zero", Options { fps: Some(0.0), ..o() }, "setting fps: must be a frame rate above 0"),
+        ("fps zero", Options { fps: Some(0.0), ..o() }, "setting fps: must be a frame rate of at least 0.001"),
+        ("fps smallest double", Options { fps: Some(5e-324), ..o() }, "setting fps: must be a frame rate of at least 0.001 and at most 10000 frames per second, got 5e-324"),
         ("fps negative", Options { fps: Some(-15.0), ..o() }, "setting fps:"),
         ("fps absurd", Options { fps: Some(1e9), ..o() }, "at most 10000 frames per second"),
         ("fps NaN", Options { fps: Some(f64::NAN), ..o() }, "setting fps:"),

@@ -62,7 +62,7 @@ fn jones_link_fits_the_budget_and_every_clip_stays_close() {
     for stem in CLIPS {
         let a = horse(&format!("niknejad-dlc-horse/{stem}.csv"));
         assert_eq!(a.model.signals.len(), 20, "{stem}");
-        let s = link::encode(&a.model);
+        let s = link::encode(&a.model).unwrap();
         let d = link::decode(&format!("#m={s}")).unwrap();
         d.validate().unwrap();
         assert_eq!(d.signals.len(), 20);
@@ -96,7 +96,7 @@ fn jones_link_fits_the_budget_and_every_clip_stays_close() {
         assert!(angle <= 0.5, "{stem}: {angle} deg");
         assert!(length <= 0.5, "{stem}: {length} px");
         // The decoded model encodes to the same link: rounding is idempotent.
-        assert_eq!(link::encode(&d), s, "{stem}");
+        assert_eq!(link::encode(&d).unwrap(), s, "{stem}");
     }
 }
 
@@ -129,7 +129,7 @@ fn link_tradeoff_table() {
             angle_step_deg: step,
             length_step_px: 2.0 * step,
         };
-        let s = link::encode_with(&a.model, &o);
+        let s = link::encode_with(&a.model, &o).unwrap();
         let d = link::decode(&s).unwrap();
         let (angle, length) = walk_error(&a.model, &d);
         println!("| {h} | {step} | {} | {angle:.3} | {length:.3} |", s.len());

@@ -57,6 +57,14 @@ const FILES: &[(&str, &[u8], &str)] = &[
         "overflow_1e309.csv",
         "line 4, column 3: not a finite number: \"1e309\""
     ),
+    bad!(
+        "coords_1e153.csv",
+        "line 2, column 2: a number too large (at most 1e100 in size): \"1.8e+153\""
+    ),
+    bad!(
+        "coords_times_1e200.csv",
+        "line 2, column 2: a number too large (at most 1e100 in size): \"1.8e+203\""
+    ),
     bad!("nan_everywhere.csv", "above the likelihood cut-off"),
     bad!(
         "duplicate_columns.csv",

@@ -16,7 +16,8 @@ fn check(text: &str) {
             let again = match &rig {
                 Some(r) => encode_walk(&model, r),
                 None => encode(&model),
-            };
+            }
+            .expect("a decoded model encodes again");
             assert!(decode_walk(&again).is_ok());
         }
         Err(e) => assert!(!e.to_string().is_empty()),

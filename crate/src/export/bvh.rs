@@ -164,10 +164,14 @@ pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<Stri
     model.validate()?;
     rig.validate()?;
     let fps = options.fps.unwrap_or(model.fps);
-    if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
+    // At least the frame rate every other entry point takes (settings::MIN_FPS).
+    if !(fps.is_finite() && fps >= crate::settings::MIN_FPS && fps <= 1000.0) {
         return Err(Error::setting(
             "fps",
-            format!("must be in (0, 1000] frames per second, got {fps}"),
+            format!(
+                "must be in [{}, 1000] frames per second, got {fps}",
+                crate::settings::MIN_FPS
+            ),
         ));
     }
     let frames = options

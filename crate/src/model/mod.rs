@@ -14,6 +14,14 @@ pub mod stride_error;
 /// The model's format version, bumped when its meaning changes.
 pub const MODEL_FORMAT: u32 = 1;
 
+/// The most signals a model may have, wherever it comes from (a link, a model JSON, JS): what
+/// the link decoder reads, checked by [`GaitModel::validate`] before any work.
+pub const MAX_SIGNALS: usize = 1024;
+/// The most bins beyond bin 0 one signal of a model may have (its lists hold one more).
+pub const MAX_BINS: usize = 1 << 16;
+/// The most bins over all signals of a model (bounds its memory to 32 MiB).
+pub const MAX_TOTAL_BINS: usize = 1 << 21;
+
 /// One signal's Fourier model.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(from = "FlatSignalModel")]
@@ -311,8 +319,15 @@ impl GaitModel {
                 format!("is {}, this version reads {MODEL_FORMAT}", self.format),
             );
         }
-        if !(self.fps.is_finite() && self.fps > 0.0 && self.fps <= 10_000.0) {
-            return bad("fps", format!("must be in (0, 10000], got {}", self.fps));
+        if !crate::settings::fps_in_range(self.fps) {
+            use crate::settings::{MAX_FPS, MIN_FPS};
+            return bad(
+                "fps",
+                format!(
+                    "must be in [{MIN_FPS}, {MAX_FPS}], got {}",
+                    crate::settings::short_number(self.fps)
+                ),
+            );
         }
         if self.stride_frames < 2 || self.stride_frames > 100_000 {
             return bad(
@@ -323,11 +338,56 @@ impl GaitModel {
         if self.repeats == 0 || self.repeats > 64 {
             return bad("repeats", format!("must be 1 to 64, got {}", self.repeats));
         }
+        // The caps first, so that a huge model is refused before its numbers are read.
+        if self.signals.len() > MAX_SIGNALS {
+            return bad(
+                "signals",
+                format!(
+                    "has {} signals, more than {MAX_SIGNALS}",
+                    self.signals.len()
+                ),
+            );
+        }
+        let total: usize = self.signals.iter().map(|s| s.amplitude.len()).sum();
+        if total > MAX_TOTAL_BINS {
+            return bad(
+                "signals",
+                format!("hold {total} bins in all, more than {MAX_TOTAL_BINS}"),
+            );
+        }
         for s in &self.signals {
-            let ok_len = s.amplitude.len() == s.phase.len() && s.amplitude.len() <= 1 << 20;
+            if s.amplitude.len() > MAX_BINS + 1 {
+                return Err(Error::track(
+                    crate::chains::clip(&s.id.name),
+                    format!(
+                        "has {} bins, more than {} (bins 0 ..= {MAX_BINS})",
+                        s.amplitude.len(),
+                        MAX_BINS + 1
+                    ),
+                ));
+            }
+            if s.amplitude.len() != s.phase.len() {
+                return Err(Error::track(
+                    crate::chains::clip(&s.id.name),
+                    "has a model with unequal amplitude and phase lists or non-finite numbers",
+                ));
+            }
+        }
+        self.check_finite()
+    }
+
+    /// Refuses a model holding a non-finite number (a bias, amplitude or phase), naming the
+    /// first such signal: what an analysis checks before it hands its model out, so that no
+    /// NaN is ever shown, stored or shared.
+    ///
+    /// # Errors
+    ///
+    /// A track error naming the signal.
+    pub fn check_finite(&self) -> Result<()> {
+        for s in &self.signals {
             let finite =
                 s.bias.is_finite() && s.amplitude.iter().chain(&s.phase).all(|v| v.is_finite());
-            if !ok_len || !finite {
+            if !finite {
                 return Err(Error::track(
                     crate::chains::clip(&s.id.name),
                     "has a model with unequal amplitude and phase lists or non-finite numbers",

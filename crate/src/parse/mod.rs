@@ -379,6 +379,14 @@ pub(crate) struct Numbers {
     pub decimal_comma: bool,
 }
 
+/// The largest number a cell may hold, in size: far beyond any coordinate, angle, time or
+/// rate, and small enough that the squares and sums of the later stages stay finite (at 1e153
+/// and beyond they overflowed to NaN biases and amplitudes).
+pub const MAX_CELL_MAGNITUDE: f64 = 1e100;
+
+/// The problem named for a cell beyond [`MAX_CELL_MAGNITUDE`].
+const OUT_OF_RANGE: &str = "a number too large (at most 1e100 in size)";
+
 impl Numbers {
     /// A cell's value: `NaN` when missing, an error naming line, column and header otherwise.
     ///
@@ -426,7 +434,8 @@ impl Numbers {
             return Err("not a number");
         }
         match text.parse::<f64>() {
-            Ok(v) if v.is_finite() => Ok(v),
+            Ok(v) if v.is_finite() && v.abs() <= MAX_CELL_MAGNITUDE => Ok(v),
+            Ok(v) if v.is_finite() => Err(OUT_OF_RANGE),
             Ok(_) => Err("not a finite number"),
             Err(_) => Err("not a number"),
         }
@@ -702,6 +711,12 @@ mod tests {
         }
         for bad in ["inf", "-inf", "Infinity", "1e309", "-1e309"] {
             assert_eq!(dot.value(bad), Err("not a finite number"), "{bad}");
+        }
+        // Issue 15, case 2: coordinates of 1e153 and more gave NaN models.
+        assert_eq!(dot.value("1e100"), Ok(1e100));
+        assert_eq!(dot.value("-1e100"), Ok(-1e100));
+        for huge in ["1.1e100", "-1e153", "3e200", "1e308"] {
+            assert_eq!(dot.value(huge), Err(OUT_OF_RANGE), "{huge}");
         }
         assert_eq!(dot.value("abc"), Err("not a number"));
         assert_eq!(dot.value("-nan"), Err("not a number"));

@@ -125,7 +125,8 @@ impl Session {
     ///
     /// # Errors
     ///
-    /// Nothing shown yet.
+    /// Nothing shown yet, or a model whose link would not open (non-finite numbers, names
+    /// too long for a link, more signals than a link holds: [`crate::link::check_encodable`]).
     pub fn share_link(&self) -> Result<String> {
         let (model, rig) = match (&self.analysis, &self.view) {
             (Some(a), _) => (&a.model, a.rig.as_ref()),
@@ -136,10 +137,10 @@ impl Session {
                 ))
             }
         };
-        Ok(match rig {
+        match rig {
             Some(rig) => crate::link::encode_walk(model, rig),
             None => crate::link::encode(model),
-        })
+        }
     }
 
     /// The file's analysis shown, if any.

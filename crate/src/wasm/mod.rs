@@ -67,12 +67,7 @@ pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
 pub fn synthesize(model: JsValue, times_s: &[f64]) -> Result<Array, JsError> {
     let model: GaitModel =
         serde_wasm_bindgen::from_value(model).map_err(|e| JsError::new(&format!("model: {e}")))?;
-    model.validate().map_err(js_error)?;
-    if let Some(t) = times_s.iter().find(|t| !t.is_finite()) {
-        return Err(JsError::new(&format!(
-            "timesS: every time must be finite, got {t}"
-        )));
-    }
+    crate::synthesis::check_synthesis(&model, times_s).map_err(js_error)?;
     let out = Array::new();
     for s in synthesize_model(&model, times_s) {
         let obj: JsValue = Object::new().into();

@@ -44,10 +44,7 @@ fn rig_from_js(rig: JsValue) -> Result<Rig, JsError> {
 /// `rig` as `Walker.rig()` returns it, so that the walk from the link keeps the proportions.
 #[wasm_bindgen(js_name = encodeWalk)]
 pub fn encode_walk(model: JsValue, rig: JsValue) -> Result<String, JsError> {
-    Ok(link::encode_walk(
-        &model_from_js(model, NOT_A_MODEL)?,
-        &rig_from_js(rig)?,
-    ))
+    link::encode_walk(&model_from_js(model, NOT_A_MODEL)?, &rig_from_js(rig)?).map_err(js_error)
 }
 
 /// A link's model and rig: `decodeWalk(text)` gives `{ model, rig }`, `rig` `null` for a
@@ -74,7 +71,7 @@ pub fn walker_for(model: JsValue, rig: JsValue) -> Result<super::Walker, JsError
 /// `#m=` before it. Quantised as README ("Sharing and exports") states.
 #[wasm_bindgen(js_name = encodeModel)]
 pub fn encode_model(model: JsValue) -> Result<String, JsError> {
-    Ok(link::encode(&model_from_js(model, NOT_A_MODEL)?))
+    link::encode(&model_from_js(model, NOT_A_MODEL)?).map_err(js_error)
 }
 
 /// A model from a link: `decodeModel(text)` takes the fragment value with or without `#m=`
