@@ -1280,7 +1280,7 @@ mod tests {
 
     #[test]
     fn models_at_the_limits_round_trip() {
-        let mut rng = Rng(0x5eed_0f_1175);
+        let mut rng = Rng(0x5eed_0f11_75aa);
         for (case, signals) in [1, 7, 300, MAX_SIGNALS].into_iter().enumerate() {
             let (m, rig) = model_at_limits(&mut rng, signals);
             let link = encode_walk(&m, &rig).unwrap_or_else(|e| panic!("case {case}: {e}"));

@@ -357,4 +357,46 @@ mod tests {
             assert!((a - b).abs() < 1e-9, "{a} {b}");
         }
     }
+
+    #[test]
+    fn oversized_calls_are_refused_before_the_work() {
+        // Issue 15, case 4: 10^7 times, or a million components, ran for minutes.
+        let model = crate::session::testing::four_leg_model();
+        let ok: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
+        check_synthesis(&model, &ok).unwrap();
+        let start = std::time::Instant::now();
+        let many = vec![0.0; 10_000_000];
+        let e = check_synthesis(&model, &many).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "setting timesS: has 10000000 times, more than the 1000000 one call takes"
+        );
+        let mut wide = model.clone();
+        wide.components = 1_000_000;
+        for s in &mut wide.signals {
+            s.amplitude = vec![0.5; 1_000_001];
+            s.phase = vec![0.0; 1_000_001];
+        }
+        let e = check_synthesis(&wide, &ok).unwrap_err().to_string();
+        assert!(e.contains("has 1000001 bins, more than 65537"), "{e}");
+        // Within every count cap, but too many terms at once.
+        let mut dense = model.clone();
+        dense.components = 60_000;
+        dense.signals.truncate(8);
+        for s in &mut dense.signals {
+            s.amplitude = vec![0.5; 60_001];
+            s.phase = vec![0.0; 60_001];
+        }
+        let times = vec![0.0; 1_000_000];
+        let e = check_synthesis(&dense, &times).unwrap_err().to_string();
+        assert!(
+            e.contains("more than the 268435456 one call evaluates"),
+            "{e}"
+        );
+        let e = check_synthesis(&model, &[0.0, f64::NAN])
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "setting timesS: every time must be finite, got NaN");
+        assert!(start.elapsed().as_secs_f64() < 5.0, "{:?}", start.elapsed());
+    }
 }

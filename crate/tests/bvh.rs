@@ -509,7 +509,7 @@ fn bad_options_and_rigs_are_refused_with_a_message() {
     let a = jones();
     let rig = a.rig.as_ref().unwrap();
     let err = |o: BvhOptions, r: &Rig| to_bvh(&a.model, r, &o).unwrap_err().to_string();
-    for fps in [0.0, -1.0, f64::NAN, 5000.0] {
+    for fps in [0.0, -1.0, f64::NAN, 5000.0, 5e-324] {
         assert!(err(
             BvhOptions {
                 fps: Some(fps),
@@ -552,6 +552,33 @@ fn bad_options_and_rigs_are_refused_with_a_message() {
     let mut short = rig.clone();
     short.legs[0].points.pop();
     assert!(err(BvhOptions::default(), &short).contains("points"));
+    // Issue 15, case 3: a 100,000-point leg took 3.9 GB and trapped; refused before the work.
+    let mut long = rig.clone();
+    long.legs[0].points = (0..100_000).map(|i| format!("p{i}")).collect();
+    long.legs[0].segment_px = vec![1.0; 99_999];
+    let start = std::time::Instant::now();
+    let e = err(BvhOptions::default(), &long);
+    assert!(e.contains("has 100000 points, more than 64"), "{e}");
+    assert!(start.elapsed().as_secs_f64() < 1.0, "{:?}", start.elapsed());
+    // At the caps (64 points a leg, 100,000 frames) the file stays bounded: its size grows
+    // with points x frames, not with their square.
+    let mut wide = rig.clone();
+    wide.legs[0].points = (0..gaitwave::rig::MAX_LEG_POINTS)
+        .map(|i| format!("p{i}"))
+        .collect();
+    wide.legs[0].segment_px = vec![3.0; gaitwave::rig::MAX_LEG_POINTS - 1];
+    let sizes: Vec<usize> = [200, 400]
+        .into_iter()
+        .map(|frames| {
+            let o = BvhOptions {
+                frames: Some(frames),
+                ..Default::default()
+            };
+            to_bvh(&a.model, &wide, &o).unwrap().len()
+        })
+        .collect();
+    // Twice the frames, about twice the motion (the hierarchy is the same).
+    assert!(sizes[1] < 2 * sizes[0] + 1000, "{sizes:?}");
     let mut none = a.model.clone();
     none.signals.clear();
     assert!(to_bvh(&none, rig, &BvhOptions::default())

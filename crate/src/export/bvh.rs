@@ -165,7 +165,7 @@ pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<Stri
     rig.validate()?;
     let fps = options.fps.unwrap_or(model.fps);
     // At least the frame rate every other entry point takes (settings::MIN_FPS).
-    if !(fps.is_finite() && fps >= crate::settings::MIN_FPS && fps <= 1000.0) {
+    if !(crate::settings::MIN_FPS..=1000.0).contains(&fps) {
         return Err(Error::setting(
             "fps",
             format!(

@@ -131,6 +131,7 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
             ))
         }
     }
+    check_counts(obj)?;
     let doc: Incoming = serde_json::from_str(text).map_err(json_error)?;
     let _ = doc.schema;
     let model = GaitModel {
@@ -158,6 +159,48 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
         }
     }
     Ok(model)
+}
+
+/// The model caps ([`crate::model::MAX_SIGNALS`], `MAX_BINS`, `MAX_TOTAL_BINS`, the link
+/// decoder's) checked on the parsed document, before its signals are read into a model: 100,000
+/// signals or a million components are refused here, not after building them.
+fn check_counts(obj: &serde_json::Map<String, serde_json::Value>) -> Result<()> {
+    use crate::model::{MAX_BINS, MAX_SIGNALS, MAX_TOTAL_BINS};
+    let Some(signals) = obj.get("signals").and_then(|s| s.as_array()) else {
+        // Missing or of the wrong type: the typed read says so with its position.
+        return Ok(());
+    };
+    if signals.len() > MAX_SIGNALS {
+        return Err(Error::setting(
+            "model.signals",
+            format!("has {} signals, more than {MAX_SIGNALS}", signals.len()),
+        ));
+    }
+    let mut total = 0usize;
+    for (i, s) in signals.iter().enumerate() {
+        for list in ["amplitude", "phase"] {
+            let len = s.get(list).and_then(|l| l.as_array()).map_or(0, Vec::len);
+            if len > MAX_BINS + 1 {
+                return Err(Error::setting(
+                    format!("model.signals[{i}].{list}"),
+                    format!(
+                        "has {len} bins, more than {} (bins 0 ..= {MAX_BINS})",
+                        MAX_BINS + 1
+                    ),
+                ));
+            }
+            if list == "amplitude" {
+                total += len;
+            }
+        }
+    }
+    if total > MAX_TOTAL_BINS {
+        return Err(Error::setting(
+            "model.signals",
+            format!("hold {total} bins in all, more than {MAX_TOTAL_BINS}"),
+        ));
+    }
+    Ok(())
 }
 
 /// What [`GaitModel::validate`] leaves to the reader of a file: the list lengths against
@@ -271,5 +314,60 @@ mod tests {
             let e = from_json(&text).unwrap_err().to_string();
             assert!(e.contains(part), "{part:?} not in {e:?}");
         }
+    }
+
+    #[test]
+    fn huge_models_are_refused_fast() {
+        // Issue 15, case 4: a million components, or 100,000 signals (7.4 s before).
+        let mut big = model();
+        big.components = 1_000_000;
+        for s in &mut big.signals {
+            s.amplitude = vec![0.5; 1_000_001];
+            s.phase = vec![0.0; 1_000_001];
+        }
+        let text = to_json(&big);
+        let start = std::time::Instant::now();
+        let e = from_json(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "setting model.signals[0].amplitude: has 1000001 bins, more than 65537 (bins 0 ..= 65536)"
+        );
+        let mut many = model();
+        let one = many.signals[0].clone();
+        many.signals = (0..100_000)
+            .map(|i| {
+                let mut s = one.clone();
+                s.id.name = format!("s{i}");
+                s
+            })
+            .collect();
+        let e = from_json(&to_json(&many)).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "setting model.signals: has 100000 signals, more than 1024"
+        );
+        let mut wide = model();
+        let one = wide.signals[0].clone();
+        wide.components = 4096;
+        wide.signals = (0..520)
+            .map(|i| {
+                let mut s = one.clone();
+                s.id.name = format!("s{i}");
+                s.amplitude = vec![0.1; 4097];
+                s.phase = vec![0.0; 4097];
+                s
+            })
+            .collect();
+        let e = from_json(&to_json(&wide)).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "setting model.signals: hold 2130440 bins in all, more than 2097152"
+        );
+        // A debug build, all three (the typed read of the million was the slow part).
+        assert!(
+            start.elapsed().as_secs_f64() < 20.0,
+            "{:?}",
+            start.elapsed()
+        );
     }
 }

@@ -348,13 +348,7 @@ impl GaitModel {
                 ),
             );
         }
-        let total: usize = self.signals.iter().map(|s| s.amplitude.len()).sum();
-        if total > MAX_TOTAL_BINS {
-            return bad(
-                "signals",
-                format!("hold {total} bins in all, more than {MAX_TOTAL_BINS}"),
-            );
-        }
+        let mut total = 0usize;
         for s in &self.signals {
             if s.amplitude.len() > MAX_BINS + 1 {
                 return Err(Error::track(
@@ -372,6 +366,13 @@ impl GaitModel {
                     "has a model with unequal amplitude and phase lists or non-finite numbers",
                 ));
             }
+            total += s.amplitude.len();
+        }
+        if total > MAX_TOTAL_BINS {
+            return bad(
+                "signals",
+                format!("hold {total} bins in all, more than {MAX_TOTAL_BINS}"),
+            );
         }
         self.check_finite()
     }

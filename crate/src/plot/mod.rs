@@ -14,7 +14,7 @@
 //! | [`stems::draw_stems`] | 17, 18 |
 //! | [`series::draw_series`] | 20 |
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::collections::HashMap;
 use std::ops::Range;
 
@@ -427,6 +427,38 @@ thread_local! {
     static WIDTHS: RefCell<HashMap<(String, String), u32>> = RefCell::new(HashMap::new());
 }
 
+thread_local! {
+    /// True while [`with_fixed_advance_text`] runs.
+    static FIXED_ADVANCE: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Runs `f` with every text sized by [`fixed_advance_size`] instead of the backend's font.
+///
+/// plotters' wasm build sizes text by laying out a `<span>` in the page, which traps where
+/// there is no page (Node, a worker): the SVG export runs under this there, with the
+/// estimate plotters' native build uses (the native tests' SVGs are sized the same way).
+pub fn with_fixed_advance_text<R>(f: impl FnOnce() -> R) -> R {
+    let before = FIXED_ADVANCE.with(|c| c.replace(true));
+    let out = f();
+    FIXED_ADVANCE.with(|c| c.set(before));
+    out
+}
+
+/// True inside [`with_fixed_advance_text`]: a backend then sizes text by [`fixed_advance_size`].
+pub fn fixed_advance_text() -> bool {
+    FIXED_ADVANCE.with(Cell::get)
+}
+
+/// The size of one line of `text` at a font size of `size_px`, without any font: 0.7 em a
+/// byte, 1.24 em high, the em being `size_px / 1.24^2` (plotters' own estimate when it has no
+/// font library).
+pub fn fixed_advance_size(size_px: f64, text: &str) -> (u32, u32) {
+    let em = size_px.max(0.0) / 1.24 / 1.24;
+    let width = (em * 0.7 * text.len() as f64).round();
+    let height = em.round() + (em * 0.24).round();
+    (width as u32, height as u32)
+}
+
 /// Entries kept in each of those maps; more (many canvas sizes, long sessions) starts again.
 const TEXTS_KEPT: usize = 256;
 
@@ -586,6 +618,9 @@ pub(crate) fn finish<'a, DB: DrawingBackend + 'a>(
     let mut sizes = Vec::with_capacity(entries.len());
     for e in &entries {
         sizes.push(label_size(&e.name, &font, |text| {
+            if fixed_advance_text() {
+                return Ok(fixed_advance_size(font.font.get_size(), text));
+            }
             font.font
                 .box_size(text)
                 .map_err(|err| Error::analysis(format!("plot: {err}")))

@@ -76,10 +76,13 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
     // The speed: how far the hooves travel against the body in a stride, over the stance.
     let stride = model.stride_s();
     let steps = 48;
+    // One compiled model for every step: compiling it per pose (Rig::pose) cost 48 passes
+    // over all of its bins, over a second for a link of 60 signals x 8192 harmonics.
+    let player = crate::synthesis::Player::new(model);
     let mut lo = [f64::INFINITY; 4];
     let mut hi = [f64::NEG_INFINITY; 4];
     for i in 0..steps {
-        let pose = rig.pose(model, stride * i as f64 / steps as f64);
+        let pose = rig.pose_with(&player, stride * i as f64 / steps as f64);
         for (j, l) in pose.legs.iter().enumerate().take(4) {
             if let Some(p) = l.points.last() {
                 lo[j] = lo[j].min(p[0]);

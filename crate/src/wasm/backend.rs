@@ -150,6 +150,10 @@ impl DrawingBackend for Backend<'_> {
         text: &str,
         style: &T,
     ) -> Result<(u32, u32), DrawingErrorKind<BackendError>> {
+        // Where there is no page to lay text out in (crate::plot::with_fixed_advance_text).
+        if crate::plot::fixed_advance_text() {
+            return Ok(crate::plot::fixed_advance_size(style.size(), text));
+        }
         each!(self, b => b.estimate_text_size(text, style))
     }
 

@@ -65,6 +65,7 @@ pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
 /// `{ name, leg, joint, kind, unit, twin, values }`, `values` a `Float64Array` per signal.
 #[wasm_bindgen]
 pub fn synthesize(model: JsValue, times_s: &[f64]) -> Result<Array, JsError> {
+    share::check_model_counts(&model)?;
     let model: GaitModel =
         serde_wasm_bindgen::from_value(model).map_err(|e| JsError::new(&format!("model: {e}")))?;
     crate::synthesis::check_synthesis(&model, times_s).map_err(js_error)?;

@@ -104,9 +104,15 @@ impl Session {
         {
             let root = Backend::Svg(SVGBackend::with_string(&mut out, (width, height)))
                 .into_drawing_area();
-            self.core
-                .draw(&root, chart, signal, components)
-                .map_err(js_error)?;
+            let mut draw = || self.core.draw(&root, chart, signal, components);
+            // plotters sizes text in the page's DOM, which traps where there is none (Node,
+            // a worker): there the text is sized by a fixed advance instead.
+            let drawn = if super::text::has_dom() {
+                draw()
+            } else {
+                crate::plot::with_fixed_advance_text(&mut draw)
+            };
+            drawn.map_err(js_error)?;
             root.present()
                 .map_err(|e| JsError::new(&format!("plot: {e}")))?;
         }

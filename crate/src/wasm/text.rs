@@ -115,3 +115,16 @@ impl crate::plot::TextMeasure for CanvasText {
         (w.is_finite() && w >= 0.0).then(|| ((w * 64.0).ceil() / 64.0).round() as u32)
     }
 }
+
+/// True where plotters can size text in the page: a global `document` with a `body` (not in
+/// Node or a worker, where its `<span>` measure would trap).
+pub(crate) fn has_dom() -> bool {
+    let get = |of: &JsValue, key: &str| {
+        js_sys::Reflect::get(of, &JsValue::from_str(key))
+            .ok()
+            .filter(|v| !v.is_undefined() && !v.is_null())
+    };
+    get(&js_sys::global(), "document")
+        .and_then(|d| get(&d, "body"))
+        .is_some()
+}
