@@ -116,7 +116,10 @@ fn catalogue_files_throw_their_message() {
 #[wasm_bindgen_test]
 fn bad_and_wrong_typed_options_name_the_option() {
     let cases = [
-        (r#"{"fps": 0}"#, "setting fps: must be a frame rate above 0"),
+        (
+            r#"{"fps": 0}"#,
+            "setting fps: must be a frame rate of at least 0.001",
+        ),
         (r#"{"fps": -15}"#, "setting fps:"),
         (r#"{"fps": 1e9}"#, "at most 10000 frames per second"),
         (

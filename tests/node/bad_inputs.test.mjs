@@ -51,7 +51,7 @@ test("every catalogue file throws its message", () => {
 
 test("bad options and options of the wrong type name the option", () => {
   const cases = [
-    [{ fps: 0 }, "setting fps: must be a frame rate above 0"],
+    [{ fps: 0 }, "setting fps: must be a frame rate of at least 0.001"],
     [{ fps: -15 }, "setting fps:"],
     [{ fps: 1e9 }, "at most 10000 frames per second"],
     [{ fps: NaN }, "setting fps:"],

@@ -129,9 +129,10 @@ test("oversized calls are refused fast with a message", () => {
   }
   refused(() => synthesize(wide, new Float64Array(10)), "more than 65537");
   const json = JSON.parse(exportJson(a.model));
-  const one = json.signals[0];
+  const one = { ...json.signals[0], amplitude: [0.1, 1], phase: [0, 0] };
+  json.components = 1;
   json.signals = Array.from({ length: 100_000 }, (_, i) => ({ ...one, name: `s${i}` }));
-  refused(() => importJson(JSON.stringify(json)), "has 100000 signals, more than 1024");
+  refused(() => importJson(JSON.stringify(json)), "has more than 1024 signals");
   const rig = new Session();
   rig.load(jones, { fps: 15 });
   const r = rig.walker().rig();

@@ -92,6 +92,15 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
             Error::layout(msg)
         }
     };
+    // Counted first, stopping at the first count past a cap: a document of 100,000 signals is
+    // refused after reading 1,025 of them, not after parsing all (5 s in wasm).
+    if let Err(e) = serde_json::from_str::<Counts>(text) {
+        let msg = e.to_string();
+        if let Some(cap) = msg.strip_prefix(CAP) {
+            let (field, why) = cap.split_once(": ").unwrap_or(("model.signals", cap));
+            return Err(Error::setting(field, strip_position(why)));
+        }
+    }
     // Read the header first, so that a newer format says so instead of failing on a field.
     let value: serde_json::Value = serde_json::from_str(text).map_err(json_error)?;
     let Some(obj) = value.as_object() else {
@@ -131,7 +140,6 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
             ))
         }
     }
-    check_counts(obj)?;
     let doc: Incoming = serde_json::from_str(text).map_err(json_error)?;
     let _ = doc.schema;
     let model = GaitModel {
@@ -161,46 +169,101 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
     Ok(model)
 }
 
-/// The model caps ([`crate::model::MAX_SIGNALS`], `MAX_BINS`, `MAX_TOTAL_BINS`, the link
-/// decoder's) checked on the parsed document, before its signals are read into a model: 100,000
-/// signals or a million components are refused here, not after building them.
-fn check_counts(obj: &serde_json::Map<String, serde_json::Value>) -> Result<()> {
-    use crate::model::{MAX_BINS, MAX_SIGNALS, MAX_TOTAL_BINS};
-    let Some(signals) = obj.get("signals").and_then(|s| s.as_array()) else {
-        // Missing or of the wrong type: the typed read says so with its position.
-        return Ok(());
-    };
-    if signals.len() > MAX_SIGNALS {
-        return Err(Error::setting(
-            "model.signals",
-            format!("has {} signals, more than {MAX_SIGNALS}", signals.len()),
-        ));
-    }
-    let mut total = 0usize;
-    for (i, s) in signals.iter().enumerate() {
-        for list in ["amplitude", "phase"] {
-            let len = s.get(list).and_then(|l| l.as_array()).map_or(0, Vec::len);
-            if len > MAX_BINS + 1 {
-                return Err(Error::setting(
-                    format!("model.signals[{i}].{list}"),
-                    format!(
-                        "has {len} bins, more than {} (bins 0 ..= {MAX_BINS})",
-                        MAX_BINS + 1
-                    ),
-                ));
+/// The start of a counting error's message: `<CAP><field>: <why>`.
+const CAP: &str = "cap ";
+
+/// A model document read for its counts alone (every other field skipped), which fails with a
+/// [`CAP`] error as soon as one passes its cap.
+#[derive(Deserialize)]
+struct Counts {
+    #[serde(default)]
+    #[allow(dead_code)]
+    signals: SignalCounts,
+}
+
+/// The signals' count and bins, checked as they are read.
+#[derive(Default)]
+struct SignalCounts;
+
+impl<'de> Deserialize<'de> for SignalCounts {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = SignalCounts;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a list of signals")
             }
-            if list == "amplitude" {
-                total += len;
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> std::result::Result<SignalCounts, A::Error> {
+                use crate::model::{MAX_SIGNALS, MAX_TOTAL_BINS};
+                use serde::de::Error as _;
+                let (mut count, mut total) = (0usize, 0usize);
+                while let Some(s) = seq.next_element::<SignalCount>()? {
+                    count += 1;
+                    total += s.amplitude.0;
+                    if count > MAX_SIGNALS {
+                        return Err(A::Error::custom(format!(
+                            "{CAP}model.signals: has more than {MAX_SIGNALS} signals"
+                        )));
+                    }
+                    if total > MAX_TOTAL_BINS {
+                        return Err(A::Error::custom(format!(
+                            "{CAP}model.signals: hold more than {MAX_TOTAL_BINS} bins in all"
+                        )));
+                    }
+                }
+                Ok(SignalCounts)
             }
         }
+        d.deserialize_any(Visit)
     }
-    if total > MAX_TOTAL_BINS {
-        return Err(Error::setting(
-            "model.signals",
-            format!("hold {total} bins in all, more than {MAX_TOTAL_BINS}"),
-        ));
+}
+
+/// One signal's list lengths.
+#[derive(Deserialize)]
+struct SignalCount {
+    #[serde(default)]
+    amplitude: ListLength,
+    #[serde(default)]
+    #[allow(dead_code)]
+    phase: ListLength,
+}
+
+/// A list's length, refused past [`crate::model::MAX_BINS`] + 1 as it is read.
+#[derive(Default)]
+struct ListLength(usize);
+
+impl<'de> Deserialize<'de> for ListLength {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = ListLength;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a list of numbers")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> std::result::Result<ListLength, A::Error> {
+                use crate::model::MAX_BINS;
+                use serde::de::Error as _;
+                let mut n = 0usize;
+                while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                    n += 1;
+                    if n > MAX_BINS + 1 {
+                        return Err(A::Error::custom(format!(
+                            "{CAP}model.signals: a signal has more than {} bins (bins 0 ..= {MAX_BINS})",
+                            MAX_BINS + 1
+                        )));
+                    }
+                }
+                Ok(ListLength(n))
+            }
+        }
+        d.deserialize_any(Visit)
     }
-    Ok(())
 }
 
 /// What [`GaitModel::validate`] leaves to the reader of a file: the list lengths against
@@ -330,7 +393,7 @@ mod tests {
         let e = from_json(&text).unwrap_err().to_string();
         assert_eq!(
             e,
-            "setting model.signals[0].amplitude: has 1000001 bins, more than 65537 (bins 0 ..= 65536)"
+            "setting model.signals: a signal has more than 65537 bins (bins 0 ..= 65536)"
         );
         let mut many = model();
         let one = many.signals[0].clone();
@@ -342,10 +405,7 @@ mod tests {
             })
             .collect();
         let e = from_json(&to_json(&many)).unwrap_err().to_string();
-        assert_eq!(
-            e,
-            "setting model.signals: has 100000 signals, more than 1024"
-        );
+        assert_eq!(e, "setting model.signals: has more than 1024 signals");
         let mut wide = model();
         let one = wide.signals[0].clone();
         wide.components = 4096;
@@ -361,7 +421,7 @@ mod tests {
         let e = from_json(&to_json(&wide)).unwrap_err().to_string();
         assert_eq!(
             e,
-            "setting model.signals: hold 2130440 bins in all, more than 2097152"
+            "setting model.signals: hold more than 2097152 bins in all"
         );
         // A debug build, all three (the typed read of the million was the slow part).
         assert!(
