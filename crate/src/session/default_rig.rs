@@ -27,6 +27,9 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
             .iter()
             .filter(|s| s.id.leg == Some(leg) && s.id.kind == SignalKind::Angle)
             .map(|s| s.id.joint.clone())
+            // With its tip, within the cap every rig keeps (Rig::validate): a link of 1,024
+            // angles of one leg made a leg of 1,025 points.
+            .take(crate::rig::MAX_LEG_POINTS - 1)
             .collect();
         if points.is_empty() {
             continue;
@@ -131,6 +134,22 @@ mod tests {
         }
         // The hooves swing, so the animal walks forward.
         assert!(rig.speed_px_per_s > 0.0 && rig.speed_px_per_s.is_finite());
+    }
+
+    #[test]
+    fn a_leg_of_many_angles_keeps_to_the_rig_cap() {
+        let mut model = four_leg_model();
+        let knee = model.signals[1].clone();
+        for i in 0..200 {
+            let mut s = knee.clone();
+            s.id.joint = format!("j{i}");
+            s.id.name = format!("{}.j{i}.angle", s.id.leg.unwrap());
+            model.signals.push(s);
+        }
+        let rig = default_rig(&model).unwrap();
+        rig.validate().unwrap();
+        let leg = rig.leg_dims(knee.id.leg.unwrap()).unwrap();
+        assert_eq!(leg.points.len(), crate::rig::MAX_LEG_POINTS);
     }
 
     #[test]
