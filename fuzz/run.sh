@@ -3,7 +3,7 @@
 #
 #   fuzz/run.sh [target] [seconds]     (default: csv_reader 60; from anywhere in the repository)
 #
-# Targets: csv_reader, analyze, link_decoder (see fuzz/fuzz_targets/). Needs the nightly toolchain and
+# Targets: csv_reader, analyze, link_decoder, link_show (see fuzz/fuzz_targets/). Needs the nightly toolchain and
 # cargo-fuzz (`cargo install cargo-fuzz`). The corpus grows in fuzz/corpus/<target>/, crashes
 # land in fuzz/artifacts/<target>/ (both untracked); the last lines printed give the
 # executions ("#N ... DONE" / "Done N runs") and any crash.
@@ -40,7 +40,7 @@ fi
 
 # The link decoder's seeds: real links of the horse clip (format 1 and, with its rig, 2),
 # made through the built package when it is there (`cargo xtask build`).
-if [ "$target" = link_decoder ] && [ -n "$horse" ] && [ -f "$root/www/pkg/gaitwave_bg.wasm" ]; then
+if { [ "$target" = link_decoder ] || [ "$target" = link_show ]; } && [ -n "$horse" ] && [ -f "$root/www/pkg/gaitwave_bg.wasm" ]; then
   node --input-type=module -e '
     import { readFileSync, writeFileSync } from "node:fs";
     const [pkg, wasm, csv, out] = process.argv.slice(1);
