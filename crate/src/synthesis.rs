@@ -125,6 +125,62 @@ impl Player {
     }
 }
 
+/// The most times one [`synthesize`] call from outside (JS) takes.
+pub const MAX_SYNTH_TIMES: usize = 1_000_000;
+/// The most terms (bins carrying energy, over every voice, times the times) one call from
+/// outside evaluates: 2^28, about a second of WebAssembly. A 24-signal model of 250 bins
+/// takes 44,000 times at once; a page asks for a few thousand.
+pub const MAX_SYNTH_TERMS: usize = 1 << 28;
+
+/// Checks, before any work, what a [`synthesize`] call from outside asks: a valid model,
+/// finite times, at most [`MAX_SYNTH_TIMES`] of them and [`MAX_SYNTH_TERMS`] terms.
+///
+/// # Errors
+///
+/// What [`GaitModel::validate`] refuses, a setting error `timesS` otherwise.
+pub fn check_synthesis(model: &GaitModel, times_s: &[f64]) -> crate::error::Result<()> {
+    use crate::error::Error;
+    model.validate()?;
+    if times_s.len() > MAX_SYNTH_TIMES {
+        return Err(Error::setting(
+            "timesS",
+            format!(
+                "has {} times, more than the {MAX_SYNTH_TIMES} one call takes",
+                times_s.len()
+            ),
+        ));
+    }
+    if let Some(t) = times_s.iter().find(|t| !t.is_finite()) {
+        return Err(Error::setting(
+            "timesS",
+            format!("every time must be finite, got {t}"),
+        ));
+    }
+    let bins: usize = voices(model)
+        .iter()
+        .map(|v| {
+            v.source
+                .amplitude
+                .iter()
+                .filter(|a| **a != 0.0)
+                .count()
+                .max(1)
+        })
+        .sum();
+    let terms = bins.saturating_mul(times_s.len());
+    if terms > MAX_SYNTH_TERMS {
+        return Err(Error::setting(
+            "timesS",
+            format!(
+                "{} times of {bins} terms are {terms} terms, more than the {MAX_SYNTH_TERMS} \
+                 one call evaluates: ask for fewer times at once",
+                times_s.len()
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Every voice of the rig at each of `times_s` (seconds from the first kept raw frame).
 pub fn synthesize(model: &GaitModel, times_s: &[f64]) -> Vec<SynthSignal> {
     Player::new(model)
@@ -302,5 +358,47 @@ mod tests {
             let b = m.value(fl, t - 5.5 / m.fps, 0.0);
             assert!((a - b).abs() < 1e-9, "{a} {b}");
         }
+    }
+
+    #[test]
+    fn oversized_calls_are_refused_before_the_work() {
+        // Issue 15, case 4: 10^7 times, or a million components, ran for minutes.
+        let model = crate::session::testing::four_leg_model();
+        let ok: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
+        check_synthesis(&model, &ok).unwrap();
+        let start = std::time::Instant::now();
+        let many = vec![0.0; 10_000_000];
+        let e = check_synthesis(&model, &many).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "setting timesS: has 10000000 times, more than the 1000000 one call takes"
+        );
+        let mut wide = model.clone();
+        wide.components = 1_000_000;
+        for s in &mut wide.signals {
+            s.amplitude = vec![0.5; 1_000_001];
+            s.phase = vec![0.0; 1_000_001];
+        }
+        let e = check_synthesis(&wide, &ok).unwrap_err().to_string();
+        assert!(e.contains("has 1000001 bins, more than 65537"), "{e}");
+        // Within every count cap, but too many terms at once.
+        let mut dense = model.clone();
+        dense.components = 60_000;
+        dense.signals.truncate(8);
+        for s in &mut dense.signals {
+            s.amplitude = vec![0.5; 60_001];
+            s.phase = vec![0.0; 60_001];
+        }
+        let times = vec![0.0; 1_000_000];
+        let e = check_synthesis(&dense, &times).unwrap_err().to_string();
+        assert!(
+            e.contains("more than the 268435456 one call evaluates"),
+            "{e}"
+        );
+        let e = check_synthesis(&model, &[0.0, f64::NAN])
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "setting timesS: every time must be finite, got NaN");
+        assert!(start.elapsed().as_secs_f64() < 5.0, "{:?}", start.elapsed());
     }
 }

@@ -184,7 +184,7 @@ fn mean_stride_model_on_the_horse_clips() {
             assert_eq!(l.stances, want, "{stem}");
         }
         // A link carries what plays the model, not the events.
-        let link = gaitwave::link::decode(&gaitwave::link::encode(&mean.model)).unwrap();
+        let link = gaitwave::link::decode(&gaitwave::link::encode(&mean.model).unwrap()).unwrap();
         assert_eq!(link.stride_model, StrideModel::Mean);
         assert!(link.events.is_none());
         let mut bad = mean.model.clone();

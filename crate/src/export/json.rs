@@ -104,6 +104,15 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
             Error::layout(msg)
         }
     };
+    // Counted first, stopping at the first count past a cap: a document of 100,000 signals is
+    // refused after reading 1,025 of them, not after parsing all (5 s in wasm).
+    if let Err(e) = serde_json::from_str::<Counts>(text) {
+        let msg = e.to_string();
+        if let Some(cap) = msg.strip_prefix(CAP) {
+            let (field, why) = cap.split_once(": ").unwrap_or(("model.signals", cap));
+            return Err(Error::setting(field, strip_position(why)));
+        }
+    }
     // Read the header first, so that a newer format says so instead of failing on a field.
     let value: serde_json::Value = serde_json::from_str(text).map_err(json_error)?;
     let Some(obj) = value.as_object() else {
@@ -172,6 +181,103 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
         }
     }
     Ok(model)
+}
+
+/// The start of a counting error's message: `<CAP><field>: <why>`.
+const CAP: &str = "cap ";
+
+/// A model document read for its counts alone (every other field skipped), which fails with a
+/// [`CAP`] error as soon as one passes its cap.
+#[derive(Deserialize)]
+struct Counts {
+    #[serde(default)]
+    #[allow(dead_code)]
+    signals: SignalCounts,
+}
+
+/// The signals' count and bins, checked as they are read.
+#[derive(Default)]
+struct SignalCounts;
+
+impl<'de> Deserialize<'de> for SignalCounts {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = SignalCounts;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a list of signals")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> std::result::Result<SignalCounts, A::Error> {
+                use crate::model::{MAX_SIGNALS, MAX_TOTAL_BINS};
+                use serde::de::Error as _;
+                let (mut count, mut total) = (0usize, 0usize);
+                while let Some(s) = seq.next_element::<SignalCount>()? {
+                    count += 1;
+                    total += s.amplitude.0;
+                    if count > MAX_SIGNALS {
+                        return Err(A::Error::custom(format!(
+                            "{CAP}model.signals: has more than {MAX_SIGNALS} signals"
+                        )));
+                    }
+                    if total > MAX_TOTAL_BINS {
+                        return Err(A::Error::custom(format!(
+                            "{CAP}model.signals: hold more than {MAX_TOTAL_BINS} bins in all"
+                        )));
+                    }
+                }
+                Ok(SignalCounts)
+            }
+        }
+        d.deserialize_any(Visit)
+    }
+}
+
+/// One signal's list lengths.
+#[derive(Deserialize)]
+struct SignalCount {
+    #[serde(default)]
+    amplitude: ListLength,
+    #[serde(default)]
+    #[allow(dead_code)]
+    phase: ListLength,
+}
+
+/// A list's length, refused past [`crate::model::MAX_BINS`] + 1 as it is read.
+#[derive(Default)]
+struct ListLength(usize);
+
+impl<'de> Deserialize<'de> for ListLength {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = ListLength;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a list of numbers")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> std::result::Result<ListLength, A::Error> {
+                use crate::model::MAX_BINS;
+                use serde::de::Error as _;
+                let mut n = 0usize;
+                while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                    n += 1;
+                    if n > MAX_BINS + 1 {
+                        return Err(A::Error::custom(format!(
+                            "{CAP}model.signals: a signal has more than {} bins (bins 0 ..= {MAX_BINS})",
+                            MAX_BINS + 1
+                        )));
+                    }
+                }
+                Ok(ListLength(n))
+            }
+        }
+        d.deserialize_any(Visit)
+    }
 }
 
 /// What [`GaitModel::validate`] leaves to the reader of a file: the list lengths against
@@ -287,5 +393,57 @@ mod tests {
             let e = from_json(&text).unwrap_err().to_string();
             assert!(e.contains(part), "{part:?} not in {e:?}");
         }
+    }
+
+    #[test]
+    fn huge_models_are_refused_fast() {
+        // Issue 15, case 4: a million components, or 100,000 signals (7.4 s before).
+        let mut big = model();
+        big.components = 1_000_000;
+        for s in &mut big.signals {
+            s.amplitude = vec![0.5; 1_000_001];
+            s.phase = vec![0.0; 1_000_001];
+        }
+        let text = to_json(&big);
+        let start = std::time::Instant::now();
+        let e = from_json(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "setting model.signals: a signal has more than 65537 bins (bins 0 ..= 65536)"
+        );
+        let mut many = model();
+        let one = many.signals[0].clone();
+        many.signals = (0..100_000)
+            .map(|i| {
+                let mut s = one.clone();
+                s.id.name = format!("s{i}");
+                s
+            })
+            .collect();
+        let e = from_json(&to_json(&many)).unwrap_err().to_string();
+        assert_eq!(e, "setting model.signals: has more than 1024 signals");
+        let mut wide = model();
+        let one = wide.signals[0].clone();
+        wide.components = 4096;
+        wide.signals = (0..520)
+            .map(|i| {
+                let mut s = one.clone();
+                s.id.name = format!("s{i}");
+                s.amplitude = vec![0.1; 4097];
+                s.phase = vec![0.0; 4097];
+                s
+            })
+            .collect();
+        let e = from_json(&to_json(&wide)).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "setting model.signals: hold more than 2097152 bins in all"
+        );
+        // A debug build, all three (the typed read of the million was the slow part).
+        assert!(
+            start.elapsed().as_secs_f64() < 20.0,
+            "{:?}",
+            start.elapsed()
+        );
     }
 }

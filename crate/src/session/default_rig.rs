@@ -27,6 +27,9 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
             .iter()
             .filter(|s| s.id.leg == Some(leg) && s.id.kind == SignalKind::Angle)
             .map(|s| s.id.joint.clone())
+            // With its tip, within the cap every rig keeps (Rig::validate): a link of 1,024
+            // angles of one leg made a leg of 1,025 points.
+            .take(crate::rig::MAX_LEG_POINTS - 1)
             .collect();
         if points.is_empty() {
             continue;
@@ -76,10 +79,13 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
     // The speed: how far the hooves travel against the body in a stride, over the stance.
     let stride = model.stride_s();
     let steps = 48;
+    // One compiled model for every step: compiling it per pose (Rig::pose) cost 48 passes
+    // over all of its bins, over a second for a link of 60 signals x 8192 harmonics.
+    let player = crate::synthesis::Player::new(model);
     let mut lo = [f64::INFINITY; 4];
     let mut hi = [f64::NEG_INFINITY; 4];
     for i in 0..steps {
-        let pose = rig.pose(model, stride * i as f64 / steps as f64);
+        let pose = rig.pose_with(&player, stride * i as f64 / steps as f64);
         for (j, l) in pose.legs.iter().enumerate().take(4) {
             if let Some(p) = l.points.last() {
                 lo[j] = lo[j].min(p[0]);
@@ -128,6 +134,22 @@ mod tests {
         }
         // The hooves swing, so the animal walks forward.
         assert!(rig.speed_px_per_s > 0.0 && rig.speed_px_per_s.is_finite());
+    }
+
+    #[test]
+    fn a_leg_of_many_angles_keeps_to_the_rig_cap() {
+        let mut model = four_leg_model();
+        let knee = model.signals[1].clone();
+        for i in 0..200 {
+            let mut s = knee.clone();
+            s.id.joint = format!("j{i}");
+            s.id.name = format!("{}.j{i}.angle", s.id.leg.unwrap());
+            model.signals.push(s);
+        }
+        let rig = default_rig(&model).unwrap();
+        rig.validate().unwrap();
+        let leg = rig.leg_dims(knee.id.leg.unwrap()).unwrap();
+        assert_eq!(leg.points.len(), crate::rig::MAX_LEG_POINTS);
     }
 
     #[test]

@@ -273,10 +273,10 @@ impl Session {
             (None, Some(v)) => v.rig.as_ref().filter(|_| !v.default_rig),
             (None, None) => None,
         };
-        Ok(match rig {
+        match rig {
             Some(rig) => crate::link::encode_walk(&model, rig),
             None => crate::link::encode(&model),
-        })
+        }
     }
 
     /// A sentence for an export's header: the H kept, the bins that is, and the edits.
