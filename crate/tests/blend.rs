@@ -1,0 +1,224 @@
+//! Blending, shifting and retiming models on the DLC_Horse clips (docs/blend.md): a blend
+//! with weights [1, 0] gives the first model back, a walk blended with itself half a stride
+//! later keeps its motion only when aligned, and a blend of two horses is a model like any
+//! other (valid, a link, JSON, BVH).
+
+use gaitwave::blend::{blend, blend_with, retime, shift, Align};
+use gaitwave::kinematics::SignalKind;
+use gaitwave::pipeline::{analyze, Analysis};
+use gaitwave::settings::{Options, Settings};
+use gaitwave::{synthesize, GaitModel};
+
+const DATA: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../tests/fixtures/data/niknejad-dlc-horse"
+);
+
+fn horse(stem: &str) -> Analysis {
+    let text = std::fs::read_to_string(format!("{DATA}/{stem}.csv")).expect("a DLC_Horse clip");
+    let settings = Settings::from_options(&Options {
+        fps: Some(15.0),
+        ..Default::default()
+    })
+    .unwrap();
+    analyze(&text, &settings).unwrap()
+}
+
+fn jones() -> Analysis {
+    horse("20210201_JONES_WALK_12_1612185743461")
+}
+
+fn cojac() -> Analysis {
+    horse("20210201_cojac_walk_44_1612197647308")
+}
+
+/// Every signal's values over one stride of `model`, 512 instants, by name.
+fn stride_values(model: &GaitModel) -> Vec<(String, SignalKind, Vec<f64>)> {
+    let times: Vec<f64> = (0..512)
+        .map(|i| i as f64 * model.stride_s() / 512.0)
+        .collect();
+    synthesize(model, &times)
+        .into_iter()
+        .map(|s| (s.id.name, s.id.kind, s.values))
+        .collect()
+}
+
+fn peak_to_peak(v: &[f64]) -> f64 {
+    let (lo, hi) = v
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(*x), b.max(*x))
+        });
+    hi - lo
+}
+
+/// Each angle signal's peak-to-peak in `blended` over its peak-to-peak in `model`.
+fn retention(model: &GaitModel, blended: &GaitModel) -> Vec<(String, f64)> {
+    let mine = stride_values(model);
+    let theirs = stride_values(blended);
+    mine.iter()
+        .filter(|(_, kind, _)| *kind == SignalKind::Angle)
+        .map(|(name, _, v)| {
+            let (_, _, w) = theirs.iter().find(|(n, _, _)| n == name).expect(name);
+            (name.clone(), peak_to_peak(w) / peak_to_peak(v))
+        })
+        .collect()
+}
+
+#[test]
+fn weights_one_and_zero_give_the_first_model_back() {
+    let (a, b) = (jones().model, cojac().model);
+    for align in [Align::Correlation, Align::None] {
+        let out = blend_with(&[&a, &b], &[1.0, 0.0], align).unwrap();
+        assert_eq!(out.reference, 0);
+        assert!(out.dropped.is_empty(), "{:?}", out.dropped);
+        let m = out.model;
+        assert_eq!(m.stride_frames, a.stride_frames);
+        assert!(
+            (m.fps - a.fps).abs() < 1e-12 * a.fps,
+            "{} vs {}",
+            m.fps,
+            a.fps
+        );
+        assert_eq!(m.signals.len(), a.signals.len());
+        for (x, y) in stride_values(&a).iter().zip(stride_values(&m)) {
+            assert_eq!(x.0, y.0);
+            for (p, q) in x.2.iter().zip(&y.2) {
+                assert!(
+                    (p - q).abs() < 1e-12 * (1.0 + p.abs()),
+                    "{}: {p} vs {q}",
+                    x.0
+                );
+            }
+        }
+        for (s, t) in a.signals.iter().zip(&m.signals) {
+            assert_eq!(s.bias, t.bias, "{}", s.id.name);
+            assert_eq!(s.start_frame, t.start_frame);
+        }
+    }
+    // The other way round, the second model is the reference and comes back.
+    let out = blend_with(&[&a, &b], &[0.0, 1.0], Align::Correlation).unwrap();
+    assert_eq!(out.reference, 1);
+    assert!((out.model.stride_s() - b.stride_s()).abs() < 1e-12);
+}
+
+#[test]
+fn a_walk_blended_with_itself_half_a_stride_later_keeps_its_motion_when_aligned() {
+    let a = jones().model;
+    let later = shift(&a, a.stride_s() / 2.0).unwrap();
+    let aligned = blend_with(&[&a, &later], &[0.5, 0.5], Align::Correlation).unwrap();
+    assert!(
+        (aligned.shifts_stride[1] - 0.5).abs() < 1e-6,
+        "{:?}",
+        aligned.shifts_stride
+    );
+    let unaligned = blend(&[&a, &later], &[0.5, 0.5]).unwrap();
+    assert_eq!(unaligned, aligned.model, "blend aligns by correlation");
+    let raw = blend_with(&[&a, &later], &[0.5, 0.5], Align::None)
+        .unwrap()
+        .model;
+    println!("signal | retention aligned | retention without alignment");
+    let kept = retention(&a, &aligned.model);
+    let lost = retention(&a, &raw);
+    assert_eq!(kept.len(), 12, "JONES has 4 legs x 3 angles");
+    for ((name, k), (_, l)) in kept.iter().zip(&lost) {
+        println!("{name} | {:.4} % | {:.1} %", 100.0 * k, 100.0 * l);
+        assert!((k - 1.0).abs() <= 0.05, "{name}: {k}");
+    }
+    // Without alignment the first harmonic (and every odd one) cancels: the motion collapses.
+    let mean_lost = lost.iter().map(|(_, l)| l).sum::<f64>() / lost.len() as f64;
+    println!(
+        "mean retention without alignment: {:.1} %",
+        100.0 * mean_lost
+    );
+    assert!(mean_lost < 0.6, "{mean_lost}");
+}
+
+#[test]
+fn a_blend_of_two_horses_is_a_model_like_any_other() {
+    let (ja, ca) = (jones(), cojac());
+    let (a, b) = (&ja.model, &ca.model);
+    let m = blend(&[a, b], &[0.5, 0.5]).unwrap();
+    let (lo, hi) = if a.stride_s() < b.stride_s() {
+        (a.stride_s(), b.stride_s())
+    } else {
+        (b.stride_s(), a.stride_s())
+    };
+    assert!(
+        lo < m.stride_s() && m.stride_s() < hi,
+        "{lo} {} {hi}",
+        m.stride_s()
+    );
+    // On a log scale: the geometric mean.
+    assert!((m.stride_s() - (lo * hi).sqrt()).abs() < 1e-12);
+    m.validate().unwrap();
+    let back = gaitwave::decode_link(&gaitwave::encode_link(&m)).unwrap();
+    assert_eq!(back.stride_frames, m.stride_frames);
+    assert_eq!(back.signals.len(), m.signals.len());
+    let json = gaitwave::from_json(&gaitwave::to_json(&m)).unwrap();
+    assert_eq!(json, m);
+    let bvh = gaitwave::to_bvh(&m, ja.rig.as_ref().unwrap(), &Default::default()).unwrap();
+    assert!(bvh.starts_with("HIERARCHY"));
+    // Every angle moves: the blend of two walks is a walk.
+    for (name, ratio) in retention(a, &m) {
+        assert!(ratio > 0.2, "{name}: {ratio}");
+    }
+}
+
+#[test]
+fn bad_blends_are_refused_with_a_message() {
+    let a = jones().model;
+    let msg = |r: gaitwave::Result<GaitModel>| r.unwrap_err().to_string();
+    assert!(msg(blend(&[], &[])).contains("at least one model"));
+    assert!(msg(blend(&[&a, &a], &[1.0])).contains("one weight per model"));
+    assert!(msg(blend(&[&a, &a], &[0.7, 0.7])).contains("sum to 1"));
+    assert!(msg(blend(&[&a, &a], &[1.5, -0.5])).contains("0 or more"));
+    assert!(msg(blend(&[&a, &a], &[f64::NAN, 1.0])).contains("finite"));
+    let mut thesis = a.clone();
+    thesis.thesis_exact = true;
+    assert!(msg(blend(&[&a, &thesis], &[0.5, 0.5])).contains("thesis-exact"));
+    let mut other = a.clone();
+    for s in &mut other.signals {
+        s.id.joint.push('X');
+    }
+    assert!(msg(blend(&[&a, &other], &[0.5, 0.5])).contains("no signal in common"));
+    // One signal missing from the second model: dropped, and said.
+    let mut fewer = a.clone();
+    let gone = fewer.signals.remove(0).id.name;
+    let out = blend_with(&[&a, &fewer], &[0.5, 0.5], Align::Correlation).unwrap();
+    assert_eq!(out.dropped, vec![format!("model 0: {gone}")]);
+    assert_eq!(out.model.signals.len(), a.signals.len() - 1);
+    assert!(msg(retime(&a, 0.0)).contains("strideScale"));
+    assert!(msg(retime(&a, 1e-9)).contains("unplayable"));
+    assert!(msg(shift(&a, f64::INFINITY)).contains("finite"));
+}
+
+#[test]
+fn retime_changes_the_stride_duration_and_keeps_the_shape() {
+    let a = jones().model;
+    let fast = retime(&a, 0.5).unwrap();
+    assert!((fast.stride_s() - a.stride_s() / 2.0).abs() < 1e-12);
+    assert_eq!(fast.stride_frames, a.stride_frames);
+    assert_eq!(fast.events, a.events);
+    // The same values at the same stride phase.
+    for ((n, _, x), (_, _, y)) in stride_values(&a).iter().zip(stride_values(&fast)) {
+        for (p, q) in x.iter().zip(&y) {
+            assert!((p - q).abs() < 1e-9, "{n}: {p} vs {q}");
+        }
+    }
+    // A shift by a whole stride changes nothing; by a quarter it delays the values.
+    let whole = shift(&a, a.stride_s()).unwrap();
+    let quarter = shift(&a, a.stride_s() / 4.0).unwrap();
+    let t = [0.3, 1.1];
+    let later = [0.3 + a.stride_s() / 4.0, 1.1 + a.stride_s() / 4.0];
+    for ((s, w), q) in synthesize(&a, &t)
+        .iter()
+        .zip(synthesize(&whole, &t))
+        .zip(synthesize(&quarter, &later))
+    {
+        for i in 0..2 {
+            assert!((s.values[i] - w.values[i]).abs() < 1e-9, "{}", s.id.name);
+            assert!((s.values[i] - q.values[i]).abs() < 1e-9, "{}", s.id.name);
+        }
+    }
+}
