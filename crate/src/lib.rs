@@ -82,6 +82,7 @@ pub mod parse;
 pub mod pipeline;
 pub mod plot;
 pub mod resample;
+pub mod retarget;
 pub mod rig;
 pub mod session;
 pub mod settings;
