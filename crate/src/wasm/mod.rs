@@ -16,12 +16,14 @@ use crate::pipeline::Pipeline;
 use crate::synthesis::synthesize as synthesize_model;
 
 mod backend;
+mod blend;
 mod convert;
 mod session;
 mod share;
 mod text;
 mod walker;
 
+pub use blend::*;
 pub(crate) use convert::{encode_utf8, model_to_js, options_from_js, summary_to_js, to_js};
 pub use session::Session;
 pub use share::*;

@@ -28,7 +28,7 @@ pub(crate) fn model_from_js(model: JsValue, not_object: &str) -> Result<GaitMode
 }
 
 /// Reads and validates a rig object (what `Walker.rig()` returns).
-fn rig_from_js(rig: JsValue) -> Result<Rig, JsError> {
+pub(crate) fn rig_from_js(rig: JsValue) -> Result<Rig, JsError> {
     if !rig.is_object() {
         return Err(JsError::new(
             "rig: must be the rig object of Walker.rig() ({ legs, bodyLengthPx, bodyWidthPx, speedPxPerS })",
