@@ -6,6 +6,7 @@
 // control asks of the controller handlers.js's.
 
 import { analyst } from './analyst.js';
+import { animalName, comparer } from './compare.js';
 import { wire } from './controls.js';
 import { lookup } from './dom.js';
 import { historySteps } from './edits.js';
@@ -199,6 +200,13 @@ async function main() {
   wire(dom, view.raw, {
     ...exports,
     ...handlers({ app, dom, view, drawing, writeAddress, current, open, openNew, openLink, restoreAddress, loadDemo, reanalyse, setting, steps }),
+  });
+
+  comparer(api, {
+    onScreen: () => (app.result && app.input ? { name: animalName(app.input.name), model: app.result.model } : null),
+    settings: () => app.settings,
+    openModel: (name, model) => open({ kind: 'model', name, model }),
+    fail,
   });
 
   // Start: a link wins, then the work kept from the last visit, then the demo. -----------------

@@ -2,6 +2,8 @@
 // thrown values into messages. Everything it returns is plain data the rest of the page keeps.
 
 import init, {
+  analyze,
+  blendModels,
   decodeModel,
   describe,
   encodeModel,
@@ -11,6 +13,7 @@ import init, {
   importJson,
   Session,
   simdEnabled,
+  synthesize,
 } from '../pkg/gaitwave.js';
 
 /** A thrown value as the sentence the page shows (the core's Error says what and where). */
@@ -90,6 +93,12 @@ export async function start() {
     studioPhasors: (signal, t, upTo, edits) => session.studioPhasors(signal, t, upTo, edits),
     /** Plays the edited model on a Walker. */
     editWalk: (walker, edits) => session.editWalk(walker, edits),
+    /** A file's model alone, outside the session (compare.js): `analyze(text, options).model`. */
+    modelOf: (text, options) => analyze(text, options).model,
+    /** Every signal of `model` at `times` (a Float64Array of seconds). */
+    synthesize: (model, times) => synthesize(model, times),
+    /** The phase-aligned blend of `models` with `weights` (docs/blend.md). */
+    blendModels: (models, weights) => blendModels(models, weights),
     /** Frees the Rust side (the page calls it on pagehide). */
     free: () => {
       if (session) session.free();

@@ -1,0 +1,45 @@
+// Compare and blend (docs/blend.md, the page): two more horses added to the demo's JONES are
+// overlaid over a normalised stride with a legend naming the three animals; the blend of the
+// first two walks as a model alone, shares and exports.
+import { test, expect, ready, analyses, nextAnalysis, walkFrames, dataFile } from './fixtures.mjs';
+
+test('three horses overlaid, and their blend walks, shares and exports', async ({ page, goto, shots }) => {
+  await goto('/');
+  await ready(page);
+  const blank = await page.evaluate(() => document.getElementById('compare-chart').toDataURL());
+  await page.setInputFiles('#compare-input', [
+    dataFile('niknejad-dlc-horse/20210201_cojac_walk_44_1612197647308.csv'),
+    dataFile('niknejad-dlc-horse/20210315_bob_walk_71_1615833744276.csv'),
+  ]);
+  await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'cojac', 'bob']);
+  expect(await page.locator('#compare-signal option').count()).toBe(12);
+  const drawn = await page.evaluate(() => document.getElementById('compare-chart').toDataURL());
+  expect(drawn).not.toBe(blank);
+  // Another signal draws another chart.
+  await page.selectOption('#compare-signal', { index: 4 });
+  expect(await page.evaluate(() => document.getElementById('compare-chart').toDataURL())).not.toBe(drawn);
+  await page.locator('#compare').scrollIntoViewIfNeeded();
+  await shots.of('#compare', 'overlay-of-three-horses');
+
+  // The blend of JONES and cojac, half and half.
+  await expect(page.locator('#blend-walk')).toBeEnabled();
+  await page.locator('#blend-weight').fill('50');
+  const before = await analyses(page);
+  await page.click('#blend-walk');
+  await nextAnalysis(page, before);
+  expect(await page.evaluate(() => document.documentElement.dataset.mode)).toBe('model');
+  await expect(page.locator('#compare-status')).toHaveText(/a blend of JONES \(50 %\) and cojac \(50 %\)/);
+  const frames = await walkFrames(page);
+  await page.waitForFunction((n) => Number(document.documentElement.dataset.walkFrames || 0) > n + 5, frames);
+  // It shares: the address carries it.
+  await page.click('#share-button');
+  await page.waitForFunction(() => location.hash.startsWith('#m='));
+  // It exports: the model JSON downloads with the blend's stride.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+  const json = JSON.parse(await (await download.createReadStream()).toArray().then((b) => Buffer.concat(b).toString('utf8')));
+  expect(json.signals.length).toBe(20);
+  await page.locator('#walk').scrollIntoViewIfNeeded();
+  await page.screenshot({ path: shots.path('blend-of-jones-and-cojac') });
+  // The compare panel keeps the three horses after the blend is shown.
+  await expect(page.locator('#compare-legend li')).toHaveCount(3);
+});
