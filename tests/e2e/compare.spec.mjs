@@ -1,12 +1,15 @@
 // Compare and blend (docs/blend.md, the page): two more horses added to the demo's JONES are
-// overlaid over a normalised stride with a legend naming the three animals; the blend of the
-// first two walks as a model alone, shares and exports.
+// overlaid over a normalised stride and in their stride harmonics, with a legend naming the
+// three animals, and walk side by side; the blend of the first two walks as a model alone on
+// JONES's proportions, shares and exports.
 import { test, expect, ready, analyses, nextAnalysis, walkFrames, dataFile } from './fixtures.mjs';
 
 test('three horses overlaid, and their blend walks, shares and exports', async ({ page, goto, shots }) => {
   await goto('/');
   await ready(page);
-  const blank = await page.evaluate(() => document.getElementById('compare-chart').toDataURL());
+  const pixels = (id) => page.evaluate((i) => document.getElementById(i).toDataURL(), id);
+  const blank = await pixels('compare-chart');
+  const blankSpectrum = await pixels('compare-spectrum');
   await page.setInputFiles('#compare-input', [
     dataFile('niknejad-dlc-horse/20210201_cojac_walk_44_1612197647308.csv'),
     dataFile('niknejad-dlc-horse/20210315_bob_walk_71_1615833744276.csv'),
@@ -15,6 +18,14 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
   expect(await page.locator('#compare-signal option').count()).toBe(12);
   const drawn = await page.evaluate(() => document.getElementById('compare-chart').toDataURL());
   expect(drawn).not.toBe(blank);
+  expect(await pixels('compare-spectrum')).not.toBe(blankSpectrum);
+  // Three walks side by side, each named, each moving.
+  await expect(page.locator('#compare-walks figcaption')).toHaveText(['JONES', 'cojac', 'bob']);
+  const walkPixels = () => page.evaluate(() => [...document.querySelectorAll('#compare-walks canvas')].map((c) => c.toDataURL()));
+  const first = await walkPixels();
+  await page.waitForTimeout(300);
+  const later = await walkPixels();
+  for (let i = 0; i < 3; i++) expect(later[i], `walk ${i} moves`).not.toBe(first[i]);
   // Another signal draws another chart.
   await page.selectOption('#compare-signal', { index: 4 });
   expect(await page.evaluate(() => document.getElementById('compare-chart').toDataURL())).not.toBe(drawn);
@@ -28,7 +39,9 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
   await page.click('#blend-walk');
   await nextAnalysis(page, before);
   expect(await page.evaluate(() => document.documentElement.dataset.mode)).toBe('model');
-  await expect(page.locator('#compare-status')).toHaveText(/a blend of JONES \(50 %\) and cojac \(50 %\)/);
+  await expect(page.locator('#compare-status')).toHaveText(/a blend of JONES \(50 %\) and cojac \(50 %\) on JONES's proportions/);
+  // On JONES's rig: the page does not say the proportions are default.
+  await expect(page.locator('#walk')).not.toContainText('Proportions are default');
   const frames = await walkFrames(page);
   await page.waitForFunction((n) => Number(document.documentElement.dataset.walkFrames || 0) > n + 5, frames);
   // It shares: the address carries it.

@@ -203,9 +203,9 @@ async function main() {
   });
 
   comparer(api, {
-    onScreen: () => (app.result && app.input ? { name: animalName(app.input.name), model: app.result.model } : null),
+    onScreen: () => (app.result && app.input ? { name: animalName(app.input.name), model: app.result.model, walker: api.walker() } : null),
     settings: () => app.settings,
-    openModel: (name, model) => open({ kind: 'model', name, model }),
+    openModel: (name, model, rig) => open({ kind: 'model', name, model, rig }),
     fail,
   });
 

@@ -107,11 +107,11 @@ export function sources(api, worker, onProgress) {
   };
 
   const model = {
-    /** `input`: `{ name, link }` (a link's value), `{ name, file }` (a model JSON) or `{ name, model }`. */
+    /** `input`: `{ name, link }` (a link's value), `{ name, file }` (a model JSON) or `{ name, model, rig? }`. */
     async open(input) {
       const checked = input.link
         ? api.openLink(input.link)
-        : api.loadModel(input.model ?? api.importJson(await input.file.text()));
+        : api.loadModel(input.model ?? api.importJson(await input.file.text()), input.rig);
       const result = { model: checked, signals: checked.signals, fps: checked.fps, strideFrames: checked.strideFrames, warnings: [] };
       return { input: { kind: 'model', name: input.name }, result, link: input.link ?? null };
     },

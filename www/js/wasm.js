@@ -97,6 +97,18 @@ export async function start() {
     modelOf: (text, options) => analyze(text, options).model,
     /** Every signal of `model` at `times` (a Float64Array of seconds). */
     synthesize: (model, times) => synthesize(model, times),
+    /** A Walker outside the page's session: of a file (`text` analysed with `options`) or of a
+     * model alone (default proportions). The caller frees it. */
+    walkerOf: ({ text, options, model }) => {
+      const own = new Session();
+      try {
+        if (model) own.loadModel(model);
+        else own.load(text, options);
+        return own.walker();
+      } finally {
+        own.free();
+      }
+    },
     /** The phase-aligned blend of `models` with `weights` (docs/blend.md). */
     blendModels: (models, weights) => blendModels(models, weights),
     /** Frees the Rust side (the page calls it on pagehide). */
