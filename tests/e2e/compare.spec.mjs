@@ -53,6 +53,15 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
   expect(json.signals.length).toBe(20);
   await page.locator('#walk').scrollIntoViewIfNeeded();
   await page.screenshot({ path: shots.path('blend-of-jones-and-cojac') });
+  // The same blend at another stride frequency: its stride lasts 1.5 times as long.
+  await page.locator('#blend-stride-scale').fill('1.5');
+  const again = await analyses(page);
+  await page.click('#blend-walk');
+  await nextAnalysis(page, again);
+  await expect(page.locator('#compare-status')).toHaveText(/its stride 1.5 times as long/);
+  const [slow] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+  const slowJson = JSON.parse(await (await slow.createReadStream()).toArray().then((b) => Buffer.concat(b).toString('utf8')));
+  expect(Math.abs(slowJson.fps * 1.5 - json.fps)).toBeLessThan(1e-9);
   // The compare panel keeps the three horses after the blend is shown.
   await expect(page.locator('#compare-legend li')).toHaveCount(3);
 });

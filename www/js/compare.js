@@ -1,7 +1,7 @@
 // Compare and blend (docs/blend.md): the model on screen and the files added here, each
 // animal in its own colour with a legend naming it: the chosen signal over one normalised
 // stride, its stride harmonics, and every animal's walk side by side; a slider blends the
-// first two, and "Walk the blend" opens the blend as a model alone on the first animal's
+// first two (its stride optionally retimed), and "Walk the blend" opens the blend as a model alone on the first animal's
 // rig (it walks, shares and exports like any model). Owns the #compare panel.
 
 import { $ } from './dom.js';
@@ -32,6 +32,7 @@ export function comparer(api, { onScreen, settings, openModel, fail }) {
     legend: $('compare-legend'),
     walks: $('compare-walks'),
     weight: $('blend-weight'),
+    strideScale: $('blend-stride-scale'),
     names: $('blend-names'),
     walk: $('blend-walk'),
     status: $('compare-status'),
@@ -125,8 +126,11 @@ export function comparer(api, { onScreen, settings, openModel, fail }) {
   el.walk.addEventListener('click', () => {
     const w = Number(el.weight.value) / 100;
     try {
-      const blend = api.blendModels([entries[0].model, entries[1].model], [1 - w, w]);
-      const name = `a blend of ${entries[0].name} (${Math.round(100 * (1 - w))} %) and ${entries[1].name} (${Math.round(100 * w)} %)`;
+      // Another stride frequency: the blend's stride lasts that many times as long.
+      const scale = Number(el.strideScale.value);
+      const blend = api.retimeModel(api.blendModels([entries[0].model, entries[1].model], [1 - w, w]), scale);
+      const timed = scale === 1 ? '' : `, its stride ${scale} times as long`;
+      const name = `a blend of ${entries[0].name} (${Math.round(100 * (1 - w))} %) and ${entries[1].name} (${Math.round(100 * w)} %)${timed}`;
       el.status.textContent = `Walking ${name} on ${entries[0].name}'s proportions.`;
       openModel(name, blend, entries[0].walker.rig());
     } catch (err) {

@@ -11,6 +11,7 @@ import init, {
   exportCsv,
   exportJson,
   importJson,
+  retimeModel,
   Session,
   simdEnabled,
   synthesize,
@@ -111,6 +112,8 @@ export async function start() {
     },
     /** The phase-aligned blend of `models` with `weights` (docs/blend.md). */
     blendModels: (models, weights) => blendModels(models, weights),
+    /** The model at another stride frequency: its stride `strideScale` times as long. */
+    retimeModel: (model, strideScale) => retimeModel(model, strideScale),
     /** Frees the Rust side (the page calls it on pagehide). */
     free: () => {
       if (session) session.free();
