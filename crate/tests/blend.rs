@@ -298,6 +298,20 @@ fn jones_on_cojac_and_on_a_small_rig_keeps_its_hooves_planted() {
         assert!((a.slide_leg_fraction - b.slide_leg_fraction).abs() < 1e-9);
     }
 
+    // The preset rig a model alone walks on (default proportions), at half its size.
+    let preset = scaled(&gaitwave::session::default_rig(model).unwrap(), 0.5);
+    let naive = hoof_slide(&preset, model);
+    show("JONES on the half-size preset rig as it comes", &naive);
+    let (on_preset_model, preset_rig) = retarget(model, own, &preset).unwrap();
+    let on_preset = hoof_slide(&preset_rig, &on_preset_model);
+    show("JONES retargeted to the half-size preset rig", &on_preset);
+    // As it comes, JONES's root translations (px of its clip) throw the small rig's hooves
+    // about and their stance shrinks; retargeted, the hooves keep a walk's stance.
+    let mean_stance =
+        |s: &[HoofSlide]| s.iter().map(|l| l.stance_fraction).sum::<f64>() / s.len() as f64;
+    assert!(mean_stance(&on_preset) > mean_stance(&naive));
+    assert!(worst(&on_preset) < 0.25, "{}", worst(&on_preset));
+
     // A retargeted (and a blended) walk exports like any other.
     assert!(to_bvh(&tiny, &small_rig, &Default::default())
         .unwrap()
