@@ -45,6 +45,8 @@
 //! | [`synthesis`] | 6, synthesis | [`synthesis::SynthSignal`] |
 //! | [`rig`] | 7, the rig | [`rig::Pose`] |
 //! | [`gait`] | gait events (docs/gait-events.md) | [`gait::LegEvents`] |
+//! | [`blend`] | new gaits: blend, shift, retime (docs/blend.md) | [`model::GaitModel`] |
+//! | [`retarget`] | a model on another rig (docs/blend.md, section 5) | [`model::GaitModel`], [`rig::Rig`] |
 //! | [`pipeline`] | the stages composed | [`pipeline::Analysis`] |
 //! | [`session`] | what a page shows | [`session::Session`] |
 //!
@@ -67,6 +69,7 @@
 //!   and `k = N/2`; `phase[k] = atan2(Im, Re)`. Bin 0 (the conditioned signal's mean) is kept,
 //!   so `y(t) = a0 + sum_k amplitude[k] cos(2 pi k t / T + phase[k])`.
 
+pub mod blend;
 pub mod chains;
 pub mod condition;
 pub mod error;
@@ -81,6 +84,7 @@ pub mod parse;
 pub mod pipeline;
 pub mod plot;
 pub mod resample;
+pub mod retarget;
 pub mod rig;
 pub mod session;
 pub mod settings;

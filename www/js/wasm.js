@@ -2,6 +2,8 @@
 // thrown values into messages. Everything it returns is plain data the rest of the page keeps.
 
 import init, {
+  analyze,
+  blendModels,
   decodeModel,
   describe,
   encodeModel,
@@ -9,8 +11,10 @@ import init, {
   exportCsv,
   exportJson,
   importJson,
+  retimeModel,
   Session,
   simdEnabled,
+  synthesize,
 } from '../pkg/gaitwave.js';
 
 /** A thrown value as the sentence the page shows (the core's Error says what and where). */
@@ -90,6 +94,26 @@ export async function start() {
     studioPhasors: (signal, t, upTo, edits) => session.studioPhasors(signal, t, upTo, edits),
     /** Plays the edited model on a Walker. */
     editWalk: (walker, edits) => session.editWalk(walker, edits),
+    /** A file's model alone, outside the session (compare.js): `analyze(text, options).model`. */
+    modelOf: (text, options) => analyze(text, options).model,
+    /** Every signal of `model` at `times` (a Float64Array of seconds). */
+    synthesize: (model, times) => synthesize(model, times),
+    /** A Walker outside the page's session: of a file (`text` analysed with `options`) or of a
+     * model alone (default proportions). The caller frees it. */
+    walkerOf: ({ text, options, model }) => {
+      const own = new Session();
+      try {
+        if (model) own.loadModel(model);
+        else own.load(text, options);
+        return own.walker();
+      } finally {
+        own.free();
+      }
+    },
+    /** The phase-aligned blend of `models` with `weights` (docs/blend.md). */
+    blendModels: (models, weights) => blendModels(models, weights),
+    /** The model at another stride frequency: its stride `strideScale` times as long. */
+    retimeModel: (model, strideScale) => retimeModel(model, strideScale),
     /** Frees the Rust side (the page calls it on pagehide). */
     free: () => {
       if (session) session.free();

@@ -1,0 +1,141 @@
+// Compare and blend (docs/blend.md): the model on screen and the files added here, each
+// animal in its own colour with a legend naming it: the chosen signal over one normalised
+// stride, its stride harmonics, and every animal's walk side by side; a slider blends the
+// first two (its stride optionally retimed), and "Walk the blend" opens the blend as a model alone on the first animal's
+// rig (it walks, shares and exports like any model). Owns the #compare panel.
+
+import { $ } from './dom.js';
+import { drawSpectrum, drawStride, strideCurves } from './compare-draw.js';
+import { analysisOptions } from './state.js';
+
+const COLOURS = ['#1f5fa8', '#c0392b', '#2e8b57', '#8e44ad', '#d68910', '#17a2b8'];
+
+/** A file name as the animal it names: the DLC_Horse clips' second field, else the stem. */
+export function animalName(fileName) {
+  const stem = fileName.replace(/\.[^.]*$/, '');
+  const parts = stem.split('_');
+  return parts.length >= 3 && /^\d{8}$/.test(parts[0]) ? parts[1] : stem;
+}
+
+/**
+ * The panel over `api` (wasm.js). `onScreen()` gives `{ name, model, walker }` of what the
+ * page shows (or null), compared with the first files added; `settings()` the page's settings
+ * (the added CSVs are read with them); `openModel(name, model, rig)` shows a model alone;
+ * `fail(err)` shows an error.
+ */
+export function comparer(api, { onScreen, settings, openModel, fail }) {
+  const el = {
+    input: $('compare-input'),
+    signal: $('compare-signal'),
+    chart: $('compare-chart'),
+    spectrum: $('compare-spectrum'),
+    legend: $('compare-legend'),
+    walks: $('compare-walks'),
+    weight: $('blend-weight'),
+    strideScale: $('blend-stride-scale'),
+    names: $('blend-names'),
+    walk: $('blend-walk'),
+    status: $('compare-status'),
+  };
+  /** `{ name, model, walker, colour, curves, canvas }` per animal, in the order added. */
+  const entries = [];
+  let animating = false;
+
+  const option = (key, name) => {
+    const o = document.createElement('option');
+    o.value = key;
+    o.textContent = name;
+    return o;
+  };
+
+  function drawCharts() {
+    drawStride(el.chart, entries, el.signal.value);
+    drawSpectrum(el.spectrum, entries, el.signal.value);
+  }
+
+  /** Every walk side by side, in place, at the same time. */
+  function animate(now) {
+    for (const e of entries) {
+      try {
+        e.walker.drawSide(e.canvas, now / 1000, false, false, false);
+      } catch (err) {
+        fail(err);
+        return;
+      }
+    }
+    requestAnimationFrame(animate);
+  }
+
+  function add(entry) {
+    const colour = COLOURS[entries.length % COLOURS.length];
+    const canvas = document.createElement('canvas');
+    [canvas.width, canvas.height] = [240, 170];
+    const caption = document.createElement('figcaption');
+    caption.textContent = entry.name;
+    caption.style.setProperty('--swatch', colour);
+    const figure = document.createElement('figure');
+    figure.append(canvas, caption);
+    el.walks.append(figure);
+    entries.push({ ...entry, colour, canvas, curves: strideCurves(api, entry.model) });
+  }
+
+  function refresh() {
+    const keys = entries.length ? [...entries[0].curves.keys()].filter((k) => k.endsWith('.angle')) : [];
+    const chosen = el.signal.value;
+    el.signal.replaceChildren(...keys.map((k) => option(k, entries[0].curves.get(k).name)));
+    if (keys.includes(chosen)) el.signal.value = chosen;
+    el.legend.replaceChildren(
+      ...entries.map((e) => {
+        const li = document.createElement('li');
+        li.textContent = e.name;
+        li.style.setProperty('--swatch', e.colour);
+        return li;
+      }),
+    );
+    if (el.signal.value) drawCharts();
+    const two = entries.length >= 2;
+    el.weight.disabled = !two;
+    el.walk.disabled = !two;
+    el.names.textContent = two ? `${entries[0].name} ← → ${entries[1].name}` : 'add a file';
+    if (entries.length && !animating) {
+      animating = true;
+      requestAnimationFrame(animate);
+    }
+  }
+
+  el.input.addEventListener('change', async () => {
+    // The first files are compared with what the page shows then (a blend walked later does
+    // not take its place).
+    const own = entries.length === 0 ? onScreen() : null;
+    if (own) add(own);
+    for (const file of el.input.files) {
+      try {
+        const text = await file.text();
+        const json = file.name.endsWith('.json');
+        const model = json ? api.importJson(text) : api.modelOf(text, analysisOptions(settings()));
+        const walker = json ? api.walkerOf({ model }) : api.walkerOf({ text, options: analysisOptions(settings()) });
+        add({ name: animalName(file.name), model, walker });
+      } catch (err) {
+        fail(err);
+      }
+    }
+    el.input.value = '';
+    refresh();
+  });
+  el.signal.addEventListener('change', drawCharts);
+  el.walk.addEventListener('click', () => {
+    const w = Number(el.weight.value) / 100;
+    try {
+      // Another stride frequency: the blend's stride lasts that many times as long.
+      const scale = Number(el.strideScale.value);
+      const blend = api.retimeModel(api.blendModels([entries[0].model, entries[1].model], [1 - w, w]), scale);
+      const timed = scale === 1 ? '' : `, its stride ${scale} times as long`;
+      const name = `a blend of ${entries[0].name} (${Math.round(100 * (1 - w))} %) and ${entries[1].name} (${Math.round(100 * w)} %)${timed}`;
+      el.status.textContent = `Walking ${name} on ${entries[0].name}'s proportions.`;
+      openModel(name, blend, entries[0].walker.rig());
+    } catch (err) {
+      fail(err);
+    }
+  });
+  return { refresh };
+}
