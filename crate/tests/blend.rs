@@ -154,7 +154,7 @@ fn a_blend_of_two_horses_is_a_model_like_any_other() {
     // On a log scale: the geometric mean.
     assert!((m.stride_s() - (lo * hi).sqrt()).abs() < 1e-12);
     m.validate().unwrap();
-    let back = gaitwave::decode_link(&gaitwave::encode_link(&m)).unwrap();
+    let back = gaitwave::decode_link(&gaitwave::encode_link(&m).unwrap()).unwrap();
     assert_eq!(back.stride_frames, m.stride_frames);
     assert_eq!(back.signals.len(), m.signals.len());
     let json = gaitwave::from_json(&gaitwave::to_json(&m)).unwrap();
