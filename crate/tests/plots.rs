@@ -311,3 +311,76 @@ fn decimation_of_the_real_upsampled_signal_keeps_min_and_max() {
         assert!(keep.iter().any(|&i| y[i] == min), "{}", sa.signal.id.name);
     }
 }
+
+/// The legend box (top right) never covers data: no point of a drawn data line and no stem
+/// head falls inside it, for every stage chart at a page size and a phone size. The axis
+/// grows upwards to leave the legend its strip (plot::Frame's `legend_rows`).
+#[test]
+fn legends_never_cover_data() {
+    let a = analysis();
+    for size in [(900, 360), (360, 300)] {
+        for (name, s, _) in render_all(&a, size) {
+            // The legend's frame: the last rectangle stroked in the grid colour.
+            let grid = hex(palette::GRID);
+            let rect = s
+                .split("<rect")
+                .skip(1)
+                .filter(|el| {
+                    el.split('>')
+                        .next()
+                        .is_some_and(|h| h.contains(&format!("stroke=\"{grid}\"")))
+                })
+                .last()
+                .unwrap_or_else(|| panic!("{name}: no legend frame"));
+            let attr = |key: &str| -> i32 {
+                rect.split(&format!(" {key}=\""))
+                    .nth(1)
+                    .and_then(|v| v.split('"').next())
+                    .and_then(|v| v.parse::<f64>().ok())
+                    .unwrap_or_else(|| panic!("{name}: legend frame without {key}"))
+                    as i32
+            };
+            let (x0, y0) = (attr("x"), attr("y"));
+            let (x1, y1) = (x0 + attr("width"), y0 + attr("height"));
+            let inside = |&(x, y): &(i32, i32)| x > x0 && x < x1 && y > y0 && y < y1;
+            // Data lines have more than two points (a grid line has two) and reach outside the
+            // legend (a legend glyph lies wholly inside it).
+            let all: Vec<(i32, i32)> = s
+                .split("<polyline")
+                .skip(1)
+                .filter_map(|el| el.split("points=\"").nth(1)?.split('"').next())
+                .map(|pts| {
+                    pts.split_whitespace()
+                        .filter_map(|p| {
+                            let (x, y) = p.split_once(',')?;
+                            Some((x.parse().ok()?, y.parse().ok()?))
+                        })
+                        .collect::<Vec<(i32, i32)>>()
+                })
+                .filter(|line| line.len() > 2 && !line.iter().all(inside))
+                .flatten()
+                .collect();
+            // Stem heads and sample points are circles; the legend's own point glyph sits in
+            // its glyph column (6 px margin, 22 px glyph), left out here.
+            let in_glyph_column = |&(x, y): &(i32, i32)| inside(&(x, y)) && x < x0 + 30;
+            let heads = s.split("<circle").skip(1).filter_map(|el| {
+                let num = |key: &str| -> Option<i32> {
+                    let v = el.split(&format!("{key}=\"")).nth(1)?.split('"').next()?;
+                    Some(v.parse::<f64>().ok()? as i32)
+                };
+                Some((num("cx")?, num("cy")?))
+            });
+            let heads = heads.filter(|p| !in_glyph_column(p));
+            let all: Vec<(i32, i32)> = all.into_iter().chain(heads).collect();
+            assert!(!all.is_empty(), "{name}: no data line or stem found");
+            let covered: Vec<_> = all.iter().filter(|p| inside(p)).collect();
+            assert!(
+                covered.is_empty(),
+                "{name} at {size:?}: {} data points under the legend {:?}, e.g. {:?}",
+                covered.len(),
+                (x0, y0, x1, y1),
+                covered.first()
+            );
+        }
+    }
+}

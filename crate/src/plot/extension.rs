@@ -85,6 +85,7 @@ pub fn draw_extension<DB: DrawingBackend>(
         y_desc: &y_desc,
         x: 0.0..last,
         y: padded(lo, hi, 0.08),
+        legend_rows: 3,
     }
     .draw(area)?;
     let cols = columns(&chart);

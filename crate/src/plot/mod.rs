@@ -325,6 +325,9 @@ pub(crate) struct Frame<'s> {
     pub x: Range<f64>,
     /// The y data range.
     pub y: Range<f64>,
+    /// How many entries the chart's legend will have: the y axis gets that much headroom
+    /// above the data, so that the legend [`finish`] draws in the top corner never covers it.
+    pub legend_rows: usize,
 }
 
 impl Frame<'_> {
@@ -356,11 +359,24 @@ impl Frame<'_> {
                 .into_font()
                 .color(&palette::INK),
         )?;
-        let mut chart = ChartBuilder::on(&body)
-            .x_label_area_size(s.px(36.0))
-            .y_label_area_size(s.px(56.0))
-            .build_cartesian_2d(self.x.clone(), self.y.clone())
-            .map_err(plot_error)?;
+        let build = |y: Range<f64>| {
+            ChartBuilder::on(&body)
+                .x_label_area_size(s.px(36.0))
+                .y_label_area_size(s.px(56.0))
+                .build_cartesian_2d(self.x.clone(), y)
+                .map_err(plot_error)
+        };
+        // The legend's strip at the top of the plotting area is kept free of data: the y
+        // range grows upwards by the strip's share of the plot's height.
+        let mut y = self.y.clone();
+        if self.legend_rows > 0 {
+            let plot_h = f64::from(build(y.clone())?.plotting_area().dim_in_pixel().1);
+            let strip = legend_height_px(s, self.legend_rows) + 5.0 + f64::from(s.px(4.0));
+            if plot_h > 2.0 * strip {
+                y.end = y.start + (y.end - y.start) * plot_h / (plot_h - strip);
+            }
+        }
+        let mut chart = build(y)?;
         chart
             .configure_mesh()
             .x_desc(self.x_desc)
@@ -596,7 +612,15 @@ where
     }
 }
 
-/// Draws the legend (top right, over the data on a translucent ground) and reads the chart's
+/// The height in pixels of a legend of `rows` entries as [`finish`] lays it out (rows of
+/// 1.25 font sizes of the 14 px legend font, and a margin above and below), with a line's
+/// descent to spare.
+fn legend_height_px(s: Scale, rows: usize) -> f64 {
+    let line_h = s.font(14.0) * 1.25;
+    rows as f64 * line_h + 2.0 * f64::from(s.px(6.0)) + s.font(4.0)
+}
+
+/// Draws the legend (top right, on a translucent ground, in the strip [`Frame`] kept free) and reads the chart's
 /// ranges and pixel rectangle back for the page ([`info_of`]).
 ///
 /// The legend is laid out as plotters' `configure_series_labels` lays it out (margin 6,

@@ -38,12 +38,18 @@ pub fn draw_raw<DB: DrawingBackend>(
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
     let y_desc = value_label(&sa.signal);
     let y = padded(lo, hi, 0.08);
+    let has_mean = sa
+        .mean_stride
+        .as_ref()
+        .is_some_and(|m| m.mean.len() == l && l > 0);
     let (mut chart, sc) = Frame {
         caption: &caption,
         x_desc: &x_desc,
         y_desc: &y_desc,
         x: 0.0..last,
-        y: y.clone(),
+        y,
+        // The signal and the stride, and the mean stride and its band when there is one.
+        legend_rows: if has_mean { 4 } else { 2 },
     }
     .draw(area)?;
 
@@ -51,6 +57,8 @@ pub fn draw_raw<DB: DrawingBackend>(
     let shade = palette::SHADE.mix(0.45).filled();
     let stride_name = format!("selected stride (frames {s} .. {})", s + l);
     let (x0, x1) = (s as f64, ((s + l) as f64).min(last));
+    // The whole height of the axis, the legend's headroom included.
+    let y = chart.y_range();
     chart
         .plotting_area()
         .draw(&Rectangle::new([(x0, y.start), (x1, y.end)], shade))

@@ -134,6 +134,7 @@ pub fn draw_series_kept<DB: DrawingBackend>(
         y_desc: labels.y_desc,
         x: 0.0..period_s,
         y: padded(lo, hi, 0.08),
+        legend_rows: 2,
     }
     .draw(area)?;
     let cols = columns(&chart);

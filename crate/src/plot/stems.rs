@@ -118,6 +118,7 @@ pub fn draw_stems<'a, DB: DrawingBackend>(
         y_desc: &y_desc,
         x: -1.0..bins as f64,
         y,
+        legend_rows: 2,
     }
     .draw(area)?;
 

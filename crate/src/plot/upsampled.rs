@@ -64,6 +64,7 @@ pub fn draw_upsampled<DB: DrawingBackend>(
         y_desc: &y_desc,
         x: 0.0..period,
         y: padded(lo, hi, 0.08),
+        legend_rows: 2,
     }
     .draw(area)?;
 
