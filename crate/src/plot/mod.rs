@@ -359,24 +359,22 @@ impl Frame<'_> {
                 .into_font()
                 .color(&palette::INK),
         )?;
-        let build = |y: Range<f64>| {
-            ChartBuilder::on(&body)
-                .x_label_area_size(s.px(36.0))
-                .y_label_area_size(s.px(56.0))
-                .build_cartesian_2d(self.x.clone(), y)
-                .map_err(plot_error)
-        };
         // The legend's strip at the top of the plotting area is kept free of data: the y
         // range grows upwards by the strip's share of the plot's height.
         let mut y = self.y.clone();
         if self.legend_rows > 0 {
-            let plot_h = f64::from(build(y.clone())?.plotting_area().dim_in_pixel().1);
+            // The plotting area is the body less the x labels' strip below it.
+            let plot_h = f64::from(body.dim_in_pixel().1) - f64::from(s.px(36.0));
             let strip = legend_height_px(s, self.legend_rows) + 5.0 + f64::from(s.px(4.0));
             if plot_h > 2.0 * strip {
                 y.end = y.start + (y.end - y.start) * plot_h / (plot_h - strip);
             }
         }
-        let mut chart = build(y)?;
+        let mut chart = ChartBuilder::on(&body)
+            .x_label_area_size(s.px(36.0))
+            .y_label_area_size(s.px(56.0))
+            .build_cartesian_2d(self.x.clone(), y)
+            .map_err(plot_error)?;
         chart
             .configure_mesh()
             .x_desc(self.x_desc)
