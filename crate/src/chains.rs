@@ -4,6 +4,11 @@
 //! A chain's first point is the leg's root (shoulder, withers, hip): it gets a root angle
 //! against the backward horizontal and the root translation signals. Every point between root
 //! and tip gets an interior angle. The tip (hoof) only closes the last segment.
+//!
+//! Points ahead of the withers (poll and nostril, ear and snout) make one more chain, the neck
+//! and head ([`Leg::Head`]): rooted where the front legs are (or at the withers), measured
+//! against the body's axis instead of the horizontal, and never given a half-stride twin
+//! (docs/animals.md).
 
 use serde::{Deserialize, Serialize};
 
@@ -21,6 +26,9 @@ pub enum Leg {
     RearLeft,
     /// Rear right.
     RearRight,
+    /// The neck and head: not a leg, but a chain of its own from the withers (or shoulder)
+    /// to the nose, with its own signals; it has no opposite, no twin and no foot.
+    Head,
 }
 
 impl Leg {
@@ -32,28 +40,39 @@ impl Leg {
         Leg::RearRight,
     ];
 
-    /// The API name (`front-left`, ...).
+    /// The four legs and the head chain: every chain a rig may have, in rig order.
+    pub const WITH_HEAD: [Leg; 5] = [
+        Leg::FrontLeft,
+        Leg::FrontRight,
+        Leg::RearLeft,
+        Leg::RearRight,
+        Leg::Head,
+    ];
+
+    /// The API name (`front-left`, ..., `head`).
     pub fn name(self) -> &'static str {
         match self {
             Leg::FrontLeft => "front-left",
             Leg::FrontRight => "front-right",
             Leg::RearLeft => "rear-left",
             Leg::RearRight => "rear-right",
+            Leg::Head => "head",
         }
     }
 
     /// Parses an API name.
     pub fn from_name(name: &str) -> Option<Leg> {
-        Leg::ALL.into_iter().find(|l| l.name() == name)
+        Leg::WITH_HEAD.into_iter().find(|l| l.name() == name)
     }
 
-    /// The same leg on the other side of the body.
+    /// The same leg on the other side of the body (the head is its own opposite).
     pub fn opposite(self) -> Leg {
         match self {
             Leg::FrontLeft => Leg::FrontRight,
             Leg::FrontRight => Leg::FrontLeft,
             Leg::RearLeft => Leg::RearRight,
             Leg::RearRight => Leg::RearLeft,
+            Leg::Head => Leg::Head,
         }
     }
 
@@ -62,9 +81,19 @@ impl Leg {
         matches!(self, Leg::FrontLeft | Leg::FrontRight)
     }
 
+    /// True for the rear legs.
+    pub fn is_rear(self) -> bool {
+        matches!(self, Leg::RearLeft | Leg::RearRight)
+    }
+
     /// True for the left legs.
     pub fn is_left(self) -> bool {
         matches!(self, Leg::FrontLeft | Leg::RearLeft)
+    }
+
+    /// True for the neck-and-head chain.
+    pub fn is_head(self) -> bool {
+        self == Leg::Head
     }
 }
 
@@ -88,8 +117,18 @@ pub struct Chain {
 pub struct Preset {
     /// The preset's name, shown to the student.
     pub name: &'static str,
-    /// The chains, with the file's own spelling of each point.
+    /// The legs' chains, with the file's own spelling of each point.
     pub chains: Vec<Chain>,
+    /// The neck-and-head chain ([`Leg::Head`]), when the file tracks points ahead of the
+    /// withers; kept apart from the legs, which the gait events read as feet.
+    pub head: Option<Chain>,
+}
+
+impl Preset {
+    /// The legs' chains followed by the head chain, if any: what kinematics measures.
+    pub fn all_chains(&self) -> Vec<Chain> {
+        self.chains.iter().chain(&self.head).cloned().collect()
+    }
 }
 
 /// One leg of a preset: the candidate spellings (normalised) of each point, root to tip.
@@ -100,8 +139,28 @@ fn one(names: &[&'static str]) -> Vec<Vec<&'static str>> {
     names.iter().map(|n| vec![*n]).collect()
 }
 
+/// A preset's neck-and-head chain: the root's spellings, optional points between (each kept
+/// when the file has it), the tip's spellings (normalised).
+struct HeadPattern {
+    root: &'static [&'static str],
+    middle: &'static [&'static [&'static str]],
+    tip: &'static [&'static str],
+}
+
+/// One preset: its name, whether its names carry side words (a bare name is the left side),
+/// its legs and its head.
+struct PresetPattern {
+    name: &'static str,
+    sided: bool,
+    legs: Vec<LegPattern>,
+    head: HeadPattern,
+}
+
+/// Spellings of a snout tip, for the presets that name it freely.
+const NOSE_WORDS: &[&str] = &["nostril", "nose", "snout", "muzzle", "nosetip", "snouttip"];
+
 /// The presets in the order they are tried.
-fn preset_patterns() -> Vec<(&'static str, Vec<LegPattern>)> {
+fn preset_patterns() -> Vec<PresetPattern> {
     // DLC_Horse (Niknejad et al. 2023): withers and hip roots, both sides tracked.
     let dlc = vec![
         (
@@ -193,10 +252,76 @@ fn preset_patterns() -> Vec<(&'static str, Vec<LegPattern>)> {
         (Leg::RearLeft, rear.clone()),
         (Leg::RearRight, rear),
     ];
+    // Side-view rodent tracks (a mouse on a beam or a treadmill): shoulder-elbow-wrist-paw
+    // and iliac crest-hip-knee-ankle-paw, one side tracked. The two paws are told apart by a
+    // fore/hind word (`forepaw`, `hind_paw`, `HPaw`), or by order (`paw1` front, `paw2`
+    // hind); a bare `paw` is the forepaw when the hind one has its own name, and the other
+    // way round.
+    let rodent_front = vec![
+        vec!["shoulder", "scapula"],
+        vec!["elbow"],
+        vec!["wrist", "carpus"],
+        vec![
+            "forepaw", "frontpaw", "fpaw", "pawfront", "pawfore", "forefoot", "hand", "paw1", "paw",
+        ],
+    ];
+    let rodent_rear = vec![
+        vec!["iliaccrest", "iliac", "crest", "pelvis"],
+        vec!["hip"],
+        vec!["knee"],
+        vec!["ankle", "heel"],
+        vec![
+            "hindpaw", "rearpaw", "hpaw", "pawhind", "pawrear", "hindfoot", "foot", "toe", "paw2",
+            "paw",
+        ],
+    ];
+    let rodent = vec![
+        (Leg::FrontLeft, rodent_front.clone()),
+        (Leg::FrontRight, rodent_front),
+        (Leg::RearLeft, rodent_rear.clone()),
+        (Leg::RearRight, rodent_rear),
+    ];
     vec![
-        ("DLC_Horse", dlc),
-        ("Horse-10", horse10),
-        ("thesis", thesis),
+        PresetPattern {
+            name: "DLC_Horse",
+            sided: false,
+            legs: dlc,
+            head: HeadPattern {
+                root: &["withers"],
+                middle: &[&["poll"]],
+                tip: &["nostril"],
+            },
+        },
+        PresetPattern {
+            name: "Horse-10",
+            sided: false,
+            legs: horse10,
+            head: HeadPattern {
+                root: &["wither", "withers"],
+                middle: &[&["eye"]],
+                tip: &["nose"],
+            },
+        },
+        PresetPattern {
+            name: "thesis",
+            sided: true,
+            legs: thesis,
+            head: HeadPattern {
+                root: &["withers", "wither"],
+                middle: &[&["poll", "ear", "eye", "head"]],
+                tip: NOSE_WORDS,
+            },
+        },
+        PresetPattern {
+            name: "rodent",
+            sided: true,
+            legs: rodent,
+            head: HeadPattern {
+                root: &["shoulder", "scapula"],
+                middle: &[&["ear", "eye", "head"]],
+                tip: NOSE_WORDS,
+            },
+        },
     ]
 }
 
@@ -240,27 +365,33 @@ fn find_point<'a>(names: &'a [String], want: &str, side: Option<bool>) -> Option
     None
 }
 
-/// The first preset whose points the file has, keeping each leg whose chain is complete.
+/// The first preset whose points the file has, keeping each leg whose chain is complete,
+/// and the head chain when the file has its root and tip.
 ///
-/// A preset applies when at least one leg's chain is complete. For the thesis preset, a bare
-/// name (`knee`) or a left-side name (`left_knee`) is the left leg and a right-side name the
-/// right leg.
+/// A preset applies when at least one leg's chain is complete. For the side-worded presets
+/// (thesis, rodent), a bare name (`knee`) or a left-side name (`left_knee`) is the left leg
+/// and a right-side name the right leg.
 pub fn detect_preset(point_names: &[String]) -> Option<Preset> {
-    for (name, legs) in preset_patterns() {
-        let thesis = name == "thesis";
+    for PresetPattern {
+        name,
+        sided,
+        legs,
+        head,
+    } in preset_patterns()
+    {
         let mut chains = Vec::new();
         for (leg, pattern) in &legs {
-            let side = thesis.then_some(leg.is_left());
-            let mut points = Vec::new();
+            let side = sided.then_some(leg.is_left());
+            let mut points: Vec<String> = Vec::new();
             for alts in pattern {
                 // A bare name serves either side: roots (shoulder, hip) are shared in a side
                 // view, and a right leg that is all bare names is dropped below.
                 let found = alts.iter().find_map(|a| {
-                    let sided = find_point(point_names, a, side);
-                    if sided.is_some() {
-                        return sided;
+                    let sided_name = find_point(point_names, a, side);
+                    if sided_name.is_some() {
+                        return sided_name;
                     }
-                    if thesis {
+                    if sided {
                         find_point(point_names, a, None)
                     } else {
                         None
@@ -275,8 +406,8 @@ pub fn detect_preset(point_names: &[String]) -> Option<Preset> {
                 chains.push(Chain { leg: *leg, points });
             }
         }
-        // A thesis right leg that only reuses the left leg's points is no right leg at all.
-        if thesis {
+        if sided {
+            // A right leg that only reuses the left leg's points is no right leg at all.
             let lefts: Vec<Chain> = chains.iter().filter(|c| c.leg.is_left()).cloned().collect();
             chains.retain(|c| {
                 c.leg.is_left()
@@ -285,11 +416,57 @@ pub fn detect_preset(point_names: &[String]) -> Option<Preset> {
                         .any(|l| l.leg == c.leg.opposite() && l.points[1..] == c.points[1..])
             });
         }
+        // A bare `paw` may have been taken by both a front and a rear leg: it is the paw of
+        // the limb that has no paw of its own, so a rear leg sharing its tip with a front leg
+        // is dropped (its tip is the forepaw).
+        let fronts: Vec<String> = chains
+            .iter()
+            .filter(|c| c.leg.is_front())
+            .filter_map(|c| c.points.last().cloned())
+            .collect();
+        chains.retain(|c| c.leg.is_front() || c.points.last().is_none_or(|t| !fronts.contains(t)));
         if !chains.is_empty() {
-            return Some(Preset { name, chains });
+            let head = head_chain(point_names, &head, &chains);
+            return Some(Preset { name, chains, head });
         }
     }
     None
+}
+
+/// The neck-and-head chain a preset's head pattern finds in the file: its root, the middle
+/// points the file has, its tip; `None` without root or tip, or when a head point is one of
+/// the legs' points other than their roots.
+fn head_chain(point_names: &[String], head: &HeadPattern, legs: &[Chain]) -> Option<Chain> {
+    // A head point may carry a side word (`left_ear`): the bare name first, then either side.
+    let find = |alts: &[&str]| {
+        alts.iter().find_map(|a| {
+            [None, Some(true), Some(false)]
+                .into_iter()
+                .find_map(|side| find_point(point_names, a, side))
+        })
+    };
+    let mut points = vec![find(head.root)?.to_string()];
+    for alts in head.middle {
+        if let Some(p) = find(alts) {
+            points.push(p.to_string());
+        }
+    }
+    points.push(find(head.tip)?.to_string());
+    let limb_points = legs.iter().flat_map(|c| c.points[1..].iter());
+    let mut seen = Vec::new();
+    for p in &points {
+        if seen.contains(&p) {
+            return None;
+        }
+        seen.push(p);
+    }
+    if limb_points.clone().any(|p| points.contains(p)) {
+        return None;
+    }
+    Some(Chain {
+        leg: Leg::Head,
+        points,
+    })
 }
 
 /// Checks caller-given chains against the file's point names.
@@ -407,6 +584,132 @@ mod tests {
         );
         assert_eq!(p.chains[3].leg, Leg::RearRight);
         assert_eq!(p.chains[3].points[0], "Hip");
+    }
+
+    #[test]
+    fn dlc_horse_poll_and_nostril_make_the_head_chain() {
+        let mut n = names(&[
+            "Nostril",
+            "Poll",
+            "Withers",
+            "LeftKnee",
+            "LeftFrontFetlock",
+            "LeftFrontHoof",
+        ]);
+        let p = detect_preset(&n).unwrap();
+        let head = p.head.clone().unwrap();
+        assert_eq!(head.leg, Leg::Head);
+        assert_eq!(head.points, names(&["Withers", "Poll", "Nostril"]));
+        // The legs alone stay in `chains` (the gait events read them as feet).
+        assert!(p.chains.iter().all(|c| !c.leg.is_head()));
+        assert_eq!(p.all_chains().last(), Some(&head));
+        // Without the nostril there is no head chain; without the poll a shorter one.
+        n.retain(|x| x != "Nostril");
+        assert_eq!(detect_preset(&n).unwrap().head, None);
+        n.retain(|x| x != "Poll");
+        n.push("Nostril".into());
+        assert_eq!(
+            detect_preset(&n).unwrap().head.unwrap().points,
+            names(&["Withers", "Nostril"])
+        );
+    }
+
+    #[test]
+    fn the_head_is_no_leg_of_the_api() {
+        assert_eq!(Leg::from_name("head"), Some(Leg::Head));
+        assert_eq!(Leg::Head.opposite(), Leg::Head);
+        assert!(!Leg::Head.is_front() && !Leg::Head.is_rear() && !Leg::Head.is_left());
+        assert!(!Leg::ALL.contains(&Leg::Head));
+        let c: Chain = serde_json::from_str(r#"{"leg":"head","points":["a","b"]}"#).unwrap();
+        assert_eq!(c.leg, Leg::Head);
+    }
+
+    #[test]
+    fn rodent_side_view_names_give_one_side_and_its_head() {
+        // A mouse beam walk labelled on the side facing the camera.
+        let n = names(&[
+            "snout",
+            "ear",
+            "shoulder",
+            "elbow",
+            "wrist",
+            "forepaw",
+            "iliac crest",
+            "hip",
+            "knee",
+            "ankle",
+            "hindpaw",
+            "tail base",
+        ]);
+        let p = detect_preset(&n).unwrap();
+        assert_eq!(p.name, "rodent");
+        let legs: Vec<Leg> = p.chains.iter().map(|c| c.leg).collect();
+        assert_eq!(legs, vec![Leg::FrontLeft, Leg::RearLeft]);
+        assert_eq!(
+            p.chains[0].points,
+            names(&["shoulder", "elbow", "wrist", "forepaw"])
+        );
+        assert_eq!(
+            p.chains[1].points,
+            names(&["iliac crest", "hip", "knee", "ankle", "hindpaw"])
+        );
+        assert_eq!(p.head.unwrap().points, names(&["shoulder", "ear", "snout"]));
+    }
+
+    #[test]
+    fn rodent_paws_are_told_apart_by_a_word_or_by_order() {
+        let base = [
+            "Shoulder",
+            "Elbow",
+            "Wrist",
+            "Iliac_Crest",
+            "Hip",
+            "Knee",
+            "Ankle",
+        ];
+        let tips = |a: &str, b: &str| {
+            let mut n = names(&base);
+            n.push(a.into());
+            n.push(b.into());
+            let p = detect_preset(&n).unwrap();
+            assert_eq!(p.name, "rodent", "{a} {b}");
+            (
+                p.chains[0].points.last().unwrap().clone(),
+                p.chains[1].points.last().unwrap().clone(),
+            )
+        };
+        for (fore, hind) in [
+            ("ForePaw", "HindPaw"),
+            ("front_paw", "rear_paw"),
+            ("FPaw", "HPaw"),
+            ("paw1", "paw2"),
+            ("paw", "hind paw"),
+            ("fore paw", "paw"),
+            ("hand", "foot"),
+        ] {
+            assert_eq!(
+                tips(fore, hind),
+                (fore.into(), hind.into()),
+                "{fore} {hind}"
+            );
+        }
+        // Sides: a right-side word makes the right legs, a bare root serves both.
+        let mut n = names(&base);
+        n.extend(names(&["right_forepaw", "right_hindpaw"]));
+        for x in &mut n[1..] {
+            if x != "Hip" && x != "Iliac_Crest" && !x.starts_with("right") {
+                *x = format!("R_{x}");
+            }
+        }
+        let p = detect_preset(&n).unwrap();
+        let legs: Vec<Leg> = p.chains.iter().map(|c| c.leg).collect();
+        assert_eq!(legs, vec![Leg::FrontRight, Leg::RearRight], "{n:?}");
+        // One paw for two limbs: it is the forepaw, and no rear leg is made of it.
+        let mut one = names(&base);
+        one.push("paw".into());
+        let p = detect_preset(&one).unwrap();
+        assert_eq!(p.chains.len(), 1);
+        assert_eq!(p.chains[0].leg, Leg::FrontLeft);
     }
 
     #[test]

@@ -122,8 +122,13 @@ pub struct Kinematics {
     pub facing: Option<Facing>,
     /// The chains the signals came from (empty for signal files).
     pub chains: Vec<Chain>,
-    /// The chain points' paths, in the frame the angles were measured in.
+    /// The chain points' paths, in the frame the angles were measured in: the legs' points
+    /// first, then the points only the head chain has.
     pub paths: Vec<PointPath>,
+    /// How many of `paths` (the first ones) are the legs' points. The centre of mass is
+    /// their mean: the head's points are left out of it, so that the legs' signals are the
+    /// same with or without a head chain.
+    pub leg_paths: usize,
     /// The signals, leg by leg in chain order.
     pub signals: Vec<Signal>,
     /// Things the student should know.
@@ -140,6 +145,27 @@ impl Kinematics {
     pub fn path(&self, name: &str) -> Option<&PointPath> {
         self.paths.iter().find(|p| p.name == name)
     }
+
+    /// The centre-of-mass locator at kept frame `frame`: the mean of the legs' points, px
+    /// (`None` past the clip or without paths).
+    pub fn centre_px(&self, frame: usize) -> Option<[f64; 2]> {
+        if frame >= self.frames() {
+            return None;
+        }
+        centre(&self.paths[..self.leg_paths], frame)
+    }
+}
+
+/// The mean position of `paths` at `frame`.
+fn centre(paths: &[PointPath], frame: usize) -> Option<[f64; 2]> {
+    if paths.is_empty() {
+        return None;
+    }
+    let k = paths.len() as f64;
+    Some([
+        paths.iter().map(|p| p.x_px[frame]).sum::<f64>() / k,
+        paths.iter().map(|p| p.y_px[frame]).sum::<f64>() / k,
+    ])
 }
 
 /// Signed angle from `v1` to `v2` in degrees, in [0, 360).
@@ -280,6 +306,13 @@ fn longest_gap(present: &[bool]) -> usize {
 /// With `despike_deg` set, angle spikes larger than that many degrees are replaced (see
 /// [`despike`]) and counted in the warnings.
 ///
+/// A head chain ([`Leg::Head`]) is measured like a leg, with two differences: its root angle
+/// is taken from the body's backward axis (its root towards the first rear leg's root)
+/// rather than from the backward horizontal, when a rear leg is tracked, so that the neck's
+/// angle is against the body; and its root translation is written only when no leg has the
+/// same root (the withers of the front legs already have theirs). Its own points stay out of
+/// the trimming, the facing and the centre of mass, which the legs alone decide.
+///
 /// # Errors
 ///
 /// A chain point never tracked above the cut-off, or a clip left with too few frames.
@@ -289,14 +322,34 @@ pub fn from_tracks(
     likelihood_cutoff: f64,
     despike_deg: Option<f64>,
 ) -> Result<Kinematics> {
+    // The legs' points first, then the head's own: the legs decide the trimming and the
+    // centre of mass (as they did before there was a head chain).
+    let legs_only = chains.iter().any(|c| !c.leg.is_head());
     let mut used: Vec<&str> = Vec::new();
-    for c in chains {
-        for p in &c.points {
-            if !used.contains(&p.as_str()) {
-                used.push(p);
+    for head_pass in [false, true] {
+        for c in chains.iter().filter(|c| c.leg.is_head() == head_pass) {
+            for p in &c.points {
+                if !used.contains(&p.as_str()) {
+                    used.push(p);
+                }
             }
         }
     }
+    let leg_points = if legs_only {
+        chains
+            .iter()
+            .filter(|c| !c.leg.is_head())
+            .flat_map(|c| c.points.iter())
+            .fold(Vec::<&str>::new(), |mut v, p| {
+                if !v.contains(&p.as_str()) {
+                    v.push(p);
+                }
+                v
+            })
+            .len()
+    } else {
+        used.len()
+    };
     let mut present: Vec<Vec<bool>> = Vec::with_capacity(used.len());
     for name in &used {
         let p = tracks.point(name).ok_or_else(|| {
@@ -318,7 +371,8 @@ pub fn from_tracks(
         );
     }
     let n_all = tracks.frames();
-    let in_view = |f: usize| 2 * present.iter().filter(|m| m[f]).count() >= used.len();
+    let in_view =
+        |f: usize| 2 * present[..leg_points].iter().filter(|m| m[f]).count() >= leg_points;
     let first = (0..n_all).find(|&f| in_view(f));
     let last = (0..n_all).rev().find(|&f| in_view(f));
     let (first, last) = match (first, last) {
@@ -394,7 +448,7 @@ pub fn from_tracks(
         ));
     }
 
-    let facing = detect_facing(&paths, chains, n);
+    let facing = detect_facing(&paths[..leg_points], chains, n);
     if facing == Facing::MinusX {
         for p in &mut paths {
             for x in &mut p.x_px {
@@ -407,12 +461,7 @@ pub fn from_tracks(
     }
 
     let com: Vec<[f64; 2]> = (0..n)
-        .map(|f| {
-            let k = paths.len() as f64;
-            let sx: f64 = paths.iter().map(|p| p.x_px[f]).sum();
-            let sy: f64 = paths.iter().map(|p| p.y_px[f]).sum();
-            [sx / k, sy / k]
-        })
+        .map(|f| centre(&paths[..leg_points], f).unwrap_or([0.0, 0.0]))
         .collect();
 
     let find = |name: &str| -> &PointPath {
@@ -421,18 +470,25 @@ pub fn from_tracks(
     };
     let mut signals = Vec::new();
     let mut spike_notes = Vec::new();
+    // The body's rear end, which a head chain's root angle is measured towards.
+    let rear_root = chains
+        .iter()
+        .find(|c| c.leg.is_rear())
+        .map(|c| find(&c.points[0]));
+    let at = |p: &PointPath, f: usize| [p.x_px[f], p.y_px[f]];
+    let sub = |a: [f64; 2], b: [f64; 2]| [a[0] - b[0], a[1] - b[1]];
     for c in chains {
         let pts: Vec<&PointPath> = c.points.iter().map(|p| find(p)).collect();
-        let at = |p: &PointPath, f: usize| [p.x_px[f], p.y_px[f]];
-        let sub = |a: [f64; 2], b: [f64; 2]| [a[0] - b[0], a[1] - b[1]];
+        let body_axis = rear_root.filter(|r| c.leg.is_head() && r.name != pts[0].name);
         for j in 0..pts.len() - 1 {
             let mut values: Vec<f64> = (0..n)
                 .map(|f| {
                     let joint = at(pts[j], f);
                     let v2 = sub(at(pts[j + 1], f), joint);
-                    // The root has no parent: its angle is taken from the backward horizontal.
+                    // The root has no parent: a leg's angle is taken from the backward
+                    // horizontal, the head's from the body's backward axis.
                     let v1 = if j == 0 {
-                        [-1.0, 0.0]
+                        body_axis.map_or([-1.0, 0.0], |r| sub(at(r, f), joint))
                     } else {
                         sub(at(pts[j - 1], f), joint)
                     };
@@ -463,6 +519,13 @@ pub fn from_tracks(
             });
         }
         let root = pts[0];
+        let shared_root = c.leg.is_head()
+            && chains
+                .iter()
+                .any(|d| !d.leg.is_head() && d.points[0] == root.name);
+        if shared_root {
+            continue;
+        }
         for (kind, axis) in [(SignalKind::X, 0), (SignalKind::Y, 1)] {
             signals.push(Signal {
                 id: SignalId {
@@ -491,6 +554,7 @@ pub fn from_tracks(
         facing: Some(facing),
         chains: chains.to_vec(),
         paths,
+        leg_paths: leg_points,
         signals,
         warnings,
     })
@@ -502,7 +566,9 @@ fn detect_facing(paths: &[PointPath], chains: &[Chain], n: usize) -> Facing {
     let mean_x = |f: usize| paths.iter().map(|p| p.x_px[f]).sum::<f64>() / paths.len() as f64;
     let travel = mean_x(n - 1) - mean_x(0);
     let root_x = |front: bool| -> Option<f64> {
-        let c = chains.iter().find(|c| c.leg.is_front() == front)?;
+        let c = chains
+            .iter()
+            .find(|c| !c.leg.is_head() && c.leg.is_front() == front)?;
         let p = paths.iter().find(|p| p.name == c.points[0])?;
         Some(p.x_px.iter().sum::<f64>() / n as f64)
     };
@@ -616,6 +682,7 @@ pub fn from_signal_table(table: &SignalTable) -> Result<Kinematics> {
         facing: None,
         chains: Vec::new(),
         paths: Vec::new(),
+        leg_paths: 0,
         signals,
         warnings,
     })
@@ -826,6 +893,108 @@ mod tests {
         t.points[2].likelihood = Some(vec![0.1; 4]);
         let err = from_tracks(&t, &leg_chain(), 0.6, None).unwrap_err();
         assert!(err.to_string().contains("\"hoof\""), "{err}");
+    }
+
+    /// A front leg, a rear leg and a neck and head that nods, walking forward (image y down).
+    fn walker_with_head(frames: usize) -> Tracks {
+        let path = |f: &dyn Fn(f64) -> (f64, f64)| -> Vec<(f64, f64)> {
+            (0..frames).map(|i| f(i as f64)).collect()
+        };
+        let x0 = |t: f64| 3.0 * t;
+        Tracks::new(
+            (0..frames).map(|i| i as f64).collect(),
+            None,
+            vec![
+                track("withers", &path(&|t| (x0(t) + 100.0, 0.0))),
+                track(
+                    "knee",
+                    &path(&|t| (x0(t) + 100.0 + (t * 0.5).sin() * 8.0, 40.0)),
+                ),
+                track("hoof", &path(&|t| (x0(t) + 100.0, 80.0))),
+                // The hip a little lower than the withers: the body is tilted.
+                track("hip", &path(&|t| (x0(t), 10.0))),
+                track("hock", &path(&|t| (x0(t) - 5.0, 50.0))),
+                track("hindhoof", &path(&|t| (x0(t), 80.0))),
+                track(
+                    "poll",
+                    &path(&|t| (x0(t) + 150.0, -40.0 + (t * 0.5).sin() * 5.0)),
+                ),
+                track("nose", &path(&|t| (x0(t) + 170.0, 0.0))),
+            ],
+        )
+        .unwrap()
+    }
+
+    fn chains_with_head(head: bool) -> Vec<Chain> {
+        let mut c = vec![
+            Chain {
+                leg: Leg::FrontLeft,
+                points: vec!["withers".into(), "knee".into(), "hoof".into()],
+            },
+            Chain {
+                leg: Leg::RearLeft,
+                points: vec!["hip".into(), "hock".into(), "hindhoof".into()],
+            },
+        ];
+        if head {
+            c.push(Chain {
+                leg: Leg::Head,
+                points: vec!["withers".into(), "poll".into(), "nose".into()],
+            });
+        }
+        c
+    }
+
+    #[test]
+    fn the_head_chain_adds_its_angles_and_changes_no_leg_signal() {
+        let t = walker_with_head(30);
+        let without = from_tracks(&t, &chains_with_head(false), 0.6, None).unwrap();
+        let with = from_tracks(&t, &chains_with_head(true), 0.6, None).unwrap();
+        // The legs' signals are the same: the head stays out of the centre of mass.
+        assert_eq!(&with.signals[..without.signals.len()], &without.signals[..]);
+        assert_eq!(with.leg_paths, without.paths.len());
+        assert_eq!(with.paths.len(), without.paths.len() + 2);
+        assert_eq!(with.centre_px(3), without.centre_px(3));
+        // Two angles, no translation: the withers' translation is the front leg's.
+        let head: Vec<&Signal> = with.signals[without.signals.len()..].iter().collect();
+        let names: Vec<&str> = head.iter().map(|s| s.id.name.as_str()).collect();
+        assert_eq!(names, ["head.withers.angle", "head.poll.angle"]);
+        // The root angle is against the body's backward axis (withers to hip), not the
+        // horizontal: at frame 0 the hip is 100 px back and 10 px down (image y down, so
+        // y up it is 10 px lower), the poll 50 px forward and 40 px up.
+        let axis = [-100.0, -10.0];
+        let neck = [50.0, 40.0];
+        let want = signed_angle_deg(axis, neck);
+        assert!(
+            (head[0].values[0] - want).abs() < 1e-9,
+            "{}",
+            head[0].values[0]
+        );
+        assert!(head[0].values[0] != signed_angle_deg([-1.0, 0.0], neck));
+        // The poll nods with the stride: its angle moves.
+        let (lo, hi) = head[1]
+            .values
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
+        assert!(hi - lo > 2.0, "{lo} {hi}");
+    }
+
+    #[test]
+    fn a_head_rooted_off_the_legs_has_its_own_translation() {
+        let t = walker_with_head(12);
+        let mut chains = chains_with_head(false);
+        chains.push(Chain {
+            leg: Leg::Head,
+            points: vec!["poll".into(), "nose".into()],
+        });
+        let k = from_tracks(&t, &chains, 0.6, None).unwrap();
+        let head: Vec<&str> = k
+            .signals
+            .iter()
+            .filter(|s| s.id.leg == Some(Leg::Head))
+            .map(|s| s.id.name.as_str())
+            .collect();
+        assert_eq!(head, ["head.poll.angle", "head.poll.x", "head.poll.y"]);
     }
 
     #[test]

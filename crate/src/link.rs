@@ -15,7 +15,8 @@
 //! ```
 //!
 //! `str` is a length `u` and that many UTF-8 bytes. The tag packs the leg (bits 0-2: 0 none,
-//! 1 to 4 in [`Leg::ALL`] order), the kind (bits 3-4), how the name is spelt (bits 5-6: 0
+//! 1 to 4 in [`Leg::ALL`] order, 5 the head chain; links written before the head chain never
+//! hold 5 and read as before), the kind (bits 3-4), how the name is spelt (bits 5-6: 0
 //! `<leg>.<joint>.<kind>`, 1 the joint itself, 2 written out) and whether the unit is the
 //! kind's default (bit 7: `deg` for angles, `px` for translations; otherwise written out).
 //!
@@ -25,7 +26,7 @@
 //! animal's proportions (a model alone has no segment lengths):
 //!
 //! ```text
-//! leg count u | per leg: leg code u8 (1 to 4) | point count u | points str...
+//! leg count u | per leg: leg code u8 (1 to 5) | point count u | points str...
 //!                        | segment lengths, 0.1 px each, u...
 //! body length u (0.1 px) | body width u (0.1 px) | speed s (0.1 px/s)
 //! ```
@@ -206,10 +207,7 @@ fn model_payload(model: &GaitModel, options: &LinkOptions) -> Vec<u8> {
     put_u(&mut w, h_max as u64);
     put_u(&mut w, model.signals.len() as u64);
     for s in &model.signals {
-        let leg_code =
-            s.id.leg
-                .and_then(|l| Leg::ALL.iter().position(|&x| x == l))
-                .map_or(0, |i| i as u8 + 1);
+        let leg_code = s.id.leg.map_or(0, leg_code);
         let kind_code = kind_code(s.id.kind);
         let standard =
             s.id.leg
@@ -267,7 +265,7 @@ fn model_payload(model: &GaitModel, options: &LinkOptions) -> Vec<u8> {
 pub fn encode_walk(model: &GaitModel, rig: &Rig) -> Result<String> {
     check_encodable(model)?;
     rig.validate()?;
-    for l in &rig.legs {
+    for l in rig.legs.iter().chain(&rig.head) {
         if let Some(p) = l.points.iter().find(|p| p.len() > MAX_STRING_BYTES) {
             return Err(Error::setting(
                 "rig.legs",
@@ -287,13 +285,12 @@ pub fn encode_walk(model: &GaitModel, rig: &Rig) -> Result<String> {
 fn walk_payload(model: &GaitModel, rig: &Rig) -> Vec<u8> {
     let mut w = model_payload(model, &LinkOptions::default());
     let q = |v: f64| (v.max(0.0) / RIG_STEP_PX).round() as u64;
-    put_u(&mut w, rig.legs.len() as u64);
-    for l in &rig.legs {
-        let code = Leg::ALL
-            .iter()
-            .position(|&x| x == l.leg)
-            .map_or(0, |i| i as u8 + 1);
-        w.push(code);
+    // The head chain is one more entry of the legs' list, with its own code (5): a link
+    // without it reads as before.
+    let chains: Vec<&RigLeg> = rig.legs.iter().chain(&rig.head).collect();
+    put_u(&mut w, chains.len() as u64);
+    for l in chains {
+        w.push(leg_code(l.leg));
         put_u(&mut w, l.points.len() as u64);
         for p in &l.points {
             put_str(&mut w, p);
@@ -454,11 +451,11 @@ fn inflate(
 /// Reads the rig block of a format 2 payload.
 fn read_rig(r: &mut Reader) -> Result<Rig> {
     let len = |v: u64| v as f64 * RIG_STEP_PX;
-    let n_legs = r.count("the rig's leg count", Leg::ALL.len())?;
+    let n_legs = r.count("the rig's leg count", Leg::WITH_HEAD.len())?;
     let mut legs: Vec<RigLeg> = Vec::with_capacity(n_legs);
     for i in 0..n_legs {
         let leg = match r.u8("a rig leg's code")? {
-            c @ 1..=4 => Leg::ALL[usize::from(c) - 1],
+            c @ 1..=5 => Leg::WITH_HEAD[usize::from(c) - 1],
             c => return Err(damaged(format!("rig leg {} has leg code {c}", i + 1))),
         };
         if legs.iter().any(|l| l.leg == leg) {
@@ -485,12 +482,25 @@ fn read_rig(r: &mut Reader) -> Result<Rig> {
     let body_length_px = len(r.u("the body length")?);
     let body_width_px = len(r.u("the body width")?);
     let speed_px_per_s = r.s("the speed")? as f64 * RIG_STEP_PX;
+    let head = legs
+        .iter()
+        .position(|l| l.leg.is_head())
+        .map(|i| legs.remove(i));
     Ok(Rig {
         legs,
+        head,
         body_length_px,
         body_width_px,
         speed_px_per_s,
     })
+}
+
+/// A leg's code in a link: 1 to 4 in [`Leg::ALL`] order, 5 the head chain.
+fn leg_code(leg: Leg) -> u8 {
+    Leg::WITH_HEAD
+        .iter()
+        .position(|&x| x == leg)
+        .map_or(0, |i| i as u8 + 1)
 }
 
 /// The kind's code in the tag.
@@ -690,7 +700,7 @@ fn read_payload(r: &mut Reader) -> Result<GaitModel> {
         let tag = r.u8(&at("tag"))?;
         let leg = match tag & 7 {
             0 => None,
-            c @ 1..=4 => Some(Leg::ALL[usize::from(c) - 1]),
+            c @ 1..=5 => Some(Leg::WITH_HEAD[usize::from(c) - 1]),
             c => return Err(damaged(format!("{} has leg code {c}", at("tag")))),
         };
         let kind = match (tag >> 3) & 3 {
@@ -800,9 +810,9 @@ mod tests {
         let n = rng.below(9);
         let mut signals = Vec::new();
         for i in 0..n {
-            let leg = match rng.below(5) {
+            let leg = match rng.below(6) {
                 0 => None,
-                l => Some(Leg::ALL[l - 1]),
+                l => Some(Leg::WITH_HEAD[l - 1]),
             };
             let kind = [SignalKind::Angle, SignalKind::X, SignalKind::Y][rng.below(3)];
             let joint = ["Withers", "LeftKnee", "hock", "Fessel ü", "a,b"][rng.below(5)];
@@ -1048,6 +1058,7 @@ mod tests {
                 points: vec!["Withers".into(), "LeftKnee".into(), "LeftFrontHoof".into()],
                 segment_px: vec![233.37, 68.04],
             }],
+            head: None,
             body_length_px: 268.0,
             body_width_px: 53.6,
             speed_px_per_s: -12.3,
@@ -1076,6 +1087,47 @@ mod tests {
         for cut in 0..s.len() {
             let _ = decode_walk(&s[..cut]);
         }
+    }
+
+    #[test]
+    fn a_walk_link_carries_the_head_chain() {
+        let mut m = small_model();
+        let mut head_angle = m.signals[0].clone();
+        head_angle.id.leg = Some(Leg::Head);
+        head_angle.id.joint = "Poll".into();
+        head_angle.id.name = "head.Poll.angle".into();
+        m.signals.push(head_angle);
+        let mut rig = small_rig();
+        rig.head = Some(RigLeg {
+            leg: Leg::Head,
+            points: vec!["Withers".into(), "Poll".into(), "Nostril".into()],
+            segment_px: vec![180.25, 61.5],
+        });
+        let s = encode_walk(&m, &rig).unwrap();
+        let (back, r) = decode_walk(&s).unwrap();
+        let h = back.signals.last().unwrap();
+        assert_eq!(
+            (h.id.leg, h.id.name.as_str()),
+            (Some(Leg::Head), "head.Poll.angle")
+        );
+        let r = r.unwrap();
+        assert_eq!(r.legs.len(), 1, "the head is not a leg");
+        let head = r.head.unwrap();
+        assert_eq!(head.points, rig.head.as_ref().unwrap().points);
+        assert!((head.segment_px[0] - 180.25).abs() <= RIG_STEP_PX / 2.0 + 1e-12);
+        // A rig without a head writes the bytes it always did: the head adds one entry.
+        let plain = encode_walk(&m, &small_rig()).unwrap();
+        assert!(plain.len() < s.len());
+        assert!(decode_walk(&plain).unwrap().1.unwrap().head.is_none());
+        // A head given twice is refused.
+        let mut twice = rig.clone();
+        twice.legs.push(twice.head.clone().unwrap());
+        assert!(encode_walk(&m, &twice).is_err());
+        let unchecked = pack(LINK_FORMAT_WITH_RIG, &walk_payload(&m, &twice));
+        assert!(decode_walk(&unchecked)
+            .unwrap_err()
+            .to_string()
+            .contains("twice"));
     }
 
     #[test]
@@ -1195,7 +1247,7 @@ mod tests {
         assert!(decode(&one(15.0, f32::MAX, i64::MAX / 2)).is_ok());
         // Bad tags.
         for (tag, part) in [
-            (5u8 | (1 << 7), "leg code 5"),
+            (6u8 | (1 << 7), "leg code 6"),
             (1 | (3 << 3) | (1 << 7), "kind code 3"),
             (1 | (3 << 5) | (1 << 7), "name code 3"),
             (1 << 7, "name code 0"),
@@ -1310,6 +1362,7 @@ mod tests {
         };
         let rig = Rig {
             legs: Leg::ALL.iter().map(|&l| leg(l, rng)).collect(),
+            head: Some(leg(Leg::Head, rng)),
             body_length_px: crate::rig::MAX_RIG_PX,
             body_width_px: rng.unit() * 100.0,
             speed_px_per_s: -crate::rig::MAX_RIG_PX,
@@ -1335,8 +1388,15 @@ mod tests {
                 }
             }
             let r = r.unwrap();
-            for (a, b) in rig.legs.iter().zip(&r.legs) {
-                assert_eq!(a.points, b.points);
+            assert_eq!(r.legs.len(), rig.legs.len());
+            assert_eq!(r.head.is_some(), rig.head.is_some());
+            for (a, b) in rig
+                .legs
+                .iter()
+                .chain(&rig.head)
+                .zip(r.legs.iter().chain(&r.head))
+            {
+                assert_eq!((a.leg, &a.points), (b.leg, &b.points));
                 for (x, y) in a.segment_px.iter().zip(&b.segment_px) {
                     assert!((x - y).abs() <= RIG_STEP_PX / 2.0 + 1e-6 * x, "{x} {y}");
                 }

@@ -186,13 +186,13 @@ impl Pipeline {
                     None => {
                         let p = detect_preset(&names).ok_or_else(|| {
                             Error::layout(format!(
-                                "the point names ({}) fit no preset (DLC_Horse, Horse-10, thesis): \
+                                "the point names ({}) fit no preset (DLC_Horse, Horse-10, thesis, rodent): \
                                  give the legs' chains (option chains, or the joint map)",
                                 names.iter().take(12).map(|n| crate::chains::clip(n)).collect::<Vec<_>>().join(", ")
                             ))
                         })?;
                         preset = Some(p.name);
-                        p.chains
+                        p.all_chains()
                     }
                 };
                 let kin = kinematics::from_tracks(
@@ -201,7 +201,13 @@ impl Pipeline {
                     settings.likelihood_cutoff,
                     settings.despike_deg,
                 )?;
-                feet_chains = Some(chains);
+                // The head chain has no foot: the gait events read the legs alone.
+                feet_chains = Some(
+                    chains
+                        .into_iter()
+                        .filter(|c| !c.leg.is_head())
+                        .collect::<Vec<_>>(),
+                );
                 kin
             }
             Content::Signals(table) => kinematics::from_signal_table(table)?,
@@ -724,7 +730,7 @@ pub fn describe(text: &str, individual: Option<String>) -> Result<FileDescriptio
         individuals: parsed.individuals,
         individual: parsed.individual,
         preset: preset.as_ref().map(|p| p.name),
-        chains: preset.map(|p| p.chains).unwrap_or_default(),
+        chains: preset.map(|p| p.all_chains()).unwrap_or_default(),
         points,
         warnings: parsed.warnings,
     })

@@ -46,6 +46,10 @@ impl RigLeg {
 pub struct Rig {
     /// The legs as tracked (two to four of them); twins borrow their opposite's dimensions.
     pub legs: Vec<RigLeg>,
+    /// The neck-and-head chain ([`Leg::Head`]), when the clip tracks points ahead of the
+    /// withers; absent (`null`) otherwise, and in a rig from before there was one.
+    #[serde(default)]
+    pub head: Option<RigLeg>,
     /// Median distance from the front root to the rear root, px (0 with one pair of legs).
     pub body_length_px: f64,
     /// Distance across the body between left and right legs, px. A side view cannot measure
@@ -73,6 +77,9 @@ pub struct LegPose {
 pub struct Pose {
     /// The legs, in rig order.
     pub legs: Vec<LegPose>,
+    /// The neck-and-head chain's points, root (withers) to tip (nose), `[x, y, z]` px on the
+    /// body's midline (`z = 0`); empty when the rig has no head chain.
+    pub head: Vec<[f64; 3]>,
 }
 
 impl Pose {
@@ -116,11 +123,23 @@ fn rotate(v: [f64; 2], deg: f64) -> [f64; 2] {
 ///
 /// `angles_deg` holds one angle per segment (root first); `segment_px` one length per segment.
 pub fn forward_kinematics(root: [f64; 2], angles_deg: &[f64], segment_px: &[f64]) -> Vec<[f64; 2]> {
+    forward_kinematics_from(root, [-1.0, 0.0], angles_deg, segment_px)
+}
+
+/// [`forward_kinematics`] with the root angle measured from the direction `from` (a unit
+/// vector) instead of the backward horizontal: the head chain's root angle is measured from
+/// the body's backward axis.
+pub fn forward_kinematics_from(
+    root: [f64; 2],
+    from: [f64; 2],
+    angles_deg: &[f64],
+    segment_px: &[f64],
+) -> Vec<[f64; 2]> {
     let mut points = Vec::with_capacity(segment_px.len() + 1);
     points.push(root);
-    // The direction the angle is measured from: backward for the root, then back along the
+    // The direction the angle is measured from: `from` for the root, then back along the
     // segment just drawn.
-    let mut from = [-1.0, 0.0];
+    let mut from = from;
     let mut at = root;
     for (angle, len) in angles_deg.iter().zip(segment_px) {
         let dir = rotate(from, *angle);
@@ -151,6 +170,7 @@ impl Rig {
                 .ok_or_else(|| Error::track(crate::chains::clip(name), "has no path"))
         };
         let mut legs = Vec::new();
+        let mut head = None;
         for Chain { leg, points } in &kin.chains {
             let mut segment_px = Vec::new();
             for w in points.windows(2) {
@@ -161,16 +181,21 @@ impl Rig {
                         .collect(),
                 ));
             }
-            legs.push(RigLeg {
+            let dims = RigLeg {
                 leg: *leg,
                 points: points.clone(),
                 segment_px,
-            });
+            };
+            if leg.is_head() {
+                head = Some(dims);
+            } else {
+                legs.push(dims);
+            }
         }
         let root_of = |front: bool| {
             kin.chains
                 .iter()
-                .find(|c| c.leg.is_front() == front)
+                .find(|c| !c.leg.is_head() && c.leg.is_front() == front)
                 .and_then(|c| kin.path(&c.points[0]))
         };
         let body_length_px = match (root_of(true), root_of(false)) {
@@ -187,8 +212,7 @@ impl Rig {
         } else {
             leg_len / 2.0
         };
-        let com_x =
-            |f: usize| kin.paths.iter().map(|p| p.x_px[f]).sum::<f64>() / kin.paths.len() as f64;
+        let com_x = |f: usize| kin.centre_px(f).map_or(0.0, |c| c[0]);
         let speed_px_per_s = if n > 1 {
             (com_x(n - 1) - com_x(0)) / ((n - 1) as f64 / fps)
         } else {
@@ -196,6 +220,7 @@ impl Rig {
         };
         Ok(Rig {
             legs,
+            head,
             body_length_px,
             body_width_px,
             speed_px_per_s,
@@ -205,7 +230,8 @@ impl Rig {
     /// Checks a rig from outside (a link, JS, a page's worker) before its numbers become
     /// positions: finite numbers of at most [`MAX_RIG_PX`] in size, lengths not negative,
     /// segments positive, one more point than segments, at most [`MAX_LEG_POINTS`] points a
-    /// leg, each leg once (so at most four).
+    /// leg, each leg once (so at most four); the head chain, when present, by the same rules
+    /// and only as `head`.
     ///
     /// # Errors
     ///
@@ -235,7 +261,20 @@ impl Rig {
                 format!("has {} legs, more than {}", rig.legs.len(), Leg::ALL.len()),
             );
         }
-        for (i, l) in rig.legs.iter().enumerate() {
+        if let Some(l) = rig.legs.iter().find(|l| l.leg.is_head()) {
+            return bad(
+                "legs",
+                format!("{}: the head chain belongs in rig.head", l.leg),
+            );
+        }
+        if let Some(h) = rig.head.as_ref().filter(|h| !h.leg.is_head()) {
+            return bad(
+                "head",
+                format!("is the chain of leg {}, not of the head", h.leg),
+            );
+        }
+        let all: Vec<&RigLeg> = rig.legs.iter().chain(&rig.head).collect();
+        for (i, l) in all.iter().copied().enumerate() {
             if l.points.len() > MAX_LEG_POINTS {
                 return bad(
                     "legs",
@@ -246,7 +285,7 @@ impl Rig {
                     ),
                 );
             }
-            if rig.legs[..i].iter().any(|m| m.leg == l.leg) {
+            if all[..i].iter().any(|m| m.leg == l.leg) {
                 return bad("legs", format!("{}: appears twice", l.leg));
             }
             if l.segment_px.is_empty() || l.points.len() != l.segment_px.len() + 1 {
@@ -279,17 +318,24 @@ impl Rig {
         Ok(())
     }
 
-    /// The rig leg that gives `leg` its dimensions: its own, or its opposite's for a twin.
+    /// The rig leg that gives `leg` its dimensions: its own, or its opposite's for a twin;
+    /// the head chain's for [`Leg::Head`].
     pub fn leg_dims(&self, leg: Leg) -> Option<&RigLeg> {
+        if leg.is_head() {
+            return self.head.as_ref();
+        }
         self.legs
             .iter()
             .find(|l| l.leg == leg)
             .or_else(|| self.legs.iter().find(|l| l.leg == leg.opposite()))
     }
 
-    /// Places a side-view chain in 3-D: left legs at `+width / 2`, right legs at `-width / 2`.
+    /// Places a side-view chain in 3-D: left legs at `+width / 2`, right legs at `-width / 2`,
+    /// the head on the midline.
     fn place(&self, leg: Leg, points: &[[f64; 2]]) -> Vec<[f64; 3]> {
-        let z = if leg.is_left() {
+        let z = if leg.is_head() {
+            0.0
+        } else if leg.is_left() {
             self.body_width_px / 2.0
         } else {
             -self.body_width_px / 2.0
@@ -344,38 +390,80 @@ impl Rig {
                 points: self.place(leg, &points),
             });
         }
-        Pose { legs }
+        let head = self.head_pose(player, t_s, &legs);
+        Pose { legs, head }
+    }
+
+    /// The head chain at `t_s`, from the legs already posed: its root is the root of the
+    /// leg that shares it (the withers of the front legs), else its own root translation;
+    /// its root angle is measured from the body's backward axis (towards the rear root of a
+    /// measured rear leg), else from the backward horizontal, as kinematics measured it.
+    fn head_pose(&self, player: &Player, t_s: f64, legs: &[LegPose]) -> Vec<[f64; 3]> {
+        let Some(dims) = &self.head else {
+            return Vec::new();
+        };
+        let mine: Vec<&PlayedVoice> = player
+            .voices
+            .iter()
+            .filter(|v| v.id.leg == Some(Leg::Head))
+            .collect();
+        if mine.is_empty() {
+            return Vec::new();
+        }
+        let value = |kind: SignalKind, joint: Option<&str>| -> Option<f64> {
+            mine.iter()
+                .find(|v| v.id.kind == kind && joint.is_none_or(|j| v.id.joint == j))
+                .map(|v| v.value(t_s))
+        };
+        let measured_root = |pick: &dyn Fn(&RigLeg) -> bool| {
+            legs.iter().filter(|l| !l.twin).find_map(|l| {
+                let d = self.legs.iter().find(|d| d.leg == l.leg)?;
+                pick(d).then(|| l.points.first().map(|p| [p[0], p[1]]))?
+            })
+        };
+        let root = measured_root(&|d| d.points.first() == dims.points.first()).unwrap_or([
+            value(SignalKind::X, None).unwrap_or(0.0),
+            value(SignalKind::Y, None).unwrap_or(0.0),
+        ]);
+        let from = measured_root(&|d| d.leg.is_rear())
+            .map(|r| [r[0] - root[0], r[1] - root[1]])
+            .filter(|v| v[0].hypot(v[1]) > 0.0)
+            .map_or([-1.0, 0.0], |v| {
+                let len = v[0].hypot(v[1]);
+                [v[0] / len, v[1] / len]
+            });
+        let angles: Vec<f64> = dims.points[..dims.points.len() - 1]
+            .iter()
+            .map(|p| value(SignalKind::Angle, Some(p)).unwrap_or(0.0))
+            .collect();
+        let points = forward_kinematics_from(root, from, &angles, &dims.segment_px);
+        self.place(Leg::Head, &points)
     }
 
     /// The measured pose of kept frame `frame`, relative to that frame's centre-of-mass
     /// locator, as the tracks give it (no model): what the page draws faintly behind.
     pub fn measured_pose(&self, kin: &Kinematics, frame: usize) -> Option<Pose> {
-        if frame >= kin.frames() || kin.paths.is_empty() {
-            return None;
-        }
-        let k = kin.paths.len() as f64;
-        let com = [
-            kin.paths.iter().map(|p| p.x_px[frame]).sum::<f64>() / k,
-            kin.paths.iter().map(|p| p.y_px[frame]).sum::<f64>() / k,
-        ];
+        let com = kin.centre_px(frame)?;
+        let chain = |l: &RigLeg| {
+            let pts: Vec<[f64; 2]> = l
+                .points
+                .iter()
+                .filter_map(|name| kin.path(name))
+                .map(|p| [p.x_px[frame] - com[0], p.y_px[frame] - com[1]])
+                .collect();
+            self.place(l.leg, &pts)
+        };
         let legs = self
             .legs
             .iter()
-            .map(|l| {
-                let pts: Vec<[f64; 2]> = l
-                    .points
-                    .iter()
-                    .filter_map(|name| kin.path(name))
-                    .map(|p| [p.x_px[frame] - com[0], p.y_px[frame] - com[1]])
-                    .collect();
-                LegPose {
-                    leg: l.leg,
-                    twin: false,
-                    points: self.place(l.leg, &pts),
-                }
+            .map(|l| LegPose {
+                leg: l.leg,
+                twin: false,
+                points: chain(l),
             })
             .collect();
-        Some(Pose { legs })
+        let head = self.head.as_ref().map(chain).unwrap_or_default();
+        Some(Pose { legs, head })
     }
 }
 
@@ -477,6 +565,7 @@ mod tests {
                 points: vec!["a".into(), "b".into(), "c".into()],
                 segment_px: vec![40.0, 30.0],
             }],
+            head: None,
             body_length_px: 0.0,
             body_width_px: 35.0,
             speed_px_per_s: -12.0,
@@ -525,6 +614,24 @@ mod tests {
             "more than 64",
         );
         refused(&|r| r.legs[0].segment_px[0] = 2e7, "at most");
+        // The head chain: only as `head`, and by the legs' rules.
+        let head = RigLeg {
+            leg: Leg::Head,
+            ..one_leg_rig().legs[0].clone()
+        };
+        let with_head = |r: &mut Rig| r.head = Some(head.clone());
+        let mut ok = one_leg_rig();
+        with_head(&mut ok);
+        assert!(ok.validate().is_ok());
+        refused(&|r| r.legs.push(head.clone()), "belongs in rig.head");
+        refused(&|r| r.head = Some(r.legs[0].clone()), "not of the head");
+        refused(
+            &|r| {
+                with_head(r);
+                r.head.as_mut().unwrap().segment_px[0] = f64::NAN;
+            },
+            "positive",
+        );
         refused(&|r| r.speed_px_per_s = -2e7, "speedPxPerS");
     }
 

@@ -41,7 +41,7 @@ pub struct Voice<'a> {
 }
 
 /// The rig's voices: every model signal, plus a half-stride twin on the opposite leg for each
-/// leg whose opposite was not tracked.
+/// leg whose opposite was not tracked (the head chain has none).
 pub fn voices(model: &GaitModel) -> Vec<Voice<'_>> {
     let measured: Vec<Leg> = model.signals.iter().filter_map(|s| s.id.leg).collect();
     let mut out: Vec<Voice> = model
@@ -56,7 +56,10 @@ pub fn voices(model: &GaitModel) -> Vec<Voice<'_>> {
         .collect();
     let half_stride_s = model.stride_s() / 2.0;
     for s in &model.signals {
-        let Some(leg) = s.id.leg else { continue };
+        // The head chain has no other side: it plays once, as measured.
+        let Some(leg) = s.id.leg.filter(|l| !l.is_head()) else {
+            continue;
+        };
         let twin = leg.opposite();
         if measured.contains(&twin) {
             continue;
@@ -316,6 +319,22 @@ mod tests {
         for (a, b) in out[1].values.iter().zip(&shifted[0].values) {
             assert!((a - b).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn the_head_has_no_twin() {
+        // One left leg and the head: the leg gets its twin, the head plays once.
+        let m = model(vec![
+            signal("front-left.knee.angle", Leg::FrontLeft, 0, 0.3),
+            signal("head.poll.angle", Leg::Head, 0, 0.7),
+        ]);
+        let v = voices(&m);
+        assert_eq!(v.len(), 3);
+        assert_eq!(v.iter().filter(|v| v.leg == Some(Leg::Head)).count(), 1);
+        assert!(v
+            .iter()
+            .all(|v| v.leg != Some(Leg::Head) || v.delay_s == 0.0));
+        assert!(v.iter().any(|v| v.name == "front-right.knee.angle"));
     }
 
     #[test]

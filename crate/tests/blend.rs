@@ -122,7 +122,11 @@ fn a_walk_blended_with_itself_half_a_stride_later_keeps_its_motion_when_aligned(
     println!("signal | retention aligned | retention without alignment");
     let kept = retention(&a, &aligned.model);
     let lost = retention(&a, &raw);
-    assert_eq!(kept.len(), 12, "JONES has 4 legs x 3 angles");
+    assert_eq!(
+        kept.len(),
+        14,
+        "JONES has 4 legs x 3 angles and the neck and head 2"
+    );
     for ((name, k), (_, l)) in kept.iter().zip(&lost) {
         println!("{name} | {:.4} % | {:.1} %", 100.0 * k, 100.0 * l);
         assert!((k - 1.0).abs() <= 0.05, "{name}: {k}");

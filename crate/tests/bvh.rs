@@ -7,11 +7,12 @@
 use std::process::Command;
 use std::time::Instant;
 
+use gaitwave::chains::Leg;
 use gaitwave::export::bvh::{to_bvh, BvhOptions};
 use gaitwave::kinematics::SignalKind;
 use gaitwave::model::GaitModel;
 use gaitwave::pipeline::{analyze, Analysis};
-use gaitwave::rig::Rig;
+use gaitwave::rig::{LegPose, Rig};
 use gaitwave::settings::{Options, Settings};
 use gaitwave::synthesis::Player;
 
@@ -280,6 +281,19 @@ fn label(leg: gaitwave::chains::Leg) -> String {
         .collect()
 }
 
+/// The chains of a pose as the BVH writes them: the legs, then the head chain (not a twin).
+fn chains_of(pose: &gaitwave::rig::Pose) -> Vec<LegPose> {
+    let mut out = pose.legs.clone();
+    if !pose.head.is_empty() {
+        out.push(LegPose {
+            leg: Leg::Head,
+            twin: false,
+            points: pose.head.clone(),
+        });
+    }
+    out
+}
+
 /// Forward kinematics of the file against `Rig::pose_with` at every frame: the worst error
 /// relative to the leg's length. Checks the layout on the way.
 fn fk_error(bvh: &Bvh, rig: &Rig, model: &GaitModel, fps: f64, in_place: bool) -> f64 {
@@ -298,12 +312,13 @@ fn fk_error(bvh: &Bvh, rig: &Rig, model: &GaitModel, fps: f64, in_place: bool) -
         let body = world[0];
         assert!((body[0][3] - body_x).abs() < 1e-5, "body x at frame {f}");
         assert!((body[1][3] + ground_y).abs() < 1e-5, "body y at frame {f}");
-        // Every leg root is a child of the body, in pose order.
+        // Every leg root is a child of the body, in pose order, then the head's.
         let roots: Vec<usize> = (0..bvh.joints.len())
             .filter(|&j| bvh.joints[j].parent == Some(0))
             .collect();
-        assert_eq!(roots.len(), pose.legs.len());
-        for (lp, &root) in pose.legs.iter().zip(&roots) {
+        let chains = chains_of(&pose);
+        assert_eq!(roots.len(), chains.len());
+        for (lp, &root) in chains.iter().zip(&roots) {
             assert!(bvh.joints[root].name.starts_with(&label(lp.leg)));
             let dims = rig
                 .leg_dims(if lp.twin { lp.leg.opposite() } else { lp.leg })
@@ -355,9 +370,9 @@ fn jones_bvh_parses_back_and_reproduces_the_rig() {
     assert_eq!(bvh.frame_time, 1.0 / fps);
     assert!(text.contains(&format!("\nFrame Time: {}\n", 1.0 / fps)));
 
-    // The layout: the body and four legs of three joints each.
+    // The layout: the body, four legs of three joints each, the neck and head of two.
     assert_eq!(bvh.joints[0].name, "Body");
-    assert_eq!(bvh.joints.len(), 1 + 4 * 3);
+    assert_eq!(bvh.joints.len(), 1 + 4 * 3 + 2);
     let six = "Xposition Yposition Zposition Zrotation Xrotation Yrotation";
     let three = "Zrotation Xrotation Yrotation";
     for j in &bvh.joints {
@@ -375,7 +390,7 @@ fn jones_bvh_parses_back_and_reproduces_the_rig() {
             j.name
         );
     }
-    assert_eq!(bvh.channels, 6 + 4 * (6 + 2 * 3));
+    assert_eq!(bvh.channels, 6 + 4 * (6 + 2 * 3) + (6 + 3));
     assert_eq!(
         bvh.joints
             .iter()
@@ -395,13 +410,25 @@ fn jones_bvh_parses_back_and_reproduces_the_rig() {
             "RearRight_Hip",
             "RearRight_RightHock",
             "RearRight_RightHindFetlock",
+            "Head_Withers",
+            "Head_Poll",
         ]
     );
-    // Rest pose: legs straight down, left at -Z.
+    // Rest pose: legs straight down, left at -Z; the head straight forward on the midline.
     for j in &bvh.joints[1..] {
+        let head = j.name.starts_with("Head_");
         if j.parent == Some(0) {
-            let z = if j.name.contains("Left_") { -1.0 } else { 1.0 };
+            let z = if head {
+                0.0
+            } else if j.name.contains("Left_") {
+                -1.0
+            } else {
+                1.0
+            };
             assert!((j.offset[2] - z * rig.body_width_px / 2.0).abs() < 1e-6);
+        } else if head {
+            assert_eq!([j.offset[1], j.offset[2]], [0.0, 0.0]);
+            assert!(j.offset[0] > 0.0);
         } else {
             assert_eq!([j.offset[0], j.offset[2]], [0.0, 0.0]);
             assert!(j.offset[1] < 0.0);
@@ -420,8 +447,15 @@ fn jones_bvh_parses_back_and_reproduces_the_rig() {
     let player = Player::new(&a.model);
     let f = 17;
     let t = f as f64 / fps;
+    // The head's root angle is measured from the body's backward axis (withers to hip).
+    let pose = rig.pose_with(&player, t);
+    let hip = pose.legs.iter().find(|l| l.leg.is_rear()).unwrap().points[0];
+    let withers = pose.head[0];
+    let axis_deg = (hip[1] - withers[1])
+        .atan2(hip[0] - withers[0])
+        .to_degrees();
     let mut checked = 0;
-    for leg in &rig.legs {
+    for leg in rig.legs.iter().chain(&rig.head) {
         for (j, point) in leg.points[..leg.points.len() - 1].iter().enumerate() {
             let voice = player
                 .voices
@@ -432,7 +466,12 @@ fn jones_bvh_parses_back_and_reproduces_the_rig() {
                         && v.id.joint == *point
                 })
                 .unwrap();
-            let want = voice.value(t) + if j == 0 { -90.0 } else { 180.0 };
+            let want = voice.value(t)
+                + match (j, leg.leg.is_head()) {
+                    (0, false) => -90.0,
+                    (0, true) => axis_deg,
+                    _ => 180.0,
+                };
             let name = format!("{}_{point}", label(leg.leg));
             let got = bvh.value(f, &name, "Zrotation");
             let d = (got - want).rem_euclid(360.0);
@@ -441,7 +480,7 @@ fn jones_bvh_parses_back_and_reproduces_the_rig() {
             checked += 1;
         }
     }
-    assert_eq!(checked, 12);
+    assert_eq!(checked, 14);
     // Channels stay continuous (no 360-degree jumps between frames).
     for j in &bvh.joints[1..] {
         for f in 1..frames {
@@ -715,7 +754,7 @@ fn jones_bvh_imports_into_blender() {
         let t = f as f64 / fps;
         let pose = rig.pose_with(&player, t);
         let posed = &got["poses"][f.to_string()];
-        for lp in &pose.legs {
+        for lp in &chains_of(&pose) {
             let dims = rig.leg_dims(lp.leg).unwrap();
             let len = dims.length_px();
             let n = dims.segment_px.len();
@@ -736,7 +775,11 @@ fn jones_bvh_imports_into_blender() {
             let y = posed[&format!("{}_{}", label(lp.leg), dims.points[0])]["head"][1]
                 .as_f64()
                 .unwrap();
-            assert_eq!(y > 0.0, lp.leg.is_left(), "{}", lp.leg);
+            if lp.leg.is_head() {
+                assert!(y.abs() < 1e-4 * len, "the head on the midline: {y}");
+            } else {
+                assert_eq!(y > 0.0, lp.leg.is_left(), "{}", lp.leg);
+            }
         }
     }
     println!(

@@ -51,7 +51,11 @@ fn every_clip_gives_its_stride_and_a_close_series() {
             "{stem}: stride {} vs {stride}",
             a.stride_frames
         );
-        assert_eq!(a.signals.len(), 20, "{stem}: 4 legs x (3 angles + x + y)");
+        assert_eq!(
+            a.signals.len(),
+            22,
+            "{stem}: 4 legs x (3 angles + x + y), and the neck and head's 2 angles"
+        );
         let mut ratios = Vec::new();
         for s in &a.signals {
             let spectrum_len = s.spectrum.bins.len();

@@ -4,7 +4,7 @@
 use gaitwave::chains::Leg;
 use gaitwave::kinematics::SignalKind;
 use gaitwave::pipeline::analyze;
-use gaitwave::rig::forward_kinematics;
+use gaitwave::rig::{forward_kinematics, forward_kinematics_from};
 use gaitwave::settings::{Options, Settings};
 
 const DATA: &str = concat!(
@@ -54,6 +54,11 @@ fn forward_kinematics_reproduces_every_measured_frame() {
         let kin = &a.kinematics;
         let rig = a.rig.as_ref().expect("tracked chains give a rig");
         let mut worst_pct = 0.0f64;
+        let rear_root = kin.chains.iter().find(|c| c.leg.is_rear()).unwrap().points[0].clone();
+        assert!(
+            kin.chains.iter().any(|c| c.leg.is_head()),
+            "{stem}: Poll and Nostril"
+        );
         for chain in &kin.chains {
             let leg_len: f64 = rig.leg_dims(chain.leg).unwrap().length_px();
             let angle = |joint: &str| {
@@ -84,7 +89,15 @@ fn forward_kinematics_reproduces_every_measured_frame() {
                     .windows(2)
                     .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
                     .collect();
-                let back = forward_kinematics(pts[0], &angles, &lens);
+                // The head's root angle is from the body's backward axis (to the hip).
+                let back = if chain.leg.is_head() {
+                    let hip = kin.path(&rear_root).unwrap();
+                    let v = [hip.x_px[f] - pts[0][0], hip.y_px[f] - pts[0][1]];
+                    let n = v[0].hypot(v[1]);
+                    forward_kinematics_from(pts[0], [v[0] / n, v[1] / n], &angles, &lens)
+                } else {
+                    forward_kinematics(pts[0], &angles, &lens)
+                };
                 for (b, p) in back.iter().zip(&pts) {
                     let err = (b[0] - p[0]).hypot(b[1] - p[1]);
                     worst_pct = worst_pct.max(100.0 * err / leg_len);

@@ -61,11 +61,12 @@ const CLIPS: [&str; 5] = [
 fn jones_link_fits_the_budget_and_every_clip_stays_close() {
     for stem in CLIPS {
         let a = horse(&format!("niknejad-dlc-horse/{stem}.csv"));
-        assert_eq!(a.model.signals.len(), 20, "{stem}");
+        // 4 legs x (3 angles + x + y), and the neck and head's 2 angles.
+        assert_eq!(a.model.signals.len(), 22, "{stem}");
         let s = link::encode(&a.model).unwrap();
         let d = link::decode(&format!("#m={s}")).unwrap();
         d.validate().unwrap();
-        assert_eq!(d.signals.len(), 20);
+        assert_eq!(d.signals.len(), 22);
         for (x, y) in a.model.signals.iter().zip(&d.signals) {
             assert_eq!(
                 (

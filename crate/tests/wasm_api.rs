@@ -43,7 +43,8 @@ fn analyze_jones_returns_the_documented_shape() {
     assert_eq!(get(&a, "frames").as_f64(), Some(128.0));
     assert_eq!(get(&a, "strideFrames").as_f64(), Some(24.0));
     let signals: Array = get(&a, "signals").dyn_into().unwrap();
-    assert_eq!(signals.length(), 20);
+    // 4 legs x (3 angles + x + y), and the neck and head's 2 angles.
+    assert_eq!(signals.length(), 22);
     let s0 = signals.get(0);
     assert_eq!(
         get(&s0, "name").as_string().unwrap(),
@@ -87,7 +88,11 @@ fn synthesize_reproduces_the_stride_at_its_frames() {
         .collect();
     let times: Vec<f64> = (0..24).map(|i| (start + i as f64) / 15.0).collect();
     let out = synthesize(model, &times).expect("synthesis");
-    assert_eq!(out.length(), 20, "both sides tracked: no twins");
+    assert_eq!(
+        out.length(),
+        22,
+        "both sides tracked: no twins (and the head has none)"
+    );
     let values: Float64Array = get(&out.get(0), "values").dyn_into().unwrap();
     let values = values.to_vec();
     for (i, v) in values.iter().enumerate() {

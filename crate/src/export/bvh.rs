@@ -17,7 +17,9 @@
 //!   rear-right; a half-stride twin stands in for a leg that was not tracked). Each leg is a
 //!   chain of one `JOINT` per point from its root (withers, hip) to the last point before the
 //!   tip, named `<Leg>_<point>` (`FrontLeft_Withers`, `FrontLeft_LeftKnee`, ...; a twin's point
-//!   names have Left and Right swapped), and an `End Site` at the tip (the hoof).
+//!   names have Left and Right swapped), and an `End Site` at the tip (the hoof). A rig with a
+//!   neck-and-head chain has one more child of the body after the legs, `Head_<point>` from
+//!   its root (the withers) to the point before the nose, the nose its `End Site`.
 //! - **Channels**: the body and every leg root have
 //!   `Xposition Yposition Zposition Zrotation Xrotation Yrotation`; every other joint has
 //!   `Zrotation Xrotation Yrotation`. X and Y rotations are always 0, and so is the body's Z
@@ -25,7 +27,8 @@
 //! - **Rest pose** (the OFFSETs): every leg hangs straight down (`-Y`) from its root, placed
 //!   at the root's mean position over one stride (x and y relative to the centre of mass,
 //!   `Z = -+ bodyWidthPx / 2` for left and right). A joint's OFFSET is `(0, -length, 0)` of
-//!   the segment above it, the End Site's that of the last segment.
+//!   the segment above it, the End Site's that of the last segment. The head chain rests
+//!   straight forward (`+X`, OFFSETs `(length, 0, 0)`) on the midline (`Z = 0`).
 //! - **Motion**: the body's position is `(speed t, -ground, 0)`: it moves forward at the
 //!   rig's `speedPxPerS` (0 with `inPlace`), at the height that puts the lowest hoof of a
 //!   stride (64 samples, as the page's ground) on `Y = 0`. A leg root's position channels are
@@ -36,7 +39,9 @@
 //!   is `angle - 90` (its segment's direction is the root angle from the backward
 //!   horizontal), an interior joint's `angle + 180` (the interior angle is measured from the
 //!   parent segment reversed), both taken modulo 360 into (-180, 180] on the first frame and
-//!   then kept continuous. Forward kinematics through the hierarchy reproduces
+//!   then kept continuous. The head's root turns by its segment's direction from `+X`: its
+//!   angle is measured from the body's backward axis (withers towards hip), so this is the
+//!   angle plus that axis's direction. Forward kinematics through the hierarchy reproduces
 //!   [`Rig::pose_with`] (z mirrored) up to the six decimals written.
 //! - Frame `k` is the walk at `k / fps` seconds from the first kept raw frame; `Frames:` is
 //!   the frame count and `Frame Time:` `1 / fps` seconds, as Blender's importer reads them.
@@ -93,6 +98,22 @@ struct LegLayout {
     segment_px: Vec<f64>,
     /// The root's rest position relative to the body, px (z already in BVH sense).
     rest_root: [f64; 3],
+    /// The rest direction of every segment, degrees from +X: -90 (down) for a leg, 0
+    /// (forward) for the head.
+    rest_deg: f64,
+}
+
+/// The chains of a pose in file order: the legs, then the head when it has points.
+fn chains_of(pose: &Pose) -> Vec<(Leg, bool, &[[f64; 3]])> {
+    let mut out: Vec<(Leg, bool, &[[f64; 3]])> = pose
+        .legs
+        .iter()
+        .map(|l| (l.leg, l.twin, l.points.as_slice()))
+        .collect();
+    if !pose.head.is_empty() {
+        out.push((Leg::Head, false, pose.head.as_slice()));
+    }
+    out
 }
 
 /// `FrontLeft` for `front-left`.
@@ -102,6 +123,7 @@ fn leg_label(leg: Leg) -> &'static str {
         Leg::FrontRight => "FrontRight",
         Leg::RearLeft => "RearLeft",
         Leg::RearRight => "RearRight",
+        Leg::Head => "Head",
     }
 }
 
@@ -146,9 +168,12 @@ fn num(out: &mut String, v: f64) {
     let _ = write!(out, "{r:.6}");
 }
 
-/// The z of a leg root in the BVH: the animal's left at -Z (see the module notes).
+/// The z of a leg root in the BVH: the animal's left at -Z (see the module notes), the head
+/// on the midline.
 fn side_z(rig: &Rig, leg: Leg) -> f64 {
-    if leg.is_left() {
+    if leg.is_head() {
+        0.0
+    } else if leg.is_left() {
         -rig.body_width_px / 2.0
     } else {
         rig.body_width_px / 2.0
@@ -202,24 +227,29 @@ pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<Stri
         ));
     };
     let mut legs = Vec::new();
-    for (li, l) in first.legs.iter().enumerate() {
-        let dims = if l.twin {
-            rig.leg_dims(l.leg.opposite())
+    for (li, (leg, twin, _)) in chains_of(first).into_iter().enumerate() {
+        let dims = if twin {
+            rig.leg_dims(leg.opposite())
         } else {
-            rig.leg_dims(l.leg)
+            rig.leg_dims(leg)
         };
         let Some(dims) = dims else { continue };
         let mean = |c: usize| {
-            samples.iter().map(|p| p.legs[li].points[0][c]).sum::<f64>() / samples.len() as f64
+            samples
+                .iter()
+                .map(|p| chains_of(p)[li].2[0][c])
+                .sum::<f64>()
+                / samples.len() as f64
         };
         legs.push(LegLayout {
-            leg: l.leg,
+            leg,
             names: dims.points[..dims.segment_px.len()]
                 .iter()
-                .map(|p| joint_name(l.leg, p, l.twin))
+                .map(|p| joint_name(leg, p, twin))
                 .collect(),
             segment_px: dims.segment_px.clone(),
-            rest_root: [mean(0), mean(1), side_z(rig, l.leg)],
+            rest_root: [mean(0), mean(1), side_z(rig, leg)],
+            rest_deg: if leg.is_head() { 0.0 } else { -90.0 },
         });
     }
     let ground_y = samples
@@ -242,6 +272,14 @@ pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<Stri
     };
     for leg in &legs {
         let n = leg.names.len();
+        // The two rest directions written exactly (no 6e-17 from a sine).
+        let rest = |len: f64| {
+            if leg.leg.is_head() {
+                [len, 0.0, 0.0]
+            } else {
+                [0.0, -len, 0.0]
+            }
+        };
         for (j, name) in leg.names.iter().enumerate() {
             let d = j + 1;
             let tabs = "\t".repeat(d);
@@ -250,13 +288,13 @@ pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<Stri
                 offset(&mut out, d + 1, leg.rest_root);
                 let _ = writeln!(out, "{tabs}\tCHANNELS 6 {ROOT_CHANNELS}");
             } else {
-                offset(&mut out, d + 1, [0.0, -leg.segment_px[j - 1], 0.0]);
+                offset(&mut out, d + 1, rest(leg.segment_px[j - 1]));
                 let _ = writeln!(out, "{tabs}\tCHANNELS 3 {JOINT_CHANNELS}");
             }
         }
         let tabs = "\t".repeat(n + 1);
         let _ = writeln!(out, "{tabs}End Site\n{tabs}{{");
-        offset(&mut out, n + 2, [0.0, -leg.segment_px[n - 1], 0.0]);
+        offset(&mut out, n + 2, rest(leg.segment_px[n - 1]));
         let _ = writeln!(out, "{tabs}}}");
         for d in (1..=n).rev() {
             let _ = writeln!(out, "{}}}", "\t".repeat(d));
@@ -287,17 +325,17 @@ pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<Stri
         for v in [speed * t * scale, -ground_y * scale, 0.0, 0.0, 0.0, 0.0] {
             field(&mut line, v);
         }
+        let chains = chains_of(&pose);
         for (leg, prev) in legs.iter().zip(previous.iter_mut()) {
-            let Some(lp) = pose.legs.iter().find(|p| p.leg == leg.leg) else {
+            let Some((_, _, pts)) = chains.iter().find(|c| c.0 == leg.leg) else {
                 continue;
             };
-            let pts = &lp.points;
             let root = pts[0];
             for v in [root[0], root[1], side_z(rig, leg.leg)] {
                 field(&mut line, v * scale);
             }
-            // Each segment's direction, degrees from +x; the rest direction is -90.
-            let mut parent_dir = -90.0;
+            // Each segment's direction, degrees from +x, against the rest direction.
+            let mut parent_dir = leg.rest_deg;
             for (j, p) in prev.iter_mut().enumerate() {
                 let dir = (pts[j + 1][1] - pts[j][1])
                     .atan2(pts[j + 1][0] - pts[j][0])

@@ -15,7 +15,8 @@
 //! | `reconstructed` | the K-term series `y((f - s) / fps)`, bias not added: the model against `conditioned` |
 //! | `synthesized` | `b + y((f - s) / fps)`: the model's walk against `raw`, as `synthesize` gives it |
 //!
-//! A leg that was not tracked but gets a half-stride twin of its opposite leg adds one
+//! A neck-and-head chain's signals (`head.<point>.angle`) are columns like the legs'; the head
+//! has no twin and no stance column. A leg that was not tracked but gets a half-stride twin of its opposite leg adds one
 //! `<twin signal>.synthesized_<unit>` column per signal. Last, each leg whose foot gave gait
 //! events (docs/gait-events.md) has a `<leg>.stance` column: 1 while the foot is on the
 //! ground (from a foot strike to the foot off), 0 while it swings (from the foot off to the

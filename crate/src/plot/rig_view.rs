@@ -28,7 +28,9 @@ impl Window {
     /// a little ground below, some air above the roots.
     pub fn around(rig: &Rig, ground_y: f64) -> Window {
         let leg = rig.legs.iter().map(|l| l.length_px()).fold(1.0, f64::max);
-        let half = rig.body_length_px / 2.0 + leg;
+        // The neck and head reach forward of the withers.
+        let head = rig.head.as_ref().map_or(0.0, |h| h.length_px());
+        let half = rig.body_length_px / 2.0 + leg.max(head);
         Window {
             x_min: -half,
             x_max: half,
@@ -83,8 +85,12 @@ fn clamp_px(v: f64) -> i32 {
     }
 }
 
-/// A leg's colour: front legs blue, rear legs orange; the far (right) side lighter.
+/// A leg's colour: front legs blue, rear legs orange; the far (right) side lighter; the head
+/// chain the body's ink.
 pub fn leg_colour(leg: Leg) -> RGBColor {
+    if leg.is_head() {
+        return palette::INK;
+    }
     match (leg.is_front(), leg.is_left()) {
         (true, true) => palette::SIGNAL,
         (true, false) => RGBColor(140, 185, 220),
@@ -176,6 +182,7 @@ pub fn draw_side<DB: DrawingBackend>(
     for (i, l) in legs.iter().enumerate() {
         if i > 0 && l.leg.is_left() && !legs[i - 1].leg.is_left() {
             draw_body_side(area, &m, body, s, extras.forward_px)?;
+            draw_head_side(area, &m, &pose.head, s, extras.forward_px)?;
         }
         let pts: Vec<(i32, i32)> = l
             .points
@@ -198,6 +205,29 @@ pub fn draw_side<DB: DrawingBackend>(
     }
     if legs.iter().all(|l| !l.leg.is_left()) {
         draw_body_side(area, &m, body, s, extras.forward_px)?;
+        draw_head_side(area, &m, &pose.head, s, extras.forward_px)?;
+    }
+    Ok(())
+}
+
+/// The neck and head on the midline, a chain like a leg's (drawn with the body, between the
+/// far and the near legs).
+fn draw_head_side<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    m: &Mapper,
+    head: &[[f64; 3]],
+    s: Scale,
+    forward_px: f64,
+) -> Result<(), Error> {
+    let pts: Vec<(i32, i32)> = head.iter().map(|p| m.px(p[0] + forward_px, p[1])).collect();
+    area.draw(&PathElement::new(
+        pts.clone(),
+        palette::INK.stroke_width(s.stroke(5.0)),
+    ))
+    .map_err(plot_error)?;
+    for p in &pts {
+        area.draw(&Circle::new(*p, s.px(3.0), palette::INK.filled()))
+            .map_err(plot_error)?;
     }
     Ok(())
 }
@@ -346,6 +376,13 @@ fn draw_body_3d<DB: DrawingBackend>(
     area.draw(&PathElement::new(
         pts,
         palette::INK.stroke_width(s.stroke(3.0)),
+    ))
+    .map_err(plot_error)?;
+    // The neck and head, from the withers.
+    let head: Vec<(i32, i32)> = pose.head.iter().filter_map(|p| to_px(*p)).collect();
+    area.draw(&PathElement::new(
+        head,
+        palette::INK.stroke_width(s.stroke(4.0)),
     ))
     .map_err(plot_error)?;
     Ok(())

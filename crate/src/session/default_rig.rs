@@ -13,15 +13,21 @@ pub const DEFAULT_LEG_PER_BODY: f64 = 1.1;
 pub const DEFAULT_STANCE: f64 = 0.6;
 /// The default rig's body length when the model has no root translation of both ends, px.
 pub const DEFAULT_BODY_PX: f64 = 200.0;
+/// Length of the default rig's neck and head, as a multiple of the body length (a horse's
+/// neck and head, withers to nostril, are about as long as its back, in a side view a bit
+/// less).
+pub const DEFAULT_HEAD_PER_BODY: f64 = 0.9;
 
 /// A rig for a model without its tracks: each leg's chain is its angle joints in the model's
 /// order and a tip; the body length is the distance between the mean front and rear root
 /// offsets (else [`DEFAULT_BODY_PX`]), every leg [`DEFAULT_LEG_PER_BODY`] body lengths, each
 /// segment half the one above it; the speed is the hooves' travel against the body over
-/// [`DEFAULT_STANCE`] of the stride. `None` when no leg has an angle.
+/// [`DEFAULT_STANCE`] of the stride; a head chain, when the model has its angles, is
+/// [`DEFAULT_HEAD_PER_BODY`] body lengths, its segments halving too. `None` when no leg has
+/// an angle.
 pub fn default_rig(model: &GaitModel) -> Option<Rig> {
     let mut legs = Vec::new();
-    for leg in Leg::ALL {
+    for leg in Leg::WITH_HEAD {
         let points: Vec<String> = model
             .signals
             .iter()
@@ -36,7 +42,7 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
         }
         legs.push((leg, points));
     }
-    if legs.is_empty() {
+    if legs.iter().all(|(leg, _)| leg.is_head()) {
         return None;
     }
     let root_x = |front: bool| -> Option<f64> {
@@ -44,7 +50,10 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
             .signals
             .iter()
             .filter(|s| {
-                s.id.kind == SignalKind::X && s.id.leg.is_some_and(|l| l.is_front() == front)
+                s.id.kind == SignalKind::X
+                    && s.id
+                        .leg
+                        .is_some_and(|l| !l.is_head() && l.is_front() == front)
             })
             .map(mean_of)
             .collect();
@@ -55,23 +64,32 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
         _ => DEFAULT_BODY_PX,
     };
     let leg_px = DEFAULT_LEG_PER_BODY * body;
-    let legs: Vec<RigLeg> = legs
+    let (heads, legs): (Vec<_>, Vec<_>) = legs.into_iter().partition(|(leg, _)| leg.is_head());
+    let mut legs: Vec<RigLeg> = legs
         .into_iter()
+        .chain(heads)
         .map(|(leg, mut points)| {
             let n = points.len();
             let weights: Vec<f64> = (0..n).map(|i| 0.5f64.powi(i as i32)).collect();
             let total: f64 = weights.iter().sum();
             points.push(format!("{} tip", leg.name()));
+            let length_px = if leg.is_head() {
+                DEFAULT_HEAD_PER_BODY * body
+            } else {
+                leg_px
+            };
             RigLeg {
                 leg,
                 points,
-                segment_px: weights.iter().map(|w| leg_px * w / total).collect(),
+                segment_px: weights.iter().map(|w| length_px * w / total).collect(),
             }
         })
         .collect();
+    let head = legs.pop_if(|l| l.leg.is_head());
     let both_ends = root_x(true).is_some() && root_x(false).is_some();
     let mut rig = Rig {
         legs,
+        head,
         body_length_px: if both_ends { body } else { 0.0 },
         body_width_px: if both_ends { body / 5.0 } else { leg_px / 2.0 },
         speed_px_per_s: 0.0,
@@ -134,6 +152,38 @@ mod tests {
         }
         // The hooves swing, so the animal walks forward.
         assert!(rig.speed_px_per_s > 0.0 && rig.speed_px_per_s.is_finite());
+    }
+
+    #[test]
+    fn a_head_chain_gets_its_own_default_length_and_no_part_in_the_speed() {
+        let model = four_leg_model();
+        let plain = default_rig(&model).unwrap();
+        let mut with_head = model.clone();
+        for (joint, bias) in [("shoulder", 200.0), ("poll", 240.0)] {
+            let mut s = model.signals[0].clone();
+            s.id.leg = Some(Leg::Head);
+            s.id.joint = joint.into();
+            s.id.name = format!("head.{joint}.angle");
+            s.bias = bias;
+            with_head.signals.push(s);
+        }
+        let rig = default_rig(&with_head).unwrap();
+        rig.validate().unwrap();
+        let head = rig.head.as_ref().unwrap();
+        assert_eq!(head.points, ["shoulder", "poll", "head tip"]);
+        assert!((head.length_px() - DEFAULT_HEAD_PER_BODY * 240.0).abs() < 1e-9);
+        // The legs, body and speed are those of the rig without a head.
+        assert_eq!(rig.legs, plain.legs);
+        assert_eq!(rig.speed_px_per_s, plain.speed_px_per_s);
+        // The head hangs from the front legs' root (both are "shoulder").
+        let pose = rig.pose(&with_head, 0.3);
+        let fl = pose.legs.iter().find(|l| l.leg == Leg::FrontLeft).unwrap();
+        assert_eq!(pose.head.len(), 3);
+        assert_eq!(
+            [pose.head[0][0], pose.head[0][1]],
+            [fl.points[0][0], fl.points[0][1]]
+        );
+        assert_eq!(pose.head[0][2], 0.0);
     }
 
     #[test]

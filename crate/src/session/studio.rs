@@ -194,7 +194,8 @@ impl Session {
         };
         let this = arms(signal, s.id.name.clone(), 0.0)?;
         let (opposite, twin) = match s.id.leg {
-            None => (None, false),
+            // The head chain has no other side.
+            None | Some(crate::chains::Leg::Head) => (None, false),
             Some(leg) => {
                 let other = leg.opposite();
                 let place = model.signals[..signal]

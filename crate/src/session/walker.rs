@@ -214,10 +214,10 @@ fn longest_leg_px(rig: &Rig) -> f64 {
 /// half-stride twins of the left ones.
 fn walks(rig: &Rig, model: &GaitModel, kin: Option<&Kinematics>) -> (Walk, Option<Walk>) {
     let side = |left: bool| {
-        model
-            .signals
-            .iter()
-            .any(|s| s.id.leg.is_some_and(|l| l.is_left() == left))
+        model.signals.iter().any(|s| {
+            s.id.leg
+                .is_some_and(|l| !l.is_head() && l.is_left() == left)
+        })
     };
     let twins = (side(true) && side(false)).then(|| Walk::new(rig.clone(), left_only(model), kin));
     (Walk::new(rig.clone(), model.clone(), kin), twins)
@@ -228,7 +228,7 @@ fn walks(rig: &Rig, model: &GaitModel, kin: Option<&Kinematics>) -> (Walk, Optio
 fn left_only(model: &GaitModel) -> GaitModel {
     let mut left = model.clone();
     left.signals
-        .retain(|s| s.id.leg.is_some_and(|l| l.is_left()));
+        .retain(|s| s.id.leg.is_some_and(|l| l.is_left() || l.is_head()));
     left
 }
 
