@@ -320,6 +320,92 @@ fn the_head_nods_with_the_stride_as_tracked() {
     assert!(hi - lo > 1.0, "the head nods: {lo} {hi}");
 }
 
+/// The five horse clips track Poll and Nostril: over the stride the model was taken from, the
+/// synthesized head follows the tracked one, and nods (its poll rises and falls relative to
+/// the withers) by at least a third of the tracked range.
+#[test]
+fn every_horse_nods_its_head_as_tracked() {
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/fixtures/data/niknejad-dlc-horse"
+    );
+    let mut clips: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "csv"))
+        .collect();
+    clips.sort();
+    assert_eq!(clips.len(), 5);
+    let settings = Settings::from_options(&Options {
+        fps: Some(15.0),
+        ..Default::default()
+    })
+    .unwrap();
+    let mut results = Vec::new();
+    for path in clips {
+        let stem = path.file_stem().unwrap().to_string_lossy().to_string();
+        let a = analyze(&std::fs::read_to_string(&path).unwrap(), &settings).unwrap();
+        let rig = a.rig.as_ref().unwrap();
+        let head = rig.head.as_ref().expect("Withers, Poll, Nostril");
+        assert_eq!(head.points, ["Withers", "Poll", "Nostril"]);
+        let kin = &a.kinematics;
+        // The synthesized nostril against the tracked one, each around its centre of mass, and
+        // the poll's height above the withers, its range synthesized and tracked.
+        let rel_poll = |p: &Pose| p.head[1][1] - p.head[0][1];
+        let (mut worst, mut sum, mut hoof_sum) = (0.0f64, 0.0, 0.0);
+        let (mut syn, mut trk) = ((f64::MAX, f64::MIN), (f64::MAX, f64::MIN));
+        // The frames of the stride the model was taken from.
+        let start = a
+            .model
+            .signals
+            .iter()
+            .find(|s| s.id.leg == Some(Leg::Head))
+            .unwrap()
+            .start_frame;
+        let frames = a.model.stride_frames;
+        for f in start..(start + frames).min(kin.frames()) {
+            let pose = rig.pose(&a.model, f as f64 / a.model.fps);
+            let measured = rig.measured_pose(kin, f).unwrap();
+            let (s, m) = (pose.head[2], measured.head[2]);
+            let d = (s[0] - m[0]).hypot(s[1] - m[1]) / head.length_px();
+            let hs = pose.legs[0].points.last().unwrap();
+            let hm = measured.legs[0].points.last().unwrap();
+            hoof_sum += (hs[0] - hm[0]).hypot(hs[1] - hm[1]) / rig.legs[0].length_px();
+            worst = worst.max(d);
+            sum += d;
+            let (ys, yt) = (rel_poll(&pose), rel_poll(&measured));
+            syn = (syn.0.min(ys), syn.1.max(ys));
+            trk = (trk.0.min(yt), trk.1.max(yt));
+        }
+        let mean = sum / frames as f64;
+        println!(
+            "{stem}: front-left hoof mean {:.1} % of the leg",
+            100.0 * hoof_sum / frames as f64
+        );
+        println!(
+            "{stem}: nostril within {:.1} % (mean {:.1} %) of the head's length {:.0} px; \
+             poll nods {:.1} px synthesized, {:.1} px tracked",
+            100.0 * worst,
+            100.0 * mean,
+            head.length_px(),
+            syn.1 - syn.0,
+            trk.1 - trk.0
+        );
+        results.push((stem, mean, syn.1 - syn.0, trk.1 - trk.0));
+    }
+    // The model is the mean of the clip's strides and the lengths are medians: close, not
+    // exact (the front hoof, for comparison, is 6 to 11 % of the leg's length off on the same
+    // frames); tula is noisy on purpose (tests/fixtures/data/README.md).
+    for (stem, mean, syn, trk) in results {
+        let bound = if stem.contains("tula") { 0.4 } else { 0.2 };
+        assert!(mean < bound, "{stem}: mean {mean}");
+        assert!(
+            syn > 0.3 * trk && syn > 10.0,
+            "{stem}: the head nods {syn} {trk}"
+        );
+    }
+}
+
 /// Writes the clip where the page's screenshots can pick it up (`target/plots`), so that a
 /// browser session can load the same mouse.
 #[test]

@@ -91,7 +91,7 @@ test('a 100000-frame file keeps the page responsive', async ({ page, goto, shots
   }));
   console.log('      status: ' + (await page.textContent('#status')));
   expect(await page.getAttribute('html', 'data-mode')).toBe('big');
-  expect(await page.textContent('#status')).toMatch(/Analysed big-100000-frames\.csv: 20 signals, 100000 frames at 15 fps/);
+  expect(await page.textContent('#status')).toMatch(/Analysed big-100000-frames\.csv: 22 signals, 100000 frames at 15 fps/);
   expect(await page.isVisible('#error'), await page.textContent('#error-text')).toBe(false);
   expect(samples.length >= 2, 'sampled while it ran').toBeTruthy();
   for (const s of samples.slice(0, -1)) expect(s.frames >= 5, `frames kept coming (${JSON.stringify(samples)})`).toBeTruthy();

@@ -50,7 +50,7 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
   // It exports: the model JSON downloads with the blend's stride.
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
   const json = JSON.parse(await (await download.createReadStream()).toArray().then((b) => Buffer.concat(b).toString('utf8')));
-  expect(json.signals.length).toBe(20);
+  expect(json.signals.length).toBe(22);
   await page.locator('#walk').scrollIntoViewIfNeeded();
   await page.screenshot({ path: shots.path('blend-of-jones-and-cojac') });
   // The same blend at another stride frequency: its stride lasts 1.5 times as long.

@@ -39,7 +39,7 @@ test('share writes the model and a fresh page shows it', async ({ page, goto, sh
   await other.goto(withTestSwitch(href), { waitUntil: 'load' });
   await ready(other);
   expect(await other.getAttribute('html', 'data-mode')).toBe('model');
-  expect(await other.textContent('#status')).toMatch(/Showing the model from a shared link: 20 signals, stride 24 frames/);
+  expect(await other.textContent('#status')).toMatch(/Showing the model from a shared link: 22 signals, stride 24 frames/);
   expect(await other.isVisible('#error')).toBe(false);
   expect(await other.isVisible('#stage-raw'), 'no raw signal in a link').toBe(false);
   expect(await other.isVisible('#model-notice')).toBe(true);
@@ -167,7 +167,7 @@ test('exports download files of their type', async ({ page, goto, shots }) => {
   await page.setInputFiles('#model-input', json.path);
   await page.waitForFunction((n) => Number(document.documentElement.dataset.analyses) > n, n);
   expect(await page.getAttribute('html', 'data-mode')).toBe('model');
-  expect(await page.textContent('#status')).toMatch(/Showing the model from .*: 20 signals, stride 24 frames/);
+  expect(await page.textContent('#status')).toMatch(/Showing the model from .*: 22 signals, stride 24 frames/);
   expect(await page.isDisabled('#export-csv'), 'no file: no CSV').toBe(true);
   // A model JSON carries no rig: the walk says its proportions are default.
   expect(await page.textContent('#walk-notice')).toMatch(/Proportions are default/);

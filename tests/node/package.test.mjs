@@ -78,8 +78,8 @@ test("npm pack of www/pkg installs into an empty folder and analyses the JONES c
   for (const script of ["init.mjs", "auto.mjs"]) {
     const out = JSON.parse(execFileSync(process.execPath, [script, jones], { cwd: app, encoding: "utf8" }));
     assert.equal(out.stride, 24, `${script}: ${JSON.stringify(out)}`);
-    assert.equal(out.signals, 20, script);
+    assert.equal(out.signals, 22, `${script}: 4 legs x (3 angles + x + y) and the head's 2 angles`);
     assert.equal(out.fps, 15, script);
-    if (script === "auto.mjs") assert.ok(out.voices >= 20, `${out.voices} voices`);
+    if (script === "auto.mjs") assert.ok(out.voices >= 22, `${out.voices} voices`);
   }
 });

@@ -46,7 +46,7 @@ test("the JONES link is at most 2000 characters and its walk within 0.5 degrees"
   assert.ok(link.length <= 2000, `${link.length} characters`);
   const m = decodeModel(`#m=${link}`);
   assert.deepEqual(decodeModel(link), m);
-  assert.equal(m.signals.length, 20);
+  assert.equal(m.signals.length, 22, "4 legs x (3 angles + x + y) and the head's 2 angles");
   assert.deepEqual(
     m.signals.map((s) => [s.name, s.leg, s.joint, s.kind, s.unit, s.startFrame]),
     a.model.signals.map((s) => [s.name, s.leg, s.joint, s.kind, s.unit, s.startFrame]),
@@ -80,7 +80,7 @@ test("bad links throw a clear Error and the module keeps working", () => {
       JSON.stringify(text.slice(0, 40)),
     );
   }
-  assert.equal(decodeModel(link).signals.length, 20);
+  assert.equal(decodeModel(link).signals.length, 22);
 });
 
 test("bad models are refused by encodeModel and exportJson", () => {

@@ -1,13 +1,17 @@
 // Plain state and pure helpers: no DOM, no wasm, so `node --test` can check them.
 
-/** The four legs, in the rig's order, with the words the page uses for them. */
-export const LEGS = ['front-left', 'front-right', 'rear-left', 'rear-right'];
+/**
+ * The four legs and the neck-and-head chain, in the rig's order, with the words the page uses
+ * for them (the head has no twin and no foot: docs/animals.md).
+ */
+export const LEGS = ['front-left', 'front-right', 'rear-left', 'rear-right', 'head'];
 
 const LEG_LABELS = {
   'front-left': 'Front left',
   'front-right': 'Front right',
   'rear-left': 'Rear left',
   'rear-right': 'Rear right',
+  head: 'Head and neck',
 };
 
 /** "Front left" for "front-left"; signals files may have signals of no leg. */
