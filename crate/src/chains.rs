@@ -626,20 +626,21 @@ mod tests {
 
     #[test]
     fn rodent_side_view_names_give_one_side_and_its_head() {
-        // A mouse beam walk labelled on the side facing the camera.
+        // A mouse beam walk labelled on the side facing the camera, in a tracker's spelling
+        // (the synthetic clip of crate/tests/animals.rs has the lower-case names).
         let n = names(&[
-            "snout",
-            "ear",
-            "shoulder",
-            "elbow",
-            "wrist",
-            "forepaw",
-            "iliac crest",
-            "hip",
-            "knee",
-            "ankle",
-            "hindpaw",
-            "tail base",
+            "TailBase",
+            "Nose",
+            "Ear_L",
+            "Scapula",
+            "Elbow",
+            "Wrist",
+            "ForePaw",
+            "IliacCrest",
+            "Hip",
+            "Knee",
+            "Ankle",
+            "HindPaw",
         ]);
         let p = detect_preset(&n).unwrap();
         assert_eq!(p.name, "rodent");
@@ -647,13 +648,13 @@ mod tests {
         assert_eq!(legs, vec![Leg::FrontLeft, Leg::RearLeft]);
         assert_eq!(
             p.chains[0].points,
-            names(&["shoulder", "elbow", "wrist", "forepaw"])
+            names(&["Scapula", "Elbow", "Wrist", "ForePaw"])
         );
         assert_eq!(
             p.chains[1].points,
-            names(&["iliac crest", "hip", "knee", "ankle", "hindpaw"])
+            names(&["IliacCrest", "Hip", "Knee", "Ankle", "HindPaw"])
         );
-        assert_eq!(p.head.unwrap().points, names(&["shoulder", "ear", "snout"]));
+        assert_eq!(p.head.unwrap().points, names(&["Scapula", "Ear_L", "Nose"]));
     }
 
     #[test]

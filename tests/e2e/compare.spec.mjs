@@ -15,7 +15,8 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
     dataFile('niknejad-dlc-horse/20210315_bob_walk_71_1615833744276.csv'),
   ]);
   await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'cojac', 'bob']);
-  expect(await page.locator('#compare-signal option').count()).toBe(12);
+  // The angles: 4 legs x 3, and the neck and head's 2.
+  expect(await page.locator('#compare-signal option').count()).toBe(14);
   const drawn = await page.evaluate(() => document.getElementById('compare-chart').toDataURL());
   expect(drawn).not.toBe(blank);
   expect(await pixels('compare-spectrum')).not.toBe(blankSpectrum);

@@ -160,7 +160,7 @@ test('exports download files of their type', async ({ page, goto, shots }) => {
   const b = bvh.bytes.toString('utf8');
   expect(b).toMatch(/^HIERARCHY\nROOT Body\n\{\n/);
   expect(b, 'two 24-frame strides at 15 fps, written at 30 fps').toMatch(/\nMOTION\nFrames: 96\nFrame Time: 0\.0333/);
-  expect((b.match(/End Site/g) || []).length, 'an End Site on every leg').toBe(4);
+  expect((b.match(/End Site/g) || []).length, 'an End Site on every leg and the head').toBe(5);
 
   // The model JSON loads back: the model alone, same signals.
   const n = await analyses(page);

@@ -117,10 +117,12 @@ test("CSV has every stage with units, one row per frame", () => {
   const rows = lines.filter((l) => !l.startsWith("#"));
   const header = rows[0].split(",");
   assert.equal(header[0], "time_s");
-  // Four stages per signal, then the stance flag of each leg whose foot gave events.
-  assert.equal(header.length, 1 + 4 * 20 + 4);
-  assert.ok(header.slice(1, 1 + 4 * 20).every((h) => /_(deg|px)$/.test(h)), "units in every header");
-  assert.deepEqual(header.slice(1 + 4 * 20), a.legs.map((l) => `${l.leg}.stance`));
+  // Four stages per signal (22: the legs' 20 and the head's 2), then the stance flag of each
+  // leg whose foot gave events (the head has none).
+  assert.equal(header.length, 1 + 4 * 22 + 4);
+  assert.ok(header.slice(1, 1 + 4 * 22).every((h) => /_(deg|px)$/.test(h)), "units in every header");
+  assert.deepEqual(header.slice(1 + 4 * 22), a.legs.map((l) => `${l.leg}.stance`));
+  assert.ok(header.includes("head.Poll.angle.synthesized_deg"));
   const stance = rows.slice(1).map((r) => r.split(",")[header.indexOf("rear-left.stance")]);
   const rl = a.legs.find((l) => l.leg === "rear-left");
   for (const s of rl.stances) for (let f = s.start; f < s.end; f++) assert.equal(stance[f - a.firstRow], "1");
