@@ -164,7 +164,7 @@ fn bend(a: [f64; 3], p: [f64; 3], b: [f64; 3]) -> f64 {
     u[0] * v[1] - u[1] * v[0]
 }
 
-fn leg<'a>(pose: &'a Pose, leg: Leg) -> &'a LegPose {
+fn leg(pose: &Pose, leg: Leg) -> &LegPose {
     pose.legs.iter().find(|l| l.leg == leg).unwrap()
 }
 
@@ -406,13 +406,23 @@ fn every_horse_nods_its_head_as_tracked() {
     }
 }
 
-/// Writes the clip where the page's screenshots can pick it up (`target/plots`), so that a
-/// browser session can load the same mouse.
+/// The clip the browser tests load (`tests/fixtures/synthetic-mouse-side.csv`,
+/// `tests/e2e/animals.spec.mjs`) is this generator's output, byte for byte; with
+/// `GAITWAVE_WRITE_FIXTURES=1` the test writes it.
 #[test]
-fn the_clip_is_written_for_the_page() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../target/plots");
-    std::fs::create_dir_all(dir).unwrap();
+fn the_committed_clip_is_the_generators() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/fixtures/synthetic-mouse-side.csv"
+    );
     let text = mouse_clip();
     assert_eq!(text.lines().count(), 3 + FRAMES);
-    std::fs::write(format!("{dir}/mouse-side-synthetic.csv"), text).unwrap();
+    if std::env::var_os("GAITWAVE_WRITE_FIXTURES").is_some() {
+        std::fs::write(path, &text).unwrap();
+    }
+    let committed = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        committed == text,
+        "{path} is not the generator's output: run this test with GAITWAVE_WRITE_FIXTURES=1"
+    );
 }

@@ -127,7 +127,7 @@ export function showMultiples(dom, signals, selected) {
   const leg = signals[selected] ? signals[selected].leg : null;
   const group = groupByLeg(signals).find((g) => g.leg === (leg || ''));
   dom.multiplesCaption.textContent = group
-    ? `${group.label} leg: all ${group.items.length} signals. Choose one to walk it through the stages.`
+    ? `${group.label}${group.leg === 'head' ? '' : ' leg'}: all ${group.items.length} signals. Choose one to walk it through the stages.`
     : '';
   const made = [];
   for (const { index, signal } of group ? group.items : []) {

@@ -85,7 +85,10 @@ pub fn default_rig(model: &GaitModel) -> Option<Rig> {
             }
         })
         .collect();
-    let head = legs.pop_if(|l| l.leg.is_head());
+    let head = legs
+        .iter()
+        .position(|l| l.leg.is_head())
+        .map(|i| legs.remove(i));
     let both_ends = root_x(true).is_some() && root_x(false).is_some();
     let mut rig = Rig {
         legs,
