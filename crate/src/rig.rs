@@ -352,7 +352,8 @@ impl Rig {
 
     /// The pose at `t_s` from a compiled model.
     pub fn pose_with(&self, player: &Player, t_s: f64) -> Pose {
-        let mut legs = Vec::new();
+        // Each leg's root and angles first: a tracked leg and its twin then share a root.
+        let mut chains = Vec::new();
         for leg in Leg::ALL {
             let mine: Vec<&PlayedVoice> = player
                 .voices
@@ -383,13 +384,35 @@ impl Rig {
                 .iter()
                 .map(|p| value(SignalKind::Angle, Some(p)).unwrap_or(0.0))
                 .collect();
-            let points = forward_kinematics(root, &angles, &dims.segment_px);
-            legs.push(LegPose {
-                leg,
-                twin,
-                points: self.place(leg, &points),
-            });
+            chains.push((leg, twin, dims, root, angles));
         }
+        // A tracked leg and its twin hang from one point of the body (the shoulder, the hip),
+        // seen from the side: its offset from the centre of mass is the mean of the tracked
+        // one now and half a stride ago (the twin's now). With one side tracked the centre of
+        // mass swings with that side's feet, so the two differ; their mean is what tracking
+        // both sides would have measured, and without it the twin's root came loose from the
+        // body (a twisted body in 3-D). The twin stays its leg half a stride later.
+        let roots: Vec<[f64; 2]> = chains
+            .iter()
+            .map(|(leg, _, _, root, _)| {
+                let pair = chains
+                    .iter()
+                    .filter(|(l, ..)| *l == leg.opposite())
+                    .find(|(_, twin, ..)| chains.iter().any(|(m, t, ..)| m == leg && *t != *twin));
+                pair.map_or(*root, |(_, _, _, other, _)| {
+                    [(root[0] + other[0]) / 2.0, (root[1] + other[1]) / 2.0]
+                })
+            })
+            .collect();
+        let legs: Vec<LegPose> = chains
+            .iter()
+            .zip(roots)
+            .map(|((leg, twin, dims, _, angles), root)| LegPose {
+                leg: *leg,
+                twin: *twin,
+                points: self.place(*leg, &forward_kinematics(root, angles, &dims.segment_px)),
+            })
+            .collect();
         let head = self.head_pose(player, t_s, &legs);
         Pose { legs, head }
     }

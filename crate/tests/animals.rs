@@ -274,7 +274,14 @@ fn the_untracked_side_is_the_tracked_one_half_a_stride_later_mirrored() {
         ] {
             let tw = leg(&now, twin);
             let src = leg(&before, source);
-            assert!(tw.twin && !leg(&now, source).twin);
+            let tracked = leg(&now, source);
+            assert!(tw.twin && !tracked.twin);
+            // Both hang from one point of the body: the root is shared, not torn apart.
+            let (r, q) = (tw.points[0], tracked.points[0]);
+            assert!(
+                (r[0] - q[0]).abs() < 1e-9 && (r[1] - q[1]).abs() < 1e-9,
+                "{twin}: {r:?} {q:?}"
+            );
             for (p, q) in tw.points.iter().zip(&src.points) {
                 // The same side-view shape half a stride later...
                 assert!((p[0] - q[0]).abs() < 1e-6 && (p[1] - q[1]).abs() < 1e-6);
@@ -297,7 +304,8 @@ fn the_head_nods_with_the_stride_as_tracked() {
     let rig = a.rig.as_ref().unwrap();
     let kin = &a.kinematics;
     let head_len = rig.head.as_ref().unwrap().length_px();
-    // The synthesized snout against the tracked one, each around its centre of mass, over
+    // The synthesized snout against the tracked one, each from its shoulder (the head's
+    // root; the shoulders themselves differ by the twin's share, see Rig::pose_with), over
     // the clip: within a tenth of the head's length (the segment lengths are the medians).
     let mut worst = 0.0f64;
     let (mut lo, mut hi) = (f64::MAX, f64::MIN);
@@ -305,7 +313,11 @@ fn the_head_nods_with_the_stride_as_tracked() {
         let t = f as f64 / FPS;
         let pose = rig.pose(&a.model, t);
         let measured = rig.measured_pose(kin, f).unwrap();
-        let (s, m) = (pose.head.last().unwrap(), measured.head.last().unwrap());
+        let from_root = |h: &[[f64; 3]]| {
+            let (tip, root) = (h[h.len() - 1], h[0]);
+            [tip[0] - root[0], tip[1] - root[1]]
+        };
+        let (s, m) = (from_root(&pose.head), from_root(&measured.head));
         worst = worst.max((s[0] - m[0]).hypot(s[1] - m[1]) / head_len);
         let rel = s[1] - pose.head[0][1];
         lo = lo.min(rel);
