@@ -25,7 +25,8 @@ test('demo is analysed on load', async ({ page, goto, shots, baseURL }) => {
     expect(await page.getAttribute(`#chart-${id}`, 'data-drawn-at'), `chart ${id} drawn`).toBeTruthy();
   }
   expect(await page.locator('#multiples .multiple').count()).toBe(5);
-  expect(await page.locator('#signal option').count()).toBe(20);
+  // 4 legs x (3 angles + x + y), and the neck and head's 2 angles.
+  expect(await page.locator('#signal option').count()).toBe(22);
   // The core's warnings are on the page, the error region is not.
   expect((await page.locator('#warnings li').count()) > 0).toBeTruthy();
   expect(await page.isVisible('#error')).toBe(false);
