@@ -15,7 +15,8 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
     dataFile('niknejad-dlc-horse/20210315_bob_walk_71_1615833744276.csv'),
   ]);
   await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'cojac', 'bob']);
-  expect(await page.locator('#compare-signal option').count()).toBe(12);
+  // The angles: 4 legs x 3, and the neck and head's 2.
+  expect(await page.locator('#compare-signal option').count()).toBe(14);
   const drawn = await page.evaluate(() => document.getElementById('compare-chart').toDataURL());
   expect(drawn).not.toBe(blank);
   expect(await pixels('compare-spectrum')).not.toBe(blankSpectrum);
@@ -50,7 +51,7 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
   // It exports: the model JSON downloads with the blend's stride.
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
   const json = JSON.parse(await (await download.createReadStream()).toArray().then((b) => Buffer.concat(b).toString('utf8')));
-  expect(json.signals.length).toBe(20);
+  expect(json.signals.length).toBe(22);
   await page.locator('#walk').scrollIntoViewIfNeeded();
   await page.screenshot({ path: shots.path('blend-of-jones-and-cojac') });
   // The same blend at another stride frequency: its stride lasts 1.5 times as long.
