@@ -5,6 +5,8 @@ use crate::error::{Error, Result};
 use crate::gait::StrideProposal;
 use crate::kinematics::{Signal, SignalKind};
 
+pub mod plan;
+
 /// The shortest stride proposed automatically, frames.
 pub const MIN_STRIDE_FRAMES: usize = 4;
 /// The longest stride proposed automatically, frames (a longer one must be given by hand).

@@ -5,28 +5,22 @@
 //! stride) need not start from the text again.
 
 use crate::chains::{detect_preset, validate_chains, Chain};
-use crate::condition::{
-    choose_stride, condition, propose_start, Conditioned, StrideChoice, StrideEstimate,
-    StrideSource,
-};
+use crate::condition::plan::StridePlan;
+use crate::condition::{Conditioned, StrideEstimate, StrideSource};
 use crate::error::{Error, Result};
-use crate::gait::{self, GaitEvents, MeanStride, StrideProposal};
+use crate::gait::{GaitEvents, MeanStride, StrideProposal};
 use crate::kinematics::{self, Kinematics, Signal};
-use crate::model::stride_error::{stride_grid_points, StrideGrid};
-use crate::model::{
-    error_between, reconstruct_into, CompiledSeries, GaitModel, ModelEvents, ModelLegEvents,
-    SeriesError, SignalModel, StrideModel, MODEL_FORMAT,
-};
+use crate::model::estimate::{clip_error, Grids, Plans};
+use crate::model::{GaitModel, ModelEvents, SeriesError, SignalModel, StrideModel, MODEL_FORMAT};
 use crate::parse::{parse, Content, Layout, ParseOptions};
-use crate::resample::PeriodicSpline;
 use crate::rig::Rig;
-use crate::settings::{Settings, StartFrame, MAX_UPSAMPLED_VALUES};
-use crate::spectrum::{stride_harmonics, Analyzer, Spectrum};
-use crate::summary::FileDescription;
+use crate::settings::{Settings, StartFrame};
+use crate::spectrum::{stride_harmonics, Spectrum};
 use crate::synthesis::{side_lags, SideLag};
-use crate::track::resolve_fps;
+use crate::track::{resolve_fps, Tracks};
 
 pub use crate::condition::MIN_STRIDE_CORRELATION;
+pub use crate::summary::describe;
 pub use crate::track::FpsSource;
 
 /// One signal through every stage.
@@ -101,30 +95,13 @@ pub struct Analysis {
 /// Runs analyses, keeping FFT plans and buffers between them.
 #[derive(Debug, Default)]
 pub struct Pipeline {
-    analyzer: Option<Analyzer>,
-    stride_grid: Option<StrideGrid>,
-    plot_analyzer: Option<Analyzer>,
+    plans: Plans,
 }
 
 impl Pipeline {
     /// A pipeline with no plans yet; the first analysis makes them.
     pub fn new() -> Self {
         Pipeline::default()
-    }
-
-    /// The one-stride grid of `points` on which lean analyses measure their errors, planned
-    /// once per size.
-    fn stride_grid(&mut self, points: usize) -> Result<&mut StrideGrid> {
-        if self
-            .stride_grid
-            .as_ref()
-            .is_none_or(|g| g.points() != points)
-        {
-            self.stride_grid = Some(StrideGrid::new(points)?);
-        }
-        self.stride_grid
-            .as_mut()
-            .ok_or_else(|| Error::analysis("internal: no FFT plan"))
     }
 
     /// Makes the N-point grids of signal `signal` (upsampled, spectrum, series at the model's
@@ -136,83 +113,51 @@ impl Pipeline {
     /// No signal `signal`, or an N the FFT refuses.
     pub fn complete(&mut self, analysis: &mut Analysis, signal: usize) -> Result<()> {
         let samples = analysis.settings.samples;
+        let count = analysis.signals.len();
         let (Some(sa), Some(model)) = (
             analysis.signals.get_mut(signal),
             analysis.model.signals.get(signal),
         ) else {
             return Err(Error::setting(
                 "signal",
-                format!(
-                    "no signal {signal}: the analysis has {}",
-                    analysis.signals.len()
-                ),
+                format!("no signal {signal}: the analysis has {count}"),
             ));
         };
-        if sa.upsampled.len() == samples {
-            return Ok(());
+        if sa.upsampled.len() != samples {
+            sa.set_grids(Grids::new(
+                self.plans.analyzer(samples)?,
+                &sa.conditioned.extended,
+                model,
+            ));
         }
-        fill_grids(self.analyzer(samples)?, sa, model);
         Ok(())
-    }
-
-    /// The analyzer for N samples, planned once per size.
-    fn analyzer(&mut self, samples: usize) -> Result<&mut Analyzer> {
-        planned(&mut self.analyzer, samples)
     }
 
     /// Analyses a file's text with the given settings.
     ///
     /// # Errors
     ///
-    /// What the text, the settings or the data refuse: a parse, layout, track, setting or analysis error saying what and where.
+    /// What the text, the settings or the data refuse: a parse, layout, track, setting or
+    /// analysis error saying what and where.
     pub fn analyze(&mut self, text: &str, settings: &Settings) -> Result<Analysis> {
-        let parsed = parse(
-            text,
-            &ParseOptions {
-                individual: settings.individual.clone(),
-            },
-        )?;
+        let individual = settings.individual.clone();
+        let parsed = parse(text, &ParseOptions { individual })?;
         let mut warnings = parsed.warnings.clone();
-        let mut preset = None;
-        let mut feet_chains = None;
-        let kin = match &parsed.content {
+        let (kin, preset, chains) = match &parsed.content {
             Content::Tracks(tracks) => {
-                let names: Vec<String> = tracks.points.iter().map(|p| p.name.clone()).collect();
-                let chains: Vec<Chain> = match &settings.chains {
-                    Some(c) => {
-                        validate_chains(c, &names)?;
-                        c.clone()
-                    }
-                    None => {
-                        let p = detect_preset(&names).ok_or_else(|| {
-                            Error::layout(format!(
-                                "the point names ({}) fit no preset (DLC_Horse, Horse-10, thesis): \
-                                 give the legs' chains (option chains, or the joint map)",
-                                names.iter().take(12).map(|n| crate::chains::clip(n)).collect::<Vec<_>>().join(", ")
-                            ))
-                        })?;
-                        preset = Some(p.name);
-                        p.chains
-                    }
-                };
-                let kin = kinematics::from_tracks(
-                    tracks,
-                    &chains,
-                    settings.likelihood_cutoff,
-                    settings.despike_deg,
-                )?;
-                feet_chains = Some(chains);
-                kin
+                let (chains, preset) = chains_for(tracks, settings)?;
+                let (cutoff, despike) = (settings.likelihood_cutoff, settings.despike_deg);
+                let kin = kinematics::from_tracks(tracks, &chains, cutoff, despike)?;
+                (kin, preset, Some(chains))
             }
-            Content::Signals(table) => kinematics::from_signal_table(table)?,
+            Content::Signals(table) => (kinematics::from_signal_table(table)?, None, None),
         };
         warnings.extend(kin.warnings.iter().cloned());
-
         let (fps, fps_source, fps_warning) = resolve_fps(settings.fps, kin.time_s.as_deref());
         warnings.extend(fps_warning);
         // The events read the raw tracks (not the gap-filled paths), once per file, frame
         // rate, cut-off and chains.
-        let gait = match (&parsed.content, &feet_chains) {
+        let gait = match (&parsed.content, &chains) {
             (Content::Tracks(tracks), Some(chains)) => {
                 GaitEvents::detect(tracks, chains, settings.likelihood_cutoff, fps)
             }
@@ -244,13 +189,7 @@ impl Pipeline {
         text: &str,
         settings: &Settings,
     ) -> Result<Analysis> {
-        let p = &previous.settings;
-        let same_signals = p.fps == settings.fps
-            && p.likelihood_cutoff == settings.likelihood_cutoff
-            && p.chains == settings.chains
-            && p.individual == settings.individual
-            && p.despike_deg == settings.despike_deg;
-        if !same_signals {
+        if !previous.settings.same_signals(settings) {
             return self.analyze(text, settings);
         }
         let context = Context {
@@ -262,12 +201,8 @@ impl Pipeline {
             fps: previous.fps,
             fps_source: previous.fps_source,
         };
-        self.run(
-            context,
-            previous.kinematics.clone(),
-            settings,
-            previous.early_warnings.clone(),
-        )
+        let (kin, warnings) = (previous.kinematics.clone(), previous.early_warnings.clone());
+        self.run(context, kin, settings, warnings)
     }
 
     /// The K-term series of one signal of `analysis` on its N-point grid, and its error
@@ -291,16 +226,12 @@ impl Pipeline {
                 "signal {signal} has no N-point grids (a lean analysis): complete it first"
             )));
         }
-        let model = SignalModel::from_spectrum(
-            &sa.signal,
-            &sa.conditioned,
-            &sa.spectrum,
-            components,
-            analysis.settings.thesis_exact,
-        );
-        let analyzer = self.analyzer(samples)?;
+        let thesis = analysis.settings.thesis_exact;
+        let model =
+            SignalModel::from_spectrum(&sa.signal, &sa.conditioned, &sa.spectrum, components, thesis);
         let mut out = vec![0.0; samples];
-        let error = reconstruct_into(analyzer, &model, &sa.upsampled, &mut out);
+        let analyzer = self.plans.analyzer(samples)?;
+        let error = crate::model::reconstruct_into(analyzer, &model, &sa.upsampled, &mut out);
         Ok((out, error))
     }
 
@@ -320,29 +251,14 @@ impl Pipeline {
         components: usize,
     ) -> Result<(Vec<f64>, SeriesError)> {
         let sa = series_signal(analysis, signal, components)?;
-        let samples = analysis.settings.samples;
-        let stride_harmonic_count = components / sa.conditioned.repeats.max(1);
-        let harmonics = stride_harmonics(&sa.conditioned.stride, stride_harmonic_count);
-        let model = SignalModel::from_harmonics(
-            &sa.signal,
-            &sa.conditioned,
-            &harmonics,
-            components,
-            samples,
-            analysis.settings.thesis_exact,
-        );
-        let points = plot_points(components, samples);
-        let analyzer = self.plot_analyzer(points)?;
+        let model = closed_form(sa, components, &analysis.settings);
+        let points = plot_points(components, analysis.settings.samples);
         let mut out = vec![0.0; points];
+        let analyzer = self.plans.plot_analyzer(points)?;
         analyzer.series_into(&model.amplitude, &model.phase, &mut out);
-        let grid = stride_grid_points(sa.conditioned.stride_frames, stride_harmonic_count);
-        let error = self.stride_grid(grid)?.error(&sa.conditioned, &model);
+        let harmonics = components / sa.conditioned.repeats.max(1);
+        let error = self.plans.stride_error(&sa.conditioned, &model, harmonics)?;
         Ok((out, error))
-    }
-
-    /// The analyzer of a chart's series grid, planned once per size.
-    fn plot_analyzer(&mut self, points: usize) -> Result<&mut Analyzer> {
-        planned(&mut self.plot_analyzer, points)
     }
 
     /// Conditioning onwards, on signals already extracted.
@@ -354,160 +270,38 @@ impl Pipeline {
         mut warnings: Vec<String>,
     ) -> Result<Analysis> {
         let early_warnings = warnings.clone();
-        let Context {
-            gait,
-            layout,
-            individuals,
-            individual,
-            preset,
-            fps,
-            fps_source,
-        } = context;
         let n_frames = kin.frames();
         if kin.signals.is_empty() {
             return Err(Error::analysis("the file gives no signal to analyse"));
         }
         if n_frames < 2 * crate::condition::MIN_STRIDE_FRAMES {
             return Err(Error::analysis(format!(
-                "the clip has only {n_frames} usable frame(s): a gait needs at least two strides of frames"
+                "the clip has only {n_frames} usable frame(s): a gait needs at least two strides \
+                 of frames"
             )));
         }
-        let values = kin.signals.len().saturating_mul(settings.samples);
-        if values > MAX_UPSAMPLED_VALUES {
-            return Err(Error::setting(
-                "samples",
-                format!(
-                    "{} samples for each of {} signals is {values} upsampled values, over the limit of \
-                     {MAX_UPSAMPLED_VALUES}: lower samples to at most {}, or analyse fewer points or columns",
-                    settings.samples,
-                    kin.signals.len(),
-                    (MAX_UPSAMPLED_VALUES / kin.signals.len()) & !1
-                ),
-            ));
-        }
+        settings.check_values(kin.signals.len())?;
         let kept = kin.first_row..kin.first_row + n_frames;
-        let stride_proposal = gait::propose_stride(&gait.legs, kept.clone());
-        let StrideChoice {
-            stride_frames,
-            source: stride_source,
-            estimate,
-            warnings: stride_warnings,
-        } = choose_stride(
+        let plan = StridePlan::new(
             &kin.signals,
-            n_frames,
+            &context.gait,
+            kept,
             settings.stride_frames,
-            stride_proposal.as_ref(),
+            settings.stride_model == StrideModel::Mean,
+            settings.start_frame != StartFrame::Auto,
         )?;
-        warnings.extend(stride_warnings);
-        let mean_cycles = match settings.stride_model {
-            StrideModel::One => Vec::new(),
-            StrideModel::Mean => {
-                let cycles = gait.mean_cycles(kept);
-                if cycles.len() < 2 {
-                    warnings.push(format!(
-                        "the mean stride needs at least two foot-strike cycles and the feet give \
-                         {}: the model is one stride of the clip (strideModel \"one\")",
-                        cycles.len()
-                    ));
-                    Vec::new()
-                } else {
-                    if settings.start_frame != StartFrame::Auto {
-                        warnings.push(
-                            "the mean stride starts at a foot strike: the start frames set are \
-                             not used (they apply to strideModel \"one\")"
-                                .to_string(),
-                        );
-                    }
-                    cycles
-                }
-            }
-        };
-        let stride_model = if mean_cycles.is_empty() {
-            StrideModel::One
-        } else {
-            StrideModel::Mean
-        };
-        let m = settings.repeats * stride_frames;
-        if settings.samples < 2 * m {
-            return Err(Error::setting(
-                "samples",
-                format!(
-                    "{} is too few to upsample {m} conditioned frames: use at least {}",
-                    settings.samples,
-                    2 * m
-                ),
-            ));
-        }
-        if let StartFrame::PerSignal(map) = &settings.start_frame {
-            if let Some(name) = map
-                .keys()
-                .find(|k| !kin.signals.iter().any(|s| &s.id.name == *k))
-            {
-                return Err(Error::setting(
-                    format!("startFrame.{}", crate::chains::clip(name)),
-                    "names no signal of this file",
-                ));
-            }
-        }
+        warnings.extend(plan.choice.warnings.iter().cloned());
+        let stride_frames = plan.stride_frames();
+        settings.check_conditioning(stride_frames, kin.signals.iter().map(|s| s.id.name.as_str()))?;
 
         let samples = settings.samples;
         let components = settings.components.min(samples / 2 - 1);
         let mut signals = Vec::with_capacity(kin.signals.len());
         let mut models = Vec::with_capacity(kin.signals.len());
         for sig in &kin.signals {
-            let named = |e: Error| match e {
-                Error::Setting { name, message } => {
-                    Error::setting(name, format!("signal \"{}\": {message}", sig.id.name))
-                }
-                Error::Analysis { message } => {
-                    Error::analysis(format!("signal \"{}\": {message}", sig.id.name))
-                }
-                other => other,
-            };
-            let (conditioned, mean_stride) = if let Some(&(first_strike, _)) = mean_cycles.first() {
-                // The cycles' mean stride stands in for the clip: one stride and its closing
-                // value, starting at the reference foot's strike.
-                let ms =
-                    gait::mean_stride(&sig.values, &mean_cycles, stride_frames).map_err(named)?;
-                let mut c = condition(
-                    &ms.with_closing(),
-                    stride_frames,
-                    0,
-                    settings.repeats,
-                    settings.close_seam,
-                )
-                .map_err(named)?;
-                c.start_frame = first_strike;
-                (c, Some(ms))
-            } else {
-                let proposed = || propose_start(&sig.values, stride_frames).unwrap_or(0);
-                let start = match &settings.start_frame {
-                    StartFrame::Auto => proposed(),
-                    StartFrame::All(s) => *s,
-                    StartFrame::PerSignal(map) => {
-                        map.get(&sig.id.name).copied().unwrap_or_else(proposed)
-                    }
-                };
-                let c = condition(
-                    &sig.values,
-                    stride_frames,
-                    start,
-                    settings.repeats,
-                    settings.close_seam,
-                )
-                .map_err(named)?;
-                (c, None)
-            };
-            // The model from the closed form: no spline sampling, no N-point FFT.
-            let harmonics = stride_harmonics(&conditioned.stride, components / settings.repeats);
-            let model = SignalModel::from_harmonics(
-                sig,
-                &conditioned,
-                &harmonics,
-                components,
-                samples,
-                settings.thesis_exact,
-            );
+            let start = settings.start_frame.for_signal(&sig.id.name);
+            let (conditioned, mean_stride) =
+                plan.condition(sig, start, settings.repeats, settings.close_seam)?;
             let mut sa = SignalAnalysis {
                 signal: sig.clone(),
                 conditioned,
@@ -521,53 +315,50 @@ impl Pipeline {
                 clip_error: SeriesError { rms: 0.0, max: 0.0 },
                 mean_stride,
             };
+            let model = closed_form(&sa, components, settings);
             if settings.keep_grids {
-                fill_grids(self.analyzer(samples)?, &mut sa, &model);
+                let analyzer = self.plans.analyzer(samples)?;
+                sa.set_grids(Grids::new(analyzer, &sa.conditioned.extended, &model));
             } else {
-                let points = stride_grid_points(stride_frames, components / settings.repeats);
-                sa.error = self.stride_grid(points)?.error(&sa.conditioned, &model);
+                let harmonics = components / settings.repeats;
+                sa.error = self.plans.stride_error(&sa.conditioned, &model, harmonics)?;
             }
             models.push(model);
             signals.push(sa);
         }
+        let Context { gait, fps, .. } = &context;
+        let stride_model = if plan.is_mean() {
+            StrideModel::Mean
+        } else {
+            StrideModel::One
+        };
         let model = GaitModel {
             format: MODEL_FORMAT,
-            fps,
+            fps: *fps,
             stride_frames,
             repeats: settings.repeats,
             components,
             thesis_exact: settings.thesis_exact,
             stride_model,
             signals: models,
-            events: model_events(&gait, kin.first_row, &mean_cycles),
+            events: ModelEvents::from_gait(gait, kin.first_row, &plan.mean_cycles),
         };
         // The last guard: whatever the numbers did on the way, no NaN leaves an analysis.
         model.check_finite()?;
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
-            let series = CompiledSeries::new(sm, model.period_s(), model.repeats);
-            // At frame f the series depends only on (f - start) modulo its period in frames
-            // (one stride when it holds stride harmonics only): evaluate each value once.
-            let period_frames =
-                (model.repeats * stride_frames / series.repeats_per_period().max(1)).max(1);
-            let start = sm.start_frame % period_frames;
-            let synth: Vec<f64> = if period_frames <= n_frames {
-                let one_period: Vec<f64> = (0..period_frames)
-                    .map(|j| sm.bias + series.eval(j as f64 / fps))
-                    .collect();
-                (0..n_frames)
-                    .map(|f| one_period[(f + period_frames - start) % period_frames])
-                    .collect()
-            } else {
-                (0..n_frames)
-                    .map(|f| sm.bias + series.eval((f as f64 - start as f64) / fps))
-                    .collect()
-            };
-            sa.clip_error = error_between(&synth, &sa.signal.values);
+            sa.clip_error = clip_error(&model, sm, &sa.signal.values);
         }
-        let side_lags = side_lags(&model);
-        let rig = Rig::from_kinematics(&kin, fps).ok();
+        let Context {
+            gait,
+            layout,
+            individuals,
+            individual,
+            preset,
+            fps,
+            fps_source,
+        } = context;
         Ok(Analysis {
-            rig,
+            rig: Rig::from_kinematics(&kin, fps).ok(),
             layout,
             individuals,
             individual,
@@ -575,14 +366,14 @@ impl Pipeline {
             fps,
             fps_source,
             kinematics: kin,
-            stride_estimate: estimate,
+            stride_estimate: plan.choice.estimate,
             stride_frames,
-            stride_source,
+            stride_source: plan.choice.source,
             gait,
-            stride_proposal,
-            mean_cycles,
+            stride_proposal: plan.proposal,
+            mean_cycles: plan.mean_cycles,
             signals,
-            side_lags,
+            side_lags: side_lags(&model),
             model,
             warnings,
             settings: settings.clone(),
@@ -591,24 +382,51 @@ impl Pipeline {
     }
 }
 
-/// The analyzer in `slot`, planned anew only when its size is not `samples`.
-fn planned(slot: &mut Option<Analyzer>, samples: usize) -> Result<&mut Analyzer> {
-    if slot.as_ref().is_none_or(|a| a.samples() != samples) {
-        *slot = Some(Analyzer::new(samples)?);
+impl SignalAnalysis {
+    /// Keeps the N-point grids of the signal and the series' error measured on them.
+    fn set_grids(&mut self, grids: Grids) {
+        self.upsampled = grids.upsampled;
+        self.spectrum = grids.spectrum;
+        self.reconstructed = grids.reconstructed;
+        self.error = grids.error;
     }
-    slot.as_mut()
-        .ok_or_else(|| Error::analysis("internal: no FFT plan"))
+}
+
+/// The legs' chains of a tracks file: the caller's (checked against the file's points), or
+/// the preset whose point names the file's fit, with its name.
+fn chains_for(tracks: &Tracks, settings: &Settings) -> Result<(Vec<Chain>, Option<&'static str>)> {
+    let names: Vec<String> = tracks.points.iter().map(|p| p.name.clone()).collect();
+    if let Some(c) = &settings.chains {
+        validate_chains(c, &names)?;
+        return Ok((c.clone(), None));
+    }
+    let p = detect_preset(&names).ok_or_else(|| {
+        let shown: Vec<String> = names.iter().take(12).map(|n| crate::chains::clip(n)).collect();
+        Error::layout(format!(
+            "the point names ({}) fit no preset (DLC_Horse, Horse-10, thesis): give the legs' \
+             chains (option chains, or the joint map)",
+            shown.join(", ")
+        ))
+    })?;
+    Ok((p.chains, Some(p.name)))
+}
+
+/// The model of one conditioned signal from the closed form: no spline sampling, no N-point
+/// FFT.
+fn closed_form(sa: &SignalAnalysis, components: usize, settings: &Settings) -> SignalModel {
+    let c = &sa.conditioned;
+    let harmonics = stride_harmonics(&c.stride, components / c.repeats.max(1));
+    let (samples, thesis) = (settings.samples, settings.thesis_exact);
+    SignalModel::from_harmonics(&sa.signal, c, &harmonics, components, samples, thesis)
 }
 
 /// The signal whose K-term series is asked for, with K checked against N.
 fn series_signal(analysis: &Analysis, signal: usize, components: usize) -> Result<&SignalAnalysis> {
+    let count = analysis.signals.len();
     let sa = analysis.signals.get(signal).ok_or_else(|| {
         Error::setting(
             "signal",
-            format!(
-                "no signal {signal}: the analysis has {}",
-                analysis.signals.len()
-            ),
+            format!("no signal {signal}: the analysis has {count}"),
         )
     })?;
     let samples = analysis.settings.samples;
@@ -635,58 +453,6 @@ pub fn plot_points(components: usize, samples: usize) -> usize {
         .min(samples.max(2))
 }
 
-/// The N-point grids of one signal: the spline through the R-stride extension, its FFT, and
-/// the model's series by one inverse FFT, with the series' error measured on them.
-fn fill_grids(analyzer: &mut Analyzer, sa: &mut SignalAnalysis, model: &SignalModel) {
-    let samples = analyzer.samples();
-    let mut upsampled = vec![0.0; samples];
-    PeriodicSpline::new(&sa.conditioned.extended).sample_into(&mut upsampled);
-    sa.spectrum = analyzer.spectrum(&upsampled);
-    let mut reconstructed = vec![0.0; samples];
-    sa.error = reconstruct_into(analyzer, model, &upsampled, &mut reconstructed);
-    sa.upsampled = upsampled;
-    sa.reconstructed = reconstructed;
-}
-
-/// The events as the model records them, in kept frames (`startFrame`'s count); `None` when
-/// no foot gave a stance.
-fn model_events(
-    gait: &GaitEvents,
-    first_row: usize,
-    mean_cycles: &[(usize, usize)],
-) -> Option<ModelEvents> {
-    if gait.legs.iter().all(|l| l.stances.is_empty()) {
-        return None;
-    }
-    let kept = |spans: Vec<(usize, usize)>| -> Vec<[usize; 2]> {
-        gait::kept_bounds(&spans, first_row)
-            .into_iter()
-            .map(|(a, b)| [a, b])
-            .collect()
-    };
-    Some(ModelEvents {
-        gait: gait.gait.map(|g| g.name.name().to_string()),
-        hind_duty_factor: gait.gait.map(|g| g.hind_duty_factor),
-        fore_lag_fraction: gait.gait.map(|g| g.fore_lag_fraction),
-        legs: gait
-            .legs
-            .iter()
-            .map(|l| ModelLegEvents {
-                leg: l.leg,
-                duty_factor: l.duty_factor,
-                stances: kept(
-                    l.stances
-                        .iter()
-                        .map(|s| (s.start_frame, s.end_frame))
-                        .collect(),
-                ),
-                cycles: kept(l.cycles.iter().map(|c| c.bounds()).collect()),
-            })
-            .collect(),
-        mean_cycles: mean_cycles.iter().map(|&(a, b)| [a, b]).collect(),
-    })
-}
-
 /// What a run keeps from reading the file.
 struct Context {
     gait: GaitEvents,
@@ -696,38 +462,6 @@ struct Context {
     preset: Option<&'static str>,
     fps: f64,
     fps_source: FpsSource,
-}
-
-/// Reads a file and says what it holds, without analysing it.
-///
-/// # Errors
-///
-/// What the parser refuses ([`parse`]).
-pub fn describe(text: &str, individual: Option<String>) -> Result<FileDescription> {
-    let parsed = parse(text, &ParseOptions { individual })?;
-    let (points, frames, is_tracks) = match &parsed.content {
-        Content::Tracks(t) => (
-            t.points.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
-            t.frames(),
-            true,
-        ),
-        Content::Signals(t) => (
-            t.columns.iter().map(|c| c.name.clone()).collect(),
-            t.frames(),
-            false,
-        ),
-    };
-    let preset = is_tracks.then(|| detect_preset(&points)).flatten();
-    Ok(FileDescription {
-        layout: parsed.layout,
-        frames,
-        individuals: parsed.individuals,
-        individual: parsed.individual,
-        preset: preset.as_ref().map(|p| p.name),
-        chains: preset.map(|p| p.chains).unwrap_or_default(),
-        points,
-        warnings: parsed.warnings,
-    })
 }
 
 /// Analyses a file's text with the given settings (one-off; keep a [`Pipeline`] to reuse plans).

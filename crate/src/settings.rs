@@ -295,6 +295,86 @@ impl Settings {
     }
 }
 
+impl StartFrame {
+    /// The start frame set for signal `name`, `None` where it is to be proposed.
+    pub fn for_signal(&self, name: &str) -> Option<usize> {
+        match self {
+            StartFrame::Auto => None,
+            StartFrame::All(s) => Some(*s),
+            StartFrame::PerSignal(map) => map.get(name).copied(),
+        }
+    }
+}
+
+impl Settings {
+    /// True when `other` extracts the same signals from a file (frame rate, cut-off, chains,
+    /// individual, despiking), so that a rerun may start at conditioning.
+    pub fn same_signals(&self, other: &Settings) -> bool {
+        self.fps == other.fps
+            && self.likelihood_cutoff == other.likelihood_cutoff
+            && self.chains == other.chains
+            && self.individual == other.individual
+            && self.despike_deg == other.despike_deg
+    }
+
+    /// Checks that N samples for each of `signals` signals stay within
+    /// [`MAX_UPSAMPLED_VALUES`].
+    ///
+    /// # Errors
+    ///
+    /// A setting error on `samples` saying how far to lower it.
+    pub fn check_values(&self, signals: usize) -> Result<()> {
+        let values = signals.saturating_mul(self.samples);
+        if values <= MAX_UPSAMPLED_VALUES {
+            return Ok(());
+        }
+        Err(Error::setting(
+            "samples",
+            format!(
+                "{} samples for each of {signals} signals is {values} upsampled values, over the \
+                 limit of {MAX_UPSAMPLED_VALUES}: lower samples to at most {}, or analyse fewer \
+                 points or columns",
+                self.samples,
+                (MAX_UPSAMPLED_VALUES / signals.max(1)) & !1
+            ),
+        ))
+    }
+
+    /// Checks the settings against a stride of `stride_frames` and the file's signal `names`:
+    /// N at least twice the `R L` conditioned frames, and per-signal start frames that name
+    /// signals of the file.
+    ///
+    /// # Errors
+    ///
+    /// A setting error on `samples` or on the `startFrame` entry that names no signal.
+    pub fn check_conditioning<'a>(
+        &self,
+        stride_frames: usize,
+        names: impl Iterator<Item = &'a str> + Clone,
+    ) -> Result<()> {
+        let m = self.repeats * stride_frames;
+        if self.samples < 2 * m {
+            return Err(Error::setting(
+                "samples",
+                format!(
+                    "{} is too few to upsample {m} conditioned frames: use at least {}",
+                    self.samples,
+                    2 * m
+                ),
+            ));
+        }
+        if let StartFrame::PerSignal(map) = &self.start_frame {
+            if let Some(name) = map.keys().find(|k| !names.clone().any(|n| n == k.as_str())) {
+                return Err(Error::setting(
+                    format!("startFrame.{}", crate::chains::clip(name)),
+                    "names no signal of this file",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

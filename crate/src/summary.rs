@@ -3,12 +3,12 @@
 
 use serde::Serialize;
 
-use crate::chains::{Chain, Leg};
+use crate::chains::{detect_preset, Chain, Leg};
 use crate::condition::StrideSource;
 use crate::gait::{Gait, LegEvents, LimbPhases, Phase, StrideProposal};
 use crate::kinematics::SignalId;
 use crate::model::GaitModel;
-use crate::parse::Layout;
+use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::pipeline::Analysis;
 use crate::synthesis::SideLag;
 use crate::track::FpsSource;
@@ -378,6 +378,38 @@ pub struct FileDescription {
     pub chains: Vec<Chain>,
     /// Warnings of reading.
     pub warnings: Vec<String>,
+}
+
+/// Reads a file and says what it holds, without analysing it.
+///
+/// # Errors
+///
+/// What the parser refuses ([`parse`]).
+pub fn describe(text: &str, individual: Option<String>) -> crate::Result<FileDescription> {
+    let parsed = parse(text, &ParseOptions { individual })?;
+    let (points, frames, is_tracks) = match &parsed.content {
+        Content::Tracks(t) => (
+            t.points.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
+            t.frames(),
+            true,
+        ),
+        Content::Signals(t) => (
+            t.columns.iter().map(|c| c.name.clone()).collect(),
+            t.frames(),
+            false,
+        ),
+    };
+    let preset = is_tracks.then(|| detect_preset(&points)).flatten();
+    Ok(FileDescription {
+        layout: parsed.layout,
+        frames,
+        individuals: parsed.individuals,
+        individual: parsed.individual,
+        preset: preset.as_ref().map(|p| p.name),
+        chains: preset.map(|p| p.chains).unwrap_or_default(),
+        points,
+        warnings: parsed.warnings,
+    })
 }
 
 #[cfg(test)]

@@ -9,6 +9,8 @@ use crate::error::{Error, Result};
 use crate::kinematics::{Signal, SignalId, SignalKind};
 use crate::spectrum::{Analyzer, Spectrum};
 
+pub mod estimate;
+pub mod events;
 pub mod stride_error;
 
 /// The model's format version, bumped when its meaning changes.

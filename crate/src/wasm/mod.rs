@@ -114,5 +114,5 @@ pub fn simd_enabled() -> bool {
 #[wasm_bindgen]
 pub fn describe(text: JsValue, individual: Option<String>) -> Result<JsValue, JsError> {
     let text = text_from_js(&text)?;
-    to_js(&crate::pipeline::describe(&text, individual).map_err(js_error)?)
+    to_js(&crate::summary::describe(&text, individual).map_err(js_error)?)
 }
