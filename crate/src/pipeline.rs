@@ -227,8 +227,13 @@ impl Pipeline {
             )));
         }
         let thesis = analysis.settings.thesis_exact;
-        let model =
-            SignalModel::from_spectrum(&sa.signal, &sa.conditioned, &sa.spectrum, components, thesis);
+        let model = SignalModel::from_spectrum(
+            &sa.signal,
+            &sa.conditioned,
+            &sa.spectrum,
+            components,
+            thesis,
+        );
         let mut out = vec![0.0; samples];
         let analyzer = self.plans.analyzer(samples)?;
         let error = crate::model::reconstruct_into(analyzer, &model, &sa.upsampled, &mut out);
@@ -257,7 +262,9 @@ impl Pipeline {
         let analyzer = self.plans.plot_analyzer(points)?;
         analyzer.series_into(&model.amplitude, &model.phase, &mut out);
         let harmonics = components / sa.conditioned.repeats.max(1);
-        let error = self.plans.stride_error(&sa.conditioned, &model, harmonics)?;
+        let error = self
+            .plans
+            .stride_error(&sa.conditioned, &model, harmonics)?;
         Ok((out, error))
     }
 
@@ -292,7 +299,10 @@ impl Pipeline {
         )?;
         warnings.extend(plan.choice.warnings.iter().cloned());
         let stride_frames = plan.stride_frames();
-        settings.check_conditioning(stride_frames, kin.signals.iter().map(|s| s.id.name.as_str()))?;
+        settings.check_conditioning(
+            stride_frames,
+            kin.signals.iter().map(|s| s.id.name.as_str()),
+        )?;
 
         let samples = settings.samples;
         let components = settings.components.min(samples / 2 - 1);
@@ -321,7 +331,9 @@ impl Pipeline {
                 sa.set_grids(Grids::new(analyzer, &sa.conditioned.extended, &model));
             } else {
                 let harmonics = components / settings.repeats;
-                sa.error = self.plans.stride_error(&sa.conditioned, &model, harmonics)?;
+                sa.error = self
+                    .plans
+                    .stride_error(&sa.conditioned, &model, harmonics)?;
             }
             models.push(model);
             signals.push(sa);
@@ -401,7 +413,11 @@ fn chains_for(tracks: &Tracks, settings: &Settings) -> Result<(Vec<Chain>, Optio
         return Ok((c.clone(), None));
     }
     let p = detect_preset(&names).ok_or_else(|| {
-        let shown: Vec<String> = names.iter().take(12).map(|n| crate::chains::clip(n)).collect();
+        let shown: Vec<String> = names
+            .iter()
+            .take(12)
+            .map(|n| crate::chains::clip(n))
+            .collect();
         Error::layout(format!(
             "the point names ({}) fit no preset (DLC_Horse, Horse-10, thesis): give the legs' \
              chains (option chains, or the joint map)",

@@ -519,4 +519,45 @@ mod tests {
             other => panic!("{other:?}"),
         }
     }
+
+    #[test]
+    fn the_run_checks_name_the_setting() {
+        let d = Settings::default();
+        assert!(d.same_signals(&Settings {
+            components: 5,
+            ..d.clone()
+        }));
+        assert!(!d.same_signals(&Settings {
+            fps: Some(30.0),
+            ..d.clone()
+        }));
+        assert!(d.check_values(2).is_ok());
+        let e = d
+            .check_values(MAX_UPSAMPLED_VALUES)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("setting samples:") && e.contains("lower samples to at most"),
+            "{e}"
+        );
+        let names = ["a", "b"];
+        assert!(d.check_conditioning(20, names.iter().copied()).is_ok());
+        let e = d
+            .check_conditioning(d.samples, names.iter().copied())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("too few to upsample"), "{e}");
+        let per = Settings {
+            start_frame: StartFrame::PerSignal([("c".to_string(), 3)].into()),
+            ..d
+        };
+        let e = per
+            .check_conditioning(20, names.iter().copied())
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "setting startFrame.c: names no signal of this file");
+        assert_eq!(per.start_frame.for_signal("c"), Some(3));
+        assert_eq!(per.start_frame.for_signal("a"), None);
+        assert_eq!(StartFrame::All(4).for_signal("a"), Some(4));
+    }
 }

@@ -158,12 +158,21 @@ mod tests {
     #[test]
     fn one_stride_starts_where_asked_or_where_proposed() {
         let s = wave(100);
-        let plan =
-            StridePlan::new(&[s.clone()], &GaitEvents::default(), 0..100, Some(20), false, false)
-                .unwrap();
+        let plan = StridePlan::new(
+            std::slice::from_ref(&s),
+            &GaitEvents::default(),
+            0..100,
+            Some(20),
+            false,
+            false,
+        )
+        .unwrap();
         let (c, ms) = plan.condition(&s, Some(7), 2, false).unwrap();
         assert!(ms.is_none());
-        assert_eq!((c.start_frame, c.stride_frames, c.extended.len()), (7, 20, 40));
+        assert_eq!(
+            (c.start_frame, c.stride_frames, c.extended.len()),
+            (7, 20, 40)
+        );
         let (c, _) = plan.condition(&s, None, 1, false).unwrap();
         assert_eq!(Some(c.start_frame), propose_start(&s.values, 20));
     }
@@ -194,10 +203,19 @@ mod tests {
     #[test]
     fn errors_name_the_signal() {
         let s = wave(100);
-        let plan =
-            StridePlan::new(&[s.clone()], &GaitEvents::default(), 0..100, Some(20), false, false)
-                .unwrap();
-        let e = plan.condition(&s, Some(95), 1, false).unwrap_err().to_string();
+        let plan = StridePlan::new(
+            std::slice::from_ref(&s),
+            &GaitEvents::default(),
+            0..100,
+            Some(20),
+            false,
+            false,
+        )
+        .unwrap();
+        let e = plan
+            .condition(&s, Some(95), 1, false)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("signal \"front-left.knee.angle\""), "{e}");
     }
 }

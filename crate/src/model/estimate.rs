@@ -4,8 +4,8 @@
 //! of all three between signals and runs.
 
 use super::stride_error::{stride_grid_points, StrideGrid};
-use super::{error_between, reconstruct_into, CompiledSeries, GaitModel, SeriesError};
 use super::SignalModel;
+use super::{error_between, reconstruct_into, CompiledSeries, GaitModel, SeriesError};
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
 use crate::resample::PeriodicSpline;
@@ -158,8 +158,14 @@ mod tests {
                 .collect();
             let want = error_between(&direct, &sa.signal.values);
             let got = clip_error(m, sm, &sa.signal.values);
-            assert!((got.rms - want.rms).abs() < 1e-6 * (1.0 + want.rms), "{got:?} {want:?}");
-            assert!((got.max - want.max).abs() < 1e-6 * (1.0 + want.max), "{got:?} {want:?}");
+            assert!(
+                (got.rms - want.rms).abs() < 1e-6 * (1.0 + want.rms),
+                "{got:?} {want:?}"
+            );
+            assert!(
+                (got.max - want.max).abs() < 1e-6 * (1.0 + want.max),
+                "{got:?} {want:?}"
+            );
             assert_eq!(got, sa.clip_error);
         }
     }
@@ -178,8 +184,16 @@ mod tests {
         assert_eq!(grids.error, sa.error);
         let h = a.model.components / a.model.repeats;
         let lean = plans.stride_error(&sa.conditioned, sm, h).unwrap();
-        assert!((lean.rms - sa.error.rms).abs() < 1e-6, "{lean:?} {:?}", sa.error);
-        assert!((lean.max - sa.error.max).abs() < 1e-6, "{lean:?} {:?}", sa.error);
+        assert!(
+            (lean.rms - sa.error.rms).abs() < 1e-6,
+            "{lean:?} {:?}",
+            sa.error
+        );
+        assert!(
+            (lean.max - sa.error.max).abs() < 1e-6,
+            "{lean:?} {:?}",
+            sa.error
+        );
         // The plan is kept for the same size and made anew for another.
         assert_eq!(plans.analyzer(1024).unwrap().samples(), 1024);
         assert!(plans.plot_analyzer(7).is_err());

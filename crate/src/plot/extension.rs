@@ -7,12 +7,13 @@ use plotters::prelude::*;
 use super::{columns, decimate, entry, finish, finite_range, fmt_num, line_glyph, padded, palette};
 use super::{plot_error, value_label, ChartInfo, Frame};
 use crate::error::Error;
-use crate::pipeline::SignalAnalysis;
+use crate::plot::charts::ExtensionInput;
 
 /// The extension's value at every frame of the clip: the conditioned stride plus its bias,
 /// repeated from the stride's start backwards and forwards, as the FFT sees the signal.
-pub fn extension_over_clip(sa: &SignalAnalysis) -> Vec<f64> {
-    let c = &sa.conditioned;
+pub fn extension_over_clip<'a>(input: impl Into<ExtensionInput<'a>>) -> Vec<f64> {
+    let sa = input.into();
+    let c = sa.conditioned;
     let (s, l) = (c.start_frame as i64, c.stride.len() as i64);
     if l == 0 {
         return Vec::new();
@@ -24,7 +25,8 @@ pub fn extension_over_clip(sa: &SignalAnalysis) -> Vec<f64> {
 
 /// The frames where one repeat of the stride ends and the next begins (`s + j L`), inside the
 /// clip and after its first frame.
-pub fn seam_frames(sa: &SignalAnalysis) -> Vec<usize> {
+pub fn seam_frames<'a>(input: impl Into<ExtensionInput<'a>>) -> Vec<usize> {
+    let sa = input.into();
     let (s, l, n) = (
         sa.conditioned.start_frame,
         sa.conditioned.stride_frames,
@@ -43,14 +45,15 @@ pub fn seam_frames(sa: &SignalAnalysis) -> Vec<usize> {
 /// # Errors
 ///
 /// A signal with no finite value, or the backend's drawing errors.
-pub fn draw_extension<DB: DrawingBackend>(
+pub fn draw_extension<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    sa: &SignalAnalysis,
+    input: impl Into<ExtensionInput<'a>>,
     fps: f64,
 ) -> Result<ChartInfo, Error> {
+    let sa = input.into();
     let raw = &sa.signal.values;
     let ext = extension_over_clip(sa);
-    let c = &sa.conditioned;
+    let c = sa.conditioned;
     let (s, l) = (c.start_frame, c.stride_frames);
     // The signed jump, from the raw values: the conditioned stride may have had it spread out.
     let jump = raw
@@ -65,12 +68,7 @@ pub fn draw_extension<DB: DrawingBackend>(
             .copied()
             .chain(jump.map(|j| wrap_to + j)),
     )
-    .ok_or_else(|| {
-        Error::analysis(format!(
-            "plot: signal \"{}\" has no finite value",
-            sa.signal.id.name
-        ))
-    })?;
+    .ok_or_else(|| super::raw::no_finite_value(sa.signal))?;
     let last = raw.len().saturating_sub(1).max(1) as f64;
     let caption = format!(
         "{}: periodic extension of the stride (frames {s} .. {}) over the clip",
@@ -78,7 +76,7 @@ pub fn draw_extension<DB: DrawingBackend>(
         s + l
     );
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
-    let y_desc = value_label(&sa.signal);
+    let y_desc = value_label(sa.signal);
     let (mut chart, sc) = Frame {
         caption: &caption,
         x_desc: &x_desc,

@@ -6,26 +6,28 @@ use plotters::prelude::*;
 use super::{columns, decimate, entry, finish, finite_range, fmt_num, line_glyph, padded, palette};
 use super::{info_of, tick, value_label, ChartInfo, Frame, Scale};
 use crate::error::Error;
-use crate::pipeline::SignalAnalysis;
+use crate::kinematics::Signal;
+use crate::plot::charts::RawInput;
 
 /// Draws one signal's raw values per frame, with frames `s .. s + L` (the stride the
 /// conditioning took) shaded. `fps` only labels the x axis: frames are what the student picks.
-/// For a mean-stride model (`sa.mean_stride`), the cycles' mean and its SD band are laid over
+/// For a mean-stride model (`mean_stride`), the cycles' mean and its SD band are laid over
 /// the clip every stride from `s`, as the model repeats them.
 ///
 /// # Errors
 ///
 /// A signal with no finite value, or the backend's drawing errors.
-pub fn draw_raw<DB: DrawingBackend>(
+pub fn draw_raw<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    sa: &SignalAnalysis,
+    input: impl Into<RawInput<'a>>,
     fps: f64,
 ) -> Result<ChartInfo, Error> {
+    let sa = input.into();
     let values = &sa.signal.values;
-    let (lo, hi) = value_range(sa)?;
+    let (lo, hi) = value_range(sa.signal)?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
     let last = values.len().saturating_sub(1).max(1) as f64;
-    let caption = match &sa.mean_stride {
+    let caption = match sa.mean_stride {
         Some(ms) => format!(
             "{}: raw signal, mean stride of {} cycles ({l} frames) from frame {s}",
             sa.signal.id.name, ms.cycles
@@ -36,12 +38,9 @@ pub fn draw_raw<DB: DrawingBackend>(
         ),
     };
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
-    let y_desc = value_label(&sa.signal);
+    let y_desc = value_label(sa.signal);
     let y = padded(lo, hi, 0.08);
-    let has_mean = sa
-        .mean_stride
-        .as_ref()
-        .is_some_and(|m| m.mean.len() == l && l > 0);
+    let has_mean = sa.mean_stride.is_some_and(|m| m.mean.len() == l && l > 0);
     let (mut chart, sc) = Frame {
         caption: &caption,
         x_desc: &x_desc,
@@ -66,11 +65,7 @@ pub fn draw_raw<DB: DrawingBackend>(
 
     // The mean stride's SD band and mean, under the raw signal.
     let mut mean_legend = Vec::new();
-    if let Some(ms) = sa
-        .mean_stride
-        .as_ref()
-        .filter(|m| m.mean.len() == l && l > 0)
-    {
+    if let Some(ms) = sa.mean_stride.filter(|m| m.mean.len() == l && l > 0) {
         let at = |f: usize| (f + l - s % l) % l;
         let frames = 0..values.len();
         let upper = frames
@@ -138,12 +133,13 @@ pub fn draw_raw<DB: DrawingBackend>(
 /// # Errors
 ///
 /// A signal with no finite value, or the backend's drawing errors.
-pub fn draw_raw_compact<DB: DrawingBackend>(
+pub fn draw_raw_compact<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    sa: &SignalAnalysis,
+    input: impl Into<RawInput<'a>>,
 ) -> Result<ChartInfo, Error> {
+    let sa = input.into();
     let values = &sa.signal.values;
-    let (lo, hi) = value_range(sa)?;
+    let (lo, hi) = value_range(sa.signal)?;
     let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
     let last = values.len().saturating_sub(1).max(1) as f64;
     let y = padded(lo, hi, 0.08);
@@ -198,13 +194,16 @@ pub fn draw_raw_compact<DB: DrawingBackend>(
 }
 
 /// The finite range of a signal's values, or an error naming the signal (a chart of nothing).
-fn value_range(sa: &SignalAnalysis) -> Result<(f64, f64), Error> {
-    finite_range(sa.signal.values.iter().copied()).ok_or_else(|| {
-        Error::analysis(format!(
-            "plot: signal \"{}\" has no finite value",
-            sa.signal.id.name
-        ))
-    })
+pub(super) fn value_range(signal: &Signal) -> Result<(f64, f64), Error> {
+    finite_range(signal.values.iter().copied()).ok_or_else(|| no_finite_value(signal))
+}
+
+/// The error of a chart of a signal with no finite value.
+pub(super) fn no_finite_value(signal: &Signal) -> Error {
+    Error::analysis(format!(
+        "plot: signal \"{}\" has no finite value",
+        signal.id.name
+    ))
 }
 
 #[cfg(test)]

@@ -7,7 +7,7 @@ use super::line_glyph;
 use super::{columns, conditioned_label, decimate, entry, finish, finite_range, fmt_num};
 use super::{padded, palette, plot_error, ChartInfo, Frame};
 use crate::error::Error;
-use crate::pipeline::SignalAnalysis;
+use crate::plot::charts::UpsampledInput;
 
 /// Draws the `R * L` conditioned samples as points at `i / fps` seconds and the N upsampled
 /// samples as a line at `i * T / N` seconds (`T = R * L / fps`, the endpoint excluded as the
@@ -16,13 +16,13 @@ use crate::pipeline::SignalAnalysis;
 /// # Errors
 ///
 /// A signal with no finite value, or the backend's drawing errors.
-pub fn draw_upsampled<DB: DrawingBackend>(
+pub fn draw_upsampled<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    sa: &SignalAnalysis,
+    input: impl Into<UpsampledInput<'a>>,
     fps: f64,
 ) -> Result<ChartInfo, Error> {
-    let c = &sa.conditioned;
-    let up = &sa.upsampled;
+    let sa = input.into();
+    let (c, up) = (sa.conditioned, sa.upsampled);
     let m = c.extended.len();
     if !(fps.is_finite() && fps > 0.0) {
         return Err(Error::analysis(format!(
@@ -57,7 +57,7 @@ pub fn draw_upsampled<DB: DrawingBackend>(
         fmt_num(fps, 3),
         fmt_num(period, 3)
     );
-    let y_desc = conditioned_label(&sa.signal);
+    let y_desc = conditioned_label(sa.signal);
     let (mut chart, sc) = Frame {
         caption: &caption,
         x_desc: &x_desc,

@@ -129,18 +129,22 @@ impl Session {
     /// Nothing shown yet, or a model whose link would not open (non-finite numbers, names
     /// too long for a link, more signals than a link holds: [`crate::link::check_encodable`]).
     pub fn share_link(&self) -> Result<String> {
-        let (model, rig) = match (&self.analysis, &self.view) {
-            (Some(a), _) => (&a.model, a.rig.as_ref()),
-            (None, Some(v)) => (&v.model, v.rig.as_ref().filter(|_| !v.default_rig)),
-            (None, None) => {
-                return Err(Error::analysis(
-                    "nothing to share yet: no file or model is loaded",
-                ))
-            }
-        };
-        match rig {
+        let model = self
+            .model()
+            .ok_or_else(|| Error::analysis("nothing to share yet: no file or model is loaded"))?;
+        match self.shared_rig() {
             Some(rig) => crate::link::encode_walk(model, rig),
             None => crate::link::encode(model),
+        }
+    }
+
+    /// The rig a link of what is shown carries: the file's, or the one given with a model
+    /// alone (not default proportions, which the link need not carry).
+    fn shared_rig(&self) -> Option<&Rig> {
+        match (&self.analysis, &self.view) {
+            (Some(a), _) => a.rig.as_ref(),
+            (None, Some(v)) => v.rig.as_ref().filter(|_| !v.default_rig),
+            (None, None) => None,
         }
     }
 

@@ -268,14 +268,32 @@ impl Session {
     /// As [`Session::studio_model`].
     pub fn studio_link(&self, edits: &[HarmonicEdit], components: usize) -> Result<String> {
         let model = self.studio_model(edits, components)?;
-        let rig = match (&self.analysis, &self.view) {
-            (Some(a), _) => a.rig.as_ref(),
-            (None, Some(v)) => v.rig.as_ref().filter(|_| !v.default_rig),
-            (None, None) => None,
-        };
-        match rig {
+        match self.shared_rig() {
             Some(rig) => crate::link::encode_walk(&model, rig),
             None => crate::link::encode(&model),
+        }
+    }
+
+    /// A text of the edited model cut to `components` bins by its kind's name: `link`
+    /// ([`Session::studio_link`]), `json`, `csv` or `note`.
+    ///
+    /// # Errors
+    ///
+    /// An unknown kind, or what that text's function refuses.
+    pub fn studio_text(
+        &self,
+        kind: &str,
+        edits: &[HarmonicEdit],
+        components: usize,
+    ) -> Result<String> {
+        match kind {
+            "link" => self.studio_link(edits, components),
+            "json" => self.studio_json(edits, components),
+            "csv" => self.studio_csv(edits, components),
+            "note" => self.studio_note(edits, components),
+            _ => Err(Error::analysis(format!(
+                "studioText: kind must be link, json, csv or note, got {kind:?}"
+            ))),
         }
     }
 

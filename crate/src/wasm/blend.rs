@@ -7,7 +7,7 @@ use js_sys::Array;
 use wasm_bindgen::prelude::*;
 
 use super::share::{model_from_js, rig_from_js};
-use super::{js_error, model_to_js, to_js};
+use super::{model_to_js, object, to_js};
 use crate::blend::{blend_with, retime, Align};
 use crate::model::GaitModel;
 
@@ -47,8 +47,7 @@ pub fn blend_models(
         }
     };
     let refs: Vec<&GaitModel> = models.iter().collect();
-    let blended = blend_with(&refs, weights, align).map_err(js_error)?;
-    model_to_js(&blended.model)
+    model_to_js(&blend_with(&refs, weights, align)?.model)
 }
 
 /// The model at another stride frequency: `retimeModel(model, strideScale)`, its stride
@@ -56,7 +55,7 @@ pub fn blend_models(
 #[wasm_bindgen(js_name = retimeModel)]
 pub fn retime_model(model: JsValue, stride_scale: f64) -> Result<JsValue, JsError> {
     let model = model_from_js(model, "model: must be a model object")?;
-    model_to_js(&retime(&model, stride_scale).map_err(js_error)?)
+    model_to_js(&retime(&model, stride_scale)?)
 }
 
 /// A model made on rig `from` played on rig `to`: `retargetModel(model, from, to)` returns
@@ -65,12 +64,6 @@ pub fn retime_model(model: JsValue, stride_scale: f64) -> Result<JsValue, JsErro
 #[wasm_bindgen(js_name = retargetModel)]
 pub fn retarget_model(model: JsValue, from: JsValue, to: JsValue) -> Result<JsValue, JsError> {
     let model = model_from_js(model, "model: must be a model object")?;
-    let (model, rig) = crate::retarget::retarget(&model, &rig_from_js(from)?, &rig_from_js(to)?)
-        .map_err(js_error)?;
-    let out = js_sys::Object::new();
-    js_sys::Reflect::set(&out, &"model".into(), &model_to_js(&model)?)
-        .map_err(|_| JsError::new("retargetModel: could not build the result"))?;
-    js_sys::Reflect::set(&out, &"rig".into(), &to_js(&rig)?)
-        .map_err(|_| JsError::new("retargetModel: could not build the result"))?;
-    Ok(out.into())
+    let (model, rig) = crate::retarget::retarget(&model, &rig_from_js(from)?, &rig_from_js(to)?)?;
+    object(&[("model", model_to_js(&model)?), ("rig", to_js(&rig)?)])
 }

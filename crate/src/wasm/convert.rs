@@ -2,10 +2,9 @@
 //! and the options object read and checked.
 
 use js_sys::{Array, JsString, Object, Reflect};
-use serde::Serialize;
+use serde::{de::DeserializeOwned, Serialize};
 use wasm_bindgen::prelude::*;
 
-use super::js_error;
 use crate::model::{GaitModel, SignalModel};
 use crate::pipeline::Analysis;
 use crate::settings::{Options, Settings};
@@ -15,6 +14,31 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
         .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))
+}
+
+/// Reads a JS value as `T`, a failure named by `what` (`"rig: missing field legs"`).
+pub(crate) fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("{what}: {e}")))
+}
+
+/// `read(value)` for a value given, `None` for `undefined` or `null`.
+pub(crate) fn optional<T>(
+    value: JsValue,
+    read: impl FnOnce(JsValue) -> Result<T, JsError>,
+) -> Result<Option<T>, JsError> {
+    match value.is_undefined() || value.is_null() {
+        true => Ok(None),
+        false => read(value).map(Some),
+    }
+}
+
+/// A plain object of the given fields, in order.
+pub(crate) fn object(fields: &[(&str, JsValue)]) -> Result<JsValue, JsError> {
+    let out: JsValue = Object::new().into();
+    for (key, value) in fields {
+        set(&out, key, value)?;
+    }
+    Ok(out)
 }
 
 #[wasm_bindgen(inline_js = "export function plain_array(values) {
@@ -158,17 +182,16 @@ pub(crate) fn check_keys(options: &JsValue, fields: &[&str], example: &str) -> R
 
 /// Reads the options object (`undefined` or `null` for all defaults).
 pub(crate) fn options_from_js(options: JsValue) -> Result<Settings, JsError> {
-    if options.is_undefined() || options.is_null() {
-        return Settings::from_options(&Options::default())
-            .map(lean)
-            .map_err(js_error);
-    }
-    check_keys(&options, &Options::FIELDS, "{ fps: 15 }")?;
-    let o: Options = match serde_wasm_bindgen::from_value(options.clone()) {
-        Ok(o) => o,
-        Err(e) => return Err(option_error(&options, e)),
-    };
-    Settings::from_options(&o).map(lean).map_err(js_error)
+    let o = optional(options, |options| {
+        check_keys(&options, &Options::FIELDS, "{ fps: 15 }")?;
+        serde_wasm_bindgen::from_value(options.clone()).map_err(|e| option_error(&options, e))
+    })?;
+    // JS callers get the closed-form analysis: the N-point grids of a signal are made only
+    // when a chart needs them (the result carries none of them anyway).
+    Ok(Settings {
+        keep_grids: false,
+        ..Settings::from_options(&o.unwrap_or_default())?
+    })
 }
 
 /// serde names no field: finds the option whose value is of the wrong type.
@@ -195,13 +218,4 @@ fn option_error(options: &JsValue, e: serde_wasm_bindgen::Error) -> JsError {
         "options: {e} (known options: {})",
         Options::FIELDS.join(", ")
     ))
-}
-
-/// JS callers get the closed-form analysis: the N-point grids of a signal are made only when
-/// a chart needs them (the result carries none of them anyway).
-fn lean(settings: Settings) -> Settings {
-    Settings {
-        keep_grids: false,
-        ..settings
-    }
 }

@@ -8,12 +8,10 @@
 
 use std::cell::RefCell;
 
-use js_sys::{Array, Float64Array, Object};
+use js_sys::{Array, Float64Array};
 use wasm_bindgen::prelude::*;
 
-use crate::model::GaitModel;
 use crate::pipeline::Pipeline;
-use crate::synthesis::synthesize as synthesize_model;
 
 mod backend;
 mod blend;
@@ -24,7 +22,9 @@ mod text;
 mod walker;
 
 pub use blend::*;
-pub(crate) use convert::{encode_utf8, model_to_js, options_from_js, summary_to_js, to_js};
+pub(crate) use convert::{
+    encode_utf8, from_js, model_to_js, object, optional, options_from_js, summary_to_js, to_js,
+};
 pub use session::Session;
 pub use share::*;
 pub use text::text_from_js;
@@ -35,9 +35,18 @@ thread_local! {
     static PIPELINE: RefCell<Pipeline> = RefCell::new(Pipeline::new());
 }
 
-/// A crate error as a JS `Error`.
-pub(crate) fn js_error(e: crate::Error) -> JsError {
-    JsError::new(&e.to_string())
+/// Presents a drawn canvas or SVG document.
+fn present(
+    area: &plotters::prelude::DrawingArea<backend::Backend<'_>, plotters::coord::Shift>,
+) -> Result<(), JsError> {
+    area.present()
+        .map_err(|e| JsError::new(&format!("plot: {e}")))
+}
+
+/// One analysis by the module's pipeline (its FFT plans kept for the next call).
+fn analysis(text: &str, options: JsValue) -> Result<crate::Analysis, JsError> {
+    let settings = options_from_js(options)?;
+    Ok(PIPELINE.with(|p| p.borrow_mut().analyze(text, &settings))?)
 }
 
 /// `analyze(text, options?)` as JS calls it: [`analyze`] after [`text_from_js`].
@@ -53,11 +62,7 @@ pub fn analyze_js(text: JsValue, options: JsValue) -> Result<JsValue, JsError> {
 /// "The headless API"); throws an `Error` saying what and where for bad input. JS reaches it
 /// through [`analyze_js`], which checks the text's type and size first.
 pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
-    let settings = options_from_js(options)?;
-    let analysis = PIPELINE
-        .with(|p| p.borrow_mut().analyze(text, &settings))
-        .map_err(js_error)?;
-    summary_to_js(&analysis)
+    summary_to_js(&analysis(text, options)?)
 }
 
 /// Synthesizes every leg's signals at the given times: `synthesize(model, timesS)`.
@@ -68,29 +73,14 @@ pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
 #[wasm_bindgen]
 pub fn synthesize(model: JsValue, times_s: &[f64]) -> Result<Array, JsError> {
     share::check_model_counts(&model)?;
-    let model: GaitModel =
-        serde_wasm_bindgen::from_value(model).map_err(|e| JsError::new(&format!("model: {e}")))?;
-    crate::synthesis::check_synthesis(&model, times_s).map_err(js_error)?;
+    let model = from_js(model, "model")?;
+    crate::synthesis::check_synthesis(&model, times_s)?;
     let out = Array::new();
-    for s in synthesize_model(&model, times_s) {
-        let obj: JsValue = Object::new().into();
-        let fields = [
-            ("name", JsValue::from_str(&s.id.name)),
-            (
-                "leg",
-                s.id.leg
-                    .map_or(JsValue::NULL, |l| JsValue::from_str(l.name())),
-            ),
-            ("joint", JsValue::from_str(&s.id.joint)),
-            ("kind", JsValue::from_str(s.id.kind.name())),
-            ("unit", JsValue::from_str(&s.id.unit)),
-            ("twin", JsValue::from_bool(s.twin)),
-            ("values", Float64Array::from(s.values.as_slice()).into()),
-        ];
-        for (k, v) in fields {
-            convert::set(&obj, k, &v)?;
-        }
-        out.push(&obj);
+    for mut s in crate::synthesis::synthesize(&model, times_s) {
+        let values = std::mem::take(&mut s.values);
+        let one = to_js(&s)?;
+        convert::set(&one, "values", &Float64Array::from(values.as_slice()))?;
+        out.push(&one);
     }
     Ok(out)
 }
@@ -114,5 +104,5 @@ pub fn simd_enabled() -> bool {
 #[wasm_bindgen]
 pub fn describe(text: JsValue, individual: Option<String>) -> Result<JsValue, JsError> {
     let text = text_from_js(&text)?;
-    to_js(&crate::summary::describe(&text, individual).map_err(js_error)?)
+    to_js(&crate::summary::describe(&text, individual)?)
 }

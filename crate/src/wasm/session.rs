@@ -5,9 +5,8 @@ use plotters::prelude::*;
 use wasm_bindgen::prelude::*;
 
 use super::backend::Backend;
-use super::{js_error, model_to_js, options_from_js, summary_to_js, to_js};
+use super::{from_js, model_to_js, optional, options_from_js, summary_to_js, to_js};
 use crate::plot::charts::Chart;
-use crate::rig::Rig;
 use crate::session::{check_svg_size, Session as Core};
 
 mod studio;
@@ -31,8 +30,7 @@ impl Session {
     /// Analyses a file and keeps it: `load(text, options?)` returns what `analyze` returns.
     /// On error the previous file and analysis stay.
     pub fn load(&mut self, text: &str, options: JsValue) -> Result<JsValue, JsError> {
-        let settings = options_from_js(options)?;
-        summary_to_js(self.core.load(text, &settings).map_err(js_error)?)
+        summary_to_js(self.core.load(text, &options_from_js(options)?)?)
     }
 
     /// Shows a model alone (from `decodeModel` or `importJson`): `loadModel(model)` checks it
@@ -49,15 +47,8 @@ impl Session {
             model,
             "model: must be a model object (from decodeModel or importJson)",
         )?;
-        let rig: Option<Rig> = if rig.is_undefined() || rig.is_null() {
-            None
-        } else {
-            Some(
-                serde_wasm_bindgen::from_value(rig)
-                    .map_err(|e| JsError::new(&format!("rig: {e}")))?,
-            )
-        };
-        model_to_js(self.core.show_model(model, rig).map_err(js_error)?)
+        let rig = optional(rig, |r| from_js(r, "rig"))?;
+        model_to_js(self.core.show_model(model, rig)?)
     }
 
     /// The link fragment's value for what is on screen: the model and, when the rig's
@@ -65,7 +56,7 @@ impl Session {
     /// so that the shared walk keeps the animal's proportions. `shareLink()`.
     #[wasm_bindgen(js_name = shareLink)]
     pub fn share_link(&self) -> Result<String, JsError> {
-        self.core.share_link().map_err(js_error)
+        Ok(self.core.share_link()?)
     }
 
     /// Shows the model of a link (`#m=...`, with or without the prefix, or a whole URL):
@@ -74,7 +65,7 @@ impl Session {
     /// oversized link throws an `Error` saying so, and what is on screen stays.
     #[wasm_bindgen(js_name = openLink)]
     pub fn open_link(&mut self, text: &str) -> Result<JsValue, JsError> {
-        model_to_js(self.core.open_link(text).map_err(js_error)?)
+        model_to_js(self.core.open_link(text)?)
     }
 
     /// True when the session shows a model alone (no file).
@@ -100,8 +91,8 @@ impl Session {
         width: u32,
         height: u32,
     ) -> Result<String, JsError> {
-        let chart = Chart::from_name(chart).map_err(js_error)?;
-        check_svg_size(width, height).map_err(js_error)?;
+        let chart = Chart::from_name(chart)?;
+        check_svg_size(width, height)?;
         let mut out = String::new();
         {
             let root = Backend::Svg(SVGBackend::with_string(&mut out, (width, height)))
@@ -114,9 +105,8 @@ impl Session {
             } else {
                 crate::plot::with_fixed_advance_text(&mut draw)
             };
-            drawn.map_err(js_error)?;
-            root.present()
-                .map_err(|e| JsError::new(&format!("plot: {e}")))?;
+            drawn?;
+            super::present(&root)?;
         }
         Ok(out)
     }
@@ -125,8 +115,7 @@ impl Session {
     /// conditioning onwards is redone when the signals' settings are unchanged. On error the
     /// previous analysis stays.
     pub fn update(&mut self, options: JsValue) -> Result<JsValue, JsError> {
-        let settings = options_from_js(options)?;
-        summary_to_js(self.core.update(&settings).map_err(js_error)?)
+        summary_to_js(self.core.update(&options_from_js(options)?)?)
     }
 
     /// The current analysis's result (as `analyze` returns it), or `null`.
@@ -143,18 +132,13 @@ impl Session {
 
     /// The walking rig of the current analysis (`Walker`), for the 2-D and 3-D views.
     pub fn walker(&self) -> Result<super::Walker, JsError> {
-        Ok(self.core.walker().map_err(js_error)?.into())
+        Ok(self.core.walker()?.into())
     }
 
     /// The error of the K-term series of one signal: `{ rmsError, maxError }`.
     #[wasm_bindgen(js_name = seriesError)]
     pub fn series_error(&mut self, signal: usize, components: usize) -> Result<JsValue, JsError> {
-        to_js(
-            &self
-                .core
-                .series_error(signal, components)
-                .map_err(js_error)?,
-        )
+        to_js(&self.core.series_error(signal, components)?)
     }
 
     /// Draws a chart of one signal on a canvas: `draw(chart, canvas, signal, k?, minScale?)`,
@@ -172,17 +156,15 @@ impl Session {
         components: Option<usize>,
         min_scale: Option<f64>,
     ) -> Result<JsValue, JsError> {
-        let chart = Chart::from_name(chart).map_err(js_error)?;
+        let chart = Chart::from_name(chart)?;
         let measure = Box::new(super::text::CanvasText::of(&canvas)?);
         let root = Backend::canvas(canvas)?.into_drawing_area();
         let info = crate::plot::with_min_scale(min_scale.unwrap_or(0.5), || {
             crate::plot::with_text_measure(measure, || {
                 self.core.draw(&root, chart, signal, components)
             })
-        })
-        .map_err(js_error)?;
-        root.present()
-            .map_err(|e| JsError::new(&format!("plot: {e}")))?;
+        })?;
+        super::present(&root)?;
         to_js(&info)
     }
 
@@ -195,9 +177,8 @@ impl Session {
         x: f64,
         components: Option<usize>,
     ) -> Result<String, JsError> {
-        let chart = Chart::from_name(chart).map_err(js_error)?;
-        self.core
-            .readout(chart, signal, x, components)
-            .map_err(js_error)
+        Ok(self
+            .core
+            .readout(Chart::from_name(chart)?, signal, x, components)?)
     }
 }

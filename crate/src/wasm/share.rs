@@ -6,7 +6,7 @@
 use wasm_bindgen::prelude::*;
 
 use super::convert::check_keys;
-use super::{js_error, model_to_js, options_from_js, to_js, PIPELINE};
+use super::{from_js, model_to_js, optional, to_js};
 use crate::export::{bvh, csv, json};
 use crate::link;
 use crate::model::GaitModel;
@@ -22,9 +22,8 @@ pub(crate) fn model_from_js(model: JsValue, not_object: &str) -> Result<GaitMode
         return Err(JsError::new(not_object));
     }
     check_model_counts(&model)?;
-    let model: GaitModel =
-        serde_wasm_bindgen::from_value(model).map_err(|e| JsError::new(&format!("model: {e}")))?;
-    model.validate().map_err(js_error)?;
+    let model: GaitModel = from_js(model, "model")?;
+    model.validate()?;
     Ok(model)
 }
 
@@ -85,9 +84,8 @@ pub(crate) fn rig_from_js(rig: JsValue) -> Result<Rig, JsError> {
             "rig: must be the rig object of Walker.rig() ({ legs, bodyLengthPx, bodyWidthPx, speedPxPerS })",
         ));
     }
-    let rig: Rig =
-        serde_wasm_bindgen::from_value(rig).map_err(|e| JsError::new(&format!("rig: {e}")))?;
-    rig.validate().map_err(js_error)?;
+    let rig: Rig = from_js(rig, "rig")?;
+    rig.validate()?;
     Ok(rig)
 }
 
@@ -95,20 +93,19 @@ pub(crate) fn rig_from_js(rig: JsValue) -> Result<Rig, JsError> {
 /// `rig` as `Walker.rig()` returns it, so that the walk from the link keeps the proportions.
 #[wasm_bindgen(js_name = encodeWalk)]
 pub fn encode_walk(model: JsValue, rig: JsValue) -> Result<String, JsError> {
-    link::encode_walk(&model_from_js(model, NOT_A_MODEL)?, &rig_from_js(rig)?).map_err(js_error)
+    Ok(link::encode_walk(
+        &model_from_js(model, NOT_A_MODEL)?,
+        &rig_from_js(rig)?,
+    )?)
 }
 
 /// A link's model and rig: `decodeWalk(text)` gives `{ model, rig }`, `rig` `null` for a
 /// link that carries none (format 1); throws like `decodeModel`.
 #[wasm_bindgen(js_name = decodeWalk)]
 pub fn decode_walk(text: &str) -> Result<JsValue, JsError> {
-    let (model, rig) = link::decode_walk(text).map_err(js_error)?;
-    #[derive(serde::Serialize)]
-    struct Walk {
-        model: GaitModel,
-        rig: Option<Rig>,
-    }
-    to_js(&Walk { model, rig })
+    let (model, rig) = link::decode_walk(text)?;
+    let rig = rig.map_or(Ok(JsValue::NULL), |r| to_js(&r))?;
+    super::object(&[("model", model_to_js(&model)?), ("rig", rig)])
 }
 
 /// A walker for a model alone (from a link or a model JSON): `walkerFor(model, rig)`.
@@ -122,7 +119,7 @@ pub fn walker_for(model: JsValue, rig: JsValue) -> Result<super::Walker, JsError
 /// `#m=` before it. Quantised as README ("Sharing and exports") states.
 #[wasm_bindgen(js_name = encodeModel)]
 pub fn encode_model(model: JsValue) -> Result<String, JsError> {
-    link::encode(&model_from_js(model, NOT_A_MODEL)?).map_err(js_error)
+    Ok(link::encode(&model_from_js(model, NOT_A_MODEL)?)?)
 }
 
 /// A model from a link: `decodeModel(text)` takes the fragment value with or without `#m=`
@@ -130,7 +127,7 @@ pub fn encode_model(model: JsValue) -> Result<String, JsError> {
 /// damaged, truncated, of an unknown version or too large.
 #[wasm_bindgen(js_name = decodeModel)]
 pub fn decode_model(text: &str) -> Result<JsValue, JsError> {
-    model_to_js(&link::decode(text).map_err(js_error)?)
+    model_to_js(&link::decode(text)?)
 }
 
 /// The model as documented JSON (docs/model-json.md): `exportJson(model)`.
@@ -143,7 +140,7 @@ pub fn export_json(model: JsValue) -> Result<String, JsError> {
 /// `importJson(text)` returns the model object or throws an `Error` naming the problem.
 #[wasm_bindgen(js_name = importJson)]
 pub fn import_json(text: &str) -> Result<JsValue, JsError> {
-    model_to_js(&json::from_json(text).map_err(js_error)?)
+    model_to_js(&json::from_json(text)?)
 }
 
 /// The CSV of every stage of an analysis: `exportCsv(text, options?)` with the arguments
@@ -151,11 +148,7 @@ pub fn import_json(text: &str) -> Result<JsValue, JsError> {
 /// conditioned strides), so the CSV is exactly what `analyze(text, options)` computed.
 #[wasm_bindgen(js_name = exportCsv)]
 pub fn export_csv(text: &str, options: JsValue) -> Result<String, JsError> {
-    let settings = options_from_js(options)?;
-    let analysis = PIPELINE
-        .with(|p| p.borrow_mut().analyze(text, &settings))
-        .map_err(js_error)?;
-    Ok(csv::to_csv(&analysis))
+    Ok(csv::to_csv(&super::analysis(text, options)?))
 }
 
 /// The synthesized walk as BVH (README "BVH"): `exportBvh(model, rig, options?)`, `rig` as
@@ -166,16 +159,12 @@ pub fn export_csv(text: &str, options: JsValue) -> Result<String, JsError> {
 pub fn export_bvh(model: JsValue, rig: JsValue, options: JsValue) -> Result<String, JsError> {
     let model = model_from_js(model, NOT_A_MODEL)?;
     let rig = rig_from_js(rig)?;
-    let options: bvh::BvhOptions = if options.is_undefined() || options.is_null() {
-        bvh::BvhOptions::default()
-    } else {
-        check_keys(&options, &bvh::OPTION_FIELDS, "{ fps: 30, frames: 48 }")?;
-        serde_wasm_bindgen::from_value(options).map_err(|e| {
-            JsError::new(&format!(
-                "options: {e} (known options: {})",
-                bvh::OPTION_FIELDS.join(", ")
-            ))
-        })?
-    };
-    bvh::to_bvh(&model, &rig, &options).map_err(js_error)
+    let options = optional(options, |o| {
+        check_keys(&o, &bvh::OPTION_FIELDS, "{ fps: 30, frames: 48 }")?;
+        serde_wasm_bindgen::from_value(o).map_err(|e| {
+            let known = bvh::OPTION_FIELDS.join(", ");
+            JsError::new(&format!("options: {e} (known options: {known})"))
+        })
+    })?;
+    Ok(bvh::to_bvh(&model, &rig, &options.unwrap_or_default())?)
 }

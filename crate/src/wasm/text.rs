@@ -4,7 +4,7 @@
 use js_sys::JsString;
 use wasm_bindgen::prelude::*;
 
-use super::{encode_utf8, js_error};
+use super::encode_utf8;
 use crate::parse::MAX_TEXT_BYTES;
 
 /// The file's text from JS: a string, refused before it is copied into wasm memory when it
@@ -22,9 +22,10 @@ pub fn text_from_js(text: &JsValue) -> Result<String, JsError> {
     };
     let units = usize::try_from(s.length()).unwrap_or(usize::MAX);
     if units > MAX_TEXT_BYTES {
-        return Err(js_error(crate::Error::layout(format!(
+        return Err(crate::Error::layout(format!(
             "the file is {units} characters; the limit is {MAX_TEXT_BYTES} bytes (64 MiB)"
-        ))));
+        ))
+        .into());
     }
     Ok(utf8_from_js(s, units))
 }

@@ -1,13 +1,12 @@
 //! The walking rig for the page: [`crate::session::Walker`] drawn onto canvases each frame.
 
-use plotters::prelude::*;
+use plotters::prelude::IntoDrawingArea;
 use wasm_bindgen::prelude::*;
 
 use super::backend::Backend;
-use super::{js_error, to_js};
-use crate::session::Walker as Core;
 
-mod studio;
+use super::{present, to_js};
+use crate::session::Walker as Core;
 
 /// The model walking on its rig. Made by `Session.walker()`; `drawSide` and `draw3d` render
 /// one instant, so the page's animation loop only chooses the time.
@@ -22,10 +21,11 @@ impl From<Core> for Walker {
     }
 }
 
-/// Presents a drawn canvas.
-fn present(area: DrawingArea<Backend<'_>, plotters::coord::Shift>) -> Result<(), JsError> {
-    area.present()
-        .map_err(|e| JsError::new(&format!("plot: {e}")))
+impl Walker {
+    /// The core walker (the studio sets its edited model, `Session.editWalk`).
+    pub(crate) fn core_mut(&mut self) -> &mut Core {
+        &mut self.core
+    }
 }
 
 #[wasm_bindgen]
@@ -67,18 +67,16 @@ impl Walker {
         measured: bool,
     ) -> Result<(), JsError> {
         let area = Backend::canvas(canvas)?.into_drawing_area();
-        self.core
-            .draw_side(&area, t, moving, trails, measured)
-            .map_err(js_error)?;
-        present(area)
+        self.core.draw_side(&area, t, moving, trails, measured)?;
+        present(&area)
     }
 
     /// Draws the perspective view at `t` seconds through the walker's camera.
     #[wasm_bindgen(js_name = draw3d)]
     pub fn draw_3d(&self, canvas: web_sys::HtmlCanvasElement, t: f64) -> Result<(), JsError> {
         let area = Backend::canvas(canvas)?.into_drawing_area();
-        self.core.draw_3d(&area, t).map_err(js_error)?;
-        present(area)
+        self.core.draw_3d(&area, t)?;
+        present(&area)
     }
 
     /// Plays the model with only its first K components (bins 0..=K), so the walk shows what

@@ -4,21 +4,13 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::super::{js_error, model_to_js, to_js, Walker};
+use super::super::{from_js, model_to_js, optional, to_js, Walker};
 use super::Session;
 use crate::harmonics::HarmonicEdit;
 
 /// The edits of a JS value.
 fn edits_from_js(edits: JsValue) -> Result<Vec<HarmonicEdit>, JsError> {
-    if edits.is_undefined() || edits.is_null() {
-        return Ok(Vec::new());
-    }
-    serde_wasm_bindgen::from_value(edits).map_err(|e| JsError::new(&format!("edits: {e}")))
-}
-
-/// A core result as a JS value, or its error as a JS `Error`.
-fn js<T: serde::Serialize>(result: crate::Result<T>) -> Result<JsValue, JsError> {
-    to_js(&result.map_err(js_error)?)
+    Ok(optional(edits, |e| from_js(e, "edits"))?.unwrap_or_default())
 }
 
 #[wasm_bindgen]
@@ -32,8 +24,7 @@ impl Session {
         edits: JsValue,
         samples: usize,
     ) -> Result<JsValue, JsError> {
-        let edits = edits_from_js(edits)?;
-        js(self.core.studio(signal, &edits, samples))
+        to_js(&self.core.studio(signal, &edits_from_js(edits)?, samples)?)
     }
 
     /// The partial sum up to harmonic `upTo` over one stride, and with `focus` that harmonic's
@@ -49,21 +40,17 @@ impl Session {
         samples: usize,
     ) -> Result<JsValue, JsError> {
         let edits = edits_from_js(edits)?;
-        js(self
-            .core
-            .studio_curves(signal, up_to, focus, &edits, samples))
+        to_js(
+            &self
+                .core
+                .studio_curves(signal, up_to, focus, &edits, samples)?,
+        )
     }
 
     /// The model on screen with `edits` applied, cut to `k` bins: `studioModel(edits, k)`.
     #[wasm_bindgen(js_name = studioModel)]
     pub fn studio_model(&self, edits: JsValue, components: usize) -> Result<JsValue, JsError> {
-        let edits = edits_from_js(edits)?;
-        model_to_js(
-            &self
-                .core
-                .studio_model(&edits, components)
-                .map_err(js_error)?,
-        )
+        model_to_js(&self.core.studio_model(&edits_from_js(edits)?, components)?)
     }
 
     /// A text of the edited model cut to `k` bins: `studioText(kind, edits, k)`, kind one of
@@ -77,20 +64,9 @@ impl Session {
         edits: JsValue,
         components: usize,
     ) -> Result<String, JsError> {
-        let edits = edits_from_js(edits)?;
-        let core = &self.core;
-        match kind {
-            "link" => core.studio_link(&edits, components),
-            "json" => core.studio_json(&edits, components),
-            "csv" => core.studio_csv(&edits, components),
-            "note" => core.studio_note(&edits, components),
-            _ => {
-                return Err(JsError::new(&format!(
-                    "studioText: kind must be link, json, csv or note, got {kind:?}"
-                )))
-            }
-        }
-        .map_err(js_error)
+        Ok(self
+            .core
+            .studio_text(kind, &edits_from_js(edits)?, components)?)
     }
 
     /// The selected signal and the same joint of the opposite leg as rotating arms at `t`
@@ -104,8 +80,11 @@ impl Session {
         up_to: usize,
         edits: JsValue,
     ) -> Result<JsValue, JsError> {
-        let edits = edits_from_js(edits)?;
-        js(self.core.studio_phasors(signal, t, up_to, &edits))
+        to_js(
+            &self
+                .core
+                .studio_phasors(signal, t, up_to, &edits_from_js(edits)?)?,
+        )
     }
 
     /// Plays the edited model (every component, a thesis-exact one scaled back to the
@@ -113,8 +92,7 @@ impl Session {
     /// `editWalk(walker, edits)`.
     #[wasm_bindgen(js_name = editWalk)]
     pub fn edit_walk(&self, walker: &mut Walker, edits: JsValue) -> Result<(), JsError> {
-        let edits = edits_from_js(edits)?;
-        let model = self.core.walk_model(&edits).map_err(js_error)?;
-        walker.core_mut().set_model(model).map_err(js_error)
+        let model = self.core.walk_model(&edits_from_js(edits)?)?;
+        Ok(walker.core_mut().set_model(model)?)
     }
 }
