@@ -69,6 +69,7 @@
 //!   and `k = N/2`; `phase[k] = atan2(Im, Re)`. Bin 0 (the conditioned signal's mean) is kept,
 //!   so `y(t) = a0 + sum_k amplitude[k] cos(2 pi k t / T + phase[k])`.
 
+pub mod analysis;
 pub mod blend;
 pub mod chains;
 pub mod condition;

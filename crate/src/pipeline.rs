@@ -1,96 +1,28 @@
-//! The stages composed: a file's text and settings to a full analysis and its gait model.
-//!
-//! [`Pipeline`] keeps the FFT plans between runs (plan once, analyse many); [`Analysis`] keeps
-//! every stage's output so that the page can plot any of them and a later change (K, the
-//! stride) need not start from the text again.
+//! The stages composed: a file's text and settings to a full analysis and its gait model
+//! (docs/method.md, sections 1 to 5): parse, kinematics, the gait events, the stride plan
+//! ([`crate::condition::plan`]), conditioning, the closed-form model and its error estimates
+//! ([`crate::model::estimate`]). [`Pipeline`] keeps the FFT plans between runs (plan once,
+//! analyse many); [`Analysis`] keeps every stage's output.
 
 use crate::chains::{detect_preset, validate_chains, Chain};
 use crate::condition::plan::StridePlan;
-use crate::condition::{Conditioned, StrideEstimate, StrideSource};
 use crate::error::{Error, Result};
-use crate::gait::{GaitEvents, MeanStride, StrideProposal};
-use crate::kinematics::{self, Kinematics, Signal};
+use crate::gait::GaitEvents;
+use crate::kinematics::{self, Kinematics};
 use crate::model::estimate::{clip_error, Grids, Plans};
 use crate::model::{GaitModel, ModelEvents, SeriesError, SignalModel, StrideModel, MODEL_FORMAT};
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::rig::Rig;
 use crate::settings::{Settings, StartFrame};
 use crate::spectrum::{stride_harmonics, Spectrum};
-use crate::synthesis::{side_lags, SideLag};
+use crate::synthesis::side_lags;
 use crate::track::{resolve_fps, Tracks};
 
+pub use crate::analysis::{Analysis, SignalAnalysis};
 pub use crate::condition::MIN_STRIDE_CORRELATION;
+pub use crate::plot::series::plot_points;
 pub use crate::summary::describe;
 pub use crate::track::FpsSource;
-
-/// One signal through every stage.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SignalAnalysis {
-    /// The raw signal (kinematics' output).
-    pub signal: Signal,
-    /// Its conditioned stride and periodic extension.
-    pub conditioned: Conditioned,
-    /// The extension upsampled to N samples.
-    pub upsampled: Vec<f64>,
-    /// The spectrum of the upsampled signal.
-    pub spectrum: Spectrum,
-    /// The K-term series on the N-point grid.
-    pub reconstructed: Vec<f64>,
-    /// The series against the upsampled signal.
-    pub error: SeriesError,
-    /// The model (bias and time shift added) against the raw signal over every kept frame.
-    pub clip_error: SeriesError,
-    /// With `strideModel` "mean": the cycles' mean stride and its SD per frame, which the
-    /// conditioned stride was made from.
-    pub mean_stride: Option<MeanStride>,
-}
-
-/// A whole analysis: every stage's output and the model.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Analysis {
-    /// The detected file layout.
-    pub layout: Layout,
-    /// The individuals of a multi-animal file.
-    pub individuals: Vec<String>,
-    /// The individual analysed.
-    pub individual: Option<String>,
-    /// The preset whose point names matched, when the caller gave no chains.
-    pub preset: Option<&'static str>,
-    /// Frames per second used.
-    pub fps: f64,
-    /// Where the frame rate came from.
-    pub fps_source: FpsSource,
-    /// Tracks to signals.
-    pub kinematics: Kinematics,
-    /// The stride estimate from the autocorrelation (also when the caller set the stride).
-    pub stride_estimate: Option<StrideEstimate>,
-    /// The stride length used, frames.
-    pub stride_frames: usize,
-    /// Where the stride length came from.
-    pub stride_source: StrideSource,
-    /// The gait events: stances, cycles, limb phases, the gait's name (empty for a signals
-    /// file).
-    pub gait: GaitEvents,
-    /// The stride the cycles propose, when they give at least two.
-    pub stride_proposal: Option<StrideProposal>,
-    /// The cycles averaged by the mean-stride model, as kept-frame bounds `[start, end)`
-    /// (empty for the one-stride model).
-    pub mean_cycles: Vec<(usize, usize)>,
-    /// Every signal through every stage.
-    pub signals: Vec<SignalAnalysis>,
-    /// The model.
-    pub model: GaitModel,
-    /// Measured left/right lags where both sides were tracked.
-    pub side_lags: Vec<SideLag>,
-    /// Everything the student should know, from every stage.
-    pub warnings: Vec<String>,
-    /// The rig's dimensions, when the signals came from tracked chains.
-    pub rig: Option<Rig>,
-    /// The settings this analysis ran with.
-    pub settings: Settings,
-    /// Warnings of parsing and kinematics, kept so that a rerun from the signals repeats them.
-    pub early_warnings: Vec<String>,
-}
 
 /// Runs analyses, keeping FFT plans and buffers between them.
 #[derive(Debug, Default)]
@@ -219,7 +151,7 @@ impl Pipeline {
         signal: usize,
         components: usize,
     ) -> Result<(Vec<f64>, SeriesError)> {
-        let sa = series_signal(analysis, signal, components)?;
+        let sa = analysis.series_signal(signal, components)?;
         let samples = analysis.settings.samples;
         if sa.upsampled.len() != samples {
             return Err(Error::analysis(format!(
@@ -255,7 +187,7 @@ impl Pipeline {
         signal: usize,
         components: usize,
     ) -> Result<(Vec<f64>, SeriesError)> {
-        let sa = series_signal(analysis, signal, components)?;
+        let sa = analysis.series_signal(signal, components)?;
         let model = closed_form(sa, components, &analysis.settings);
         let points = plot_points(components, analysis.settings.samples);
         let mut out = vec![0.0; points];
@@ -394,16 +326,6 @@ impl Pipeline {
     }
 }
 
-impl SignalAnalysis {
-    /// Keeps the N-point grids of the signal and the series' error measured on them.
-    fn set_grids(&mut self, grids: Grids) {
-        self.upsampled = grids.upsampled;
-        self.spectrum = grids.spectrum;
-        self.reconstructed = grids.reconstructed;
-        self.error = grids.error;
-    }
-}
-
 /// The legs' chains of a tracks file: the caller's (checked against the file's points), or
 /// the preset whose point names the file's fit, with its name.
 fn chains_for(tracks: &Tracks, settings: &Settings) -> Result<(Vec<Chain>, Option<&'static str>)> {
@@ -434,39 +356,6 @@ fn closed_form(sa: &SignalAnalysis, components: usize, settings: &Settings) -> S
     let harmonics = stride_harmonics(&c.stride, components / c.repeats.max(1));
     let (samples, thesis) = (settings.samples, settings.thesis_exact);
     SignalModel::from_harmonics(&sa.signal, c, &harmonics, components, samples, thesis)
-}
-
-/// The signal whose K-term series is asked for, with K checked against N.
-fn series_signal(analysis: &Analysis, signal: usize, components: usize) -> Result<&SignalAnalysis> {
-    let count = analysis.signals.len();
-    let sa = analysis.signals.get(signal).ok_or_else(|| {
-        Error::setting(
-            "signal",
-            format!("no signal {signal}: the analysis has {count}"),
-        )
-    })?;
-    let samples = analysis.settings.samples;
-    if components == 0 || components >= samples / 2 {
-        return Err(Error::setting(
-            "components",
-            format!(
-                "must be a whole number from 1 to {}, got {components}",
-                (samples / 2).saturating_sub(1)
-            ),
-        ));
-    }
-    Ok(sa)
-}
-
-/// Samples over the period of a chart's series ([`Pipeline::plot_series`]): 4096 (two or more
-/// per pixel of any chart the page draws, 16 or more per cycle of the 250th bin), more for a
-/// K that needs them (8 per cycle of bin K), never more than N. A power of two, so that it
-/// divides N and sample j of the series is sample `j N / points` of the upsampled signal.
-pub fn plot_points(components: usize, samples: usize) -> usize {
-    (8 * components)
-        .next_power_of_two()
-        .max(4096)
-        .min(samples.max(2))
 }
 
 /// What a run keeps from reading the file.

@@ -199,41 +199,54 @@ struct Counts {
 #[derive(Default)]
 struct SignalCounts;
 
-impl<'de> Deserialize<'de> for SignalCounts {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        struct Visit;
-        impl<'de> serde::de::Visitor<'de> for Visit {
-            type Value = SignalCounts;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a list of signals")
-            }
-            fn visit_seq<A: serde::de::SeqAccess<'de>>(
-                self,
-                mut seq: A,
-            ) -> std::result::Result<SignalCounts, A::Error> {
-                use crate::model::{MAX_SIGNALS, MAX_TOTAL_BINS};
-                use serde::de::Error as _;
-                let (mut count, mut total) = (0usize, 0usize);
-                while let Some(s) = seq.next_element::<SignalCount>()? {
-                    count += 1;
-                    total += s.amplitude.0;
-                    if count > MAX_SIGNALS {
-                        return Err(A::Error::custom(format!(
-                            "{CAP}model.signals: has more than {MAX_SIGNALS} signals"
-                        )));
+/// Implements `Deserialize` for a type read from a sequence alone: `$body` reads `$seq` (an
+/// `A: SeqAccess`) and returns the value or an `A::Error`.
+macro_rules! from_seq {
+    ($ty:ident, $expecting:literal, |$seq:ident| $body:block) => {
+        impl<'de> Deserialize<'de> for $ty {
+            fn deserialize<D>(d: D) -> std::result::Result<Self, D::Error>
+            where
+                D: serde::Deserializer<'de>,
+            {
+                struct Visit;
+                impl<'de> serde::de::Visitor<'de> for Visit {
+                    type Value = $ty;
+                    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                        f.write_str($expecting)
                     }
-                    if total > MAX_TOTAL_BINS {
-                        return Err(A::Error::custom(format!(
-                            "{CAP}model.signals: hold more than {MAX_TOTAL_BINS} bins in all"
-                        )));
+                    fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                        self,
+                        mut $seq: A,
+                    ) -> std::result::Result<$ty, A::Error> {
+                        use serde::de::Error as _;
+                        $body
                     }
                 }
-                Ok(SignalCounts)
+                d.deserialize_any(Visit)
             }
         }
-        d.deserialize_any(Visit)
-    }
+    };
 }
+
+from_seq!(SignalCounts, "a list of signals", |seq| {
+    use crate::model::{MAX_SIGNALS, MAX_TOTAL_BINS};
+    let (mut count, mut total) = (0usize, 0usize);
+    while let Some(s) = seq.next_element::<SignalCount>()? {
+        count += 1;
+        total += s.amplitude.0;
+        if count > MAX_SIGNALS {
+            return Err(A::Error::custom(format!(
+                "{CAP}model.signals: has more than {MAX_SIGNALS} signals"
+            )));
+        }
+        if total > MAX_TOTAL_BINS {
+            return Err(A::Error::custom(format!(
+                "{CAP}model.signals: hold more than {MAX_TOTAL_BINS} bins in all"
+            )));
+        }
+    }
+    Ok(SignalCounts)
+});
 
 /// One signal's list lengths.
 #[derive(Deserialize)]
@@ -249,35 +262,62 @@ struct SignalCount {
 #[derive(Default)]
 struct ListLength(usize);
 
-impl<'de> Deserialize<'de> for ListLength {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        struct Visit;
-        impl<'de> serde::de::Visitor<'de> for Visit {
-            type Value = ListLength;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a list of numbers")
-            }
-            fn visit_seq<A: serde::de::SeqAccess<'de>>(
-                self,
-                mut seq: A,
-            ) -> std::result::Result<ListLength, A::Error> {
-                use crate::model::MAX_BINS;
-                use serde::de::Error as _;
-                let mut n = 0usize;
-                while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
-                    n += 1;
-                    if n > MAX_BINS + 1 {
-                        return Err(A::Error::custom(format!(
-                            "{CAP}model.signals: a signal has more than {} bins (bins 0 ..= {MAX_BINS})",
-                            MAX_BINS + 1
-                        )));
-                    }
-                }
-                Ok(ListLength(n))
+from_seq!(ListLength, "a list of numbers", |seq| {
+    use crate::model::MAX_BINS;
+    let mut n = 0usize;
+    while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+        n += 1;
+        if n > MAX_BINS + 1 {
+            return Err(A::Error::custom(format!(
+                "{CAP}model.signals: a signal has more than {} bins (bins 0 ..= {MAX_BINS})",
+                MAX_BINS + 1
+            )));
+        }
+    }
+    Ok(ListLength(n))
+});
+
+/// The model caps ([`crate::model::MAX_SIGNALS`], `MAX_BINS`, `MAX_TOTAL_BINS`) on the list
+/// lengths of a model not yet read, `[amplitude, phase]` per signal: a caller holding the
+/// model in another form (a JS object) checks them before converting it, as converting a
+/// million-bin model took longer than anything done with it, only for
+/// [`GaitModel::validate`] to refuse it then.
+///
+/// # Errors
+///
+/// A setting error naming the first cap passed: the signals' count, a list's bins, the bins
+/// in all.
+pub fn check_model_lengths(lengths: &[[usize; 2]]) -> Result<()> {
+    use crate::model::{MAX_BINS, MAX_SIGNALS, MAX_TOTAL_BINS};
+    let count = lengths.len();
+    if count > MAX_SIGNALS {
+        return Err(Error::setting(
+            "model.signals",
+            format!("has {count} signals, more than {MAX_SIGNALS}"),
+        ));
+    }
+    let mut total = 0usize;
+    for (i, pair) in lengths.iter().enumerate() {
+        for (list, &len) in ["amplitude", "phase"].into_iter().zip(pair) {
+            if len > MAX_BINS + 1 {
+                return Err(Error::setting(
+                    format!("model.signals[{i}].{list}"),
+                    format!(
+                        "has {len} bins, more than {} (bins 0 ..= {MAX_BINS})",
+                        MAX_BINS + 1
+                    ),
+                ));
             }
         }
-        d.deserialize_any(Visit)
+        total += pair[0];
     }
+    if total > MAX_TOTAL_BINS {
+        return Err(Error::setting(
+            "model.signals",
+            format!("hold {total} bins in all, more than {MAX_TOTAL_BINS}"),
+        ));
+    }
+    Ok(())
 }
 
 /// What [`GaitModel::validate`] leaves to the reader of a file: the list lengths against
@@ -445,5 +485,23 @@ mod tests {
             "{:?}",
             start.elapsed()
         );
+    }
+
+    #[test]
+    fn model_lengths_are_capped_before_a_model_is_read() {
+        use crate::model::{MAX_BINS, MAX_SIGNALS, MAX_TOTAL_BINS};
+        assert!(check_model_lengths(&[[5, 5], [MAX_BINS + 1, 0]]).is_ok());
+        let e = |l: &[[usize; 2]]| check_model_lengths(l).unwrap_err().to_string();
+        assert_eq!(
+            e(&vec![[1, 1]; MAX_SIGNALS + 1]),
+            "setting model.signals: has 1025 signals, more than 1024"
+        );
+        assert_eq!(
+            e(&[[3, 3], [3, 1_000_001]]),
+            "setting model.signals[1].phase: has 1000001 bins, more than 65537 (bins 0 ..= 65536)"
+        );
+        let many = vec![[MAX_BINS + 1, 0]; MAX_TOTAL_BINS / (MAX_BINS + 1) + 1];
+        assert!(many.len() <= MAX_SIGNALS);
+        assert!(e(&many).contains(&format!("bins in all, more than {MAX_TOTAL_BINS}")));
     }
 }

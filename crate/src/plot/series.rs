@@ -177,6 +177,17 @@ pub fn draw_series_kept<DB: DrawingBackend>(
     finish(&mut chart, sc, legend)
 }
 
+/// Samples over the period of a chart's series ([`crate::pipeline::Pipeline::plot_series`]): 4096 (two or more
+/// per pixel of any chart the page draws, 16 or more per cycle of the 250th bin), more for a
+/// K that needs them (8 per cycle of bin K), never more than N. A power of two, so that it
+/// divides N and sample j of the series is sample `j N / points` of the upsampled signal.
+pub fn plot_points(components: usize, samples: usize) -> usize {
+    (8 * components)
+        .next_power_of_two()
+        .max(4096)
+        .min(samples.max(2))
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::fixture::{analysis, count, hex, svg};

@@ -55,14 +55,20 @@ fn lift<E: std::error::Error + Send + Sync>(
     }
 }
 
-/// Calls the same method on whichever backend this is, lifting its error.
-macro_rules! each {
-    ($self:expr, $b:ident => $call:expr) => {
-        match $self {
-            Backend::Canvas($b) => $call.map_err(lift),
-            Backend::Svg($b) => $call.map_err(lift),
+/// The `DrawingBackend` methods that hand the call to whichever backend this is, lifting its
+/// error: `fn name<generics>(args) -> output;` for each.
+macro_rules! forward {
+    ($(fn $name:ident $(<$($g:ident: $bound:path),*>)? ($($arg:ident: $ty:ty),*) -> $out:ty;)*) => {$(
+        fn $name $(<$($g: $bound),*>)? (
+            &mut self,
+            $($arg: $ty),*
+        ) -> Result<$out, DrawingErrorKind<BackendError>> {
+            match self {
+                Backend::Canvas(b) => b.$name($($arg),*).map_err(lift),
+                Backend::Svg(b) => b.$name($($arg),*).map_err(lift),
+            }
         }
-    };
+    )*};
 }
 
 impl DrawingBackend for Backend<'_> {
@@ -75,74 +81,25 @@ impl DrawingBackend for Backend<'_> {
         }
     }
 
-    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.ensure_prepared())
-    }
-
-    fn present(&mut self) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.present())
-    }
-
-    fn draw_pixel(
-        &mut self,
-        point: BackendCoord,
-        color: BackendColor,
-    ) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.draw_pixel(point, color))
-    }
-
-    fn draw_line<S: BackendStyle>(
-        &mut self,
-        from: BackendCoord,
-        to: BackendCoord,
-        style: &S,
-    ) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.draw_line(from, to, style))
-    }
-
-    fn draw_rect<S: BackendStyle>(
-        &mut self,
-        upper_left: BackendCoord,
-        bottom_right: BackendCoord,
-        style: &S,
-        fill: bool,
-    ) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.draw_rect(upper_left, bottom_right, style, fill))
-    }
-
-    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
-        &mut self,
-        path: I,
-        style: &S,
-    ) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.draw_path(path, style))
-    }
-
-    fn draw_circle<S: BackendStyle>(
-        &mut self,
-        center: BackendCoord,
-        radius: u32,
-        style: &S,
-        fill: bool,
-    ) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.draw_circle(center, radius, style, fill))
-    }
-
-    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
-        &mut self,
-        vert: I,
-        style: &S,
-    ) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.fill_polygon(vert, style))
-    }
-
-    fn draw_text<T: BackendTextStyle>(
-        &mut self,
-        text: &str,
-        style: &T,
-        pos: BackendCoord,
-    ) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.draw_text(text, style, pos))
+    forward! {
+        fn ensure_prepared() -> ();
+        fn present() -> ();
+        fn draw_pixel(point: BackendCoord, color: BackendColor) -> ();
+        fn draw_line<S: BackendStyle>(from: BackendCoord, to: BackendCoord, style: &S) -> ();
+        fn draw_rect<S: BackendStyle>(
+            upper_left: BackendCoord, bottom_right: BackendCoord, style: &S, fill: bool
+        ) -> ();
+        fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+            path: I, style: &S
+        ) -> ();
+        fn draw_circle<S: BackendStyle>(
+            center: BackendCoord, radius: u32, style: &S, fill: bool
+        ) -> ();
+        fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+            vert: I, style: &S
+        ) -> ();
+        fn draw_text<T: BackendTextStyle>(text: &str, style: &T, pos: BackendCoord) -> ();
+        fn blit_bitmap(pos: BackendCoord, size: (u32, u32), src: &[u8]) -> ();
     }
 
     fn estimate_text_size<T: BackendTextStyle>(
@@ -154,15 +111,9 @@ impl DrawingBackend for Backend<'_> {
         if crate::plot::fixed_advance_text() {
             return Ok(crate::plot::fixed_advance_size(style.size(), text));
         }
-        each!(self, b => b.estimate_text_size(text, style))
-    }
-
-    fn blit_bitmap(
-        &mut self,
-        pos: BackendCoord,
-        size: (u32, u32),
-        src: &[u8],
-    ) -> Result<(), DrawingErrorKind<BackendError>> {
-        each!(self, b => b.blit_bitmap(pos, size, src))
+        match self {
+            Backend::Canvas(b) => b.estimate_text_size(text, style).map_err(lift),
+            Backend::Svg(b) => b.estimate_text_size(text, style).map_err(lift),
+        }
     }
 }

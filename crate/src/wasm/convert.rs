@@ -46,6 +46,18 @@ pub(crate) fn object(fields: &[(&str, JsValue)]) -> Result<JsValue, JsError> {
   for (let i = 0; i < values.length; i++) out[i] = values[i];
   return out;
 }
+export function model_lengths(model) {
+  const get = (o, key) => { try { return o?.[key]; } catch { return undefined; } };
+  const signals = get(model, 'signals');
+  if (!Array.isArray(signals)) return undefined;
+  const length = (v) => (Array.isArray(v) || v instanceof Float64Array ? v.length : 0);
+  const out = new Float64Array(2 * signals.length);
+  for (let i = 0; i < signals.length; i++) {
+    out[2 * i] = length(get(signals[i], 'amplitude'));
+    out[2 * i + 1] = length(get(signals[i], 'phase'));
+  }
+  return out;
+}
 const encoder = new TextEncoder();
 export function encode_utf8(text, start, memory, ptr, capacity, progress) {
   const r = encoder.encodeInto(start ? text.slice(start) : text, new Uint8Array(memory.buffer, ptr, capacity));
@@ -70,6 +82,9 @@ extern "C" {
     /// array takes V8's slow iterator path where this loop is compiled.
     #[wasm_bindgen(js_name = plain_array)]
     fn js_numbers(values: &[f64]) -> JsValue;
+    /// `[amplitude.length, phase.length]` per signal of a model-shaped object, flat in one
+    /// `Float64Array`; `undefined` when its `signals` is no array.
+    pub(crate) fn model_lengths(model: &JsValue) -> JsValue;
 }
 
 /// Sets `object[key]` for an object built here (it cannot fail for a plain object).

@@ -27,54 +27,18 @@ pub(crate) fn model_from_js(model: JsValue, not_object: &str) -> Result<GaitMode
     Ok(model)
 }
 
-/// The model caps (`crate::model::MAX_SIGNALS`, `MAX_BINS`, `MAX_TOTAL_BINS`) checked on the
-/// JS object's array lengths, before it is converted: converting a million-bin model took
-/// longer than anything done with it, only for `GaitModel::validate` to refuse it then.
+/// The model caps checked on the JS object's list lengths before it is converted
+/// ([`json::check_model_lengths`]); anything not shaped as a model is left to the conversion,
+/// which says what is wrong.
 pub(crate) fn check_model_counts(model: &JsValue) -> Result<(), JsError> {
-    use crate::model::{MAX_BINS, MAX_SIGNALS, MAX_TOTAL_BINS};
-    let get = |of: &JsValue, key: &str| js_sys::Reflect::get(of, &JsValue::from_str(key)).ok();
-    let length = |v: &JsValue| {
-        if js_sys::Array::is_array(v) || v.is_instance_of::<js_sys::Float64Array>() {
-            get(v, "length")
-                .and_then(|l| l.as_f64())
-                .map_or(0, |l| l as usize)
-        } else {
-            0
-        }
-    };
-    // Anything not shaped as a model is left to the conversion, which says what is wrong.
-    let Some(signals) = get(model, "signals").filter(js_sys::Array::is_array) else {
+    let Ok(lengths) = super::convert::model_lengths(model).dyn_into::<js_sys::Float64Array>()
+    else {
         return Ok(());
     };
-    let signals: js_sys::Array = signals.unchecked_into();
-    let count = signals.length() as usize;
-    if count > MAX_SIGNALS {
-        return Err(JsError::new(&format!(
-            "setting model.signals: has {count} signals, more than {MAX_SIGNALS}"
-        )));
-    }
-    let mut total = 0usize;
-    for (i, s) in signals.iter().enumerate() {
-        for list in ["amplitude", "phase"] {
-            let len = get(&s, list).map_or(0, |l| length(&l));
-            if len > MAX_BINS + 1 {
-                return Err(JsError::new(&format!(
-                    "setting model.signals[{i}].{list}: has {len} bins, more than {} \
-                     (bins 0 ..= {MAX_BINS})",
-                    MAX_BINS + 1
-                )));
-            }
-            if list == "amplitude" {
-                total += len;
-            }
-        }
-    }
-    if total > MAX_TOTAL_BINS {
-        return Err(JsError::new(&format!(
-            "setting model.signals: hold {total} bins in all, more than {MAX_TOTAL_BINS}"
-        )));
-    }
-    Ok(())
+    let lengths: Vec<[usize; 2]> = (lengths.to_vec().chunks_exact(2))
+        .map(|l| [l[0] as usize, l[1] as usize])
+        .collect();
+    Ok(json::check_model_lengths(&lengths)?)
 }
 
 /// Reads and validates a rig object (what `Walker.rig()` returns).
