@@ -581,6 +581,24 @@ struct Reader<'a> {
     pos: usize,
 }
 
+/// A signal's identity from its decoded fields (the encoder's inverse, also of the tests'
+/// random models).
+fn signal_id(
+    name: String,
+    leg: Option<Leg>,
+    joint: String,
+    kind: SignalKind,
+    unit: String,
+) -> SignalId {
+    SignalId {
+        name,
+        leg,
+        joint,
+        kind,
+        unit,
+    }
+}
+
 /// An error about the payload's contents.
 fn damaged(what: impl std::fmt::Display) -> Error {
     Error::setting("link", format!("is damaged: {what}"))
@@ -741,13 +759,7 @@ fn read_payload(r: &mut Reader) -> Result<GaitModel> {
             phase[repeats * h] = im.atan2(re);
         }
         signals.push(SignalModel {
-            id: SignalId {
-                name,
-                leg,
-                joint,
-                kind,
-                unit,
-            },
+            id: signal_id(name, leg, joint, kind, unit),
             bias,
             start_frame,
             amplitude,
@@ -835,13 +847,7 @@ mod tests {
                 }
             }
             signals.push(SignalModel {
-                id: SignalId {
-                    name,
-                    leg,
-                    joint,
-                    kind,
-                    unit,
-                },
+                id: super::signal_id(name, leg, joint, kind, unit),
                 bias: (rng.unit() - 0.5) * 720.0,
                 start_frame: rng.below(500),
                 amplitude,

@@ -187,9 +187,9 @@ impl Pipeline {
         signal: usize,
         components: usize,
     ) -> Result<(Vec<f64>, SeriesError)> {
+        let points = plot_points(components, analysis.settings.samples);
         let sa = analysis.series_signal(signal, components)?;
         let model = closed_form(sa, components, &analysis.settings);
-        let points = plot_points(components, analysis.settings.samples);
         let mut out = vec![0.0; points];
         let analyzer = self.plans.plot_analyzer(points)?;
         analyzer.series_into(&model.amplitude, &model.phase, &mut out);

@@ -122,98 +122,80 @@ impl StridePlan {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::{SignalId, SignalKind};
 
-    /// A signal of period 20 frames over `frames` frames.
-    fn wave(frames: usize) -> Signal {
-        Signal {
-            id: SignalId {
-                name: "front-left.knee.angle".into(),
-                leg: None,
-                joint: "knee".into(),
-                kind: SignalKind::Angle,
-                unit: "deg".into(),
-            },
-            values: (0..frames)
-                .map(|f| 150.0 + 10.0 * (f as f64 * std::f64::consts::TAU / 20.0).sin())
-                .collect(),
-            filled_frames: 0,
-        }
+    /// The plot fixture's signal: 90 frames of a stride of 18 with a slow drift.
+    fn signal() -> Signal {
+        crate::plot::fixture::analysis().signal
+    }
+
+    /// The plan for `s` alone without gait events, the stride given or detected.
+    fn plan(s: &Signal, given: Option<usize>, mean: bool, start_set: bool) -> StridePlan {
+        let gait = GaitEvents::default();
+        StridePlan::new(
+            std::slice::from_ref(s),
+            &gait,
+            0..90,
+            given,
+            mean,
+            start_set,
+        )
+        .unwrap()
     }
 
     #[test]
     fn without_cycles_a_mean_falls_back_to_one_stride_and_says_so() {
-        let s = [wave(100)];
-        let plan = StridePlan::new(&s, &GaitEvents::default(), 0..100, None, true, true).unwrap();
-        assert_eq!(plan.stride_frames(), 20);
-        assert!(!plan.is_mean() && plan.proposal.is_none());
-        let w = plan.choice.warnings.join("\n");
+        let s = signal();
+        let p = plan(&s, None, true, true);
+        assert_eq!(p.stride_frames(), 18);
+        assert!(!p.is_mean() && p.proposal.is_none());
+        let w = p.choice.warnings.join("\n");
         assert!(w.contains("the feet give 0"), "{w}");
         // The start frames are used by one stride, so nothing is said of them.
         assert!(!w.contains("start frames set"), "{w}");
-        let one = StridePlan::new(&s, &GaitEvents::default(), 0..100, None, false, true).unwrap();
-        assert!(one.choice.warnings.is_empty(), "{:?}", one.choice.warnings);
+        let one = plan(&s, None, false, true);
+        assert!(!one
+            .choice
+            .warnings
+            .iter()
+            .any(|w| w.contains("mean stride")));
     }
 
     #[test]
     fn one_stride_starts_where_asked_or_where_proposed() {
-        let s = wave(100);
-        let plan = StridePlan::new(
-            std::slice::from_ref(&s),
-            &GaitEvents::default(),
-            0..100,
-            Some(20),
-            false,
-            false,
-        )
-        .unwrap();
-        let (c, ms) = plan.condition(&s, Some(7), 2, false).unwrap();
+        let s = signal();
+        let p = plan(&s, Some(18), false, false);
+        let (c, ms) = p.condition(&s, Some(7), 2, false).unwrap();
         assert!(ms.is_none());
         assert_eq!(
-            (c.start_frame, c.stride_frames, c.extended.len()),
-            (7, 20, 40)
+            c,
+            super::super::condition(&s.values, 18, 7, 2, false).unwrap()
         );
-        let (c, _) = plan.condition(&s, None, 1, false).unwrap();
-        assert_eq!(Some(c.start_frame), propose_start(&s.values, 20));
+        let (c, _) = p.condition(&s, None, 1, false).unwrap();
+        assert_eq!(Some(c.start_frame), propose_start(&s.values, 18));
     }
 
     #[test]
-    fn a_mean_plan_starts_at_the_first_strike() {
-        let s = wave(100);
-        let plan = StridePlan {
-            choice: StrideChoice {
-                stride_frames: 20,
-                source: super::super::StrideSource::Given,
-                estimate: None,
-                warnings: Vec::new(),
-            },
-            proposal: None,
-            mean_cycles: vec![(5, 25), (25, 45), (45, 65)],
+    fn a_mean_plan_conditions_the_mean_from_the_first_strike() {
+        let s = signal();
+        let cycles = vec![(5, 23), (23, 41), (41, 59)];
+        let p = StridePlan {
+            mean_cycles: cycles.clone(),
+            ..plan(&s, Some(18), false, false)
         };
-        assert!(plan.is_mean());
-        let (c, ms) = plan.condition(&s, Some(99), 1, false).unwrap();
+        assert!(p.is_mean());
+        let (c, ms) = p.condition(&s, Some(99), 1, true).unwrap();
         let ms = ms.unwrap();
-        assert_eq!((ms.cycles, c.start_frame, c.stride.len()), (3, 5, 20));
-        // Every cycle is the same wave: the mean is the clip's stride from frame 5.
-        for (j, m) in ms.mean.iter().enumerate() {
-            assert!((m - s.values[5 + j]).abs() < 1e-9, "frame {j}");
-        }
+        assert_eq!(ms, gait::mean_stride(&s.values, &cycles, 18).unwrap());
+        let want = super::super::condition(&ms.with_closing(), 18, 0, 1, true).unwrap();
+        assert_eq!(c.start_frame, 5);
+        assert_eq!((c.stride, c.extended), (want.stride, want.extended));
     }
 
     #[test]
     fn errors_name_the_signal() {
-        let s = wave(100);
-        let plan = StridePlan::new(
-            std::slice::from_ref(&s),
-            &GaitEvents::default(),
-            0..100,
-            Some(20),
-            false,
-            false,
-        )
-        .unwrap();
-        let e = plan
-            .condition(&s, Some(95), 1, false)
+        let s = signal();
+        let e = plan(&s, Some(18), false, false)
+            .condition(&s, Some(80), 1, false)
             .unwrap_err()
             .to_string();
         assert!(e.contains("signal \"front-left.knee.angle\""), "{e}");

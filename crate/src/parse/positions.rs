@@ -165,15 +165,17 @@ pub(crate) fn read(table: &Table) -> Result<Parsed> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::super::{parse, Content, Layout, ParseOptions, Parsed};
     use super::{split_coord, Axis};
 
-    fn ok(text: &str) -> Parsed {
+    /// The parse of a text that must parse (the format tests of `parse/` share it).
+    pub(in crate::parse) fn ok(text: &str) -> Parsed {
         parse(text, &ParseOptions::default()).unwrap()
     }
 
-    fn err(text: &str) -> String {
+    /// The message of a text that must not parse.
+    pub(in crate::parse) fn err(text: &str) -> String {
         parse(text, &ParseOptions::default())
             .unwrap_err()
             .to_string()

@@ -80,18 +80,9 @@ pub(crate) fn read(table: &Table) -> Result<Parsed> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{parse, Content, Layout, ParseOptions, Parsed};
+    use super::super::positions::tests::{err, ok};
+    use super::super::{Content, Layout, Parsed};
     use crate::track::{ColumnKind, SignalTable};
-
-    fn ok(text: &str) -> Parsed {
-        parse(text, &ParseOptions::default()).unwrap()
-    }
-
-    fn err(text: &str) -> String {
-        parse(text, &ParseOptions::default())
-            .unwrap_err()
-            .to_string()
-    }
 
     fn table(p: &Parsed) -> &SignalTable {
         match &p.content {

@@ -24,9 +24,7 @@ pub fn draw_raw<'a, DB: DrawingBackend>(
 ) -> Result<ChartInfo, Error> {
     let sa = input.into();
     let values = &sa.signal.values;
-    let (lo, hi) = value_range(sa.signal)?;
-    let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
-    let last = values.len().saturating_sub(1).max(1) as f64;
+    let (y, last, (s, l)) = (sa.value_axis()?, sa.last_frame(), sa.stride());
     let caption = match sa.mean_stride {
         Some(ms) => format!(
             "{}: raw signal, mean stride of {} cycles ({l} frames) from frame {s}",
@@ -39,7 +37,6 @@ pub fn draw_raw<'a, DB: DrawingBackend>(
     };
     let x_desc = format!("frame (1 frame = 1/{} s)", fmt_num(fps, 3));
     let y_desc = value_label(sa.signal);
-    let y = padded(lo, hi, 0.08);
     let has_mean = sa.mean_stride.is_some_and(|m| m.mean.len() == l && l > 0);
     let (mut chart, sc) = Frame {
         caption: &caption,
@@ -139,10 +136,7 @@ pub fn draw_raw_compact<'a, DB: DrawingBackend>(
 ) -> Result<ChartInfo, Error> {
     let sa = input.into();
     let values = &sa.signal.values;
-    let (lo, hi) = value_range(sa.signal)?;
-    let (s, l) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
-    let last = values.len().saturating_sub(1).max(1) as f64;
-    let y = padded(lo, hi, 0.08);
+    let (y, last, (s, l)) = (sa.value_axis()?, sa.last_frame(), sa.stride());
     let sc = Scale::of(area);
     area.fill(&palette::BACKGROUND).map_err(super::plot_error)?;
     let mut chart = ChartBuilder::on(area)
@@ -191,6 +185,24 @@ pub fn draw_raw_compact<'a, DB: DrawingBackend>(
             format!("selected stride (frames {s} .. {})", s + l),
         ],
     ))
+}
+
+impl RawInput<'_> {
+    /// The value axis: the signal's finite range, padded.
+    fn value_axis(&self) -> Result<std::ops::Range<f64>, Error> {
+        let (lo, hi) = value_range(self.signal)?;
+        Ok(padded(lo, hi, 0.08))
+    }
+
+    /// The last frame's x, at least 1 (an axis of one frame still has a width).
+    fn last_frame(&self) -> f64 {
+        self.signal.values.len().saturating_sub(1).max(1) as f64
+    }
+
+    /// The stride shaded: its start and length, frames.
+    fn stride(&self) -> (usize, usize) {
+        (self.conditioned.start_frame, self.conditioned.stride_frames)
+    }
 }
 
 /// The finite range of a signal's values, or an error naming the signal (a chart of nothing).

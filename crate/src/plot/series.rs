@@ -90,11 +90,7 @@ pub fn draw_series_kept<DB: DrawingBackend>(
     period_s: f64,
     components: usize,
 ) -> Result<ChartInfo, Error> {
-    let SeriesCurves {
-        upsampled,
-        reconstructed,
-        error,
-    } = curves;
+    let (upsampled, reconstructed, error) = (curves.upsampled, curves.reconstructed, curves.error);
     // The series may come at chart resolution (fewer samples over the same period); its
     // error can then only come from the caller.
     let same_grid = upsampled.len() == reconstructed.len();
