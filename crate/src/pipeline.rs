@@ -270,7 +270,6 @@ impl Pipeline {
             models.push(model);
             signals.push(sa);
         }
-        let Context { gait, fps, .. } = &context;
         let stride_model = if plan.is_mean() {
             StrideModel::Mean
         } else {
@@ -278,42 +277,34 @@ impl Pipeline {
         };
         let model = GaitModel {
             format: MODEL_FORMAT,
-            fps: *fps,
+            fps: context.fps,
             stride_frames,
             repeats: settings.repeats,
             components,
             thesis_exact: settings.thesis_exact,
             stride_model,
             signals: models,
-            events: ModelEvents::from_gait(gait, kin.first_row, &plan.mean_cycles),
+            events: ModelEvents::from_gait(&context.gait, kin.first_row, &plan.mean_cycles),
         };
         // The last guard: whatever the numbers did on the way, no NaN leaves an analysis.
         model.check_finite()?;
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
             sa.clip_error = clip_error(&model, sm, &sa.signal.values);
         }
-        let Context {
-            gait,
-            layout,
-            individuals,
-            individual,
-            preset,
-            fps,
-            fps_source,
-        } = context;
+        let fps = context.fps;
         Ok(Analysis {
             rig: Rig::from_kinematics(&kin, fps).ok(),
-            layout,
-            individuals,
-            individual,
-            preset,
+            layout: context.layout,
+            individuals: context.individuals,
+            individual: context.individual,
+            preset: context.preset,
             fps,
-            fps_source,
+            fps_source: context.fps_source,
             kinematics: kin,
             stride_estimate: plan.choice.estimate,
             stride_frames,
             stride_source: plan.choice.source,
-            gait,
+            gait: context.gait,
             stride_proposal: plan.proposal,
             mean_cycles: plan.mean_cycles,
             signals,
