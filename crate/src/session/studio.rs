@@ -550,5 +550,17 @@ mod tests {
         assert!(s.studio_csv(&off, 10).is_err(), "a model alone has no CSV");
         assert!(s.studio(1, &[], 4).is_err());
         assert!(s.studio(99, &[], 64).is_err());
+        // The texts by their kind's name, as the JS `studioText` asks for them.
+        assert_eq!(s.studio_text("link", &off, 10).unwrap(), link);
+        assert_eq!(s.studio_text("json", &off, 10).unwrap(), json);
+        assert_eq!(
+            s.studio_text("note", &off, 10).unwrap(),
+            s.studio_note(&off, 10).unwrap()
+        );
+        assert!(s.studio_text("csv", &off, 10).is_err());
+        assert_eq!(
+            s.studio_text("pdf", &off, 10).unwrap_err().to_string(),
+            "studioText: kind must be link, json, csv or note, got \"pdf\""
+        );
     }
 }

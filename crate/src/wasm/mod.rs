@@ -2,9 +2,16 @@
 //!
 //! Only this module (and its submodules) touches wasm-bindgen, web-sys and js-sys: `convert`
 //! and `text` carry values across, `session` and `walker` are the page's handles, `share`
-//! the links and exports, `backend` the one drawing backend over canvas and SVG. Errors
-//! become JS `Error`s whose message is the crate [`Error`](crate::Error)'s text; nothing here
-//! panics on input, so a bad call leaves the module usable for the next one.
+//! the links and exports, `backend` the one drawing backend over canvas and SVG. The maths,
+//! checks and policies are the core's; what is here converts values and canvases.
+//!
+//! # Errors
+//!
+//! Every function here that returns a `Result` throws a JS `Error` when the value it is given
+//! does not convert (the message names the argument) or when the core function it calls
+//! fails: the crate [`Error`](crate::Error) crosses by `?` (wasm-bindgen's `From` for
+//! `JsError`), its text the message, so the `# Errors` of that core function say when.
+//! Nothing here panics on input, so a bad call leaves the module usable for the next one.
 
 use std::cell::RefCell;
 
