@@ -295,6 +295,23 @@ impl Settings {
     }
 }
 
+/// Checks the names of an options object against the known `fields`: serde reads only the
+/// fields it knows, so a misspelt option would pass silently.
+///
+/// # Errors
+///
+/// The first unknown name, with the known ones.
+pub fn check_option_names(names: &[String], fields: &[&str]) -> Result<()> {
+    match names.iter().find(|n| !fields.contains(&n.as_str())) {
+        None => Ok(()),
+        Some(name) => Err(Error::analysis(format!(
+            "options: unknown option \"{}\" (known options: {})",
+            crate::chains::clip(name),
+            fields.join(", ")
+        ))),
+    }
+}
+
 impl StartFrame {
     /// The start frame set for signal `name`, `None` where it is to be proposed.
     pub fn for_signal(&self, name: &str) -> Option<usize> {
@@ -559,5 +576,16 @@ mod tests {
         assert_eq!(per.start_frame.for_signal("c"), Some(3));
         assert_eq!(per.start_frame.for_signal("a"), None);
         assert_eq!(StartFrame::All(4).for_signal("a"), Some(4));
+    }
+
+    #[test]
+    fn an_unknown_option_is_named_with_the_known_ones() {
+        let names = |n: &[&str]| n.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        assert!(check_option_names(&names(&["fps", "samples"]), &Options::FIELDS).is_ok());
+        let e = check_option_names(&names(&["fps", "frameRate"]), &["fps", "samples"]);
+        assert_eq!(
+            e.unwrap_err().to_string(),
+            "options: unknown option \"frameRate\" (known options: fps, samples)"
+        );
     }
 }

@@ -173,26 +173,20 @@ pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
     Ok(out)
 }
 
-/// Checks that an options object is a plain object whose keys are all in `fields`: serde
-/// reads only the fields it knows, so a misspelt option would pass silently. `example` is
-/// shown for a value that is no object.
+/// Checks that an options object is a plain object whose keys are all in `fields`
+/// ([`crate::settings::check_option_names`]); `example` is shown for a value that is no object.
 pub(crate) fn check_keys(options: &JsValue, fields: &[&str], example: &str) -> Result<(), JsError> {
     if !options.is_object() || Array::is_array(options) {
         return Err(JsError::new(&format!(
             "options: must be an object such as {example}"
         )));
     }
-    for key in Object::keys(&Object::from(options.clone())).iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !fields.contains(&key.as_str()) {
-            return Err(JsError::new(&format!(
-                "options: unknown option \"{}\" (known options: {})",
-                crate::chains::clip(&key),
-                fields.join(", ")
-            )));
-        }
-    }
-    Ok(())
+    let keys = Object::keys(&Object::from(options.clone()));
+    let keys: Vec<String> = keys
+        .iter()
+        .map(|k| k.as_string().unwrap_or_default())
+        .collect();
+    Ok(crate::settings::check_option_names(&keys, fields)?)
 }
 
 /// Reads the options object (`undefined` or `null` for all defaults).

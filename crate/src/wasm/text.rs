@@ -117,15 +117,11 @@ impl crate::plot::TextMeasure for CanvasText {
     }
 }
 
-/// True where plotters can size text in the page: a global `document` with a `body` (not in
-/// Node or a worker, where its `<span>` measure would trap).
-pub(crate) fn has_dom() -> bool {
-    let get = |of: &JsValue, key: &str| {
-        js_sys::Reflect::get(of, &JsValue::from_str(key))
-            .ok()
-            .filter(|v| !v.is_undefined() && !v.is_null())
-    };
-    get(&js_sys::global(), "document")
-        .and_then(|d| get(&d, "body"))
-        .is_some()
+#[wasm_bindgen(inline_js = "export function has_dom() {
+  return typeof document !== 'undefined' && document !== null && document.body != null;
+}")]
+extern "C" {
+    /// True where plotters can size text in the page: a global `document` with a `body` (not
+    /// in Node or a worker, where its `<span>` measure would trap).
+    pub(crate) fn has_dom() -> bool;
 }
