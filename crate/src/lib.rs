@@ -69,6 +69,7 @@
 //!   and `k = N/2`; `phase[k] = atan2(Im, Re)`. Bin 0 (the conditioned signal's mean) is kept,
 //!   so `y(t) = a0 + sum_k amplitude[k] cos(2 pi k t / T + phase[k])`.
 
+pub mod analysis;
 pub mod blend;
 pub mod chains;
 pub mod condition;
@@ -104,9 +105,9 @@ pub use export::json::{from_json, to_json};
 pub use kinematics::{SignalId, SignalKind};
 pub use link::{decode as decode_link, decode_walk, encode as encode_link, encode_walk};
 pub use model::{GaitModel, SeriesError, SignalModel};
-pub use pipeline::{analyze, describe, Analysis, Pipeline, SignalAnalysis};
+pub use pipeline::{analyze, Analysis, Pipeline, SignalAnalysis};
 pub use rig::{Pose, Rig, Walk};
 pub use session::Session;
 pub use settings::{Options, Settings};
-pub use summary::{AnalysisSummary, FileDescription, LegSummary, SignalSummary};
+pub use summary::{describe, AnalysisSummary, FileDescription, LegSummary, SignalSummary};
 pub use synthesis::{side_lags, synthesize, Player, SideLag, SynthSignal};

@@ -295,6 +295,103 @@ impl Settings {
     }
 }
 
+/// Checks the names of an options object against the known `fields`: serde reads only the
+/// fields it knows, so a misspelt option would pass silently.
+///
+/// # Errors
+///
+/// The first unknown name, with the known ones.
+pub fn check_option_names(names: &[String], fields: &[&str]) -> Result<()> {
+    match names.iter().find(|n| !fields.contains(&n.as_str())) {
+        None => Ok(()),
+        Some(name) => Err(Error::analysis(format!(
+            "options: unknown option \"{}\" (known options: {})",
+            crate::chains::clip(name),
+            fields.join(", ")
+        ))),
+    }
+}
+
+impl StartFrame {
+    /// The start frame set for signal `name`, `None` where it is to be proposed.
+    pub fn for_signal(&self, name: &str) -> Option<usize> {
+        match self {
+            StartFrame::Auto => None,
+            StartFrame::All(s) => Some(*s),
+            StartFrame::PerSignal(map) => map.get(name).copied(),
+        }
+    }
+}
+
+impl Settings {
+    /// True when `other` extracts the same signals from a file (frame rate, cut-off, chains,
+    /// individual, despiking), so that a rerun may start at conditioning.
+    pub fn same_signals(&self, other: &Settings) -> bool {
+        self.fps == other.fps
+            && self.likelihood_cutoff == other.likelihood_cutoff
+            && self.chains == other.chains
+            && self.individual == other.individual
+            && self.despike_deg == other.despike_deg
+    }
+
+    /// Checks that N samples for each of `signals` signals stay within
+    /// [`MAX_UPSAMPLED_VALUES`].
+    ///
+    /// # Errors
+    ///
+    /// A setting error on `samples` saying how far to lower it.
+    pub fn check_values(&self, signals: usize) -> Result<()> {
+        let values = signals.saturating_mul(self.samples);
+        if values <= MAX_UPSAMPLED_VALUES {
+            return Ok(());
+        }
+        Err(Error::setting(
+            "samples",
+            format!(
+                "{} samples for each of {signals} signals is {values} upsampled values, over the \
+                 limit of {MAX_UPSAMPLED_VALUES}: lower samples to at most {}, or analyse fewer \
+                 points or columns",
+                self.samples,
+                (MAX_UPSAMPLED_VALUES / signals.max(1)) & !1
+            ),
+        ))
+    }
+
+    /// Checks the settings against a stride of `stride_frames` and the file's signal `names`:
+    /// N at least twice the `R L` conditioned frames, and per-signal start frames that name
+    /// signals of the file.
+    ///
+    /// # Errors
+    ///
+    /// A setting error on `samples` or on the `startFrame` entry that names no signal.
+    pub fn check_conditioning<'a>(
+        &self,
+        stride_frames: usize,
+        names: impl Iterator<Item = &'a str> + Clone,
+    ) -> Result<()> {
+        let m = self.repeats * stride_frames;
+        if self.samples < 2 * m {
+            return Err(Error::setting(
+                "samples",
+                format!(
+                    "{} is too few to upsample {m} conditioned frames: use at least {}",
+                    self.samples,
+                    2 * m
+                ),
+            ));
+        }
+        if let StartFrame::PerSignal(map) = &self.start_frame {
+            if let Some(name) = map.keys().find(|k| !names.clone().any(|n| n == k.as_str())) {
+                return Err(Error::setting(
+                    format!("startFrame.{}", crate::chains::clip(name)),
+                    "names no signal of this file",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -438,5 +535,57 @@ mod tests {
             StartFrame::PerSignal(m) => assert_eq!(m["a"], 3),
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn the_run_checks_name_the_setting() {
+        let d = Settings::default();
+        assert!(d.same_signals(&Settings {
+            components: 5,
+            ..d.clone()
+        }));
+        assert!(!d.same_signals(&Settings {
+            fps: Some(30.0),
+            ..d.clone()
+        }));
+        assert!(d.check_values(2).is_ok());
+        let e = d
+            .check_values(MAX_UPSAMPLED_VALUES)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("setting samples:") && e.contains("lower samples to at most"),
+            "{e}"
+        );
+        let names = ["a", "b"];
+        assert!(d.check_conditioning(20, names.iter().copied()).is_ok());
+        let e = d
+            .check_conditioning(d.samples, names.iter().copied())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("too few to upsample"), "{e}");
+        let per = Settings {
+            start_frame: StartFrame::PerSignal([("c".to_string(), 3)].into()),
+            ..d
+        };
+        let e = per
+            .check_conditioning(20, names.iter().copied())
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "setting startFrame.c: names no signal of this file");
+        assert_eq!(per.start_frame.for_signal("c"), Some(3));
+        assert_eq!(per.start_frame.for_signal("a"), None);
+        assert_eq!(StartFrame::All(4).for_signal("a"), Some(4));
+    }
+
+    #[test]
+    fn an_unknown_option_is_named_with_the_known_ones() {
+        let names = |n: &[&str]| n.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        assert!(check_option_names(&names(&["fps", "samples"]), &Options::FIELDS).is_ok());
+        let e = check_option_names(&names(&["fps", "frameRate"]), &["fps", "samples"]);
+        assert_eq!(
+            e.unwrap_err().to_string(),
+            "options: unknown option \"frameRate\" (known options: fps, samples)"
+        );
     }
 }

@@ -90,11 +90,7 @@ pub fn draw_series_kept<DB: DrawingBackend>(
     period_s: f64,
     components: usize,
 ) -> Result<ChartInfo, Error> {
-    let SeriesCurves {
-        upsampled,
-        reconstructed,
-        error,
-    } = curves;
+    let (upsampled, reconstructed, error) = (curves.upsampled, curves.reconstructed, curves.error);
     // The series may come at chart resolution (fewer samples over the same period); its
     // error can then only come from the caller.
     let same_grid = upsampled.len() == reconstructed.len();
@@ -175,6 +171,17 @@ pub fn draw_series_kept<DB: DrawingBackend>(
         legend.push(entry(name, line_glyph(style, sc)));
     }
     finish(&mut chart, sc, legend)
+}
+
+/// Samples over the period of a chart's series ([`crate::pipeline::Pipeline::plot_series`]): 4096 (two or more
+/// per pixel of any chart the page draws, 16 or more per cycle of the 250th bin), more for a
+/// K that needs them (8 per cycle of bin K), never more than N. A power of two, so that it
+/// divides N and sample j of the series is sample `j N / points` of the upsampled signal.
+pub fn plot_points(components: usize, samples: usize) -> usize {
+    (8 * components)
+        .next_power_of_two()
+        .max(4096)
+        .min(samples.max(2))
 }
 
 #[cfg(test)]

@@ -269,14 +269,32 @@ impl Session {
     /// As [`Session::studio_model`].
     pub fn studio_link(&self, edits: &[HarmonicEdit], components: usize) -> Result<String> {
         let model = self.studio_model(edits, components)?;
-        let rig = match (&self.analysis, &self.view) {
-            (Some(a), _) => a.rig.as_ref(),
-            (None, Some(v)) => v.rig.as_ref().filter(|_| !v.default_rig),
-            (None, None) => None,
-        };
-        match rig {
+        match self.shared_rig() {
             Some(rig) => crate::link::encode_walk(&model, rig),
             None => crate::link::encode(&model),
+        }
+    }
+
+    /// A text of the edited model cut to `components` bins by its kind's name: `link`
+    /// ([`Session::studio_link`]), `json`, `csv` or `note`.
+    ///
+    /// # Errors
+    ///
+    /// An unknown kind, or what that text's function refuses.
+    pub fn studio_text(
+        &self,
+        kind: &str,
+        edits: &[HarmonicEdit],
+        components: usize,
+    ) -> Result<String> {
+        match kind {
+            "link" => self.studio_link(edits, components),
+            "json" => self.studio_json(edits, components),
+            "csv" => self.studio_csv(edits, components),
+            "note" => self.studio_note(edits, components),
+            _ => Err(Error::analysis(format!(
+                "studioText: kind must be link, json, csv or note, got {kind:?}"
+            ))),
         }
     }
 
@@ -533,5 +551,17 @@ mod tests {
         assert!(s.studio_csv(&off, 10).is_err(), "a model alone has no CSV");
         assert!(s.studio(1, &[], 4).is_err());
         assert!(s.studio(99, &[], 64).is_err());
+        // The texts by their kind's name, as the JS `studioText` asks for them.
+        assert_eq!(s.studio_text("link", &off, 10).unwrap(), link);
+        assert_eq!(s.studio_text("json", &off, 10).unwrap(), json);
+        assert_eq!(
+            s.studio_text("note", &off, 10).unwrap(),
+            s.studio_note(&off, 10).unwrap()
+        );
+        assert!(s.studio_text("csv", &off, 10).is_err());
+        assert_eq!(
+            s.studio_text("pdf", &off, 10).unwrap_err().to_string(),
+            "studioText: kind must be link, json, csv or note, got \"pdf\""
+        );
     }
 }

@@ -2,10 +2,9 @@
 //! and the options object read and checked.
 
 use js_sys::{Array, JsString, Object, Reflect};
-use serde::Serialize;
+use serde::{de::DeserializeOwned, Serialize};
 use wasm_bindgen::prelude::*;
 
-use super::js_error;
 use crate::model::{GaitModel, SignalModel};
 use crate::pipeline::Analysis;
 use crate::settings::{Options, Settings};
@@ -17,9 +16,46 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError
         .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))
 }
 
+/// Reads a JS value as `T`, a failure named by `what` (`"rig: missing field legs"`).
+pub(crate) fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("{what}: {e}")))
+}
+
+/// `read(value)` for a value given, `None` for `undefined` or `null`.
+pub(crate) fn optional<T>(
+    value: JsValue,
+    read: impl FnOnce(JsValue) -> Result<T, JsError>,
+) -> Result<Option<T>, JsError> {
+    match value.is_undefined() || value.is_null() {
+        true => Ok(None),
+        false => read(value).map(Some),
+    }
+}
+
+/// A plain object of the given fields, in order.
+pub(crate) fn object(fields: &[(&str, JsValue)]) -> Result<JsValue, JsError> {
+    let out: JsValue = Object::new().into();
+    for (key, value) in fields {
+        set(&out, key, value)?;
+    }
+    Ok(out)
+}
+
 #[wasm_bindgen(inline_js = "export function plain_array(values) {
   const out = new Array(values.length);
   for (let i = 0; i < values.length; i++) out[i] = values[i];
+  return out;
+}
+export function model_lengths(model) {
+  const get = (o, key) => { try { return o?.[key]; } catch { return undefined; } };
+  const signals = get(model, 'signals');
+  if (!Array.isArray(signals)) return undefined;
+  const length = (v) => (Array.isArray(v) || v instanceof Float64Array ? v.length : 0);
+  const out = new Float64Array(2 * signals.length);
+  for (let i = 0; i < signals.length; i++) {
+    out[2 * i] = length(get(signals[i], 'amplitude'));
+    out[2 * i + 1] = length(get(signals[i], 'phase'));
+  }
   return out;
 }
 const encoder = new TextEncoder();
@@ -46,6 +82,9 @@ extern "C" {
     /// array takes V8's slow iterator path where this loop is compiled.
     #[wasm_bindgen(js_name = plain_array)]
     fn js_numbers(values: &[f64]) -> JsValue;
+    /// `[amplitude.length, phase.length]` per signal of a model-shaped object, flat in one
+    /// `Float64Array`; `undefined` when its `signals` is no array.
+    pub(crate) fn model_lengths(model: &JsValue) -> JsValue;
 }
 
 /// Sets `object[key]` for an object built here (it cannot fail for a plain object).
@@ -134,41 +173,34 @@ pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
     Ok(out)
 }
 
-/// Checks that an options object is a plain object whose keys are all in `fields`: serde
-/// reads only the fields it knows, so a misspelt option would pass silently. `example` is
-/// shown for a value that is no object.
+/// Checks that an options object is a plain object whose keys are all in `fields`
+/// ([`crate::settings::check_option_names`]); `example` is shown for a value that is no object.
 pub(crate) fn check_keys(options: &JsValue, fields: &[&str], example: &str) -> Result<(), JsError> {
     if !options.is_object() || Array::is_array(options) {
         return Err(JsError::new(&format!(
             "options: must be an object such as {example}"
         )));
     }
-    for key in Object::keys(&Object::from(options.clone())).iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !fields.contains(&key.as_str()) {
-            return Err(JsError::new(&format!(
-                "options: unknown option \"{}\" (known options: {})",
-                crate::chains::clip(&key),
-                fields.join(", ")
-            )));
-        }
-    }
-    Ok(())
+    let keys = Object::keys(&Object::from(options.clone()));
+    let keys: Vec<String> = keys
+        .iter()
+        .map(|k| k.as_string().unwrap_or_default())
+        .collect();
+    Ok(crate::settings::check_option_names(&keys, fields)?)
 }
 
 /// Reads the options object (`undefined` or `null` for all defaults).
 pub(crate) fn options_from_js(options: JsValue) -> Result<Settings, JsError> {
-    if options.is_undefined() || options.is_null() {
-        return Settings::from_options(&Options::default())
-            .map(lean)
-            .map_err(js_error);
-    }
-    check_keys(&options, &Options::FIELDS, "{ fps: 15 }")?;
-    let o: Options = match serde_wasm_bindgen::from_value(options.clone()) {
-        Ok(o) => o,
-        Err(e) => return Err(option_error(&options, e)),
-    };
-    Settings::from_options(&o).map(lean).map_err(js_error)
+    let o = optional(options, |options| {
+        check_keys(&options, &Options::FIELDS, "{ fps: 15 }")?;
+        serde_wasm_bindgen::from_value(options.clone()).map_err(|e| option_error(&options, e))
+    })?;
+    // JS callers get the closed-form analysis: the N-point grids of a signal are made only
+    // when a chart needs them (the result carries none of them anyway).
+    Ok(Settings {
+        keep_grids: false,
+        ..Settings::from_options(&o.unwrap_or_default())?
+    })
 }
 
 /// serde names no field: finds the option whose value is of the wrong type.
@@ -195,13 +227,4 @@ fn option_error(options: &JsValue, e: serde_wasm_bindgen::Error) -> JsError {
         "options: {e} (known options: {})",
         Options::FIELDS.join(", ")
     ))
-}
-
-/// JS callers get the closed-form analysis: the N-point grids of a signal are made only when
-/// a chart needs them (the result carries none of them anyway).
-fn lean(settings: Settings) -> Settings {
-    Settings {
-        keep_grids: false,
-        ..settings
-    }
 }
