@@ -9,6 +9,8 @@ use crate::model::GaitModel;
 use crate::rig::Rig;
 use crate::synthesis::Player;
 
+pub mod plant;
+
 /// Instants per stride at which the hooves are sampled.
 const SAMPLES: usize = 256;
 
@@ -49,14 +51,7 @@ fn hoof_paths(rig: &Rig, model: &GaitModel) -> Vec<(Leg, Vec<[f64; 2]>)> {
 
 /// Which samples of a hoof path are in stance.
 fn stance(path: &[[f64; 2]]) -> Vec<bool> {
-    let (lo, hi) = path
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p[1]), b.max(p[1]))
-        });
-    path.iter()
-        .map(|p| p[1] <= lo + STANCE_HEIGHT * (hi - lo))
-        .collect()
+    plant::low(path, STANCE_HEIGHT)
 }
 
 /// One leg's stance over a stride: the fraction of samples in stance and its longest stance
