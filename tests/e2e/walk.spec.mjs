@@ -1,7 +1,8 @@
 // The walk (issue 4): both views animate the demo and an uploaded clip, pause stops them,
-// dragging the 3-D view changes it, the K slider changes the walk; the frame rate, one frame's
-// own work (User Timing, `gaitwave:walk-frame`) and the animation frames' cadence with the walk
-// playing and paused are measured and printed, never asserted.
+// dragging the 3-D view changes it, the K slider changes the walk, the sticks setting (issue 18)
+// swaps the solids for today's sticks from the keyboard; the frame rate, one frame's own work
+// (User Timing, `gaitwave:walk-frame`, solids and sticks) and the animation frames' cadence with
+// the walk playing and paused are measured and printed, never asserted.
 import { loadavg } from 'node:os';
 import { test, expect, ready, canvasData as pixels, walkFrames as frames, dataFile } from './fixtures.mjs';
 
@@ -88,6 +89,26 @@ test('K slider changes the walk', async ({ page, goto, shots }) => {
   expect(await pixels(page, 'walk-side'), 'twins differ from the measured right legs').not.toBe(measured);
 });
 
+test('the sticks setting swaps the solids for sticks, from the keyboard too', async ({ page, goto, shots }) => {
+  await goto('/');
+  await ready(page);
+  await page.click('#walk-play'); // pause: only the setting changes the picture
+  await drawnAfter(page, () => page.locator('#walk-time').fill('0.9'));
+  const solid = { side: await pixels(page, 'walk-side'), persp: await pixels(page, 'walk-3d') };
+  await shots.of('#walk', 'walk-solids');
+  const box = page.locator('#walk-sticks');
+  expect(await box.isChecked(), 'solids by default').toBe(false);
+  await box.focus();
+  await drawnAfter(page, () => page.keyboard.press('Space'));
+  expect(await box.isChecked(), 'Space turns the sticks on').toBe(true);
+  expect(await pixels(page, 'walk-side'), 'sticks differ from solids (side)').not.toBe(solid.side);
+  expect(await pixels(page, 'walk-3d'), 'sticks differ from solids (3-D)').not.toBe(solid.persp);
+  await shots.of('#walk', 'walk-sticks');
+  await drawnAfter(page, () => page.keyboard.press('Space'));
+  expect(await pixels(page, 'walk-side'), 'solids again, as before').toBe(solid.side);
+  expect(await pixels(page, 'walk-3d')).toBe(solid.persp);
+});
+
 test('uploaded clip walks', async ({ page, goto, shots }) => {
   await goto('/');
   await ready(page);
@@ -151,6 +172,9 @@ test('frame rate', async ({ page, goto }) => {
   const load = () => loadavg()[0].toFixed(2);
   const playing = await sample(page, 3000);
   const loadPlaying = load();
+  await page.check('#walk-sticks');
+  const sticks = await sample(page, 3000);
+  await page.uncheck('#walk-sticks');
   await page.click('#walk-play');
   expect(await page.getAttribute('#walk-play', 'aria-pressed')).toBe('false');
   await page.waitForTimeout(100);
@@ -161,6 +185,10 @@ test('frame rate', async ({ page, goto }) => {
   console.log(
     `walk (load ${loadPlaying}): one frame's work (gaitwave:walk-frame: poses + both views) p5 / median / p95 ` +
       `${spread(playing.work)} over ${playing.work.length} frames`,
+  );
+  console.log(
+    `walk as sticks (load ${load()}): one frame's work p5 / median / p95 ${spread(sticks.work)} over ` +
+      `${sticks.work.length} frames, ${sticks.walkFps.toFixed(1)} frames per second drawn`,
   );
   console.log(
     `walk (load ${loadPlaying}): ${playing.walkFps.toFixed(1)} frames per second drawn; ` +

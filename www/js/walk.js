@@ -23,6 +23,12 @@ export function walkView(dom, { onError, onFrame = null }) {
   let last = 0;
   let frame = 0;
 
+  // The look: solids with the feet planted, or the sticks that show the model's own angles.
+  const sticks = dom.section.querySelector('#walk-sticks');
+  const showLook = () => {
+    if (walker && sticks) walker.setSticks(sticks.checked);
+  };
+
   const options = () => ({
     moving: dom.moving.checked,
     trails: dom.trails.checked,
@@ -89,6 +95,12 @@ export function walkView(dom, { onError, onFrame = null }) {
     schedule();
   });
   for (const box of [dom.moving, dom.trails, dom.measured]) box.addEventListener('change', schedule);
+  if (sticks) {
+    sticks.addEventListener('change', () => {
+      showLook();
+      schedule();
+    });
+  }
   dom.twins.addEventListener('change', () => {
     if (walker) walker.setUseTwins(dom.twins.checked);
     schedule();
@@ -160,6 +172,7 @@ export function walkView(dom, { onError, onFrame = null }) {
       dom.twins.disabled = !walker.canUseTwins;
       if (walker.canUseTwins) walker.setUseTwins(dom.twins.checked);
       else dom.twins.checked = true;
+      showLook();
       dom.info.textContent = info || '';
       for (const c of [dom.side, dom.persp]) fit(c);
       last = 0;

@@ -10,6 +10,19 @@ use crate::chains::Leg;
 use crate::error::Error;
 use crate::rig::{Camera, Pose, Rig};
 
+mod solids;
+
+/// How the rig is drawn: today's sticks (bones as lines, joints as dots: the angles read
+/// off directly) or solids (a body and limbs with volume; shaded, with shadows, in 3-D).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Look {
+    /// Bones as lines and joints as dots.
+    Sticks,
+    /// A body and tapering limbs; in 3-D shaded capsules with a shadow under each foot.
+    #[default]
+    Solids,
+}
+
 /// The part of the world a side view shows, px of the rig (x forward, y up).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Window {
@@ -106,7 +119,7 @@ pub struct SideExtras<'a> {
     pub forward_px: f64,
 }
 
-/// Draws the side view (x forward to the right, y up) of `pose` in `window`.
+/// Draws the side view (x forward to the right, y up) of `pose` in `window` as sticks.
 ///
 /// # Errors
 ///
@@ -116,6 +129,21 @@ pub fn draw_side<DB: DrawingBackend>(
     pose: &Pose,
     window: Window,
     extras: SideExtras<'_>,
+) -> Result<(), Error> {
+    draw_side_as(area, pose, window, extras, Look::Sticks)
+}
+
+/// Draws the side view of `pose` in `window` with the given look.
+///
+/// # Errors
+///
+/// The backend's drawing errors.
+pub fn draw_side_as<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    pose: &Pose,
+    window: Window,
+    extras: SideExtras<'_>,
+    look: Look,
 ) -> Result<(), Error> {
     let s = Scale::of(area);
     area.fill(&palette::BACKGROUND).map_err(plot_error)?;
@@ -161,6 +189,9 @@ pub fn draw_side<DB: DrawingBackend>(
             ))
             .map_err(plot_error)?;
         }
+    }
+    if look == Look::Solids {
+        return solids::side(area, &m, pose, extras.forward_px);
     }
     // Far side first, so the near legs are drawn over it.
     let sides: Vec<f64> = pose
@@ -222,8 +253,8 @@ fn draw_body_side<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Draws the perspective view of `pose` through `camera`, with a ground grid at `ground_y`
-/// of half-size `grid_px` around the animal.
+/// Draws the perspective view of `pose` through `camera` as sticks, with a ground grid at
+/// `ground_y` of half-size `grid_px` around the animal.
 ///
 /// # Errors
 ///
@@ -235,17 +266,58 @@ pub fn draw_3d<DB: DrawingBackend>(
     ground_y: f64,
     grid_px: f64,
 ) -> Result<(), Error> {
+    draw_3d_as(area, pose, camera, ground_y, grid_px, Look::Sticks)
+}
+
+/// Projects world points to an area's pixels through a camera.
+struct Projector<'a> {
+    camera: &'a Camera,
+    half_w: f64,
+    half_h: f64,
+}
+
+impl Projector<'_> {
+    /// The pixel of `p` and its depth; `None` behind the camera.
+    fn at(&self, p: [f64; 3]) -> Option<((f64, f64), f64)> {
+        let (v, depth) = self.camera.project(p)?;
+        Some((
+            (
+                self.half_w + v[0] * self.half_h,
+                self.half_h - v[1] * self.half_h,
+            ),
+            depth,
+        ))
+    }
+
+    /// The pixel of `p`, rounded; `None` behind the camera.
+    fn px(&self, p: [f64; 3]) -> Option<(i32, i32)> {
+        self.at(p).map(|((x, y), _)| (clamp_px(x), clamp_px(y)))
+    }
+}
+
+/// Draws the perspective view of `pose` through `camera` with the given look, on a ground
+/// grid at `ground_y` of half-size `grid_px` around the animal.
+///
+/// # Errors
+///
+/// The backend's drawing errors.
+pub fn draw_3d_as<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    pose: &Pose,
+    camera: &Camera,
+    ground_y: f64,
+    grid_px: f64,
+    look: Look,
+) -> Result<(), Error> {
     let s = Scale::of(area);
     area.fill(&palette::BACKGROUND).map_err(plot_error)?;
     let (w, h) = area.dim_in_pixel();
-    let half_h = f64::from(h) / 2.0;
-    let to_px = |p: [f64; 3]| -> Option<(i32, i32)> {
-        let (v, _) = camera.project(p)?;
-        Some((
-            clamp_px(f64::from(w) / 2.0 + v[0] * half_h),
-            clamp_px(half_h - v[1] * half_h),
-        ))
+    let view = Projector {
+        camera,
+        half_w: f64::from(w) / 2.0,
+        half_h: f64::from(h) / 2.0,
     };
+    let to_px = |p: [f64; 3]| view.px(p);
     let line =
         |a: [f64; 3], b: [f64; 3]| -> Option<Vec<(i32, i32)>> { Some(vec![to_px(a)?, to_px(b)?]) };
     let cells = 8;
@@ -271,6 +343,9 @@ pub fn draw_3d<DB: DrawingBackend>(
                 .map_err(plot_error)?;
             }
         }
+    }
+    if look == Look::Solids {
+        return solids::perspective(area, &view, pose, ground_y);
     }
     // Painter's order: the legs furthest from the camera first.
     let depth = |pts: &[[f64; 3]]| -> f64 {

@@ -1,5 +1,7 @@
 //! The walk as the page plays it: the model on its rig, with the measured right legs or their
-//! half-stride twins, at the K asked for, seen through a camera that orbits and zooms.
+//! half-stride twins, at the K asked for, seen through a camera that orbits and zooms. Drawn
+//! as solids, its feet are planted in stance ([`crate::retarget::plant`]) and it walks at the
+//! planted speed; drawn as sticks, it is the model's own pose at the rig's speed.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -7,7 +9,8 @@ use plotters::prelude::*;
 use crate::error::Result;
 use crate::kinematics::Kinematics;
 use crate::model::GaitModel;
-use crate::plot::rig_view::{draw_3d, draw_side, SideExtras, Window};
+use crate::plot::rig_view::{draw_3d_as, draw_side_as, Look, SideExtras, Window};
+use crate::retarget::plant::Planter;
 use crate::rig::{Camera, Pose, Rig, Walk};
 
 mod edits;
@@ -27,6 +30,15 @@ pub struct Walker {
     /// The K asked for; each walk is brought to it only when it is played, so a K change
     /// costs one walk, not two (a walk's model says which K it plays now).
     k: usize,
+    /// How the measured walk's and the twins' feet are planted (kept with their walks).
+    planted: (Planter, Option<Planter>),
+    /// Sticks (the model's own angles) or solids (feet planted).
+    look: Look,
+}
+
+/// How `walk` plants its feet.
+fn planter(walk: &Walk) -> Planter {
+    Planter::new(&walk.model, |t| walk.pose(t))
 }
 
 impl Walker {
@@ -35,6 +47,7 @@ impl Walker {
         let (measured, twins) = walks(&rig, &model, kin);
         let camera = default_camera(&measured);
         let k = model.components;
+        let planted = (planter(&measured), twins.as_ref().map(planter));
         Walker {
             full: model,
             measured,
@@ -42,6 +55,8 @@ impl Walker {
             use_twins: false,
             camera,
             k,
+            planted,
+            look: Look::Solids,
         }
     }
 
@@ -54,11 +69,31 @@ impl Walker {
             let model = left_only(&self.full.with_components(k));
             if let Some(twins) = &mut self.twins {
                 twins.set_model(model);
+                self.planted.1 = Some(planter(twins));
             }
         }
         if (measured_too || !self.use_twins || self.twins.is_none()) && stale(&self.measured) {
             self.measured.set_model(self.full.with_components(k));
+            self.planted.0 = planter(&self.measured);
         }
+    }
+
+    /// How the walk played now plants its feet.
+    pub fn planter(&self) -> &Planter {
+        match (&self.planted.1, self.use_twins) {
+            (Some(t), true) => t,
+            _ => &self.planted.0,
+        }
+    }
+
+    /// Draws solids with the feet planted, or the model's own sticks.
+    pub fn set_look(&mut self, look: Look) {
+        self.look = look;
+    }
+
+    /// How the walk is drawn.
+    pub fn look(&self) -> Look {
+        self.look
     }
 
     /// The walk played now: the twins' when chosen and there are any, else the measured one.
@@ -69,9 +104,15 @@ impl Walker {
         }
     }
 
-    /// The pose played at `t_s` seconds (0 when not finite).
+    /// The pose played at `t_s` seconds (0 when not finite): with the feet planted when drawn
+    /// as solids, the model's own as sticks.
     pub fn pose(&self, t_s: f64) -> Pose {
-        self.walk().pose(finite_or_zero(t_s))
+        let t = finite_or_zero(t_s);
+        let pose = self.walk().pose(t);
+        match self.look {
+            Look::Sticks => pose,
+            Look::Solids => self.planter().plant(pose, t),
+        }
     }
 
     /// One stride, seconds.
@@ -155,22 +196,29 @@ impl Walker {
     ) -> Result<()> {
         let t = finite_or_zero(t_s);
         let walk = self.walk();
-        let trail_list = if trails {
-            walk.trails(t, moving)
-        } else {
-            Vec::new()
+        let feet = self.planter();
+        let solid = self.look == Look::Solids;
+        let trail_list = match (trails, solid) {
+            (false, _) => Vec::new(),
+            (true, true) => feet.trails(t, moving),
+            (true, false) => walk.trails(t, moving),
         };
+        let ground_y = if solid { feet.ground_y } else { walk.ground_y };
         let extras = SideExtras {
             measured: if measured { walk.measured_at(t) } else { None },
             trails: &trail_list,
-            ground_y: walk.ground_y,
-            forward_px: walk.forward_px(t, moving),
+            ground_y,
+            forward_px: match (solid, moving) {
+                (true, true) => feet.forward_px(t),
+                _ => walk.forward_px(t, moving),
+            },
         };
-        draw_side(
+        draw_side_as(
             area,
-            &walk.pose(t),
-            Window::around(&walk.rig, walk.ground_y),
+            &self.pose(t),
+            Window::around(&walk.rig, ground_y),
             extras,
+            self.look,
         )
     }
 
@@ -186,12 +234,17 @@ impl Walker {
     ) -> Result<()> {
         let walk = self.walk();
         let grid = walk.rig.body_length_px.max(longest_leg_px(&walk.rig));
-        draw_3d(
+        let ground_y = match self.look {
+            Look::Sticks => walk.ground_y,
+            Look::Solids => self.planter().ground_y,
+        };
+        draw_3d_as(
             area,
-            &walk.pose(finite_or_zero(t_s)),
+            &self.pose(t_s),
             &self.camera,
-            walk.ground_y,
+            ground_y,
             grid,
+            self.look,
         )
     }
 }
@@ -301,6 +354,68 @@ mod tests {
         w.zoom(-1.0);
         w.reset_camera();
         assert_eq!(*w.camera(), start);
+    }
+
+    /// What `draw` puts on a 400 x 300 SVG.
+    fn svg(draw: impl Fn(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<()>) -> String {
+        let mut out = String::new();
+        {
+            let area = SVGBackend::with_string(&mut out, (400, 300)).into_drawing_area();
+            draw(&area).unwrap();
+            area.present().unwrap();
+        }
+        out
+    }
+
+    #[test]
+    fn sticks_draw_todays_picture_and_solids_plant_the_feet() {
+        use crate::plot::rig_view::{draw_3d, draw_side};
+        let mut w = walker();
+        assert_eq!(w.look(), Look::Solids, "solids by default");
+        w.set_look(Look::Sticks);
+        let walk = w.walk().clone();
+        let grid = walk.rig.body_length_px.max(longest_leg_px(&walk.rig));
+        for t in [0.0, 0.37, 1.9] {
+            let today = svg(|area| {
+                let trails = walk.trails(t, true);
+                let extras = SideExtras {
+                    measured: walk.measured_at(t),
+                    trails: &trails,
+                    ground_y: walk.ground_y,
+                    forward_px: walk.forward_px(t, true),
+                };
+                let window = Window::around(&walk.rig, walk.ground_y);
+                draw_side(area, &walk.pose(t), window, extras)
+            });
+            let sticks = svg(|area| w.draw_side(area, t, true, true, true));
+            assert_eq!(sticks, today, "the side view's sticks at {t}");
+            let today_3d =
+                svg(|area| draw_3d(area, &walk.pose(t), w.camera(), walk.ground_y, grid));
+            assert_eq!(svg(|area| w.draw_3d(area, t)), today_3d, "3-D at {t}");
+            assert_eq!(w.pose(t), walk.pose(t), "the model's own pose");
+        }
+        w.set_look(Look::Solids);
+        let t = 0.37;
+        assert_ne!(svg(|area| w.draw_side(area, t, true, true, true)), {
+            w.set_look(Look::Sticks);
+            let s = svg(|area| w.draw_side(area, t, true, true, true));
+            w.set_look(Look::Solids);
+            s
+        });
+        // Solids hold every hoof in full stance on the planter's ground.
+        let feet = w.planter().clone();
+        assert_eq!(feet.contacts.len(), 4);
+        let mut held = 0;
+        for i in 0..64 {
+            let t = i as f64 * w.stride_s() / 64.0;
+            for l in w.pose(t).legs {
+                if feet.hold(l.leg, t).is_some_and(|(h, _)| h == 1.0) {
+                    assert!(l.points.last().unwrap()[1] >= feet.ground_y - 1e-6);
+                    held += 1;
+                }
+            }
+        }
+        assert!(held > 0);
     }
 
     #[test]

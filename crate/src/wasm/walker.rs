@@ -5,6 +5,7 @@ use wasm_bindgen::prelude::*;
 
 use super::backend::Backend;
 use super::{js_error, to_js};
+use crate::plot::rig_view::Look;
 use crate::session::Walker as Core;
 
 mod studio;
@@ -52,6 +53,14 @@ impl Walker {
     #[wasm_bindgen(js_name = setUseTwins)]
     pub fn set_use_twins(&mut self, on: bool) {
         self.core.set_use_twins(on);
+    }
+
+    /// Draws today's sticks (the model's own angles, feet not planted) instead of the solids
+    /// (a body and limbs with volume, feet planted in stance).
+    #[wasm_bindgen(js_name = setSticks)]
+    pub fn set_sticks(&mut self, on: bool) {
+        self.core
+            .set_look(if on { Look::Sticks } else { Look::Solids });
     }
 
     /// Draws the side view at `t` seconds: `moving` walks forward at the animal's speed (else

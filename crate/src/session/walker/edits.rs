@@ -2,7 +2,7 @@
 //! ([`crate::harmonics::apply_edits`]) reach the walk without a new walker, so the camera and
 //! the twins' choice stay.
 
-use super::{default_camera, left_only, Walker};
+use super::{default_camera, left_only, planter, Walker};
 use crate::error::{Error, Result};
 use crate::model::GaitModel;
 
@@ -31,8 +31,10 @@ impl Walker {
         self.full = model;
         let k = self.k;
         self.measured.set_model(self.full.with_components(k));
+        self.planted.0 = planter(&self.measured);
         if let Some(twins) = &mut self.twins {
             twins.set_model(left_only(&self.full.with_components(k)));
+            self.planted.1 = Some(planter(twins));
         }
         // The camera looks where the new walk's ground is (a thesis model scaled back walks
         // far from where its unscaled one did); its angles and distance stay the user's.
