@@ -223,7 +223,7 @@ fn outside_stance_and_its_ramps_the_pose_is_the_models_own() {
                     assert_eq!(m, p, "{} at {t}", m.leg);
                     free += 1;
                 }
-                Some((w, _)) if w == 1.0 => {
+                Some((1.0, _)) => {
                     // On the ground, or above it on its toe where the leg cannot reach it.
                     let tip = p.points.last().unwrap();
                     assert!(tip[1] >= planter.ground_y - 1e-6, "{} at {t}", m.leg);

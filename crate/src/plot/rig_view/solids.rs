@@ -67,8 +67,8 @@ fn half_widths(points: &[[f64; 3]], (root, tip): (f64, f64)) -> Vec<f64> {
     out
 }
 
-/// The mean leg length and the body's ends of a pose.
-fn sizes(pose: &Pose) -> (f64, Option<([f64; 3], [f64; 3])>) {
+/// The mean leg length of a pose, px.
+fn mean_leg_px(pose: &Pose) -> f64 {
     let legs = pose.legs.len().max(1) as f64;
     let leg = pose
         .legs
@@ -76,7 +76,7 @@ fn sizes(pose: &Pose) -> (f64, Option<([f64; 3], [f64; 3])>) {
         .map(|l| chain_length(&l.points))
         .sum::<f64>()
         / legs;
-    (leg.max(1e-9), pose.body())
+    leg.max(1e-9)
 }
 
 /// A chain drawn in the side view as one tapering outline with rounded joints and a dark
@@ -189,7 +189,7 @@ pub(super) fn side<DB: DrawingBackend>(
     pose: &Pose,
     forward_px: f64,
 ) -> Result<(), Error> {
-    let (leg_px, body) = sizes(pose);
+    let (leg_px, body) = (mean_leg_px(pose), pose.body());
     let flat = |pts: &[[f64; 3]]| -> Vec<[f64; 2]> {
         pts.iter().map(|p| [p[0] + forward_px, p[1]]).collect()
     };
@@ -288,7 +288,7 @@ pub(super) fn perspective<DB: DrawingBackend>(
     pose: &Pose,
     ground_y: f64,
 ) -> Result<(), Error> {
-    let (leg_px, body) = sizes(pose);
+    let (leg_px, body) = (mean_leg_px(pose), pose.body());
     let mut caps = Vec::new();
     for l in &pose.legs {
         let half = half_widths(&l.points, LIMB_WIDTH);
