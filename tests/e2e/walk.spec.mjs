@@ -109,6 +109,24 @@ test('the sticks setting swaps the solids for sticks, from the keyboard too', as
   expect(await pixels(page, 'walk-3d')).toBe(solid.persp);
 });
 
+test('four phases of the stride, both views', async ({ page, goto, shots }) => {
+  await goto('/');
+  await ready(page);
+  await page.click('#walk-play');
+  await page.locator('#walk').scrollIntoViewIfNeeded();
+  const stride = Number((await page.textContent('#walk-phase')).match(/\(([\d.]+) s\)/)[1]);
+  const seen = new Set();
+  for (const [i, phase] of [0, 0.25, 0.5, 0.75].entries()) {
+    // A few strides in, so the trails have a stride behind them.
+    await drawnAfter(page, () => page.locator('#walk-time').fill(String((2 + phase) * stride)));
+    seen.add(await pixels(page, 'walk-side'));
+    seen.add(await pixels(page, 'walk-3d'));
+    await shots.of('#walk-side', `walk-side-phase-${i}`);
+    await shots.of('#walk-3d', `walk-3d-phase-${i}`);
+  }
+  expect(seen.size, 'every phase and view draws its own picture').toBe(8);
+});
+
 test('uploaded clip walks', async ({ page, goto, shots }) => {
   await goto('/');
   await ready(page);
