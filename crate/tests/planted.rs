@@ -31,14 +31,20 @@ const CLIPS: [&str; 5] = [
 /// so a planted walk moves its feet no more in stance than the animals' tracks do.
 const PLANTED_MAX: f64 = 0.03;
 
-fn horse(stem: &str) -> Analysis {
-    let text = std::fs::read_to_string(format!("{DATA}/{stem}.csv")).expect("a DLC_Horse clip");
+/// The clips analysed at 15 fps (the DLC_Horse videos' rate), in `CLIPS` order.
+fn horses(stems: &[&str]) -> Vec<Analysis> {
     let settings = Settings::from_options(&Options {
         fps: Some(15.0),
         ..Default::default()
     })
     .unwrap();
-    analyze(&text, &settings).unwrap()
+    stems
+        .iter()
+        .map(|stem| {
+            let path = format!("{DATA}/{stem}.csv");
+            analyze(&std::fs::read_to_string(path).expect("a clip"), &settings).unwrap()
+        })
+        .collect()
 }
 
 /// The tracked hoof's worst slide and spread over its stances (the gait events), px.
@@ -172,7 +178,7 @@ fn the_planted_hooves_stand_still_in_stance_on_every_horse_and_rig() {
         "walk", "leg", "from", "st%"
     );
     println!("{:<58} | slide sprd  | slide sprd | slide sprd", "");
-    let analyses: Vec<Analysis> = CLIPS.iter().map(|c| horse(c)).collect();
+    let analyses = horses(&CLIPS);
     for (stem, a) in CLIPS.iter().zip(&analyses) {
         let name = stem.split('_').nth(1).unwrap();
         let rig = a.rig.as_ref().unwrap();
@@ -208,7 +214,7 @@ fn the_planted_hooves_stand_still_in_stance_on_every_horse_and_rig() {
 
 #[test]
 fn outside_stance_and_its_ramps_the_pose_is_the_models_own() {
-    let a = horse(CLIPS[2]);
+    let a = horses(&CLIPS[2..3]).remove(0);
     let rig = a.rig.as_ref().unwrap();
     let walk = Walk::new(rig.clone(), a.model.clone(), None);
     let planter = Planter::new(&a.model, |t| walk.pose(t));
