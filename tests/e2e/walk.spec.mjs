@@ -188,6 +188,9 @@ test('frame rate', async ({ page, goto }) => {
   await page.locator('#walk').scrollIntoViewIfNeeded();
   await waitFrames(page, 10);
   const load = () => loadavg()[0].toFixed(2);
+  // The page's first seconds still hold its start-up work (the studio, the charts, the JIT):
+  // a second and a half of play first, not measured.
+  await sample(page, 1500);
   const playing = await sample(page, 3000);
   const loadPlaying = load();
   await page.check('#walk-sticks');

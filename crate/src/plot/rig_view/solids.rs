@@ -122,7 +122,8 @@ fn side_chain<DB: DrawingBackend>(
     left.extend(right);
     area.draw(&Polygon::new(left, colour.filled()))
         .map_err(plot_error)?;
-    for (p, r) in points.iter().zip(half).take(n - 1) {
+    // Round joints (the root is under the body).
+    for (p, r) in points.iter().zip(half).take(n - 1).skip(1) {
         area.draw(&Circle::new(
             m.px(p[0], p[1]),
             clamp_px(r * m.scale).max(1),
@@ -219,6 +220,17 @@ pub(super) fn side<DB: DrawingBackend>(
     Ok(())
 }
 
+/// What closes a capsule's far end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum End {
+    /// Nothing: the next segment's disc rounds the joint.
+    Open,
+    /// A disc in the capsule's colour (the body).
+    Round,
+    /// A dark disc, larger than the limb: the hoof.
+    Hoof,
+}
+
 /// One shaded capsule of the perspective view: from `a` to `b`, radii `ra` and `rb`, px.
 struct Capsule {
     a: [f64; 3],
@@ -226,8 +238,9 @@ struct Capsule {
     ra: f64,
     rb: f64,
     colour: RGBColor,
-    /// Round caps at both ends (the body), else only at `a` (a joint).
-    both_caps: bool,
+    /// A disc at `a` (a joint, or the body's end); a limb's top starts inside the body.
+    start_cap: bool,
+    end: End,
     /// A limb's top segment, which starts inside the body: drawn before the body.
     in_body: bool,
 }
@@ -292,6 +305,7 @@ pub(super) fn perspective<DB: DrawingBackend>(
     let mut caps = Vec::new();
     for l in &pose.legs {
         let half = half_widths(&l.points, LIMB_WIDTH);
+        let last = l.points.len().saturating_sub(2);
         for (i, w) in l.points.windows(2).enumerate() {
             caps.push(Capsule {
                 a: w[0],
@@ -299,26 +313,9 @@ pub(super) fn perspective<DB: DrawingBackend>(
                 ra: half[i],
                 rb: half[i + 1],
                 colour: leg_colour(l.leg),
-                both_caps: false,
+                start_cap: i > 0,
+                end: if i == last { End::Hoof } else { End::Open },
                 in_body: i == 0,
-            });
-        }
-        // The hoof: a short dark capsule at the tip, touching the ground in stance.
-        if let [.., a, b] = l.points[..] {
-            let h = [
-                b[0] + 0.2 * (a[0] - b[0]),
-                b[1] + 0.2 * (a[1] - b[1]),
-                b[2] + 0.2 * (a[2] - b[2]),
-            ];
-            let r = half[half.len() - 1] * 1.2;
-            caps.push(Capsule {
-                a: h,
-                b,
-                ra: r,
-                rb: r,
-                colour: HOOF,
-                both_caps: false,
-                in_body: false,
             });
         }
     }
@@ -356,7 +353,8 @@ pub(super) fn perspective<DB: DrawingBackend>(
             ra: radius,
             rb: radius,
             colour: COAT,
-            both_caps: true,
+            start_cap: true,
+            end: End::Round,
             in_body: false,
         });
         body_shadow = Some((
@@ -395,7 +393,7 @@ pub(super) fn perspective<DB: DrawingBackend>(
     };
     let body_depth = caps
         .iter()
-        .find(|c| c.both_caps)
+        .find(|c| c.end == End::Round)
         .map_or(f64::NEG_INFINITY, depth);
     let far: Vec<f64> = caps
         .iter()
@@ -446,15 +444,20 @@ fn draw_capsule<DB: DrawingBackend>(
         colour.filled(),
     ))
     .map_err(plot_error)?;
-    let mut discs = vec![(pa, ra)];
-    if cap.both_caps || cap.colour == HOOF {
-        discs.push((pb, rb));
+    let mut discs = Vec::with_capacity(2);
+    if cap.start_cap {
+        discs.push((pa, ra, colour));
     }
-    for (p, r) in discs {
+    match cap.end {
+        End::Open => {}
+        End::Round => discs.push((pb, rb, colour)),
+        End::Hoof => discs.push((pb, 1.3 * rb, HOOF)),
+    }
+    for (p, r, c) in discs {
         area.draw(&Circle::new(
             (clamp_px(p.0), clamp_px(p.1)),
             clamp_px(r).max(1),
-            colour.filled(),
+            c.filled(),
         ))
         .map_err(plot_error)?;
     }
@@ -493,7 +496,8 @@ mod tests {
             ra: 1.0,
             rb: 1.0,
             colour: RGBColor(200, 200, 200),
-            both_caps: false,
+            start_cap: false,
+            end: End::Open,
             in_body: false,
         };
         let upright = cap([0.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
