@@ -104,9 +104,15 @@ impl Walker {
         }
     }
 
-    /// The pose played at `t_s` seconds (0 when not finite): with the feet planted when drawn
-    /// as solids, the model's own as sticks.
+    /// The model's own pose at `t_s` seconds (0 when not finite): what its angles give,
+    /// whatever the look (the same for a walk from a link, which carries no gait events).
     pub fn pose(&self, t_s: f64) -> Pose {
+        self.walk().pose(finite_or_zero(t_s))
+    }
+
+    /// The pose drawn at `t_s` seconds (0 when not finite): with the feet planted as solids,
+    /// the model's own as sticks.
+    pub fn drawn_pose(&self, t_s: f64) -> Pose {
         let t = finite_or_zero(t_s);
         let pose = self.walk().pose(t);
         match self.look {
@@ -215,7 +221,7 @@ impl Walker {
         };
         draw_side_as(
             area,
-            &self.pose(t),
+            &self.drawn_pose(t),
             Window::around(&walk.rig, ground_y),
             extras,
             self.look,
@@ -240,7 +246,7 @@ impl Walker {
         };
         draw_3d_as(
             area,
-            &self.pose(t_s),
+            &self.drawn_pose(t_s),
             &self.camera,
             ground_y,
             grid,
@@ -392,7 +398,7 @@ mod tests {
             let today_3d =
                 svg(|area| draw_3d(area, &walk.pose(t), w.camera(), walk.ground_y, grid));
             assert_eq!(svg(|area| w.draw_3d(area, t)), today_3d, "3-D at {t}");
-            assert_eq!(w.pose(t), walk.pose(t), "the model's own pose");
+            assert_eq!(w.drawn_pose(t), walk.pose(t), "the model's own pose");
         }
         w.set_look(Look::Solids);
         let t = 0.37;
@@ -408,7 +414,8 @@ mod tests {
         let mut held = 0;
         for i in 0..64 {
             let t = i as f64 * w.stride_s() / 64.0;
-            for l in w.pose(t).legs {
+            assert_eq!(w.pose(t), w.walk().pose(t), "pose() is the model's own");
+            for l in w.drawn_pose(t).legs {
                 if feet.hold(l.leg, t).is_some_and(|(h, _)| h == 1.0) {
                     assert!(l.points.last().unwrap()[1] >= feet.ground_y - 1e-6);
                     held += 1;
