@@ -4,6 +4,7 @@
 //! H = 10, on the horse's own rig and retargeted to another horse's and to a small preset rig.
 //! `cargo test -p gaitwave --test planted -- --nocapture` prints the table.
 
+use gaitwave::blend::retime;
 use gaitwave::chains::Leg;
 use gaitwave::gait::{estimate_ground_speed, FootPath, StanceOptions};
 use gaitwave::pipeline::{analyze, Analysis};
@@ -209,6 +210,13 @@ fn the_planted_hooves_stand_still_in_stance_on_every_horse_and_rig() {
     ] {
         let (model, rig) = retarget(&jones.model, own, to).unwrap();
         report(label, &rig, &measure(&rig, &model), None);
+    }
+    // At another stride frequency (the thesis's time scale): the events follow the new fps.
+    for scale in [0.7, 1.5] {
+        let model = retime(&jones.model, scale).unwrap();
+        let m = measure(own, &model);
+        assert!((m.planter.stride_s - scale * jones.model.stride_s()).abs() < 1e-9);
+        report(&format!("JONES retimed x{scale}"), own, &m, Some(jones));
     }
 }
 

@@ -1,6 +1,7 @@
 //! The synthesized walk drawn as the thesis's side render and perspective render (figure 24):
 //! legs as bone chains, the body between the roots, a ground line or grid, hoof trails and
-//! the measured pose behind. Drawn in the area's pixels with equal scale on both axes.
+//! the measured pose behind. Drawn in the area's pixels with equal scale on both axes, as
+//! sticks or as solids ([`Look`]; the solids in `rig_view/solids.rs`, docs/walk.md).
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
