@@ -27,9 +27,9 @@ const CLIPS: [&str; 5] = [
 ];
 
 /// The most a planted hoof may slide along the ground in stance, fraction of its leg: 3 %,
-/// below what every tracked hoof shows (2 to 71 % over the gait events' stances of the five
-/// clips: marker jitter, the hoof rolling over its toe, stances that the events draw long),
-/// so a planted walk moves its feet no more in stance than the animals' tracks do.
+/// below what the tracked hooves show (a median of 9.6 %, 2 to 71 %, over the gait events'
+/// stances of the five clips: marker jitter, the hoof rolling over its toe, stances that the
+/// events draw long), so a planted walk moves its feet no more in stance than the tracks do.
 const PLANTED_MAX: f64 = 0.03;
 
 /// The clips analysed at 15 fps (the DLC_Horse videos' rate), in `CLIPS` order.
