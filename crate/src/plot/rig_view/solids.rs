@@ -20,7 +20,7 @@ const LIMB_WIDTH: (f64, f64) = (0.13, 0.045);
 const BODY_DEPTH: (f64, f64) = (0.42, 0.55);
 
 /// The neck's width at the withers and the muzzle's, fractions of the head chain's length.
-const HEAD_WIDTH: (f64, f64) = (0.30, 0.11);
+const HEAD_WIDTH: (f64, f64) = (0.17, 0.06);
 
 /// The body's coat, and the hooves'.
 const COAT: RGBColor = RGBColor(176, 156, 134);
@@ -329,7 +329,6 @@ pub(super) fn perspective<DB: DrawingBackend>(
     }
     // The neck and head: capsules like a leg's, in the coat's colour, starting in the body.
     let head_half = half_widths(&pose.head, HEAD_WIDTH);
-    let last = pose.head.len().saturating_sub(2);
     for (i, w) in pose.head.windows(2).enumerate() {
         caps.push(Capsule {
             a: w[0],
@@ -338,7 +337,8 @@ pub(super) fn perspective<DB: DrawingBackend>(
             rb: head_half[i + 1],
             colour: COAT,
             start_cap: i > 0,
-            end: if i == last { End::Hoof } else { End::Open },
+            // No dark tip: the muzzle is the coat's (the `Round` end marks the body).
+            end: End::Open,
             in_body: i == 0,
         });
     }
