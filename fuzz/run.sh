@@ -3,7 +3,8 @@
 #
 #   fuzz/run.sh [target] [seconds]     (default: csv_reader 60; from anywhere in the repository)
 #
-# Targets: csv_reader, analyze, link_decoder, link_show (see fuzz/fuzz_targets/). Needs the nightly toolchain and
+# Targets: csv_reader, analyze, link_decoder, link_show, exports (see fuzz/fuzz_targets/).
+# One job, one worker (the machine is shared). Needs the nightly toolchain and
 # cargo-fuzz (`cargo install cargo-fuzz`). The corpus grows in fuzz/corpus/<target>/, crashes
 # land in fuzz/artifacts/<target>/ (both untracked); the last lines printed give the
 # executions ("#N ... DONE" / "Done N runs") and any crash.
@@ -40,7 +41,7 @@ fi
 
 # The link decoder's seeds: real links of the horse clip (format 1 and, with its rig, 2),
 # made through the built package when it is there (`cargo xtask build`).
-if { [ "$target" = link_decoder ] || [ "$target" = link_show ]; } && [ -n "$horse" ] && [ -f "$root/www/pkg/gaitwave_bg.wasm" ]; then
+if { [ "$target" = link_decoder ] || [ "$target" = link_show ] || [ "$target" = exports ]; } && [ -n "$horse" ] && [ -f "$root/www/pkg/gaitwave_bg.wasm" ]; then
   node --input-type=module -e '
     import { readFileSync, writeFileSync } from "node:fs";
     const [pkg, wasm, csv, out] = process.argv.slice(1);
@@ -54,5 +55,10 @@ if { [ "$target" = link_decoder ] || [ "$target" = link_show ]; } && [ -n "$hors
 fi
 
 cd "$fuzz"
-exec cargo +nightly fuzz run "$target" "corpus/$target" "seeds/$target" -- \
-  -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1
+# With -jobs, libFuzzer writes the run's own lines to fuzz-0.log (untracked): shown after.
+rm -f fuzz-0.log
+status=0
+cargo +nightly fuzz run "$target" "corpus/$target" "seeds/$target" -- \
+  -max_total_time="$seconds" -jobs=1 -workers=1 -timeout=20 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 || status=$?
+tail -n 30 fuzz-0.log 2>/dev/null || true
+exit "$status"

@@ -28,7 +28,11 @@ fuzz_target!(|data: &[u8]| {
     check(&String::from_utf8_lossy(data));
     // The bytes as a payload of either format, packed the way encode packs it.
     if let Some((&which, payload)) = data.split_first() {
-        let format = if which & 1 == 0 { LINK_FORMAT } else { LINK_FORMAT_WITH_RIG };
+        let format = if which & 1 == 0 {
+            LINK_FORMAT
+        } else {
+            LINK_FORMAT_WITH_RIG
+        };
         let mut bytes = vec![format];
         bytes.extend(miniz_oxide::deflate::compress_to_vec(payload, 1));
         check(&URL_SAFE_NO_PAD.encode(bytes));

@@ -64,7 +64,11 @@ fuzz_target!(|data: &[u8]| {
     let k = data.first().copied().unwrap_or(0) as usize;
     show(&String::from_utf8_lossy(data), k);
     if let Some((&which, payload)) = data.split_first() {
-        let format = if which & 1 == 0 { LINK_FORMAT } else { LINK_FORMAT_WITH_RIG };
+        let format = if which & 1 == 0 {
+            LINK_FORMAT
+        } else {
+            LINK_FORMAT_WITH_RIG
+        };
         let mut bytes = vec![format];
         bytes.extend(miniz_oxide::deflate::compress_to_vec(payload, 1));
         show(&URL_SAFE_NO_PAD.encode(bytes), k);

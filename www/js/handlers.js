@@ -1,7 +1,7 @@
 // What each control asks of the controller: the handlers controls.js calls, made from the
 // controller's state and its load and re-analysis paths (main.js passes them in). Each one
 // reads the state, asks for a load, a re-analysis or a redraw, and keeps nothing itself.
-import { chainsFromEditor } from './state.js';
+import { chainsFromEditor, settingsForNewFile } from './state.js';
 import * as jointmap from './jointmap.js';
 import * as ui from './ui.js';
 import { readView } from './url.js';
@@ -9,14 +9,19 @@ import { readView } from './url.js';
 /**
  * The handlers for `wire` (controls.js). `c` is the controller: `{ app, dom, view, drawing,
  * writeAddress, current, open, openNew, openLink, restoreAddress, loadDemo, reanalyse,
- * setting, steps }`.
+ * setting, steps, keeping }` (`keeping`: keeper.js's).
  */
 export function handlers(c) {
-  const { app, dom, view, drawing, writeAddress, current, open, openNew, openLink, restoreAddress, loadDemo, reanalyse, setting, steps } = c;
+  const { app, dom, view, drawing, writeAddress, current, open, openNew, openLink, restoreAddress, loadDemo, reanalyse, setting, steps, keeping } = c;
   return {
-    file: (file) => {
+    // A file given is kept before it is analysed: a close right after the upload loses nothing.
+    async file(file) {
       app.upload = file.name;
-      return openNew(file.name, { blob: file });
+      const kept = keeping.upload(file.name, file, settingsForNewFile(app.settings, null));
+      const shown = await openNew(file.name, { blob: file });
+      await kept;
+      if (!shown && !app.pending) await keeping.uploadFailed();
+      return shown;
     },
     demo: loadDemo,
     modelFile: (file) => open({ kind: 'model', name: file.name, file }),
@@ -59,7 +64,7 @@ export function handlers(c) {
     },
     kOfH: (h) => Math.max(1, h * (app.result?.model.repeats || 1)),
     kFrame: () => app.result && drawing(() => view.kChanged(app)),
-    kDone: () => current() && writeAddress(),
+    kDone: () => current() && (writeAddress(), keeping.keep()),
     undo: () => steps.step(true),
     redo: () => steps.step(false),
     // A link pasted into the address bar of the open page.

@@ -18,14 +18,14 @@ import * as jointmap from './jointmap.js';
 import { gaitPrompts, wantsStride } from './prompts.js';
 import { newFile, sources } from './sources.js';
 import { componentsOf, DEMO, indexOfSignal, initialSettings, MAX_COMPONENTS, settingsForNewFile } from './state.js';
-import * as store from './store.js';
+import { keeper } from './keeper.js';
 import { hooks } from './testhooks.js';
 import * as ui from './ui.js';
 import { history } from './undo.js';
 import { readView, writeView } from './url.js';
 import { analysisView } from './view.js';
 import { message, start } from './wasm.js';
-import { errorPrefix, inBackground, notAnalysed } from './words.js';
+import { cutModel, errorPrefix, inBackground, notAnalysed } from './words.js';
 
 async function main() {
   const dom = lookup();
@@ -48,6 +48,7 @@ async function main() {
   dom.buildInfo.textContent = api.simd ? 'WebAssembly build with SIMD.' : 'WebAssembly build without SIMD.';
 
   const undo = history(app.settings);
+  const keeping = await keeper(dom, app, undo);
   const fail = (err, prefix = '') => ui.showError(dom, prefix + message(err));
   /** Runs `work`, a drawing step: a failure is shown, the state stays. */
   const drawing = (work) => { try { work(); } catch (err) { fail(err); } }; // prettier-ignore
@@ -132,15 +133,9 @@ async function main() {
       hooks.analysedInWorker(outcome.worker.startedAt, outcome.worker.ms);
       ui.addStatus(dom, inBackground(outcome.worker.ms));
     }
-    keepWork();
+    if (outcome.cut) ui.addStatus(dom, cutModel(outcome.cut, app.result.model.components));
+    keeping.keep();
     return true;
-  }
-
-  /** Keeps what is on screen in browser storage (a reload or a crashed tab comes back to it). */
-  async function keepWork() {
-    const r = await store.keep(store.workOf(app));
-    hooks.set('kept', r.kept);
-    if (!r.kept) ui.addStatus(dom, `Not kept for the next visit: ${r.reason}.`);
   }
 
   /** A new file (a File, or the demo's text) with the settings the user chose. */
@@ -185,7 +180,7 @@ async function main() {
     canReanalyse,
     show: () => drawing(() => (view.editsChanged(app), exports.relink())), // a shared link follows too
     showHistory: () => ui.showHistory(dom, undo.canUndo, undo.canRedo),
-    keep: keepWork,
+    keep: keeping.keep,
   });
 
   const exports = exporters(dom, api, {
@@ -199,7 +194,7 @@ async function main() {
   });
   wire(dom, view.raw, {
     ...exports,
-    ...handlers({ app, dom, view, drawing, writeAddress, current, open, openNew, openLink, restoreAddress, loadDemo, reanalyse, setting, steps }),
+    ...handlers({ app, dom, view, drawing, writeAddress, current, open, openNew, openLink, restoreAddress, loadDemo, reanalyse, setting, steps, keeping }),
   });
 
   comparer(api, {
@@ -212,24 +207,15 @@ async function main() {
   // Start: a link wins, then the work kept from the last visit, then the demo. -----------------
   const opening = readView();
   let shown = false;
-  let linkError = null;
+  let notice = null; // why the link or the kept work is not on screen, said after the demo
   if (opening.m) {
     shown = await openLink(opening.m);
-    if (!shown) linkError = dom.errorText.textContent;
+    if (!shown) notice = dom.errorText.textContent;
   }
-  if (!shown) {
-    const work = store.inputOf(await store.restore());
-    if (work) {
-      if (work.k) app.k = work.k;
-      if (work.settings) app.settings = { ...app.settings, ...work.settings };
-      ui.showSettings(dom, app.settings);
-      shown = (await open(work)) || (Boolean(work.link) && (await open({ ...work, link: null })));
-    }
-    if (shown) ui.addStatus(dom, 'Restored from your last visit.');
-  }
+  if (!shown) ({ shown, notice = notice } = await keeping.restore(open));
   if (!shown) await loadDemo();
-  if (linkError) {
-    ui.showError(dom, linkError);
+  if (notice) {
+    ui.showError(dom, notice);
     restoreAddress();
   }
   hooks.set('ready', 'true');

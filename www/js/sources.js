@@ -10,7 +10,7 @@
 // They throw (or reject) with the core's message; the session keeps what it showed then.
 
 import { WORKER_THRESHOLD } from './analyst.js';
-import { analysisOptions } from './state.js';
+import { analysisOptions, PAGE_LIMITS } from './state.js';
 import { hooks } from './testhooks.js';
 import { progressText } from './words.js';
 
@@ -51,7 +51,7 @@ export function sources(api, worker, onProgress) {
   }
 
   const file = {
-    /** `input`: `{ name, text | blob, description?, settings }` (no description: described here). */
+    /** `input`: `{ name, text | blob, description?, settings, names? }` (no description: described here; `names`: a kept record's signals). */
     async open(input) {
       const text = input.text ?? (await input.blob.text());
       const description = input.description || api.describe(text, input.settings.individual);
@@ -59,7 +59,8 @@ export function sources(api, worker, onProgress) {
       if (needsJointmap(description, settings)) {
         return { pending: { kind: 'file', name: input.name, text, description, settings } };
       }
-      const result = api.load(text, analysisOptions(settings));
+      // A kept record names its signals: its stride starts are sent again.
+      const result = api.load(text, analysisOptions(settings, input.names ?? null));
       return { input: { kind: 'file', name: input.name, text, description }, settings, result };
     },
     /** Another individual is described again first (its points name the joint map). */
@@ -82,7 +83,7 @@ export function sources(api, worker, onProgress) {
       const startedAt = performance.now();
       const res = await inWorker(input.name, 'analyse', {
         blob: input.blob,
-        options: analysisOptions(input.settings),
+        options: analysisOptions(input.settings, input.names ?? null),
         individual: input.settings.individual,
       });
       const { description, result, rig } = res;
@@ -107,13 +108,24 @@ export function sources(api, worker, onProgress) {
   };
 
   const model = {
-    /** `input`: `{ name, link }` (a link's value), `{ name, file }` (a model JSON) or `{ name, model, rig? }`. */
+    /**
+     * `input`: `{ name, link }` (a link's value), `{ name, file }` (a model JSON) or `{ name,
+     * model, rig? }`. Opened first in the worker (a hostile link costs the worker, not the
+     * page; a failure leaves the session as it was), then shown here cut to what the page
+     * shows; the outcome's `cut` is the model's own count of bins when it was cut.
+     */
     async open(input) {
-      const checked = input.link
-        ? api.openLink(input.link)
-        : api.loadModel(input.model ?? api.importJson(await input.file.text()), input.rig);
+      const opened = await inWorker(input.name, 'model', {
+        link: input.link ?? null,
+        blob: input.link ? null : input.file ?? null,
+        model: input.link || input.file ? null : input.model,
+        rig: input.rig ?? null,
+        limits: PAGE_LIMITS,
+      });
+      const checked = api.loadModel(opened.model, opened.rig);
       const result = { model: checked, signals: checked.signals, fps: checked.fps, strideFrames: checked.strideFrames, warnings: [] };
-      return { input: { kind: 'model', name: input.name }, result, link: input.link ?? null };
+      const cut = opened.components > checked.components ? opened.components : null;
+      return { input: { kind: 'model', name: input.name }, result, link: input.link ?? null, cut };
     },
   };
 

@@ -24,6 +24,13 @@ export const DEMO = {
 /** The most components the K slider offers (the thesis's K); also K before any is chosen. */
 export const MAX_COMPONENTS = 250;
 
+/**
+ * The most a model shown alone may hold on the main thread (links, model JSONs): K up to the
+ * slider's most (bins past it are never drawn; the worker cuts them), and 256 signals (a
+ * 256-signal, 250-bin model loads in about 0.1 s; a larger one is refused with a message).
+ */
+export const PAGE_LIMITS = { components: MAX_COMPONENTS, signals: 256 };
+
 /** The stages that need the raw signals: not drawn for a model alone or a large file. */
 export const RAW_STAGES = ['raw', 'extension', 'upsampled'];
 

@@ -1,15 +1,23 @@
 // The work on screen kept in the browser (IndexedDB: files can be tens of MB), so that a
-// reload or a crashed tab comes back to it. One record: the file's text and settings, or a
-// model shown alone. Nothing leaves the browser.
+// reload or a crashed tab comes back to it. One record per tab (`tab:<id>`, the id in the
+// tab's sessionStorage, so a reload finds its own), and `last`, which tab saved last (a new
+// tab starts from that work, and saves it under its own id: no tab ever writes another tab's
+// record). A record is marked `opening` before it is restored and saved again only once it has
+// opened, so a state that breaks the page is never restored twice. The tabs tell each other
+// what they keep (BroadcastChannel), so a tab says when another one takes over what the next
+// visit opens. Nothing leaves the browser.
+
+import { WORKER_THRESHOLD } from './analyst.js';
 
 const DB = 'gaitwave';
 const STORE = 'work';
-const KEY = 'current';
+const LAST = 'last';
+const TAB_KEY = 'gaitwave-tab';
 
 /** The largest file kept (characters of text, or bytes of a large file's Blob). */
 export const MAX_KEPT_CHARS = 64 * 1024 * 1024;
 
-function open() {
+function openDb() {
   return new Promise((ok, fail) => {
     if (typeof indexedDB === 'undefined') return fail(new Error('this browser has no IndexedDB'));
     const req = indexedDB.open(DB, 1);
@@ -19,71 +27,171 @@ function open() {
   });
 }
 
-async function run(mode, action) {
-  const db = await open();
+/** A fresh tab id. */
+const newId = () => (crypto.randomUUID ? crypto.randomUUID() : `${Date.now()}-${Math.random()}`);
+
+/**
+ * This tab's id: the one in its sessionStorage (a reload keeps it), unless another open tab
+ * holds it (a duplicated tab copies sessionStorage): then a new one. Held by a Web Lock for the
+ * tab's life. Returns `{ id, inherited }` (`inherited`: the id whose record this tab starts from).
+ */
+async function claimId() {
+  let inherited = null;
   try {
-    return await new Promise((ok, fail) => {
-      const tx = db.transaction(STORE, mode);
-      const req = action(tx.objectStore(STORE));
-      tx.oncomplete = () => ok(req.result);
-      tx.onerror = () => fail(tx.error || new Error('IndexedDB transaction failed'));
-      tx.onabort = () => fail(tx.error || new Error('IndexedDB transaction aborted'));
-    });
-  } finally {
-    db.close();
+    inherited = sessionStorage.getItem(TAB_KEY);
+  } catch {
+    // no sessionStorage (a sandboxed frame): one id for this page's life
   }
+  const hold = (id) =>
+    new Promise((ok) => {
+      if (!navigator.locks) return ok(true);
+      navigator.locks
+        .request(`${TAB_KEY}:${id}`, { ifAvailable: true }, (lock) => {
+          ok(Boolean(lock));
+          return lock ? new Promise(() => {}) : null; // held until the tab goes
+        })
+        .catch(() => ok(true));
+    });
+  let id = inherited;
+  if (!id || !(await hold(id))) {
+    id = newId();
+    await hold(id);
+  }
+  try {
+    sessionStorage.setItem(TAB_KEY, id);
+  } catch {
+    // as above
+  }
+  return { id, inherited };
 }
 
 /**
- * Keeps `work`: `{ kind: 'file', name, text | blob, settings }` or `{ kind: 'model', name,
- * model, link? }`.
- * Resolves to `{ kept: true }`, or `{ kept: false, reason }` (too large, storage refused).
+ * The store of this tab. `onOther(name)` hears that another tab kept its work `name` (what a
+ * new visit will open now). Resolves to `{ id, keep, restore, opened, forget, othersOpen }`.
  */
-export async function keep(work) {
-  const size = work.kind === 'file' ? (work.blob ? work.blob.size : work.text.length) : 0;
-  if (size > MAX_KEPT_CHARS) {
-    return { kept: false, reason: `the file is larger than ${MAX_KEPT_CHARS / 1024 / 1024} MB, the most this page keeps` };
+export async function tabStore(onOther = () => {}) {
+  const { id, inherited } = await claimId();
+  const own = `tab:${id}`;
+  let dbPromise = null;
+  const db = () => (dbPromise ??= openDb().catch((err) => ((dbPromise = null), Promise.reject(err))));
+  // The tabs open now and what each shows: asked at start, told on every save.
+  const others = new Map();
+  const channel = typeof BroadcastChannel === 'undefined' ? null : new BroadcastChannel(DB);
+  let mine = null; // the name of the work this tab keeps
+  if (channel) {
+    channel.onmessage = ({ data }) => {
+      if (!data || data.tab === id) return;
+      if (data.type === 'hello') channel.postMessage({ type: 'here', tab: id, name: mine });
+      if (data.type === 'here' || data.type === 'saved') others.set(data.tab, data.name);
+      if (data.type === 'bye') others.delete(data.tab);
+      if (data.type === 'saved') onOther(data.name);
+    };
+    channel.postMessage({ type: 'hello', tab: id });
+    addEventListener('pagehide', () => channel.postMessage({ type: 'bye', tab: id }));
   }
-  try {
-    await run('readwrite', (s) => s.put({ ...work, savedAt: Date.now() }, KEY));
-    return { kept: true };
-  } catch (err) {
-    return { kept: false, reason: err && err.message ? err.message : String(err) };
+
+  /** Runs `action(store)` in one transaction; resolves with its last request's result once the transaction completed (durably). */
+  async function run(mode, action) {
+    const d = await db();
+    return new Promise((ok, fail) => {
+      const tx = d.transaction(STORE, mode, { durability: 'strict' });
+      const req = action(tx.objectStore(STORE));
+      let result;
+      req.onsuccess = () => {
+        result = req.result;
+      };
+      tx.oncomplete = () => ok(result);
+      tx.onerror = () => fail(tx.error || new Error('IndexedDB transaction failed'));
+      tx.onabort = () => fail(tx.error || new Error('IndexedDB transaction aborted'));
+    });
   }
+  const get = (key) => run('readonly', (s) => s.get(key)).catch(() => null);
+  let restoredFrom = null; // the key of a record restored from another tab, marked `opening`
+
+  return {
+    id,
+    /** The names of the work other open tabs show (those that said so). */
+    othersOpen: () => [...others.values()].filter(Boolean),
+    /**
+     * Keeps `work` (workOf) under this tab's id and makes it what a new visit opens.
+     * Resolves to `{ kept: true }` once the transaction completed, or `{ kept: false, reason }`.
+     */
+    async keep(work) {
+      const size = work.kind === 'file' ? (work.blob ? work.blob.size : work.text.length) : 0;
+      if (size > MAX_KEPT_CHARS) {
+        return { kept: false, reason: `the file is larger than ${MAX_KEPT_CHARS / 1024 / 1024} MB, the most this page keeps` };
+      }
+      try {
+        await run('readwrite', (s) => {
+          s.put({ ...work, tab: id, savedAt: Date.now() }, own);
+          return s.put({ tab: id }, LAST);
+        });
+      } catch (err) {
+        return { kept: false, reason: err && err.message ? err.message : String(err) };
+      }
+      mine = work.name;
+      if (channel) channel.postMessage({ type: 'saved', tab: id, name: work.name });
+      return { kept: true };
+    },
+    /**
+     * The work to restore (this tab's after a reload, else the work saved last), marked
+     * `opening` first; `{ work }`, `{ broken: name }` for a record that broke the page when it
+     * was restored last (not restored again), or `{}`.
+     */
+    async restore() {
+      const last = await get(LAST);
+      const keys = [inherited && `tab:${inherited}`, last && last.tab && `tab:${last.tab}`].filter(Boolean);
+      for (const key of keys) {
+        const work = await get(key);
+        if (!work || (work.kind !== 'file' && work.kind !== 'model')) continue;
+        if (work.opening) return { broken: work.name };
+        try {
+          await run('readwrite', (s) => s.put({ ...work, opening: true }, key));
+        } catch {
+          return {}; // a record that cannot be marked is not restored
+        }
+        if (key !== own) restoredFrom = key;
+        return { work };
+      }
+      return {};
+    },
+    /** The restored work opened: the record it came from (another tab's) loses its mark. */
+    async opened() {
+      if (!restoredFrom) return;
+      const key = restoredFrom;
+      restoredFrom = null;
+      const work = await get(key);
+      if (work && work.opening) await run('readwrite', (s) => s.put({ ...work, opening: false }, key)).catch(() => {});
+    },
+    /** Forgets this tab's work. */
+    async forget() {
+      await run('readwrite', (s) => s.delete(own)).catch(() => {});
+    },
+  };
 }
 
-/** The kept work, or null. */
-export async function restore() {
-  try {
-    const work = await run('readonly', (s) => s.get(KEY));
-    if (!work || (work.kind !== 'file' && work.kind !== 'model')) return null;
-    return work;
-  } catch {
-    return null;
-  }
-}
-
-/** The record for what is on screen (main.js's state): its file and settings, or its model. */
-export function workOf({ input, settings, result, link, k }) {
-  if (input.kind === 'model') return { kind: 'model', name: input.name, model: result.model, link, k };
+/**
+ * The record for what is on screen (main.js's state): its file and settings (with the names of
+ * its signals, so that a restore sends the stride starts again), or its model; with K and the
+ * undo history (`history`, undo.js's `save()`).
+ */
+export function workOf({ input, settings, result, link, k }, history = null) {
+  const common = { name: input.name, settings, k, history, names: result ? result.signals.map((s) => s.name) : null };
+  if (input.kind === 'model') return { kind: 'model', model: result.model, link, ...common };
   // A large file is kept as its Blob: no copy of its text on the main thread.
-  return input.kind === 'big'
-    ? { kind: 'file', name: input.name, blob: input.blob, settings }
-    : { kind: 'file', name: input.name, text: input.text, settings };
+  return input.kind === 'big' ? { kind: 'file', blob: input.blob, ...common } : { kind: 'file', text: input.text, ...common };
 }
 
-/** The input (sources.js) that shows a kept record again, with its `k`; null for none. */
+/** The record of a file given that has not been analysed yet (kept before the analysis). */
+export function uploadOf(name, blob, settings) {
+  return { kind: 'file', name, blob, settings, k: null, history: null, names: null };
+}
+
+/** The input (sources.js) that shows a kept record again; null for none. */
 export function inputOf(work) {
   if (!work) return null;
-  if (work.kind === 'model') return { kind: 'model', name: work.name, model: work.model, link: work.link || null, k: work.k };
-  return { kind: work.blob ? 'big' : 'file', name: work.name, blob: work.blob || null, text: work.text ?? null, settings: work.settings };
-}
-
-/** Forgets the kept work. */
-export async function forget() {
-  try {
-    await run('readwrite', (s) => s.delete(KEY));
-  } catch {
-    // nothing kept, nothing to forget
-  }
+  const common = { name: work.name, settings: work.settings, names: work.names || null };
+  if (work.kind === 'model') return { kind: 'model', model: work.model, link: work.link || null, ...common };
+  const big = work.blob && work.blob.size > WORKER_THRESHOLD;
+  return { kind: big ? 'big' : 'file', blob: work.blob || null, text: work.text ?? null, ...common };
 }

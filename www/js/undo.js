@@ -1,5 +1,14 @@
 // Undo and redo of settings: a plain history of snapshots (no DOM), testable with node --test.
 
+/** A snapshot as text with its keys in order (a stored copy may list them in another). */
+function canonical(value) {
+  if (Array.isArray(value)) return `[${value.map(canonical).join(',')}]`;
+  if (value && typeof value === 'object') {
+    return `{${Object.keys(value).sort().map((k) => `${JSON.stringify(k)}:${canonical(value[k])}`).join(',')}}`;
+  }
+  return JSON.stringify(value ?? null);
+}
+
 /** A history holding `initial`; `limit` snapshots at most. */
 export function history(initial, limit = 100) {
   let past = [];
@@ -55,6 +64,23 @@ export function history(initial, limit = 100) {
       past.push(present);
       present = future.pop();
       return present;
+    },
+    /** The history as plain data (kept with the work: a reload keeps it). */
+    save() {
+      return { past: [...past], present, future: [...future] };
+    },
+    /**
+     * Takes back a history `save()` gave, when its present snapshot is the one shown now;
+     * false (nothing changed) otherwise.
+     */
+    load(saved) {
+      const list = (v) => Array.isArray(v) && v.every((s) => s && typeof s === 'object');
+      if (!saved || !list(saved.past) || !list(saved.future)) return false;
+      if (canonical(saved.present) !== canonical(present)) return false;
+      past = saved.past.slice(-limit);
+      future = saved.future.slice(-limit);
+      last = { what: null, at: 0 };
+      return true;
     },
     /** Replaces the present snapshot (a drag's later steps: one undo for the whole drag). */
     amend(next) {

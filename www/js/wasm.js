@@ -130,15 +130,18 @@ export async function start() {
 export async function startHeadless() {
   await init();
   const session = new Session();
-  const withRig = (result) => {
-    let rig = null;
+  const rigOf = () => {
     try {
       const walker = session.walker();
-      rig = walker.rig();
+      const rig = walker.rig();
       walker.free();
+      return rig;
     } catch {
-      rig = null; // a signals file: no segment lengths
+      return null; // a signals file: no segment lengths
     }
+  };
+  const withRig = (result) => {
+    const rig = rigOf();
     for (const s of result.signals) delete s.raw;
     return { result, rig };
   };
@@ -147,5 +150,12 @@ export async function startHeadless() {
     analyse: (text, options) => withRig(session.load(text, options)),
     update: (options) => withRig(session.update(options)),
     exportCsv: (text, options) => exportCsv(text, options),
+    /** A link, or a model (or its JSON's text) with its rig, opened: the model cut to `k`
+     * bins at most, its own count of bins, and the rig it walks on when known (null: default
+     * proportions). */
+    openModel: ({ link, json, model, rig }, k) => {
+      const full = link ? session.openLink(link) : session.loadModel(model ?? importJson(json), rig == null ? undefined : rig);
+      return { model: session.studioModel([], k), components: full.components, rig: session.defaultRig ? null : rigOf() };
+    },
   };
 }

@@ -15,6 +15,11 @@ export function notAnalysed(name, shown) {
     : `${name} was not analysed (see the message above).`;
 }
 
+/** A model alone cut to what the page shows (a link or JSON of more bins than the K slider reaches). */
+export function cutModel(own, shown) {
+  return `The model has ${own} components; the page shows and walks its first ${shown} (the most K it draws), and its exports and links carry those.`;
+}
+
 /** What an input's error message starts with. */
 export function errorPrefix(input) {
   return input.link ? 'This link could not be opened: ' : `${input.name}: `;

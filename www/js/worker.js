@@ -1,7 +1,9 @@
 // The analysis worker (a module Worker with its own wasm instance): reads and analyses large
-// files off the main thread, so that the page stays responsive and shows progress. Messages
-// in: `{ id, op: 'analyse' | 'update' | 'csv', blob? (the file), options, individual? }`; out: `{ id,
-// stage }` as it goes, then `{ id, done, ... }` or `{ id, error }`.
+// files, and opens every link and model, off the main thread, so that the page stays
+// responsive and shows progress, and a hostile link never freezes it. Messages in: `{ id, op:
+// 'analyse' | 'update' | 'csv', blob? (the file), options, individual? }` or `{ id, op:
+// 'model', link? | blob? (a model JSON) | model?, rig?, limits }`; out: `{ id, stage }` as it
+// goes, then `{ id, done, ... }` or `{ id, error }`.
 
 import { message, startHeadless } from './wasm.js';
 
@@ -13,6 +15,11 @@ self.addEventListener('message', async (e) => {
   const t0 = performance.now();
   try {
     const api = await ready;
+    if (op === 'model') {
+      post({ stage: 'opening' });
+      post({ done: true, ...openModel(api, e.data), ms: performance.now() - t0 });
+      return;
+    }
     // The file crosses as a Blob (a File): read here, off the main thread.
     const text = op === 'update' ? null : e.data.text ?? (await blob.text());
     if (op === 'csv') {
@@ -40,3 +47,19 @@ self.addEventListener('message', async (e) => {
     post({ error: message(err) });
   }
 });
+
+/**
+ * A link or model opened here (decoded, validated, its grids built: what the page would do),
+ * then cut to what the page can show (`limits`: `{ components, signals }`), so that the main
+ * thread only ever loads a model it shows at once. Throws the core's message, or says why the
+ * page cannot show it.
+ */
+function openModel(api, { link, blob, model, rig, limits }) {
+  const source = link ? { link } : blob ? { json: new FileReaderSync().readAsText(blob) } : { model, rig };
+  const opened = api.openModel(source, limits.components);
+  const n = opened.model.signals.length;
+  if (n > limits.signals) {
+    throw new Error(`model: has ${n} signals, more than the ${limits.signals} this page shows at once (the API opens it: README, "The link")`);
+  }
+  return opened;
+}
