@@ -7,7 +7,7 @@ import assert from "node:assert/strict";
 import { readFileSync, readdirSync } from "node:fs";
 import { fileURLToPath } from "node:url";
 import { dirname, join } from "node:path";
-import { deflateRawSync } from "node:zlib";
+import { denseLink } from "../fixtures/hostile/links.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 const pkg = await import(join(root, "www", "pkg", "gaitwave.js"));
@@ -19,48 +19,6 @@ const jones = readFileSync(
   join(horses, readdirSync(horses).find((f) => f.includes("JONES") && f.endsWith(".csv"))),
   "utf8",
 );
-
-/** docs/link.md's varints: unsigned LEB128, and zigzag for signed values. */
-const putU = (w, v) => {
-  do {
-    const byte = v % 128;
-    v = Math.floor(v / 128);
-    w.push(v > 0 ? byte | 0x80 : byte);
-  } while (v > 0);
-};
-const putS = (w, v) => putU(w, v < 0 ? -2 * v - 1 : 2 * v);
-
-/**
- * A format 1 link of `signals` front-left angles, R = 1 and `harmonics` harmonics, every one
- * non-zero (steps of 0.01 deg), written byte by byte as docs/link.md lays the payload out.
- */
-function denseLink(signals, harmonics) {
-  const w = [];
-  w.push(...new Uint8Array(Float64Array.of(30).buffer));
-  putU(w, 100); // stride frames
-  putU(w, 1); // repeats
-  putU(w, harmonics); // components
-  w.push(0); // flags
-  putU(w, harmonics);
-  putU(w, signals);
-  for (let i = 0; i < signals; i++) {
-    w.push(1 | (1 << 7)); // front-left, angle, standard name, default unit
-    const joint = Buffer.from(`j${i}`);
-    putU(w, joint.length);
-    w.push(...joint);
-    putU(w, 0); // start frame
-    w.push(...new Uint8Array(Float32Array.of(0.01).buffer));
-    putS(w, 9000); // bias
-    putS(w, 0); // bin 0
-    putU(w, harmonics);
-    for (let h = 1; h <= harmonics; h++) {
-      putS(w, 1 + ((h * 7 + i) % 13));
-      putS(w, -((h + i) % 5) - 1);
-    }
-  }
-  const bytes = Buffer.concat([Buffer.of(1), deflateRawSync(Buffer.from(w), { level: 9 })]);
-  return bytes.toString("base64url");
-}
 
 const timed = (f) => {
   const start = performance.now();
