@@ -20,6 +20,7 @@ export async function keeper(dom, app, undo) {
   });
   let kept = null; // the record kept last (an upload rides on it until it opens)
   let chain = Promise.resolve(); // saves one after another, in the order asked
+  let warning = null; // said once the next work is saved (the status is rewritten before)
 
   function save(work) {
     const done = chain.then(() => tabs.keep(work));
@@ -36,6 +37,8 @@ export async function keeper(dom, app, undo) {
     hooks.set('kept', r.kept);
     if (!r.kept) ui.addStatus(dom, `Not kept for the next visit: ${r.reason}.`);
     else if (!dom.status.textContent.endsWith(SAVED)) ui.addStatus(dom, SAVED);
+    if (warning && r.kept) ui.addStatus(dom, warning);
+    warning = null;
   }
 
   addEventListener('visibilitychange', () => {
@@ -47,16 +50,17 @@ export async function keeper(dom, app, undo) {
     /** A file given (not yet analysed) is kept at once beside the work on screen; says when another tab shows other work. */
     async upload(name, blob, settings) {
       const others = tabs.othersOpen().filter((n) => n !== name);
-      if (others.length > 0) {
-        ui.addStatus(dom, `Another tab shows ${others[0]}: it stays kept there; from now on a new visit opens ${name}, from this tab.`);
-      }
+      warning = others.length > 0 ? `Another tab shows ${others[0]}: it stays kept there; from now on a new visit opens ${name}, from this tab.` : null;
       const upload = store.uploadOf(name, blob, settings);
       hooks.set('uploadKept', null);
       const r = await save(kept ? { ...kept, upload } : upload);
       hooks.set('uploadKept', r.kept);
     },
     /** The upload did not open: the record holds the work on screen again. */
-    uploadFailed: () => (kept ? save(kept) : tabs.forget()),
+    uploadFailed() {
+      warning = null;
+      return kept ? save(kept) : tabs.forget();
+    },
     /**
      * At start: the kept work (this tab's, else the one saved last) opened with `open`
      * (main.js's load path): `{ shown }`, true when it is on screen, and `notice` when a
