@@ -56,3 +56,27 @@ test('small helpers', () => {
   const groups = state.groupByLeg([{ leg: 'rear-left' }, { leg: 'front-left' }, { leg: 'rear-left' }]);
   expect(groups.map((g) => [g.leg, g.items.map((i) => i.index)])).toStrictEqual([['front-left', [1]], ['rear-left', [0, 2]]]);
 });
+
+test('an undo history is saved and taken back only onto its own present', async () => {
+  const { history } = await import('../../www/js/undo.js');
+  const h = history({ a: 1 });
+  h.push({ a: 2 });
+  h.push({ a: 3, b: [1] });
+  h.undo();
+  const saved = JSON.parse(JSON.stringify(h.save()));
+  expect(saved).toStrictEqual({ past: [{ a: 1 }], present: { a: 2 }, future: [{ a: 3, b: [1] }] });
+  // A new page's history at the same present (its keys in another order) takes it back.
+  const again = history({ a: 2 });
+  expect(again.load(saved)).toBe(true);
+  expect(again.canUndo && again.canRedo).toBe(true);
+  expect(again.redo()).toStrictEqual({ a: 3, b: [1] });
+  expect(again.undo()).toStrictEqual({ a: 2 });
+  expect(again.undo()).toStrictEqual({ a: 1 });
+  // Another present, or something that is not a history: nothing changes.
+  const other = history({ a: 9 });
+  expect(other.load(saved)).toBe(false);
+  expect(other.load({ past: 'x', future: [] })).toBe(false);
+  expect(other.load(null)).toBe(false);
+  expect(other.canUndo).toBe(false);
+  expect(history({ b: [1], a: 3 }).load({ past: [], present: { a: 3, b: [1] }, future: [] })).toBe(true);
+});
