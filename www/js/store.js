@@ -5,13 +5,16 @@
 // record). A record is marked `opening` before it is restored and saved again only once it has
 // opened, so a state that breaks the page is never restored twice. The tabs tell each other
 // what they keep (BroadcastChannel), so a tab says when another one takes over what the next
-// visit opens. Nothing leaves the browser.
+// visit opens. The records of the eight tabs that saved last are kept. Nothing leaves the
+// browser.
 
 import { WORKER_THRESHOLD } from './analyst.js';
 
 const DB = 'gaitwave';
 const STORE = 'work';
 const LAST = 'last';
+const TABS = 'tabs'; // tab id -> when it saved last: the records beyond MAX_TABS are dropped
+const MAX_TABS = 8;
 const TAB_KEY = 'gaitwave-tab';
 
 /** The largest file kept (characters of text, or bytes of a large file's Blob). */
@@ -106,6 +109,20 @@ export async function tabStore(onOther = () => {}) {
     });
   }
   const get = (key) => run('readonly', (s) => s.get(key)).catch(() => null);
+  /** Notes this tab's save; the records of the oldest tabs beyond MAX_TABS go (never this one's: it saved just now). */
+  const prune = () =>
+    run('readwrite', (s) => {
+      const seen = s.get(TABS);
+      seen.onsuccess = () => {
+        const tabs = { ...(seen.result || {}), [id]: Date.now() };
+        for (const [tab] of Object.entries(tabs).sort((a, b) => b[1] - a[1]).slice(MAX_TABS)) {
+          delete tabs[tab];
+          s.delete(`tab:${tab}`);
+        }
+        s.put(tabs, TABS);
+      };
+      return seen;
+    });
   let restoredFrom = null; // the key of a record restored from another tab, marked `opening`
 
   return {
@@ -129,6 +146,7 @@ export async function tabStore(onOther = () => {}) {
       } catch (err) {
         return { kept: false, reason: err && err.message ? err.message : String(err) };
       }
+      prune().catch(() => {});
       mine = work.name;
       if (channel) channel.postMessage({ type: 'saved', tab: id, name: work.name });
       return { kept: true };
@@ -140,7 +158,8 @@ export async function tabStore(onOther = () => {}) {
      */
     async restore() {
       const last = await get(LAST);
-      const keys = [inherited && `tab:${inherited}`, last && last.tab && `tab:${last.tab}`].filter(Boolean);
+      // `current`: the one record of the page before records per tab.
+      const keys = [inherited && `tab:${inherited}`, last && last.tab && `tab:${last.tab}`, 'current'].filter(Boolean);
       for (const key of keys) {
         const work = await get(key);
         if (!work || (work.kind !== 'file' && work.kind !== 'model')) continue;
