@@ -58,7 +58,10 @@ cd "$fuzz"
 # With -jobs, libFuzzer writes the run's own lines to fuzz-0.log (untracked): shown after.
 rm -f fuzz-0.log
 status=0
-cargo +nightly fuzz run "$target" "corpus/$target" "seeds/$target" -- \
+# fuzz/corpora/<target>/ (committed): the corpus of the recorded runs, minimised
+# (`cargo fuzz cmin`), with no input derived from the horse clip (docs/robustness.md).
+mkdir -p "corpora/$target"
+cargo +nightly fuzz run "$target" "corpus/$target" "seeds/$target" "corpora/$target" -- \
   -max_total_time="$seconds" -jobs=1 -workers=1 -timeout=20 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 || status=$?
 tail -n 30 fuzz-0.log 2>/dev/null || true
 exit "$status"
