@@ -29,7 +29,7 @@ enum Source {
     /// The bytes as the payload of a link of either format.
     Payload(bool, Vec<u8>),
     /// A file to analyse (generated, or the raw text).
-    File(generate::Input),
+    File(Box<generate::Input>),
 }
 
 /// An edit of the model's signal `signal % signals`, as the studio sends it.
@@ -83,7 +83,7 @@ impl<'a> Arbitrary<'a> for Input {
         let source = match u.int_in_range(0u8..=3)? {
             0 => Source::Link(String::from_utf8_lossy(u.bytes(u.len())?).into_owned()),
             1 => Source::Payload(u.arbitrary()?, u.bytes(u.len())?.to_vec()),
-            _ => Source::File(u.arbitrary()?),
+            _ => Source::File(Box::new(u.arbitrary()?)),
         };
         Ok(Input {
             source,
