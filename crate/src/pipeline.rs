@@ -399,29 +399,34 @@ impl Pipeline {
             stride_proposal.as_ref(),
         )?;
         warnings.extend(stride_warnings);
-        let mean_cycles = match settings.stride_model {
-            StrideModel::One => Vec::new(),
+        let stride_phase = match settings.stride_model {
+            StrideModel::One => None,
             StrideModel::Mean => {
-                let cycles = gait.mean_cycles(kept);
-                if cycles.len() < 2 {
-                    warnings.push(format!(
-                        "the mean stride needs at least two foot-strike cycles and the feet give \
-                         {}: the model is one stride of the clip (strideModel \"one\")",
-                        cycles.len()
-                    ));
-                    Vec::new()
-                } else {
-                    if settings.start_frame != StartFrame::Auto {
-                        warnings.push(
-                            "the mean stride starts at a foot strike: the start frames set are \
-                             not used (they apply to strideModel \"one\")"
-                                .to_string(),
-                        );
-                    }
-                    cycles
+                let cycle_frames = stride_proposal
+                    .as_ref()
+                    .map_or(stride_frames as f64, |p| p.mean_cycle_frames);
+                let phase = gait.stride_phase(kept, cycle_frames);
+                if phase.is_none() {
+                    warnings.push(
+                        "the mean stride needs the feet's events over at least two strides \
+                         and they cover fewer: the model is one stride of the clip \
+                         (strideModel \"one\")"
+                            .to_string(),
+                    );
+                } else if settings.start_frame != StartFrame::Auto {
+                    warnings.push(
+                        "the mean stride starts at a foot strike: the start frames set are \
+                         not used (they apply to strideModel \"one\")"
+                            .to_string(),
+                    );
                 }
+                phase
             }
         };
+        let mean_cycles = stride_phase
+            .as_ref()
+            .map(gait::StridePhase::strides)
+            .unwrap_or_default();
         let stride_model = if mean_cycles.is_empty() {
             StrideModel::One
         } else {
@@ -464,11 +469,12 @@ impl Pipeline {
                 }
                 other => other,
             };
-            let (conditioned, mean_stride) = if let Some(&(first_strike, _)) = mean_cycles.first() {
-                // The cycles' mean stride stands in for the clip: one stride and its closing
-                // value, starting at the reference foot's strike.
-                let ms =
-                    gait::mean_stride(&sig.values, &mean_cycles, stride_frames).map_err(named)?;
+            let (conditioned, mean_stride) = if let Some(phase) = &stride_phase {
+                // The strides' mean, time-normalised by the feet's events, stands in for the
+                // clip: one stride and its closing value, from the reference foot's strike.
+                let ms = phase
+                    .mean_stride(&sig.values, stride_frames)
+                    .map_err(named)?;
                 let mut c = condition(
                     &ms.with_closing(),
                     stride_frames,
@@ -477,7 +483,7 @@ impl Pipeline {
                     settings.close_seam,
                 )
                 .map_err(named)?;
-                c.start_frame = first_strike;
+                c.start_frame = phase.start_frame();
                 (c, Some(ms))
             } else {
                 let proposed = || propose_start(&sig.values, stride_frames).unwrap_or(0);
@@ -543,8 +549,20 @@ impl Pipeline {
         };
         // The last guard: whatever the numbers did on the way, no NaN leaves an analysis.
         model.check_finite()?;
+        // The mean stride plays at the clip's own timing: each frame at its stride phase.
+        let model_times = stride_phase
+            .as_ref()
+            .map(|p| p.model_times(n_frames, stride_frames));
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
             let series = CompiledSeries::new(sm, model.period_s(), model.repeats);
+            if let Some(times) = &model_times {
+                let synth: Vec<f64> = times
+                    .iter()
+                    .map(|t| sm.bias + series.eval(t / fps))
+                    .collect();
+                sa.clip_error = error_between(&synth, &sa.signal.values);
+                continue;
+            }
             // At frame f the series depends only on (f - start) modulo its period in frames
             // (one stride when it holds stride harmonics only): evaluate each value once.
             let period_frames =

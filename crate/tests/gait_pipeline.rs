@@ -135,9 +135,16 @@ fn mean_stride_model_on_the_horse_clips() {
         assert_eq!(mean.model.stride_model, StrideModel::Mean, "{stem}");
         assert!(mean.mean_cycles.len() >= 2, "{stem}");
         assert_eq!(mean.stride_frames, one.stride_frames);
-        // The mean stride starts at the first averaged cycle's strike.
+        // The mean stride starts at the first reference strike within the events: where the
+        // first or the second stretch averaged begins (the first may be part of a stride).
+        let start = mean.signals[0].conditioned.start_frame;
+        assert!(
+            mean.mean_cycles.iter().take(2).any(|c| c.0 == start),
+            "{stem}: {start} {:?}",
+            mean.mean_cycles
+        );
         for sa in &mean.signals {
-            assert_eq!(sa.conditioned.start_frame, mean.mean_cycles[0].0);
+            assert_eq!(sa.conditioned.start_frame, start);
             let ms = sa.mean_stride.as_ref().unwrap();
             assert_eq!(ms.sd.len(), mean.stride_frames);
             assert!(ms.sd.iter().all(|s| s.is_finite() && *s >= 0.0));
@@ -148,7 +155,7 @@ fn mean_stride_model_on_the_horse_clips() {
             "| {stem} | {} | {e1:.2} | {em:.2} | {r:.3} |",
             mean.mean_cycles.len()
         );
-        assert!(r < 1.0, "{stem}: {r}");
+        assert!(r < 0.9, "{stem}: {r}");
         ratios.push(r);
         // The JS result and the exports say which model it is.
         let json = serde_json::to_value(mean.summary()).unwrap();
@@ -168,8 +175,11 @@ fn mean_stride_model_on_the_horse_clips() {
         let events = mean.model.events.as_ref().unwrap();
         assert_eq!(back.events.as_ref(), Some(events));
         assert_eq!(events.gait.as_deref(), Some("lateral-sequence walk"));
-        assert_eq!(
-            events.mean_cycles[0][0], mean.model.signals[0].start_frame,
+        assert!(
+            events
+                .mean_cycles
+                .iter()
+                .any(|c| c[0] == mean.model.signals[0].start_frame),
             "{stem}"
         );
         let first = mean.kinematics.first_row;
@@ -196,9 +206,11 @@ fn mean_stride_model_on_the_horse_clips() {
     }
     let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
     println!("average mean/one clipRmsError ratio: {avg:.3}");
-    // Measured 0.899 (docs/gait-events.md, section 6): the periodic mean stride drifts against
-    // cycles that vary by a frame or two, so the 0.8 is not reached played this way.
-    assert!(avg < 0.92, "{ratios:?}");
+    // Measured 0.808 (docs/gait-events.md, section 6), the mean stride time-normalised by all
+    // four feet's strikes and foot offs and played at the clip's own stride phase; 0.899 when
+    // it was cut at the reference strikes only and played periodically. The 0.8 is
+    // not reached: the frames both models miss (tracking swaps, the clip's ends) weigh alike.
+    assert!(avg < 0.82, "{ratios:?}");
 }
 
 /// Deterministic noise in [-1, 1].

@@ -13,6 +13,7 @@
 //! ```
 
 pub mod cycles;
+pub mod phase;
 pub mod stance;
 pub mod stride;
 
@@ -20,6 +21,7 @@ pub use cycles::{
     classify, limb_phases, name_gait, phase_between, Cycle, Gait, GaitName, LegEvents, LimbPhases,
     Phase,
 };
+pub use phase::StridePhase;
 pub use stance::{detect_stances, estimate_ground_speed, Stance, StanceOptions};
 pub use stride::{
     aligned_cycles, kept_bounds, mean_stride, propose_stride, MeanStride, StrideProposal,
@@ -159,6 +161,17 @@ impl GaitEvents {
         let phases = limb_phases(&legs);
         let gait = phases.as_ref().and_then(|p| classify(&legs, p));
         GaitEvents { legs, phases, gait }
+    }
+
+    /// The stride's phase over the kept file frames `kept` from every leg's events
+    /// ([`StridePhase::from_events`]), at a mean cycle of `cycle_frames`; `None` without limb
+    /// phases or below two whole strides.
+    pub fn stride_phase(
+        &self,
+        kept: std::ops::Range<usize>,
+        cycle_frames: f64,
+    ) -> Option<StridePhase> {
+        StridePhase::from_events(&self.legs, self.phases.as_ref()?, kept, cycle_frames)
     }
 
     /// The cycles a mean stride averages: every leg's cycles moved to the reference leg's
