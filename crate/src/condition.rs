@@ -210,19 +210,28 @@ pub struct StrideChoice {
 /// The stride policy: the caller's stride when `given`; else the one the gait events' cycles
 /// propose (`cycles`); else the one [`detect_stride`] proposes from the joint angles (from
 /// every signal when there are no angles), refused when it repeats below
-/// [`MIN_STRIDE_CORRELATION`]. Where the cycles propose the stride, weak repetition is a
-/// warning with both measures of confidence, and an autocorrelation that disagrees with the
-/// cycles is said. `n_frames` is the clip's kept frames.
+/// [`MIN_STRIDE_CORRELATION`] unless the feet were seen stepping. Where the cycles propose
+/// the stride, weak repetition is a warning with both measures of confidence, and an
+/// autocorrelation that disagrees with the cycles is said. `n_frames` is the clip's kept
+/// frames; `feet_stances` how many stances the feet gave (0 for a signals file).
+///
+/// Weak repetition is a warning, with the correlation as its confidence, wherever a stride
+/// can still be proposed: the feet gave fewer than two cycles but at least one stance (an
+/// animal that steps, seen in pieces: one entering and leaving the view, tracks with long
+/// gaps), and the clip holds the autocorrelation's lag twice. Without a stance, weak
+/// repetition is what noise gives (white noise over 120 frames peaks at 0.18), and a lag
+/// the clip does not hold twice was never seen to repeat: both stay errors.
 ///
 /// # Errors
 ///
-/// No stride proposed (neither cycles nor a clear autocorrelation peak), or a stride longer
-/// than the clip.
+/// No stride proposed (neither cycles, nor a clear autocorrelation peak, nor a weak one
+/// backed by the feet's stances), or a stride longer than the clip.
 pub fn choose_stride(
     signals: &[Signal],
     n_frames: usize,
     given: Option<usize>,
     cycles: Option<&StrideProposal>,
+    feet_stances: usize,
 ) -> Result<StrideChoice> {
     // Angles carry the gait; translations join only when there are no angles.
     let angle_values: Vec<&[f64]> = signals
@@ -271,8 +280,18 @@ pub fn choose_stride(
             (p.stride_frames, StrideSource::Cycles)
         }
         (None, None, Some(e)) => {
-            // Noise, or a clip too short to show a stride twice, peaks this low.
-            if e.correlation < MIN_STRIDE_CORRELATION {
+            let weak = e.correlation < MIN_STRIDE_CORRELATION;
+            if weak && feet_stances > 0 && 2 * e.stride_frames <= n_frames {
+                warnings.push(format!(
+                    "the signals repeat only weakly (autocorrelation {:.2} at {} frames, below \
+                     {MIN_STRIDE_CORRELATION}) and the feet give {feet_stances} stance(s) but \
+                     fewer than two foot-strike cycles: the stride of {} frames is the \
+                     autocorrelation's guess, with that confidence; check it against the raw \
+                     signals, or set the stride by hand",
+                    e.correlation, e.stride_frames, e.stride_frames
+                ));
+            } else if weak {
+                // Noise, or a clip too short to show a stride twice, peaks this low.
                 return Err(Error::analysis(format!(
                     "no clear stride: the signals of these {n_frames} frames repeat only weakly \
                      (autocorrelation {:.2} at {} frames, below {MIN_STRIDE_CORRELATION}) and \
@@ -575,22 +594,22 @@ mod tests {
             signal(SignalKind::Angle, gait(n, 24.0, 0.3)),
             signal(SignalKind::X, gait(n, 17.0, 0.0)),
         ];
-        let c = choose_stride(&signals, n, None, None).unwrap();
+        let c = choose_stride(&signals, n, None, None, 0).unwrap();
         assert_eq!(c.stride_frames, 24);
         assert_eq!(c.estimate.unwrap().stride_frames, 24);
         assert!(c.warnings.is_empty());
         // Without angles the translations decide.
-        let c = choose_stride(&signals[1..], n, None, None).unwrap();
+        let c = choose_stride(&signals[1..], n, None, None, 0).unwrap();
         assert_eq!(c.stride_frames, 17);
         // The caller's stride wins, with the proposal kept beside it; past half the clip it
         // is said, past the clip refused.
-        let c = choose_stride(&signals, n, Some(70), None).unwrap();
+        let c = choose_stride(&signals, n, Some(70), None, 0).unwrap();
         assert_eq!(
             (c.stride_frames, c.estimate.unwrap().stride_frames),
             (70, 24)
         );
         assert!(c.warnings[0].contains("only 1.7 strides"));
-        let e = choose_stride(&signals, n, Some(121), None)
+        let e = choose_stride(&signals, n, Some(121), None, 0)
             .unwrap_err()
             .to_string();
         assert!(
@@ -607,9 +626,15 @@ mod tests {
                 (state >> 11) as f64 / (1u64 << 53) as f64
             })
             .collect();
-        let e = choose_stride(&[signal(SignalKind::Angle, noise.clone())], n, None, None)
-            .unwrap_err()
-            .to_string();
+        let e = choose_stride(
+            &[signal(SignalKind::Angle, noise.clone())],
+            n,
+            None,
+            None,
+            0,
+        )
+        .unwrap_err()
+        .to_string();
         assert!(
             e.starts_with("no clear stride") || e.starts_with("no stride found"),
             "{e}"
@@ -630,6 +655,7 @@ mod tests {
             n,
             None,
             Some(&proposal(30)),
+            0,
         )
         .unwrap();
         assert_eq!((c.stride_frames, c.source), (30, StrideSource::Cycles));
@@ -641,17 +667,69 @@ mod tests {
             "{}",
             c.warnings[0]
         );
-        let c = choose_stride(&signals, n, None, Some(&proposal(24))).unwrap();
+        let c = choose_stride(&signals, n, None, Some(&proposal(24)), 0).unwrap();
         assert_eq!((c.stride_frames, c.source), (24, StrideSource::Cycles));
         assert!(c.warnings.is_empty(), "{:?}", c.warnings);
-        let c = choose_stride(&signals, n, None, Some(&proposal(30))).unwrap();
+        let c = choose_stride(&signals, n, None, Some(&proposal(30)), 0).unwrap();
         assert_eq!(c.stride_frames, 30);
         assert!(
             c.warnings[0].contains("the autocorrelation proposes 24 frames"),
             "{:?}",
             c.warnings
         );
-        let c = choose_stride(&signals, n, Some(26), Some(&proposal(30))).unwrap();
+        let c = choose_stride(&signals, n, Some(26), Some(&proposal(30)), 0).unwrap();
         assert_eq!((c.stride_frames, c.source), (26, StrideSource::Given));
+    }
+
+    #[test]
+    fn weak_repetition_with_stepping_feet_is_a_warning() {
+        // A gait buried in noise: the autocorrelation still finds its 30 frames, weakly.
+        let n = 196;
+        let mut state: u64 = 11;
+        let mut rnd = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let buried: Vec<f64> = gait(n, 30.0, 0.0)
+            .into_iter()
+            .map(|v| 0.25 * v + 40.0 * rnd())
+            .collect();
+        let signals = [signal(SignalKind::Angle, buried)];
+        let e = detect_stride(&[&signals[0].values]).unwrap();
+        assert!(
+            e.correlation < MIN_STRIDE_CORRELATION && e.stride_frames.abs_diff(30) <= 3,
+            "{e:?}"
+        );
+        // Without a stance it is what noise gives: an error, as before.
+        let err = choose_stride(&signals, n, None, None, 0)
+            .unwrap_err()
+            .to_string();
+        assert!(err.starts_with("no clear stride"), "{err}");
+        // With the feet seen stepping, the lag is proposed with a warning saying how weak.
+        let c = choose_stride(&signals, n, None, None, 3).unwrap();
+        assert_eq!(
+            (c.stride_frames, c.source),
+            (e.stride_frames, StrideSource::Autocorrelation)
+        );
+        assert_eq!(c.warnings.len(), 1, "{:?}", c.warnings);
+        assert!(
+            c.warnings[0].starts_with("the signals repeat only weakly (autocorrelation")
+                && c.warnings[0].contains(&format!("{:.2}", e.correlation))
+                && c.warnings[0].contains("3 stance(s)"),
+            "{}",
+            c.warnings[0]
+        );
+        // A lag the clip does not hold twice was never seen to repeat: still an error.
+        let short = e.stride_frames * 2 - 1;
+        let cut = [signal(
+            SignalKind::Angle,
+            signals[0].values[..short].to_vec(),
+        )];
+        match choose_stride(&cut, short, None, None, 3) {
+            Err(err) => assert!(err.to_string().starts_with("no "), "{err}"),
+            Ok(c) => assert!(2 * c.stride_frames <= short, "{c:?}"),
+        }
     }
 }

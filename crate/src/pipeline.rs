@@ -397,6 +397,7 @@ impl Pipeline {
             n_frames,
             settings.stride_frames,
             stride_proposal.as_ref(),
+            gait.legs.iter().map(|l| l.stances.len()).sum(),
         )?;
         warnings.extend(stride_warnings);
         let stride_phase = match settings.stride_model {

@@ -233,6 +233,9 @@ struct Quadruped {
     frames: usize,
     belt: bool,
     noise_px: f64,
+    /// More noise on the hips and knees only, px: the angles repeat weakly while the hooves
+    /// still show their stances.
+    joint_noise_px: f64,
     /// Frames whose likelihood is low for every point (the animal out of view).
     hidden: Vec<usize>,
 }
@@ -317,8 +320,9 @@ impl Quadruped {
                 let hidden = self.hidden.contains(&f);
                 for (j, pt) in [hip, knee, hoof].into_iter().enumerate() {
                     let salt = (3 * i + j) as u64;
-                    let x = pt.0 + self.noise_px * noise(f, 2 * salt);
-                    let y = pt.1 + self.noise_px * noise(f, 2 * salt + 1);
+                    let amp = self.noise_px + if j < 2 { self.joint_noise_px } else { 0.0 };
+                    let x = pt.0 + amp * noise(f, 2 * salt);
+                    let y = pt.1 + amp * noise(f, 2 * salt + 1);
                     let lik = if hidden { 0.05 } else { 0.95 };
                     s += &format!(",{x:.3},{y:.3},{lik}");
                 }
@@ -423,6 +427,7 @@ fn synthetic_clips_over_ground_and_on_a_belt() {
         frames: 200,
         belt: false,
         noise_px: 1.0,
+        joint_noise_px: 0.0,
         hidden: Vec::new(),
     };
     base.check("over ground");
@@ -439,6 +444,7 @@ fn synthetic_clips_over_ground_and_on_a_belt() {
         frames: 200,
         belt: false,
         noise_px: 1.5,
+        joint_noise_px: 0.0,
     }
     .check("with gaps");
 }
@@ -451,6 +457,7 @@ fn an_animal_entering_and_leaving_the_frame() {
         frames: 220,
         belt: false,
         noise_px: 1.0,
+        joint_noise_px: 0.0,
         hidden: (0..25).chain(195..220).collect(),
     };
     let a = clip.check("entering and leaving");
@@ -463,4 +470,84 @@ fn an_animal_entering_and_leaving_the_frame() {
             assert!((25..195).contains(&start), "{s}");
         }
     }
+}
+
+/// An animal that enters, leaves and re-enters the view: four gaps of 17 to 24 frames, the
+/// angles noisy (the hips and knees tracked badly), the hooves clean. The feet give stances
+/// but no whole cycle, and the angles repeat only weakly: the autocorrelation's stride is
+/// proposed with a warning, where this was an error ("no clear stride") before.
+#[test]
+fn weak_repetition_with_long_gaps_is_a_warning() {
+    let clip = Quadruped {
+        cycle: 24.0,
+        duty: 0.65,
+        frames: 200,
+        belt: false,
+        noise_px: 1.0,
+        joint_noise_px: 60.0,
+        hidden: (0..15)
+            .chain(41..58)
+            .chain(84..103)
+            .chain(129..150)
+            .chain(176..200)
+            .collect(),
+    };
+    let a = analyze(&clip.csv(), &clip.settings("one")).unwrap();
+    let stances: usize = a.gait.legs.iter().map(|l| l.stances.len()).sum();
+    let cycles: usize = a.gait.legs.iter().map(|l| l.cycles.len()).sum();
+    assert!(
+        stances > 0 && cycles < 2,
+        "{stances} stances, {cycles} cycles"
+    );
+    // No stance where the animal was out of view.
+    for l in &a.gait.legs {
+        for s in &l.stances {
+            assert!(
+                (s.start_frame..s.end_frame).all(|f| !clip.hidden.contains(&f)),
+                "{s:?}"
+            );
+        }
+    }
+    let e = a.stride_estimate.unwrap();
+    assert!(
+        e.correlation < gaitwave::pipeline::MIN_STRIDE_CORRELATION,
+        "{e:?}"
+    );
+    assert_eq!(a.stride_source, StrideSource::Autocorrelation);
+    assert_eq!(a.stride_frames, e.stride_frames);
+    let w = a
+        .warnings
+        .iter()
+        .find(|w| w.starts_with("the signals repeat only weakly"))
+        .unwrap_or_else(|| panic!("{:?}", a.warnings));
+    assert!(
+        w.contains(&format!("{:.2}", e.correlation)) && w.contains("stance(s)"),
+        "{w}"
+    );
+    // The same clip as signals without feet (its angles only) is what noise gives: an error
+    // that offers the stride by hand.
+    let mut table = String::from("frame");
+    let angles: Vec<_> = a
+        .signals
+        .iter()
+        .filter(|s| s.signal.id.kind == SignalKind::Angle)
+        .collect();
+    for s in &angles {
+        table += &format!(",{}_deg", s.signal.id.name.replace('.', "_"));
+    }
+    table += "\n";
+    for f in 0..a.kinematics.frames() {
+        table += &f.to_string();
+        for s in &angles {
+            table += &format!(",{:.4}", s.signal.values[f]);
+        }
+        table += "\n";
+    }
+    let plain = Settings::from_options(&Options {
+        fps: Some(30.0),
+        ..Default::default()
+    })
+    .unwrap();
+    let err = analyze(&table, &plain).unwrap_err().to_string();
+    assert!(err.starts_with("no clear stride"), "{err}");
 }
