@@ -31,6 +31,9 @@ pub enum Chart {
     Phase,
     /// `series`: the upsampled signal against the K-term series (stage 5).
     Series,
+    /// `footfall`: the footfall (Hildebrand) diagram of the clip's gait events, every foot
+    /// at once (the signal index is not used).
+    Footfall,
 }
 
 /// The stage whose output a chart draws (docs/method.md, sections 1 to 5), and so the input
@@ -84,7 +87,7 @@ pub struct ChartSpec {
 }
 
 /// Every chart, in the order the API lists them: the one place a chart is named.
-pub const CHARTS: [ChartSpec; 7] = [
+pub const CHARTS: [ChartSpec; 8] = [
     spec(
         Chart::Raw,
         "raw",
@@ -133,6 +136,13 @@ pub const CHARTS: [ChartSpec; 7] = [
         "Fourier series",
         Stage::Series,
         ChartKind::Series,
+    ),
+    spec(
+        Chart::Footfall,
+        "footfall",
+        "Footfall diagram",
+        Stage::Signal,
+        ChartKind::Footfall,
     ),
 ];
 
@@ -253,7 +263,7 @@ const STEM_BINS: usize = 100;
 
 impl Chart {
     /// Every chart, in the order the API lists them.
-    pub const ALL: [Chart; 7] = [
+    pub const ALL: [Chart; 8] = [
         Chart::Raw,
         Chart::RawCompact,
         Chart::Extension,
@@ -261,6 +271,7 @@ impl Chart {
         Chart::Amplitude,
         Chart::Phase,
         Chart::Series,
+        Chart::Footfall,
     ];
 
     /// The chart's row of [`CHARTS`].
@@ -306,12 +317,14 @@ impl Chart {
     }
 
     /// Draws the chart of stages 1 to 4 from its input; the series chart (stage 5), which
-    /// keeps a memo between draws, is drawn by [`crate::plot::series::draw_series_kept`].
+    /// keeps a memo between draws, is drawn by [`crate::plot::series::draw_series_kept`], and
+    /// the footfall diagram, which draws the events and not a signal, by
+    /// [`crate::plot::footfall::draw_footfall`].
     ///
     /// # Errors
     ///
-    /// A chart of stages 1 to 3 without the file, the series chart, or the chart's own
-    /// errors (no finite value, the backend's errors).
+    /// A chart of stages 1 to 3 without the file, the series chart or the footfall diagram,
+    /// or the chart's own errors (no finite value, the backend's errors).
     pub fn draw<DB: DrawingBackend>(
         self,
         area: &DrawingArea<DB, Shift>,
@@ -327,6 +340,9 @@ impl Chart {
             Chart::Phase => draw_stems(area, input.spectrum, STEM_BINS, StemMode::Phase),
             Chart::Series => Err(Error::analysis(
                 "internal: the series chart is drawn with its memo",
+            )),
+            Chart::Footfall => Err(Error::analysis(
+                "internal: the footfall diagram is drawn from the events",
             )),
         }
     }
@@ -344,7 +360,7 @@ mod tests {
         }
         assert_eq!(
             Chart::from_name("pie").unwrap_err().to_string(),
-            "chart: unknown chart \"pie\" (raw, rawCompact, extension, upsampled, amplitude, phase, series)"
+            "chart: unknown chart \"pie\" (raw, rawCompact, extension, upsampled, amplitude, phase, series, footfall)"
         );
     }
 

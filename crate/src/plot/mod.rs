@@ -29,6 +29,7 @@ use crate::kinematics::{Signal, SignalId};
 
 pub mod charts;
 pub mod extension;
+pub mod footfall;
 pub mod raw;
 pub mod readout;
 pub mod rig_view;

@@ -2,6 +2,7 @@
 
 use crate::plot::charts::ChartInput;
 use crate::plot::fmt_num;
+use crate::plot::footfall::{leg_words, FootfallInput, ROWS};
 use crate::plot::stems::amplitude_db;
 
 /// The charts a read-out can be asked of.
@@ -19,6 +20,9 @@ pub enum ChartKind {
     Phase,
     /// Upsampled signal against the K-term series, seconds.
     Series,
+    /// The footfall diagram, file frames: read from the events ([`footfall`]), not from a
+    /// signal.
+    Footfall,
 }
 
 /// What the chart shows at data x (frames, seconds or a bin, by chart). `series` is the
@@ -41,6 +45,8 @@ pub fn readout<'a>(
         ((t / period_s * n as f64).round().max(0.0) as usize) % n.max(1)
     };
     match chart {
+        // A signal's input holds no events: the session reads the diagram with `footfall`.
+        ChartKind::Footfall => String::new(),
         ChartKind::Raw | ChartKind::Extension => {
             let Some(sa) = input.clip else {
                 return String::new();
@@ -124,6 +130,56 @@ pub fn readout<'a>(
             s
         }
     }
+}
+
+/// What the footfall diagram shows at file frame `x`, in a sentence: which feet are on the
+/// ground and which swing, e.g. "frame 52: on the ground left hind, right fore; in the air
+/// left fore, right hind". A foot with no event around that frame is "not known"; `x` is
+/// clamped to the kept frames.
+pub fn footfall(input: &FootfallInput, x: f64) -> String {
+    let lo = input.frames.start as f64;
+    let hi = input.frames.end.saturating_sub(1).max(input.frames.start) as f64;
+    let f = if x.is_finite() {
+        x.round().clamp(lo, hi)
+    } else {
+        lo
+    } as usize;
+    let (mut down, mut up, mut unknown) = (Vec::new(), Vec::new(), Vec::new());
+    for leg in ROWS {
+        let Some(l) = input
+            .legs
+            .iter()
+            .find(|l| l.leg == leg && !l.stances.is_empty())
+        else {
+            unknown.push(leg_words(leg));
+            continue;
+        };
+        let first = l.stances.first().map_or(0, |s| s.0);
+        let last = l.stances.last().map_or(0, |s| s.1);
+        if l.stances.iter().any(|&(a, b)| (a..b).contains(&f)) {
+            down.push(leg_words(leg));
+        } else if (first..last).contains(&f) {
+            up.push(leg_words(leg));
+        } else {
+            unknown.push(leg_words(leg));
+        }
+    }
+    let list = |v: &[&str]| {
+        if v.is_empty() {
+            "none".to_string()
+        } else {
+            v.join(", ")
+        }
+    };
+    let mut text = format!(
+        "frame {f}: on the ground {}; in the air {}",
+        list(&down),
+        list(&up)
+    );
+    if !unknown.is_empty() {
+        text += &format!("; not known {}", unknown.join(", "));
+    }
+    text
 }
 
 #[cfg(test)]

@@ -232,6 +232,11 @@ impl Session {
             return Err(Error::analysis("readout: x must be finite"));
         }
         self.prepare(chart, signal, components)?;
+        if chart == Chart::Footfall {
+            let a = self.analysis.as_ref().ok_or_else(no_file)?;
+            let input = crate::plot::footfall::FootfallInput::from_analysis(a);
+            return Ok(crate::plot::readout::footfall(&input, x));
+        }
         let (input, fps, model) = self.input(signal)?;
         let series = self
             .series
@@ -293,6 +298,11 @@ impl Session {
     ) -> Result<ChartInfo> {
         let (input, fps, model) = self.input(signal)?;
         match chart {
+            Chart::Footfall => {
+                let a = self.analysis.as_ref().ok_or_else(no_file)?;
+                let input = crate::plot::footfall::FootfallInput::from_analysis(a);
+                crate::plot::footfall::draw_footfall(root, &input)
+            }
             Chart::Series => {
                 let series = self
                     .series
