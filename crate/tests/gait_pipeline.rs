@@ -551,3 +551,52 @@ fn weak_repetition_with_long_gaps_is_a_warning() {
     let err = analyze(&table, &plain).unwrap_err().to_string();
     assert!(err.starts_with("no clear stride"), "{err}");
 }
+
+/// The closing note's table (docs/gait-events.md, section 6): per horse clip the detected
+/// cycles, duty factors, limb phases and gait name, and the mean-stride against the
+/// one-stride clip error. `cargo test -p gaitwave --test gait_pipeline closing_note --
+/// --nocapture` prints it.
+#[test]
+fn closing_note_table() {
+    println!("| clip | cycles FL/FR/RL/RR | duty factors FL/FR/RL/RR | RR after RL | FR after FL | fore lag | gait (hind duty, fore lag) | stride | one-stride clip RMS | mean-stride clip RMS | ratio |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    let order = [
+        Leg::FrontLeft,
+        Leg::FrontRight,
+        Leg::RearLeft,
+        Leg::RearRight,
+    ];
+    let mut pipeline = Pipeline::new();
+    let mut ratios = Vec::new();
+    for (stem, _) in CLIPS {
+        let text = horse(stem);
+        let one = pipeline.analyze(&text, &settings("one")).unwrap();
+        let mean = pipeline.rerun(&one, &text, &settings("mean")).unwrap();
+        let g = &one.gait;
+        let leg = |l: Leg| g.legs.iter().find(|e| e.leg == l).unwrap();
+        let phases = g.phases.as_ref().unwrap();
+        let gait = g.gait.unwrap();
+        let (e1, em) = (angle_clip_rms(&one), angle_clip_rms(&mean));
+        ratios.push(em / e1);
+        let short = stem.split('_').nth(1).unwrap_or(stem);
+        println!(
+            "| {short} | {} | {} | {} | {} | {} | {} ({:.2}, {:.2}) | {} | {e1:.2} | {em:.2} | {:.3} |",
+            order.map(|l| leg(l).cycles.len().to_string()).join("/"),
+            order
+                .map(|l| leg(l).duty_factor.map_or("-".into(), |d| format!("{d:.2}")))
+                .join("/"),
+            fraction(phases.hind_pair),
+            fraction(phases.fore_pair),
+            fraction(phases.fore_lag),
+            gait.name.name(),
+            gait.hind_duty_factor,
+            gait.fore_lag_fraction,
+            one.stride_frames,
+            em / e1
+        );
+        assert_eq!(mean.model.stride_model, StrideModel::Mean, "{stem}");
+    }
+    let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
+    println!("| average | | | | | | | | | | {avg:.3} |");
+    assert!(avg < 0.82, "{ratios:?}");
+}

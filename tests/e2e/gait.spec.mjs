@@ -106,3 +106,66 @@ test('a clip with no stride offers a stride control in the message', async ({ pa
   expect(await page.inputValue('#stride-frames')).toBe('8');
   expect(await page.textContent('#sum-frames')).toMatch(/at 14 fps/);
 });
+
+test('a file waiting for its joint map gets the stride control where no stride is found', async ({ page, goto, shots }) => {
+  await goto('/');
+  await ready(page);
+  // 20 frames of a made-up animal (points a, b, c, d) striding every 18: its names fit no
+  // preset, and once mapped it holds no stride twice.
+  const rows = ['frame,a_x,a_y,b_x,b_y,c_x,c_y,d_x,d_y'];
+  for (let f = 0; f < 20; f++) {
+    const w = (2 * Math.PI * f) / 18;
+    const ax = 100 + 3 * f;
+    const bx = ax + 20 * Math.sin(w);
+    const cx = bx + 15 * Math.sin(w + 1);
+    const dx = cx + 10 * Math.sin(w + 2);
+    rows.push([f, ax, 100, bx, 150, cx, 200, dx, 240].map((v) => v.toFixed(3)).join(','));
+  }
+  const n = await analyses(page);
+  await page.setInputFiles('#file-input', { name: 'stub.csv', mimeType: 'text/csv', buffer: Buffer.from(rows.join('\n')) });
+  await page.waitForSelector('#jointmap[open] #jointmap-hint:not([hidden])');
+  // A setting touched while the file waits for its joint map is the file's.
+  await page.fill('#fps', '12');
+  await page.press('#fps', 'Tab');
+  expect(await analyses(page)).toBe(n);
+  const leg = page.locator('.jm-leg[data-leg="front-left"]');
+  for (const [i, p] of ['a', 'b', 'c', 'd'].entries()) {
+    if ((await leg.locator('select').count()) <= i) await leg.getByRole('button', { name: 'Add point' }).click();
+    await leg.locator('select').nth(i).selectOption(p);
+  }
+  await page.click('#jm-apply');
+  await page.waitForSelector('#error:not([hidden])');
+  expect(await page.textContent('#error-text')).toMatch(/^stub\.csv: no (clear stride|stride found)/);
+  // The stride control is in the message, and the message where the user is looking.
+  await page.waitForSelector('#error-stride:not([hidden])');
+  const box = await page.locator('#error').boundingBox();
+  const viewport = page.viewportSize();
+  expect(box.y >= 0 && box.y + box.height <= viewport.height).toBeTruthy();
+  await shots.of('#error', 'stride-control-jointmap');
+  expect(await analyses(page)).toBe(n);
+  await page.fill('#error-stride-frames', '9');
+  await page.click('#error-stride-apply');
+  await nextAnalysis(page, n);
+  expect(await page.isVisible('#error')).toBe(false);
+  expect(await page.textContent('#status')).toMatch(/Analysed stub\.csv/);
+  expect(await page.inputValue('#stride-frames')).toBe('9');
+  expect(await page.textContent('#sum-frames')).toMatch(/at 12 fps/);
+});
+
+test('the footfall diagram reads out which feet are on the ground and exports as SVG', async ({ page, goto }) => {
+  await goto('/');
+  await ready(page);
+  await page.waitForSelector('#footfall:not([hidden])');
+  const chart = page.locator('#footfall-chart');
+  const b = await chart.boundingBox();
+  await page.mouse.move(b.x + b.width * 0.6, b.y + b.height * 0.5);
+  await page.waitForFunction(() => /^frame \d+: on the ground /.test(document.getElementById('footfall-readout').textContent));
+  expect(await page.textContent('#footfall-readout')).toMatch(/^frame \d+: on the ground [a-z ,]+; in the air [a-z ,]+/);
+  // The same chart as an SVG document, from the crate's SVG backend.
+  await page.selectOption('#export-chart', 'footfall');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-svg')]);
+  expect(download.suggestedFilename()).toBe('gaitwave-footfall.svg');
+  const svg = await (await download.createReadStream()).toArray().then((b) => Buffer.concat(b).toString('utf8'));
+  expect(svg).toMatch(/^<svg/);
+  expect(svg).toMatch(/Footfalls: lateral-sequence walk/);
+});

@@ -118,6 +118,7 @@ export function lookup() {
       amplitude: $('chart-amplitude'),
       phase: $('chart-phase'),
       series: $('chart-series'),
+      footfall: $('footfall-chart'),
     },
   };
 }

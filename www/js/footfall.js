@@ -1,10 +1,11 @@
-// The footfall (Hildebrand) diagram of an analysis: one row of stance bars per leg over the
-// clip, drawn on a canvas from the result's events, with the duty factors, the limb phases
-// against the thesis's assumed half cycle, and the gait named by Hildebrand's two numbers.
-// Its elements are the `#footfall` section's (index.html); it reads a result and never
-// writes the controller's state.
+// The footfall (Hildebrand) diagram of an analysis: the crate's `footfall` chart (one row of
+// stance bars per leg over the clip, the duty factors, the limb phases against the thesis's
+// assumed half cycle, the gait named by Hildebrand's two numbers), drawn and read out through
+// the same chart registry as the stage charts, and the numbers under it. Its elements are the
+// `#footfall` section's (index.html); it reads a result and never writes the controller's
+// state.
 
-import { fit } from './canvas.js';
+import { chartView } from './charts.js';
 import { $ } from './dom.js';
 import { legLabel } from './state.js';
 
@@ -73,76 +74,35 @@ export function footfallLines(result) {
   return lines;
 }
 
-/** Draws the stance bars of `result` on `canvas` (its CSS size times devicePixelRatio). */
-function draw(canvas, result) {
-  fit(canvas);
-  const ctx = canvas.getContext('2d');
-  const dpr = canvas.width / Math.max(1, canvas.clientWidth);
-  const W = canvas.clientWidth;
-  const H = canvas.clientHeight;
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.clearRect(0, 0, W, H);
-  const style = getComputedStyle(canvas);
-  const ink = style.color || '#222';
-  const left = 150;
-  const right = 12;
-  const top = 8;
-  const axis = 30;
-  const rowH = (H - top - axis) / ROWS.length;
-  const first = result.firstRow;
-  const last = result.firstRow + result.frames;
-  const x = (f) => left + ((f - first) / Math.max(1, last - first)) * (W - left - right);
-  ctx.font = '12px system-ui, sans-serif';
-  ctx.textBaseline = 'middle';
-  // The cycles the mean stride averaged, shaded behind the bars.
-  ctx.fillStyle = 'rgba(120, 120, 200, 0.12)';
-  for (const c of result.meanCycles || []) ctx.fillRect(x(c.start), top, x(c.end) - x(c.start), rowH * ROWS.length);
-  ROWS.forEach((leg, i) => {
-    const y = top + i * rowH;
-    const l = result.legs.find((r) => r.leg === leg);
-    ctx.fillStyle = ink;
-    ctx.fillText(`${legLabel(leg)}${l && l.dutyFactor != null ? ` ${fmt(l.dutyFactor)}` : ''}`, 4, y + rowH / 2);
-    ctx.strokeStyle = 'rgba(128, 128, 128, 0.5)';
-    ctx.beginPath();
-    ctx.moveTo(left, y + rowH / 2);
-    ctx.lineTo(W - right, y + rowH / 2);
-    ctx.stroke();
-    ctx.fillStyle = leg.startsWith('rear') ? '#2f6db5' : '#c2571a';
-    for (const s of l ? l.stances : []) ctx.fillRect(x(s.start), y + rowH * 0.2, Math.max(1, x(s.end) - x(s.start)), rowH * 0.6);
-  });
-  // The frame axis: file frames, as firstRow counts them.
-  ctx.fillStyle = ink;
-  ctx.strokeStyle = ink;
-  const yAxis = top + rowH * ROWS.length + 4;
-  ctx.beginPath();
-  ctx.moveTo(left, yAxis);
-  ctx.lineTo(W - right, yAxis);
-  ctx.stroke();
-  const step = Math.max(1, Math.pow(10, Math.floor(Math.log10(Math.max(1, last - first) / 2))));
-  ctx.textAlign = 'center';
-  for (let f = Math.ceil(first / step) * step; f <= last; f += step) {
-    ctx.fillRect(x(f), yAxis, 1, 4);
-    ctx.fillText(String(f), x(f), yAxis + 14);
-  }
-  ctx.textAlign = 'left';
-  ctx.fillText('frame', 4, yAxis + 14);
-}
-
 /**
- * The footfall view: `show(result)` draws the diagram and its numbers for a file's analysis
- * (hidden for a model alone, which has no events); `redraw()` after a resize.
+ * The footfall view drawing with the session `api` (its `draw` and `readout`, as for the
+ * stage charts); `onError(err)` shows a failure. `show(result)` draws the diagram and its
+ * numbers for a file's analysis (hidden for a model alone, which has no events); a resize
+ * draws it again.
  */
-export function footfallView() {
+export function footfallView(api, onError) {
   const el = elements();
-  let shown = null;
-  const observer = new ResizeObserver(() => shown && draw(el.canvas, shown));
+  const chart = chartView(el.canvas, 'footfall', {
+    draw: (name, canvas, signal, k) => api.draw(name, canvas, signal, k),
+    readout: (name, signal, x, k) => api.readout(name, signal, x, k),
+    onError,
+  });
+  let shown = false;
+  const observer = new ResizeObserver(() => {
+    if (!shown) return;
+    try {
+      chart.redraw();
+    } catch (err) {
+      onError(err);
+    }
+  });
   observer.observe(el.canvas);
   return {
     show(result) {
       const legs = (result && result.legs) || [];
       const has = legs.some((l) => l.stances && l.stances.length > 0);
       el.section.hidden = !has;
-      shown = has ? result : null;
+      shown = has;
       if (!has) return;
       const g = result.gait;
       el.canvas.setAttribute(
@@ -163,7 +123,8 @@ export function footfallView() {
           return div;
         }),
       );
-      draw(el.canvas, result);
+      // Every foot at once: the chart takes no signal, the registry's draw still asks one.
+      chart.render(0);
     },
   };
 }

@@ -52,7 +52,7 @@ async function main() {
   /** Runs `work`, a drawing step: a failure is shown, the state stays. */
   const drawing = (work) => { try { work(); } catch (err) { fail(err); } }; // prettier-ignore
   const view = analysisView(dom, api, fail, (edits, record) => steps.edited(edits, record));
-  const footfall = footfallView();
+  const footfall = footfallView(api, fail);
   const prompts = gaitPrompts(dom, {
     setting: (key, value, what) => setting(key, value, what),
     fps: (fps) => setting('fps', fps, 'Frame rate (fps)'),
