@@ -50,6 +50,34 @@ fn fraction(p: Option<gaitwave::gait::Phase>) -> String {
     p.map_or("-".into(), |p| format!("{:.2}", p.fraction))
 }
 
+/// The events' cells of a table row: cycles and duty factors per leg (FL/FR/RL/RR), the
+/// hind and fore pairs' phases, the fore lag, and the gait with Hildebrand's two numbers.
+fn event_cells(a: &Analysis) -> String {
+    let g = &a.gait;
+    let order = [
+        Leg::FrontLeft,
+        Leg::FrontRight,
+        Leg::RearLeft,
+        Leg::RearRight,
+    ];
+    let leg = |l: Leg| g.legs.iter().find(|e| e.leg == l).unwrap();
+    let phases = g.phases.as_ref().unwrap();
+    let gait = g.gait.unwrap();
+    format!(
+        "{} | {} | {} | {} | {} | {} ({:.2}, {:.2})",
+        order.map(|l| leg(l).cycles.len().to_string()).join("/"),
+        order
+            .map(|l| leg(l).duty_factor.map_or("-".into(), |d| format!("{d:.2}")))
+            .join("/"),
+        fraction(phases.hind_pair),
+        fraction(phases.fore_pair),
+        fraction(phases.fore_lag),
+        gait.name.name(),
+        gait.hind_duty_factor,
+        gait.fore_lag_fraction,
+    )
+}
+
 #[test]
 fn horse_clips_carry_their_events_into_the_summary() {
     println!("| clip | cycles FL/FR/RL/RR | duty factors | RR after RL | FR after FL | fore lag | gait | stride (source) |");
@@ -58,27 +86,12 @@ fn horse_clips_carry_their_events_into_the_summary() {
         let a = analyze(&horse(stem), &settings("one")).unwrap();
         let g = &a.gait;
         assert_eq!(g.legs.len(), 4, "{stem}");
-        let order = [
-            Leg::FrontLeft,
-            Leg::FrontRight,
-            Leg::RearLeft,
-            Leg::RearRight,
-        ];
         let leg = |l: Leg| g.legs.iter().find(|e| e.leg == l).unwrap();
         let phases = g.phases.as_ref().unwrap();
         let gait = g.gait.unwrap();
         println!(
-            "| {stem} | {} | {} | {} | {} | {} | {} ({:.2}, {:.2}) | {} ({:?}) |",
-            order.map(|l| leg(l).cycles.len().to_string()).join("/"),
-            order
-                .map(|l| leg(l).duty_factor.map_or("-".into(), |d| format!("{d:.2}")))
-                .join("/"),
-            fraction(phases.hind_pair),
-            fraction(phases.fore_pair),
-            fraction(phases.fore_lag),
-            gait.name.name(),
-            gait.hind_duty_factor,
-            gait.fore_lag_fraction,
+            "| {stem} | {} | {} ({:?}) |",
+            event_cells(&a),
             a.stride_frames,
             a.stride_source
         );
@@ -560,41 +573,22 @@ fn weak_repetition_with_long_gaps_is_a_warning() {
 fn closing_note_table() {
     println!("| clip | cycles FL/FR/RL/RR | duty factors FL/FR/RL/RR | RR after RL | FR after FL | fore lag | gait (hind duty, fore lag) | stride | one-stride clip RMS | mean-stride clip RMS | ratio |");
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
-    let order = [
-        Leg::FrontLeft,
-        Leg::FrontRight,
-        Leg::RearLeft,
-        Leg::RearRight,
-    ];
     let mut pipeline = Pipeline::new();
     let mut ratios = Vec::new();
     for (stem, _) in CLIPS {
         let text = horse(stem);
         let one = pipeline.analyze(&text, &settings("one")).unwrap();
         let mean = pipeline.rerun(&one, &text, &settings("mean")).unwrap();
-        let g = &one.gait;
-        let leg = |l: Leg| g.legs.iter().find(|e| e.leg == l).unwrap();
-        let phases = g.phases.as_ref().unwrap();
-        let gait = g.gait.unwrap();
+        assert_eq!(mean.model.stride_model, StrideModel::Mean, "{stem}");
         let (e1, em) = (angle_clip_rms(&one), angle_clip_rms(&mean));
         ratios.push(em / e1);
         let short = stem.split('_').nth(1).unwrap_or(stem);
         println!(
-            "| {short} | {} | {} | {} | {} | {} | {} ({:.2}, {:.2}) | {} | {e1:.2} | {em:.2} | {:.3} |",
-            order.map(|l| leg(l).cycles.len().to_string()).join("/"),
-            order
-                .map(|l| leg(l).duty_factor.map_or("-".into(), |d| format!("{d:.2}")))
-                .join("/"),
-            fraction(phases.hind_pair),
-            fraction(phases.fore_pair),
-            fraction(phases.fore_lag),
-            gait.name.name(),
-            gait.hind_duty_factor,
-            gait.fore_lag_fraction,
+            "| {short} | {} | {} | {e1:.2} | {em:.2} | {:.3} |",
+            event_cells(&one),
             one.stride_frames,
             em / e1
         );
-        assert_eq!(mean.model.stride_model, StrideModel::Mean, "{stem}");
     }
     let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
     println!("| average | | | | | | | | | | {avg:.3} |");

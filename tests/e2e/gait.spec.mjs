@@ -157,8 +157,9 @@ test('the footfall diagram reads out which feet are on the ground and exports as
   await ready(page);
   await page.waitForSelector('#footfall:not([hidden])');
   const chart = page.locator('#footfall-chart');
+  await chart.scrollIntoViewIfNeeded();
   const b = await chart.boundingBox();
-  await page.mouse.move(b.x + b.width * 0.6, b.y + b.height * 0.5);
+  await chart.hover({ position: { x: b.width * 0.6, y: b.height * 0.5 } });
   await page.waitForFunction(() => /^frame \d+: on the ground /.test(document.getElementById('footfall-readout').textContent));
   expect(await page.textContent('#footfall-readout')).toMatch(/^frame \d+: on the ground [a-z ,]+; in the air [a-z ,]+/);
   // The same chart as an SVG document, from the crate's SVG backend.

@@ -6,7 +6,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{fmt_num, info_of, palette, plot_error, tick, ChartInfo, Scale};
+use super::{caption_font, fmt_num, info_of, palette, plot_error, tick, ChartInfo, Scale};
 use crate::chains::Leg;
 use crate::error::{Error, Result};
 use crate::pipeline::Analysis;
@@ -138,17 +138,26 @@ pub fn draw_footfall<DB: DrawingBackend>(
     area.fill(&palette::BACKGROUND).map_err(plot_error)?;
     let caption = match input.gait {
         Some((name, duty, lag)) => format!(
-            "Footfalls: {name} (hind duty factor {}, fore lag {} of the cycle)",
+            "Footfalls: {name} (hind duty {}, fore lag {})",
             fmt_num(duty, 2),
             fmt_num(lag, 2)
         ),
         None => "Footfalls: the gait is not named (too few cycles)".to_string(),
     };
     let x_desc = format!(
-        "file frame; right after left: hind {}, fore {} of the cycle (the thesis assumes 0.5)",
+        "file frame; right after left: hind {}, fore {} (thesis 0.5)",
         num(input.hind_pair),
         num(input.fore_pair)
     );
+    // A narrow canvas (the page's side column) shrinks the texts to fit, not clips them: the
+    // row labels' strip is as wide as "right hind 0.75" at the label font (glyphs of at most
+    // 0.65 em, plotters writing 1/1.24 of the size given), the axis title as wide as the plot.
+    let width = area.dim_in_pixel().0;
+    let caption_size = caption_font(s.font(16.0), &caption, width);
+    let label_size = s.font(13.0);
+    let labels_px = (15.0 * 0.65 * label_size / 1.24).ceil() as i32 + s.px(12.0);
+    let plot_px = (width as i32 - labels_px - 2 * s.px(8.0)).max(1) as u32;
+    let desc_size = caption_font(s.font(13.0), &x_desc, plot_px);
     let row_label = |v: &f64| -> String {
         let i = ROWS.len() as f64 - 1.0 - v.round();
         if (v - v.round()).abs() > 1e-6 || !(0.0..ROWS.len() as f64).contains(&i) {
@@ -162,18 +171,18 @@ pub fn draw_footfall<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(&area.margin(m, m, m, m))
         .caption(
             &caption,
-            (FontFamily::SansSerif, s.font(16.0))
+            (FontFamily::SansSerif, caption_size)
                 .into_font()
                 .color(&palette::INK),
         )
         .x_label_area_size(s.px(36.0))
-        .y_label_area_size(s.px(120.0))
+        .y_label_area_size(labels_px)
         .build_cartesian_2d(x0..x1, -0.5..ROWS.len() as f64 - 0.5)
         .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_desc(x_desc.as_str())
-        .x_labels(8)
+        .x_labels((plot_px as usize / 60).clamp(3, 8))
         .y_labels(ROWS.len())
         .x_label_formatter(&tick)
         .y_label_formatter(&row_label)
@@ -182,12 +191,12 @@ pub fn draw_footfall<DB: DrawingBackend>(
         .light_line_style(palette::GRID_LIGHT.stroke_width(1))
         .axis_style(palette::INK.stroke_width(s.stroke(1.0)))
         .label_style(
-            (FontFamily::SansSerif, s.font(13.0))
+            (FontFamily::SansSerif, label_size)
                 .into_font()
                 .color(&palette::INK),
         )
         .axis_desc_style(
-            (FontFamily::SansSerif, s.font(13.0))
+            (FontFamily::SansSerif, desc_size)
                 .into_font()
                 .color(&palette::INK),
         )
@@ -269,10 +278,10 @@ mod tests {
         assert_eq!(fill(palette::MODEL), 4);
         assert_eq!(fill(palette::SHADE), 2);
         for text in [
-            "lateral-sequence walk (hind duty factor 0.74, fore lag 0.25 of the cycle)",
+            "lateral-sequence walk (hind duty 0.74, fore lag 0.25)",
             "left hind 0.75",
             "right fore 0.72",
-            "hind 0.5, fore 0.52 of the cycle (the thesis assumes 0.5)",
+            "right after left: hind 0.5, fore 0.52 (thesis 0.5)",
         ] {
             assert!(svg.contains(text), "{text}");
         }
