@@ -79,8 +79,9 @@ pub struct Analysis {
     pub gait: GaitEvents,
     /// The stride the cycles propose, when they give at least two.
     pub stride_proposal: Option<StrideProposal>,
-    /// The cycles averaged by the mean-stride model, as kept-frame bounds `[start, end)`
-    /// (empty for the one-stride model).
+    /// The stretches the mean-stride model averaged, cut at the reference strikes, as
+    /// kept-frame bounds `[start, end)` (the first and last may be parts of a stride; empty
+    /// for the one-stride model).
     pub mean_cycles: Vec<(usize, usize)>,
     /// Every signal through every stage.
     pub signals: Vec<SignalAnalysis>,

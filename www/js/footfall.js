@@ -68,7 +68,7 @@ export function footfallLines(result) {
   lines.push([
     'Model',
     mean
-      ? `the mean of ${result.meanCycles.length} cycles (shaded), each stretched to the stride`
+      ? `the mean of ${result.meanCycles.length} cycles (shaded), each stretched to the stride piece by piece at every foot strike and foot off`
       : 'one stride of the clip, as in the thesis',
   ]);
   return lines;
