@@ -133,10 +133,14 @@ fn horse_clips_carry_their_events_into_the_summary() {
     }
 }
 
+/// The mean-stride model against the one-stride model on the five horse clips, and the
+/// closing note's table (docs/gait-events.md, section 6): per clip the detected cycles, duty
+/// factors, limb phases and gait name, and the mean-stride against the one-stride clip error.
+/// `cargo test -p gaitwave --test gait_pipeline mean_stride_model -- --nocapture` prints it.
 #[test]
 fn mean_stride_model_on_the_horse_clips() {
-    println!("| clip | cycles averaged | one-stride clip RMS | mean-stride clip RMS | ratio |");
-    println!("| --- | --- | --- | --- | --- |");
+    println!("| clip | cycles FL/FR/RL/RR | duty factors FL/FR/RL/RR | RR after RL | FR after FL | fore lag | gait (hind duty, fore lag) | stride | stretches averaged | one-stride clip RMS | mean-stride clip RMS | ratio |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     let mut pipeline = Pipeline::new();
     let mut ratios = Vec::new();
     for (stem, _) in CLIPS {
@@ -164,8 +168,11 @@ fn mean_stride_model_on_the_horse_clips() {
         }
         let (e1, em) = (angle_clip_rms(&one), angle_clip_rms(&mean));
         let r = em / e1;
+        let short = stem.split('_').nth(1).unwrap_or(stem);
         println!(
-            "| {stem} | {} | {e1:.2} | {em:.2} | {r:.3} |",
+            "| {short} | {} | {} | {} | {e1:.2} | {em:.2} | {r:.3} |",
+            event_cells(&one),
+            one.stride_frames,
             mean.mean_cycles.len()
         );
         assert!(r < 0.9, "{stem}: {r}");
@@ -218,7 +225,7 @@ fn mean_stride_model_on_the_horse_clips() {
         assert!(e.contains("model.events"), "{e}");
     }
     let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
-    println!("average mean/one clipRmsError ratio: {avg:.3}");
+    println!("| average | | | | | | | | | | | {avg:.3} |");
     // Measured 0.808 (docs/gait-events.md, section 6), the mean stride time-normalised by all
     // four feet's strikes and foot offs and played at the clip's own stride phase; 0.899 when
     // it was cut at the reference strikes only and played periodically. The 0.8 is
@@ -563,34 +570,4 @@ fn weak_repetition_with_long_gaps_is_a_warning() {
     .unwrap();
     let err = analyze(&table, &plain).unwrap_err().to_string();
     assert!(err.starts_with("no clear stride"), "{err}");
-}
-
-/// The closing note's table (docs/gait-events.md, section 6): per horse clip the detected
-/// cycles, duty factors, limb phases and gait name, and the mean-stride against the
-/// one-stride clip error. `cargo test -p gaitwave --test gait_pipeline closing_note --
-/// --nocapture` prints it.
-#[test]
-fn closing_note_table() {
-    println!("| clip | cycles FL/FR/RL/RR | duty factors FL/FR/RL/RR | RR after RL | FR after FL | fore lag | gait (hind duty, fore lag) | stride | one-stride clip RMS | mean-stride clip RMS | ratio |");
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
-    let mut pipeline = Pipeline::new();
-    let mut ratios = Vec::new();
-    for (stem, _) in CLIPS {
-        let text = horse(stem);
-        let one = pipeline.analyze(&text, &settings("one")).unwrap();
-        let mean = pipeline.rerun(&one, &text, &settings("mean")).unwrap();
-        assert_eq!(mean.model.stride_model, StrideModel::Mean, "{stem}");
-        let (e1, em) = (angle_clip_rms(&one), angle_clip_rms(&mean));
-        ratios.push(em / e1);
-        let short = stem.split('_').nth(1).unwrap_or(stem);
-        println!(
-            "| {short} | {} | {} | {e1:.2} | {em:.2} | {:.3} |",
-            event_cells(&one),
-            one.stride_frames,
-            em / e1
-        );
-    }
-    let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
-    println!("| average | | | | | | | | | | {avg:.3} |");
-    assert!(avg < 0.82, "{ratios:?}");
 }
