@@ -226,11 +226,13 @@ fn mean_stride_model_on_the_horse_clips() {
     }
     let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
     println!("| average | | | | | | | | | | | {avg:.3} |");
-    // Measured 0.808 (docs/gait-events.md, section 6), the mean stride time-normalised by all
-    // four feet's strikes and foot offs and played at the clip's own stride phase; 0.899 when
-    // it was cut at the reference strikes only and played periodically. The 0.8 is
-    // not reached: the frames both models miss (tracking swaps, the clip's ends) weigh alike.
-    assert!(avg < 0.82, "{ratios:?}");
+    // Measured 0.777 (docs/gait-events.md, section 6): the mean stride time-normalised by all
+    // four feet's strikes and foot offs (those of stances cut by the clip's ends or a long
+    // gap too), averaged over every frame of the clip and played at the clip's own stride
+    // phase; 0.808 when it averaged only the frames between the first and the last event,
+    // 0.899 when it was cut at the reference strikes only and played periodically. The
+    // issue's target is 0.8.
+    assert!(avg <= 0.8, "{ratios:?}");
 }
 
 /// Deterministic noise in [-1, 1].

@@ -1,7 +1,7 @@
 //! Cycles, duty factors, limb phases and Hildebrand's gait names (docs/gait-events.md,
 //! sections 2 and 3).
 
-use super::Stance;
+use super::{CutStances, Stance};
 use crate::chains::Leg;
 
 /// One gait cycle of a leg: foot strike to the same foot's next strike, file frames (in the
@@ -53,6 +53,10 @@ pub struct LegEvents {
     /// Standard deviation of the cycle durations, seconds; `None` below two cycles or without
     /// a valid frame rate.
     pub cycle_sd_s: Option<f64>,
+    /// The single events of stances cut by the clip's ends or a long gap: no stance, no
+    /// cycle, only the stride's phase uses them (empty unless set by
+    /// [`LegEvents::with_cut_stances`]).
+    pub cut_stances: CutStances,
 }
 
 /// Mean and sample standard deviation of numbers (`None` for the SD below two).
@@ -98,7 +102,15 @@ impl LegEvents {
             cycle_cv: mean.zip(sd).map(|(m, s)| s / m),
             cycle_mean_s: mean.zip(per_s).map(|(m, f)| m / f),
             cycle_sd_s: sd.zip(per_s).map(|(s, f)| s / f),
+            cut_stances: CutStances::default(),
         }
+    }
+
+    /// The same leg with the events of its cut stances.
+    #[must_use]
+    pub fn with_cut_stances(mut self, cut: CutStances) -> Self {
+        self.cut_stances = cut;
+        self
     }
 
     /// The leg's foot strikes, file frames, in time order.

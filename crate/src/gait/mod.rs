@@ -22,7 +22,9 @@ pub use cycles::{
     Phase,
 };
 pub use phase::StridePhase;
-pub use stance::{detect_stances, estimate_ground_speed, Stance, StanceOptions};
+pub use stance::{
+    detect_events, detect_stances, estimate_ground_speed, CutStances, Stance, StanceOptions,
+};
 pub use stride::{
     aligned_cycles, kept_bounds, mean_stride, propose_stride, MeanStride, StrideProposal,
 };
@@ -126,13 +128,12 @@ pub fn detect_legs(feet: &[(Leg, FootPath)], fps: f64, options: &StanceOptions) 
         .ground_speed_px_per_frame
         .or_else(|| estimate_ground_speed(&paths, options))
         .unwrap_or(0.0);
-    let stances: Vec<Vec<Stance>> = masked
-        .iter()
-        .map(|p| detect_stances(p, ground, options))
-        .collect();
     feet.iter()
-        .zip(stances)
-        .map(|((leg, _), s)| LegEvents::new(*leg, s, fps))
+        .zip(&masked)
+        .map(|((leg, _), p)| {
+            let (stances, cut) = detect_events(p, ground, options);
+            LegEvents::new(*leg, stances, fps).with_cut_stances(cut)
+        })
         .collect()
 }
 

@@ -6,7 +6,9 @@
 //! one. Between them the phase runs linearly, so every stride of the clip is stretched or
 //! squeezed piece by piece to the mean stride, and a cycle in which the hind legs took longer
 //! over their stance than the fore legs is time-normalised where it differs, not only at its
-//! ends.
+//! ends. The mean stride averages every frame of the clip at its phase, the partial strides
+//! at the clip's ends too: the model is then the mean of the very frames its clip error is
+//! measured on.
 
 use std::ops::Range;
 
@@ -21,12 +23,15 @@ pub struct StridePhase {
     anchors: Vec<(f64, f64)>,
     /// The mean cycle, frames: the phase's rate outside the first and the last event.
     cycle_frames: f64,
+    /// The number of kept frames.
+    frames: usize,
 }
 
 impl StridePhase {
     /// The phase from every leg's stances within the kept file frames `kept`: a strike of a
     /// leg at its limb phase (the reference leg at 0), a foot off at that phase plus the leg's
-    /// duty factor, each given the whole number of strides that the phase of the event
+    /// duty factor (also the single events of its stances cut by the clip's ends or a long
+    /// gap, [`LegEvents::cut_stances`]), each given the whole number of strides that the phase of the event
     /// before it and the time since at `cycle_frames` predict. An event that would not move
     /// the phase forward at between half and twice the mean rate (two events on one frame, a
     /// foot whose phase that cycle was far from its mean) is left out. Legs without a limb
@@ -52,10 +57,15 @@ impl StridePhase {
             else {
                 continue;
             };
-            for s in &e.stances {
-                events.push((s.start_frame as f64, p));
-                if let Some(d) = e.duty_factor {
-                    events.push((s.end_frame as f64, (p + d).rem_euclid(1.0)));
+            let cut = &e.cut_stances;
+            let strikes = e.stances.iter().map(|s| s.start_frame);
+            for f in strikes.chain(cut.strike_frames.iter().copied()) {
+                events.push((f as f64, p));
+            }
+            if let Some(d) = e.duty_factor {
+                let offs = e.stances.iter().map(|s| s.end_frame);
+                for f in offs.chain(cut.foot_off_frames.iter().copied()) {
+                    events.push((f as f64, (p + d).rem_euclid(1.0)));
                 }
             }
         }
@@ -82,6 +92,7 @@ impl StridePhase {
         let sp = StridePhase {
             anchors,
             cycle_frames,
+            frames: kept.len(),
         };
         let covered = sp.anchors.len() >= 2 && {
             let (lo, hi) = sp.span();
@@ -127,11 +138,19 @@ impl StridePhase {
         (self.anchors[0].1, self.anchors[self.anchors.len() - 1].1)
     }
 
-    /// The stretches of the clip the mean stride averages: from the first event to the last,
-    /// cut at every reference strike, as `(start, end)` kept frames (rounded; the first and
-    /// the last may be part of a stride).
+    /// The phases of the clip's first and last kept frame: what the mean stride averages.
+    pub fn clip_span(&self) -> (f64, f64) {
+        (
+            self.phase_at(0.0),
+            self.phase_at(self.frames.saturating_sub(1) as f64),
+        )
+    }
+
+    /// The stretches of the clip the mean stride averages: the whole clip, cut at every
+    /// reference strike, as `(start, end)` kept frames (rounded; the first and the last are
+    /// usually parts of a stride).
     pub fn strides(&self) -> Vec<(usize, usize)> {
-        let (lo, hi) = self.span();
+        let (lo, hi) = self.clip_span();
         let mut out = Vec::new();
         let mut k = lo.floor();
         while k < hi {
@@ -148,29 +167,42 @@ impl StridePhase {
     /// The first reference strike within the events, kept frame (rounded): where the mean
     /// stride starts.
     pub fn start_frame(&self) -> usize {
-        self.frame_at(self.span().0.ceil()).round() as usize
+        self.frame_at(self.start_phase()).round() as usize
+    }
+
+    /// The phase of the first reference strike within the events, to the frame: one that
+    /// rounds to the first event's frame counts (a strike half a frame before a foot off
+    /// cannot be told from one on it).
+    fn start_phase(&self) -> f64 {
+        let k = self.span().0.floor();
+        if self.frame_at(k).round() >= self.anchors[0].0 {
+            k
+        } else {
+            k + 1.0
+        }
     }
 
     /// The clip's frames `0..frames` as times into a model of `stride_frames` that starts
     /// at [`StridePhase::start_frame`]: `(phase - its phase) * stride_frames`, frames of the
     /// model.
     pub fn model_times(&self, frames: usize, stride_frames: usize) -> Vec<f64> {
-        let start = self.span().0.ceil();
+        let start = self.start_phase();
         (0..frames)
             .map(|f| (self.phase_at(f as f64) - start) * stride_frames as f64)
             .collect()
     }
 
-    /// The mean stride of `values` (kept frames): sample `j` of `stride_frames` is the mean,
-    /// over every stride the events cover, of the signal at phase `k + j / stride_frames`
-    /// (a cubic through the neighbouring frames where that falls between frames), with the
-    /// sample SD across them; the closing value is the same at `j = stride_frames`. Its
-    /// `cycles` is the fewest strides any sample rests on.
+    /// The mean stride of `values` (the kept frames): sample `j` of `stride_frames` is the
+    /// mean, over every stride of the clip (the partial ones at its ends too), of the signal
+    /// at phase `k + j / stride_frames` (a cubic through the neighbouring frames where that
+    /// falls between frames), with the sample SD across them; the closing value is the same
+    /// at `j = stride_frames`. Its `cycles` is the fewest strides any sample rests on.
     ///
     /// # Errors
     ///
-    /// [`Error::Setting`] for a stride under two frames; [`Error::Analysis`] when a value the
-    /// mean needs is not finite or lies outside `values`.
+    /// [`Error::Setting`] for a stride under two frames; [`Error::Analysis`] when `values`
+    /// are not the kept frames the phase was made for, or a value the mean needs is not
+    /// finite.
     pub fn mean_stride(&self, values: &[f64], stride_frames: usize) -> Result<MeanStride> {
         let l = stride_frames;
         if l < 2 {
@@ -179,7 +211,15 @@ impl StridePhase {
                 format!("must be at least 2 frames, got {l}"),
             ));
         }
-        let (lo, hi) = self.span();
+        if values.len() != self.frames {
+            return Err(Error::analysis(format!(
+                "the signal has {} frames, the stride phase {}",
+                values.len(),
+                self.frames
+            )));
+        }
+        let (lo, hi) = self.clip_span();
+        let last = self.frames.saturating_sub(1) as f64;
         let mut mean = Vec::with_capacity(l + 1);
         let mut sd = Vec::with_capacity(l + 1);
         let mut fewest = usize::MAX;
@@ -188,10 +228,10 @@ impl StridePhase {
             let mut samples = Vec::new();
             let mut k = (lo - u).ceil();
             while k + u <= hi {
-                let v = cubic_at(values, self.frame_at(k + u)).ok_or_else(|| {
-                    Error::analysis(
-                        "the mean stride crosses a value that is missing or outside the clip",
-                    )
+                // At the clip's first and last frame the inverse may miss by a rounding error.
+                let x = self.frame_at(k + u).clamp(0.0, last);
+                let v = cubic_at(values, x).ok_or_else(|| {
+                    Error::analysis("the mean stride crosses a value that is missing")
                 })?;
                 samples.push(v);
                 k += 1.0;

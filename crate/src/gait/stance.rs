@@ -222,6 +222,20 @@ fn flip(runs: &mut Vec<Run>, k: usize) {
     runs.splice(lo..=hi, [merged]);
 }
 
+/// The events of stances cut by the clip's ends or by a long gap: one of the two was seen.
+/// They are no stance (its duration is not known) and no cycle, but each is a foot strike or
+/// a foot off in its own right, which the stride's phase uses near the clip's ends
+/// (docs/gait-events.md, section 5).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct CutStances {
+    /// Foot offs of stances whose strike was not seen (the foot was on the ground when the
+    /// clip or the segment began), file frames, in time order.
+    pub foot_off_frames: Vec<usize>,
+    /// Strikes of stances whose foot off was not seen (the foot was on the ground when the
+    /// clip or the segment ended), file frames, in time order.
+    pub strike_frames: Vec<usize>,
+}
+
 /// Detects the stances of one foot against the ground speed `ground_speed_px_per_frame`
 /// (see [`StanceOptions::ground_speed_px_per_frame`]). Only stances whose strike and foot off
 /// were both seen are returned, in time order. Never fails: a foot that is never seen, never
@@ -231,6 +245,16 @@ pub fn detect_stances(
     ground_speed_px_per_frame: f64,
     options: &StanceOptions,
 ) -> Vec<Stance> {
+    detect_events(foot, ground_speed_px_per_frame, options).0
+}
+
+/// [`detect_stances`], and the events of the stances cut by the clip's ends or a long gap
+/// ([`CutStances`]).
+pub fn detect_events(
+    foot: &FootPath,
+    ground_speed_px_per_frame: f64,
+    options: &StanceOptions,
+) -> (Vec<Stance>, CutStances) {
     let g = if ground_speed_px_per_frame.is_finite() {
         ground_speed_px_per_frame
     } else {
@@ -248,7 +272,7 @@ pub fn detect_stances(
         .flat_map(|&(a, b)| (a..b).map(speed))
         .collect();
     let Some(swing_speed) = quantile(&all, 0.9).filter(|s| *s > 0.0) else {
-        return Vec::new();
+        return (Vec::new(), CutStances::default());
     };
     let (lo, hi) = (
         options.still_fraction * swing_speed,
@@ -307,7 +331,18 @@ pub fn detect_stances(
     }
     merge_short_phases(&mut segment_runs, options.relative_min_phase);
     let mut stances = Vec::new();
+    let mut cut = CutStances::default();
     for runs in &segment_runs {
+        if let [first, _, ..] = runs.as_slice() {
+            if first.still {
+                cut.foot_off_frames.push(first.last + 2);
+            }
+        }
+        if let [.., _, last] = runs.as_slice() {
+            if last.still {
+                cut.strike_frames.push(last.first);
+            }
+        }
         // A stance's strike is seen when a swing precedes it, its foot off when one follows.
         let strikes: Vec<usize> = runs
             .iter()
@@ -324,7 +359,7 @@ pub fn detect_stances(
             });
         }
     }
-    stances
+    (stances, cut)
 }
 
 /// A run's duration in frames between its events: a stance of k still steps holds k + 1

@@ -128,6 +128,35 @@ fn no_event_is_invented_across_a_long_gap() {
         .filter(|t| t.1 < strike - 6 || t.0 > strike + 6)
         .collect();
     assert_close(&found, &expected);
+    // The stance cut by the gap has no stance, but its foot off, seen after the gap, is one
+    // event of its own.
+    let (stances, cut) = detect_events(&foot, 0.0, &StanceOptions::default());
+    assert_eq!(stances, found);
+    assert!(
+        cut.foot_off_frames
+            .iter()
+            .any(|&f| f.abs_diff(truth[2].1) <= 1),
+        "{cut:?}, truth {truth:?}"
+    );
+}
+
+#[test]
+fn stances_cut_by_the_clip_give_their_single_events() {
+    // On the ground at the first frame (a strike at -4, the foot off at 10.4) and from the
+    // strike at 116 to past the last frame.
+    let walk = Walk::over_ground(24.0, 20.0);
+    let n = 130;
+    let (stances, cut) = detect_events(&walk.path(n, 0.5), 0.0, &StanceOptions::default());
+    assert_close(&stances, &walk.stances(n));
+    assert_eq!(stances.len(), 4);
+    assert_eq!(cut.foot_off_frames.len(), 1, "{cut:?}");
+    assert!(cut.foot_off_frames[0].abs_diff(11) <= 1, "{cut:?}");
+    assert_eq!(cut.strike_frames.len(), 1, "{cut:?}");
+    assert!(cut.strike_frames[0].abs_diff(116) <= 1, "{cut:?}");
+    // In swing at both ends: no single event.
+    let swinging = Walk::over_ground(24.0, 5.3);
+    let (_, none) = detect_events(&swinging.path(100, 0.5), 0.0, &StanceOptions::default());
+    assert_eq!(none, CutStances::default(), "{none:?}");
 }
 
 #[test]
