@@ -143,7 +143,10 @@ test("strideModel mean: the cycles' mean stride with its SD, recorded in the mod
   for (const s of mean.signals) {
     assert.equal(s.strideSd.length, mean.strideFrames);
     assert.equal(s.strideMean.length, mean.strideFrames);
-    assert.equal(s.startFrame, mean.meanCycles[0].start - mean.firstRow);
+    // The stretches cover the whole clip: the stride starts where the first or the second
+    // begins (the first is the part of a stride before the first reference strike).
+    const starts = mean.meanCycles.slice(0, 2).map((c) => c.start - mean.firstRow);
+    assert.ok(starts.includes(s.startFrame), `${s.startFrame} vs ${starts}`);
   }
   // The mean stride model plays like any other.
   const out = synthesize(mean.model, new Float64Array([0, 0.5]));
