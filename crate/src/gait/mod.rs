@@ -8,8 +8,9 @@
 //! direction matters. Data flows one way:
 //!
 //! ```text
-//! FootPath -> stance::detect_stances -> cycles::LegEvents -> cycles::limb_phases / name_gait
-//!                                                         -> stride::propose_stride / mean_stride
+//! FootPath -> stance::detect_events -> cycles::LegEvents -> cycles::limb_phases / name_gait
+//!                                                       -> stride::propose_stride
+//!                                                       -> phase::StridePhase (mean stride)
 //! ```
 
 pub mod cycles;

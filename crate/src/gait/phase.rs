@@ -31,8 +31,8 @@ impl StridePhase {
     /// The phase from every leg's stances within the kept file frames `kept`: a strike of a
     /// leg at its limb phase (the reference leg at 0), a foot off at that phase plus the leg's
     /// duty factor (also the single events of its stances cut by the clip's ends or a long
-    /// gap, [`LegEvents::cut_stances`]), each given the whole number of strides that the phase of the event
-    /// before it and the time since at `cycle_frames` predict. An event that would not move
+    /// gap, [`LegEvents::cut_stances`]), each given the whole number of strides that the
+    /// phase of the event before it and the time since at `cycle_frames` predict. An event that would not move
     /// the phase forward at between half and twice the mean rate (two events on one frame, a
     /// foot whose phase that cycle was far from its mean) is left out. Legs without a limb
     /// phase are left out, and foot offs of legs without a duty factor. `None` when the
