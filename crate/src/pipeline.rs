@@ -9,7 +9,7 @@ use crate::condition::plan::StridePlan;
 use crate::error::{Error, Result};
 use crate::gait::GaitEvents;
 use crate::kinematics::{self, Kinematics};
-use crate::model::estimate::{clip_error, Grids, Plans};
+use crate::model::estimate::{clip_error, clip_error_at, Grids, Plans};
 use crate::model::{GaitModel, ModelEvents, SeriesError, SignalModel, StrideModel, MODEL_FORMAT};
 use crate::parse::{parse, Content, Layout, ParseOptions};
 use crate::rig::Rig;
@@ -290,8 +290,13 @@ impl Pipeline {
         };
         // The last guard: whatever the numbers did on the way, no NaN leaves an analysis.
         model.check_finite()?;
+        // The mean stride plays at the clip's own timing: each frame at its stride phase.
+        let model_times_s = plan.model_times_s(n_frames, context.fps);
         for (sa, sm) in signals.iter_mut().zip(&model.signals) {
-            sa.clip_error = clip_error(&model, sm, &sa.signal.values);
+            sa.clip_error = match &model_times_s {
+                Some(times_s) => clip_error_at(&model, sm, &sa.signal.values, times_s),
+                None => clip_error(&model, sm, &sa.signal.values),
+            };
         }
         let fps = context.fps;
         Ok(Analysis {

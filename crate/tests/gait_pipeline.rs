@@ -50,6 +50,34 @@ fn fraction(p: Option<gaitwave::gait::Phase>) -> String {
     p.map_or("-".into(), |p| format!("{:.2}", p.fraction))
 }
 
+/// The events' cells of a table row: cycles and duty factors per leg (FL/FR/RL/RR), the
+/// hind and fore pairs' phases, the fore lag, and the gait with Hildebrand's two numbers.
+fn event_cells(a: &Analysis) -> String {
+    let g = &a.gait;
+    let order = [
+        Leg::FrontLeft,
+        Leg::FrontRight,
+        Leg::RearLeft,
+        Leg::RearRight,
+    ];
+    let leg = |l: Leg| g.legs.iter().find(|e| e.leg == l).unwrap();
+    let phases = g.phases.as_ref().unwrap();
+    let gait = g.gait.unwrap();
+    format!(
+        "{} | {} | {} | {} | {} | {} ({:.2}, {:.2})",
+        order.map(|l| leg(l).cycles.len().to_string()).join("/"),
+        order
+            .map(|l| leg(l).duty_factor.map_or("-".into(), |d| format!("{d:.2}")))
+            .join("/"),
+        fraction(phases.hind_pair),
+        fraction(phases.fore_pair),
+        fraction(phases.fore_lag),
+        gait.name.name(),
+        gait.hind_duty_factor,
+        gait.fore_lag_fraction,
+    )
+}
+
 #[test]
 fn horse_clips_carry_their_events_into_the_summary() {
     println!("| clip | cycles FL/FR/RL/RR | duty factors | RR after RL | FR after FL | fore lag | gait | stride (source) |");
@@ -58,27 +86,12 @@ fn horse_clips_carry_their_events_into_the_summary() {
         let a = analyze(&horse(stem), &settings("one")).unwrap();
         let g = &a.gait;
         assert_eq!(g.legs.len(), 4, "{stem}");
-        let order = [
-            Leg::FrontLeft,
-            Leg::FrontRight,
-            Leg::RearLeft,
-            Leg::RearRight,
-        ];
         let leg = |l: Leg| g.legs.iter().find(|e| e.leg == l).unwrap();
         let phases = g.phases.as_ref().unwrap();
         let gait = g.gait.unwrap();
         println!(
-            "| {stem} | {} | {} | {} | {} | {} | {} ({:.2}, {:.2}) | {} ({:?}) |",
-            order.map(|l| leg(l).cycles.len().to_string()).join("/"),
-            order
-                .map(|l| leg(l).duty_factor.map_or("-".into(), |d| format!("{d:.2}")))
-                .join("/"),
-            fraction(phases.hind_pair),
-            fraction(phases.fore_pair),
-            fraction(phases.fore_lag),
-            gait.name.name(),
-            gait.hind_duty_factor,
-            gait.fore_lag_fraction,
+            "| {stem} | {} | {} ({:?}) |",
+            event_cells(&a),
             a.stride_frames,
             a.stride_source
         );
@@ -120,10 +133,14 @@ fn horse_clips_carry_their_events_into_the_summary() {
     }
 }
 
+/// The mean-stride model against the one-stride model on the five horse clips, and the
+/// closing note's table (docs/gait-events.md, section 6): per clip the detected cycles, duty
+/// factors, limb phases and gait name, and the mean-stride against the one-stride clip error.
+/// `cargo test -p gaitwave --test gait_pipeline mean_stride_model -- --nocapture` prints it.
 #[test]
 fn mean_stride_model_on_the_horse_clips() {
-    println!("| clip | cycles averaged | one-stride clip RMS | mean-stride clip RMS | ratio |");
-    println!("| --- | --- | --- | --- | --- |");
+    println!("| clip | cycles FL/FR/RL/RR | duty factors FL/FR/RL/RR | RR after RL | FR after FL | fore lag | gait (hind duty, fore lag) | stride | stretches averaged | one-stride clip RMS | mean-stride clip RMS | ratio |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     let mut pipeline = Pipeline::new();
     let mut ratios = Vec::new();
     for (stem, _) in CLIPS {
@@ -135,20 +152,30 @@ fn mean_stride_model_on_the_horse_clips() {
         assert_eq!(mean.model.stride_model, StrideModel::Mean, "{stem}");
         assert!(mean.mean_cycles.len() >= 2, "{stem}");
         assert_eq!(mean.stride_frames, one.stride_frames);
-        // The mean stride starts at the first averaged cycle's strike.
+        // The mean stride starts at the first reference strike within the events: where the
+        // first or the second stretch averaged begins (the first may be part of a stride).
+        let start = mean.signals[0].conditioned.start_frame;
+        assert!(
+            mean.mean_cycles.iter().take(2).any(|c| c.0 == start),
+            "{stem}: {start} {:?}",
+            mean.mean_cycles
+        );
         for sa in &mean.signals {
-            assert_eq!(sa.conditioned.start_frame, mean.mean_cycles[0].0);
+            assert_eq!(sa.conditioned.start_frame, start);
             let ms = sa.mean_stride.as_ref().unwrap();
             assert_eq!(ms.sd.len(), mean.stride_frames);
             assert!(ms.sd.iter().all(|s| s.is_finite() && *s >= 0.0));
         }
         let (e1, em) = (angle_clip_rms(&one), angle_clip_rms(&mean));
         let r = em / e1;
+        let short = stem.split('_').nth(1).unwrap_or(stem);
         println!(
-            "| {stem} | {} | {e1:.2} | {em:.2} | {r:.3} |",
+            "| {short} | {} | {} | {} | {e1:.2} | {em:.2} | {r:.3} |",
+            event_cells(&one),
+            one.stride_frames,
             mean.mean_cycles.len()
         );
-        assert!(r < 1.0, "{stem}: {r}");
+        assert!(r < 0.9, "{stem}: {r}");
         ratios.push(r);
         // The JS result and the exports say which model it is.
         let json = serde_json::to_value(mean.summary()).unwrap();
@@ -168,8 +195,11 @@ fn mean_stride_model_on_the_horse_clips() {
         let events = mean.model.events.as_ref().unwrap();
         assert_eq!(back.events.as_ref(), Some(events));
         assert_eq!(events.gait.as_deref(), Some("lateral-sequence walk"));
-        assert_eq!(
-            events.mean_cycles[0][0], mean.model.signals[0].start_frame,
+        assert!(
+            events
+                .mean_cycles
+                .iter()
+                .any(|c| c[0] == mean.model.signals[0].start_frame),
             "{stem}"
         );
         let first = mean.kinematics.first_row;
@@ -195,10 +225,14 @@ fn mean_stride_model_on_the_horse_clips() {
         assert!(e.contains("model.events"), "{e}");
     }
     let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
-    println!("average mean/one clipRmsError ratio: {avg:.3}");
-    // Measured 0.899 (docs/gait-events.md, section 6): the periodic mean stride drifts against
-    // cycles that vary by a frame or two, so the 0.8 is not reached played this way.
-    assert!(avg < 0.92, "{ratios:?}");
+    println!("| average | | | | | | | | | | | {avg:.3} |");
+    // Measured 0.777 (docs/gait-events.md, section 6): the mean stride time-normalised by all
+    // four feet's strikes and foot offs (those of stances cut by the clip's ends or a long
+    // gap too), averaged over every frame of the clip and played at the clip's own stride
+    // phase; 0.808 when it averaged only the frames between the first and the last event,
+    // 0.899 when it was cut at the reference strikes only and played periodically. The
+    // issue's target is 0.8.
+    assert!(avg <= 0.8, "{ratios:?}");
 }
 
 /// Deterministic noise in [-1, 1].
@@ -221,6 +255,9 @@ struct Quadruped {
     frames: usize,
     belt: bool,
     noise_px: f64,
+    /// More noise on the hips and knees only, px: the angles repeat weakly while the hooves
+    /// still show their stances.
+    joint_noise_px: f64,
     /// Frames whose likelihood is low for every point (the animal out of view).
     hidden: Vec<usize>,
 }
@@ -305,8 +342,9 @@ impl Quadruped {
                 let hidden = self.hidden.contains(&f);
                 for (j, pt) in [hip, knee, hoof].into_iter().enumerate() {
                     let salt = (3 * i + j) as u64;
-                    let x = pt.0 + self.noise_px * noise(f, 2 * salt);
-                    let y = pt.1 + self.noise_px * noise(f, 2 * salt + 1);
+                    let amp = self.noise_px + if j < 2 { self.joint_noise_px } else { 0.0 };
+                    let x = pt.0 + amp * noise(f, 2 * salt);
+                    let y = pt.1 + amp * noise(f, 2 * salt + 1);
                     let lik = if hidden { 0.05 } else { 0.95 };
                     s += &format!(",{x:.3},{y:.3},{lik}");
                 }
@@ -411,6 +449,7 @@ fn synthetic_clips_over_ground_and_on_a_belt() {
         frames: 200,
         belt: false,
         noise_px: 1.0,
+        joint_noise_px: 0.0,
         hidden: Vec::new(),
     };
     base.check("over ground");
@@ -427,6 +466,7 @@ fn synthetic_clips_over_ground_and_on_a_belt() {
         frames: 200,
         belt: false,
         noise_px: 1.5,
+        joint_noise_px: 0.0,
     }
     .check("with gaps");
 }
@@ -439,6 +479,7 @@ fn an_animal_entering_and_leaving_the_frame() {
         frames: 220,
         belt: false,
         noise_px: 1.0,
+        joint_noise_px: 0.0,
         hidden: (0..25).chain(195..220).collect(),
     };
     let a = clip.check("entering and leaving");
@@ -451,4 +492,84 @@ fn an_animal_entering_and_leaving_the_frame() {
             assert!((25..195).contains(&start), "{s}");
         }
     }
+}
+
+/// An animal that enters, leaves and re-enters the view: four gaps of 17 to 24 frames, the
+/// angles noisy (the hips and knees tracked badly), the hooves clean. The feet give stances
+/// but no whole cycle, and the angles repeat only weakly: the autocorrelation's stride is
+/// proposed with a warning, where this was an error ("no clear stride") before.
+#[test]
+fn weak_repetition_with_long_gaps_is_a_warning() {
+    let clip = Quadruped {
+        cycle: 24.0,
+        duty: 0.65,
+        frames: 200,
+        belt: false,
+        noise_px: 1.0,
+        joint_noise_px: 60.0,
+        hidden: (0..15)
+            .chain(41..58)
+            .chain(84..103)
+            .chain(129..150)
+            .chain(176..200)
+            .collect(),
+    };
+    let a = analyze(&clip.csv(), &clip.settings("one")).unwrap();
+    let stances: usize = a.gait.legs.iter().map(|l| l.stances.len()).sum();
+    let cycles: usize = a.gait.legs.iter().map(|l| l.cycles.len()).sum();
+    assert!(
+        stances > 0 && cycles < 2,
+        "{stances} stances, {cycles} cycles"
+    );
+    // No stance where the animal was out of view.
+    for l in &a.gait.legs {
+        for s in &l.stances {
+            assert!(
+                (s.start_frame..s.end_frame).all(|f| !clip.hidden.contains(&f)),
+                "{s:?}"
+            );
+        }
+    }
+    let e = a.stride_estimate.unwrap();
+    assert!(
+        e.correlation < gaitwave::pipeline::MIN_STRIDE_CORRELATION,
+        "{e:?}"
+    );
+    assert_eq!(a.stride_source, StrideSource::Autocorrelation);
+    assert_eq!(a.stride_frames, e.stride_frames);
+    let w = a
+        .warnings
+        .iter()
+        .find(|w| w.starts_with("the signals repeat only weakly"))
+        .unwrap_or_else(|| panic!("{:?}", a.warnings));
+    assert!(
+        w.contains(&format!("{:.2}", e.correlation)) && w.contains("stance(s)"),
+        "{w}"
+    );
+    // The same clip as signals without feet (its angles only) is what noise gives: an error
+    // that offers the stride by hand.
+    let mut table = String::from("frame");
+    let angles: Vec<_> = a
+        .signals
+        .iter()
+        .filter(|s| s.signal.id.kind == SignalKind::Angle)
+        .collect();
+    for s in &angles {
+        table += &format!(",{}_deg", s.signal.id.name.replace('.', "_"));
+    }
+    table += "\n";
+    for f in 0..a.kinematics.frames() {
+        table += &f.to_string();
+        for s in &angles {
+            table += &format!(",{:.4}", s.signal.values[f]);
+        }
+        table += "\n";
+    }
+    let plain = Settings::from_options(&Options {
+        fps: Some(30.0),
+        ..Default::default()
+    })
+    .unwrap();
+    let err = analyze(&table, &plain).unwrap_err().to_string();
+    assert!(err.starts_with("no clear stride"), "{err}");
 }

@@ -19,17 +19,22 @@ pub struct StridePlan {
     pub choice: StrideChoice,
     /// The stride the cycles propose, when they give at least two.
     pub proposal: Option<StrideProposal>,
-    /// The cycles the mean stride averages, kept-frame bounds `[start, end)`; empty for one
-    /// stride of the clip, also when a mean was asked but the feet give fewer than two.
+    /// The stretches the mean stride averages, cut at the reference strikes, kept-frame
+    /// bounds `[start, end)` (the first and last may be parts of a stride); empty for one
+    /// stride of the clip, also when a mean was asked but the feet's events cover too little.
     pub mean_cycles: Vec<(usize, usize)>,
+    /// The clip's stride phase from the feet's events, for a mean stride: what the mean
+    /// averages by, and the timing the model plays at against the clip.
+    pub phase: Option<gait::StridePhase>,
 }
 
 impl StridePlan {
     /// The plan for `signals` over the kept file frames `kept`: the stride from
-    /// [`choose_stride`] (`given` the caller's), and with `mean` the cycles of
-    /// [`GaitEvents::mean_cycles`], falling back to one stride, with a warning, when the feet
-    /// give fewer than two. `start_set` says the caller set start frames, which a mean stride
-    /// does not use (it starts at a foot strike): a warning too.
+    /// [`choose_stride`] (`given` the caller's; the feet's stances count as evidence of a
+    /// gait), and with `mean` the clip's stride phase from the feet's events
+    /// ([`GaitEvents::stride_phase`]), falling back to one stride, with a warning, when they
+    /// cover fewer than two strides. `start_set` says the caller set start frames, which a
+    /// mean stride does not use (it starts at a foot strike): a warning too.
     ///
     /// # Errors
     ///
@@ -43,31 +48,37 @@ impl StridePlan {
         start_set: bool,
     ) -> Result<StridePlan> {
         let proposal = gait::propose_stride(&gait.legs, kept.clone());
-        let mut choice = choose_stride(signals, kept.len(), given, proposal.as_ref())?;
-        let mut mean_cycles = Vec::new();
+        let stances = gait.legs.iter().map(|l| l.stances.len()).sum();
+        let mut choice = choose_stride(signals, kept.len(), given, proposal.as_ref(), stances)?;
+        let mut phase = None;
         if mean {
-            let cycles = gait.mean_cycles(kept);
-            if cycles.len() < 2 {
-                choice.warnings.push(format!(
-                    "the mean stride needs at least two foot-strike cycles and the feet give \
-                     {}: the model is one stride of the clip (strideModel \"one\")",
-                    cycles.len()
-                ));
-            } else {
-                if start_set {
-                    choice.warnings.push(
-                        "the mean stride starts at a foot strike: the start frames set are not \
-                         used (they apply to strideModel \"one\")"
-                            .to_string(),
-                    );
-                }
-                mean_cycles = cycles;
+            let cycle_frames = proposal
+                .as_ref()
+                .map_or(choice.stride_frames as f64, |p| p.mean_cycle_frames);
+            phase = gait.stride_phase(kept, cycle_frames);
+            if phase.is_none() {
+                choice.warnings.push(
+                    "the mean stride needs the feet's events over at least two strides and \
+                     they cover fewer: the model is one stride of the clip (strideModel \"one\")"
+                        .to_string(),
+                );
+            } else if start_set {
+                choice.warnings.push(
+                    "the mean stride starts at a foot strike: the start frames set are not \
+                     used (they apply to strideModel \"one\")"
+                        .to_string(),
+                );
             }
         }
+        let mean_cycles = phase
+            .as_ref()
+            .map(gait::StridePhase::strides)
+            .unwrap_or_default();
         Ok(StridePlan {
             choice,
             proposal,
             mean_cycles,
+            phase,
         })
     }
 
@@ -76,19 +87,28 @@ impl StridePlan {
         self.choice.stride_frames
     }
 
-    /// True when the model is the cycles' mean stride.
+    /// True when the model is the clip's mean stride.
     pub fn is_mean(&self) -> bool {
-        !self.mean_cycles.is_empty()
+        self.phase.is_some() && !self.mean_cycles.is_empty()
     }
 
-    /// One signal conditioned under the plan: the cycles' mean stride (one stride and its
-    /// closing value, starting at the reference foot's first strike) for a mean plan, else
+    /// The time, s, the model plays at for each of the clip's `n_frames` kept frames when it
+    /// is the mean stride (each frame at its stride phase); `None` for one stride of the
+    /// clip, which plays at the clip's frame times from its start.
+    pub fn model_times_s(&self, n_frames: usize, fps: f64) -> Option<Vec<f64>> {
+        let phase = self.phase.as_ref().filter(|_| self.is_mean())?;
+        let times = phase.model_times(n_frames, self.stride_frames());
+        Some(times.into_iter().map(|t| t / fps).collect())
+    }
+
+    /// One signal conditioned under the plan: the clip's mean stride (one stride and its
+    /// closing value, starting at the reference foot's strike) for a mean plan, else
     /// the clip's stride from `start` (proposed by [`propose_start`] when `None`). Returns the
     /// mean stride too, for the raw chart's band.
     ///
     /// # Errors
     ///
-    /// What [`gait::mean_stride`] or [`condition`] refuse, the message naming the signal.
+    /// What [`gait::StridePhase::mean_stride`] or [`condition`] refuse, the message naming the signal.
     pub fn condition(
         &self,
         signal: &Signal,
@@ -106,15 +126,16 @@ impl StridePlan {
             }
             other => other,
         };
-        let Some(&(first_strike, _)) = self.mean_cycles.first() else {
+        let Some(phase) = self.phase.as_ref().filter(|_| self.is_mean()) else {
             let start = start.unwrap_or_else(|| propose_start(&signal.values, l).unwrap_or(0));
             let c = condition(&signal.values, l, start, repeats, close_seam).map_err(named)?;
             return Ok((c, None));
         };
-        // The cycles' mean stride stands in for the clip: one stride and its closing value.
-        let ms = gait::mean_stride(&signal.values, &self.mean_cycles, l).map_err(named)?;
+        // The strides' mean, time-normalised by the feet's events, stands in for the clip:
+        // one stride and its closing value, from the reference foot's strike.
+        let ms = phase.mean_stride(&signal.values, l).map_err(named)?;
         let mut c = condition(&ms.with_closing(), l, 0, repeats, close_seam).map_err(named)?;
-        c.start_frame = first_strike;
+        c.start_frame = phase.start_frame();
         Ok((c, Some(ms)))
     }
 }
@@ -149,7 +170,10 @@ mod tests {
         assert_eq!(p.stride_frames(), 18);
         assert!(!p.is_mean() && p.proposal.is_none());
         let w = p.choice.warnings.join("\n");
-        assert!(w.contains("the feet give 0"), "{w}");
+        assert!(
+            w.contains("the feet's events over at least two strides"),
+            "{w}"
+        );
         // The start frames are used by one stride, so nothing is said of them.
         assert!(!w.contains("start frames set"), "{w}");
         let one = plan(&s, None, false, true);
@@ -176,19 +200,34 @@ mod tests {
 
     #[test]
     fn a_mean_plan_conditions_the_mean_from_the_first_strike() {
-        let s = signal();
-        let cycles = vec![(5, 23), (23, 41), (41, 59)];
-        let p = StridePlan {
-            mean_cycles: cycles.clone(),
-            ..plan(&s, Some(18), false, false)
-        };
-        assert!(p.is_mean());
-        let (c, ms) = p.condition(&s, Some(99), 1, true).unwrap();
+        // A real walk's events time the mean: JONES, whose feet give cycles on every leg.
+        let text = include_str!(
+            "../../../tests/fixtures/data/niknejad-dlc-horse/20210201_JONES_WALK_12_1612185743461.csv"
+        );
+        let a = crate::pipeline::analyze(text, &crate::settings::Settings::default()).unwrap();
+        let kin = &a.kinematics;
+        let n = kin.signals[0].values.len();
+        let kept = kin.first_row..kin.first_row + n;
+        let p = StridePlan::new(&kin.signals, &a.gait, kept, None, true, true).unwrap();
+        assert!(p.is_mean() && !p.mean_cycles.is_empty());
+        let w = p.choice.warnings.join("\n");
+        assert!(w.contains("start frames set are not used"), "{w}");
+        let phase = p.phase.as_ref().unwrap();
+        let s = &kin.signals[0];
+        let l = p.stride_frames();
+        // The start asked for is not used: the mean starts at the reference foot's strike.
+        let (c, ms) = p.condition(s, Some(3), 1, true).unwrap();
         let ms = ms.unwrap();
-        assert_eq!(ms, gait::mean_stride(&s.values, &cycles, 18).unwrap());
-        let want = super::super::condition(&ms.with_closing(), 18, 0, 1, true).unwrap();
-        assert_eq!(c.start_frame, 5);
+        assert_eq!(ms, phase.mean_stride(&s.values, l).unwrap());
+        let want = super::super::condition(&ms.with_closing(), l, 0, 1, true).unwrap();
+        assert_eq!(c.start_frame, phase.start_frame());
         assert_eq!((c.stride, c.extended), (want.stride, want.extended));
+        // It plays each kept frame at its stride phase; one stride of the clip plays none.
+        let times = p.model_times_s(n, a.fps).unwrap();
+        assert_eq!(times.len(), n);
+        assert!(times.iter().all(|t| t.is_finite()));
+        let one = StridePlan::new(&kin.signals, &a.gait, 0..n, None, false, false).unwrap();
+        assert!(one.model_times_s(n, a.fps).is_none());
     }
 
     #[test]

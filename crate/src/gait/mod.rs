@@ -8,11 +8,13 @@
 //! direction matters. Data flows one way:
 //!
 //! ```text
-//! FootPath -> stance::detect_stances -> cycles::LegEvents -> cycles::limb_phases / name_gait
-//!                                                         -> stride::propose_stride / mean_stride
+//! FootPath -> stance::detect_events -> cycles::LegEvents -> cycles::limb_phases / name_gait
+//!                                                       -> stride::propose_stride
+//!                                                       -> phase::StridePhase (mean stride)
 //! ```
 
 pub mod cycles;
+pub mod phase;
 pub mod stance;
 pub mod stride;
 
@@ -20,7 +22,10 @@ pub use cycles::{
     classify, limb_phases, name_gait, phase_between, Cycle, Gait, GaitName, LegEvents, LimbPhases,
     Phase,
 };
-pub use stance::{detect_stances, estimate_ground_speed, Stance, StanceOptions};
+pub use phase::StridePhase;
+pub use stance::{
+    detect_events, detect_stances, estimate_ground_speed, CutStances, Stance, StanceOptions,
+};
 pub use stride::{
     aligned_cycles, kept_bounds, mean_stride, propose_stride, MeanStride, StrideProposal,
 };
@@ -124,13 +129,12 @@ pub fn detect_legs(feet: &[(Leg, FootPath)], fps: f64, options: &StanceOptions) 
         .ground_speed_px_per_frame
         .or_else(|| estimate_ground_speed(&paths, options))
         .unwrap_or(0.0);
-    let stances: Vec<Vec<Stance>> = masked
-        .iter()
-        .map(|p| detect_stances(p, ground, options))
-        .collect();
     feet.iter()
-        .zip(stances)
-        .map(|((leg, _), s)| LegEvents::new(*leg, s, fps))
+        .zip(&masked)
+        .map(|((leg, _), p)| {
+            let (stances, cut) = detect_events(p, ground, options);
+            LegEvents::new(*leg, stances, fps).with_cut_stances(cut)
+        })
         .collect()
 }
 
@@ -159,6 +163,17 @@ impl GaitEvents {
         let phases = limb_phases(&legs);
         let gait = phases.as_ref().and_then(|p| classify(&legs, p));
         GaitEvents { legs, phases, gait }
+    }
+
+    /// The stride's phase over the kept file frames `kept` from every leg's events
+    /// ([`StridePhase::from_events`]), at a mean cycle of `cycle_frames`; `None` without limb
+    /// phases or below two whole strides.
+    pub fn stride_phase(
+        &self,
+        kept: std::ops::Range<usize>,
+        cycle_frames: f64,
+    ) -> Option<StridePhase> {
+        StridePhase::from_events(&self.legs, self.phases.as_ref()?, kept, cycle_frames)
     }
 
     /// The cycles a mean stride averages: every leg's cycles moved to the reference leg's

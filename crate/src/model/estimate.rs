@@ -135,6 +135,23 @@ pub fn clip_error(model: &GaitModel, signal: &SignalModel, values: &[f64]) -> Se
     error_between(&synth, values)
 }
 
+/// The model of one signal against its raw `values` with each frame played at its own time,
+/// `times_s` (one per value): the mean stride against the clip, each frame at its stride
+/// phase.
+pub fn clip_error_at(
+    model: &GaitModel,
+    signal: &SignalModel,
+    values: &[f64],
+    times_s: &[f64],
+) -> SeriesError {
+    let series = CompiledSeries::new(signal, model.period_s(), model.repeats);
+    let synth: Vec<f64> = times_s
+        .iter()
+        .map(|&t| signal.bias + series.eval(t))
+        .collect();
+    error_between(&synth, values)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
