@@ -220,8 +220,17 @@ pub fn stride_harmonics(stride: &[f64], harmonics: usize) -> Vec<Complex<f64>> {
     if l == 0 {
         return vec![Complex::new(0.0, 0.0); harmonics + 1];
     }
-    // The L-point DFT, directly: strides are tens of frames, so O(L^2) beats planning.
-    let p: Vec<Complex<f64>> = (0..l)
+    let p = stride_dft(stride);
+    (0..=harmonics)
+        .map(|h| p[h % l] * spline_kernel(h, l))
+        .collect()
+}
+
+/// The L-point DFT `P_j = sum_n x[n] e^(-2 pi i j n / L)` of one stride, directly: strides are
+/// tens of frames, so O(L^2) beats planning an FFT.
+pub fn stride_dft(stride: &[f64]) -> Vec<Complex<f64>> {
+    let l = stride.len();
+    (0..l)
         .map(|j| {
             let step = Complex::from_polar(1.0, -std::f64::consts::TAU * j as f64 / l as f64);
             let mut w = Complex::new(1.0, 0.0);
@@ -232,20 +241,21 @@ pub fn stride_harmonics(stride: &[f64], harmonics: usize) -> Vec<Complex<f64>> {
             }
             sum
         })
-        .collect();
-    (0..=harmonics)
-        .map(|h| {
-            let x = h as f64 / l as f64;
-            let sinc = if h == 0 {
-                1.0
-            } else {
-                let px = std::f64::consts::PI * x;
-                px.sin() / px
-            };
-            let kernel = 3.0 / (2.0 + (std::f64::consts::TAU * x).cos());
-            p[h % l] * (sinc.powi(4) * kernel / l as f64)
-        })
         .collect()
+}
+
+/// The factor `sinc^4(h / L) 3 / (2 + cos(2 pi h / L)) / L` that takes `P_(h mod L)` to the
+/// periodic spline's stride harmonic h ([`stride_harmonics`]).
+pub fn spline_kernel(h: usize, l: usize) -> f64 {
+    let x = h as f64 / l as f64;
+    let sinc = if h == 0 {
+        1.0
+    } else {
+        let px = std::f64::consts::PI * x;
+        px.sin() / px
+    };
+    let kernel = 3.0 / (2.0 + (std::f64::consts::TAU * x).cos());
+    sinc.powi(4) * kernel / l as f64
 }
 
 /// Energy of the stride harmonics above `harmonics`: `2 sum_{h > H} |c_h|^2`, the mean square

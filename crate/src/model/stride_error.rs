@@ -1,31 +1,42 @@
 //! The lean analysis's error estimate: how far a model's series is from the spline through
 //! its stride, measured on one stride's grid instead of the N-point grid (docs/method.md, section 5).
 
-use super::{error_between, CompiledSeries, SeriesError, SignalModel};
+use super::{CompiledSeries, SeriesError, SignalModel};
 use crate::condition::Conditioned;
 use crate::error::Result;
+use crate::fft::Complex;
 use crate::resample::PeriodicSpline;
-use crate::spectrum::Analyzer;
+use crate::spectrum::{spline_kernel, stride_dft, Analyzer};
 
-/// Points per stride of the grid on which a lean analysis measures each series' error, for a
-/// stride of L frames and a series of H stride harmonics. The residual holds the spline's
-/// harmonics above H, whose amplitudes fall as `(h / L)^-4`; a grid of G points adds aliases
-/// of relative size about `(G / max(L, H))^-4` to its mean square. 80 points per frame or per
-/// harmonic, whichever is more, keep that near 2e-8 (measured on JONES against the closed-form
-/// tail energy: 1.5e-6 of the RMS at 1024 points, 1e-8 at 4096, for L = 24 and H = 50).
+/// Points per stride of the grid on which a lean analysis looks for each series' largest
+/// error, for a stride of L frames and a series of H stride harmonics. The residual is
+/// dominated by the spline's harmonics just above H and near the multiples of L, so 16 points
+/// per frame or per harmonic, whichever is more, sample its fastest large wiggle at 11 points
+/// or more per cycle: enough to find its peaks, whose tops the refinement then finds exactly
+/// ([`StrideGrid::error`]). The RMS needs no grid (Parseval).
 pub fn stride_grid_points(stride_frames: usize, harmonics: usize) -> usize {
-    (80 * stride_frames.max(harmonics))
+    (16 * stride_frames.max(harmonics))
         .next_power_of_two()
         .clamp(1024, 1 << 16)
 }
 
-/// How many of the grid's largest local maxima of the residual are refined, at most, to find
-/// its maximum. Only peaks within [`PEAK_MARGIN`] of the largest can hide the true maximum (a
-/// grid of 128 points per frame misses a peak's top by far less), so usually one or two are.
+/// How many of the residual's peaks are refined, at most, to find its maximum. Only peaks
+/// whose interpolated height is within [`PEAK_MARGIN`] of the highest can hold the true
+/// maximum, so usually one or two are.
 const REFINED_PEAKS: usize = 4;
 
-/// See [`REFINED_PEAKS`].
+/// See [`REFINED_PEAKS`]. A parabola through three samples at 11 or more points per cycle
+/// misses a peak's height by well under 1 %.
 const PEAK_MARGIN: f64 = 0.02;
+
+/// Only grid samples within this fraction of the grid's largest are peak candidates: at 11
+/// points per cycle a sample misses its peak's top by at most `1 - cos(pi / 11)`, 4 %.
+const CANDIDATE_MARGIN: f64 = 0.2;
+
+/// Strides' worth of harmonics summed term by term in the tail of the RMS; the rest of each
+/// residue's sum is taken in closed form (Euler-Maclaurin, to its `f'` term), which leaves
+/// less than 1e-12 of the tail.
+const TAIL_STRIDES: usize = 16;
 
 /// The one-stride grid of a lean analysis: its FFT plan and buffers, reused for every signal.
 #[derive(Debug)]
@@ -33,7 +44,9 @@ pub struct StrideGrid {
     analyzer: Analyzer,
     spline: Vec<f64>,
     series: Vec<f64>,
-    residual: Vec<f64>,
+    /// The tail weights of the last (L, H) asked for ([`tail_weights`]): every signal of an
+    /// analysis shares them.
+    tail: Option<(usize, usize, Vec<f64>)>,
 }
 
 impl StrideGrid {
@@ -47,7 +60,7 @@ impl StrideGrid {
             analyzer: Analyzer::new(points)?,
             spline: vec![0.0; points],
             series: vec![0.0; points],
-            residual: vec![0.0; points],
+            tail: None,
         })
     }
 
@@ -57,63 +70,135 @@ impl StrideGrid {
     }
 
     /// The error of a model's series against the spline over one stride (the spline and the
-    /// series both repeat every stride): the RMS on a fine grid (the stride harmonics `R h` of
-    /// the model become bins `h` of the grid, see [`stride_grid_points`]), and the maximum
-    /// refined from the grid's largest peaks by a golden-section search on the exact
-    /// residual, so that it does not depend on the grid.
+    /// series both repeat every stride). The RMS is exact, by Parseval from the closed-form
+    /// spectrum of the spline ([`crate::spectrum::stride_harmonics`]): the model's stride
+    /// harmonics `R h` against the spline's, plus the energy of the spline's harmonics above
+    /// the model's. The maximum is refined from the grid's highest peaks by a golden-section
+    /// search on the exact residual, so that it does not depend on the grid either.
     pub fn error(&mut self, c: &Conditioned, model: &SignalModel) -> SeriesError {
-        let StrideGrid {
-            analyzer,
-            spline: spline_grid,
-            series,
-            residual,
-        } = self;
-        let g = analyzer.samples();
+        let g = self.analyzer.samples();
         let r = c.repeats.max(1);
-        let spline = PeriodicSpline::new(&c.stride);
-        spline.sample_into(spline_grid);
         let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
         let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
         let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
-        analyzer.series_into(&amp, &phase, series);
-        let mut error = error_between(series, spline_grid);
-        for ((d, s), y) in residual
-            .iter_mut()
-            .zip(series.iter())
-            .zip(spline_grid.iter())
-        {
-            *d = (s - y).abs();
+        let rms = self.mean_square(&c.stride, &amp, &phase).sqrt();
+        let StrideGrid {
+            analyzer,
+            spline: spline_grid,
+            series: residual,
+            ..
+        } = self;
+        let spline = PeriodicSpline::new(&c.stride);
+        spline.sample_into(spline_grid);
+        analyzer.series_into(&amp, &phase, residual);
+        let mut grid_max = 0.0f64;
+        for (d, y) in residual.iter_mut().zip(spline_grid.iter()) {
+            *d = (*d - y).abs();
+            if *d > grid_max {
+                grid_max = *d;
+            }
         }
-        let floor = (1.0 - PEAK_MARGIN) * error.max;
-        let peaks: Vec<usize> = (0..g)
-            .filter(|&i| {
-                residual[i] >= floor && {
-                    let prev = residual[if i == 0 { g - 1 } else { i - 1 }];
-                    let next = residual[if i + 1 == g { 0 } else { i + 1 }];
-                    residual[i] >= prev && residual[i] >= next
-                }
-            })
-            .collect();
-        let heights: Vec<f64> = peaks.iter().map(|&i| -residual[i]).collect();
-        let peaks: Vec<usize> = crate::sort::order_by(&heights)
-            .into_iter()
-            .map(|j| peaks[j])
-            .collect();
+        // The peaks' heights by a parabola through each local maximum and its neighbours.
+        let floor = (1.0 - CANDIDATE_MARGIN) * grid_max;
+        let mut peaks: Vec<(f64, usize)> = Vec::new();
+        for i in 0..g {
+            let y1 = residual[i];
+            if y1 < floor {
+                continue;
+            }
+            let y0 = residual[if i == 0 { g - 1 } else { i - 1 }];
+            let y2 = residual[if i + 1 == g { 0 } else { i + 1 }];
+            if y1 >= y0 && y1 >= y2 {
+                let curve = y0 - 2.0 * y1 + y2;
+                let top = if curve < 0.0 {
+                    y1 - (y2 - y0) * (y2 - y0) / (8.0 * curve)
+                } else {
+                    y1
+                };
+                peaks.push((top, i));
+            }
+        }
+        let best = peaks.iter().fold(0.0f64, |m, p| m.max(p.0));
+        peaks.retain(|p| p.0 >= (1.0 - PEAK_MARGIN) * best);
+        let heights: Vec<f64> = peaks.iter().map(|p| -p.0).collect();
+        let order = crate::sort::order_by(&heights);
         // The model's series with one stride as the unit of time (its period is R strides).
         let exact_series = CompiledSeries::new(model, r as f64, r);
         let frames = c.stride.len() as f64;
         // |series - spline| at `u` strides.
         let exact = |u: f64| (exact_series.eval(u) - spline.eval(u * frames)).abs();
-        for &i in peaks.iter().take(REFINED_PEAKS) {
-            let found = golden_max(
-                &exact,
-                (i as f64 - 1.0) / g as f64,
-                (i as f64 + 1.0) / g as f64,
-            );
-            error.max = error.max.max(found);
+        let mut max = grid_max;
+        for &j in order.iter().take(REFINED_PEAKS) {
+            let i = peaks[j].1 as f64;
+            let found = golden_max(&exact, (i - 1.0) / g as f64, (i + 1.0) / g as f64);
+            max = max.max(found);
         }
-        error
+        SeriesError { rms, max }
     }
+
+    /// The mean square over one stride of the series of stride harmonics `amp`, `phase`
+    /// (harmonic h: `amp[h] cos(2 pi h u + phase[h])`, u in strides) minus the spline through
+    /// `stride`, by Parseval: `d_0^2 + 2 sum_h |d_h|^2` over the harmonics' differences `d_h`,
+    /// the spline's harmonics above the series' included.
+    fn mean_square(&mut self, stride: &[f64], amp: &[f64], phase: &[f64]) -> f64 {
+        let l = stride.len();
+        if l == 0 {
+            return amp.iter().map(|a| a * a / 2.0).sum();
+        }
+        let p = stride_dft(stride);
+        let mut ms = 0.0;
+        for (h, (a, ph)) in amp.iter().zip(phase).enumerate() {
+            let spline = p[h % l] * spline_kernel(h, l);
+            let (sin, cos) = ph.sin_cos();
+            if h == 0 {
+                // The series' constant is a cos(phase); the spline's is real (its mean).
+                let d = a * cos - spline.re;
+                ms += d * d;
+            } else {
+                let d = Complex::new(a / 2.0 * cos, a / 2.0 * sin) - spline;
+                ms += 2.0 * d.norm_sqr();
+            }
+        }
+        let above = amp.len();
+        let weights = match &self.tail {
+            Some((tl, th, w)) if *tl == l && *th == above => w,
+            _ => &self.tail.insert((l, above, tail_weights(l, above))).2,
+        };
+        ms + 2.0
+            * p.iter()
+                .zip(weights)
+                .map(|(pm, w)| pm.norm_sqr() * w)
+                .sum::<f64>()
+    }
+}
+
+/// `w_m` such that the spline's energy in its harmonics from `above` on is
+/// `2 sum_m |P_m|^2 w_m`, P the stride's L-point DFT. For `h = j L + m`,
+/// `|c_h|^2 = |P_m|^2 sin^8(pi m / L) 9 / (2 + cos(2 pi m / L))^2 / L^2 (L / (pi h))^8`
+/// ([`spline_kernel`]): only the last factor depends on j, so each residue m sums `h^-8` over
+/// its harmonics, with no trigonometry per term.
+fn tail_weights(l: usize, above: usize) -> Vec<f64> {
+    let lf = l as f64;
+    let scale = (lf / std::f64::consts::PI).powi(8) * 9.0 / (lf * lf);
+    (0..l)
+        .map(|m| {
+            let angle = std::f64::consts::PI * m as f64 / lf;
+            let s = angle.sin().powi(8) / (2.0 + (2.0 * angle).cos()).powi(2);
+            if s == 0.0 {
+                return 0.0;
+            }
+            let first = above + (m + l - above % l) % l;
+            let mut sum = 0.0;
+            for j in 0..TAIL_STRIDES {
+                sum += ((first + j * l) as f64).powi(-8);
+            }
+            // The rest, sum over h = b, b + L, ... of h^-8: the integral, half the first term
+            // and the derivative's correction.
+            let b = (first + TAIL_STRIDES * l) as f64;
+            sum += b.powi(-7) / (7.0 * lf) + b.powi(-8) / 2.0 + 2.0 * lf * b.powi(-9) / 3.0;
+            scale * s * sum
+        })
+        .collect()
 }
 
 /// The largest value of `f` on `[a, b]` by golden-section search (`f` unimodal there). Near
@@ -140,4 +225,56 @@ fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
         }
     }
     f1.max(f2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Parseval mean square against the mean square on a dense grid, for a series that
+    /// matches the spline below H, one that does not (the coefficients perturbed, the constant
+    /// off), and one with no constant.
+    #[test]
+    fn parseval_mean_square_is_the_dense_grid_one() {
+        let stride: Vec<f64> = (0..24)
+            .map(|i| {
+                let t = i as f64 / 24.0 * std::f64::consts::TAU;
+                30.0 * t.cos() + 8.0 * (2.0 * t + 0.5).sin() + ((i * 7) % 5) as f64
+            })
+            .collect();
+        let spline = PeriodicSpline::new(&stride);
+        let dense = 1 << 16;
+        let mut y = vec![0.0; dense];
+        spline.sample_into(&mut y);
+        for (h_max, perturb) in [(10, 0.0), (10, 0.3), (3, 0.0), (40, 0.1)] {
+            let c = crate::spectrum::stride_harmonics(&stride, h_max);
+            let amp: Vec<f64> = c
+                .iter()
+                .enumerate()
+                .map(|(h, v)| if h == 0 { v.norm() } else { 2.0 * v.norm() } + perturb)
+                .collect();
+            let phase: Vec<f64> = c.iter().map(|v| v.im.atan2(v.re) - perturb).collect();
+            let mut grid = StrideGrid::new(1024).unwrap();
+            let fast = grid.mean_square(&stride, &amp, &phase);
+            // Twice, to use the cached tail weights.
+            assert_eq!(fast, grid.mean_square(&stride, &amp, &phase));
+            let slow = (0..dense)
+                .map(|i| {
+                    let u = i as f64 / dense as f64;
+                    let s: f64 = amp
+                        .iter()
+                        .zip(&phase)
+                        .enumerate()
+                        .map(|(h, (a, p))| a * (std::f64::consts::TAU * h as f64 * u + p).cos())
+                        .sum();
+                    (s - y[i]).powi(2)
+                })
+                .sum::<f64>()
+                / dense as f64;
+            assert!(
+                (fast - slow).abs() <= 1e-9 * slow,
+                "H {h_max}, perturbation {perturb}: {fast} vs {slow}"
+            );
+        }
+    }
 }
