@@ -335,28 +335,46 @@ pub fn propose_start(values: &[f64], stride_frames: usize) -> Option<usize> {
     let step = (last / 1024).max(1);
     let reach = 4 * l;
     let mut best = (f64::INFINITY, 0);
+    // The score of a start whose repetition error sums to `repeat_sum` over `frames` frames.
+    // Every operation in it is monotonic in `repeat_sum`, so the score of a partial sum (or
+    // of none) is a lower bound of the start's score, computed with the same roundings: a
+    // start whose bound already reaches the best score cannot win (a tie keeps the earlier
+    // start), and is left at once. The start found is the one the full search finds.
+    let score = |repeat_sum: f64, frames: usize, seam: f64, off_mid: f64| {
+        repeat_sum / frames as f64 / range + 0.25 * seam + 0.1 * off_mid
+    };
     // Starts past n - l leave no full stride; the last start (n - l) has no seam to measure.
-    for s in (0..=last).step_by(step) {
+    'starts: for s in (0..=last).step_by(step) {
         let stride = &values[s..s + l];
         let (slo, shi) = min_max(stride);
         let mid = (slo + shi) / 2.0;
         let half = ((shi - slo) / 2.0).max(1e-12);
         let (w0, w1) = (s.saturating_sub(reach), (s + l + reach).min(n));
-        // Frame f meets stride value (f - s) mod l; step the index instead of dividing.
-        let mut j = (w0 + l - s % l) % l;
-        let mut repeat_sum = 0.0;
-        for &v in &values[w0..w1] {
-            repeat_sum += (v - stride[j]).abs();
-            j = if j + 1 == l { 0 } else { j + 1 };
-        }
-        let repeat_err = repeat_sum / (w1 - w0) as f64;
         let seam = values
             .get(s + l)
             .map_or(0.5, |&v| (v - values[s]).abs() / range);
         let off_mid = (values[s] - mid).abs() / half;
-        let score = repeat_err / range + 0.25 * seam + 0.1 * off_mid;
-        if score < best.0 {
-            best = (score, s);
+        let frames = w1 - w0;
+        if score(0.0, frames, seam, off_mid) >= best.0 {
+            continue;
+        }
+        // Frame f meets stride value (f - s) mod l; step the index instead of dividing. The
+        // bound is checked once per stride's worth of frames.
+        let mut j = (w0 + l - s % l) % l;
+        let mut repeat_sum = 0.0;
+        for chunk in values[w0..w1].chunks(l) {
+            for &v in chunk {
+                repeat_sum += (v - stride[j]).abs();
+                j = if j + 1 == l { 0 } else { j + 1 };
+            }
+            if score(repeat_sum, frames, seam, off_mid) >= best.0 {
+                continue 'starts;
+            }
+        }
+        // Below the best unless a NaN made every comparison false.
+        let total = score(repeat_sum, frames, seam, off_mid);
+        if total < best.0 {
+            best = (total, s);
         }
     }
     Some(best.1)
@@ -510,6 +528,59 @@ mod tests {
     fn no_stride_in_a_constant() {
         assert!(detect_stride(&[&[3.0; 50]]).is_none());
         assert!(detect_stride(&[&[1.0, 2.0, 3.0]]).is_none());
+    }
+
+    /// The start search without its pruning: every start's full score.
+    fn propose_start_unpruned(values: &[f64], l: usize) -> usize {
+        let n = values.len();
+        let (lo, hi) = min_max(values);
+        let range = (hi - lo).max(1e-12);
+        let last = n - l;
+        let (step, reach) = ((last / 1024).max(1), 4 * l);
+        let mut best = (f64::INFINITY, 0);
+        for s in (0..=last).step_by(step) {
+            let stride = &values[s..s + l];
+            let (slo, shi) = min_max(stride);
+            let (mid, half) = ((slo + shi) / 2.0, ((shi - slo) / 2.0).max(1e-12));
+            let (w0, w1) = (s.saturating_sub(reach), (s + l + reach).min(n));
+            let repeat_sum: f64 = (w0..w1)
+                .map(|f| (values[f] - stride[(f + l - s % l) % l]).abs())
+                .sum();
+            let repeat_err = repeat_sum / (w1 - w0) as f64;
+            let seam = values
+                .get(s + l)
+                .map_or(0.5, |&v| (v - values[s]).abs() / range);
+            let off_mid = (values[s] - mid).abs() / half;
+            let score = repeat_err / range + 0.25 * seam + 0.1 * off_mid;
+            if score < best.0 {
+                best = (score, s);
+            }
+        }
+        best.1
+    }
+
+    #[test]
+    fn pruned_start_search_finds_the_full_searchs_start() {
+        for (n, stride, noise) in [
+            (80, 20.0, 0.0),
+            (150, 30.0, 0.3),
+            (400, 37.0, 2.0),
+            (3000, 24.0, 5.0),
+            (70, 69.0, 1.0),
+        ] {
+            // Deterministic jitter, uniform in [-noise, noise).
+            let x: Vec<f64> = gait(n, stride, 0.7)
+                .iter()
+                .enumerate()
+                .map(|(i, v)| v + noise * (((i * 7919) % 101) as f64 / 50.5 - 1.0))
+                .collect();
+            let l = stride as usize;
+            assert_eq!(
+                propose_start(&x, l),
+                Some(propose_start_unpruned(&x, l)),
+                "{n} frames, stride {l}, noise {noise}"
+            );
+        }
     }
 
     #[test]

@@ -5,39 +5,10 @@
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { test, expect, ready, analyses, kept } from './fixtures.mjs';
+// The file is the benchmark's (cargo xtask bench times it in the page and in Node).
+import { bigDlc } from '../../bench/bigfile-data.mjs';
 
 test.describe.configure({ timeout: 300000 });
-
-/**
- * The demo's fully tracked frames over and over to `frames` rows, the x of each repeat moved
- * on by the clip's travel (the horse keeps walking), plus 4 extra points: 20 points, 60 data
- * columns and the index column.
- */
-function bigDlc(demoText, frames) {
-  const lines = demoText.split(/\r?\n/).filter((l) => l.length);
-  const head = lines.slice(0, 3).map((l) => l.split(','));
-  const rows = lines.slice(3).map((l) => l.split(',').map(Number));
-  const good = rows.filter((r) => r.slice(1).every((v, i) => i % 3 !== 2 || v > 0.6));
-  const extra = 4;
-  const out = head.map((h, i) => {
-    const add = [];
-    for (let e = 0; e < extra; e++) {
-      const cell = i === 0 ? h[1] : i === 1 ? `Extra${e}` : null;
-      add.push(...(cell ? [cell, cell, cell] : ['x', 'y', 'likelihood']));
-    }
-    return [...h, ...add].join(',');
-  });
-  const shift = good[good.length - 1][7] - good[0][7]; // Withers x travel
-  for (let f = 0; f < frames; f++) {
-    const cycle = Math.floor(f / good.length);
-    const r = good[f % good.length];
-    const cells = [String(f)];
-    for (let i = 1; i < r.length; i++) cells.push(((i - 1) % 3 === 0 ? r[i] + cycle * shift : r[i]).toFixed(3));
-    for (let e = 0; e < extra; e++) cells.push((r[1] + 10 * e + cycle * shift).toFixed(3), (r[2] + 5).toFixed(3), '0.990');
-    out.push(cells.join(','));
-  }
-  return out.join('\n') + '\n';
-}
 
 test('a 100000-frame file keeps the page responsive', async ({ page, goto, shots, tempDir }) => {
   await goto('/');

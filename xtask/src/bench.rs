@@ -12,9 +12,13 @@
 //!    `bench/wasm-fft` three ways (simd128 + `wasm_simd`; scalar; `wasm_simd` without simd128).
 //! 3. Installs what the runners lack: `bench/node_modules` (`npm ci`: fft.js) and NumPy/SciPy
 //!    (into a venv under `target/bench/venv` when `python3` cannot import them).
-//! 4. Runs the native example (`crate/examples/bench.rs`), `bench/wasm.mjs` in Node and
-//!    `bench/scipy_pipeline.py`, one after the other, and prints the table with the ratios and
-//!    the targets; the same table goes to `target/bench/results.md`.
+//! 4. Runs the native example (`crate/examples/bench.rs`), `bench/wasm.mjs` in Node,
+//!    `bench/scipy_pipeline.py` (the thesis pipeline) and `bench/scipy_closed_form.py` (the
+//!    same closed-form work as `analyze`, batched), `bench/bigfile.mjs` (the 100,000-frame
+//!    file through the API in Node) and `bench/page.mjs` (headless Chromium against this
+//!    xtask's own server: cold first chart against the bare fetch and compile, and the same
+//!    large file in the page's worker), one after the other, and prints the table with the
+//!    ratios and the targets; the same table goes to `target/bench/results.md`.
 //!
 //! Nothing here asserts a time: figures are reported, never tested.
 
@@ -53,6 +57,8 @@ pub fn bench() -> Result {
     println!("\n==> runners' dependencies");
     ensure_bench_node_modules()?;
     let python = ensure_numpy_scipy()?;
+    crate::tools::ensure_chromium()?;
+    crate::tools::ensure_e2e_node_modules()?;
 
     let mut lines = Vec::new();
     println!("\n==> native (crate/examples/bench.rs)");
@@ -78,6 +84,22 @@ pub fn bench() -> Result {
     )?);
     println!("\n==> NumPy/SciPy (bench/scipy_pipeline.py)");
     lines.extend(capture(&python, &["bench/scipy_pipeline.py", &signals])?);
+    println!("\n==> NumPy/SciPy, the closed form (bench/scipy_closed_form.py)");
+    lines.extend(capture(&python, &["bench/scipy_closed_form.py", &signals])?);
+    println!("\n==> the 100,000-frame file through the API in Node (bench/bigfile.mjs)");
+    lines.extend(capture("node", &["bench/bigfile.mjs"])?);
+    println!("\n==> the page in headless Chromium (bench/page.mjs)");
+    let listener = std::net::TcpListener::bind("127.0.0.1:0")
+        .map_err(|e| format!("cannot listen on 127.0.0.1: {e}"))?;
+    let url = format!(
+        "http://{}/",
+        listener.local_addr().map_err(|e| e.to_string())?
+    );
+    let www = crate::tools::repo_root().join("www");
+    // The page's server, as `cargo xtask serve` runs it (precompressed copies included),
+    // without a line per request; it ends with this process.
+    std::thread::spawn(move || crate::server::serve_on(listener, www, false));
+    lines.extend(capture("node", &["bench/page.mjs", &url])?);
 
     let results = Results::parse(&lines);
     let report = report(&results, started.elapsed().as_secs_f64());
@@ -541,6 +563,21 @@ fn report(r: &Results, seconds: f64) -> String {
             "wasm.analyze",
         ),
         (
+            "analyze: SciPy closed form / wasm simd128",
+            "scipy_closed.analyze",
+            "wasm.analyze",
+        ),
+        (
+            "first chart / bare fetch and compile (Chromium, cold)",
+            "page.first_chart",
+            "page.bare_compile",
+        ),
+        (
+            "100,000 frames: page worker / API in Node",
+            "page.bigfile_worker",
+            "api.bigfile",
+        ),
+        (
             "analyze: wasm simd128 / native",
             "wasm.analyze",
             "native.analyze",
@@ -630,6 +667,46 @@ fn report(r: &Results, seconds: f64) -> String {
         verdict(gz.map(|v| v <= 300_000.0)),
         gz.map_or("n/a".into(), |v| format!("{:.1} KB", v / 1000.0))
     );
+    let _ = writeln!(s, "\n## Targets of issue 16\n");
+    let closed = ratio("scipy_closed.analyze", "wasm.analyze");
+    let _ = writeln!(
+        s,
+        "- analyze >= 3x faster than SciPy's same closed-form work: {} ({}; against the full SciPy pipeline {})",
+        verdict(closed.map(|v| v >= 3.0)),
+        show(closed),
+        show(speedup)
+    );
+    let load = ratio("page.first_chart", "page.bare_compile");
+    let longest = r.value("page.load_longest_task");
+    let _ = writeln!(
+        s,
+        "- first chart <= 1.3x the bare fetch and compile: {} ({}: {} against {}); no task over 50 ms during load: {} (longest {})",
+        verdict(load.map(|v| v <= 1.3)),
+        show(load),
+        r.value("page.first_chart").map_or("n/a".into(), time),
+        r.value("page.bare_compile").map_or("n/a".into(), time),
+        verdict(longest.map(|v| v <= 50_000.0)),
+        longest.map_or("n/a".into(), time)
+    );
+    let _ = writeln!(
+        s,
+        "- wasm <= 300 KB gzipped: {} ({})",
+        verdict(gz.map(|v| v <= 300_000.0)),
+        gz.map_or("n/a".into(), |v| format!("{:.1} KB", v / 1000.0))
+    );
+    let big = ratio("page.bigfile_worker", "api.bigfile");
+    let api = r.value("api.bigfile");
+    let big_task = r.value("page.bigfile_longest_task");
+    let _ = writeln!(
+        s,
+        "- 100,000 frames in the page's worker within 1.2x of the API in Node: {} ({}); the API <= 0.5 s: {} ({}); no main-thread task over 50 ms: {} (longest {})",
+        verdict(big.map(|v| v <= 1.2)),
+        show(big),
+        verdict(api.map(|v| v <= 500_000.0)),
+        api.map_or("n/a".into(), time),
+        verdict(big_task.map(|v| v <= 50_000.0)),
+        big_task.map_or("n/a".into(), time)
+    );
     let _ = writeln!(s, "\n## Checks and versions\n");
     for c in &r.checks {
         let _ = writeln!(s, "- {c}");
@@ -675,5 +752,8 @@ mod tests {
         let text = report(&r, 1.0);
         assert!(text.contains("analyze >= 7x faster than SciPy: met (10.00x)"));
         assert!(text.contains("analyze <= 3 ms: met (2.50 ms)"));
+        assert!(text.contains(
+            "analyze >= 3x faster than SciPy's same closed-form work: not measured (n/a; against the full SciPy pipeline 10.00x)"
+        ));
     }
 }

@@ -140,7 +140,46 @@ fn build_wasm_package() -> Result {
         Path::new("www/pkg/gaitwave_bg.wasm"),
         Path::new("target/wasm-opt/gaitwave"),
     )?;
-    npm::write_package(Path::new("www/pkg"))
+    npm::write_package(Path::new("www/pkg"))?;
+    precompress(Path::new("www"))
+}
+
+/// The extensions of the files under `www/` that get precompressed copies: what the page
+/// loads as text, and the wasm module.
+const PRECOMPRESSED: &[&str] = &["wasm", "js", "css", "html", "csv", "svg", "json"];
+
+/// Writes `<file>.gz` (gzip -9) and `<file>.br` (brotli 11) beside every such file under
+/// `root` (`xtask/precompress.mjs`, Node's zlib), for the server to send when the browser
+/// accepts the encoding ([`server`]; docs/build.md says how other hosts do it). The module
+/// goes out at about a third of its size. Without Node the page is served uncompressed, so
+/// that is a warning, not an error.
+fn precompress(root: &Path) -> Result {
+    let mut files = Vec::new();
+    let mut dirs = vec![root.to_path_buf()];
+    while let Some(dir) = dirs.pop() {
+        let entries =
+            std::fs::read_dir(&dir).map_err(|e| format!("cannot list {}: {e}", dir.display()))?;
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path
+                .extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| PRECOMPRESSED.contains(&e))
+            {
+                files.push(path.to_str().expect("the path is ASCII").to_string());
+            }
+        }
+    }
+    files.sort();
+    let outcome = run(Cmd::new("node")
+        .args(["xtask/precompress.mjs"])
+        .args(&files));
+    if let Err(why) = outcome {
+        eprintln!("xtask: WARNING: no precompressed copies (gzip, brotli) of www/: {why}");
+    }
+    Ok(())
 }
 
 /// What wasm-opt does to the shipped module (issue 7: `-O3`, `-Os` and `-Oz` came within

@@ -6,6 +6,11 @@
 //! type for ES modules), and the page's security headers from `www/_headers` (the file static
 //! hosts read; see [`site_headers`]). It is for local development: loopback only, one thread
 //! per connection, no caching, `Connection: close`.
+//!
+//! A file with a precompressed copy beside it (`<file>.br`, `<file>.gz`, written by `cargo
+//! xtask build`) goes out as that copy when the request's `Accept-Encoding` takes it (brotli
+//! first), with `Content-Encoding` and the original's Content-Type, and every response for
+//! such a file says `Vary: Accept-Encoding`. A copy older than its file is never sent.
 
 use std::io::{BufRead, BufReader, Write};
 use std::net::{TcpListener, TcpStream};
@@ -27,12 +32,13 @@ pub fn serve(root: &Path, port: u16) -> Result {
         "Serving {} at http://{bound}/  (Ctrl-C stops)",
         root.display()
     );
-    serve_on(listener, root.to_path_buf());
+    serve_on(listener, root.to_path_buf(), true);
     Ok(())
 }
 
-/// Serves `root` on an already bound listener until the process ends.
-pub fn serve_on(listener: TcpListener, root: PathBuf) {
+/// Serves `root` on an already bound listener until the process ends; `log` prints a line
+/// per request.
+pub fn serve_on(listener: TcpListener, root: PathBuf, log: bool) {
     let headers = Arc::new(site_headers(&root));
     for stream in listener.incoming() {
         let Ok(stream) = stream else { continue };
@@ -41,7 +47,7 @@ pub fn serve_on(listener: TcpListener, root: PathBuf) {
         // A thread per connection: browsers open several at once, and one slow or idle
         // connection must not hold up the others.
         std::thread::spawn(move || {
-            if let Err(e) = handle(stream, &root, &headers) {
+            if let Err(e) = handle(stream, &root, &headers, log) {
                 eprintln!("serve: {e}");
             }
         });
@@ -73,12 +79,16 @@ pub fn site_headers(root: &Path) -> Vec<(String, String)> {
     headers
 }
 
-/// An HTTP response: status code, reason, Content-Type and body.
+/// An HTTP response: status code, reason, Content-Type, body, and its Content-Encoding.
 struct Response {
     status: u16,
     reason: &'static str,
     content_type: &'static str,
     body: Vec<u8>,
+    /// `br` or `gzip` when the body is a precompressed copy.
+    encoding: Option<&'static str>,
+    /// Whether the file has precompressed copies (the response then varies by encoding).
+    vary: bool,
 }
 
 impl Response {
@@ -88,28 +98,61 @@ impl Response {
             reason,
             content_type: "text/plain; charset=utf-8",
             body: format!("{status} {reason}\n").into_bytes(),
+            encoding: None,
+            vary: false,
         }
     }
 }
 
+/// The precompressed copies a server may send, by preference: `(encoding, file suffix)`.
+const ENCODINGS: [(&str, &str); 2] = [("br", "br"), ("gzip", "gz")];
+
+/// Whether an `Accept-Encoding` value takes `encoding` (listed, and not with `q=0`).
+fn accepts(accept_encoding: &str, encoding: &str) -> bool {
+    accept_encoding.split(',').any(|item| {
+        let mut parts = item.split(';');
+        let name = parts.next().unwrap_or("").trim();
+        let refused = parts.any(|p| {
+            p.trim()
+                .strip_prefix("q=")
+                .and_then(|q| q.trim().parse::<f64>().ok())
+                .is_some_and(|q| q == 0.0)
+        });
+        (name.eq_ignore_ascii_case(encoding) || name == "*") && !refused
+    })
+}
+
 /// Reads one request from `stream` and writes one response.
-fn handle(stream: TcpStream, root: &Path, headers: &[(String, String)]) -> std::io::Result<()> {
+fn handle(
+    stream: TcpStream,
+    root: &Path,
+    headers: &[(String, String)],
+    log: bool,
+) -> std::io::Result<()> {
     stream.set_read_timeout(Some(Duration::from_secs(10)))?;
     let mut reader = BufReader::new(stream.try_clone()?);
     let mut request_line = String::new();
     reader.read_line(&mut request_line)?;
-    // The headers are not needed, but a client may wait until they have been read.
+    // Only Accept-Encoding is needed, but a client may wait until all have been read.
     let mut header = String::new();
+    let mut accept_encoding = String::new();
     while reader.read_line(&mut header)? > 0 && header != "\r\n" && header != "\n" {
+        if let Some((name, value)) = header.split_once(':') {
+            if name.trim().eq_ignore_ascii_case("accept-encoding") {
+                accept_encoding = value.trim().to_string();
+            }
+        }
         header.clear();
     }
     let mut parts = request_line.split_whitespace();
     let (method, target) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
     let response = match method {
-        "GET" | "HEAD" => respond(root, target),
+        "GET" | "HEAD" => respond(root, target, &accept_encoding),
         _ => Response::error(405, "Method Not Allowed"),
     };
-    println!("serve: {method} {target} {}", response.status);
+    if log {
+        println!("serve: {method} {target} {}", response.status);
+    }
     write_response(stream, &response, headers, method == "HEAD")
 }
 
@@ -128,6 +171,12 @@ fn write_response(
         response.content_type,
         response.body.len()
     );
+    if let Some(encoding) = response.encoding {
+        head.push_str(&format!("Content-Encoding: {encoding}\r\n"));
+    }
+    if response.vary {
+        head.push_str("Vary: Accept-Encoding\r\n");
+    }
     for (name, value) in headers {
         head.push_str(&format!("{name}: {value}\r\n"));
     }
@@ -142,18 +191,42 @@ fn write_response(
     stream.flush()
 }
 
-/// The response to a GET of `target` (a request target such as `/pkg/gaitwave.js?v=2`).
-fn respond(root: &Path, target: &str) -> Response {
+/// The response to a GET of `target` (a request target such as `/pkg/gaitwave.js?v=2`) from
+/// a client sending `accept_encoding`.
+fn respond(root: &Path, target: &str, accept_encoding: &str) -> Response {
     let path = match resolve(root, target) {
         Ok(path) => path,
         Err(response) => return response,
     };
-    match std::fs::read(&path) {
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let Some(original) = modified(&path) else {
+        return Response::error(404, "Not Found");
+    };
+    // Copies at least as new as the file, in order of preference.
+    let copies: Vec<(&'static str, PathBuf)> = ENCODINGS
+        .iter()
+        .map(|(encoding, suffix)| {
+            let mut name = path.clone().into_os_string();
+            name.push(format!(".{suffix}"));
+            (*encoding, PathBuf::from(name))
+        })
+        .filter(|(_, copy)| modified(copy).is_some_and(|t| t >= original))
+        .collect();
+    let chosen = copies
+        .iter()
+        .find(|(encoding, _)| accepts(accept_encoding, encoding));
+    let (file, encoding) = match chosen {
+        Some((encoding, copy)) => (copy.as_path(), Some(*encoding)),
+        None => (path.as_path(), None),
+    };
+    match std::fs::read(file) {
         Ok(body) => Response {
             status: 200,
             reason: "OK",
             content_type: content_type(&path),
             body,
+            encoding,
+            vary: !copies.is_empty(),
         },
         Err(_) => Response::error(404, "Not Found"),
     }
@@ -266,16 +339,26 @@ mod tests {
         )
         .unwrap();
         let served = root.clone();
-        std::thread::spawn(move || serve_on(listener, served));
+        std::thread::spawn(move || serve_on(listener, served, true));
         site
     }
 
     /// Sends one raw request and returns (status line, headers, body).
     fn request(addr: SocketAddr, method: &str, target: &str) -> (String, String, Vec<u8>) {
+        request_with(addr, method, target, "")
+    }
+
+    /// [`request`] with more header lines (each ending in `\r\n`).
+    fn request_with(
+        addr: SocketAddr,
+        method: &str,
+        target: &str,
+        more: &str,
+    ) -> (String, String, Vec<u8>) {
         let mut stream = TcpStream::connect(addr).unwrap();
         write!(
             stream,
-            "{method} {target} HTTP/1.1\r\nHost: localhost\r\n\r\n"
+            "{method} {target} HTTP/1.1\r\nHost: localhost\r\n{more}\r\n"
         )
         .unwrap();
         let mut raw = Vec::new();
@@ -309,6 +392,54 @@ mod tests {
 
         let (_, _, body) = request(addr, "GET", "/pkg/");
         assert_eq!(body, b"pkg index");
+    }
+
+    #[test]
+    fn sends_a_fresh_precompressed_copy_the_client_accepts() {
+        let site = site("encodings");
+        let addr = site.addr;
+        let pkg = site.root.join("pkg");
+        std::fs::write(pkg.join("gaitwave_bg.wasm.br"), b"brotli bytes").unwrap();
+        std::fs::write(pkg.join("gaitwave_bg.wasm.gz"), b"gzip bytes").unwrap();
+        let wasm = "/pkg/gaitwave_bg.wasm";
+        let both = "Accept-Encoding: gzip, deflate, br\r\n";
+        let (_, headers, body) = request_with(addr, "GET", wasm, both);
+        assert_eq!(body, b"brotli bytes");
+        assert!(headers.contains("Content-Encoding: br\r\n"), "{headers}");
+        assert!(
+            headers.contains("Content-Type: application/wasm"),
+            "{headers}"
+        );
+        assert!(headers.contains("Vary: Accept-Encoding"), "{headers}");
+        assert!(headers.contains("Content-Length: 12"), "{headers}");
+        let gzip_only = "Accept-Encoding: gzip;q=1.0, br;q=0\r\n";
+        let (_, headers, body) = request_with(addr, "GET", wasm, gzip_only);
+        assert_eq!(body, b"gzip bytes");
+        assert!(headers.contains("Content-Encoding: gzip\r\n"), "{headers}");
+        // No Accept-Encoding: the file itself, still marked as varying.
+        let (_, headers, body) = request(addr, "GET", wasm);
+        assert_eq!(body, b"\0asm\x01\0\0\0");
+        assert!(!headers.contains("Content-Encoding"), "{headers}");
+        assert!(headers.contains("Vary: Accept-Encoding"), "{headers}");
+        // A file without copies does not vary.
+        let (_, headers, _) = request_with(addr, "GET", "/pkg/gaitwave.js", both);
+        assert!(!headers.contains("Content-Encoding") && !headers.contains("Vary"));
+        // A copy older than its file (a rebuild without copies) is never sent.
+        std::thread::sleep(Duration::from_millis(20));
+        std::fs::write(pkg.join("gaitwave_bg.wasm"), b"\0asm\x01\0\0\0new").unwrap();
+        let (_, headers, body) = request_with(addr, "GET", wasm, both);
+        assert_eq!(body, b"\0asm\x01\0\0\0new");
+        assert!(!headers.contains("Content-Encoding"), "{headers}");
+    }
+
+    #[test]
+    fn accept_encoding_lists_are_read() {
+        assert!(accepts("gzip, deflate, br, zstd", "br"));
+        assert!(accepts("GZIP", "gzip"));
+        assert!(accepts("*", "br"));
+        assert!(!accepts("br;q=0, gzip", "br"));
+        assert!(!accepts("", "gzip"));
+        assert!(!accepts("identity", "gzip"));
     }
 
     #[test]

@@ -6,7 +6,7 @@ use crate::condition::Conditioned;
 use crate::error::Result;
 use crate::fft::Complex;
 use crate::resample::PeriodicSpline;
-use crate::spectrum::{spline_kernel, stride_dft, Analyzer};
+use crate::spectrum::{spline_kernel, Analyzer};
 
 /// Points per stride of the grid on which a lean analysis looks for each series' largest
 /// error, for a stride of L frames and a series of H stride harmonics. The residual is
@@ -44,9 +44,9 @@ pub struct StrideGrid {
     analyzer: Analyzer,
     spline: Vec<f64>,
     series: Vec<f64>,
-    /// The tail weights of the last (L, H) asked for ([`tail_weights`]): every signal of an
-    /// analysis shares them.
-    tail: Option<(usize, usize, Vec<f64>)>,
+    /// What the mean square of the last (L, H) asked for needs beyond the stride: every
+    /// signal of an analysis shares it.
+    parseval: Option<Parseval>,
 }
 
 impl StrideGrid {
@@ -60,7 +60,7 @@ impl StrideGrid {
             analyzer: Analyzer::new(points)?,
             spline: vec![0.0; points],
             series: vec![0.0; points],
-            tail: None,
+            parseval: None,
         })
     }
 
@@ -145,10 +145,16 @@ impl StrideGrid {
         if l == 0 {
             return amp.iter().map(|a| a * a / 2.0).sum();
         }
-        let p = stride_dft(stride);
+        let above = amp.len();
+        let fresh = |p: &Parseval| p.frames == l && p.kernel.len() == above;
+        let weights = match &self.parseval {
+            Some(p) if fresh(p) => p,
+            _ => self.parseval.insert(Parseval::new(l, above)),
+        };
+        let p = real_dft(stride);
         let mut ms = 0.0;
-        for (h, (a, ph)) in amp.iter().zip(phase).enumerate() {
-            let spline = p[h % l] * spline_kernel(h, l);
+        for (h, ((a, ph), k)) in amp.iter().zip(phase).zip(&weights.kernel).enumerate() {
+            let spline = p[h % l] * *k;
             let (sin, cos) = ph.sin_cos();
             if h == 0 {
                 // The series' constant is a cos(phase); the spline's is real (its mean).
@@ -159,17 +165,54 @@ impl StrideGrid {
                 ms += 2.0 * d.norm_sqr();
             }
         }
-        let above = amp.len();
-        let weights = match &self.tail {
-            Some((tl, th, w)) if *tl == l && *th == above => w,
-            _ => &self.tail.insert((l, above, tail_weights(l, above))).2,
-        };
         ms + 2.0
             * p.iter()
-                .zip(weights)
+                .zip(&weights.tail)
                 .map(|(pm, w)| pm.norm_sqr() * w)
                 .sum::<f64>()
     }
+}
+
+/// The spline's kernel below H and the tail weights above, for strides of L frames.
+#[derive(Debug)]
+struct Parseval {
+    frames: usize,
+    /// [`spline_kernel`] of harmonics `0 .. H`.
+    kernel: Vec<f64>,
+    /// [`tail_weights`] from H on.
+    tail: Vec<f64>,
+}
+
+impl Parseval {
+    fn new(l: usize, above: usize) -> Parseval {
+        Parseval {
+            frames: l,
+            kernel: (0..above).map(|h| spline_kernel(h, l)).collect(),
+            tail: tail_weights(l, above),
+        }
+    }
+}
+
+/// The L-point DFT of real values, each bin above L/2 the conjugate of its mirror: half the
+/// work of [`crate::spectrum::stride_dft`], equal to it within rounding (which the error
+/// measure, a difference of coefficients and a sum of squares, does not see).
+fn real_dft(stride: &[f64]) -> Vec<Complex<f64>> {
+    let l = stride.len();
+    let mut p = vec![Complex::new(0.0, 0.0); l];
+    for j in 0..=l / 2 {
+        let step = Complex::from_polar(1.0, -std::f64::consts::TAU * j as f64 / l as f64);
+        let mut w = Complex::new(1.0, 0.0);
+        let mut sum = Complex::new(0.0, 0.0);
+        for &x in stride {
+            sum += w * x;
+            w *= step;
+        }
+        p[j] = sum;
+        if j != 0 && l - j != j {
+            p[l - j] = sum.conj();
+        }
+    }
+    p
 }
 
 /// `w_m` such that the spline's energy in its harmonics from `above` on is

@@ -206,6 +206,27 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
     }
     let rows: Vec<&Row> = order.iter().filter_map(|&i| data.get(i)).collect();
 
+    // Every column taken in one pass over the rows (a row's cells lie together in memory,
+    // where a column's are spread over the whole table): most files have no bad cell. With
+    // one, the column-by-column reading below names the first problem as it always has.
+    let columns: Option<Vec<usize>> = taken
+        .iter()
+        .map(|p| Some([p.x?, p.y?]).map(|xy| xy.into_iter().chain(p.likelihood)))
+        .collect::<Option<Vec<_>>>()
+        .map(|parts| parts.into_iter().flatten().collect());
+    if let Some(mut read) = columns.and_then(|cols| super::read_columns(&rows, &cols, numbers)) {
+        let mut next = || read.next().unwrap_or_default();
+        let points: Vec<PointTrack> = taken
+            .iter()
+            .map(|part| PointTrack {
+                name: part.bodypart.clone(),
+                x_px: next(),
+                y_px: next(),
+                likelihood: part.likelihood.map(|_| next()),
+            })
+            .collect();
+        return finish(points, frame_index, individuals, chosen, warnings);
+    }
     let mut points = Vec::with_capacity(taken.len());
     for part in taken {
         let label = |coord: &str| {
@@ -237,6 +258,17 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
             },
         });
     }
+    finish(points, frame_index, individuals, chosen, warnings)
+}
+
+/// The parsed file from the points read.
+fn finish(
+    points: Vec<PointTrack>,
+    frame_index: Vec<f64>,
+    individuals: Vec<String>,
+    chosen: Option<String>,
+    warnings: Vec<String>,
+) -> Result<Parsed> {
     for (i, p) in points.iter().enumerate() {
         if points.iter().take(i).any(|q| q.name == p.name) {
             return Err(Error::track(

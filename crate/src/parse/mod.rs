@@ -119,19 +119,36 @@ fn check_is_text(text: &str) -> Result<()> {
     // Scan bytes, not chars: a control character is an ASCII byte below 0x20 or 0x7F, or
     // U+0080..U+009F, which UTF-8 writes as 0xC2 0x80..0x9F. Only a hit is decoded.
     let bytes = text.as_bytes();
-    let mut i = 0;
-    while i < bytes.len() {
-        let hit = match bytes[i] {
-            b'\n' | b'\t' | b'\r' => false,
-            b if b < 0x20 || b == 0x7f => true,
-            // U+0085 (next line) is allowed.
-            0xc2 => matches!(bytes.get(i + 1), Some(0x80..=0x84 | 0x86..=0x9f)),
-            _ => false,
-        };
-        if !hit {
-            i += 1;
-            continue;
+    // Blocks of printable ASCII and line ends (nearly every block of a CSV file) are passed
+    // over whole: the flag is a branch-free OR over the block, which the compiler vectorises.
+    const BLOCK: usize = 64;
+    let clean = |block: &[u8]| {
+        !block.iter().fold(false, |bad, &b| {
+            bad | ((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f)
+        })
+    };
+    let mut block = 0;
+    let mut hit = None;
+    'blocks: while block < bytes.len() {
+        let end = (block + BLOCK).min(bytes.len());
+        if end - block < BLOCK || !clean(&bytes[block..end]) {
+            for i in block..end {
+                let bad = match bytes[i] {
+                    b'\n' | b'\t' | b'\r' => false,
+                    b if b < 0x20 || b == 0x7f => true,
+                    // U+0085 (next line) is allowed.
+                    0xc2 => matches!(bytes.get(i + 1), Some(0x80..=0x84 | 0x86..=0x9f)),
+                    _ => false,
+                };
+                if bad {
+                    hit = Some(i);
+                    break 'blocks;
+                }
+            }
         }
+        block = end;
+    }
+    if let Some(i) = hit {
         let line = 1 + bytes[..i].iter().filter(|&&b| b == b'\n').count() as u64;
         let c = text.get(i..).and_then(|t| t.chars().next()).unwrap_or('\0');
         if c == '\0' {
@@ -274,8 +291,7 @@ impl Table {
                 ));
             }
             // Trimming rebuilds the record; most rows have nothing to trim.
-            let padded =
-                |f: &str| f.starts_with(char::is_whitespace) || f.ends_with(char::is_whitespace);
+            let padded = |f: &str| trimmed(f).len() != f.len();
             if record.iter().any(padded) {
                 record.trim();
             }
@@ -408,7 +424,22 @@ impl Numbers {
 
     /// Parses one cell; `Err` holds the kind of problem ("not a number", ...).
     pub fn value(&self, cell: &str) -> std::result::Result<f64, &'static str> {
-        let cell = cell.trim();
+        let cell = trimmed(cell);
+        // The usual cell, a plain decimal number: a digit or a point first (after a sign)
+        // rules out the missing spellings and "inf" / "nan", so it goes straight to the float
+        // parser (which then refuses anything else in it).
+        let bytes = cell.as_bytes();
+        let lead = usize::from(matches!(bytes.first(), Some(b'+' | b'-')));
+        if bytes
+            .get(lead)
+            .is_some_and(|b| b.is_ascii_digit() || *b == b'.')
+            && !(self.decimal_comma && bytes.contains(&b','))
+        {
+            // The standard parser (Eisel-Lemire, like fast-float2): fast-float2 took 9.5 % off
+            // the instructions of reading a large file natively (callgrind) but made the
+            // module 18 KB bigger gzipped (BENCHMARKS.md, issue 16).
+            return finite(cell.parse::<f64>());
+        }
         if is_missing(cell) {
             return Ok(f64::NAN);
         }
@@ -433,12 +464,51 @@ impl Numbers {
         if starts(b"nan") {
             return Err("not a number");
         }
-        match text.parse::<f64>() {
-            Ok(v) if v.is_finite() && v.abs() <= MAX_CELL_MAGNITUDE => Ok(v),
-            Ok(v) if v.is_finite() => Err(OUT_OF_RANGE),
-            Ok(_) => Err("not a finite number"),
-            Err(_) => Err("not a number"),
+        finite(text.parse::<f64>())
+    }
+}
+
+/// A parsed cell within [`MAX_CELL_MAGNITUDE`], or the problem with it.
+fn finite(
+    parsed: std::result::Result<f64, std::num::ParseFloatError>,
+) -> std::result::Result<f64, &'static str> {
+    match parsed {
+        Ok(v) if v.is_finite() && v.abs() <= MAX_CELL_MAGNITUDE => Ok(v),
+        Ok(v) if v.is_finite() => Err(OUT_OF_RANGE),
+        Ok(_) => Err("not a finite number"),
+        Err(_) => Err("not a number"),
+    }
+}
+
+/// The columns `cols` of `rows` as numbers, read row by row, in the order of `cols`; `None` at
+/// the first cell that is no number (the caller then reads column by column, whose error
+/// names that cell).
+pub(crate) fn read_columns(
+    rows: &[&Row],
+    cols: &[usize],
+    numbers: Numbers,
+) -> Option<std::vec::IntoIter<Vec<f64>>> {
+    let mut out: Vec<Vec<f64>> = cols
+        .iter()
+        .map(|_| Vec::with_capacity(rows.len()))
+        .collect();
+    for row in rows {
+        for (column, &c) in out.iter_mut().zip(cols) {
+            column.push(numbers.value(row.get(c)).ok()?);
         }
+    }
+    Some(out.into_iter())
+}
+
+/// `text.trim()`, with the usual case (an ASCII character that is not a space at either end,
+/// which no Unicode white space is) answered without decoding a character.
+fn trimmed(text: &str) -> &str {
+    let kept = |b: Option<&u8>| b.is_some_and(|b| b.is_ascii() && !b.is_ascii_whitespace());
+    let bytes = text.as_bytes();
+    if kept(bytes.first()) && kept(bytes.last()) {
+        text
+    } else {
+        text.trim()
     }
 }
 

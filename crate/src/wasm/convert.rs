@@ -124,13 +124,28 @@ pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
     summary.model = &bare;
     let out = to_js(&summary)?;
     let signals = get(&out, "signals")?;
-    for (i, [amplitude, phase, raw]) in vectors.iter().enumerate() {
-        let one = element(&signals, i)?;
-        set(&one, "amplitude", &js_numbers(amplitude))?;
-        set(&one, "phase", &js_numbers(phase))?;
-        set(&one, "raw", &js_numbers(raw))?;
+    let model_signals = get(&get(&out, "model")?, "signals")?;
+    for (i, model) in analysis.model.signals.iter().enumerate() {
+        // A signal's coefficients are its model's (`summary` copies them): the model gets the
+        // same two arrays, one copy out of wasm instead of two.
+        let (mut amplitude_js, mut phase_js) = (JsValue::UNDEFINED, JsValue::UNDEFINED);
+        if let Some([amplitude, phase, raw]) = vectors.get(i) {
+            let one = element(&signals, i)?;
+            (amplitude_js, phase_js) = (js_numbers(amplitude), js_numbers(phase));
+            set(&one, "amplitude", &amplitude_js)?;
+            set(&one, "phase", &phase_js)?;
+            set(&one, "raw", &js_numbers(raw))?;
+            if *amplitude != model.amplitude || *phase != model.phase {
+                (amplitude_js, phase_js) = (JsValue::UNDEFINED, JsValue::UNDEFINED);
+            }
+        }
+        if amplitude_js.is_undefined() {
+            (amplitude_js, phase_js) = (js_numbers(&model.amplitude), js_numbers(&model.phase));
+        }
+        let one_model = element(&model_signals, i)?;
+        set(&one_model, "amplitude", &amplitude_js)?;
+        set(&one_model, "phase", &phase_js)?;
     }
-    fill_model(&get(&out, "model")?, &analysis.model)?;
     Ok(out)
 }
 
