@@ -18,11 +18,11 @@ and its maximum. Figures are printed as `RESULT <id> <median us> us <runs> <batc
 
 import io
 import sys
-import time
 
 import numpy as np
-import scipy
 from scipy.interpolate import CubicSpline
+
+from scipy_pipeline import measure
 
 L, START, R, K, G = 30, 10, 5, 250, 4096
 
@@ -68,22 +68,6 @@ def analyze(text):
     return amplitude, phase, rms, np.abs(diff).max(axis=1)
 
 
-def measure(ident, what, runs, batch, f):
-    # At least 1 s of warm-up, as the wasm runner's rule asks of itself (bench/timing.mjs).
-    end = time.perf_counter() + 1.0
-    while time.perf_counter() < end:
-        f()
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        for _ in range(batch):
-            f()
-        times.append((time.perf_counter() - t0) * 1e6 / batch)
-    med = float(np.median(times))
-    print(f"RESULT\t{ident}\t{med:.3f}\tus\t{runs}\t{batch}\t{what}", flush=True)
-    return med
-
-
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: scipy_closed_form.py SIGNALS_CSV")
@@ -94,7 +78,7 @@ def main():
     print(f"CHECK\tclosed_form.signal0.rmsError\t{rms[0]:.12e}\tsignal0.amplitude5\t{amplitude[0, 1]:.12e}")
     measure("scipy_closed.analyze",
             f"the closed form, batched: loadtxt, L-point FFT x kernel, {G}-point stride-grid error, 16 signals",
-            101, 1, lambda: analyze(text))
+            101, 1, lambda: analyze(text), warm_s=1.0)
 
 
 if __name__ == "__main__":

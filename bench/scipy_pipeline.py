@@ -58,8 +58,13 @@ def analyze(text):
     return [analyze_signal(v) for v in signals]
 
 
-def measure(ident, what, runs, batch, f):
+def measure(ident, what, runs, batch, f, warm_s=0.0):
+    """Prints and returns the median over `runs` timings of `batch` calls of `f`, in us per
+    call, after at least max(3, 2 batch) calls and `warm_s` seconds of warm-up."""
+    end = time.perf_counter() + warm_s
     for _ in range(max(3, 2 * batch)):
+        f()
+    while time.perf_counter() < end:
         f()
     times = []
     for _ in range(runs):

@@ -229,19 +229,19 @@ pub fn stride_harmonics(stride: &[f64], harmonics: usize) -> Vec<Complex<f64>> {
 /// The L-point DFT `P_j = sum_n x[n] e^(-2 pi i j n / L)` of one stride, directly: strides are
 /// tens of frames, so O(L^2) beats planning an FFT.
 pub fn stride_dft(stride: &[f64]) -> Vec<Complex<f64>> {
-    let l = stride.len();
-    (0..l)
-        .map(|j| {
-            let step = Complex::from_polar(1.0, -std::f64::consts::TAU * j as f64 / l as f64);
-            let mut w = Complex::new(1.0, 0.0);
-            let mut sum = Complex::new(0.0, 0.0);
-            for &x in stride {
-                sum += w * x;
-                w *= step;
-            }
-            sum
-        })
-        .collect()
+    (0..stride.len()).map(|j| dft_bin(stride, j)).collect()
+}
+
+/// Bin j of [`stride_dft`], the twiddles by rotation.
+pub fn dft_bin(stride: &[f64], j: usize) -> Complex<f64> {
+    let step = Complex::from_polar(1.0, -std::f64::consts::TAU * j as f64 / stride.len() as f64);
+    let mut w = Complex::new(1.0, 0.0);
+    let mut sum = Complex::new(0.0, 0.0);
+    for &x in stride {
+        sum += w * x;
+        w *= step;
+    }
+    sum
 }
 
 /// The factor `sinc^4(h / L) 3 / (2 + cos(2 pi h / L)) / L` that takes `P_(h mod L)` to the

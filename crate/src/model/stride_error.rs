@@ -6,7 +6,7 @@ use crate::condition::Conditioned;
 use crate::error::Result;
 use crate::fft::Complex;
 use crate::resample::PeriodicSpline;
-use crate::spectrum::{spline_kernel, Analyzer};
+use crate::spectrum::{dft_bin, spline_kernel, Analyzer};
 
 /// Points per stride of the grid on which a lean analysis looks for each series' largest
 /// error, for a stride of L frames and a series of H stride harmonics. The residual is
@@ -200,13 +200,7 @@ fn real_dft(stride: &[f64]) -> Vec<Complex<f64>> {
     let l = stride.len();
     let mut p = vec![Complex::new(0.0, 0.0); l];
     for j in 0..=l / 2 {
-        let step = Complex::from_polar(1.0, -std::f64::consts::TAU * j as f64 / l as f64);
-        let mut w = Complex::new(1.0, 0.0);
-        let mut sum = Complex::new(0.0, 0.0);
-        for &x in stride {
-            sum += w * x;
-            w *= step;
-        }
+        let sum = dft_bin(stride, j);
         p[j] = sum;
         if j != 0 && l - j != j {
             p[l - j] = sum.conj();
