@@ -253,6 +253,30 @@ struct Capsule {
     in_body: bool,
 }
 
+/// A chain's capsules, root first, into `caps`: `half` the half widths at its points, `tip`
+/// what closes its last segment; the root segment starts inside the body.
+fn chain_capsules(
+    caps: &mut Vec<Capsule>,
+    points: &[[f64; 3]],
+    half: &[f64],
+    colour: RGBColor,
+    tip: End,
+) {
+    let last = points.len().saturating_sub(2);
+    for (i, w) in points.windows(2).enumerate() {
+        caps.push(Capsule {
+            a: w[0],
+            b: w[1],
+            ra: half[i],
+            rb: half[i + 1],
+            colour,
+            start_cap: i > 0,
+            end: if i == last { tip } else { End::Open },
+            in_body: i == 0,
+        });
+    }
+}
+
 /// The colour `c` lit by Lambert's law on the capsule's side facing the camera.
 fn shaded(c: RGBColor, cap: &Capsule, eye: [f64; 3]) -> RGBColor {
     let axis = norm3(sub3(cap.b, cap.a));
@@ -313,35 +337,12 @@ pub(super) fn perspective<DB: DrawingBackend>(
     let mut caps = Vec::new();
     for l in &pose.legs {
         let half = half_widths(&l.points, LIMB_WIDTH);
-        let last = l.points.len().saturating_sub(2);
-        for (i, w) in l.points.windows(2).enumerate() {
-            caps.push(Capsule {
-                a: w[0],
-                b: w[1],
-                ra: half[i],
-                rb: half[i + 1],
-                colour: leg_colour(l.leg),
-                start_cap: i > 0,
-                end: if i == last { End::Hoof } else { End::Open },
-                in_body: i == 0,
-            });
-        }
+        chain_capsules(&mut caps, &l.points, &half, leg_colour(l.leg), End::Hoof);
     }
-    // The neck and head: capsules like a leg's, in the coat's colour, starting in the body.
+    // The neck and head: capsules like a leg's, in the coat's colour, starting in the body;
+    // no dark tip, the muzzle is the coat's (the `Round` end marks the body).
     let head_half = half_widths(&pose.head, HEAD_WIDTH);
-    for (i, w) in pose.head.windows(2).enumerate() {
-        caps.push(Capsule {
-            a: w[0],
-            b: w[1],
-            ra: head_half[i],
-            rb: head_half[i + 1],
-            colour: COAT,
-            start_cap: i > 0,
-            // No dark tip: the muzzle is the coat's (the `Round` end marks the body).
-            end: End::Open,
-            in_body: i == 0,
-        });
-    }
+    chain_capsules(&mut caps, &pose.head, &head_half, COAT, End::Open);
     // The body: a capsule between the middles of the front and the rear roots, hanging below
     // them by most of its radius.
     let centre = |front: bool| -> Option<[f64; 3]> {
