@@ -66,3 +66,19 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
   // The compare panel keeps the three horses after the blend is shown.
   await expect(page.locator('#compare-legend li')).toHaveCount(3);
 });
+
+test('a model file added to the compare panel walks beside the page\'s animal; a bad one leaves the panel as it was', async ({ page, goto }) => {
+  await goto('/');
+  await ready(page);
+  // The demo's own model, exported as JSON, comes back as a second animal.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+  const model = (await (await download.createReadStream()).toArray().then((b) => Buffer.concat(b))).toString('utf8');
+  await page.setInputFiles('#compare-input', { name: 'jones-model.json', mimeType: 'application/json', buffer: Buffer.from(model) });
+  await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'jones-model']);
+  await expect(page.locator('#compare-walks figcaption')).toHaveText(['JONES', 'jones-model']);
+  // A model the core refuses: an error in view, the two animals kept.
+  const bad = JSON.stringify({ ...JSON.parse(model), fps: -1 });
+  await page.setInputFiles('#compare-input', { name: 'bad-model.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
+  await page.waitForFunction(() => !document.getElementById('error').hidden && /fps/.test(document.getElementById('error-text').textContent));
+  await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'jones-model']);
+});

@@ -21,9 +21,10 @@ export function animalName(fileName) {
  * The panel over `api` (wasm.js). `onScreen()` gives `{ name, model, walker }` of what the
  * page shows (or null), compared with the first files added; `settings()` the page's settings
  * (the added CSVs are read with them); `openModel(name, model, rig)` shows a model alone;
+ * `readModel(name, file)` opens a model JSON in the worker, cut to what the page shows;
  * `fail(err)` shows an error.
  */
-export function comparer(api, { onScreen, settings, openModel, fail }) {
+export function comparer(api, { onScreen, settings, openModel, readModel, fail }) {
   const el = {
     input: $('compare-input'),
     signal: $('compare-signal'),
@@ -110,9 +111,11 @@ export function comparer(api, { onScreen, settings, openModel, fail }) {
     if (own) add(own);
     for (const file of el.input.files) {
       try {
-        const text = await file.text();
         const json = file.name.endsWith('.json');
-        const model = json ? api.importJson(text) : api.modelOf(text, analysisOptions(settings()));
+        // A model file opens in the worker (as the page's own model files do: a hostile one
+        // costs the worker, not the page), cut to what the page shows.
+        const text = json ? null : await file.text();
+        const model = json ? await readModel(file.name, file) : api.modelOf(text, analysisOptions(settings()));
         const walker = json ? api.walkerOf({ model }) : api.walkerOf({ text, options: analysisOptions(settings()) });
         add({ name: animalName(file.name), model, walker });
       } catch (err) {

@@ -201,6 +201,7 @@ async function main() {
     onScreen: () => (app.result && app.input ? { name: animalName(app.input.name), model: app.result.model, walker: api.walker() } : null),
     settings: () => app.settings,
     openModel: (name, model, rig) => open({ kind: 'model', name, model, rig }),
+    readModel: async (name, file) => (await kinds.model.cut({ name, file })).model,
     fail,
   });
 

@@ -115,17 +115,24 @@ export function sources(api, worker, onProgress) {
      * shows; the outcome's `cut` is the model's own count of bins when it was cut.
      */
     async open(input) {
-      const opened = await inWorker(input.name, 'model', {
+      const opened = await model.cut(input);
+      const checked = api.loadModel(opened.model, opened.rig);
+      const result = { model: checked, signals: checked.signals, fps: checked.fps, strideFrames: checked.strideFrames, warnings: [] };
+      const cut = opened.components > checked.components ? opened.components : null;
+      return { input: { kind: 'model', name: input.name }, result, link: input.link ?? null, cut };
+    },
+    /**
+     * The same input opened in the worker and cut to what the page shows, not loaded: `{
+     * model, rig, components }` (the compare panel's model files).
+     */
+    cut(input) {
+      return inWorker(input.name, 'model', {
         link: input.link ?? null,
         blob: input.link ? null : input.file ?? null,
         model: input.link || input.file ? null : input.model,
         rig: input.rig ?? null,
         limits: PAGE_LIMITS,
       });
-      const checked = api.loadModel(opened.model, opened.rig);
-      const result = { model: checked, signals: checked.signals, fps: checked.fps, strideFrames: checked.strideFrames, warnings: [] };
-      const cut = opened.components > checked.components ? opened.components : null;
-      return { input: { kind: 'model', name: input.name }, result, link: input.link ?? null, cut };
     },
   };
 
