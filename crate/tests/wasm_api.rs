@@ -180,7 +180,8 @@ fn charts_lists_every_chart_a_session_draws() {
             "upsampled",
             "amplitude",
             "phase",
-            "series"
+            "series",
+            "footfall"
         ]
     );
     let first = list.get(0);
@@ -188,4 +189,6 @@ fn charts_lists_every_chart_a_session_draws() {
     assert_eq!(get(&first, "stage").as_f64(), Some(1.0));
     assert_eq!(get(&list.get(4), "needsFile").as_bool(), Some(false));
     assert!(get(&first, "title").as_string().is_some());
+    // The footfall diagram reads the file's gait events: a model alone has none.
+    assert_eq!(get(&list.get(7), "needsFile").as_bool(), Some(true));
 }
