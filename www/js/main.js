@@ -127,7 +127,9 @@ async function main() {
       view.show(app);
       writeAddress();
     });
-    drawing(() => footfall.show(app.input.kind === 'model' ? null : app.result));
+    // The diagram is drawn by the session that holds the file: not a model alone, nor a big
+    // file (its analysis lives in the worker).
+    drawing(() => footfall.show(app.input.kind === 'file' ? app.result : null));
     prompts.installed(app.result, { fresh, upload, settings });
     if (outcome.worker) {
       hooks.analysedInWorker(outcome.worker.startedAt, outcome.worker.ms);
