@@ -34,7 +34,7 @@ const RUNS = 5;
 const report = (id, what, us) => console.log(`RESULT\t${id}\t${us.toFixed(0)}\tus\t${RUNS}\t1\t${what}`);
 
 const result = mod.analyze(text, PAGE_OPTIONS);
-if (result.signals.length !== 20) throw new Error(`expected 20 signals, got ${result.signals.length}`);
+if (result.signals.length !== 22) throw new Error(`expected 22 signals, got ${result.signals.length}`);
 report('api.bigfile', 'analyze(text, page options) of 100000 frames x 60 columns, Node', median(RUNS, () => mod.analyze(text, PAGE_OPTIONS)));
 report('api.bigfile.describe', 'describe(text), the same file', median(RUNS, () => mod.describe(text)));
 const session = new mod.Session();

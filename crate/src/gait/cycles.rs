@@ -140,14 +140,22 @@ pub fn phase_between(reference: &LegEvents, leg: &LegEvents) -> Option<Phase> {
 /// Per cycle of `reference`, the lag of `leg`'s first strike in it, fraction of the cycle.
 fn lags(reference: &LegEvents, leg: &LegEvents) -> Vec<f64> {
     let strikes = leg.strikes();
+    // Strikes come in time order, so the first in a cycle is found by bisection (a long clip
+    // has thousands of cycles); a list out of order is searched from its start.
+    let sorted = strikes.is_sorted();
     reference
         .cycles
         .iter()
         .filter(|c| c.frames() > 0)
         .filter_map(|c| {
-            let s = strikes
-                .iter()
-                .find(|&&s| s >= c.start_frame && s < c.end_frame)?;
+            let s = if sorted {
+                Some(strikes[strikes.partition_point(|&s| s < c.start_frame)..].first()?)
+                    .filter(|&&s| s < c.end_frame)?
+            } else {
+                strikes
+                    .iter()
+                    .find(|&&s| s >= c.start_frame && s < c.end_frame)?
+            };
             Some((s - c.start_frame) as f64 / c.frames() as f64)
         })
         .collect()

@@ -230,9 +230,13 @@ pub fn mask_coincident(feet: &[(Leg, FootPath)]) -> Vec<FootPath> {
                 // The other foot one frame either side too: a jump often lands on a frame
                 // whose own detection of the other foot fell below the cut-off.
                 for g in f.saturating_sub(1)..(f + 2).min(n) {
+                    let (dx, dy) = (pa.x_px[f] - pb.x_px[g], pa.y_px[f] - pb.y_px[g]);
+                    // hypot is never below either leg: the cheap test first (NaN fails both).
                     if pa.present[f]
                         && pb.present[g]
-                        && (pa.x_px[f] - pb.x_px[g]).hypot(pa.y_px[f] - pb.y_px[g]) <= near
+                        && dx.abs() <= near
+                        && dy.abs() <= near
+                        && dx.hypot(dy) <= near
                     {
                         shared[a][f] = true;
                         shared[b][g] = true;
@@ -272,9 +276,10 @@ fn quantile(values: &[f64], q: f64) -> Option<f64> {
     if v.is_empty() {
         return None;
     }
-    crate::sort::sort_f64(&mut v);
-    let i = ((v.len() - 1) as f64 * q.clamp(0.0, 1.0)).round() as usize;
-    Some(v[i.min(v.len() - 1)])
+    let i = (((v.len() - 1) as f64 * q.clamp(0.0, 1.0)).round() as usize).min(v.len() - 1);
+    // One rank, not a whole sort: equal numbers are bit-identical in total order, so the
+    // number at that rank is the sorted list's.
+    Some(*v.select_nth_unstable_by(i, f64::total_cmp).1)
 }
 
 #[cfg(test)]

@@ -100,18 +100,17 @@ fn clean(foot: &FootPath, max_gap_frames: usize) -> Cleaned {
         if !ok[f] {
             continue;
         }
-        let window: Vec<usize> = (f.saturating_sub(2)..(f + 3).min(n))
-            .filter(|&g| ok[g])
-            .collect();
-        if window.len() < 4 {
+        // The window's positions on the stack: this runs once per frame.
+        let (mut xs, mut ys, mut len) = ([0.0; 5], [0.0; 5], 0);
+        for g in (f.saturating_sub(2)..(f + 3).min(n)).filter(|&g| ok[g]) {
+            (xs[len], ys[len]) = (x[g], y[g]);
+            len += 1;
+        }
+        if len < 4 {
             continue;
         }
-        let xs: Vec<f64> = window.iter().map(|&g| x[g]).collect();
-        let ys: Vec<f64> = window.iter().map(|&g| y[g]).collect();
-        let (mx, my) = (quantile(&xs, 0.5), quantile(&ys, 0.5));
-        if let (Some(mx), Some(my)) = (mx, my) {
-            glitch[f] = (x[f] - mx).hypot(y[f] - my) > spike_px.max(1e-9);
-        }
+        let (mx, my) = (median_of_few(&mut xs[..len]), median_of_few(&mut ys[..len]));
+        glitch[f] = (x[f] - mx).hypot(y[f] - my) > spike_px.max(1e-9);
     }
     for f in 0..n {
         ok[f] &= !glitch[f];
@@ -153,6 +152,19 @@ fn clean(foot: &FootPath, max_gap_frames: usize) -> Cleaned {
         }
     }
     Cleaned { x, y, segments }
+}
+
+/// The median of a few finite numbers as [`quantile`] takes it (nearest rank), sorted in
+/// place by insertion.
+fn median_of_few(v: &mut [f64]) -> f64 {
+    for i in 1..v.len() {
+        let mut j = i;
+        while j > 0 && v[j - 1] > v[j] {
+            v.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    v[((v.len() - 1) as f64 * 0.5).round() as usize]
 }
 
 /// The ground's horizontal speed, px per frame, as the most common horizontal step of the
@@ -207,19 +219,27 @@ impl Run {
     }
 }
 
-/// Merges run `k` into its neighbours (it takes their state), joining them.
-fn flip(runs: &mut Vec<Run>, k: usize) {
-    let (lo, hi) = (k.saturating_sub(1), (k + 1).min(runs.len() - 1));
-    let merged = Run {
-        still: !runs[k].still,
-        first: runs[lo].first,
-        last: runs[hi].last,
-    };
-    if runs.len() == 1 {
-        runs[0].still = !runs[0].still;
-        return;
+/// Flips, in time order, every run `pick` takes, as long as more than one run is left: a
+/// flipped run takes its neighbours' state and joins them into one run (the one before it
+/// already passed over, the one after it not examined), in one pass. The same as flipping the first run `pick` takes and starting
+/// again from the first run, as long as `pick` never takes a run a flip makes (the runs before
+/// it are unchanged, so they are not taken again), and linear in the runs where that is
+/// quadratic: a long clip has thousands.
+fn flip_each(runs: &mut Vec<Run>, mut pick: impl FnMut(&Run) -> bool) {
+    let mut rest = std::mem::take(runs).into_iter();
+    while let Some(r) = rest.next() {
+        if runs.len() + 1 + rest.len() > 1 && pick(&r) {
+            let first = runs.pop().map_or(r.first, |before| before.first);
+            let last = rest.next().map_or(r.last, |after| after.last);
+            runs.push(Run {
+                still: !r.still,
+                first,
+                last,
+            });
+        } else {
+            runs.push(r);
+        }
     }
-    runs.splice(lo..=hi, [merged]);
 }
 
 /// The events of stances cut by the clip's ends or by a long gap: one of the two was seen.
@@ -298,12 +318,11 @@ pub fn detect_events(
                 }),
             }
         }
-        // Shortest first, so that a flicker inside a phase goes before a real short phase.
-        while let Some(k) = (0..runs.len())
-            .filter(|&k| runs[k].steps() < options.min_phase_frames && runs.len() > 1)
-            .min_by_key(|&k| runs[k].steps())
-        {
-            flip(&mut runs, k);
+        // Shortest first, so that a flicker inside a phase goes before a real short phase;
+        // runs of one length go in time order. A flip joins at least two runs of that
+        // length or more, so it never makes a run as short as the ones being flipped.
+        for steps in 1..options.min_phase_frames {
+            flip_each(&mut runs, |r| r.steps() == steps);
         }
         segment_runs.push(runs);
     }
@@ -318,16 +337,17 @@ pub fn detect_events(
     for runs in &mut segment_runs {
         // A swing must carry the foot past its jitter: several times the random walk that
         // jitter alone would make over as many steps.
-        while let Some(k) = (0..runs.len()).find(|&k| {
-            let r = runs[k];
+        // (A flipped swing becomes a stance, which is never flipped here.)
+        flip_each(runs, |r| {
+            if r.still {
+                return false;
+            }
             let (sx, sy) = (r.first..=r.last).fold((0.0, 0.0), |(sx, sy), i| {
                 let (a, b) = rel(i);
                 (sx + a, sy + b)
             });
-            !r.still && runs.len() > 1 && sx.hypot(sy) <= 6.0 * jitter * (r.steps() as f64).sqrt()
-        }) {
-            flip(runs, k);
-        }
+            sx.hypot(sy) <= 6.0 * jitter * (r.steps() as f64).sqrt()
+        });
     }
     merge_short_phases(&mut segment_runs, options.relative_min_phase);
     let mut stances = Vec::new();
@@ -355,7 +375,10 @@ pub fn detect_events(
             stances.push(Stance {
                 start_frame: r.first,
                 end_frame: r.last + 2,
-                next_strike_frame: strikes.iter().copied().find(|&s| s > r.first),
+                // The strikes are in time order: the next one by bisection.
+                next_strike_frame: strikes
+                    .get(strikes.partition_point(|&s| s <= r.first))
+                    .copied(),
             });
         }
     }
@@ -387,36 +410,97 @@ fn merge_short_phases(segment_runs: &mut [Vec<Run>], fraction: f64) {
     let (Some(stance), Some(swing)) = (median(true), median(false)) else {
         return;
     };
-    loop {
-        // Of the phases too short, merge the one whose merged phase (it and its two
-        // neighbours) comes closest to the typical length of its kind: where a short stance
-        // and a short swing meet, that tells the tracker's stop from the foot's.
-        let mut best: Option<(f64, usize, usize)> = None;
-        for (si, runs) in segment_runs.iter().enumerate() {
-            for k in 1..runs.len().saturating_sub(1) {
-                let r = &runs[k];
-                let typical = |still: bool| if still { stance } else { swing }.max(1.0);
-                if duration_frames(r) / typical(r.still) >= fraction {
-                    continue;
-                }
-                let merged = Run {
-                    still: !r.still,
-                    first: runs[k - 1].first,
-                    last: runs[k + 1].last,
-                };
-                let fit = (duration_frames(&merged).max(0.5) / typical(merged.still))
-                    .ln()
-                    .abs();
-                if best.is_none_or(|b| fit < b.0) {
-                    best = Some((fit, si, k));
-                }
+    let typical = |still: bool| if still { stance } else { swing }.max(1.0);
+    // How well flipping `r` between `before` and `after` fits: how far the merged phase (it
+    // and its two neighbours) is from the typical length of its kind, or `None` when `r` is
+    // long enough to stay.
+    let fit = |before: &Run, r: &Run, after: &Run| -> Option<f64> {
+        if duration_frames(r) / typical(r.still) >= fraction {
+            return None;
+        }
+        let merged = Run {
+            still: !r.still,
+            first: before.first,
+            last: after.last,
+        };
+        Some(
+            (duration_frames(&merged).max(0.5) / typical(merged.still))
+                .ln()
+                .abs(),
+        )
+    };
+    // A flip changes only its own segment's runs, so each segment is merged on its own.
+    for runs in segment_runs.iter_mut() {
+        merge_segment(runs, &fit);
+    }
+}
+
+/// One segment's part of [`merge_short_phases`]: of the interior phases too short, merge the
+/// one whose merged phase fits best (`fit`, the earliest of equals) and again until none is
+/// left. Where a short stance and a short swing meet, that tells the tracker's stop from the
+/// foot's. The runs are a linked list and the candidates an ordered set, so that a flip
+/// costs a few set operations, not a scan of every run (a long clip has thousands).
+fn merge_segment(runs: &mut Vec<Run>, fit: &impl Fn(&Run, &Run, &Run) -> Option<f64>) {
+    let n = runs.len();
+    if n < 3 {
+        return;
+    }
+    let mut prev: Vec<Option<usize>> = (0..n).map(|i| i.checked_sub(1)).collect();
+    let mut next: Vec<Option<usize>> = (0..n).map(|i| Some(i + 1).filter(|&j| j < n)).collect();
+    // Ordered by fit (a finite number >= 0, whose bits order as it does), then by time.
+    let mut queue = std::collections::BTreeSet::new();
+    let mut keys: Vec<Option<(u64, usize, usize)>> = vec![None; n];
+    let refresh = |i: usize,
+                   runs: &[Run],
+                   prev: &[Option<usize>],
+                   next: &[Option<usize>],
+                   keys: &mut [Option<(u64, usize, usize)>],
+                   queue: &mut std::collections::BTreeSet<(u64, usize, usize)>| {
+        if let Some(old) = keys[i].take() {
+            queue.remove(&old);
+        }
+        if let (Some(b), Some(a)) = (prev[i], next[i]) {
+            if let Some(f) = fit(&runs[b], &runs[i], &runs[a]) {
+                let key = (f.to_bits(), runs[i].first, i);
+                queue.insert(key);
+                keys[i] = Some(key);
             }
         }
-        let Some((_, si, k)) = best else {
-            return;
-        };
-        flip(&mut segment_runs[si], k);
+    };
+    for i in 0..n {
+        refresh(i, runs, &prev, &next, &mut keys, &mut queue);
     }
+    while let Some(&(_, _, k)) = queue.first() {
+        let (Some(b), Some(a)) = (prev[k], next[k]) else {
+            unreachable!("a queued run has both neighbours")
+        };
+        // The flip: `b`, `k` and `a` become one run in `b`'s place.
+        runs[b] = Run {
+            still: !runs[k].still,
+            first: runs[b].first,
+            last: runs[a].last,
+        };
+        for gone in [k, a] {
+            if let Some(old) = keys[gone].take() {
+                queue.remove(&old);
+            }
+        }
+        next[b] = next[a];
+        if let Some(x) = next[a] {
+            prev[x] = Some(b);
+        }
+        for i in [Some(b), prev[b], next[b]].into_iter().flatten() {
+            refresh(i, runs, &prev, &next, &mut keys, &mut queue);
+        }
+    }
+    // The first run is never flipped away: the list starts there.
+    let mut kept = Vec::new();
+    let mut at = Some(0);
+    while let Some(i) = at {
+        kept.push(runs[i]);
+        at = next[i];
+    }
+    *runs = kept;
 }
 
 #[cfg(test)]
