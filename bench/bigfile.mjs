@@ -4,8 +4,9 @@
 //   node bench/bigfile.mjs
 //
 // Prints `RESULT` lines (BENCHMARKS.md): `api.bigfile` is `analyze(text, options)` with the
-// page's options; `api.bigfile.describe` and `api.bigfile.load` are the two calls the worker
-// makes (`describe`, then `Session.load`), timed apart.
+// page's options; `api.bigfile.open` is the one call the worker makes
+// (`Session.loadDescribed(text, options, false)`: read once, described and analysed, no `raw`
+// arrays); `api.bigfile.describe` and `api.bigfile.load` the two it made before, timed apart.
 
 import { readFileSync } from 'node:fs';
 import { join, dirname } from 'node:path';
@@ -39,4 +40,5 @@ report('api.bigfile', 'analyze(text, page options) of 100000 frames x 60 columns
 report('api.bigfile.describe', 'describe(text), the same file', median(RUNS, () => mod.describe(text)));
 const session = new mod.Session();
 report('api.bigfile.load', 'Session.load(text, page options), the same file', median(RUNS, () => session.load(text, PAGE_OPTIONS)));
+report('api.bigfile.open', "Session.loadDescribed(text, page options, false), the worker's one call", median(RUNS, () => session.loadDescribed(text, PAGE_OPTIONS, false)));
 session.free();

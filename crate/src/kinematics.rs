@@ -218,9 +218,12 @@ pub fn unwrap_deg(values: &mut [f64]) {
     }
     // A joint never swings more than half a turn from its usual angle: a run of frames that
     // continuity put a turn away (a long bridged gap) is brought back next to the median.
+    // The median by selection, not a whole sort: equal numbers are bit-identical in total
+    // order, so the number at that rank is the sorted list's.
     let mut sorted = values.to_vec();
-    crate::sort::sort_f64(&mut sorted);
-    if let Some(&median) = sorted.get(sorted.len() / 2) {
+    if !sorted.is_empty() {
+        let half = sorted.len() / 2;
+        let median = *sorted.select_nth_unstable_by(half, f64::total_cmp).1;
         for v in values.iter_mut() {
             *v -= 360.0 * ((*v - median) / 360.0).round();
         }

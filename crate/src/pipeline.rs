@@ -11,7 +11,7 @@ use crate::gait::GaitEvents;
 use crate::kinematics::{self, Kinematics};
 use crate::model::estimate::{clip_error, clip_error_at, Grids, Plans};
 use crate::model::{GaitModel, ModelEvents, SeriesError, SignalModel, StrideModel, MODEL_FORMAT};
-use crate::parse::{parse, Content, Layout, ParseOptions};
+use crate::parse::{parse, Content, Layout, ParseOptions, Parsed};
 use crate::rig::Rig;
 use crate::settings::{Settings, StartFrame};
 use crate::spectrum::{stride_harmonics, Spectrum};
@@ -73,7 +73,16 @@ impl Pipeline {
     /// analysis error saying what and where.
     pub fn analyze(&mut self, text: &str, settings: &Settings) -> Result<Analysis> {
         let individual = settings.individual.clone();
-        let parsed = parse(text, &ParseOptions { individual })?;
+        self.analyze_parsed(parse(text, &ParseOptions { individual })?, settings)
+    }
+
+    /// Analyses a file already read by [`parse`] (with `settings.individual`), so that a
+    /// caller that also describes it ([`crate::summary::describe_parsed`]) reads it once.
+    ///
+    /// # Errors
+    ///
+    /// As [`Pipeline::analyze`], but for the parse's own.
+    pub fn analyze_parsed(&mut self, parsed: Parsed, settings: &Settings) -> Result<Analysis> {
         let mut warnings = parsed.warnings.clone();
         let (kin, preset, chains) = match &parsed.content {
             Content::Tracks(tracks) => {

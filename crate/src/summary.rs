@@ -8,7 +8,7 @@ use crate::condition::StrideSource;
 use crate::gait::{Gait, LegEvents, LimbPhases, Phase, StrideProposal};
 use crate::kinematics::SignalId;
 use crate::model::GaitModel;
-use crate::parse::{parse, Content, Layout, ParseOptions};
+use crate::parse::{parse, Content, Layout, ParseOptions, Parsed};
 use crate::pipeline::Analysis;
 use crate::synthesis::SideLag;
 use crate::track::FpsSource;
@@ -386,7 +386,11 @@ pub struct FileDescription {
 ///
 /// What the parser refuses ([`parse`]).
 pub fn describe(text: &str, individual: Option<String>) -> crate::Result<FileDescription> {
-    let parsed = parse(text, &ParseOptions { individual })?;
+    Ok(describe_parsed(&parse(text, &ParseOptions { individual })?))
+}
+
+/// What a file read by [`parse`] holds ([`describe`] without the reading).
+pub fn describe_parsed(parsed: &Parsed) -> FileDescription {
     let (points, frames, is_tracks) = match &parsed.content {
         Content::Tracks(t) => (
             t.points.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
@@ -400,16 +404,16 @@ pub fn describe(text: &str, individual: Option<String>) -> crate::Result<FileDes
         ),
     };
     let preset = is_tracks.then(|| detect_preset(&points)).flatten();
-    Ok(FileDescription {
+    FileDescription {
         layout: parsed.layout,
         frames,
-        individuals: parsed.individuals,
-        individual: parsed.individual,
+        individuals: parsed.individuals.clone(),
+        individual: parsed.individual.clone(),
         preset: preset.as_ref().map(|p| p.name),
         chains: preset.map(|p| p.all_chains()).unwrap_or_default(),
         points,
-        warnings: parsed.warnings,
-    })
+        warnings: parsed.warnings.clone(),
+    }
 }
 
 #[cfg(test)]

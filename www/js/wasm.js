@@ -124,8 +124,8 @@ export async function start() {
 
 /**
  * The module without a page, for the analysis worker (worker.js): its own instance, one
- * Session, no canvases. `analyse` returns `{ result, rig }`, the analysis without the per-frame
- * `raw` arrays (the page does not draw them for a large file) and the rig's dimensions.
+ * Session, no canvases. `open` and `update` return the analysis without the per-frame `raw`
+ * arrays (the page does not draw them for a large file) and the rig's dimensions.
  */
 export async function startHeadless() {
   await init();
@@ -146,8 +146,12 @@ export async function startHeadless() {
     return { result, rig };
   };
   return {
-    describe: (text, individual) => describe(text, individual == null ? undefined : individual),
-    analyse: (text, options) => withRig(session.load(text, options)),
+    /** A new file read once: `{ description, result, rig }`, `result` and `rig` null when the
+     * file needs a joint map first (Session.loadDescribed), `raw` arrays left out. */
+    open: (text, options) => {
+      const { description, result } = session.loadDescribed(text, options, false);
+      return { description, ...(result ? withRig(result) : { result: null, rig: null }) };
+    },
     update: (options) => withRig(session.update(options)),
     exportCsv: (text, options) => exportCsv(text, options),
     /** A link, or a model (or its JSON's text) with its rig, opened: the model cut to `k`

@@ -32,17 +32,12 @@ self.addEventListener('message', async (e) => {
       post({ done: true, ...api.update(options), ms: performance.now() - t0 });
       return;
     }
-    post({ stage: 'reading' });
-    const description = api.describe(text, individual);
-    const describeMs = performance.now() - t0;
-    const tracks = description.layout !== 'signals';
-    if (tracks && description.chains.length === 0 && !options.chains) {
-      post({ done: true, description, result: null, ms: describeMs });
-      return;
-    }
-    post({ stage: 'analysing', describeMs });
-    const { result, rig } = api.analyse(text, { ...options, ...(individual != null ? { individual } : {}) });
-    post({ done: true, description, result, rig, describeMs, ms: performance.now() - t0 });
+    // One call reads the file once, describes it and analyses it: no analysis (`result`
+    // null) for a tracks file whose points fit no preset and no chains given (the joint map
+    // comes first).
+    post({ stage: 'reading and analysing' });
+    const { description, result, rig } = api.open(text, { ...options, ...(individual != null ? { individual } : {}) });
+    post({ done: true, description, result, rig, ms: performance.now() - t0 });
   } catch (err) {
     post({ error: message(err) });
   }

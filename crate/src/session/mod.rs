@@ -13,12 +13,14 @@ use plotters::prelude::*;
 
 use crate::error::{Error, Result};
 use crate::model::{GaitModel, SeriesError};
+use crate::parse::{parse, Layout, ParseOptions};
 use crate::pipeline::{Analysis, Pipeline};
 use crate::plot::charts::{Chart, ChartInput};
 use crate::plot::series::{draw_series_kept, SeriesCurves, SeriesLabels, UpsampledMemo};
 use crate::plot::{conditioned_label_of, ChartInfo};
 use crate::rig::Rig;
 use crate::settings::Settings;
+use crate::summary::{describe_parsed, FileDescription};
 
 pub mod default_rig;
 pub mod studio;
@@ -70,10 +72,40 @@ impl Session {
     /// Whatever the analysis refuses ([`Pipeline::analyze`]).
     pub fn load(&mut self, text: &str, settings: &Settings) -> Result<&Analysis> {
         let analysis = self.pipeline.analyze(text, settings)?;
+        Ok(self.show(text, analysis))
+    }
+
+    /// Reads a file once, says what it holds, and analyses and shows it ([`Session::load`])
+    /// unless nothing there can be analysed yet: a tracks file whose points fit no preset,
+    /// with no chains in `settings` (the caller asks for a joint map first; the analysis is
+    /// `None` and what was shown stays). A large file is read once instead of twice
+    /// ([`describe`](crate::summary::describe), then `load`).
+    ///
+    /// # Errors
+    ///
+    /// As [`Session::load`]; on error what was shown stays.
+    pub fn load_described(
+        &mut self,
+        text: &str,
+        settings: &Settings,
+    ) -> Result<(FileDescription, Option<&Analysis>)> {
+        let individual = settings.individual.clone();
+        let parsed = parse(text, &ParseOptions { individual })?;
+        let description = describe_parsed(&parsed);
+        let tracks = description.layout != Layout::Signals;
+        if tracks && description.chains.is_empty() && settings.chains.is_none() {
+            return Ok((description, None));
+        }
+        let analysis = self.pipeline.analyze_parsed(parsed, settings)?;
+        Ok((description, Some(self.show(text, analysis))))
+    }
+
+    /// Shows a new file's analysis.
+    fn show(&mut self, text: &str, analysis: Analysis) -> &Analysis {
         self.text = text.to_string();
         self.view = None;
         self.forget_series();
-        Ok(self.analysis.insert(analysis))
+        self.analysis.insert(analysis)
     }
 
     /// Analyses the loaded file again with new settings (only conditioning onwards when the

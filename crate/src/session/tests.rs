@@ -157,3 +157,53 @@ fn a_bad_model_or_rig_leaves_what_was_shown() {
         "svg: width and height must be 16 to 8192 pixels, got 8 x 300"
     );
 }
+
+/// The worker's one call reads the file once and gives what `describe` then `load` give; a
+/// tracks file no preset fits gives its description and no analysis, and what was shown stays.
+#[test]
+fn load_described_is_describe_then_load() {
+    let settings = page_settings();
+    let mut once = Session::new();
+    let (description, analysis) = once.load_described(JONES, &settings).unwrap();
+    assert_eq!(description, crate::summary::describe(JONES, None).unwrap());
+    let mut twice = Session::new();
+    assert_eq!(analysis, Some(twice.load(JONES, &settings).unwrap()));
+    assert_eq!(once.analysis(), twice.analysis());
+    // Points named so that no preset fits: described, not analysed, the horse still shown.
+    let renamed: String = JONES
+        .lines()
+        .map(|l| {
+            if l.starts_with("bodyparts") {
+                l.split(',')
+                    .enumerate()
+                    .map(|(i, c)| {
+                        if i == 0 {
+                            c.to_string()
+                        } else {
+                            format!("p{c}")
+                        }
+                    })
+                    .collect::<Vec<_>>()
+                    .join(",")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let (description, analysis) = once.load_described(&renamed, &settings).unwrap();
+    assert!(description.chains.is_empty(), "{description:?}");
+    assert_eq!(
+        description,
+        crate::summary::describe(&renamed, None).unwrap()
+    );
+    assert!(analysis.is_none());
+    assert_eq!(once.analysis(), twice.analysis());
+    // A file that does not read: the same error as `load`, and the horse stays.
+    let bad = "not,a\nfile";
+    assert_eq!(
+        message(once.load_described(bad, &settings)),
+        message(twice.load(bad, &settings))
+    );
+    assert_eq!(once.analysis(), twice.analysis());
+}

@@ -145,8 +145,9 @@ pub(crate) fn model_to_js(model: &GaitModel) -> Result<JsValue, JsError> {
 
 /// An analysis's summary as a plain JS object (what [`to_js`] gives, built faster): serde
 /// builds the small fields, the number vectors are set afterwards in one call each. The keys
-/// keep serde's order because the empty vectors hold their places.
-pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
+/// keep serde's order because the empty vectors hold their places. The
+/// signals' `raw` arrays stay empty when not `with_raw` (a worker's large file: the page does not draw them).
+pub(crate) fn summary_to_js(analysis: &Analysis, with_raw: bool) -> Result<JsValue, JsError> {
     let mut summary = analysis.summary();
     let vectors: Vec<[Vec<f64>; 3]> = summary
         .signals
@@ -173,7 +174,9 @@ pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
             (amplitude_js, phase_js) = (js_numbers(amplitude), js_numbers(phase));
             set(&one, "amplitude", &amplitude_js)?;
             set(&one, "phase", &phase_js)?;
-            set(&one, "raw", &js_numbers(raw))?;
+            if with_raw {
+                set(&one, "raw", &js_numbers(raw))?;
+            }
             if *amplitude != model.amplitude || *phase != model.phase {
                 (amplitude_js, phase_js) = (JsValue::UNDEFINED, JsValue::UNDEFINED);
             }

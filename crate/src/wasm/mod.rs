@@ -69,7 +69,7 @@ pub fn analyze_js(text: JsValue, options: JsValue) -> Result<JsValue, JsError> {
 /// "The headless API"); throws an `Error` saying what and where for bad input. JS reaches it
 /// through [`analyze_js`], which checks the text's type and size first.
 pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
-    summary_to_js(&analysis(text, options)?)
+    summary_to_js(&analysis(text, options)?, true)
 }
 
 /// Synthesizes every leg's signals at the given times: `synthesize(model, timesS)`.

@@ -5,7 +5,7 @@ use plotters::prelude::*;
 use wasm_bindgen::prelude::*;
 
 use super::backend::Backend;
-use super::{from_js, model_to_js, optional, options_from_js, summary_to_js, to_js};
+use super::{from_js, model_to_js, object, optional, options_from_js, summary_to_js, to_js};
 use crate::plot::charts::Chart;
 use crate::session::{check_svg_size, Session as Core};
 
@@ -30,7 +30,28 @@ impl Session {
     /// Analyses a file and keeps it: `load(text, options?)` returns what `analyze` returns.
     /// On error the previous file and analysis stay.
     pub fn load(&mut self, text: &str, options: JsValue) -> Result<JsValue, JsError> {
-        summary_to_js(self.core.load(text, &options_from_js(options)?)?)
+        summary_to_js(self.core.load(text, &options_from_js(options)?)?, true)
+    }
+
+    /// A new file read once, described and analysed: `loadDescribed(text, options?, raw?)`
+    /// returns `{ description, result }`, `description` what `describe(text,
+    /// options.individual)` gives and `result` what `load` does (its signals' `raw` left empty
+    /// when `raw` is `false`), or `null` for a tracks file whose points fit no preset when
+    /// `options` name no chains (the session keeps what it had). The page's worker reads a
+    /// large file with it: one reading and one copy of the text instead of two.
+    #[wasm_bindgen(js_name = loadDescribed)]
+    pub fn load_described(
+        &mut self,
+        text: &str,
+        options: JsValue,
+        raw: Option<bool>,
+    ) -> Result<JsValue, JsError> {
+        let (description, analysis) = self.core.load_described(text, &options_from_js(options)?)?;
+        let result = match analysis {
+            Some(a) => summary_to_js(a, raw.unwrap_or(true))?,
+            None => JsValue::NULL,
+        };
+        object(&[("description", to_js(&description)?), ("result", result)])
     }
 
     /// Shows a model alone (from `decodeModel` or `importJson`): `loadModel(model)` checks it
@@ -115,14 +136,14 @@ impl Session {
     /// conditioning onwards is redone when the signals' settings are unchanged. On error the
     /// previous analysis stays.
     pub fn update(&mut self, options: JsValue) -> Result<JsValue, JsError> {
-        summary_to_js(self.core.update(&options_from_js(options)?)?)
+        summary_to_js(self.core.update(&options_from_js(options)?)?, true)
     }
 
     /// The current analysis's result (as `analyze` returns it), or `null`.
     pub fn summary(&self) -> Result<JsValue, JsError> {
         self.core
             .analysis()
-            .map_or(Ok(JsValue::NULL), summary_to_js)
+            .map_or(Ok(JsValue::NULL), |a| summary_to_js(a, true))
     }
 
     /// The current model alone (what a link or an export carries), or `null`.
