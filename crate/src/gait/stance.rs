@@ -9,6 +9,9 @@
 //! are only read inside a segment: a phase cut by a gap or by the clip's ends has no event
 //! there.
 
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
 use super::{quantile, FootPath};
 
 /// How stances are detected. The defaults suit 15 to 250 fps clips of walking and trotting.
@@ -438,8 +441,9 @@ fn merge_short_phases(segment_runs: &mut [Vec<Run>], fraction: f64) {
 /// One segment's part of [`merge_short_phases`]: of the interior phases too short, merge the
 /// one whose merged phase fits best (`fit`, the earliest of equals) and again until none is
 /// left. Where a short stance and a short swing meet, that tells the tracker's stop from the
-/// foot's. The runs are a linked list and the candidates an ordered set, so that a flip
-/// costs a few set operations, not a scan of every run (a long clip has thousands).
+/// foot's. The runs are a linked list and the candidates a heap (an entry counts while it is
+/// its run's current one), so that a flip costs a few heap operations, not a scan of every
+/// run (a long clip has thousands).
 fn merge_segment(runs: &mut Vec<Run>, fit: &impl Fn(&Run, &Run, &Run) -> Option<f64>) {
     let n = runs.len();
     if n < 3 {
@@ -448,21 +452,20 @@ fn merge_segment(runs: &mut Vec<Run>, fit: &impl Fn(&Run, &Run, &Run) -> Option<
     let mut prev: Vec<Option<usize>> = (0..n).map(|i| i.checked_sub(1)).collect();
     let mut next: Vec<Option<usize>> = (0..n).map(|i| Some(i + 1).filter(|&j| j < n)).collect();
     // Ordered by fit (a finite number >= 0, whose bits order as it does), then by time.
-    let mut queue = std::collections::BTreeSet::new();
-    let mut keys: Vec<Option<(u64, usize, usize)>> = vec![None; n];
+    type Key = (u64, usize, usize);
+    let mut queue: BinaryHeap<Reverse<Key>> = BinaryHeap::new();
+    let mut keys: Vec<Option<Key>> = vec![None; n];
     let refresh = |i: usize,
                    runs: &[Run],
                    prev: &[Option<usize>],
                    next: &[Option<usize>],
-                   keys: &mut [Option<(u64, usize, usize)>],
-                   queue: &mut std::collections::BTreeSet<(u64, usize, usize)>| {
-        if let Some(old) = keys[i].take() {
-            queue.remove(&old);
-        }
+                   keys: &mut [Option<Key>],
+                   queue: &mut BinaryHeap<Reverse<Key>>| {
+        keys[i] = None;
         if let (Some(b), Some(a)) = (prev[i], next[i]) {
             if let Some(f) = fit(&runs[b], &runs[i], &runs[a]) {
                 let key = (f.to_bits(), runs[i].first, i);
-                queue.insert(key);
+                queue.push(Reverse(key));
                 keys[i] = Some(key);
             }
         }
@@ -470,7 +473,11 @@ fn merge_segment(runs: &mut Vec<Run>, fit: &impl Fn(&Run, &Run, &Run) -> Option<
     for i in 0..n {
         refresh(i, runs, &prev, &next, &mut keys, &mut queue);
     }
-    while let Some(&(_, _, k)) = queue.first() {
+    while let Some(Reverse(key)) = queue.pop() {
+        let k = key.2;
+        if keys[k] != Some(key) {
+            continue; // stale: the run changed or went
+        }
         let (Some(b), Some(a)) = (prev[k], next[k]) else {
             unreachable!("a queued run has both neighbours")
         };
@@ -480,11 +487,7 @@ fn merge_segment(runs: &mut Vec<Run>, fit: &impl Fn(&Run, &Run, &Run) -> Option<
             first: runs[b].first,
             last: runs[a].last,
         };
-        for gone in [k, a] {
-            if let Some(old) = keys[gone].take() {
-                queue.remove(&old);
-            }
-        }
+        (keys[k], keys[a]) = (None, None);
         next[b] = next[a];
         if let Some(x) = next[a] {
             prev[x] = Some(b);
