@@ -35,7 +35,7 @@ self.addEventListener('message', async (e) => {
     // One call reads the file once, describes it and analyses it: no analysis (`result`
     // null) for a tracks file whose points fit no preset and no chains given (the joint map
     // comes first).
-    post({ stage: 'reading and analysing' });
+    post({ stage: 'reading' });
     const { description, result, rig } = api.open(text, { ...options, ...(individual != null ? { individual } : {}) });
     post({ done: true, description, result, rig, ms: performance.now() - t0 });
   } catch (err) {
