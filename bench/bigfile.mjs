@@ -4,8 +4,9 @@
 //   node bench/bigfile.mjs
 //
 // Prints `RESULT` lines (BENCHMARKS.md): `api.bigfile` is `analyze(text, options)` with the
-// page's options; `api.bigfile.describe` and `api.bigfile.load` are the two calls the worker
-// makes (`describe`, then `Session.load`), timed apart.
+// page's options; `api.bigfile.open` is the one call the worker makes
+// (`Session.loadDescribed(text, options, false)`: read once, described and analysed, no `raw`
+// arrays); `api.bigfile.describe` and `api.bigfile.load` the two it made before, timed apart.
 
 import { readFileSync } from 'node:fs';
 import { join, dirname } from 'node:path';
@@ -34,9 +35,10 @@ const RUNS = 5;
 const report = (id, what, us) => console.log(`RESULT\t${id}\t${us.toFixed(0)}\tus\t${RUNS}\t1\t${what}`);
 
 const result = mod.analyze(text, PAGE_OPTIONS);
-if (result.signals.length !== 20) throw new Error(`expected 20 signals, got ${result.signals.length}`);
+if (result.signals.length !== 22) throw new Error(`expected 22 signals, got ${result.signals.length}`);
 report('api.bigfile', 'analyze(text, page options) of 100000 frames x 60 columns, Node', median(RUNS, () => mod.analyze(text, PAGE_OPTIONS)));
 report('api.bigfile.describe', 'describe(text), the same file', median(RUNS, () => mod.describe(text)));
 const session = new mod.Session();
 report('api.bigfile.load', 'Session.load(text, page options), the same file', median(RUNS, () => session.load(text, PAGE_OPTIONS)));
+report('api.bigfile.open', "Session.loadDescribed(text, page options, false), the worker's one call", median(RUNS, () => session.loadDescribed(text, PAGE_OPTIONS, false)));
 session.free();
