@@ -9,14 +9,16 @@
 #![no_main]
 
 use arbitrary::{Arbitrary, Result, Unstructured};
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
-use base64::Engine;
 use gaitwave::export::{bvh, json};
 use gaitwave::harmonics::HarmonicEdit;
-use gaitwave::link::{self, LINK_FORMAT, LINK_FORMAT_WITH_RIG};
+use gaitwave::link;
 use gaitwave::session::Session;
 use gaitwave::settings::Settings;
 use libfuzzer_sys::fuzz_target;
+
+#[path = "common/packed.rs"]
+mod packed;
+use packed::packed;
 
 #[path = "common/generate.rs"]
 mod generate;
@@ -174,17 +176,6 @@ fn check_bvh(text: &str, options: &bvh::BvhOptions) {
         assert_eq!(values.len(), channels);
         assert!(values.iter().all(|v| v.is_finite()), "{row}");
     }
-}
-
-/// A link `text` or a payload of either format packed the way `encode` packs it.
-fn packed(rig: bool, payload: &[u8]) -> String {
-    let mut bytes = vec![if rig {
-        LINK_FORMAT_WITH_RIG
-    } else {
-        LINK_FORMAT
-    }];
-    bytes.extend(miniz_oxide::deflate::compress_to_vec(payload, 1));
-    URL_SAFE_NO_PAD.encode(bytes)
 }
 
 fuzz_target!(|input: Input| {

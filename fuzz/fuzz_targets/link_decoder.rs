@@ -4,10 +4,12 @@
 //! allocate without bound; a decoded model must pass validation and encode again.
 #![no_main]
 
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
-use base64::Engine;
-use gaitwave::link::{decode_walk, encode, encode_walk, LINK_FORMAT, LINK_FORMAT_WITH_RIG};
+use gaitwave::link::{decode_walk, encode, encode_walk};
 use libfuzzer_sys::fuzz_target;
+
+#[path = "common/packed.rs"]
+mod packed;
+use packed::packed;
 
 fn check(text: &str) {
     match decode_walk(text) {
@@ -28,13 +30,6 @@ fuzz_target!(|data: &[u8]| {
     check(&String::from_utf8_lossy(data));
     // The bytes as a payload of either format, packed the way encode packs it.
     if let Some((&which, payload)) = data.split_first() {
-        let format = if which & 1 == 0 {
-            LINK_FORMAT
-        } else {
-            LINK_FORMAT_WITH_RIG
-        };
-        let mut bytes = vec![format];
-        bytes.extend(miniz_oxide::deflate::compress_to_vec(payload, 1));
-        check(&URL_SAFE_NO_PAD.encode(bytes));
+        check(&packed(which & 1 == 1, payload));
     }
 });

@@ -5,14 +5,16 @@
 //! hang or allocate without bound (issue 15: a 6.5 KB link froze the page).
 #![no_main]
 
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
-use base64::Engine;
 use gaitwave::export::{bvh, json};
-use gaitwave::link::{self, LINK_FORMAT, LINK_FORMAT_WITH_RIG};
+use gaitwave::link::{self};
 use gaitwave::plot::charts::Chart;
 use gaitwave::session::Session;
 use libfuzzer_sys::fuzz_target;
 use plotters::prelude::*;
+
+#[path = "common/packed.rs"]
+mod packed;
+use packed::packed;
 
 fn show(text: &str, k: usize) {
     let mut session = Session::new();
@@ -64,13 +66,6 @@ fuzz_target!(|data: &[u8]| {
     let k = data.first().copied().unwrap_or(0) as usize;
     show(&String::from_utf8_lossy(data), k);
     if let Some((&which, payload)) = data.split_first() {
-        let format = if which & 1 == 0 {
-            LINK_FORMAT
-        } else {
-            LINK_FORMAT_WITH_RIG
-        };
-        let mut bytes = vec![format];
-        bytes.extend(miniz_oxide::deflate::compress_to_vec(payload, 1));
-        show(&URL_SAFE_NO_PAD.encode(bytes), k);
+        show(&packed(which & 1 == 1, payload), k);
     }
 });
