@@ -160,10 +160,13 @@ impl Harmonics {
 #[serde(rename_all = "camelCase")]
 pub struct ErrorCurve {
     /// RMS error of the partial sum up to H, in the signal's unit.
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub rms: Vec<f64>,
     /// Largest absolute error of the partial sum up to H.
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub max: Vec<f64>,
     /// Share of the signal's energy harmonics 0 ..= H hold, percent.
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub energy_pct: Vec<f64>,
 }
 

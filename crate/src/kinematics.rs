@@ -51,9 +51,10 @@ pub struct SignalId {
 /// Implements `Serialize` for a struct that carries a [`SignalId`] in `id`: the identity's five
 /// fields first, then the listed fields under their API names, all in one flat object (as
 /// `#[serde(flatten)]` would, but without its buffered map, which cost the wasm module 6 KB
-/// gzipped).
+/// gzipped). `field => "key" as Wrapper` serializes `Wrapper(&self.field)` instead (the
+/// number arrays: [`crate::wire::Numbers`]).
 macro_rules! serialize_with_id {
-    ($ty:ty, $name:literal, $($field:ident => $key:literal),* $(,)?) => {
+    ($ty:ty, $name:literal, $($field:ident => $key:literal $(as $wrap:path)?),* $(,)?) => {
         impl serde::Serialize for $ty {
             fn serialize<S: serde::Serializer>(
                 &self,
@@ -67,7 +68,7 @@ macro_rules! serialize_with_id {
                 out.serialize_field("joint", &self.id.joint)?;
                 out.serialize_field("kind", &self.id.kind)?;
                 out.serialize_field("unit", &self.id.unit)?;
-                $(out.serialize_field($key, &self.$field)?;)*
+                $(out.serialize_field($key, &$($wrap)?(&self.$field))?;)*
                 out.end()
             }
         }

@@ -96,6 +96,7 @@ pub mod synthesis;
 pub mod track;
 #[cfg(all(target_arch = "wasm32", feature = "js"))]
 pub mod wasm;
+pub mod wire;
 
 pub use chains::{Chain, Leg};
 pub use error::{Error, Result};

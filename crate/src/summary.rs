@@ -161,15 +161,15 @@ crate::kinematics::serialize_with_id!(
     start_frame => "startFrame",
     bias => "bias",
     seam_jump => "seamJump",
-    amplitude => "amplitude",
-    phase => "phase",
+    amplitude => "amplitude" as crate::wire::Numbers,
+    phase => "phase" as crate::wire::Numbers,
     rms_error => "rmsError",
     max_error => "maxError",
     clip_rms_error => "clipRmsError",
     filled_frames => "filledFrames",
-    raw => "raw",
-    stride_mean => "strideMean",
-    stride_sd => "strideSd",
+    raw => "raw" as crate::wire::Numbers,
+    stride_mean => "strideMean" as crate::wire::OptionalNumbers,
+    stride_sd => "strideSd" as crate::wire::OptionalNumbers,
 );
 
 /// One leg of the rig as the JS API reports it: `leg`, `points`, `measured`, then its events'

@@ -66,8 +66,8 @@ crate::kinematics::serialize_with_id!(
     "SignalModel",
     bias => "bias",
     start_frame => "startFrame",
-    amplitude => "amplitude",
-    phase => "phase",
+    amplitude => "amplitude" as crate::wire::Numbers,
+    phase => "phase" as crate::wire::Numbers,
 );
 
 /// A [`SignalModel`] as its JSON and JS objects spell it: every field flat.

@@ -30,15 +30,20 @@ pub struct StudioSignal {
     /// The highest harmonic the model holds (`K / R`).
     pub max_harmonic: usize,
     /// Each harmonic's amplitude, edits applied (the series' scale, also in thesis mode).
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub amplitude: Vec<f64>,
     /// Each harmonic's amplitude before any edit.
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub full_amplitude: Vec<f64>,
     /// Each harmonic's phase, edits applied, radians.
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub phase: Vec<f64>,
     /// The frames of one stride the curves are sampled at.
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub frames: Vec<f64>,
     /// The signal over one stride (the upsampled signal of a file; the full series of a model
     /// alone), bias removed.
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub reference: Vec<f64>,
     /// Error and energy of the partial sums against H.
     pub curve: ErrorCurve,
@@ -54,10 +59,13 @@ pub struct StudioSignal {
 #[serde(rename_all = "camelCase")]
 pub struct StudioCurves {
     /// The partial sum of harmonics `0 ..= H`.
+    #[serde(serialize_with = "crate::wire::numbers")]
     pub partial: Vec<f64>,
     /// The focused harmonic's own cosine, when one is focused.
+    #[serde(serialize_with = "crate::wire::optional_numbers")]
     pub cosine: Option<Vec<f64>>,
     /// The running partial sum `0 ..= focus`, when one is focused.
+    #[serde(serialize_with = "crate::wire::optional_numbers")]
     pub up_to_focus: Option<Vec<f64>>,
 }
 

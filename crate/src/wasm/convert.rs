@@ -1,19 +1,20 @@
-//! Values across the boundary: results as plain JS objects (number vectors in one call each),
-//! and the options object read and checked.
+//! Values across the boundary: results as plain JS objects (one JSON text and one number
+//! buffer each, [`crate::wire`]), and the options object read and checked.
 
 use js_sys::{Array, JsString, Object, Reflect};
 use serde::{de::DeserializeOwned, Serialize};
 use wasm_bindgen::prelude::*;
 
-use crate::model::{GaitModel, SignalModel};
+use crate::model::GaitModel;
 use crate::pipeline::Analysis;
 use crate::settings::{Options, Settings};
 
-/// Serialises a result as plain JS objects and arrays (`JSON.stringify`-able).
+/// A result as plain JS objects and arrays (`JSON.stringify`-able), by [`crate::wire`]: one
+/// JSON text and one view of its number arrays cross, and `from_wire` builds the objects.
 pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))
+    let wire = crate::wire::to_wire(value)
+        .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))?;
+    Ok(from_wire(&wire.json, &wire.numbers))
 }
 
 /// Reads a JS value as `T`, a failure named by `what` (`"rig: missing field legs"`).
@@ -41,10 +42,28 @@ pub(crate) fn object(fields: &[(&str, JsValue)]) -> Result<JsValue, JsError> {
     Ok(out)
 }
 
-#[wasm_bindgen(inline_js = "export function plain_array(values) {
-  const out = new Array(values.length);
-  for (let i = 0; i < values.length; i++) out[i] = values[i];
-  return out;
+#[wasm_bindgen(inline_js = "export function from_wire(json, numbers) {
+  const arrays = new Map();
+  const fix = (v) => {
+    if (typeof v !== 'object' || v === null) return v;
+    if (Array.isArray(v)) {
+      for (let i = 0; i < v.length; i++) v[i] = fix(v[i]);
+      return v;
+    }
+    const at = v['\\0'];
+    if (at === undefined) {
+      for (const key in v) v[key] = fix(v[key]);
+      return v;
+    }
+    let out = arrays.get(at[0]);
+    if (out === undefined || out.length !== at[1]) {
+      out = new Array(at[1]);
+      for (let i = 0; i < at[1]; i++) out[i] = numbers[at[0] + i];
+      arrays.set(at[0], out);
+    }
+    return out;
+  };
+  return fix(JSON.parse(json));
 }
 export function model_lengths(model) {
   const get = (o, key) => { try { return o?.[key]; } catch { return undefined; } };
@@ -76,12 +95,10 @@ extern "C" {
         capacity: usize,
         progress: *mut u32,
     );
-    /// A number vector as a plain JS array in one boundary call, copied from a view of wasm
-    /// memory: serde-wasm-bindgen crosses the boundary about three times per element, which
-    /// made the conversion the largest part of an `analyze` call, and `Array.from` of a typed
-    /// array takes V8's slow iterator path where this loop is compiled.
-    #[wasm_bindgen(js_name = plain_array)]
-    fn js_numbers(values: &[f64]) -> JsValue;
+    /// The value of [`crate::wire::Wire`]'s JSON text with its number arrays put back as plain
+    /// arrays, one array for markers of the same place (a loop: `Array.from` of a typed array
+    /// takes V8's slow iterator path).
+    fn from_wire(json: &str, numbers: &[f64]) -> JsValue;
     /// `[amplitude.length, phase.length]` per signal of a model-shaped object, flat in one
     /// `Float64Array`; `undefined` when its `signals` is no array.
     pub(crate) fn model_lengths(model: &JsValue) -> JsValue;
@@ -94,101 +111,19 @@ pub(crate) fn set(object: &JsValue, key: &str, value: &JsValue) -> Result<(), Js
         .map_err(|_| JsError::new("internal: could not build the result"))
 }
 
-/// `object[key]` of an object built here.
-fn get(object: &JsValue, key: &str) -> Result<JsValue, JsError> {
-    Reflect::get(object, &JsValue::from_str(key))
-        .map_err(|_| JsError::new("internal: could not build the result"))
-}
-
-/// Element `index` of an array built here.
-fn element(array: &JsValue, index: usize) -> Result<JsValue, JsError> {
-    let index = u32::try_from(index).map_err(|_| JsError::new("internal: too many signals"))?;
-    Reflect::get_u32(array, index).map_err(|_| JsError::new("internal: could not build the result"))
-}
-
-/// The model with its coefficient vectors left empty, to be filled by [`fill_model`].
-fn bare_model(model: &GaitModel) -> GaitModel {
-    GaitModel {
-        signals: model
-            .signals
-            .iter()
-            .map(|s| SignalModel {
-                id: s.id.clone(),
-                bias: s.bias,
-                start_frame: s.start_frame,
-                amplitude: Vec::new(),
-                phase: Vec::new(),
-            })
-            .collect(),
-        events: model.events.clone(),
-        ..*model
-    }
-}
-
-/// Puts the model's amplitudes and phases into the JS object made from [`bare_model`].
-fn fill_model(js: &JsValue, model: &GaitModel) -> Result<(), JsError> {
-    let signals = get(js, "signals")?;
-    for (i, s) in model.signals.iter().enumerate() {
-        let one = element(&signals, i)?;
-        set(&one, "amplitude", &js_numbers(&s.amplitude))?;
-        set(&one, "phase", &js_numbers(&s.phase))?;
-    }
-    Ok(())
-}
-
-/// A model as a plain JS object (what [`to_js`] gives, built faster).
+/// A model as a plain JS object.
 pub(crate) fn model_to_js(model: &GaitModel) -> Result<JsValue, JsError> {
-    let out = to_js(&bare_model(model))?;
-    fill_model(&out, model)?;
-    Ok(out)
+    to_js(model)
 }
 
-/// An analysis's summary as a plain JS object (what [`to_js`] gives, built faster): serde
-/// builds the small fields, the number vectors are set afterwards in one call each. The keys
-/// keep serde's order because the empty vectors hold their places. The
-/// signals' `raw` arrays stay empty when not `with_raw` (a worker's large file: the page does not draw them).
+/// An analysis's summary as a plain JS object, its signals' `raw` arrays left empty when not
+/// `with_raw` (a worker's large file: the page does not draw them).
 pub(crate) fn summary_to_js(analysis: &Analysis, with_raw: bool) -> Result<JsValue, JsError> {
     let mut summary = analysis.summary();
-    let vectors: Vec<[Vec<f64>; 3]> = summary
-        .signals
-        .iter_mut()
-        .map(|s| {
-            [
-                std::mem::take(&mut s.amplitude),
-                std::mem::take(&mut s.phase),
-                std::mem::take(&mut s.raw),
-            ]
-        })
-        .collect();
-    let bare = bare_model(summary.model);
-    summary.model = &bare;
-    let out = to_js(&summary)?;
-    let signals = get(&out, "signals")?;
-    let model_signals = get(&get(&out, "model")?, "signals")?;
-    for (i, model) in analysis.model.signals.iter().enumerate() {
-        // A signal's coefficients are its model's (`summary` copies them): the model gets the
-        // same two arrays, one copy out of wasm instead of two.
-        let (mut amplitude_js, mut phase_js) = (JsValue::UNDEFINED, JsValue::UNDEFINED);
-        if let Some([amplitude, phase, raw]) = vectors.get(i) {
-            let one = element(&signals, i)?;
-            (amplitude_js, phase_js) = (js_numbers(amplitude), js_numbers(phase));
-            set(&one, "amplitude", &amplitude_js)?;
-            set(&one, "phase", &phase_js)?;
-            if with_raw {
-                set(&one, "raw", &js_numbers(raw))?;
-            }
-            if *amplitude != model.amplitude || *phase != model.phase {
-                (amplitude_js, phase_js) = (JsValue::UNDEFINED, JsValue::UNDEFINED);
-            }
-        }
-        if amplitude_js.is_undefined() {
-            (amplitude_js, phase_js) = (js_numbers(&model.amplitude), js_numbers(&model.phase));
-        }
-        let one_model = element(&model_signals, i)?;
-        set(&one_model, "amplitude", &amplitude_js)?;
-        set(&one_model, "phase", &phase_js)?;
+    if !with_raw {
+        summary.signals.iter_mut().for_each(|s| s.raw = Vec::new());
     }
-    Ok(out)
+    to_js(&summary)
 }
 
 /// Checks that an options object is a plain object whose keys are all in `fields`
