@@ -4,8 +4,33 @@
 use js_sys::JsString;
 use wasm_bindgen::prelude::*;
 
-use super::encode_utf8;
 use crate::parse::MAX_TEXT_BYTES;
+
+#[wasm_bindgen(inline_js = "const encoder = new TextEncoder();
+export function encode_utf8(text, start, memory, ptr, capacity, progress) {
+  const r = encoder.encodeInto(start ? text.slice(start) : text, new Uint8Array(memory.buffer, ptr, capacity));
+  const out = new Uint32Array(memory.buffer, progress, 2);
+  out[0] = r.read;
+  out[1] = r.written;
+}
+export function has_dom() {
+  return typeof document !== 'undefined' && document !== null && document.body != null;
+}")]
+extern "C" {
+    /// `TextEncoder.encodeInto` of `text` from UTF-16 unit `start` into `capacity` bytes of
+    /// wasm memory at `ptr`; writes the units read and the bytes written to `progress[0..2]`.
+    fn encode_utf8(
+        text: &JsString,
+        start: u32,
+        memory: &JsValue,
+        ptr: *mut u8,
+        capacity: usize,
+        progress: *mut u32,
+    );
+    /// True where plotters can size text in the page: a global `document` with a `body` (not
+    /// in Node or a worker, where its `<span>` measure would trap).
+    pub(crate) fn has_dom() -> bool;
+}
 
 /// The file's text from JS: a string, refused before it is copied into wasm memory when it
 /// has more UTF-16 units than the parser's byte limit (it then has at least as many bytes).
@@ -115,13 +140,4 @@ impl crate::plot::TextMeasure for CanvasText {
         let w = self.context.measure_text(text).width();
         (w.is_finite() && w >= 0.0).then(|| ((w * 64.0).ceil() / 64.0).round() as u32)
     }
-}
-
-#[wasm_bindgen(inline_js = "export function has_dom() {
-  return typeof document !== 'undefined' && document !== null && document.body != null;
-}")]
-extern "C" {
-    /// True where plotters can size text in the page: a global `document` with a `body` (not
-    /// in Node or a worker, where its `<span>` measure would trap).
-    pub(crate) fn has_dom() -> bool;
 }

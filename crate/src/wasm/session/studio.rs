@@ -1,10 +1,10 @@
-//! The studio's calls on the page's session: [`crate::session::studio`] with JS values in and
-//! out. `edits` is always an array of `{ signal, harmonic, off?, gain?, shiftRad? }`
-//! ([`HarmonicEdit`]), `undefined` or `null` for none.
+//! The studio's calls on the page's session (docs/js-api.md, "`Session`: the studio"):
+//! [`crate::session::studio`] with JS values in and out. `edits` is an array of `{ signal,
+//! harmonic, off?, gain?, shiftRad? }` ([`HarmonicEdit`]), `undefined` or `null` for none.
 
 use wasm_bindgen::prelude::*;
 
-use super::super::{from_js, model_to_js, optional, to_js, Walker};
+use super::super::{from_js, optional, to_js, Walker};
 use super::Session;
 use crate::harmonics::HarmonicEdit;
 
@@ -15,9 +15,7 @@ fn edits_from_js(edits: JsValue) -> Result<Vec<HarmonicEdit>, JsError> {
 
 #[wasm_bindgen]
 impl Session {
-    /// One signal's stride harmonics for the studio: `studio(signal, edits, samples)` gives
-    /// `{ name, unit, repeats, strideFrames, maxHarmonic, amplitude, fullAmplitude, phase,
-    /// frames, reference, curve: { rms, max, energyPct }, amplitudeScale, thesisExact }`.
+    /// `studio(signal, edits, samples)`: [`crate::session::Session::studio`], one signal's stride harmonics.
     pub fn studio(
         &mut self,
         signal: usize,
@@ -27,9 +25,7 @@ impl Session {
         to_js(&self.core.studio(signal, &edits_from_js(edits)?, samples)?)
     }
 
-    /// The partial sum up to harmonic `upTo` over one stride, and with `focus` that harmonic's
-    /// cosine and the sum up to it: `studioCurves(signal, upTo, focus?, edits, samples)` gives
-    /// `{ partial, cosine, upToFocus }` (the last two `null` without a focus).
+    /// `studioCurves(signal, upTo, focus?, edits, samples)`: [`crate::session::Session::studio_curves`].
     #[wasm_bindgen(js_name = studioCurves)]
     pub fn studio_curves(
         &self,
@@ -40,23 +36,17 @@ impl Session {
         samples: usize,
     ) -> Result<JsValue, JsError> {
         let edits = edits_from_js(edits)?;
-        to_js(
-            &self
-                .core
-                .studio_curves(signal, up_to, focus, &edits, samples)?,
-        )
+        to_js(&(self.core).studio_curves(signal, up_to, focus, &edits, samples)?)
     }
 
-    /// The model on screen with `edits` applied, cut to `k` bins: `studioModel(edits, k)`.
+    /// `studioModel(edits, k)`: [`crate::session::Session::studio_model`], the edited model cut to K.
     #[wasm_bindgen(js_name = studioModel)]
     pub fn studio_model(&self, edits: JsValue, components: usize) -> Result<JsValue, JsError> {
-        model_to_js(&self.core.studio_model(&edits_from_js(edits)?, components)?)
+        to_js(&self.core.studio_model(&edits_from_js(edits)?, components)?)
     }
 
-    /// A text of the edited model cut to `k` bins: `studioText(kind, edits, k)`, kind one of
-    /// `link` (the link fragment's value), `json` (the model JSON with a `studio` object saying
-    /// what it holds), `csv` (every stage with that model, a `#` line saying so; a file only)
-    /// and `note` (the sentence saying what an export of the screen holds).
+    /// `studioText(kind, edits, k)`: [`crate::session::Session::studio_text`], kind `link`, `json`, `csv` or
+    /// `note`.
     #[wasm_bindgen(js_name = studioText)]
     pub fn studio_text(
         &self,
@@ -64,14 +54,11 @@ impl Session {
         edits: JsValue,
         components: usize,
     ) -> Result<String, JsError> {
-        Ok(self
-            .core
-            .studio_text(kind, &edits_from_js(edits)?, components)?)
+        let edits = edits_from_js(edits)?;
+        Ok(self.core.studio_text(kind, &edits, components)?)
     }
 
-    /// The selected signal and the same joint of the opposite leg as rotating arms at `t`
-    /// seconds of the walk: `studioPhasors(signal, t, upTo, edits)` gives `{ this, opposite,
-    /// twin, lagStride, reach }`, each phasor `{ name, tips: [[re, im], ...], phaseAtZeroRad }`.
+    /// `studioPhasors(signal, t, upTo, edits)`: [`crate::session::Session::studio_phasors`].
     #[wasm_bindgen(js_name = studioPhasors)]
     pub fn studio_phasors(
         &self,
@@ -80,16 +67,11 @@ impl Session {
         up_to: usize,
         edits: JsValue,
     ) -> Result<JsValue, JsError> {
-        to_js(
-            &self
-                .core
-                .studio_phasors(signal, t, up_to, &edits_from_js(edits)?)?,
-        )
+        let edits = edits_from_js(edits)?;
+        to_js(&self.core.studio_phasors(signal, t, up_to, &edits)?)
     }
 
-    /// Plays the edited model (every component, a thesis-exact one scaled back to the
-    /// series, [`crate::session::Session::walk_model`]; the walker keeps its K) on `walker`:
-    /// `editWalk(walker, edits)`.
+    /// `editWalk(walker, edits)`: [`crate::session::Session::walk_model`] played on `walker`.
     #[wasm_bindgen(js_name = editWalk)]
     pub fn edit_walk(&self, walker: &mut Walker, edits: JsValue) -> Result<(), JsError> {
         let model = self.core.walk_model(&edits_from_js(edits)?)?;
