@@ -11,7 +11,6 @@ use crate::error::{Error, Result};
 use crate::gait::MeanStride;
 use crate::kinematics::{Signal, SignalId};
 use crate::pipeline::SignalAnalysis;
-use crate::plot::readout::ChartKind;
 use crate::plot::stems::{draw_stems, StemMode};
 use crate::plot::ChartInfo;
 use crate::spectrum::Spectrum;
@@ -84,84 +83,52 @@ pub struct ChartSpec {
     pub title: &'static str,
     /// The stage whose output it draws.
     pub stage: Stage,
-    /// The read-out under the cursor.
-    pub readout: ChartKind,
 }
 
 /// Every chart, in the order the API lists them: the one place a chart is named.
 pub const CHARTS: [ChartSpec; 8] = [
-    spec(
-        Chart::Raw,
-        "raw",
-        "Raw signal",
-        Stage::Signal,
-        ChartKind::Raw,
-    ),
+    spec(Chart::Raw, "raw", "Raw signal", Stage::Signal),
     spec(
         Chart::RawCompact,
         "rawCompact",
         "Raw signal, small multiple",
         Stage::Signal,
-        ChartKind::Raw,
     ),
     spec(
         Chart::Extension,
         "extension",
         "Periodic extension",
         Stage::Extension,
-        ChartKind::Extension,
     ),
     spec(
         Chart::Upsampled,
         "upsampled",
         "Upsampled signal",
         Stage::Upsampled,
-        ChartKind::Upsampled,
     ),
     spec(
         Chart::Amplitude,
         "amplitude",
         "Amplitude spectrum",
         Stage::Spectrum,
-        ChartKind::Amplitude,
     ),
-    spec(
-        Chart::Phase,
-        "phase",
-        "Phase spectrum",
-        Stage::Spectrum,
-        ChartKind::Phase,
-    ),
-    spec(
-        Chart::Series,
-        "series",
-        "Fourier series",
-        Stage::Series,
-        ChartKind::Series,
-    ),
+    spec(Chart::Phase, "phase", "Phase spectrum", Stage::Spectrum),
+    spec(Chart::Series, "series", "Fourier series", Stage::Series),
     spec(
         Chart::Footfall,
         "footfall",
         "Footfall diagram",
         Stage::Signal,
-        ChartKind::Footfall,
     ),
 ];
 
 /// A row of [`CHARTS`].
-const fn spec(
-    chart: Chart,
-    name: &'static str,
-    title: &'static str,
-    stage: Stage,
-    readout: ChartKind,
-) -> ChartSpec {
+const fn spec(chart: Chart, name: &'static str, title: &'static str, stage: Stage) -> ChartSpec {
     ChartSpec {
         chart,
         name,
         title,
         stage,
-        readout,
     }
 }
 
@@ -419,11 +386,6 @@ impl Chart {
     /// alone has none).
     pub fn needs_clip(self) -> bool {
         self.spec().stage.needs_clip()
-    }
-
-    /// The read-out the chart gives under the cursor.
-    pub fn readout_kind(self) -> ChartKind {
-        self.spec().readout
     }
 
     /// Draws the chart of stages 1 to 4 from its input; the series chart (stage 5), which

@@ -1,35 +1,15 @@
 //! Hover read-outs: the values under the cursor of each chart, in words, with units.
 
-use crate::plot::charts::ChartInput;
+use crate::plot::charts::{Chart, ChartInput};
 use crate::plot::fmt_num;
 use crate::plot::footfall::{leg_words, FootfallInput, ROWS};
 use crate::plot::stems::amplitude_db;
-
-/// The charts a read-out can be asked of.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ChartKind {
-    /// Raw signal over frames.
-    Raw,
-    /// Periodic extension over the raw signal, frames.
-    Extension,
-    /// Conditioned and upsampled signal, seconds.
-    Upsampled,
-    /// Amplitude stems, bins.
-    Amplitude,
-    /// Phase stems, bins.
-    Phase,
-    /// Upsampled signal against the K-term series, seconds.
-    Series,
-    /// The footfall diagram, file frames: read from the events ([`footfall`]), not from a
-    /// signal.
-    Footfall,
-}
 
 /// What the chart shows at data x (frames, seconds or a bin, by chart). `series` is the
 /// K-term series on the upsampled grid with its K, when the caller has one. The charts of
 /// stages 1 and 2 read nothing without the file (`input.clip`).
 pub fn readout<'a>(
-    chart: ChartKind,
+    chart: Chart,
     input: impl Into<ChartInput<'a>>,
     fps: f64,
     period_s: f64,
@@ -46,8 +26,8 @@ pub fn readout<'a>(
     };
     match chart {
         // A signal's input holds no events: the session reads the diagram with `footfall`.
-        ChartKind::Footfall => String::new(),
-        ChartKind::Raw | ChartKind::Extension => {
+        Chart::Footfall => String::new(),
+        Chart::Raw | Chart::RawCompact | Chart::Extension => {
             let Some(sa) = input.clip else {
                 return String::new();
             };
@@ -64,7 +44,7 @@ pub fn readout<'a>(
                 v(raw[f])
             );
             let (start, l) = (c.start_frame, c.stride_frames);
-            if chart == ChartKind::Extension && l > 0 && !c.stride.is_empty() {
+            if chart == Chart::Extension && l > 0 && !c.stride.is_empty() {
                 let i = (f + l - start % l) % l;
                 s += &format!(", extension {}", v(c.stride[i] + c.bias));
             } else if (start..start + l).contains(&f) {
@@ -72,7 +52,7 @@ pub fn readout<'a>(
             }
             s
         }
-        ChartKind::Upsampled => {
+        Chart::Upsampled => {
             let i = grid_at(x.max(0.0));
             format!(
                 "t {} s: upsampled {} (sample {i} of {})",
@@ -81,7 +61,7 @@ pub fn readout<'a>(
                 upsampled.len()
             )
         }
-        ChartKind::Amplitude | ChartKind::Phase => {
+        Chart::Amplitude | Chart::Phase => {
             let spectrum = input.spectrum.spectrum;
             let k = (x.round().max(0.0) as usize).min(spectrum.bins.len().saturating_sub(1));
             let r = input.spectrum.repeats.max(1);
@@ -93,7 +73,7 @@ pub fn readout<'a>(
                 String::new()
             };
             let a = spectrum.amplitude(k);
-            if chart == ChartKind::Amplitude {
+            if chart == Chart::Amplitude {
                 format!(
                     "bin {k}{harmonic}: amplitude {} = {} dB",
                     v(a),
@@ -106,7 +86,7 @@ pub fn readout<'a>(
                 )
             }
         }
-        ChartKind::Series => {
+        Chart::Series => {
             let n = upsampled.len();
             // With a series on a coarser grid of its own, read both at its nearest sample
             // (which is also an upsampled sample when its size divides N).
@@ -191,7 +171,7 @@ mod tests {
     fn raw_readout_names_frame_time_and_stride() {
         let sa = testing::analysis();
         let s = sa.conditioned.start_frame;
-        let text = readout(ChartKind::Raw, &sa, testing::FPS, 1.0, None, s as f64 + 0.2);
+        let text = readout(Chart::Raw, &sa, testing::FPS, 1.0, None, s as f64 + 0.2);
         assert!(text.starts_with(&format!("frame {s} (")), "{text}");
         assert!(text.contains("stride sample 0"), "{text}");
         assert!(text.contains(&sa.signal.id.unit), "{text}");
@@ -201,12 +181,12 @@ mod tests {
     fn stems_readout_names_the_harmonic() {
         let sa = testing::analysis();
         let r = sa.conditioned.repeats;
-        let text = readout(ChartKind::Amplitude, &sa, testing::FPS, 1.0, None, r as f64);
+        let text = readout(Chart::Amplitude, &sa, testing::FPS, 1.0, None, r as f64);
         assert!(
             text.contains("stride harmonic 1") && text.contains("dB"),
             "{text}"
         );
-        let text = readout(ChartKind::Phase, &sa, testing::FPS, 1.0, None, 0.0);
+        let text = readout(Chart::Phase, &sa, testing::FPS, 1.0, None, 0.0);
         assert!(text.contains("the mean") && text.contains("rad"), "{text}");
     }
 
@@ -214,12 +194,12 @@ mod tests {
     fn out_of_range_x_is_clamped_not_a_panic() {
         let sa = testing::analysis();
         for chart in [
-            ChartKind::Raw,
-            ChartKind::Extension,
-            ChartKind::Upsampled,
-            ChartKind::Amplitude,
-            ChartKind::Phase,
-            ChartKind::Series,
+            Chart::Raw,
+            Chart::Extension,
+            Chart::Upsampled,
+            Chart::Amplitude,
+            Chart::Phase,
+            Chart::Series,
         ] {
             for x in [-1e12, -1.0, 0.0, 1e12] {
                 let _ = readout(chart, &sa, testing::FPS, 2.0, Some((5, &sa.upsampled)), x);

@@ -279,7 +279,7 @@ impl Session {
             .as_ref()
             .map(|s| (s.components, s.values.as_slice()));
         Ok(crate::plot::readout::readout(
-            chart.readout_kind(),
+            chart,
             input,
             fps,
             model.period_s(),
