@@ -1057,23 +1057,9 @@ mod tests {
         assert!(err(&long).contains("characters"));
     }
 
-    fn small_rig() -> Rig {
-        Rig {
-            legs: vec![RigLeg {
-                leg: Leg::FrontLeft,
-                points: vec!["Withers".into(), "LeftKnee".into(), "LeftFrontHoof".into()],
-                segment_px: vec![233.37, 68.04],
-            }],
-            head: None,
-            body_length_px: 268.0,
-            body_width_px: 53.6,
-            speed_px_per_s: -12.3,
-        }
-    }
-
     #[test]
     fn a_walk_link_carries_the_rig() {
-        let (m, rig) = (small_model(), small_rig());
+        let (m, rig) = (small_model(), crate::rig::one_leg_rig());
         let s = encode_walk(&m, &rig).unwrap();
         assert_eq!(URL_SAFE_NO_PAD.decode(&s).unwrap()[0], LINK_FORMAT_WITH_RIG);
         let (back, back_rig) = decode_walk(&s).unwrap();
@@ -1103,7 +1089,7 @@ mod tests {
         head_angle.id.joint = "Poll".into();
         head_angle.id.name = "head.Poll.angle".into();
         m.signals.push(head_angle);
-        let mut rig = small_rig();
+        let mut rig = crate::rig::one_leg_rig();
         rig.head = Some(RigLeg {
             leg: Leg::Head,
             points: vec!["Withers".into(), "Poll".into(), "Nostril".into()],
@@ -1122,7 +1108,7 @@ mod tests {
         assert_eq!(head.points, rig.head.as_ref().unwrap().points);
         assert!((head.segment_px[0] - 180.25).abs() <= RIG_STEP_PX / 2.0 + 1e-12);
         // A rig without a head writes the bytes it always did: the head adds one entry.
-        let plain = encode_walk(&m, &small_rig()).unwrap();
+        let plain = encode_walk(&m, &crate::rig::one_leg_rig()).unwrap();
         assert!(plain.len() < s.len());
         assert!(decode_walk(&plain).unwrap().1.unwrap().head.is_none());
         // A head given twice is refused.
@@ -1139,7 +1125,7 @@ mod tests {
     #[test]
     fn damaged_rigs_are_refused() {
         let m = small_model();
-        let mut twice = small_rig();
+        let mut twice = crate::rig::one_leg_rig();
         twice.legs.push(twice.legs[0].clone());
         // The decoder refuses them in a link written past the encoder's checks...
         let unchecked = |rig: &Rig| pack(LINK_FORMAT_WITH_RIG, &walk_payload(&m, rig));
@@ -1152,7 +1138,7 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("twice"));
-        let mut one_point = small_rig();
+        let mut one_point = crate::rig::one_leg_rig();
         one_point.legs[0].points.truncate(1);
         one_point.legs[0].segment_px.clear();
         assert!(decode_walk(&unchecked(&one_point))
@@ -1491,7 +1477,7 @@ mod tests {
         }
         // A walk link too.
         b = URL_SAFE_NO_PAD
-            .decode(encode_walk(&small_model(), &small_rig()).unwrap())
+            .decode(encode_walk(&small_model(), &crate::rig::one_leg_rig()).unwrap())
             .unwrap();
         b.push(0);
         assert!(err(&URL_SAFE_NO_PAD.encode(&b)).contains("1 bytes after the end"));

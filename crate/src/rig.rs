@@ -531,6 +531,22 @@ impl Camera {
     }
 }
 
+/// A one-leg rig of horse proportions, for the tests of this module and of the link.
+#[cfg(test)]
+pub(crate) fn one_leg_rig() -> Rig {
+    Rig {
+        legs: vec![RigLeg {
+            leg: Leg::FrontLeft,
+            points: vec!["Withers".into(), "LeftKnee".into(), "LeftFrontHoof".into()],
+            segment_px: vec![233.37, 68.04],
+        }],
+        head: None,
+        body_length_px: 268.0,
+        body_width_px: 53.6,
+        speed_px_per_s: -12.3,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -581,25 +597,11 @@ mod tests {
         );
     }
 
-    fn one_leg_rig() -> Rig {
-        Rig {
-            legs: vec![RigLeg {
-                leg: Leg::FrontLeft,
-                points: vec!["a".into(), "b".into(), "c".into()],
-                segment_px: vec![40.0, 30.0],
-            }],
-            head: None,
-            body_length_px: 0.0,
-            body_width_px: 35.0,
-            speed_px_per_s: -12.0,
-        }
-    }
-
     #[test]
     fn the_validator_holds_every_rule_of_a_rig_from_outside() {
-        assert!(one_leg_rig().validate().is_ok());
+        assert!(super::one_leg_rig().validate().is_ok());
         let refused = |change: &dyn Fn(&mut Rig), needle: &str| {
-            let mut rig = one_leg_rig();
+            let mut rig = super::one_leg_rig();
             change(&mut rig);
             let e = rig.validate().unwrap_err().to_string();
             assert!(e.contains(needle), "{e}");
@@ -640,10 +642,10 @@ mod tests {
         // The head chain: only as `head`, and by the legs' rules.
         let head = RigLeg {
             leg: Leg::Head,
-            ..one_leg_rig().legs[0].clone()
+            ..super::one_leg_rig().legs[0].clone()
         };
         let with_head = |r: &mut Rig| r.head = Some(head.clone());
-        let mut ok = one_leg_rig();
+        let mut ok = super::one_leg_rig();
         with_head(&mut ok);
         assert!(ok.validate().is_ok());
         refused(&|r| r.legs.push(head.clone()), "belongs in rig.head");

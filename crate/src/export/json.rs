@@ -5,6 +5,8 @@
 //! `schema: "gaitwave-model"` and two derived, informational fields, `periodS` and `strideS`.
 //! [`from_json`] also reads the bare `model` object of an `analyze` result.
 
+use std::borrow::Cow;
+
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
@@ -17,31 +19,13 @@ pub const SCHEMA: &str = "gaitwave-model";
 /// 250 KB).
 pub const MAX_JSON_BYTES: usize = 64 << 20;
 
-/// The document as written.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct Document<'a> {
-    schema: &'static str,
-    format: u32,
-    fps: f64,
-    stride_frames: usize,
-    repeats: usize,
-    components: usize,
-    thesis_exact: bool,
-    stride_model: StrideModel,
-    period_s: f64,
-    stride_s: f64,
-    signals: &'a [SignalModel],
-    #[serde(skip_serializing_if = "Option::is_none")]
-    events: Option<&'a ModelEvents>,
-}
-
-/// The document as read: every field of [`GaitModel`], the derived ones optional.
-#[derive(Deserialize)]
+/// The document, as written and as read: every field of [`GaitModel`] plus the schema and
+/// the derived `periodS` and `strideS` (always written, optional to read).
+#[derive(Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct Incoming {
+struct Document<'a> {
     #[serde(default)]
-    schema: Option<String>,
+    schema: Option<Cow<'a, str>>,
     format: u32,
     fps: f64,
     stride_frames: usize,
@@ -54,18 +38,19 @@ struct Incoming {
     period_s: Option<f64>,
     #[serde(default)]
     stride_s: Option<f64>,
-    /// The studio's note on an edited export (informational, see `Session::studio_json`).
-    #[serde(default)]
+    /// The studio's note on an edited export (informational, see `Session::studio_json`;
+    /// written by the studio, not here).
+    #[serde(default, skip_serializing)]
     studio: Option<serde_json::Value>,
-    signals: Vec<SignalModel>,
-    #[serde(default)]
-    events: Option<ModelEvents>,
+    signals: Cow<'a, [SignalModel]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    events: Option<Cow<'a, ModelEvents>>,
 }
 
 /// The model as pretty-printed JSON (numbers written so that they read back exactly).
 pub fn to_json(model: &GaitModel) -> String {
     let doc = Document {
-        schema: SCHEMA,
+        schema: Some(Cow::Borrowed(SCHEMA)),
         format: model.format,
         fps: model.fps,
         stride_frames: model.stride_frames,
@@ -73,10 +58,11 @@ pub fn to_json(model: &GaitModel) -> String {
         components: model.components,
         thesis_exact: model.thesis_exact,
         stride_model: model.stride_model,
-        period_s: model.period_s(),
-        stride_s: model.stride_s(),
-        signals: &model.signals,
-        events: model.events.as_ref(),
+        period_s: Some(model.period_s()),
+        stride_s: Some(model.stride_s()),
+        studio: None,
+        signals: Cow::Borrowed(&model.signals),
+        events: model.events.as_ref().map(Cow::Borrowed),
     };
     // Serialising plain structs of numbers and strings cannot fail; non-finite numbers become
     // `null`, which `from_json` refuses.
@@ -152,7 +138,7 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
             ))
         }
     }
-    let doc: Incoming = serde_json::from_str(text).map_err(json_error)?;
+    let doc: Document = serde_json::from_str(text).map_err(json_error)?;
     let _ = (doc.schema, doc.studio);
     let model = GaitModel {
         format: doc.format,
@@ -162,8 +148,8 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
         components: doc.components,
         thesis_exact: doc.thesis_exact,
         stride_model: doc.stride_model,
-        signals: doc.signals,
-        events: doc.events,
+        signals: doc.signals.into_owned(),
+        events: doc.events.map(Cow::into_owned),
     };
     model.validate()?;
     check_consistency(&model)?;
