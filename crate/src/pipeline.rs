@@ -10,7 +10,9 @@ use crate::error::{Error, Result};
 use crate::gait::GaitEvents;
 use crate::kinematics::{self, Kinematics};
 use crate::model::estimate::{clip_error, clip_error_at, Grids, Plans};
-use crate::model::{GaitModel, ModelEvents, SeriesError, SignalModel, StrideModel, MODEL_FORMAT};
+use crate::model::{
+    CompiledSeries, GaitModel, ModelEvents, SeriesError, SignalModel, StrideModel, MODEL_FORMAT,
+};
 use crate::parse::{parse, Content, Layout, ParseOptions, Parsed};
 use crate::rig::Rig;
 use crate::settings::{Settings, StartFrame};
@@ -205,9 +207,8 @@ impl Pipeline {
         let analyzer = self.plans.plot_analyzer(points)?;
         analyzer.series_into(&model.amplitude, &model.phase, &mut out);
         let harmonics = components / sa.conditioned.repeats.max(1);
-        let error = self
-            .plans
-            .stride_error(&sa.conditioned, &model, harmonics)?;
+        let series = CompiledSeries::new(&model, analysis.model.period_s(), analysis.model.repeats);
+        let error = (self.plans).stride_error(&sa.conditioned, &model, &series, harmonics)?;
         Ok((out, error))
     }
 
@@ -251,6 +252,9 @@ impl Pipeline {
         let components = settings.components.min(samples / 2 - 1);
         let mut signals = Vec::with_capacity(kin.signals.len());
         let mut models = Vec::with_capacity(kin.signals.len());
+        let mut compiled = Vec::with_capacity(kin.signals.len());
+        // `GaitModel::period_s` of the model made below, the same expression.
+        let period_s = (settings.repeats * stride_frames) as f64 / context.fps;
         for sig in &kin.signals {
             let start = settings.start_frame.for_signal(&sig.id.name);
             let (conditioned, mean_stride) =
@@ -269,15 +273,17 @@ impl Pipeline {
                 mean_stride,
             };
             let model = closed_form(&sa, components, settings);
+            // Compiled once for the stride grid's error and the clip's.
+            let series = CompiledSeries::new(&model, period_s, settings.repeats);
             if settings.keep_grids {
                 let analyzer = self.plans.analyzer(samples)?;
                 sa.set_grids(Grids::new(analyzer, &sa.conditioned.extended, &model));
             } else {
                 let harmonics = components / settings.repeats;
-                sa.error = self
-                    .plans
-                    .stride_error(&sa.conditioned, &model, harmonics)?;
+                sa.error =
+                    (self.plans).stride_error(&sa.conditioned, &model, &series, harmonics)?;
             }
+            compiled.push(series);
             models.push(model);
             signals.push(sa);
         }
@@ -301,10 +307,10 @@ impl Pipeline {
         model.check_finite()?;
         // The mean stride plays at the clip's own timing: each frame at its stride phase.
         let model_times_s = plan.model_times_s(n_frames, context.fps);
-        for (sa, sm) in signals.iter_mut().zip(&model.signals) {
+        for ((sa, sm), series) in signals.iter_mut().zip(&model.signals).zip(&compiled) {
             sa.clip_error = match &model_times_s {
-                Some(times_s) => clip_error_at(&model, sm, &sa.signal.values, times_s),
-                None => clip_error(&model, sm, &sa.signal.values),
+                Some(times_s) => clip_error_at(sm, series, &sa.signal.values, times_s),
+                None => clip_error(&model, sm, series, &sa.signal.values),
             };
         }
         let fps = context.fps;

@@ -41,7 +41,7 @@ impl Plans {
 
     /// The error of a lean analysis: the model's series against the spline through the
     /// conditioned stride, on the stride grid for `harmonics` stride harmonics
-    /// ([`stride_grid_points`]).
+    /// ([`stride_grid_points`]); `series` is `model` compiled.
     ///
     /// # Errors
     ///
@@ -50,6 +50,7 @@ impl Plans {
         &mut self,
         c: &Conditioned,
         model: &SignalModel,
+        series: &CompiledSeries,
         harmonics: usize,
     ) -> Result<SeriesError> {
         let points = stride_grid_points(c.stride_frames, harmonics);
@@ -64,7 +65,7 @@ impl Plans {
             .stride_grid
             .as_mut()
             .ok_or_else(|| Error::analysis("internal: no FFT plan"))?;
-        Ok(grid.error(c, model))
+        Ok(grid.error(c, model, series))
     }
 }
 
@@ -111,10 +112,15 @@ impl Grids {
 
 /// The model of one signal (bias and time shift added) against its raw `values` over every
 /// kept frame: what the clip says of the model, where the grids say what the series makes
-/// of the stride.
-pub fn clip_error(model: &GaitModel, signal: &SignalModel, values: &[f64]) -> SeriesError {
+/// of the stride. `series` is `signal` compiled ([`CompiledSeries::new`] with the model's
+/// period and repeats).
+pub fn clip_error(
+    model: &GaitModel,
+    signal: &SignalModel,
+    series: &CompiledSeries,
+    values: &[f64],
+) -> SeriesError {
     let (fps, n_frames) = (model.fps, values.len());
-    let series = CompiledSeries::new(signal, model.period_s(), model.repeats);
     // At frame f the series depends only on (f - start) modulo its period in frames (one
     // stride when it holds stride harmonics only): evaluate each value once.
     let period_frames =
@@ -137,14 +143,13 @@ pub fn clip_error(model: &GaitModel, signal: &SignalModel, values: &[f64]) -> Se
 
 /// The model of one signal against its raw `values` with each frame played at its own time,
 /// `times_s` (one per value): the mean stride against the clip, each frame at its stride
-/// phase.
+/// phase. `series` is `signal` compiled, as for [`clip_error`].
 pub fn clip_error_at(
-    model: &GaitModel,
     signal: &SignalModel,
+    series: &CompiledSeries,
     values: &[f64],
     times_s: &[f64],
 ) -> SeriesError {
-    let series = CompiledSeries::new(signal, model.period_s(), model.repeats);
     let synth: Vec<f64> = times_s
         .iter()
         .map(|&t| signal.bias + series.eval(t))
@@ -174,7 +179,8 @@ mod tests {
                 })
                 .collect();
             let want = error_between(&direct, &sa.signal.values);
-            let got = clip_error(m, sm, &sa.signal.values);
+            let series = CompiledSeries::new(sm, m.period_s(), m.repeats);
+            let got = clip_error(m, sm, &series, &sa.signal.values);
             assert!(
                 (got.rms - want.rms).abs() < 1e-6 * (1.0 + want.rms),
                 "{got:?} {want:?}"
@@ -200,7 +206,8 @@ mod tests {
         assert_eq!(grids.upsampled, sa.upsampled);
         assert_eq!(grids.error, sa.error);
         let h = a.model.components / a.model.repeats;
-        let lean = plans.stride_error(&sa.conditioned, sm, h).unwrap();
+        let series = CompiledSeries::new(sm, a.model.period_s(), a.model.repeats);
+        let lean = plans.stride_error(&sa.conditioned, sm, &series, h).unwrap();
         assert!(
             (lean.rms - sa.error.rms).abs() < 1e-6,
             "{lean:?} {:?}",

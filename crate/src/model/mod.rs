@@ -320,7 +320,13 @@ impl CompiledSeries {
 
     /// The series at `t_s` seconds from the start of the conditioned signal.
     pub fn eval(&self, t_s: f64) -> f64 {
-        let turns = (t_s / self.period_s * self.step as f64).rem_euclid(1.0);
+        self.eval_over(t_s, self.period_s)
+    }
+
+    /// The series at `t` in a unit whose period is `period` (the lean error's strides, where
+    /// the period is R): one compiled series serves both the clip and the stride grid.
+    pub fn eval_over(&self, t: f64, period: f64) -> f64 {
+        let turns = (t / period * self.step as f64).rem_euclid(1.0);
         // cos(k theta + phase) = Re(c_k e^{i k theta}), with e^{i k theta} by rotation.
         let (s1, c1) = (std::f64::consts::TAU * turns).sin_cos();
         let (mut ck, mut sk) = (1.0, 0.0);

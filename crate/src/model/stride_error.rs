@@ -74,8 +74,14 @@ impl StrideGrid {
     /// spectrum of the spline ([`crate::spectrum::stride_harmonics`]): the model's stride
     /// harmonics `R h` against the spline's, plus the energy of the spline's harmonics above
     /// the model's. The maximum is refined from the grid's highest peaks by a golden-section
-    /// search on the exact residual, so that it does not depend on the grid either.
-    pub fn error(&mut self, c: &Conditioned, model: &SignalModel) -> SeriesError {
+    /// search on the exact residual, so that it does not depend on the grid either. `series`
+    /// is `model` compiled ([`CompiledSeries::new`], with the analysis's repeats).
+    pub fn error(
+        &mut self,
+        c: &Conditioned,
+        model: &SignalModel,
+        series: &CompiledSeries,
+    ) -> SeriesError {
         let g = self.analyzer.samples();
         let r = c.repeats.max(1);
         let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
@@ -122,11 +128,9 @@ impl StrideGrid {
         peaks.retain(|p| p.0 >= (1.0 - PEAK_MARGIN) * best);
         let heights: Vec<f64> = peaks.iter().map(|p| -p.0).collect();
         let order = crate::sort::order_by(&heights);
-        // The model's series with one stride as the unit of time (its period is R strides).
-        let exact_series = CompiledSeries::new(model, r as f64, r);
         let frames = c.stride.len() as f64;
-        // |series - spline| at `u` strides.
-        let exact = |u: f64| (exact_series.eval(u) - spline.eval(u * frames)).abs();
+        // |series - spline| at `u` strides (the series' period is R strides).
+        let exact = |u: f64| (series.eval_over(u, r as f64) - spline.eval(u * frames)).abs();
         let mut max = grid_max;
         for &j in order.iter().take(REFINED_PEAKS) {
             let i = peaks[j].1 as f64;
