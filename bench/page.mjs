@@ -10,7 +10,8 @@
 //      from navigation start to its promise resolving;
 //    - `page.first_chart`: the page itself (the demo horse): navigation start to the first
 //      stroke on any canvas (CanvasRenderingContext2D.stroke, wrapped before the page runs);
-//    - `page.load_longest_task`: the longest task (Long Tasks API) before that stroke.
+//    - `page.load_longest_task`: the longest task (Long Tasks API) that started before that
+//      stroke, the task making the stroke included.
 // 2. The 100,000-frame file (bench/bigfile-data.mjs) given to the page's file input:
 //    `page.bigfile_worker` is the worker's own time (`data-big-worker-ms`), `page.bigfile` the
 //    page's from the file's choice to the analysis on screen (`data-big-ms`), and
@@ -47,11 +48,13 @@ const median = (xs) => {
 const result = (id, ms, runs, what) => console.log(`RESULT\t${id}\t${(ms * 1000).toFixed(0)}\tus\t${runs}\t1\t${what}`);
 
 // Long tasks from the start of the document, and the first stroke on a canvas.
+// A task counts when it started before the stroke: the one that makes the stroke too (its
+// entry arrives only once it has ended, after the stroke).
 const probe = () => {
-  window.__longest = 0;
+  window.__tasks = [];
   try {
     new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) if (window.__firstStroke == null) window.__longest = Math.max(window.__longest, e.duration);
+      for (const e of list.getEntries()) window.__tasks.push([e.startTime, e.duration]);
     }).observe({ type: 'longtask', buffered: true });
   } catch {
     // no Long Tasks API
@@ -88,7 +91,16 @@ async function pageLoad() {
   const page = await context.newPage();
   await page.goto(base);
   await page.waitForFunction(() => window.__firstStroke != null, null, { timeout: 60000 });
-  const { first, longest } = await page.evaluate(() => ({ first: window.__firstStroke, longest: window.__longest }));
+  // The task of the stroke has ended once a later task runs; its entry is delivered soon after.
+  const { first, longest } = await page.evaluate(
+    () =>
+      new Promise((ok) =>
+        setTimeout(() => {
+          const before = window.__tasks.filter(([start]) => start < window.__firstStroke);
+          ok({ first: window.__firstStroke, longest: Math.max(0, ...before.map(([, d]) => d)) });
+        }, 300),
+      ),
+  );
   await context.close();
   return { first, longest };
 }
@@ -108,7 +120,7 @@ for (let i = 0; i < LOADS; i++) {
 console.log(`INFO\tpage.loads\tbare ${bare.map((x) => x.toFixed(0)).join(' ')}; first chart ${first.map((x) => x.toFixed(0)).join(' ')}; longest task ${longest.map((x) => x.toFixed(0)).join(' ')} ms`);
 result('page.bare_compile', median(bare), LOADS, 'cold: WebAssembly.compileStreaming(fetch(wasm)) in an empty page, from navigation start');
 result('page.first_chart', median(first), LOADS, 'cold: the page (demo), navigation start to the first stroke on a canvas');
-result('page.load_longest_task', median(longest), LOADS, 'cold: the longest task before that first stroke (Long Tasks API)');
+result('page.load_longest_task', median(longest), LOADS, 'cold: the longest task started before that first stroke, its own included (Long Tasks API)');
 
 // The large file in the page's worker.
 if (process.env.GAITWAVE_BENCH_NO_BIGFILE !== '1') {

@@ -22,6 +22,7 @@ import { keeper } from './keeper.js';
 import { hooks } from './testhooks.js';
 import * as ui from './ui.js';
 import { history } from './undo.js';
+import { nextTask } from './timing.js';
 import { readView, writeView } from './url.js';
 import { analysisView } from './view.js';
 import { message, start } from './wasm.js';
@@ -37,6 +38,9 @@ async function main() {
   const app = { settings: initialSettings(), input: null, pending: null, failed: null, upload: null, result: null, signal: 0, k: readView().k || MAX_COMPONENTS, link: null };
   ui.showStart(dom, app.settings, app.k, MAX_COMPONENTS);
   ui.setAnalysed(dom, false);
+  const undo = history(app.settings);
+  // The tab's store (its id, its lock, its database) opens while the wasm module starts.
+  const keeperReady = keeper(dom, app, undo);
   let api;
   try {
     api = await start();
@@ -47,8 +51,7 @@ async function main() {
   }
   dom.buildInfo.textContent = api.simd ? 'WebAssembly build with SIMD.' : 'WebAssembly build without SIMD.';
 
-  const undo = history(app.settings);
-  const keeping = await keeper(dom, app, undo);
+  const keeping = await keeperReady;
   const fail = (err, prefix = '') => ui.showError(dom, prefix + message(err));
   /** Runs `work`, a drawing step: a failure is shown, the state stays. */
   const drawing = (work) => { try { work(); } catch (err) { fail(err); } }; // prettier-ignore
@@ -79,7 +82,10 @@ async function main() {
       prompts.failed(text, readable && ((L) => open({ ...input, settings: { ...input.settings, strideFrames: L } })));
       return false;
     }
-    if (!outcome.pending) return install(outcome, { fresh: true });
+    if (!outcome.pending) {
+      await nextTask(); // the analysis and the drawing in tasks of their own
+      return install(outcome, { fresh: true });
+    }
     // A file whose points fit no preset (`again`: the same one, another individual).
     app.pending = outcome.pending;
     ui.showIndividuals(dom, app.pending.description.individuals, app.pending.description.individual);
@@ -102,7 +108,7 @@ async function main() {
   }
 
   /** Puts an outcome on screen: a new input (`fresh`: a new undo history) or new settings (a pending file waits on). */
-  function install(outcome, { fresh = false, what = null, record = true }) {
+  async function install(outcome, { fresh = false, what = null, record = true }) {
     ui.clearError(dom);
     prompts.cleared();
     const upload = fresh && outcome.input.name === app.upload;
@@ -123,10 +129,13 @@ async function main() {
     if ((fresh || described) && app.input.description) {
       jointmap.show(dom, app.input.description, fresh ? app.result.legs.filter((l) => l.measured && l.points.length > 0) : settings.chains);
     }
-    drawing(() => {
-      view.show(app);
+    // A new input is drawn in steps, the first screen first, each its own task (view.js).
+    try {
+      await view.show(app, fresh ? nextTask : null);
       writeAddress();
-    });
+    } catch (err) {
+      fail(err);
+    }
     // The diagram is drawn by the session that holds the file: not a model alone, nor a big
     // file (its analysis lives in the worker).
     drawing(() => footfall.show(app.input.kind === 'file' ? app.result : null));

@@ -12,6 +12,7 @@
 import { WORKER_THRESHOLD } from './analyst.js';
 import { analysisOptions, PAGE_LIMITS } from './state.js';
 import { hooks } from './testhooks.js';
+import { nextTask } from './timing.js';
 import { progressText } from './words.js';
 
 /** The input for a new file (a File or Blob, or text): 'big' when the worker should read it. */
@@ -59,6 +60,7 @@ export function sources(api, worker, onProgress) {
       if (needsJointmap(description, settings)) {
         return { pending: { kind: 'file', name: input.name, text, description, settings } };
       }
+      await nextTask(); // reading and analysing: a task each, neither long
       // A kept record names its signals: its stride starts are sent again.
       const result = api.load(text, analysisOptions(settings, input.names ?? null));
       return { input: { kind: 'file', name: input.name, text, description }, settings, result };

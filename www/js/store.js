@@ -77,6 +77,8 @@ export async function tabStore(onOther = () => {}) {
   const own = `tab:${id}`;
   let dbPromise = null;
   const db = () => (dbPromise ??= openDb().catch((err) => ((dbPromise = null), Promise.reject(err))));
+  // Opened now, while the page starts: the restore at start reads it first thing.
+  db().catch(() => {});
   // The tabs open now and what each shows: asked at start, told on every save.
   const others = new Map();
   const channel = typeof BroadcastChannel === 'undefined' ? null : new BroadcastChannel(DB);

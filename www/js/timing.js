@@ -28,3 +28,14 @@ export function timed(name, work) {
     }
   }
 }
+
+/**
+ * Resolves in a later task, so that the browser can paint and handle input in between: a page
+ * load draws in steps of one task each, none of them long (docs/build.md, "Page load").
+ * `scheduler.yield()` where there is one (it keeps this page's place ahead of other pages'
+ * tasks), else a zero timeout.
+ */
+export function nextTask() {
+  if (globalThis.scheduler && typeof globalThis.scheduler.yield === 'function') return globalThis.scheduler.yield();
+  return new Promise((ok) => setTimeout(ok, 0));
+}

@@ -101,22 +101,40 @@ export function analysisView(dom, api, onError, onEdits) {
     studio.walkerChanged();
   }
 
-  /** The selected signal's stages (and the small multiples when its leg changed or `rebuild`). */
-  function showSignal(state, rebuild = false) {
+  /**
+   * The steps that show the selected signal: its studio first (the first screen), then the
+   * small multiples (built again when its leg changed or `rebuild`), then the stages below.
+   */
+  function signalSteps(state, rebuild) {
     app = state;
     const s = current();
-    if (hasRaw()) ui.showSignalFacts(dom, app.result, s);
-    if (rebuild || multiplesLeg !== s.leg) buildMultiples();
-    else ui.markMultiple(dom, app.signal);
-    dom.signal.value = String(app.signal);
-    studio.show(app);
-    drawStages();
+    return [
+      () => {
+        if (hasRaw()) ui.showSignalFacts(dom, app.result, s);
+        dom.signal.value = String(app.signal);
+        studio.show(app);
+      },
+      () => {
+        if (rebuild || multiplesLeg !== s.leg) buildMultiples();
+        else ui.markMultiple(dom, app.signal);
+      },
+      drawStages,
+    ];
+  }
+
+  /** The selected signal's studio, small multiples and stages, at once. */
+  function showSignal(state, rebuild = false) {
+    for (const step of signalSteps(state, rebuild)) step();
   }
 
   return {
     raw: views.raw,
-    /** Everything that shows an analysis, after a load or new settings. */
-    show(state) {
+    /**
+     * Everything that shows an analysis, after a load or new settings, in steps (the first
+     * screen first); `pause`, when given, runs between them and lets the browser in (a new
+     * file: no long task). Without it every step runs before show returns.
+     */
+    async show(state, pause = null) {
       app = state;
       const { input, result: r } = app;
       if (input.kind === 'model') ui.showModelSummary(dom, input.name, r.model);
@@ -127,11 +145,19 @@ export function analysisView(dom, api, onError, onEdits) {
       ui.showSignalPicker(dom, r.signals, app.signal);
       ui.setAnalysed(dom, true);
       ui.showK(dom, app.k, componentsOf(r.signals[0]));
-      showSignal(app, true);
-      hooks.count('analyses');
-      hooks.set('mode', input.kind);
-      ui.setStatus(dom, analysedStatus(input, r));
-      showWalk();
+      const steps = [
+        ...signalSteps(app, true),
+        () => {
+          hooks.count('analyses');
+          hooks.set('mode', input.kind);
+          ui.setStatus(dom, analysedStatus(input, r));
+          showWalk();
+        },
+      ];
+      for (const [i, step] of steps.entries()) {
+        if (i > 0 && pause) await pause();
+        step();
+      }
     },
     showSignal,
     /** The studio, the walk and stage 5 for a new K, measured (User Timing, timing.js). */

@@ -17,6 +17,13 @@ import init, {
   synthesize,
 } from '../pkg/gaitwave.js';
 
+// The module is fetched, compiled and instantiated from the moment this module is evaluated:
+// index.html loads it as an async module script of its own, so that this starts while the rest
+// of the page's modules are still arriving (docs/build.md, "Page load"). `start` awaits the
+// same promise; a failure is reported there (the catch only stops it counting as unhandled).
+const loading = init();
+loading.catch(() => {});
+
 /** A thrown value as the sentence the page shows (the core's Error says what and where). */
 export function message(err) {
   if (err instanceof Error) return err.message;
@@ -30,7 +37,7 @@ export function message(err) {
  * previous analysis then.
  */
 export async function start() {
-  await init();
+  await loading;
   let session = new Session();
   return {
     simd: simdEnabled(),

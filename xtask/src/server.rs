@@ -5,7 +5,8 @@
 //! browsers insist on (`application/wasm` for `WebAssembly.instantiateStreaming`, a JavaScript
 //! type for ES modules), and the page's security headers from `www/_headers` (the file static
 //! hosts read; see [`site_headers`]). It is for local development: loopback only, one thread
-//! per connection, no caching, `Connection: close`.
+//! per connection, no caching; connections are kept alive (HTTP/1.1), so the page's forty-odd files
+//! do not each wait for a new connection.
 //!
 //! A file with a precompressed copy beside it (`<file>.br`, `<file>.gz`, written by `cargo
 //! xtask build`) goes out as that copy when the request's `Accept-Encoding` takes it (brotli
@@ -122,54 +123,95 @@ fn accepts(accept_encoding: &str, encoding: &str) -> bool {
     })
 }
 
-/// Reads one request from `stream` and writes one response.
+/// How long a kept-alive connection may sit idle before the server closes it.
+const IDLE: Duration = Duration::from_secs(5);
+
+/// Serves the requests of one connection, one after another, until the client closes it, asks
+/// for `Connection: close` (or speaks HTTP/1.0 without asking to keep it), or stays idle for
+/// [`IDLE`]. Keeping connections open matters for the page: it loads about forty files, and a
+/// new connection (and thread) for each one held its last module back by a hundred
+/// milliseconds and more on a loaded machine (BENCHMARKS.md, "Targets of issue 16").
 fn handle(
     stream: TcpStream,
     root: &Path,
     headers: &[(String, String)],
     log: bool,
 ) -> std::io::Result<()> {
-    stream.set_read_timeout(Some(Duration::from_secs(10)))?;
+    stream.set_read_timeout(Some(IDLE))?;
+    stream.set_nodelay(true)?;
     let mut reader = BufReader::new(stream.try_clone()?);
-    let mut request_line = String::new();
-    reader.read_line(&mut request_line)?;
-    // Only Accept-Encoding is needed, but a client may wait until all have been read.
-    let mut header = String::new();
-    let mut accept_encoding = String::new();
-    while reader.read_line(&mut header)? > 0 && header != "\r\n" && header != "\n" {
-        if let Some((name, value)) = header.split_once(':') {
-            if name.trim().eq_ignore_ascii_case("accept-encoding") {
-                accept_encoding = value.trim().to_string();
+    loop {
+        let mut request_line = String::new();
+        match reader.read_line(&mut request_line) {
+            // The client closed the connection, or it sat idle: done.
+            Ok(0) => return Ok(()),
+            Err(e)
+                if matches!(
+                    e.kind(),
+                    std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
+                ) =>
+            {
+                return Ok(())
             }
+            Err(e) => return Err(e),
+            Ok(_) => {}
         }
-        header.clear();
+        // Only Accept-Encoding and Connection are needed, but a client may wait until all
+        // have been read.
+        let mut header = String::new();
+        let mut accept_encoding = String::new();
+        let mut connection = String::new();
+        while reader.read_line(&mut header)? > 0 && header != "\r\n" && header != "\n" {
+            if let Some((name, value)) = header.split_once(':') {
+                let name = name.trim();
+                if name.eq_ignore_ascii_case("accept-encoding") {
+                    accept_encoding = value.trim().to_string();
+                } else if name.eq_ignore_ascii_case("connection") {
+                    connection = value.trim().to_ascii_lowercase();
+                }
+            }
+            header.clear();
+        }
+        let mut parts = request_line.split_whitespace();
+        let (method, target) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
+        let version = parts.next().unwrap_or("");
+        let keep_alive = if version == "HTTP/1.1" {
+            !connection.split(',').any(|t| t.trim() == "close")
+        } else {
+            connection.split(',').any(|t| t.trim() == "keep-alive")
+        };
+        let response = match method {
+            "GET" | "HEAD" => respond(root, target, &accept_encoding),
+            _ => Response::error(405, "Method Not Allowed"),
+        };
+        if log {
+            println!("serve: {method} {target} {}", response.status);
+        }
+        // A request this server cannot read (no method) ends the connection too.
+        let keep_alive = keep_alive && !method.is_empty();
+        write_response(&stream, &response, headers, method == "HEAD", keep_alive)?;
+        if !keep_alive {
+            return Ok(());
+        }
     }
-    let mut parts = request_line.split_whitespace();
-    let (method, target) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
-    let response = match method {
-        "GET" | "HEAD" => respond(root, target, &accept_encoding),
-        _ => Response::error(405, "Method Not Allowed"),
-    };
-    if log {
-        println!("serve: {method} {target} {}", response.status);
-    }
-    write_response(stream, &response, headers, method == "HEAD")
 }
 
 /// Writes the status line, the headers and (unless HEAD) the body.
 fn write_response(
-    mut stream: TcpStream,
+    mut stream: &TcpStream,
     response: &Response,
     headers: &[(String, String)],
     head_only: bool,
+    keep_alive: bool,
 ) -> std::io::Result<()> {
     let mut head = format!(
         "HTTP/1.1 {} {}\r\nContent-Type: {}\r\nContent-Length: {}\r\n\
-         Cache-Control: no-store\r\nConnection: close\r\n",
+         Cache-Control: no-store\r\nConnection: {}\r\n",
         response.status,
         response.reason,
         response.content_type,
-        response.body.len()
+        response.body.len(),
+        if keep_alive { "keep-alive" } else { "close" }
     );
     if let Some(encoding) = response.encoding {
         head.push_str(&format!("Content-Encoding: {encoding}\r\n"));
@@ -184,10 +226,12 @@ fn write_response(
         head.push_str("Allow: GET, HEAD\r\n");
     }
     head.push_str("\r\n");
-    stream.write_all(head.as_bytes())?;
+    // Head and body in one write: with Nagle's algorithm off, two writes would be two packets.
+    let mut out = head.into_bytes();
     if !head_only {
-        stream.write_all(&response.body)?;
+        out.extend_from_slice(&response.body);
     }
+    stream.write_all(&out)?;
     stream.flush()
 }
 
@@ -358,7 +402,7 @@ mod tests {
         let mut stream = TcpStream::connect(addr).unwrap();
         write!(
             stream,
-            "{method} {target} HTTP/1.1\r\nHost: localhost\r\n{more}\r\n"
+            "{method} {target} HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n{more}\r\n"
         )
         .unwrap();
         let mut raw = Vec::new();
@@ -450,6 +494,45 @@ mod tests {
         assert_eq!(status, "HTTP/1.1 200 OK");
         assert!(headers.contains("Content-Length: 23"));
         assert!(body.is_empty());
+    }
+
+    #[test]
+    fn keeps_a_connection_open_until_the_client_closes_it() {
+        let site = site("keepalive");
+        let mut stream = TcpStream::connect(site.addr).unwrap();
+        // Two requests on one connection: the first keeps it open, the second closes it.
+        write!(
+            stream,
+            "GET /index.html HTTP/1.1\r\nHost: localhost\r\n\r\n"
+        )
+        .unwrap();
+        write!(
+            stream,
+            "GET /pkg/gaitwave.js HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n"
+        )
+        .unwrap();
+        let mut raw = Vec::new();
+        stream.read_to_end(&mut raw).unwrap();
+        let text = String::from_utf8(raw).unwrap();
+        let (first, second) = text.split_once("<title>Gaitwave</title>").unwrap();
+        assert!(first.starts_with("HTTP/1.1 200 OK\r\n"));
+        assert!(first.contains("Connection: keep-alive\r\n"));
+        assert!(first.contains("Content-Length: 23\r\n"));
+        assert!(second.starts_with("HTTP/1.1 200 OK\r\n"));
+        assert!(second.contains("Connection: close\r\n"));
+        assert!(second.ends_with("\r\n\r\nexport {};"));
+    }
+
+    #[test]
+    fn http_1_0_closes_unless_asked_to_keep_alive() {
+        let site = site("http10");
+        let mut stream = TcpStream::connect(site.addr).unwrap();
+        write!(stream, "GET /index.html HTTP/1.0\r\n\r\n").unwrap();
+        let mut raw = Vec::new();
+        stream.read_to_end(&mut raw).unwrap();
+        let text = String::from_utf8(raw).unwrap();
+        assert!(text.contains("Connection: close\r\n"));
+        assert!(text.ends_with("<title>Gaitwave</title>"));
     }
 
     #[test]
