@@ -1,9 +1,9 @@
-// The controller, the page's only module with top-level effects: it starts wasm, holds the
-// state (`app`), and runs the one load path (`open`: a file, a large file, a link or a model
-// JSON) and the one re-analysis path (`reanalyse`), both ending in `install`. It starts with a
-// link, else the work kept from the last visit, else the demo. What the page shows is view.js's,
-// what each kind of input does sources.js's, the controls' events controls.js's, and what each
-// control asks of the controller handlers.js's.
+// The controller, the page's only module with top-level effects but wasm.js's start of the
+// module: it waits for wasm, holds the state (`app`), and runs the one load path (`open`: a
+// file, a large file, a link or a model JSON) and the one re-analysis path (`reanalyse`), both
+// ending in `install`. It starts with a link, else the work kept from the last visit, else the
+// demo. What the page shows is view.js's, what each kind of input does sources.js's, the
+// controls' events controls.js's, and what each control asks of the controller handlers.js's.
 
 import { analyst } from './analyst.js';
 import { animalName, comparer } from './compare.js';
@@ -126,15 +126,16 @@ async function main() {
     ui.showSettings(dom, settings);
     ui.showHistory(dom, undo.canUndo, undo.canRedo);
     if (fresh) ui.showInputControls(dom, app.input.description, app.result);
-    if ((fresh || described) && app.input.description) {
-      jointmap.show(dom, app.input.description, fresh ? app.result.legs.filter((l) => l.measured && l.points.length > 0) : settings.chains);
-    }
     // A new input is drawn in steps, the first screen first, each its own task (view.js).
     try {
-      await view.show(app, fresh ? nextTask : null);
+      await view.show(app, { stepped: fresh });
       writeAddress();
     } catch (err) {
       fail(err);
+    }
+    // The joint map's editor (closed at first) after the charts: its many menus take a while.
+    if ((fresh || described) && app.input.description) {
+      jointmap.show(dom, app.input.description, fresh ? app.result.legs.filter((l) => l.measured && l.points.length > 0) : settings.chains);
     }
     // The diagram is drawn by the session that holds the file: not a model alone, nor a big
     // file (its analysis lives in the worker).

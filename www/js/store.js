@@ -30,6 +30,16 @@ function openDb() {
   });
 }
 
+/** False when this origin surely has no database of kept work (`indexedDB.databases()` does not list it). */
+async function mayHoldWork() {
+  try {
+    if (typeof indexedDB === 'undefined' || typeof indexedDB.databases !== 'function') return true;
+    return (await indexedDB.databases()).some((d) => d.name === DB);
+  } catch {
+    return true; // the record itself says
+  }
+}
+
 /** A fresh tab id. */
 const newId = () => (crypto.randomUUID ? crypto.randomUUID() : `${Date.now()}-${Math.random()}`);
 
@@ -77,8 +87,6 @@ export async function tabStore(onOther = () => {}) {
   const own = `tab:${id}`;
   let dbPromise = null;
   const db = () => (dbPromise ??= openDb().catch((err) => ((dbPromise = null), Promise.reject(err))));
-  // Opened now, while the page starts: the restore at start reads it first thing.
-  db().catch(() => {});
   // The tabs open now and what each shows: asked at start, told on every save.
   const others = new Map();
   const channel = typeof BroadcastChannel === 'undefined' ? null : new BroadcastChannel(DB);
@@ -159,6 +167,9 @@ export async function tabStore(onOther = () => {}) {
      * was restored last (not restored again), or `{}`.
      */
     async restore() {
+      // A browser that has never kept anything has no database: nothing to read, and none is
+      // created now (creating it takes a while; the first save does it).
+      if (!(await mayHoldWork())) return {};
       const last = await get(LAST);
       // `current`: the one record of the page before records per tab.
       const keys = [inherited && `tab:${inherited}`, last && last.tab && `tab:${last.tab}`, 'current'].filter(Boolean);

@@ -39,3 +39,20 @@ export function nextTask() {
   if (globalThis.scheduler && typeof globalThis.scheduler.yield === 'function') return globalThis.scheduler.yield();
   return new Promise((ok) => setTimeout(ok, 0));
 }
+
+/**
+ * Resolves in a task after the browser's next rendering update (its style and layout pass),
+ * so that work reading the layout then finds it done instead of forcing it; after 100 ms at
+ * most (a hidden page renders no frame).
+ */
+export function afterRendering() {
+  return new Promise((ok) => {
+    const timer = setTimeout(ok, 100);
+    requestAnimationFrame(() =>
+      setTimeout(() => {
+        clearTimeout(timer);
+        ok();
+      }, 0),
+    );
+  });
+}

@@ -7,7 +7,7 @@ import { chartView } from './charts.js';
 import { componentsOf, errorText, RAW_STAGES } from './state.js';
 import { hooks } from './testhooks.js';
 import { studioView } from './studio.js';
-import { timed } from './timing.js';
+import { afterRendering, nextTask, timed } from './timing.js';
 import * as ui from './ui.js';
 import { message } from './wasm.js';
 import { walkView } from './walk.js';
@@ -131,10 +131,11 @@ export function analysisView(dom, api, onError, onEdits) {
     raw: views.raw,
     /**
      * Everything that shows an analysis, after a load or new settings, in steps (the first
-     * screen first); `pause`, when given, runs between them and lets the browser in (a new
-     * file: no long task). Without it every step runs before show returns.
+     * screen first). `stepped` (a new input) runs each step in a task of its own, the first
+     * once the browser has laid out the new words (so that no task is long); without it every
+     * step runs before show returns.
      */
-    async show(state, pause = null) {
+    async show(state, { stepped = false } = {}) {
       app = state;
       const { input, result: r } = app;
       if (input.kind === 'model') ui.showModelSummary(dom, input.name, r.model);
@@ -155,7 +156,7 @@ export function analysisView(dom, api, onError, onEdits) {
         },
       ];
       for (const [i, step] of steps.entries()) {
-        if (i > 0 && pause) await pause();
+        if (stepped) await (i === 0 ? afterRendering() : nextTask());
         step();
       }
     },

@@ -17,10 +17,9 @@ import init, {
   synthesize,
 } from '../pkg/gaitwave.js';
 
-// The module is fetched, compiled and instantiated from the moment this module is evaluated:
-// index.html loads it as an async module script of its own, so that this starts while the rest
-// of the page's modules are still arriving (docs/build.md, "Page load"). `start` awaits the
-// same promise; a failure is reported there (the catch only stops it counting as unhandled).
+// The module is fetched, compiled and instantiated from the moment this module is evaluated,
+// before the modules that import it and main.js (docs/build.md, "Page load"). `start` awaits
+// the same promise; a failure is reported there (the catch only stops it counting as unhandled).
 const loading = init();
 loading.catch(() => {});
 
