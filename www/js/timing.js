@@ -41,18 +41,13 @@ export function nextTask() {
 }
 
 /**
- * Resolves in a task after the browser's next rendering update (its style and layout pass),
- * so that work reading the layout then finds it done instead of forcing it; after 100 ms at
- * most (a hidden page renders no frame).
+ * Lays the page out in a task of its own, then resolves in the next one: work that reads the
+ * layout (a chart sizing its canvas) then finds it done instead of paying for it. The first
+ * layout of new words is slow (each new font size asks the browser for its font settings), so
+ * it is worth a task apart; waiting for a frame instead could wait long on a busy machine.
  */
-export function afterRendering() {
-  return new Promise((ok) => {
-    const timer = setTimeout(ok, 100);
-    requestAnimationFrame(() =>
-      setTimeout(() => {
-        clearTimeout(timer);
-        ok();
-      }, 0),
-    );
-  });
+export async function laidOut() {
+  await nextTask();
+  void document.documentElement.getBoundingClientRect();
+  await nextTask();
 }

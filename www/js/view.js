@@ -7,7 +7,7 @@ import { chartView } from './charts.js';
 import { componentsOf, errorText, RAW_STAGES } from './state.js';
 import { hooks } from './testhooks.js';
 import { studioView } from './studio.js';
-import { afterRendering, nextTask, timed } from './timing.js';
+import { laidOut, nextTask, timed } from './timing.js';
 import * as ui from './ui.js';
 import { message } from './wasm.js';
 import { walkView } from './walk.js';
@@ -132,7 +132,7 @@ export function analysisView(dom, api, onError, onEdits) {
     /**
      * Everything that shows an analysis, after a load or new settings, in steps (the first
      * screen first). `stepped` (a new input) runs each step in a task of its own, the first
-     * once the browser has laid out the new words (so that no task is long); without it every
+     * once the page with the new words is laid out (so that no task is long); without it every
      * step runs before show returns.
      */
     async show(state, { stepped = false } = {}) {
@@ -156,7 +156,7 @@ export function analysisView(dom, api, onError, onEdits) {
         },
       ];
       for (const [i, step] of steps.entries()) {
-        if (stepped) await (i === 0 ? afterRendering() : nextTask());
+        if (stepped) await (i === 0 ? laidOut() : nextTask());
         step();
       }
     },
