@@ -15,15 +15,19 @@ export const SAVED = 'Saved in this browser.';
  * Resolves to `{ keep, upload, uploadFailed, restore }`.
  */
 export async function keeper(dom, app, undo) {
-  const tabs = await store.tabStore((name) => {
+  // The tab's store (its id is claimed under a lock): awaited where it is needed, so that a
+  // first visit, which has nothing to restore, does not wait for it (docs/build.md, "Page load").
+  const tabsReady = store.tabStore((name) => {
     ui.addStatus(dom, `Another tab has just saved ${name}: a new visit opens that one; this tab keeps its own work (a reload shows it again).`);
   });
+  // Asked now, while the wasm module starts: whether there may be work to restore at all.
+  const mayHoldWork = store.mayHoldWork();
   let kept = null; // the record kept last (an upload rides on it until it opens)
   let chain = Promise.resolve(); // saves one after another, in the order asked
   let warning = null; // said once the next work is saved (the status is rewritten before)
 
   function save(work) {
-    const done = chain.then(() => tabs.keep(work));
+    const done = chain.then(async () => (await tabsReady).keep(work));
     chain = done.catch(() => {});
     return done;
   }
@@ -49,7 +53,7 @@ export async function keeper(dom, app, undo) {
     keep,
     /** A file given (not yet analysed) is kept at once beside the work on screen; says when another tab shows other work. */
     async upload(name, blob, settings) {
-      const others = tabs.othersOpen().filter((n) => n !== name);
+      const others = (await tabsReady).othersOpen().filter((n) => n !== name);
       warning = others.length > 0 ? `Another tab shows ${others[0]}: it stays kept there; from now on a new visit opens ${name}, from this tab.` : null;
       const upload = store.uploadOf(name, blob, settings);
       hooks.set('uploadKept', null);
@@ -59,7 +63,7 @@ export async function keeper(dom, app, undo) {
     /** The upload did not open: the record holds the work on screen again. */
     uploadFailed() {
       warning = null;
-      return kept ? save(kept) : tabs.forget();
+      return kept ? save(kept) : tabsReady.then((tabs) => tabs.forget());
     },
     /**
      * At start: the kept work (this tab's, else the one saved last) opened with `open`
@@ -67,6 +71,11 @@ export async function keeper(dom, app, undo) {
      * record broke the page last time (it is not opened again; main.js says so).
      */
     async restore(open) {
+      if (!(await mayHoldWork)) {
+        hooks.set('restoring', null);
+        return { shown: false };
+      }
+      const tabs = await tabsReady;
       const { work, broken } = await tabs.restore();
       hooks.set('restoring', null);
       if (broken) {

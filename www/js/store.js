@@ -30,8 +30,12 @@ function openDb() {
   });
 }
 
-/** False when this origin surely has no database of kept work (`indexedDB.databases()` does not list it). */
-async function mayHoldWork() {
+/**
+ * False when this origin surely has no database of kept work (`indexedDB.databases()` does not
+ * list it): a browser that has never kept anything has nothing to restore, and no database is
+ * created just to find that out (creating one takes a while; the first save does it).
+ */
+export async function mayHoldWork() {
   try {
     if (typeof indexedDB === 'undefined' || typeof indexedDB.databases !== 'function') return true;
     return (await indexedDB.databases()).some((d) => d.name === DB);
@@ -167,9 +171,6 @@ export async function tabStore(onOther = () => {}) {
      * was restored last (not restored again), or `{}`.
      */
     async restore() {
-      // A browser that has never kept anything has no database: nothing to read, and none is
-      // created now (creating it takes a while; the first save does it).
-      if (!(await mayHoldWork())) return {};
       const last = await get(LAST);
       // `current`: the one record of the page before records per tab.
       const keys = [inherited && `tab:${inherited}`, last && last.tab && `tab:${last.tab}`, 'current'].filter(Boolean);
