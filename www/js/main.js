@@ -1,9 +1,9 @@
-// The controller, the page's only module with top-level effects: it starts wasm, holds the
-// state (`app`), and runs the one load path (`open`: a file, a large file, a link or a model
-// JSON) and the one re-analysis path (`reanalyse`), both ending in `install`. It starts with a
-// link, else the work kept from the last visit, else the demo. What the page shows is view.js's,
-// what each kind of input does sources.js's, the controls' events controls.js's, and what each
-// control asks of the controller handlers.js's.
+// The controller, the page's only module with top-level effects but wasm.js's start of the
+// module: it waits for wasm, holds the state (`app`), and runs the one load path (`open`: a
+// file, a large file, a link or a model JSON) and the one re-analysis path (`reanalyse`), both
+// ending in `install`. It starts with a link, else the work kept from the last visit, else the
+// demo. What the page shows is view.js's, what each kind of input does sources.js's, the
+// controls' events controls.js's, and what each control asks of the controller handlers.js's.
 
 import { analyst } from './analyst.js';
 import { animalName, comparer } from './compare.js';
@@ -22,6 +22,7 @@ import { keeper } from './keeper.js';
 import { hooks } from './testhooks.js';
 import * as ui from './ui.js';
 import { history } from './undo.js';
+import { nextTask } from './timing.js';
 import { readView, writeView } from './url.js';
 import { analysisView } from './view.js';
 import { message, start } from './wasm.js';
@@ -37,6 +38,9 @@ async function main() {
   const app = { settings: initialSettings(), input: null, pending: null, failed: null, upload: null, result: null, signal: 0, k: readView().k || MAX_COMPONENTS, link: null };
   ui.showStart(dom, app.settings, app.k, MAX_COMPONENTS);
   ui.setAnalysed(dom, false);
+  const undo = history(app.settings);
+  // The tab's store (its id, its lock, its database) opens while the wasm module starts.
+  const keeperReady = keeper(dom, app, undo);
   let api;
   try {
     api = await start();
@@ -47,8 +51,7 @@ async function main() {
   }
   dom.buildInfo.textContent = api.simd ? 'WebAssembly build with SIMD.' : 'WebAssembly build without SIMD.';
 
-  const undo = history(app.settings);
-  const keeping = await keeper(dom, app, undo);
+  const keeping = await keeperReady;
   const fail = (err, prefix = '') => ui.showError(dom, prefix + message(err));
   /** Runs `work`, a drawing step: a failure is shown, the state stays. */
   const drawing = (work) => { try { work(); } catch (err) { fail(err); } }; // prettier-ignore
@@ -79,7 +82,10 @@ async function main() {
       prompts.failed(text, readable && ((L) => open({ ...input, settings: { ...input.settings, strideFrames: L } })));
       return false;
     }
-    if (!outcome.pending) return install(outcome, { fresh: true });
+    if (!outcome.pending) {
+      await nextTask(); // the analysis and the drawing in tasks of their own
+      return install(outcome, { fresh: true });
+    }
     // A file whose points fit no preset (`again`: the same one, another individual).
     app.pending = outcome.pending;
     ui.showIndividuals(dom, app.pending.description.individuals, app.pending.description.individual);
@@ -102,7 +108,7 @@ async function main() {
   }
 
   /** Puts an outcome on screen: a new input (`fresh`: a new undo history) or new settings (a pending file waits on). */
-  function install(outcome, { fresh = false, what = null, record = true }) {
+  async function install(outcome, { fresh = false, what = null, record = true }) {
     ui.clearError(dom);
     prompts.cleared();
     const upload = fresh && outcome.input.name === app.upload;
@@ -120,13 +126,17 @@ async function main() {
     ui.showSettings(dom, settings);
     ui.showHistory(dom, undo.canUndo, undo.canRedo);
     if (fresh) ui.showInputControls(dom, app.input.description, app.result);
+    // A new input is drawn in steps, the first screen first, each its own task (view.js).
+    try {
+      await view.show(app, { stepped: fresh });
+      writeAddress();
+    } catch (err) {
+      fail(err);
+    }
+    // The joint map's editor (closed at first) after the charts: its many menus take a while.
     if ((fresh || described) && app.input.description) {
       jointmap.show(dom, app.input.description, fresh ? app.result.legs.filter((l) => l.measured && l.points.length > 0) : settings.chains);
     }
-    drawing(() => {
-      view.show(app);
-      writeAddress();
-    });
     // The diagram is drawn by the session that holds the file: not a model alone, nor a big
     // file (its analysis lives in the worker).
     drawing(() => footfall.show(app.input.kind === 'file' ? app.result : null));

@@ -30,6 +30,20 @@ function openDb() {
   });
 }
 
+/**
+ * False when this origin surely has no database of kept work (`indexedDB.databases()` does not
+ * list it): a browser that has never kept anything has nothing to restore, and no database is
+ * created just to find that out (creating one takes a while; the first save does it).
+ */
+export async function mayHoldWork() {
+  try {
+    if (typeof indexedDB === 'undefined' || typeof indexedDB.databases !== 'function') return true;
+    return (await indexedDB.databases()).some((d) => d.name === DB);
+  } catch {
+    return true; // the record itself says
+  }
+}
+
 /** A fresh tab id. */
 const newId = () => (crypto.randomUUID ? crypto.randomUUID() : `${Date.now()}-${Math.random()}`);
 

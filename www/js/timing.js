@@ -28,3 +28,26 @@ export function timed(name, work) {
     }
   }
 }
+
+/**
+ * Resolves in a later task, so that the browser can paint and handle input in between: a page
+ * load draws in steps of one task each, none of them long (docs/build.md, "Page load").
+ * `scheduler.yield()` where there is one (it keeps this page's place ahead of other pages'
+ * tasks), else a zero timeout.
+ */
+export function nextTask() {
+  if (globalThis.scheduler && typeof globalThis.scheduler.yield === 'function') return globalThis.scheduler.yield();
+  return new Promise((ok) => setTimeout(ok, 0));
+}
+
+/**
+ * Lays the page out in a task of its own, then resolves in the next one: work that reads the
+ * layout (a chart sizing its canvas) then finds it done instead of paying for it. The first
+ * layout of new words is slow (each new font size asks the browser for its font settings), so
+ * it is worth a task apart; waiting for a frame instead could wait long on a busy machine.
+ */
+export async function laidOut() {
+  await nextTask();
+  void document.documentElement.getBoundingClientRect();
+  await nextTask();
+}

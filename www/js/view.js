@@ -7,7 +7,7 @@ import { chartView } from './charts.js';
 import { componentsOf, errorText, RAW_STAGES } from './state.js';
 import { hooks } from './testhooks.js';
 import { studioView } from './studio.js';
-import { timed } from './timing.js';
+import { laidOut, nextTask, timed } from './timing.js';
 import * as ui from './ui.js';
 import { message } from './wasm.js';
 import { walkView } from './walk.js';
@@ -101,22 +101,41 @@ export function analysisView(dom, api, onError, onEdits) {
     studio.walkerChanged();
   }
 
-  /** The selected signal's stages (and the small multiples when its leg changed or `rebuild`). */
-  function showSignal(state, rebuild = false) {
+  /**
+   * The steps that show the selected signal: its studio first (the first screen), then the
+   * small multiples (built again when its leg changed or `rebuild`), then the stages below.
+   */
+  function signalSteps(state, rebuild) {
     app = state;
     const s = current();
-    if (hasRaw()) ui.showSignalFacts(dom, app.result, s);
-    if (rebuild || multiplesLeg !== s.leg) buildMultiples();
-    else ui.markMultiple(dom, app.signal);
-    dom.signal.value = String(app.signal);
-    studio.show(app);
-    drawStages();
+    return [
+      () => {
+        if (hasRaw()) ui.showSignalFacts(dom, app.result, s);
+        dom.signal.value = String(app.signal);
+        studio.show(app);
+      },
+      () => {
+        if (rebuild || multiplesLeg !== s.leg) buildMultiples();
+        else ui.markMultiple(dom, app.signal);
+      },
+      drawStages,
+    ];
+  }
+
+  /** The selected signal's studio, small multiples and stages, at once. */
+  function showSignal(state, rebuild = false) {
+    for (const step of signalSteps(state, rebuild)) step();
   }
 
   return {
     raw: views.raw,
-    /** Everything that shows an analysis, after a load or new settings. */
-    show(state) {
+    /**
+     * Everything that shows an analysis, after a load or new settings, in steps (the first
+     * screen first). `stepped` (a new input) runs each step in a task of its own, the first
+     * once the page with the new words is laid out (so that no task is long); without it every
+     * step runs before show returns.
+     */
+    async show(state, { stepped = false } = {}) {
       app = state;
       const { input, result: r } = app;
       if (input.kind === 'model') ui.showModelSummary(dom, input.name, r.model);
@@ -127,11 +146,19 @@ export function analysisView(dom, api, onError, onEdits) {
       ui.showSignalPicker(dom, r.signals, app.signal);
       ui.setAnalysed(dom, true);
       ui.showK(dom, app.k, componentsOf(r.signals[0]));
-      showSignal(app, true);
-      hooks.count('analyses');
-      hooks.set('mode', input.kind);
-      ui.setStatus(dom, analysedStatus(input, r));
-      showWalk();
+      const steps = [
+        ...signalSteps(app, true),
+        () => {
+          hooks.count('analyses');
+          hooks.set('mode', input.kind);
+          ui.setStatus(dom, analysedStatus(input, r));
+          showWalk();
+        },
+      ];
+      for (const [i, step] of steps.entries()) {
+        if (stepped) await (i === 0 ? laidOut() : nextTask());
+        step();
+      }
     },
     showSignal,
     /** The studio, the walk and stage 5 for a new K, measured (User Timing, timing.js). */

@@ -17,6 +17,12 @@ import init, {
   synthesize,
 } from '../pkg/gaitwave.js';
 
+// The module is fetched, compiled and instantiated from the moment this module is evaluated,
+// before the modules that import it and main.js (docs/build.md, "Page load"). `start` awaits
+// the same promise; a failure is reported there (the catch only stops it counting as unhandled).
+const loading = init();
+loading.catch(() => {});
+
 /** A thrown value as the sentence the page shows (the core's Error says what and where). */
 export function message(err) {
   if (err instanceof Error) return err.message;
@@ -30,7 +36,7 @@ export function message(err) {
  * previous analysis then.
  */
 export async function start() {
-  await init();
+  await loading;
   let session = new Session();
   return {
     simd: simdEnabled(),
