@@ -217,16 +217,19 @@ impl Settings {
         let start_frame = match &o.start_frame {
             None => StartFrame::Auto,
             Some(StartOption::All(v)) => StartFrame::All(whole("startFrame", *v, 0, 10_000_000)?),
-            Some(StartOption::PerSignal(map)) => StartFrame::PerSignal(
-                map.iter()
-                    .map(|(k, v)| {
-                        Ok((
-                            k.clone(),
-                            whole(&format!("startFrame.{k}"), *v, 0, 10_000_000)?,
-                        ))
-                    })
-                    .collect::<Result<_>>()?,
-            ),
+            Some(StartOption::PerSignal(map)) => {
+                // Inserted one by one, not collected: collecting into a map sorts its input,
+                // and that sort was one more copy of the standard sort in the wasm module
+                // (the input is a map already, in key order).
+                let mut frames = BTreeMap::new();
+                for (k, v) in map {
+                    frames.insert(
+                        k.clone(),
+                        whole(&format!("startFrame.{k}"), *v, 0, 10_000_000)?,
+                    );
+                }
+                StartFrame::PerSignal(frames)
+            }
         };
         let repeats = o
             .repeats
