@@ -4,11 +4,19 @@
 //! `repeats`, `components`, `thesisExact`, `signals`, with `format` the schema version), plus
 //! `schema: "gaitwave-model"` and two derived, informational fields, `periodS` and `strideS`.
 //! [`from_json`] also reads the bare `model` object of an `analyze` result.
+//!
+//! The JSON itself is [`value`]'s (serde_json's text and messages, without serde_json).
 
-use serde::{Deserialize, Serialize};
+pub mod value;
 
+use value::{array, num, object, string, uint, Fields, JResult, Json, Node, Reader};
+
+use crate::chains::Leg;
 use crate::error::{Error, Result};
-use crate::model::{GaitModel, ModelEvents, SignalModel, StrideModel, MODEL_FORMAT};
+use crate::kinematics::{SignalId, SignalKind};
+use crate::model::{
+    GaitModel, ModelEvents, ModelLegEvents, SignalModel, StrideModel, MODEL_FORMAT,
+};
 
 /// The value of the document's `schema` field.
 pub const SCHEMA: &str = "gaitwave-model";
@@ -17,70 +25,87 @@ pub const SCHEMA: &str = "gaitwave-model";
 /// 250 KB).
 pub const MAX_JSON_BYTES: usize = 64 << 20;
 
-/// The document as written.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct Document<'a> {
-    schema: &'static str,
-    format: u32,
-    fps: f64,
-    stride_frames: usize,
-    repeats: usize,
-    components: usize,
-    thesis_exact: bool,
-    stride_model: StrideModel,
-    period_s: f64,
-    stride_s: f64,
-    signals: &'a [SignalModel],
-    #[serde(skip_serializing_if = "Option::is_none")]
-    events: Option<&'a ModelEvents>,
+/// A signal's fields as the JSON (and JS) objects spell them, flat: its id's, then its own.
+pub(crate) fn signal_node(s: &SignalModel) -> Node<'_> {
+    let list = |v: &[f64]| array(v.iter().map(|&x| num(x)).collect());
+    object(vec![
+        ("name", string(&s.id.name)),
+        (
+            "leg",
+            s.id.leg.map_or(Node::new(Json::Null), |l| string(l.name())),
+        ),
+        ("joint", string(&s.id.joint)),
+        ("kind", string(s.id.kind.name())),
+        ("unit", string(&s.id.unit)),
+        ("bias", num(s.bias)),
+        ("startFrame", uint(s.start_frame)),
+        ("amplitude", list(&s.amplitude)),
+        ("phase", list(&s.phase)),
+    ])
 }
 
-/// The document as read: every field of [`GaitModel`], the derived ones optional.
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct Incoming {
-    #[serde(default)]
-    schema: Option<String>,
-    format: u32,
-    fps: f64,
-    stride_frames: usize,
-    repeats: usize,
-    components: usize,
-    thesis_exact: bool,
-    #[serde(default)]
-    stride_model: StrideModel,
-    #[serde(default)]
-    period_s: Option<f64>,
-    #[serde(default)]
-    stride_s: Option<f64>,
-    /// The studio's note on an edited export (informational, see `Session::studio_json`).
-    #[serde(default)]
-    studio: Option<serde_json::Value>,
-    signals: Vec<SignalModel>,
-    #[serde(default)]
-    events: Option<ModelEvents>,
+fn pairs(v: &[[usize; 2]]) -> Node<'static> {
+    array(
+        v.iter()
+            .map(|p| array(vec![uint(p[0]), uint(p[1])]))
+            .collect(),
+    )
 }
 
-/// The model as pretty-printed JSON (numbers written so that they read back exactly).
+fn opt_num(x: Option<f64>) -> Node<'static> {
+    x.map_or(Node::new(Json::Null), num)
+}
+
+fn events_node(e: &ModelEvents) -> Node<'_> {
+    let legs = e.legs.iter().map(|l| {
+        object(vec![
+            ("leg", string(l.leg.name())),
+            ("dutyFactor", opt_num(l.duty_factor)),
+            ("stances", pairs(&l.stances)),
+            ("cycles", pairs(&l.cycles)),
+        ])
+    });
+    object(vec![
+        (
+            "gait",
+            e.gait.as_deref().map_or(Node::new(Json::Null), string),
+        ),
+        ("hindDutyFactor", opt_num(e.hind_duty_factor)),
+        ("foreLagFraction", opt_num(e.fore_lag_fraction)),
+        ("legs", array(legs.collect())),
+        ("meanCycles", pairs(&e.mean_cycles)),
+    ])
+}
+
+/// The model as pretty-printed JSON (numbers written so that they read back exactly;
+/// non-finite numbers become `null`, which `from_json` refuses).
 pub fn to_json(model: &GaitModel) -> String {
-    let doc = Document {
-        schema: SCHEMA,
-        format: model.format,
-        fps: model.fps,
-        stride_frames: model.stride_frames,
-        repeats: model.repeats,
-        components: model.components,
-        thesis_exact: model.thesis_exact,
-        stride_model: model.stride_model,
-        period_s: model.period_s(),
-        stride_s: model.stride_s(),
-        signals: &model.signals,
-        events: model.events.as_ref(),
-    };
-    // Serialising plain structs of numbers and strings cannot fail; non-finite numbers become
-    // `null`, which `from_json` refuses.
-    serde_json::to_string_pretty(&doc).unwrap_or_default()
+    let mut members = vec![
+        ("schema", string(SCHEMA)),
+        ("format", uint(model.format as usize)),
+        ("fps", num(model.fps)),
+        ("strideFrames", uint(model.stride_frames)),
+        ("repeats", uint(model.repeats)),
+        ("components", uint(model.components)),
+        ("thesisExact", Node::new(Json::Bool(model.thesis_exact))),
+        ("strideModel", string(model.stride_model.name())),
+        ("periodS", num(model.period_s())),
+        ("strideS", num(model.stride_s())),
+        (
+            "signals",
+            array(model.signals.iter().map(signal_node).collect()),
+        ),
+    ];
+    if let Some(e) = &model.events {
+        members.push(("events", events_node(e)));
+    }
+    value::write(&object(members), true)
+}
+
+/// A read error as the crate's error: its line and column, serde_json's words.
+fn located(text: &str, e: value::JsonError) -> Error {
+    let (line, column) = value::line_column(text, e.at);
+    Error::parse(line, Some(column), format!("model JSON: {}", e.msg))
 }
 
 /// Reads a model JSON document (or an `analyze` result's `model`), checking it.
@@ -96,39 +121,33 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
         )));
     }
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let json_error = |e: serde_json::Error| {
-        let msg = format!("model JSON: {}", strip_position(&e.to_string()));
-        if e.line() > 0 {
-            Error::parse(e.line() as u64, Some(e.column() as u64), msg)
-        } else {
-            Error::layout(msg)
-        }
-    };
     // Counted first, stopping at the first count past a cap: a document of 100,000 signals is
     // refused after reading 1,025 of them, not after parsing all (5 s in wasm).
-    if let Err(e) = serde_json::from_str::<Counts>(text) {
-        let msg = e.to_string();
-        if let Some(cap) = msg.strip_prefix(CAP) {
-            let (field, why) = cap.split_once(": ").unwrap_or(("model.signals", cap));
-            return Err(Error::setting(field, strip_position(why)));
-        }
+    if let Some((field, why)) = count_caps(text) {
+        return Err(Error::setting(field, why));
     }
     // Read the header first, so that a newer format says so instead of failing on a field.
-    let value: serde_json::Value = serde_json::from_str(text).map_err(json_error)?;
-    let Some(obj) = value.as_object() else {
+    let doc = value::parse(text).map_err(|e| located(text, e))?;
+    let Json::Obj(members) = &doc.v else {
         return Err(Error::layout(
             "model JSON: the document must be an object with fps, strideFrames, signals, ...",
         ));
     };
-    if let Some(schema) = obj.get("schema") {
-        if schema.as_str() != Some(SCHEMA) {
+    // A repeated key counts as its last value here (the typed read below refuses it).
+    let get = |name: &str| members.iter().rev().find(|m| m.0 == name).map(|m| &m.2);
+    if let Some(schema) = get("schema") {
+        if schema.v != Json::Str(SCHEMA.into()) {
             return Err(Error::setting(
                 "model.schema",
                 format!("must be \"{SCHEMA}\", got {}", clip_json(schema)),
             ));
         }
     }
-    match obj.get("format").map(|f| f.as_u64()) {
+    let format = get("format").map(|f| match f.v {
+        Json::Num(value::Number::U(u)) => Some(u),
+        _ => None,
+    });
+    match format {
         None => {
             return Err(Error::setting(
                 "model.format",
@@ -147,29 +166,17 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
                 "model.format",
                 format!(
                     "is {}, this Gaitwave reads format {MODEL_FORMAT}",
-                    clip_json(&obj["format"])
+                    clip_json(get("format").expect("matched above"))
                 ),
             ))
         }
     }
-    let doc: Incoming = serde_json::from_str(text).map_err(json_error)?;
-    let _ = (doc.schema, doc.studio);
-    let model = GaitModel {
-        format: doc.format,
-        fps: doc.fps,
-        stride_frames: doc.stride_frames,
-        repeats: doc.repeats,
-        components: doc.components,
-        thesis_exact: doc.thesis_exact,
-        stride_model: doc.stride_model,
-        signals: doc.signals,
-        events: doc.events,
-    };
+    let (model, period_s, stride_s) = read_model(&doc).map_err(|e| located(text, e))?;
     model.validate()?;
     check_consistency(&model)?;
     for (field, given, derived) in [
-        ("periodS", doc.period_s, model.period_s()),
-        ("strideS", doc.stride_s, model.stride_s()),
+        ("periodS", period_s, model.period_s()),
+        ("strideS", stride_s, model.stride_s()),
     ] {
         if let Some(g) = given {
             if !(g - derived).abs().le(&(1e-9 * derived.abs().max(1.0))) {
@@ -183,99 +190,209 @@ pub fn from_json(text: &str) -> Result<GaitModel> {
     Ok(model)
 }
 
-/// The start of a counting error's message: `<CAP><field>: <why>`.
-const CAP: &str = "cap ";
+/// The document's fields, as read (the derived, informational ones included).
+const FIELDS: &[&str] = &[
+    "schema",
+    "format",
+    "fps",
+    "strideFrames",
+    "repeats",
+    "components",
+    "thesisExact",
+    "strideModel",
+    "periodS",
+    "strideS",
+    "studio",
+    "signals",
+    "events",
+];
 
-/// A model document read for its counts alone (every other field skipped), which fails with a
-/// [`CAP`] error as soon as one passes its cap.
-#[derive(Deserialize)]
-struct Counts {
-    #[serde(default)]
-    #[allow(dead_code)]
-    signals: SignalCounts,
+/// The document as a model, with its `periodS` and `strideS` if given. Unknown fields are
+/// refused; `studio` (the studio's note on an edited export, see `Session::studio_json`) is
+/// informational and skipped.
+fn read_model(doc: &Node) -> JResult<(GaitModel, Option<f64>, Option<f64>)> {
+    let f = doc.fields("struct Incoming", FIELDS, true)?;
+    f.opt("schema", |v| v.str().map(drop))?;
+    let stride_model = f.or("strideModel", StrideModel::One, |v| {
+        let i = v.variant(&["one", "mean"])?;
+        Ok([StrideModel::One, StrideModel::Mean][i])
+    })?;
+    let model = GaitModel {
+        format: f.get("format")?.uint(u64::from(u32::MAX), "u32")? as u32,
+        fps: f.get("fps")?.f64()?,
+        stride_frames: f.get("strideFrames")?.usize()?,
+        repeats: f.get("repeats")?.usize()?,
+        components: f.get("components")?.usize()?,
+        thesis_exact: f.get("thesisExact")?.bool()?,
+        stride_model,
+        signals: f.get("signals")?.list(read_signal)?,
+        events: f.opt("events", read_events)?,
+    };
+    Ok((
+        model,
+        f.opt("periodS", Node::f64)?,
+        f.opt("strideS", Node::f64)?,
+    ))
 }
 
-/// The signals' count and bins, checked as they are read.
-#[derive(Default)]
-struct SignalCounts;
+/// A leg by its API name.
+fn read_leg(v: &Node) -> JResult<Leg> {
+    let names = Leg::WITH_HEAD.map(Leg::name);
+    Ok(Leg::WITH_HEAD[v.variant(&names)?])
+}
 
-/// Implements `Deserialize` for a type read from a sequence alone: `$body` reads `$seq` (an
-/// `A: SeqAccess`) and returns the value or an `A::Error`.
-macro_rules! from_seq {
-    ($ty:ident, $expecting:literal, |$seq:ident| $body:block) => {
-        impl<'de> Deserialize<'de> for $ty {
-            fn deserialize<D>(d: D) -> std::result::Result<Self, D::Error>
-            where
-                D: serde::Deserializer<'de>,
-            {
-                struct Visit;
-                impl<'de> serde::de::Visitor<'de> for Visit {
-                    type Value = $ty;
-                    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                        f.write_str($expecting)
+/// One signal of the document (unknown fields skipped, as they always were).
+fn read_signal(v: &Node) -> JResult<SignalModel> {
+    let f = v.fields(
+        "struct FlatSignalModel",
+        &[
+            "name",
+            "leg",
+            "joint",
+            "kind",
+            "unit",
+            "bias",
+            "startFrame",
+            "amplitude",
+            "phase",
+        ],
+        false,
+    )?;
+    let text = |name: &str| -> JResult<String> { f.get(name)?.str().map(str::to_string) };
+    let kinds = [SignalKind::Angle, SignalKind::X, SignalKind::Y];
+    let kind = f.get("kind")?.variant(&kinds.map(SignalKind::name))?;
+    Ok(SignalModel {
+        id: SignalId {
+            name: text("name")?,
+            leg: f.opt("leg", read_leg)?,
+            joint: text("joint")?,
+            kind: kinds[kind],
+            unit: text("unit")?,
+        },
+        bias: f.get("bias")?.f64()?,
+        start_frame: f.get("startFrame")?.usize()?,
+        amplitude: f.get("amplitude")?.list(Node::f64)?,
+        phase: f.get("phase")?.list(Node::f64)?,
+    })
+}
+
+/// The gait events of the document.
+fn read_events(v: &Node) -> JResult<ModelEvents> {
+    let f = v.fields(
+        "struct ModelEvents",
+        &[
+            "gait",
+            "hindDutyFactor",
+            "foreLagFraction",
+            "legs",
+            "meanCycles",
+        ],
+        true,
+    )?;
+    let leg = |v: &Node| -> JResult<ModelLegEvents> {
+        let f: Fields = v.fields(
+            "struct ModelLegEvents",
+            &["leg", "dutyFactor", "stances", "cycles"],
+            true,
+        )?;
+        Ok(ModelLegEvents {
+            leg: read_leg(f.get("leg")?)?,
+            duty_factor: f.opt("dutyFactor", Node::f64)?,
+            stances: f.get("stances")?.list(Node::pair)?,
+            cycles: f.get("cycles")?.list(Node::pair)?,
+        })
+    };
+    Ok(ModelEvents {
+        gait: f.opt("gait", |v| v.str().map(str::to_string))?,
+        hind_duty_factor: f.opt("hindDutyFactor", Node::f64)?,
+        fore_lag_fraction: f.opt("foreLagFraction", Node::f64)?,
+        legs: f.get("legs")?.list(leg)?,
+        mean_cycles: f.get("meanCycles")?.list(Node::pair)?,
+    })
+}
+
+/// The first cap ([`crate::model::MAX_SIGNALS`], `MAX_BINS`, `MAX_TOTAL_BINS`) the document's
+/// `signals` pass, as a setting's name and message, read without building anything and
+/// stopping there. Anything else wrong (the syntax, a field of the wrong type) ends the count
+/// without a verdict: the full read says what.
+fn count_caps(text: &str) -> Option<(&'static str, String)> {
+    use crate::model::{MAX_BINS, MAX_SIGNALS, MAX_TOTAL_BINS};
+    let mut r = Reader::new(text);
+    r.expect(b'{', "", "").ok()?;
+    let mut first = true;
+    let mut seen_signals = false;
+    while let Some((key, _)) = r.next_key(first).ok()? {
+        first = false;
+        if key != "signals" {
+            r.skip(1).ok()?;
+        } else if seen_signals {
+            return None;
+        } else {
+            seen_signals = true;
+            r.expect(b'[', "", "").ok()?;
+            let (mut count, mut total) = (0usize, 0usize);
+            let mut first_signal = true;
+            while r.more_elements(first_signal).ok()? {
+                first_signal = false;
+                r.expect(b'{', "", "").ok()?;
+                let mut first_field = true;
+                while let Some((field, _)) = r.next_key(first_field).ok()? {
+                    first_field = false;
+                    if field == "amplitude" || field == "phase" {
+                        r.expect(b'[', "", "").ok()?;
+                        let mut n = 0usize;
+                        let mut first_bin = true;
+                        while r.more_elements(first_bin).ok()? {
+                            first_bin = false;
+                            r.skip(3).ok()?;
+                            n += 1;
+                            if n > MAX_BINS + 1 {
+                                return Some((
+                                    "model.signals",
+                                    format!(
+                                        "a signal has more than {} bins (bins 0 ..= {MAX_BINS})",
+                                        MAX_BINS + 1
+                                    ),
+                                ));
+                            }
+                            if !r.element_end().ok()? {
+                                break;
+                            }
+                        }
+                        if field == "amplitude" {
+                            total += n;
+                        }
+                    } else {
+                        r.skip(2).ok()?;
                     }
-                    fn visit_seq<A: serde::de::SeqAccess<'de>>(
-                        self,
-                        mut $seq: A,
-                    ) -> std::result::Result<$ty, A::Error> {
-                        use serde::de::Error as _;
-                        $body
+                    if !r.member_end().ok()? {
+                        break;
                     }
                 }
-                d.deserialize_any(Visit)
+                count += 1;
+                if count > MAX_SIGNALS {
+                    return Some((
+                        "model.signals",
+                        format!("has more than {MAX_SIGNALS} signals"),
+                    ));
+                }
+                if total > MAX_TOTAL_BINS {
+                    return Some((
+                        "model.signals",
+                        format!("hold more than {MAX_TOTAL_BINS} bins in all"),
+                    ));
+                }
+                if !r.element_end().ok()? {
+                    break;
+                }
             }
         }
-    };
-}
-
-from_seq!(SignalCounts, "a list of signals", |seq| {
-    use crate::model::{MAX_SIGNALS, MAX_TOTAL_BINS};
-    let (mut count, mut total) = (0usize, 0usize);
-    while let Some(s) = seq.next_element::<SignalCount>()? {
-        count += 1;
-        total += s.amplitude.0;
-        if count > MAX_SIGNALS {
-            return Err(A::Error::custom(format!(
-                "{CAP}model.signals: has more than {MAX_SIGNALS} signals"
-            )));
-        }
-        if total > MAX_TOTAL_BINS {
-            return Err(A::Error::custom(format!(
-                "{CAP}model.signals: hold more than {MAX_TOTAL_BINS} bins in all"
-            )));
+        if !r.member_end().ok()? {
+            break;
         }
     }
-    Ok(SignalCounts)
-});
-
-/// One signal's list lengths.
-#[derive(Deserialize)]
-struct SignalCount {
-    #[serde(default)]
-    amplitude: ListLength,
-    #[serde(default)]
-    #[allow(dead_code)]
-    phase: ListLength,
+    None
 }
-
-/// A list's length, refused past [`crate::model::MAX_BINS`] + 1 as it is read.
-#[derive(Default)]
-struct ListLength(usize);
-
-from_seq!(ListLength, "a list of numbers", |seq| {
-    use crate::model::MAX_BINS;
-    let mut n = 0usize;
-    while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
-        n += 1;
-        if n > MAX_BINS + 1 {
-            return Err(A::Error::custom(format!(
-                "{CAP}model.signals: a signal has more than {} bins (bins 0 ..= {MAX_BINS})",
-                MAX_BINS + 1
-            )));
-        }
-    }
-    Ok(ListLength(n))
-});
 
 /// The model caps ([`crate::model::MAX_SIGNALS`], `MAX_BINS`, `MAX_TOTAL_BINS`) on the list
 /// lengths of a model not yet read, `[amplitude, phase]` per signal: a caller holding the
@@ -347,21 +464,14 @@ fn check_consistency(model: &GaitModel) -> Result<()> {
     Ok(())
 }
 
-/// serde_json's message without its trailing " at line L column C" (the error carries both).
-fn strip_position(msg: &str) -> &str {
-    msg.rfind(" at line ").map_or(msg, |i| &msg[..i])
-}
-
 /// A JSON value, shortened for a message.
-fn clip_json(v: &serde_json::Value) -> String {
-    crate::chains::clip(&v.to_string())
+fn clip_json(v: &Node) -> String {
+    crate::chains::clip(&value::write(v, false))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chains::Leg;
-    use crate::kinematics::{SignalId, SignalKind};
 
     fn model() -> GaitModel {
         GaitModel {
@@ -396,6 +506,67 @@ mod tests {
         assert!(text.contains("\"schema\": \"gaitwave-model\""));
         assert!(text.contains("\"periodS\": 8.0"));
         assert_eq!(from_json(&text).unwrap(), m);
+    }
+
+    /// The document as serde_json wrote it before [`value`] replaced it.
+    #[derive(serde::Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Document<'a> {
+        schema: &'static str,
+        format: u32,
+        fps: f64,
+        stride_frames: usize,
+        repeats: usize,
+        components: usize,
+        thesis_exact: bool,
+        stride_model: StrideModel,
+        period_s: f64,
+        stride_s: f64,
+        signals: &'a [SignalModel],
+        #[serde(skip_serializing_if = "Option::is_none")]
+        events: Option<&'a ModelEvents>,
+    }
+
+    #[test]
+    fn the_text_is_serde_json_s() {
+        let mut m = model();
+        let plain = m.clone();
+        m.fps = 29.97;
+        m.signals[0].bias = -1.0e-7;
+        m.signals[0].amplitude[2] = f64::NAN;
+        m.signals[0].phase[3] = 1.0e21;
+        m.signals[0].id.name = "a \"quoted\"\tname\u{1} é".into();
+        m.signals[0].id.leg = None;
+        m.stride_model = StrideModel::Mean;
+        m.events = Some(ModelEvents {
+            gait: Some("trot".into()),
+            hind_duty_factor: None,
+            fore_lag_fraction: Some(0.25),
+            legs: vec![ModelLegEvents {
+                leg: Leg::RearLeft,
+                duty_factor: Some(0.6),
+                stances: vec![[1, 5], [25, 29]],
+                cycles: vec![],
+            }],
+            mean_cycles: vec![[0, 24]],
+        });
+        for m in [plain, m] {
+            let doc = Document {
+                schema: SCHEMA,
+                format: m.format,
+                fps: m.fps,
+                stride_frames: m.stride_frames,
+                repeats: m.repeats,
+                components: m.components,
+                thesis_exact: m.thesis_exact,
+                stride_model: m.stride_model,
+                period_s: m.period_s(),
+                stride_s: m.stride_s(),
+                signals: &m.signals,
+                events: m.events.as_ref(),
+            };
+            assert_eq!(to_json(&m), serde_json::to_string_pretty(&doc).unwrap());
+        }
     }
 
     #[test]

@@ -338,12 +338,27 @@ impl Session {
     /// As [`Session::studio_model`].
     pub fn studio_json(&self, edits: &[HarmonicEdit], components: usize) -> Result<String> {
         let model = self.studio_model(edits, components)?;
-        let studio = serde_json::json!({
-            "harmonics": model.components / model.repeats.max(1),
-            "components": model.components,
-            "edits": edits,
-            "note": self.studio_note(edits, components)?,
+        use crate::export::json::value::{array, num, object, string, uint, write, Json, Node};
+        let note = self.studio_note(edits, components)?;
+        // Keys in alphabetical order, as a serde_json value wrote them before.
+        let edits = edits.iter().map(|e| {
+            object(vec![
+                ("gain", num(e.gain)),
+                ("harmonic", uint(e.harmonic)),
+                ("off", Node::new(Json::Bool(e.off))),
+                ("shiftRad", num(e.shift_rad)),
+                ("signal", string(&e.signal)),
+            ])
         });
+        let studio = write(
+            &object(vec![
+                ("components", uint(model.components)),
+                ("edits", array(edits.collect())),
+                ("harmonics", uint(model.components / model.repeats.max(1))),
+                ("note", string(&note)),
+            ]),
+            false,
+        );
         let json = crate::export::json::to_json(&model);
         // The note first, so that a reader sees it before the numbers.
         Ok(match json.strip_prefix("{\n") {
@@ -545,6 +560,15 @@ mod tests {
         assert!(back.signals[1].amplitude[5].abs() < 1e-6);
         let json = s.studio_json(&off, 10).unwrap();
         assert!(json.starts_with("{\n  \"studio\": {"), "{}", &json[..80]);
+        // The note's line as serde_json wrote it (keys sorted, compact).
+        let m10 = s.studio_model(&off, 10).unwrap();
+        let studio = serde_json::json!({
+            "harmonics": m10.components / m10.repeats.max(1),
+            "components": m10.components,
+            "edits": &off,
+            "note": s.studio_note(&off, 10).unwrap(),
+        });
+        assert!(json.starts_with(&format!("{{\n  \"studio\": {studio},\n")));
         assert!(json.contains("harmonic 1 off") && json.contains("H = 2 stride harmonics"));
         let back = crate::export::json::from_json(&json).unwrap();
         assert_eq!(back.components, 10);
