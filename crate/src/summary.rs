@@ -461,19 +461,10 @@ mod tests {
                 "strideSd"
             ]
         );
+        // A model's signal has the model JSON's fields, in its order.
         assert_eq!(
             keys(serde_json::to_string(&summary.model.signals[0]).unwrap()),
-            [
-                "name",
-                "leg",
-                "joint",
-                "kind",
-                "unit",
-                "bias",
-                "startFrame",
-                "amplitude",
-                "phase"
-            ]
+            crate::export::json::SIGNAL_FIELDS
         );
         let json = serde_json::to_value(&summary).unwrap();
         assert_eq!(json["signals"][0]["leg"], "front-left");

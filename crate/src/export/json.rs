@@ -235,6 +235,31 @@ fn read_model(doc: &Node) -> JResult<(GaitModel, Option<f64>, Option<f64>)> {
     ))
 }
 
+/// A signal's fields (flat: its id's, then its own), in the order they are written.
+pub(crate) const SIGNAL_FIELDS: &[&str] = &[
+    "name",
+    "leg",
+    "joint",
+    "kind",
+    "unit",
+    "bias",
+    "startFrame",
+    "amplitude",
+    "phase",
+];
+
+/// The gait events' fields.
+const EVENTS_FIELDS: &[&str] = &[
+    "gait",
+    "hindDutyFactor",
+    "foreLagFraction",
+    "legs",
+    "meanCycles",
+];
+
+/// One leg's events' fields.
+const LEG_EVENTS_FIELDS: &[&str] = &["leg", "dutyFactor", "stances", "cycles"];
+
 /// A leg by its API name.
 fn read_leg(v: &Node) -> JResult<Leg> {
     let names = Leg::WITH_HEAD.map(Leg::name);
@@ -243,21 +268,7 @@ fn read_leg(v: &Node) -> JResult<Leg> {
 
 /// One signal of the document (unknown fields skipped, as they always were).
 fn read_signal(v: &Node) -> JResult<SignalModel> {
-    let f = v.fields(
-        "struct FlatSignalModel",
-        &[
-            "name",
-            "leg",
-            "joint",
-            "kind",
-            "unit",
-            "bias",
-            "startFrame",
-            "amplitude",
-            "phase",
-        ],
-        false,
-    )?;
+    let f = v.fields("struct FlatSignalModel", SIGNAL_FIELDS, false)?;
     let text = |name: &str| -> JResult<String> { f.get(name)?.str().map(str::to_string) };
     let kinds = [SignalKind::Angle, SignalKind::X, SignalKind::Y];
     let kind = f.get("kind")?.variant(&kinds.map(SignalKind::name))?;
@@ -278,23 +289,9 @@ fn read_signal(v: &Node) -> JResult<SignalModel> {
 
 /// The gait events of the document.
 fn read_events(v: &Node) -> JResult<ModelEvents> {
-    let f = v.fields(
-        "struct ModelEvents",
-        &[
-            "gait",
-            "hindDutyFactor",
-            "foreLagFraction",
-            "legs",
-            "meanCycles",
-        ],
-        true,
-    )?;
+    let f = v.fields("struct ModelEvents", EVENTS_FIELDS, true)?;
     let leg = |v: &Node| -> JResult<ModelLegEvents> {
-        let f: Fields = v.fields(
-            "struct ModelLegEvents",
-            &["leg", "dutyFactor", "stances", "cycles"],
-            true,
-        )?;
+        let f: Fields = v.fields("struct ModelLegEvents", LEG_EVENTS_FIELDS, true)?;
         Ok(ModelLegEvents {
             leg: read_leg(f.get("leg")?)?,
             duty_factor: f.opt("dutyFactor", Node::f64)?,
