@@ -2,9 +2,10 @@
 //! value's place in the text, a writer (pretty or compact), and the typed reads with serde's
 //! wording of what went wrong.
 //!
-//! It replaced serde_json in the wasm module (issue 16, target 3: serde_json, its exact float
-//! parser and the deserialising code serde generated for the document were 51 KB of the
-//! module gzipped). What it reads and writes is serde_json's to the byte: numbers are written
+//! It replaced serde_json in the wasm module (issue 16, target 3; BENCHMARKS.md, run 10):
+//! serde_json, its exact float parser and the deserialising code serde generated for the
+//! document were 51 KB of the module gzipped, this module's code is about 16 KB of it back.
+//! What it reads and writes is serde_json's to the byte: numbers are written
 //! by the same shortest round-trip algorithm (zmij, what serde_json uses), read exactly by the
 //! standard library's correctly rounded parser (serde_json's `float_roundtrip` gave the same
 //! numbers), integers kept as integers as serde_json keeps them, the same escapes and the same
