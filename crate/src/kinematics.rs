@@ -202,6 +202,68 @@ fn sorted_copy<'a>(window: &[f64], buf: &'a mut [f64]) -> &'a [f64] {
     out
 }
 
+/// An integer whose order is `f64::total_cmp`'s (the standard library's own bit trick: a
+/// negative number's magnitude bits flipped). It is its own inverse, see [`total_value`].
+fn total_key(v: f64) -> i64 {
+    let bits = v.to_bits() as i64;
+    bits ^ ((((bits >> 63) as u64) >> 1) as i64)
+}
+
+/// The number of a [`total_key`], bit for bit.
+fn total_value(key: i64) -> f64 {
+    f64::from_bits((key ^ ((((key >> 63) as u64) >> 1) as i64)) as u64)
+}
+
+/// Puts the smaller key at `a` and the larger at `b`: one comparator of a sorting network.
+#[inline(always)]
+fn exchange<const N: usize>(keys: &mut [i64; N], a: usize, b: usize) {
+    let (x, y) = (keys[a], keys[b]);
+    keys[a] = x.min(y);
+    keys[b] = x.max(y);
+}
+
+/// The values of a full 5-value window in total order (the order of `crate::sort::sort_f64`),
+/// by a 9-comparator sorting network: no branch to mispredict, which matters because the
+/// sliding medians below run once or twice per value of every angle.
+#[inline(always)]
+fn sorted_5(window: &[f64; 5]) -> [f64; 5] {
+    let mut k = window.map(total_key);
+    exchange(&mut k, 0, 1);
+    exchange(&mut k, 3, 4);
+    exchange(&mut k, 2, 4);
+    exchange(&mut k, 2, 3);
+    exchange(&mut k, 0, 3);
+    exchange(&mut k, 0, 2);
+    exchange(&mut k, 1, 4);
+    exchange(&mut k, 1, 3);
+    exchange(&mut k, 1, 2);
+    k.map(total_value)
+}
+
+/// The values of a full 7-value window in total order, by a 16-comparator sorting network
+/// (as [`sorted_5`]).
+#[inline(always)]
+fn sorted_7(window: &[f64; 7]) -> [f64; 7] {
+    let mut k = window.map(total_key);
+    exchange(&mut k, 0, 6);
+    exchange(&mut k, 2, 3);
+    exchange(&mut k, 4, 5);
+    exchange(&mut k, 0, 2);
+    exchange(&mut k, 1, 4);
+    exchange(&mut k, 3, 6);
+    exchange(&mut k, 0, 1);
+    exchange(&mut k, 2, 5);
+    exchange(&mut k, 3, 4);
+    exchange(&mut k, 1, 2);
+    exchange(&mut k, 4, 6);
+    exchange(&mut k, 2, 3);
+    exchange(&mut k, 4, 5);
+    exchange(&mut k, 1, 2);
+    exchange(&mut k, 3, 4);
+    exchange(&mut k, 5, 6);
+    k.map(total_value)
+}
+
 /// Removes jumps of about 360 degrees between consecutive values, in place.
 ///
 /// Each value takes the turn nearest to the median of the five values before it, not just
@@ -210,9 +272,14 @@ fn sorted_copy<'a>(window: &[f64], buf: &'a mut [f64]) -> &'a [f64] {
 pub fn unwrap_deg(values: &mut [f64]) {
     const REF: usize = 5;
     for i in 1..values.len() {
-        let mut recent = [0.0; REF];
-        let recent = sorted_copy(&values[i.saturating_sub(REF)..i], &mut recent);
-        let reference = recent[recent.len() / 2];
+        let reference = match values[..i].last_chunk::<REF>() {
+            Some(full) => sorted_5(full)[REF / 2],
+            None => {
+                let mut recent = [0.0; REF];
+                let recent = sorted_copy(&values[i.saturating_sub(REF)..i], &mut recent);
+                recent[recent.len() / 2]
+            }
+        };
         let turns = ((values[i] - reference) / 360.0).round();
         values[i] -= 360.0 * turns;
     }
@@ -244,16 +311,26 @@ pub fn despike(values: &mut [f64], min_jump: f64) -> usize {
     for i in 0..n {
         let lo = i.saturating_sub(HALF);
         let hi = (i + HALF + 1).min(n);
-        let mut w = [0.0; 2 * HALF + 1];
-        let w = sorted_copy(&values[lo..hi], &mut w);
-        let med = w[w.len() / 2];
-        let mut dev = [0.0; 2 * HALF + 1];
-        let dev = &mut dev[..w.len()];
-        for (d, v) in dev.iter_mut().zip(w) {
-            *d = (v - med).abs();
-        }
-        crate::sort::sort_f64(dev);
-        let mad = dev[dev.len() / 2];
+        let (med, mad) = match values[lo..hi].first_chunk::<{ 2 * HALF + 1 }>() {
+            // Every window but the first and last three.
+            Some(full) => {
+                let w = sorted_7(full);
+                let med = w[HALF];
+                (med, sorted_7(&w.map(|v| (v - med).abs()))[HALF])
+            }
+            None => {
+                let mut w = [0.0; 2 * HALF + 1];
+                let w = sorted_copy(&values[lo..hi], &mut w);
+                let med = w[w.len() / 2];
+                let mut dev = [0.0; 2 * HALF + 1];
+                let dev = &mut dev[..w.len()];
+                for (d, v) in dev.iter_mut().zip(w) {
+                    *d = (v - med).abs();
+                }
+                crate::sort::sort_f64(dev);
+                (med, dev[dev.len() / 2])
+            }
+        };
         let d = (values[i] - med).abs();
         if d > min_jump && d > 3.0 * 1.4826 * mad {
             out[i] = f64::NAN;
@@ -759,6 +836,31 @@ mod tests {
         // Over-extension past 180 degrees stays distinct from the folded angle.
         let over = signed_angle_deg([1.0, 0.0], [-1.0, -0.1]);
         assert!(over > 180.0 && over < 190.0, "{over}");
+    }
+
+    #[test]
+    fn networks_sort_like_the_total_order() {
+        // A network that sorts every 0-1 input sorts every input (the 0-1 principle).
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for mask in 0u32..1 << 7 {
+            let w: [f64; 7] = std::array::from_fn(|i| f64::from(mask >> i & 1));
+            let mut sorted = w;
+            crate::sort::sort_f64(&mut sorted);
+            assert_eq!(bits(&sorted_7(&w)), bits(&sorted), "{mask:b}");
+            let w: [f64; 5] = std::array::from_fn(|i| f64::from(mask >> i & 1));
+            let mut sorted = w;
+            crate::sort::sort_f64(&mut sorted);
+            assert_eq!(bits(&sorted_5(&w)), bits(&sorted), "{mask:b}");
+        }
+        // The keys keep every number's bits and total order's place for zeros and NaNs.
+        let odd = [3.5, -0.0, f64::NAN, 0.0, -f64::NAN, f64::INFINITY, -1e-310];
+        let mut sorted = odd;
+        crate::sort::sort_f64(&mut sorted);
+        assert_eq!(bits(&sorted_7(&odd)), bits(&sorted));
+        let mut sorted = [odd[0], odd[1], odd[2], odd[3], odd[4]];
+        let five = sorted;
+        crate::sort::sort_f64(&mut sorted);
+        assert_eq!(bits(&sorted_5(&five)), bits(&sorted));
     }
 
     #[test]

@@ -35,14 +35,14 @@ struct Part {
 
 /// The header rows, found by their first cell.
 struct Header<'a> {
-    individuals: Option<&'a Row>,
-    bodyparts: &'a Row,
-    coords: &'a Row,
+    individuals: Option<&'a Row<'a>>,
+    bodyparts: &'a Row<'a>,
+    coords: &'a Row<'a>,
     /// Rows before the data, besides the `scorer` row.
     len: usize,
 }
 
-fn find_header(table: &Table) -> Result<Header<'_>> {
+fn find_header<'a>(table: &'a Table<'a>) -> Result<Header<'a>> {
     let scorer = table.header();
     let mut individuals = None;
     let mut bodyparts = None;

@@ -200,36 +200,69 @@ fn detect(table: &Table) -> Layout {
 
 /// One tokenised row of the file, with the line it starts on.
 #[derive(Debug, Clone)]
-pub(crate) struct Row {
+pub(crate) struct Row<'a> {
     /// 1-based line of the file the row starts on.
     pub line: u64,
-    /// The fields, trimmed of surrounding whitespace (one allocation for the whole row).
-    pub fields: csv::StringRecord,
+    /// The fields, trimmed of surrounding whitespace.
+    pub fields: Fields<'a>,
 }
 
-impl Row {
+impl Row<'_> {
     /// The field at a 0-based index, or `""` past the end (a ragged row's missing field).
     pub fn get(&self, i: usize) -> &str {
         self.fields.get(i).unwrap_or("")
     }
 }
 
+/// The fields of one row: slices of the text itself when the file has no quotes (nearly every
+/// file: nothing to unescape, so nothing to copy), the `csv` crate's record otherwise.
+#[derive(Debug, Clone)]
+pub(crate) enum Fields<'a> {
+    /// Cells of a file without quotes, pointing into its text.
+    Slices(Vec<&'a str>),
+    /// A record tokenised by the `csv` crate (one allocation for the whole row).
+    Record(csv::StringRecord),
+}
+
+impl Fields<'_> {
+    /// How many fields the row has.
+    pub fn len(&self) -> usize {
+        match self {
+            Fields::Slices(cells) => cells.len(),
+            Fields::Record(record) => record.len(),
+        }
+    }
+
+    /// The field at a 0-based index.
+    pub fn get(&self, i: usize) -> Option<&str> {
+        match self {
+            Fields::Slices(cells) => cells.get(i).copied(),
+            Fields::Record(record) => record.get(i),
+        }
+    }
+
+    /// The fields in order.
+    pub fn iter(&self) -> impl Iterator<Item = &str> + '_ {
+        (0..self.len()).map(|i| self.get(i).unwrap_or(""))
+    }
+}
+
 /// A tokenised file: rows from the header on, and what was learnt while tokenising.
 #[derive(Debug, Clone)]
-pub(crate) struct Table {
+pub(crate) struct Table<'a> {
     /// The first non-comment line.
-    pub header: Row,
+    pub header: Row<'a>,
     /// Every row after the header.
-    pub rows: Vec<Row>,
+    pub rows: Vec<Row<'a>>,
     /// The delimiter that was sniffed.
     pub delimiter: u8,
     /// How many `#` comment lines came before the header.
     pub comment_lines: usize,
 }
 
-impl Table {
+impl<'a> Table<'a> {
     /// Skips leading `#` comment and blank lines, sniffs the delimiter, tokenises the rest.
-    fn read(text: &str) -> Result<Table> {
+    fn read(text: &'a str) -> Result<Table<'a>> {
         let mut start = 0usize;
         let mut comment_lines = 0usize;
         for line in text.split_inclusive('\n') {
@@ -250,70 +283,26 @@ impl Table {
         let first_line = body.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
         let delimiter = sniff_delimiter(first_line);
 
-        let mut lines = LineCounter::new(text);
-
-        let mut reader = csv::ReaderBuilder::new()
-            .delimiter(delimiter)
-            .has_headers(false)
-            .flexible(true)
-            .from_reader(body.as_bytes());
-        let mut rows = Vec::new();
-        for record in reader.records() {
-            let mut record = record.map_err(|e| {
-                let line = e
-                    .position()
-                    .and_then(|p| usize::try_from(p.byte()).ok())
-                    .map(|b| lines.line_at(start.saturating_add(b)))
-                    .unwrap_or(1);
-                Error::parse(line, None, format!("cannot read the row as CSV: {e}"))
-            })?;
-            let offset = record
-                .position()
-                .and_then(|p| usize::try_from(p.byte()).ok())
-                .unwrap_or(0);
-            let line = lines.line_at(start.saturating_add(offset));
-            if record.len() > MAX_COLUMNS {
-                return Err(Error::parse(
-                    line,
-                    None,
-                    format!(
-                        "the row has {} fields; at most {MAX_COLUMNS} columns are accepted",
-                        record.len()
-                    ),
-                ));
-            }
-            // Up to three more DLC header rows come before the data.
-            if rows.len() > MAX_ROWS.saturating_add(3) {
-                return Err(Error::parse(
-                    line,
-                    None,
-                    format!("the file has more data rows than the limit of {MAX_ROWS}"),
-                ));
-            }
-            // Trimming rebuilds the record; most rows have nothing to trim.
-            let padded = |f: &str| trimmed(f).len() != f.len();
-            if record.iter().any(padded) {
-                record.trim();
-            }
-            rows.push(Row {
-                line,
-                fields: record,
-            });
+        let lines = LineCounter::new(text);
+        let mut rows = if body.as_bytes().contains(&b'"') {
+            read_quoted(body, start, delimiter, lines)?
+        } else {
+            read_plain(body, start, delimiter, lines)?
+        };
+        if rows.is_empty() {
+            return Err(Error::layout("the file has no rows"));
         }
-        let mut rows = rows.into_iter();
-        let header = rows
-            .next()
-            .ok_or_else(|| Error::layout("the file has no rows"))?;
+        let header = rows.remove(0);
         Ok(Table {
             header,
-            rows: rows.collect(),
+            rows,
             delimiter,
             comment_lines,
         })
     }
 
     /// The first row (the header for one-header-row layouts).
-    pub fn header(&self) -> &Row {
+    pub fn header(&self) -> &Row<'a> {
         &self.header
     }
 
@@ -364,6 +353,119 @@ impl<'a> LineCounter<'a> {
         self.pos = at;
         self.line
     }
+}
+
+/// The size checks every row passes (`fields` counted before any cut), in file order.
+fn check_row(line: u64, fields: usize, rows_before: usize) -> Result<()> {
+    if fields > MAX_COLUMNS {
+        return Err(Error::parse(
+            line,
+            None,
+            format!("the row has {fields} fields; at most {MAX_COLUMNS} columns are accepted"),
+        ));
+    }
+    // Up to three more DLC header rows come before the data.
+    if rows_before > MAX_ROWS.saturating_add(3) {
+        return Err(Error::parse(
+            line,
+            None,
+            format!("the file has more data rows than the limit of {MAX_ROWS}"),
+        ));
+    }
+    Ok(())
+}
+
+/// Tokenises text with no `"` in it, as the `csv` crate does: `\r`, `\n` and `\r\n` end a
+/// record, blank lines are skipped, the delimiter splits fields, nothing is unescaped; each
+/// field is a trimmed slice of the text. `start` is where `body` begins in the file.
+fn read_plain<'a>(
+    body: &'a str,
+    start: usize,
+    delimiter: u8,
+    mut lines: LineCounter<'_>,
+) -> Result<Vec<Row<'a>>> {
+    let bytes = body.as_bytes();
+    let cell = |from: usize, to: usize| trimmed(body.get(from..to).unwrap_or(""));
+    let mut rows: Vec<Row<'a>> = Vec::new();
+    let mut width = 0usize;
+    let mut pos = 0usize;
+    while pos < bytes.len() {
+        if matches!(bytes[pos], b'\n' | b'\r') {
+            pos += 1;
+            continue;
+        }
+        let record_start = pos;
+        let mut cells = Vec::with_capacity(width);
+        let mut count = 0usize;
+        let mut from = pos;
+        while let Some(&b) = bytes.get(pos) {
+            if b == b'\n' || b == b'\r' {
+                break;
+            }
+            if b == delimiter {
+                // Past the limit the row is only counted, for the message.
+                if count < MAX_COLUMNS {
+                    cells.push(cell(from, pos));
+                }
+                count += 1;
+                from = pos + 1;
+            }
+            pos += 1;
+        }
+        if count < MAX_COLUMNS {
+            cells.push(cell(from, pos));
+        }
+        count += 1;
+        let line = lines.line_at(start.saturating_add(record_start));
+        check_row(line, count, rows.len())?;
+        width = cells.len();
+        rows.push(Row {
+            line,
+            fields: Fields::Slices(cells),
+        });
+    }
+    Ok(rows)
+}
+
+/// Tokenises text with quotes by the `csv` crate; `start` is where `body` begins in the file.
+fn read_quoted(
+    body: &str,
+    start: usize,
+    delimiter: u8,
+    mut lines: LineCounter<'_>,
+) -> Result<Vec<Row<'static>>> {
+    let mut reader = csv::ReaderBuilder::new()
+        .delimiter(delimiter)
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(body.as_bytes());
+    let mut rows = Vec::new();
+    for record in reader.records() {
+        let mut record = record.map_err(|e| {
+            let line = e
+                .position()
+                .and_then(|p| usize::try_from(p.byte()).ok())
+                .map(|b| lines.line_at(start.saturating_add(b)))
+                .unwrap_or(1);
+            Error::parse(line, None, format!("cannot read the row as CSV: {e}"))
+        })?;
+        let offset = record
+            .position()
+            .and_then(|p| usize::try_from(p.byte()).ok())
+            .unwrap_or(0);
+        let line = lines.line_at(start.saturating_add(offset));
+        check_row(line, record.len(), rows.len())?;
+        // Trimming rebuilds the record; most rows have nothing to trim.
+        let padded = |f: &str| trimmed(f).len() != f.len();
+        if record.iter().any(padded) {
+            record.trim();
+        }
+        rows.push(Row {
+            line,
+            fields: Fields::Record(record),
+        });
+    }
+    Ok(rows)
 }
 
 /// The delimiter among `,` `;` tab that occurs most often outside quotes (`,` on a tie).
@@ -435,6 +537,9 @@ impl Numbers {
             .is_some_and(|b| b.is_ascii_digit() || *b == b'.')
             && !(self.decimal_comma && bytes.contains(&b','))
         {
+            if let Some(v) = plain_decimal(bytes) {
+                return Ok(v);
+            }
             // The standard parser (Eisel-Lemire, like fast-float2): fast-float2 took 9.5 % off
             // the instructions of reading a large file natively (callgrind) but made the
             // module 18 KB bigger gzipped (BENCHMARKS.md, issue 16).
@@ -466,6 +571,50 @@ impl Numbers {
         }
         finite(text.parse::<f64>())
     }
+}
+
+/// Powers of ten that `f64` holds exactly.
+const EXACT_POWERS_OF_TEN: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// The value of a plain decimal `[+-]digits[.digits]` (no exponent) whose digits, the point
+/// left out, make an integer `m` of at most 2^53 with at most 22 of them after the point; `None`
+/// for anything else, which the standard parser then reads.
+///
+/// `m` and `10^k` are then both exact in `f64`, so the one division is the correctly rounded
+/// value of the decimal: the very number the standard parser gives (its own first path), at a
+/// fraction of its cost, for the cells of a tracking file ("1234.567").
+fn plain_decimal(bytes: &[u8]) -> Option<f64> {
+    let (negative, digits) = match bytes.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        Some((b'+', rest)) => (false, rest),
+        _ => (false, bytes),
+    };
+    // 19 digits cannot overflow a u64; more go to the standard parser.
+    if digits.len() > 20 {
+        return None;
+    }
+    let mut m = 0u64;
+    let mut count = 0usize;
+    let mut point = None;
+    for (i, &b) in digits.iter().enumerate() {
+        match b {
+            b'0'..=b'9' if count < 19 => {
+                m = m * 10 + u64::from(b - b'0');
+                count += 1;
+            }
+            b'.' if point.is_none() => point = Some(i),
+            _ => return None,
+        }
+    }
+    if count == 0 || m > 1 << 53 {
+        return None;
+    }
+    let after = point.map_or(0, |p| digits.len() - 1 - p);
+    let value = (m as f64) / EXACT_POWERS_OF_TEN.get(after)?;
+    Some(if negative { -value } else { value })
 }
 
 /// A parsed cell within [`MAX_CELL_MAGNITUDE`], or the problem with it.
@@ -790,6 +939,73 @@ mod tests {
         }
         assert_eq!(dot.value("abc"), Err("not a number"));
         assert_eq!(dot.value("-nan"), Err("not a number"));
+    }
+
+    #[test]
+    fn plain_decimals_are_the_standard_parsers_numbers() {
+        let mut cells: Vec<String> = [
+            "0",
+            "-0",
+            "+0",
+            "0.",
+            ".0",
+            "-.5",
+            "+.5",
+            "1.",
+            "00012.50",
+            "9007199254740992",
+            "9007199254740993",
+            "900719925474099.3",
+            "0.1",
+            "0.3",
+            "1234.567",
+            "-1234.567",
+            "0.0000000000000000000001",
+            "0.00000000000000000000001",
+            "1234567890123456789",
+            "12345678901234567890",
+            "1.2.3",
+            ".",
+            "-",
+            "+",
+            "",
+            "1e5",
+            "1,5",
+            "--1",
+            "1-",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        // Seeded cells of every length and point position, as a tracking file has them.
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        for _ in 0..20_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let digits = (state % 20 + 1) as usize;
+            let mut cell: String = (0..digits)
+                .map(|i| char::from(b'0' + ((state >> (i * 3)) % 10) as u8))
+                .collect();
+            let point = (state >> 60) as usize % (digits + 1);
+            if (state >> 59) & 1 == 1 {
+                cell.insert(point, '.');
+            }
+            if (state >> 58) & 1 == 1 {
+                cell.insert(0, '-');
+            }
+            cells.push(cell);
+        }
+        for cell in &cells {
+            let standard = cell.parse::<f64>().ok();
+            if let Some(v) = plain_decimal(cell.as_bytes()) {
+                let s = standard.unwrap_or(f64::NAN);
+                assert_eq!(v.to_bits(), s.to_bits(), "{cell}: {v} against {s}");
+            }
+        }
+        assert_eq!(plain_decimal(b"1234.567"), Some(1234.567));
+        assert_eq!(plain_decimal(b"1e5"), None);
+        assert_eq!(plain_decimal(b"9007199254740993"), None);
     }
 
     #[test]

@@ -46,10 +46,10 @@ fn split_coord(name: &str) -> Option<(&str, Axis)> {
 
 /// Whether every named column besides frame and time is a coordinate and some point has both
 /// x and y (the positions rule of the module doc of `parse`).
-pub(crate) fn looks_like_positions(header: &csv::StringRecord) -> bool {
+pub(crate) fn looks_like_positions(header: &super::Fields<'_>) -> bool {
     let mut xs = Vec::new();
     let mut ys = Vec::new();
-    for name in header {
+    for name in header.iter() {
         if name.is_empty() || index_column(name).is_some() {
             continue;
         }
