@@ -174,7 +174,10 @@ fn centre(paths: &[PointPath], frame: usize) -> Option<[f64; 2]> {
 /// that the products below cannot overflow, whatever the coordinates' size.
 pub fn signed_angle_deg(v1: [f64; 2], v2: [f64; 2]) -> f64 {
     let unit = |v: [f64; 2]| {
-        let m = v[0].abs().max(v[1].abs());
+        // `f64::max` (the other one when one is NaN), written out: wasm calls a library
+        // function for it.
+        let (a, b) = (v[0].abs(), v[1].abs());
+        let m = if a.is_nan() || b > a { b } else { a };
         if m > 0.0 && m.is_finite() {
             [v[0] / m, v[1] / m]
         } else {
@@ -264,6 +267,18 @@ fn sorted_7(window: &[f64; 7]) -> [f64; 7] {
     k.map(total_value)
 }
 
+/// `x.round()` (halves away from zero), bit for bit, from `trunc` and `abs`, which wasm has as
+/// instructions where `round` is a library call: `x - x.trunc()` is exact, so the test of the
+/// half is too.
+fn round_half_away(x: f64) -> f64 {
+    let whole = x.trunc();
+    if (x - whole).abs() >= 0.5 {
+        whole + x.signum()
+    } else {
+        whole
+    }
+}
+
 /// Removes jumps of about 360 degrees between consecutive values, in place.
 ///
 /// Each value takes the turn nearest to the median of the five values before it, not just
@@ -280,7 +295,7 @@ pub fn unwrap_deg(values: &mut [f64]) {
                 recent[recent.len() / 2]
             }
         };
-        let turns = ((values[i] - reference) / 360.0).round();
+        let turns = round_half_away((values[i] - reference) / 360.0);
         values[i] -= 360.0 * turns;
     }
     // A joint never swings more than half a turn from its usual angle: a run of frames that
@@ -292,9 +307,29 @@ pub fn unwrap_deg(values: &mut [f64]) {
         let half = sorted.len() / 2;
         let median = *sorted.select_nth_unstable_by(half, f64::total_cmp).1;
         for v in values.iter_mut() {
-            *v -= 360.0 * ((*v - median) / 360.0).round();
+            *v -= 360.0 * round_half_away((*v - median) / 360.0);
         }
     }
+}
+
+/// The median of `|v - median|` over a sorted 7-value window `w` (its median is `w[3]`): the
+/// number a sort of the seven deviations puts in the middle, found without that sort.
+///
+/// With every value finite, the deviations below the median (`med - w[2]`, `med - w[1]`,
+/// `med - w[0]`) and above it (`w[4] - med`, ...) each grow outwards (rounding is monotonic,
+/// and `|v - med|` is `med - v` exactly), the median's own is the smallest (0), so the middle
+/// one is the third smallest of the two rising triples: `min(a3, max(a2, b1), max(a1, b2),
+/// b3)`. A window with a NaN or an infinity takes the sort.
+fn window_mad(w: &[f64; 7]) -> f64 {
+    let med = w[3];
+    if !(w[0].is_finite() && w[6].is_finite()) {
+        return sorted_7(&w.map(|v| (v - med).abs()))[3];
+    }
+    let (a1, a2, a3) = (med - w[2], med - w[1], med - w[0]);
+    let (b1, b2, b3) = (w[4] - med, w[5] - med, w[6] - med);
+    let max = |x: f64, y: f64| if y > x { y } else { x };
+    let min = |x: f64, y: f64| if y < x { y } else { x };
+    min(min(a3, max(a2, b1)), min(max(a1, b2), b3))
 }
 
 /// Replaces isolated spikes (tracking glitches) by interpolation, in place: a value further
@@ -316,7 +351,7 @@ pub fn despike(values: &mut [f64], min_jump: f64) -> usize {
             Some(full) => {
                 let w = sorted_7(full);
                 let med = w[HALF];
-                (med, sorted_7(&w.map(|v| (v - med).abs()))[HALF])
+                (med, window_mad(&w))
             }
             None => {
                 let mut w = [0.0; 2 * HALF + 1];
@@ -348,21 +383,27 @@ pub fn despike(values: &mut [f64], min_jump: f64) -> usize {
 /// Fills `NaN`s by linear interpolation between the nearest values, holding the first and
 /// last values at the ends. Returns how many were filled, or `None` when all are missing.
 pub fn fill_gaps(values: &mut [f64]) -> Option<usize> {
-    let known: Vec<usize> = (0..values.len())
-        .filter(|&i| values[i].is_finite())
-        .collect();
-    let (&first, &last) = (known.first()?, known.last()?);
-    let filled = values.len() - known.len();
+    // One pass from each known value to the next, with no list of the known ones.
+    let first = values.iter().position(|v| v.is_finite())?;
+    let last = values.iter().rposition(|v| v.is_finite())?;
     let (head, tail) = (values[first], values[last]);
     values[..first].fill(head);
     values[last + 1..].fill(tail);
-    for w in known.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        let (va, vb) = (values[a], values[b]);
-        for (i, v) in values.iter_mut().enumerate().take(b).skip(a + 1) {
-            let u = (i - a) as f64 / (b - a) as f64;
-            *v = va + u * (vb - va);
+    let mut filled = first + (values.len() - 1 - last);
+    let mut a = first;
+    for b in first + 1..=last {
+        if !values[b].is_finite() {
+            continue;
         }
+        if b > a + 1 {
+            let (va, vb) = (values[a], values[b]);
+            for (i, v) in values.iter_mut().enumerate().take(b).skip(a + 1) {
+                let u = (i - a) as f64 / (b - a) as f64;
+                *v = va + u * (vb - va);
+            }
+            filled += b - a - 1;
+        }
+        a = b;
     }
     Some(filled)
 }
@@ -861,6 +902,58 @@ mod tests {
         let five = sorted;
         crate::sort::sort_f64(&mut sorted);
         assert_eq!(bits(&sorted_5(&five)), bits(&sorted));
+    }
+
+    #[test]
+    fn rounding_and_window_mad_match_the_plain_forms() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let halves = [
+            0.5,
+            -0.5,
+            1.5,
+            -2.5,
+            0.49999999999999994,
+            -0.0,
+            0.0,
+            4503599627370497.0,
+        ];
+        for x in halves
+            .into_iter()
+            .chain([f64::NAN, f64::INFINITY, -f64::INFINITY])
+        {
+            assert_eq!(round_half_away(x).to_bits(), x.round().to_bits(), "{x}");
+        }
+        for _ in 0..20_000 {
+            let r = next();
+            // Values on a coarse grid (ties and equal values) and spread ones.
+            let scale = [0.5, 1.0, 360.0, 1e-3][(r % 4) as usize];
+            let w: [f64; 7] = std::array::from_fn(|_| {
+                let v = next();
+                (v % 2001) as f64 * scale - 500.0 * scale
+                    + if r & 4 == 0 {
+                        0.0
+                    } else {
+                        (v >> 40) as f64 * 1e-9
+                    }
+            });
+            let x = w[0] / 7.3;
+            assert_eq!(round_half_away(x).to_bits(), x.round().to_bits(), "{x}");
+            let sorted = sorted_7(&w);
+            let med = sorted[3];
+            let mut dev = sorted.map(|v| (v - med).abs());
+            crate::sort::sort_f64(&mut dev);
+            assert_eq!(window_mad(&sorted).to_bits(), dev[3].to_bits(), "{w:?}");
+        }
+        let odd = sorted_7(&[1.0, f64::NAN, 3.0, 2.0, 5.0, -1.0, 0.0]);
+        let mut dev = odd.map(|v| (v - odd[3]).abs());
+        crate::sort::sort_f64(&mut dev);
+        assert_eq!(window_mad(&odd).to_bits(), dev[3].to_bits());
     }
 
     #[test]

@@ -101,8 +101,8 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
         )));
     }
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    check_is_text(text)?;
-    let table = Table::read(text)?;
+    let quoted = check_is_text(text)?;
+    let table = Table::read(text, quoted)?;
     match detect(&table) {
         Layout::DeepLabCut => dlc::read(&table, options),
         Layout::Sleap => sleap::read(&table, options),
@@ -111,8 +111,9 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
     }
 }
 
-/// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML.
-fn check_is_text(text: &str) -> Result<()> {
+/// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML; says
+/// whether the text has a `"` anywhere (found in the same pass over the bytes).
+fn check_is_text(text: &str) -> Result<bool> {
     if text.trim().is_empty() {
         return Err(Error::layout("the file is empty"));
     }
@@ -122,16 +123,23 @@ fn check_is_text(text: &str) -> Result<()> {
     // Blocks of printable ASCII and line ends (nearly every block of a CSV file) are passed
     // over whole: the flag is a branch-free OR over the block, which the compiler vectorises.
     const BLOCK: usize = 64;
-    let clean = |block: &[u8]| {
-        !block.iter().fold(false, |bad, &b| {
-            bad | ((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f)
+    // Whether a block is clean, and whether it has a quote.
+    let scan = |block: &[u8]| {
+        block.iter().fold((true, false), |(clean, quote), &b| {
+            (
+                clean & !((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f),
+                quote | (b == b'"'),
+            )
         })
     };
+    let mut quoted = false;
     let mut block = 0;
     let mut hit = None;
     'blocks: while block < bytes.len() {
         let end = (block + BLOCK).min(bytes.len());
-        if end - block < BLOCK || !clean(&bytes[block..end]) {
+        let (clean, quote) = scan(&bytes[block..end]);
+        quoted |= quote;
+        if end - block < BLOCK || !clean {
             for i in block..end {
                 let bad = match bytes[i] {
                     b'\n' | b'\t' | b'\r' => false,
@@ -175,7 +183,7 @@ fn check_is_text(text: &str) -> Result<()> {
             "the file looks like JSON, XML or HTML, not a CSV table",
         ));
     }
-    Ok(())
+    Ok(quoted)
 }
 
 /// Which layout a tokenised table is (see the module doc).
@@ -261,8 +269,9 @@ pub(crate) struct Table<'a> {
 }
 
 impl<'a> Table<'a> {
-    /// Skips leading `#` comment and blank lines, sniffs the delimiter, tokenises the rest.
-    fn read(text: &'a str) -> Result<Table<'a>> {
+    /// Skips leading `#` comment and blank lines, sniffs the delimiter, tokenises the rest;
+    /// `quoted` says whether the text has a `"` anywhere.
+    fn read(text: &'a str, quoted: bool) -> Result<Table<'a>> {
         let mut start = 0usize;
         let mut comment_lines = 0usize;
         for line in text.split_inclusive('\n') {
@@ -284,7 +293,7 @@ impl<'a> Table<'a> {
         let delimiter = sniff_delimiter(first_line);
 
         let lines = LineCounter::new(text);
-        let mut rows = if body.as_bytes().contains(&b'"') {
+        let mut rows = if quoted {
             read_quoted(body, start, delimiter, lines)?
         } else {
             read_plain(body, start, delimiter, lines)?
@@ -398,19 +407,18 @@ fn read_plain<'a>(
         let mut cells = Vec::with_capacity(width);
         let mut count = 0usize;
         let mut from = pos;
-        while let Some(&b) = bytes.get(pos) {
-            if b == b'\n' || b == b'\r' {
+        loop {
+            pos = next_special(bytes, pos, delimiter);
+            if bytes.get(pos) != Some(&delimiter) {
                 break;
             }
-            if b == delimiter {
-                // Past the limit the row is only counted, for the message.
-                if count < MAX_COLUMNS {
-                    cells.push(cell(from, pos));
-                }
-                count += 1;
-                from = pos + 1;
+            // Past the limit the row is only counted, for the message.
+            if count < MAX_COLUMNS {
+                cells.push(cell(from, pos));
             }
+            count += 1;
             pos += 1;
+            from = pos;
         }
         if count < MAX_COLUMNS {
             cells.push(cell(from, pos));
@@ -425,6 +433,32 @@ fn read_plain<'a>(
         });
     }
     Ok(rows)
+}
+
+/// The first delimiter or line end (`\n`, `\r`) at or after `pos`, or the length: eight
+/// bytes at a time, where a cell of a tracking file is about as long.
+fn next_special(bytes: &[u8], mut pos: usize, delimiter: u8) -> usize {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    const HIGHS: u64 = 0x8080_8080_8080_8080;
+    // A high bit in each byte of `x` that is zero; wrongly also in some bytes above a zero
+    // byte (the borrow), never below the first one, which is all that is read.
+    let zero_bytes = |x: u64| x.wrapping_sub(ONES) & !x & HIGHS;
+    let (d, n, r) = (ONES * u64::from(delimiter), ONES * 0x0a, ONES * 0x0d);
+    while let Some(chunk) = bytes.get(pos..).and_then(|rest| rest.first_chunk::<8>()) {
+        let word = u64::from_le_bytes(*chunk);
+        let hits = zero_bytes(word ^ d) | zero_bytes(word ^ n) | zero_bytes(word ^ r);
+        if hits != 0 {
+            return pos + (hits.trailing_zeros() / 8) as usize;
+        }
+        pos += 8;
+    }
+    while let Some(&b) = bytes.get(pos) {
+        if b == delimiter || b == b'\n' || b == b'\r' {
+            break;
+        }
+        pos += 1;
+    }
+    pos
 }
 
 /// Tokenises text with quotes by the `csv` crate; `start` is where `body` begins in the file.
@@ -592,27 +626,28 @@ fn plain_decimal(bytes: &[u8]) -> Option<f64> {
         Some((b'+', rest)) => (false, rest),
         _ => (false, bytes),
     };
-    // 19 digits cannot overflow a u64; more go to the standard parser.
-    if digits.len() > 20 {
-        return None;
-    }
+    // Past 19 digits `m` may wrap; such a cell is then left to the standard parser.
+    let digit = |b: u8| b.wrapping_sub(b'0');
     let mut m = 0u64;
-    let mut count = 0usize;
-    let mut point = None;
-    for (i, &b) in digits.iter().enumerate() {
-        match b {
-            b'0'..=b'9' if count < 19 => {
-                m = m * 10 + u64::from(b - b'0');
-                count += 1;
-            }
-            b'.' if point.is_none() => point = Some(i),
-            _ => return None,
+    let mut i = 0;
+    while let Some(&d) = digits.get(i).filter(|&&b| digit(b) < 10) {
+        m = m.wrapping_mul(10).wrapping_add(u64::from(digit(d)));
+        i += 1;
+    }
+    let whole = i;
+    let mut after = 0;
+    if digits.get(i) == Some(&b'.') {
+        i += 1;
+        while let Some(&d) = digits.get(i).filter(|&&b| digit(b) < 10) {
+            m = m.wrapping_mul(10).wrapping_add(u64::from(digit(d)));
+            i += 1;
+            after += 1;
         }
     }
-    if count == 0 || m > 1 << 53 {
+    let count = whole + after;
+    if i != digits.len() || count == 0 || count > 19 || m > 1 << 53 {
         return None;
     }
-    let after = point.map_or(0, |p| digits.len() - 1 - p);
     let value = (m as f64) / EXACT_POWERS_OF_TEN.get(after)?;
     Some(if negative { -value } else { value })
 }
@@ -1006,6 +1041,46 @@ mod tests {
         assert_eq!(plain_decimal(b"1234.567"), Some(1234.567));
         assert_eq!(plain_decimal(b"1e5"), None);
         assert_eq!(plain_decimal(b"9007199254740993"), None);
+    }
+
+    #[test]
+    fn quote_free_text_is_tokenised_as_the_csv_crate_does() {
+        let texts = [
+            "a,b,c\n1,2,3\n",
+            "a,b\r\n\r\n1, 2 \r\n\n\n3,4,\n,\n",
+            "a;b\r1;2\r\r3\n\u{a0}x\u{a0};\u{2003}y\n",
+            "a\tb\t\n\t\n  \n x \t y z \n1\t2",
+            "k\u{e9}y,\u{1f40e}\n\u{feff}1,2\n\n",
+            "",
+            "\n\r\n",
+            "abcdefghijklmnopqrstuvwxyz,0123456789012345678901234567890\n,,,,,,,,,,,,,,,,,,\n",
+        ];
+        let fields = |rows: &[Row]| -> Vec<(u64, Vec<String>)> {
+            rows.iter()
+                .map(|r| (r.line, r.fields.iter().map(str::to_owned).collect()))
+                .collect()
+        };
+        for text in texts {
+            for delimiter in [b',', b';', b'\t'] {
+                let plain = read_plain(text, 0, delimiter, LineCounter::new(text)).unwrap();
+                let quoted = read_quoted(text, 0, delimiter, LineCounter::new(text)).unwrap();
+                assert_eq!(fields(&plain), fields(&quoted), "{text:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn special_bytes_are_found_eight_at_a_time() {
+        let text = "ab,cdefghij\rk;lmnopqrstuvwxyz\u{e9}\u{2028}\n0123456789";
+        let bytes = text.as_bytes();
+        for delimiter in [b',', b';', b'\t'] {
+            for start in 0..=bytes.len() {
+                let expected = (start..bytes.len())
+                    .find(|&i| matches!(bytes[i], b'\n' | b'\r') || bytes[i] == delimiter)
+                    .unwrap_or(bytes.len());
+                assert_eq!(next_special(bytes, start, delimiter), expected, "{start}");
+            }
+        }
     }
 
     #[test]
