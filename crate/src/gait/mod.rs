@@ -124,17 +124,10 @@ pub fn feet(tracks: &Tracks, chains: &[Chain], likelihood_cutoff: f64) -> Vec<(L
 /// `options` gives none), then cycles, duty factors and cycle statistics at `fps`.
 pub fn detect_legs(feet: &[(Leg, FootPath)], fps: f64, options: &StanceOptions) -> Vec<LegEvents> {
     let masked = mask_coincident(feet);
-    let paths: Vec<&FootPath> = masked.iter().collect();
-    let ground = options
-        .ground_speed_px_per_frame
-        .or_else(|| estimate_ground_speed(&paths, options))
-        .unwrap_or(0.0);
+    let events = stance::detect_feet(&masked, options.ground_speed_px_per_frame, options);
     feet.iter()
-        .zip(&masked)
-        .map(|((leg, _), p)| {
-            let (stances, cut) = detect_events(p, ground, options);
-            LegEvents::new(*leg, stances, fps).with_cut_stances(cut)
-        })
+        .zip(events)
+        .map(|((leg, _), (stances, cut))| LegEvents::new(*leg, stances, fps).with_cut_stances(cut))
         .collect()
 }
 

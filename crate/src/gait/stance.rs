@@ -98,6 +98,7 @@ fn clean(foot: &FootPath, max_gap_frames: usize) -> Cleaned {
         .map(|f| (x[f] - x[f - 1]).hypot(y[f] - y[f - 1]))
         .collect();
     let spike_px = 1.5 * quantile(&steps, 0.9).unwrap_or(0.0);
+    let limit_px = spike_px.max(1e-9);
     let mut glitch = vec![false; n];
     for f in 0..n {
         if !ok[f] {
@@ -113,7 +114,7 @@ fn clean(foot: &FootPath, max_gap_frames: usize) -> Cleaned {
             continue;
         }
         let (mx, my) = (median_of_few(&mut xs[..len]), median_of_few(&mut ys[..len]));
-        glitch[f] = (x[f] - mx).hypot(y[f] - my) > spike_px.max(1e-9);
+        glitch[f] = (x[f] - mx).hypot(y[f] - my) > limit_px;
     }
     for f in 0..n {
         ok[f] &= !glitch[f];
@@ -167,7 +168,8 @@ fn median_of_few(v: &mut [f64]) -> f64 {
             j -= 1;
         }
     }
-    v[((v.len() - 1) as f64 * 0.5).round() as usize]
+    // Nearest rank: `((len - 1) / 2).round()`, halves up, is `len / 2`.
+    v[v.len() / 2]
 }
 
 /// The ground's horizontal speed, px per frame, as the most common horizontal step of the
@@ -176,9 +178,17 @@ fn median_of_few(v: &mut [f64]) -> f64 {
 /// treadmill) while swinging feet spread over many speeds, so the band sits on the ground.
 /// `None` when no foot has two usable frames in a row.
 pub fn estimate_ground_speed(feet: &[&FootPath], options: &StanceOptions) -> Option<f64> {
+    let cleaned: Vec<Cleaned> = feet
+        .iter()
+        .map(|foot| clean(foot, options.max_gap_frames))
+        .collect();
+    ground_speed(&cleaned)
+}
+
+/// [`estimate_ground_speed`] of feet already cleaned.
+fn ground_speed(cleaned: &[Cleaned]) -> Option<f64> {
     let mut dx: Vec<f64> = Vec::new();
-    for foot in feet {
-        let c = clean(foot, options.max_gap_frames);
+    for c in cleaned {
         for &(a, b) in &c.segments {
             dx.extend((a..b).map(|f| c.x[f + 1] - c.x[f]));
         }
@@ -278,12 +288,42 @@ pub fn detect_events(
     ground_speed_px_per_frame: f64,
     options: &StanceOptions,
 ) -> (Vec<Stance>, CutStances) {
+    events(
+        &clean(foot, options.max_gap_frames),
+        ground_speed_px_per_frame,
+        options,
+    )
+}
+
+/// The events of every foot against one ground speed (`ground_speed_px_per_frame`, or
+/// [`estimate_ground_speed`] of the feet when `None`, 0 when that has none): each foot
+/// cleaned once for both, the same as [`estimate_ground_speed`] then [`detect_events`].
+pub(crate) fn detect_feet(
+    feet: &[FootPath],
+    ground_speed_px_per_frame: Option<f64>,
+    options: &StanceOptions,
+) -> Vec<(Vec<Stance>, CutStances)> {
+    let cleaned: Vec<Cleaned> = feet
+        .iter()
+        .map(|foot| clean(foot, options.max_gap_frames))
+        .collect();
+    let ground = ground_speed_px_per_frame
+        .or_else(|| ground_speed(&cleaned))
+        .unwrap_or(0.0);
+    cleaned.iter().map(|c| events(c, ground, options)).collect()
+}
+
+/// [`detect_events`] of a foot already cleaned.
+fn events(
+    c: &Cleaned,
+    ground_speed_px_per_frame: f64,
+    options: &StanceOptions,
+) -> (Vec<Stance>, CutStances) {
     let g = if ground_speed_px_per_frame.is_finite() {
         ground_speed_px_per_frame
     } else {
         0.0
     };
-    let c = clean(foot, options.max_gap_frames);
     let rel = |i: usize| (c.x[i + 1] - c.x[i] - g, c.y[i + 1] - c.y[i]);
     let speed = |i: usize| {
         let (a, b) = rel(i);
