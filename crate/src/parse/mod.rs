@@ -217,6 +217,7 @@ pub(crate) struct Row<'a> {
 
 impl Row<'_> {
     /// The field at a 0-based index, or `""` past the end (a ragged row's missing field).
+    #[inline]
     pub fn get(&self, i: usize) -> &str {
         self.fields.get(i).unwrap_or("")
     }
@@ -241,7 +242,8 @@ impl Fields<'_> {
         }
     }
 
-    /// The field at a 0-based index.
+    /// The field at a 0-based index (inlined: it runs once per cell).
+    #[inline]
     pub fn get(&self, i: usize) -> Option<&str> {
         match self {
             Fields::Slices(cells) => cells.get(i).copied(),
@@ -560,6 +562,11 @@ impl Numbers {
 
     /// Parses one cell; `Err` holds the kind of problem ("not a number", ...).
     pub fn value(&self, cell: &str) -> std::result::Result<f64, &'static str> {
+        // Nearly every cell of a tracking file, before anything else (a cell with spaces, a
+        // decimal comma or anything but a plain decimal falls through to the rules below).
+        if let Some(v) = plain_decimal(cell.as_bytes()) {
+            return Ok(v);
+        }
         let cell = trimmed(cell);
         // The usual cell, a plain decimal number: a digit or a point first (after a sign)
         // rules out the missing spellings and "inf" / "nan", so it goes straight to the float
@@ -571,9 +578,6 @@ impl Numbers {
             .is_some_and(|b| b.is_ascii_digit() || *b == b'.')
             && !(self.decimal_comma && bytes.contains(&b','))
         {
-            if let Some(v) = plain_decimal(bytes) {
-                return Ok(v);
-            }
             // The standard parser (Eisel-Lemire, like fast-float2): fast-float2 took 9.5 % off
             // the instructions of reading a large file natively (callgrind) but made the
             // module 18 KB bigger gzipped (BENCHMARKS.md, issue 16).
