@@ -217,7 +217,6 @@ pub(crate) struct Row<'a> {
 
 impl Row<'_> {
     /// The field at a 0-based index, or `""` past the end (a ragged row's missing field).
-    #[inline]
     pub fn get(&self, i: usize) -> &str {
         self.fields.get(i).unwrap_or("")
     }
@@ -242,8 +241,7 @@ impl Fields<'_> {
         }
     }
 
-    /// The field at a 0-based index (inlined: it runs once per cell).
-    #[inline]
+    /// The field at a 0-based index.
     pub fn get(&self, i: usize) -> Option<&str> {
         match self {
             Fields::Slices(cells) => cells.get(i).copied(),
