@@ -101,8 +101,8 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
         )));
     }
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    check_is_text(text)?;
-    let table = Table::read(text)?;
+    let quoted = check_is_text(text)?;
+    let table = Table::read(text, quoted)?;
     match detect(&table) {
         Layout::DeepLabCut => dlc::read(&table, options),
         Layout::Sleap => sleap::read(&table, options),
@@ -111,8 +111,9 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
     }
 }
 
-/// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML.
-fn check_is_text(text: &str) -> Result<()> {
+/// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML; says
+/// whether the text has a `"` anywhere (found in the same pass over the bytes).
+fn check_is_text(text: &str) -> Result<bool> {
     if text.trim().is_empty() {
         return Err(Error::layout("the file is empty"));
     }
@@ -122,16 +123,23 @@ fn check_is_text(text: &str) -> Result<()> {
     // Blocks of printable ASCII and line ends (nearly every block of a CSV file) are passed
     // over whole: the flag is a branch-free OR over the block, which the compiler vectorises.
     const BLOCK: usize = 64;
-    let clean = |block: &[u8]| {
-        !block.iter().fold(false, |bad, &b| {
-            bad | ((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f)
+    // Whether a block is clean, and whether it has a quote.
+    let scan = |block: &[u8]| {
+        block.iter().fold((true, false), |(clean, quote), &b| {
+            (
+                clean & !((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f),
+                quote | (b == b'"'),
+            )
         })
     };
+    let mut quoted = false;
     let mut block = 0;
     let mut hit = None;
     'blocks: while block < bytes.len() {
         let end = (block + BLOCK).min(bytes.len());
-        if end - block < BLOCK || !clean(&bytes[block..end]) {
+        let (clean, quote) = scan(&bytes[block..end]);
+        quoted |= quote;
+        if end - block < BLOCK || !clean {
             for i in block..end {
                 let bad = match bytes[i] {
                     b'\n' | b'\t' | b'\r' => false,
@@ -175,7 +183,7 @@ fn check_is_text(text: &str) -> Result<()> {
             "the file looks like JSON, XML or HTML, not a CSV table",
         ));
     }
-    Ok(())
+    Ok(quoted)
 }
 
 /// Which layout a tokenised table is (see the module doc).
@@ -200,36 +208,70 @@ fn detect(table: &Table) -> Layout {
 
 /// One tokenised row of the file, with the line it starts on.
 #[derive(Debug, Clone)]
-pub(crate) struct Row {
+pub(crate) struct Row<'a> {
     /// 1-based line of the file the row starts on.
     pub line: u64,
-    /// The fields, trimmed of surrounding whitespace (one allocation for the whole row).
-    pub fields: csv::StringRecord,
+    /// The fields, trimmed of surrounding whitespace.
+    pub fields: Fields<'a>,
 }
 
-impl Row {
+impl Row<'_> {
     /// The field at a 0-based index, or `""` past the end (a ragged row's missing field).
     pub fn get(&self, i: usize) -> &str {
         self.fields.get(i).unwrap_or("")
     }
 }
 
+/// The fields of one row: slices of the text itself when the file has no quotes (nearly every
+/// file: nothing to unescape, so nothing to copy), the `csv` crate's record otherwise.
+#[derive(Debug, Clone)]
+pub(crate) enum Fields<'a> {
+    /// Cells of a file without quotes, pointing into its text.
+    Slices(Vec<&'a str>),
+    /// A record tokenised by the `csv` crate (one allocation for the whole row).
+    Record(csv::StringRecord),
+}
+
+impl Fields<'_> {
+    /// How many fields the row has.
+    pub fn len(&self) -> usize {
+        match self {
+            Fields::Slices(cells) => cells.len(),
+            Fields::Record(record) => record.len(),
+        }
+    }
+
+    /// The field at a 0-based index.
+    pub fn get(&self, i: usize) -> Option<&str> {
+        match self {
+            Fields::Slices(cells) => cells.get(i).copied(),
+            Fields::Record(record) => record.get(i),
+        }
+    }
+
+    /// The fields in order.
+    pub fn iter(&self) -> impl Iterator<Item = &str> + '_ {
+        (0..self.len()).map(|i| self.get(i).unwrap_or(""))
+    }
+}
+
 /// A tokenised file: rows from the header on, and what was learnt while tokenising.
 #[derive(Debug, Clone)]
-pub(crate) struct Table {
+pub(crate) struct Table<'a> {
     /// The first non-comment line.
-    pub header: Row,
+    pub header: Row<'a>,
     /// Every row after the header.
-    pub rows: Vec<Row>,
+    pub rows: Vec<Row<'a>>,
     /// The delimiter that was sniffed.
     pub delimiter: u8,
     /// How many `#` comment lines came before the header.
     pub comment_lines: usize,
 }
 
-impl Table {
-    /// Skips leading `#` comment and blank lines, sniffs the delimiter, tokenises the rest.
-    fn read(text: &str) -> Result<Table> {
+impl<'a> Table<'a> {
+    /// Skips leading `#` comment and blank lines, sniffs the delimiter, tokenises the rest;
+    /// `quoted` says whether the text has a `"` anywhere.
+    fn read(text: &'a str, quoted: bool) -> Result<Table<'a>> {
         let mut start = 0usize;
         let mut comment_lines = 0usize;
         for line in text.split_inclusive('\n') {
@@ -250,70 +292,26 @@ impl Table {
         let first_line = body.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
         let delimiter = sniff_delimiter(first_line);
 
-        let mut lines = LineCounter::new(text);
-
-        let mut reader = csv::ReaderBuilder::new()
-            .delimiter(delimiter)
-            .has_headers(false)
-            .flexible(true)
-            .from_reader(body.as_bytes());
-        let mut rows = Vec::new();
-        for record in reader.records() {
-            let mut record = record.map_err(|e| {
-                let line = e
-                    .position()
-                    .and_then(|p| usize::try_from(p.byte()).ok())
-                    .map(|b| lines.line_at(start.saturating_add(b)))
-                    .unwrap_or(1);
-                Error::parse(line, None, format!("cannot read the row as CSV: {e}"))
-            })?;
-            let offset = record
-                .position()
-                .and_then(|p| usize::try_from(p.byte()).ok())
-                .unwrap_or(0);
-            let line = lines.line_at(start.saturating_add(offset));
-            if record.len() > MAX_COLUMNS {
-                return Err(Error::parse(
-                    line,
-                    None,
-                    format!(
-                        "the row has {} fields; at most {MAX_COLUMNS} columns are accepted",
-                        record.len()
-                    ),
-                ));
-            }
-            // Up to three more DLC header rows come before the data.
-            if rows.len() > MAX_ROWS.saturating_add(3) {
-                return Err(Error::parse(
-                    line,
-                    None,
-                    format!("the file has more data rows than the limit of {MAX_ROWS}"),
-                ));
-            }
-            // Trimming rebuilds the record; most rows have nothing to trim.
-            let padded = |f: &str| trimmed(f).len() != f.len();
-            if record.iter().any(padded) {
-                record.trim();
-            }
-            rows.push(Row {
-                line,
-                fields: record,
-            });
+        let lines = LineCounter::new(text);
+        let mut rows = if quoted {
+            read_quoted(body, start, delimiter, lines)?
+        } else {
+            read_plain(body, start, delimiter, lines)?
+        };
+        if rows.is_empty() {
+            return Err(Error::layout("the file has no rows"));
         }
-        let mut rows = rows.into_iter();
-        let header = rows
-            .next()
-            .ok_or_else(|| Error::layout("the file has no rows"))?;
+        let header = rows.remove(0);
         Ok(Table {
             header,
-            rows: rows.collect(),
+            rows,
             delimiter,
             comment_lines,
         })
     }
 
     /// The first row (the header for one-header-row layouts).
-    pub fn header(&self) -> &Row {
+    pub fn header(&self) -> &Row<'a> {
         &self.header
     }
 
@@ -364,6 +362,144 @@ impl<'a> LineCounter<'a> {
         self.pos = at;
         self.line
     }
+}
+
+/// The size checks every row passes (`fields` counted before any cut), in file order.
+fn check_row(line: u64, fields: usize, rows_before: usize) -> Result<()> {
+    if fields > MAX_COLUMNS {
+        return Err(Error::parse(
+            line,
+            None,
+            format!("the row has {fields} fields; at most {MAX_COLUMNS} columns are accepted"),
+        ));
+    }
+    // Up to three more DLC header rows come before the data.
+    if rows_before > MAX_ROWS.saturating_add(3) {
+        return Err(Error::parse(
+            line,
+            None,
+            format!("the file has more data rows than the limit of {MAX_ROWS}"),
+        ));
+    }
+    Ok(())
+}
+
+/// Tokenises text with no `"` in it, as the `csv` crate does: `\r`, `\n` and `\r\n` end a
+/// record, blank lines are skipped, the delimiter splits fields, nothing is unescaped; each
+/// field is a trimmed slice of the text. `start` is where `body` begins in the file.
+fn read_plain<'a>(
+    body: &'a str,
+    start: usize,
+    delimiter: u8,
+    mut lines: LineCounter<'_>,
+) -> Result<Vec<Row<'a>>> {
+    let bytes = body.as_bytes();
+    let cell = |from: usize, to: usize| trimmed(body.get(from..to).unwrap_or(""));
+    let mut rows: Vec<Row<'a>> = Vec::new();
+    let mut width = 0usize;
+    let mut pos = 0usize;
+    while pos < bytes.len() {
+        if matches!(bytes[pos], b'\n' | b'\r') {
+            pos += 1;
+            continue;
+        }
+        let record_start = pos;
+        let mut cells = Vec::with_capacity(width);
+        let mut count = 0usize;
+        let mut from = pos;
+        loop {
+            pos = next_special(bytes, pos, delimiter);
+            if bytes.get(pos) != Some(&delimiter) {
+                break;
+            }
+            // Past the limit the row is only counted, for the message.
+            if count < MAX_COLUMNS {
+                cells.push(cell(from, pos));
+            }
+            count += 1;
+            pos += 1;
+            from = pos;
+        }
+        if count < MAX_COLUMNS {
+            cells.push(cell(from, pos));
+        }
+        count += 1;
+        let line = lines.line_at(start.saturating_add(record_start));
+        check_row(line, count, rows.len())?;
+        width = cells.len();
+        rows.push(Row {
+            line,
+            fields: Fields::Slices(cells),
+        });
+    }
+    Ok(rows)
+}
+
+/// The first delimiter or line end (`\n`, `\r`) at or after `pos`, or the length: eight
+/// bytes at a time, where a cell of a tracking file is about as long.
+fn next_special(bytes: &[u8], mut pos: usize, delimiter: u8) -> usize {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    const HIGHS: u64 = 0x8080_8080_8080_8080;
+    // A high bit in each byte of `x` that is zero; wrongly also in some bytes above a zero
+    // byte (the borrow), never below the first one, which is all that is read.
+    let zero_bytes = |x: u64| x.wrapping_sub(ONES) & !x & HIGHS;
+    let (d, n, r) = (ONES * u64::from(delimiter), ONES * 0x0a, ONES * 0x0d);
+    while let Some(chunk) = bytes.get(pos..).and_then(|rest| rest.first_chunk::<8>()) {
+        let word = u64::from_le_bytes(*chunk);
+        let hits = zero_bytes(word ^ d) | zero_bytes(word ^ n) | zero_bytes(word ^ r);
+        if hits != 0 {
+            return pos + (hits.trailing_zeros() / 8) as usize;
+        }
+        pos += 8;
+    }
+    while let Some(&b) = bytes.get(pos) {
+        if b == delimiter || b == b'\n' || b == b'\r' {
+            break;
+        }
+        pos += 1;
+    }
+    pos
+}
+
+/// Tokenises text with quotes by the `csv` crate; `start` is where `body` begins in the file.
+fn read_quoted(
+    body: &str,
+    start: usize,
+    delimiter: u8,
+    mut lines: LineCounter<'_>,
+) -> Result<Vec<Row<'static>>> {
+    let mut reader = csv::ReaderBuilder::new()
+        .delimiter(delimiter)
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(body.as_bytes());
+    let mut rows = Vec::new();
+    for record in reader.records() {
+        let mut record = record.map_err(|e| {
+            let line = e
+                .position()
+                .and_then(|p| usize::try_from(p.byte()).ok())
+                .map(|b| lines.line_at(start.saturating_add(b)))
+                .unwrap_or(1);
+            Error::parse(line, None, format!("cannot read the row as CSV: {e}"))
+        })?;
+        let offset = record
+            .position()
+            .and_then(|p| usize::try_from(p.byte()).ok())
+            .unwrap_or(0);
+        let line = lines.line_at(start.saturating_add(offset));
+        check_row(line, record.len(), rows.len())?;
+        // Trimming rebuilds the record; most rows have nothing to trim.
+        let padded = |f: &str| trimmed(f).len() != f.len();
+        if record.iter().any(padded) {
+            record.trim();
+        }
+        rows.push(Row {
+            line,
+            fields: Fields::Record(record),
+        });
+    }
+    Ok(rows)
 }
 
 /// The delimiter among `,` `;` tab that occurs most often outside quotes (`,` on a tie).
@@ -424,6 +560,11 @@ impl Numbers {
 
     /// Parses one cell; `Err` holds the kind of problem ("not a number", ...).
     pub fn value(&self, cell: &str) -> std::result::Result<f64, &'static str> {
+        // Nearly every cell of a tracking file, before anything else (a cell with spaces, a
+        // decimal comma or anything but a plain decimal falls through to the rules below).
+        if let Some(v) = plain_decimal(cell.as_bytes()) {
+            return Ok(v);
+        }
         let cell = trimmed(cell);
         // The usual cell, a plain decimal number: a digit or a point first (after a sign)
         // rules out the missing spellings and "inf" / "nan", so it goes straight to the float
@@ -466,6 +607,51 @@ impl Numbers {
         }
         finite(text.parse::<f64>())
     }
+}
+
+/// Powers of ten that `f64` holds exactly.
+const EXACT_POWERS_OF_TEN: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// The value of a plain decimal `[+-]digits[.digits]` (no exponent) whose digits, the point
+/// left out, make an integer `m` of at most 2^53 with at most 22 of them after the point; `None`
+/// for anything else, which the standard parser then reads.
+///
+/// `m` and `10^k` are then both exact in `f64`, so the one division is the correctly rounded
+/// value of the decimal: the very number the standard parser gives (its own first path), at a
+/// fraction of its cost, for the cells of a tracking file ("1234.567").
+fn plain_decimal(bytes: &[u8]) -> Option<f64> {
+    let (negative, digits) = match bytes.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        Some((b'+', rest)) => (false, rest),
+        _ => (false, bytes),
+    };
+    // Past 19 digits `m` may wrap; such a cell is then left to the standard parser.
+    let digit = |b: u8| b.wrapping_sub(b'0');
+    let mut m = 0u64;
+    let mut i = 0;
+    while let Some(&d) = digits.get(i).filter(|&&b| digit(b) < 10) {
+        m = m.wrapping_mul(10).wrapping_add(u64::from(digit(d)));
+        i += 1;
+    }
+    let whole = i;
+    let mut after = 0;
+    if digits.get(i) == Some(&b'.') {
+        i += 1;
+        while let Some(&d) = digits.get(i).filter(|&&b| digit(b) < 10) {
+            m = m.wrapping_mul(10).wrapping_add(u64::from(digit(d)));
+            i += 1;
+            after += 1;
+        }
+    }
+    let count = whole + after;
+    if i != digits.len() || count == 0 || count > 19 || m > 1 << 53 {
+        return None;
+    }
+    let value = (m as f64) / EXACT_POWERS_OF_TEN.get(after)?;
+    Some(if negative { -value } else { value })
 }
 
 /// A parsed cell within [`MAX_CELL_MAGNITUDE`], or the problem with it.
@@ -790,6 +976,113 @@ mod tests {
         }
         assert_eq!(dot.value("abc"), Err("not a number"));
         assert_eq!(dot.value("-nan"), Err("not a number"));
+    }
+
+    #[test]
+    fn plain_decimals_are_the_standard_parsers_numbers() {
+        let mut cells: Vec<String> = [
+            "0",
+            "-0",
+            "+0",
+            "0.",
+            ".0",
+            "-.5",
+            "+.5",
+            "1.",
+            "00012.50",
+            "9007199254740992",
+            "9007199254740993",
+            "900719925474099.3",
+            "0.1",
+            "0.3",
+            "1234.567",
+            "-1234.567",
+            "0.0000000000000000000001",
+            "0.00000000000000000000001",
+            "1234567890123456789",
+            "12345678901234567890",
+            "1.2.3",
+            ".",
+            "-",
+            "+",
+            "",
+            "1e5",
+            "1,5",
+            "--1",
+            "1-",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        // Seeded cells of every length and point position, as a tracking file has them.
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        for _ in 0..20_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let digits = (state % 20 + 1) as usize;
+            let mut cell: String = (0..digits)
+                .map(|i| char::from(b'0' + ((state >> (i * 3)) % 10) as u8))
+                .collect();
+            let point = (state >> 60) as usize % (digits + 1);
+            if (state >> 59) & 1 == 1 {
+                cell.insert(point, '.');
+            }
+            if (state >> 58) & 1 == 1 {
+                cell.insert(0, '-');
+            }
+            cells.push(cell);
+        }
+        for cell in &cells {
+            let standard = cell.parse::<f64>().ok();
+            if let Some(v) = plain_decimal(cell.as_bytes()) {
+                let s = standard.unwrap_or(f64::NAN);
+                assert_eq!(v.to_bits(), s.to_bits(), "{cell}: {v} against {s}");
+            }
+        }
+        assert_eq!(plain_decimal(b"1234.567"), Some(1234.567));
+        assert_eq!(plain_decimal(b"1e5"), None);
+        assert_eq!(plain_decimal(b"9007199254740993"), None);
+    }
+
+    #[test]
+    fn quote_free_text_is_tokenised_as_the_csv_crate_does() {
+        let texts = [
+            "a,b,c\n1,2,3\n",
+            "a,b\r\n\r\n1, 2 \r\n\n\n3,4,\n,\n",
+            "a;b\r1;2\r\r3\n\u{a0}x\u{a0};\u{2003}y\n",
+            "a\tb\t\n\t\n  \n x \t y z \n1\t2",
+            "k\u{e9}y,\u{1f40e}\n\u{feff}1,2\n\n",
+            "",
+            "\n\r\n",
+            "abcdefghijklmnopqrstuvwxyz,0123456789012345678901234567890\n,,,,,,,,,,,,,,,,,,\n",
+        ];
+        let fields = |rows: &[Row]| -> Vec<(u64, Vec<String>)> {
+            rows.iter()
+                .map(|r| (r.line, r.fields.iter().map(str::to_owned).collect()))
+                .collect()
+        };
+        for text in texts {
+            for delimiter in [b',', b';', b'\t'] {
+                let plain = read_plain(text, 0, delimiter, LineCounter::new(text)).unwrap();
+                let quoted = read_quoted(text, 0, delimiter, LineCounter::new(text)).unwrap();
+                assert_eq!(fields(&plain), fields(&quoted), "{text:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn special_bytes_are_found_eight_at_a_time() {
+        let text = "ab,cdefghij\rk;lmnopqrstuvwxyz\u{e9}\u{2028}\n0123456789";
+        let bytes = text.as_bytes();
+        for delimiter in [b',', b';', b'\t'] {
+            for start in 0..=bytes.len() {
+                let expected = (start..bytes.len())
+                    .find(|&i| matches!(bytes[i], b'\n' | b'\r') || bytes[i] == delimiter)
+                    .unwrap_or(bytes.len());
+                assert_eq!(next_special(bytes, start, delimiter), expected, "{start}");
+            }
+        }
     }
 
     #[test]
