@@ -3,7 +3,8 @@
 #
 #   fuzz/run.sh [target] [seconds]     (default: csv_reader 60; from anywhere in the repository)
 #
-# Targets: csv_reader, analyze, link_decoder, link_show, exports (see fuzz/fuzz_targets/).
+# Targets: csv_reader, analyze, link_decoder, link_show, exports, model_json (see
+# fuzz/fuzz_targets/).
 # One job, one worker (the machine is shared). Needs the nightly toolchain and
 # cargo-fuzz (`cargo install cargo-fuzz`). The corpus grows in fuzz/corpus/<target>/, crashes
 # land in fuzz/artifacts/<target>/ (both untracked); the last lines printed give the
@@ -52,6 +53,27 @@ if { [ "$target" = link_decoder ] || [ "$target" = link_show ] || [ "$target" = 
     writeFileSync(out + "/jones_v1.txt", g.encodeModel(a.model));
     writeFileSync(out + "/jones_v2.txt", g.encodeWalk(a.model, s.walker().rig()));
   ' "$root/www/pkg/gaitwave.js" "$root/www/pkg/gaitwave_bg.wasm" "$horse" "$seeds"
+fi
+
+# The model JSON reader's seeds: the JSON of a synthetic signals file's model, as exportJson
+# writes it and as `JSON.stringify(result.model)` does (no horse data).
+if [ "$target" = model_json ] && [ -f "$root/www/pkg/gaitwave_bg.wasm" ]; then
+  node --input-type=module -e '
+    import { readFileSync, writeFileSync } from "node:fs";
+    const [pkg, wasm, out] = process.argv.slice(1);
+    const g = await import(pkg);
+    g.initSync({ module: readFileSync(wasm) });
+    const rows = ["frame,knee_deg,hock_deg,root_y_px"];
+    for (let f = 0; f < 96; f++) {
+      const p = (2 * Math.PI * f) / 24;
+      rows.push(`${f},${(160 + 20 * Math.cos(p)).toFixed(3)},${(140 + 9 * Math.sin(2 * p)).toFixed(3)},${(4 * Math.cos(p + 1)).toFixed(3)}`);
+    }
+    for (const k of [3, 40]) {
+      const a = g.analyze(rows.join("\n") + "\n", { fps: 24, components: k });
+      writeFileSync(`${out}/synthetic_k${k}.json`, g.exportJson(a.model));
+      writeFileSync(`${out}/synthetic_k${k}_bare.json`, JSON.stringify(a.model));
+    }
+  ' "$root/www/pkg/gaitwave.js" "$root/www/pkg/gaitwave_bg.wasm" "$seeds"
 fi
 
 cd "$fuzz"
