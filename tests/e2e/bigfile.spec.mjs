@@ -48,9 +48,10 @@ test('a 100000-frame file keeps the page responsive', async ({ page, goto, shots
     await page.click('#walk-play', { timeout: 5000 });
     const clickMs = Date.now() - t0;
     expect(await page.getAttribute('#walk-play', 'aria-pressed'), 'the click was handled').not.toBe(pressedBefore);
-    await page.waitForTimeout(500);
+    // Short windows, so that a file analysed in about a second is still sampled twice.
+    await page.waitForTimeout(100);
     const f1 = await page.evaluate(() => window.__frames);
-    samples.push({ frames: f1 - f0, clickMs });
+    samples.push({ frames: f1 - f0, ms: Date.now() - t0, clickMs });
     if (Date.now() - started > 240000) throw new Error('the large file took more than 4 minutes');
   }
   const seconds = (Date.now() - started) / 1000;
@@ -65,7 +66,8 @@ test('a 100000-frame file keeps the page responsive', async ({ page, goto, shots
   expect(await page.textContent('#status')).toMatch(/Analysed big-100000-frames\.csv: 22 signals, 100000 frames at 15 fps/);
   expect(await page.isVisible('#error'), await page.textContent('#error-text')).toBe(false);
   expect(samples.length >= 2, 'sampled while it ran').toBeTruthy();
-  for (const s of samples.slice(0, -1)) expect(s.frames >= 5, `frames kept coming (${JSON.stringify(samples)})`).toBeTruthy();
+  // At least 10 frames a second in every window but the last (5 per 500 ms before).
+  for (const s of samples.slice(0, -1)) expect(s.frames * 100 >= s.ms, `frames kept coming (${JSON.stringify(samples)})`).toBeTruthy();
   const maxClick = Math.max(...samples.map((s) => s.clickMs));
   console.log(
     `      analysed in ${seconds.toFixed(1)} s (worker ${(stats.workerMs / 1000).toFixed(1)} s); longest main-thread task ` +

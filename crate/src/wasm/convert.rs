@@ -75,14 +75,9 @@ fn object(fields: &[(&str, JsValue)]) -> Result<JsValue, JsError> {
     })
 }
 
-/// An analysis's summary as a plain JS object, its signals' `raw` arrays left empty when not
-/// `with_raw` (a worker's large file: the page does not draw them).
-pub(crate) fn summary_to_js(analysis: &Analysis, with_raw: bool) -> Result<JsValue, JsError> {
-    let mut summary = analysis.summary();
-    if !with_raw {
-        summary.signals.iter_mut().for_each(|s| s.raw = Vec::new());
-    }
-    to_js(&summary)
+/// An analysis's summary as a plain JS object (what `analyze` returns).
+pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
+    to_js(&analysis.summary())
 }
 
 /// Reads an options object (`undefined` or `null` for `None`) whose keys must all be in

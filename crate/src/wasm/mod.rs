@@ -63,7 +63,7 @@ pub fn analyze_js(text: JsValue, options: JsValue) -> Result<JsValue, JsError> {
 
 /// [`crate::pipeline::Pipeline::analyze`] of a text, its summary as JS objects.
 pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
-    summary_to_js(&analysis(text, options)?, true)
+    summary_to_js(&analysis(text, options)?)
 }
 
 /// `synthesize(model, timesS)`: [`crate::synthesis::synthesize`], `values` as `Float64Array`s.

@@ -38,7 +38,7 @@ impl Session {
 
     /// `load(text, options?)`: [`Core::load`], the result `analyze` gives.
     pub fn load(&mut self, text: &str, options: JsValue) -> Result<JsValue, JsError> {
-        summary_to_js(self.core.load(text, &options_from_js(options)?)?, true)
+        summary_to_js(self.core.load(text, &options_from_js(options)?)?)
     }
 
     /// `loadDescribed(text, options?, raw?)`: [`Core::load_described`], `{ description,
@@ -124,12 +124,12 @@ impl Session {
 
     /// `update(options)`: [`Core::update`], the file analysed again with new options.
     pub fn update(&mut self, options: JsValue) -> Result<JsValue, JsError> {
-        summary_to_js(self.core.update(&options_from_js(options)?)?, true)
+        summary_to_js(self.core.update(&options_from_js(options)?)?)
     }
 
     /// `summary()`: the current analysis's result (as `analyze` returns it), or `null`.
     pub fn summary(&self) -> Result<JsValue, JsError> {
-        (self.core.analysis()).map_or(Ok(JsValue::NULL), |a| summary_to_js(a, true))
+        (self.core.analysis()).map_or(Ok(JsValue::NULL), summary_to_js)
     }
 
     /// `model()`: the current model (what a link or an export carries), or `null`.
