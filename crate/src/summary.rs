@@ -13,9 +13,10 @@ use crate::pipeline::Analysis;
 use crate::synthesis::SideLag;
 use crate::track::FpsSource;
 
-/// One signal as the JS API returns it.
+/// One signal as the JS API returns it. Its number arrays borrow the analysis's (the
+/// coefficients are its model's own, so [`crate::wire`] sends them once).
 #[derive(Debug, Clone, PartialEq)]
-pub struct SignalSummary {
+pub struct SignalSummary<'a> {
     /// Name, leg, joint, kind and unit.
     pub id: SignalId,
     /// The stride's first frame.
@@ -25,9 +26,9 @@ pub struct SignalSummary {
     /// The seam jump `|x[s + L] - x[s]|` (`null` when the clip ends at the seam).
     pub seam_jump: Option<f64>,
     /// Amplitudes of bins `0 ..= K`.
-    pub amplitude: Vec<f64>,
+    pub amplitude: &'a [f64],
     /// Phases of bins `0 ..= K`, radians.
-    pub phase: Vec<f64>,
+    pub phase: &'a [f64],
     /// RMS error of the K-term series against the upsampled signal.
     pub rms_error: f64,
     /// Max error of the K-term series against the upsampled signal.
@@ -37,7 +38,7 @@ pub struct SignalSummary {
     /// Frames filled in by interpolation.
     pub filled_frames: usize,
     /// The raw signal per kept frame, gaps filled.
-    pub raw: Vec<f64>,
+    pub raw: &'a [f64],
     /// With `strideModel` "mean": the cycles' mean stride, one value per stride frame (the
     /// raw values the model was made from; `null` for the one-stride model).
     pub stride_mean: Option<Vec<f64>>,
@@ -156,7 +157,7 @@ impl From<Gait> for GaitSummary {
 }
 
 crate::kinematics::serialize_with_id!(
-    SignalSummary,
+    SignalSummary<'_>,
     "SignalSummary",
     start_frame => "startFrame",
     bias => "bias",
@@ -263,7 +264,7 @@ pub struct AnalysisSummary<'a> {
     /// Individual analysed.
     pub individual: Option<&'a str>,
     /// Signals.
-    pub signals: Vec<SignalSummary>,
+    pub signals: Vec<SignalSummary<'a>>,
     /// Legs of the rig.
     pub legs: Vec<LegSummary>,
     /// Measured left/right lags, with the thesis's half stride beside them.
@@ -292,13 +293,13 @@ impl Analysis {
                     .seam_jump
                     .is_finite()
                     .then_some(sa.conditioned.seam_jump),
-                amplitude: sm.amplitude.clone(),
-                phase: sm.phase.clone(),
+                amplitude: &sm.amplitude,
+                phase: &sm.phase,
                 rms_error: sa.error.rms,
                 max_error: sa.error.max,
                 clip_rms_error: sa.clip_error.rms,
                 filled_frames: sa.signal.filled_frames,
-                raw: sa.signal.values.clone(),
+                raw: &sa.signal.values,
                 stride_mean: sa.mean_stride.as_ref().map(|m| m.mean.clone()),
                 stride_sd: sa.mean_stride.as_ref().map(|m| m.sd.clone()),
             })

@@ -5,13 +5,14 @@
 //! engine has. The long number arrays (coefficients, raw signals, curves: most of a result's
 //! bytes) skip the text, whose decimal digits would cost more than all the rest: the fields
 //! that hold them serialize through [`numbers`], which during [`to_wire`] copies their values
-//! into one flat buffer, exactly and in one go (an array equal to one placed before is not
-//! copied twice), and writes the marker `{"\u0000":[start,len]}` in their place. The shell's
+//! into one flat buffer, exactly and in one go (the same array met twice, as a summary's
+//! signals borrow their model's coefficients, is copied once), and writes the marker `{"\u0000":[start,len]}` in their place. The shell's
 //! `from_wire` (JS) parses the text and puts each array back as a plain `Array`, so a result
 //! is what `JSON.stringify` round-trips. Outside [`to_wire`] (the model JSON, tests) those
 //! fields serialize as the plain arrays they are.
 
 use std::cell::RefCell;
+use std::collections::HashMap;
 
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
@@ -25,29 +26,31 @@ pub struct Wire {
     pub numbers: Vec<f64>,
 }
 
-/// The numbers of a [`to_wire`] so far, and the arrays placed in them.
+/// The numbers of a [`to_wire`] so far, and where each array placed in them starts.
 #[derive(Default)]
 struct Buffer {
     numbers: Vec<f64>,
-    placed: Vec<(usize, usize)>,
+    /// By the array's address and length: the same array, not an equal one, so that a value
+    /// of many equal arrays costs no comparisons (hashing by content would cost as much as
+    /// copying).
+    placed: HashMap<(usize, usize), usize>,
 }
 
 impl Buffer {
-    /// Where `values` start in the buffer: an array placed before with the same numbers (bit
-    /// for bit: a summary's signals carry copies of their model's coefficients) is shared,
-    /// so its numbers cross once and JS gets one array for both, as from one `Vec`.
+    /// Where `values` start in the buffer: an array placed before (the same memory, as when
+    /// a summary's signal borrows its model's coefficients) is shared, so its numbers cross
+    /// once and JS gets one array for both.
     fn place(&mut self, values: &[f64]) -> usize {
-        let same = |&&(start, len): &&(usize, usize)| {
-            len == values.len()
-                && (self.numbers[start..start + len].iter().zip(values))
-                    .all(|(a, b)| a.to_bits() == b.to_bits())
-        };
-        if let Some(&(start, _)) = self.placed.iter().rev().find(same) {
+        let key = (values.as_ptr() as usize, values.len());
+        if let Some(&start) = self.placed.get(&key) {
             return start;
         }
         let start = self.numbers.len();
         self.numbers.extend_from_slice(values);
-        self.placed.push((start, values.len()));
+        // An empty slice's address says nothing: each gets its own (empty) place.
+        if !values.is_empty() {
+            self.placed.insert(key, start);
+        }
         start
     }
 }
@@ -227,16 +230,33 @@ mod tests {
             wire.json
         );
         assert!(wire.json.contains("\"none\":null"), "{}", wire.json);
-        // Arrays of the same numbers cross once; others each get their own place.
-        let wire = round_trip(&vec![example(), example()]);
-        assert_eq!(wire.numbers.len(), 6);
-        let mut other = example();
-        other.values[1] = 0.0;
+        // The same array met twice crosses once; an equal copy gets its own place.
+        #[derive(Serialize)]
+        struct Twice<'a> {
+            #[serde(serialize_with = "numbers")]
+            a: &'a [f64],
+            #[serde(serialize_with = "numbers")]
+            b: &'a [f64],
+        }
+        let s = example();
+        let wire = round_trip(&Twice {
+            a: &s.values,
+            b: &s.values,
+        });
+        assert_eq!(wire.numbers.len(), 5);
+        let marker = "{\"\\u0000\":[0,5]}";
+        assert_eq!(wire.json, format!("{{\"a\":{marker},\"b\":{marker}}}"));
+        let copy = s.values.clone();
         assert_eq!(
-            round_trip(&vec![example(), other]).numbers.len(),
-            11,
-            "-0 is not 0"
+            round_trip(&Twice {
+                a: &s.values,
+                b: &copy
+            })
+            .numbers
+            .len(),
+            10
         );
+        assert_eq!(round_trip(&vec![example(), example()]).numbers.len(), 12);
     }
 
     #[test]

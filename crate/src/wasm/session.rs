@@ -54,7 +54,7 @@ impl Session {
         let mut result = analysis.map(|a| a.summary());
         if raw == Some(false) {
             let signals = result.iter_mut().flat_map(|r| r.signals.iter_mut());
-            signals.for_each(|s| s.raw = Vec::new());
+            signals.for_each(|s| s.raw = &[]);
         }
         to_js(&Described {
             description,
