@@ -253,8 +253,8 @@ impl Pipeline {
         let mut signals = Vec::with_capacity(kin.signals.len());
         let mut models = Vec::with_capacity(kin.signals.len());
         let mut compiled = Vec::with_capacity(kin.signals.len());
-        // `GaitModel::period_s` of the model made below, the same expression.
-        let period_s = (settings.repeats * stride_frames) as f64 / context.fps;
+        // The period of the model made below.
+        let period_s = GaitModel::period_of(settings.repeats, stride_frames, context.fps);
         for sig in &kin.signals {
             let start = settings.start_frame.for_signal(&sig.id.name);
             let (conditioned, mean_stride) =

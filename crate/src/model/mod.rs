@@ -344,7 +344,13 @@ impl CompiledSeries {
 impl GaitModel {
     /// Duration T of the periodic extension, seconds: `R L / fps`.
     pub fn period_s(&self) -> f64 {
-        (self.repeats * self.stride_frames) as f64 / self.fps
+        GaitModel::period_of(self.repeats, self.stride_frames, self.fps)
+    }
+
+    /// `R L / fps`, the period of a model of `repeats` strides of `stride_frames` at `fps`
+    /// (for a pipeline that needs it before the model exists).
+    pub fn period_of(repeats: usize, stride_frames: usize, fps: f64) -> f64 {
+        (repeats * stride_frames) as f64 / fps
     }
 
     /// The model with every signal cut to bins `0 ..= components`
