@@ -33,6 +33,7 @@ export function analysisView(dom, api, onError, onEdits) {
   const byCanvas = new Map(Object.values(views).map((v) => [v.canvas, v]));
   let multiples = [];
   let multiplesLeg; // the leg the small multiples show
+  let shows = 0; // how many shows have started (a newer one supersedes an older one's steps)
   const walk = walkView(dom.walk, { onError: (err) => onError(err, 'Walk: '), onFrame: (t) => studio.frame(t) });
   const studio = studioView(dom, api, { walk, onEdits, onError: (err) => onError(err, 'Studio: ') });
 
@@ -107,15 +108,16 @@ export function analysisView(dom, api, onError, onEdits) {
    */
   function signalSteps(state, rebuild) {
     app = state;
-    const s = current();
+    // Each step reads the signal selected when it runs: a pick between two steps of a load
+    // is then drawn by the steps still to come, not overdrawn by the one picked before.
     return [
       () => {
-        if (hasRaw()) ui.showSignalFacts(dom, app.result, s);
+        if (hasRaw()) ui.showSignalFacts(dom, app.result, current());
         dom.signal.value = String(app.signal);
         studio.show(app);
       },
       () => {
-        if (rebuild || multiplesLeg !== s.leg) buildMultiples();
+        if (rebuild || multiplesLeg !== current().leg) buildMultiples();
         else ui.markMultiple(dom, app.signal);
       },
       drawStages,
@@ -136,6 +138,9 @@ export function analysisView(dom, api, onError, onEdits) {
      * step runs before show returns.
      */
     async show(state, { stepped = false } = {}) {
+      // A newer show while this one waits between its steps supersedes it: its remaining
+      // steps (drawn from the older state) are dropped.
+      const mine = ++shows;
       app = state;
       const { input, result: r } = app;
       if (input.kind === 'model') ui.showModelSummary(dom, input.name, r.model);
@@ -157,6 +162,7 @@ export function analysisView(dom, api, onError, onEdits) {
       ];
       for (const [i, step] of steps.entries()) {
         if (stepped) await (i === 0 ? laidOut() : nextTask());
+        if (mine !== shows) return;
         step();
       }
     },
