@@ -482,17 +482,12 @@ fn read_rig(r: &mut Reader) -> Result<Rig> {
     let body_length_px = len(r.u("the body length")?);
     let body_width_px = len(r.u("the body width")?);
     let speed_px_per_s = r.s("the speed")? as f64 * RIG_STEP_PX;
-    let head = legs
-        .iter()
-        .position(|l| l.leg.is_head())
-        .map(|i| legs.remove(i));
-    Ok(Rig {
+    Ok(Rig::from_chains(
         legs,
-        head,
         body_length_px,
         body_width_px,
         speed_px_per_s,
-    })
+    ))
 }
 
 /// A leg's code in a link: 1 to 4 in [`Leg::ALL`] order, 5 the head chain.

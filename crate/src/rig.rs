@@ -169,8 +169,7 @@ impl Rig {
             kin.path(name)
                 .ok_or_else(|| Error::track(crate::chains::clip(name), "has no path"))
         };
-        let mut legs = Vec::new();
-        let mut head = None;
+        let mut chains = Vec::new();
         for Chain { leg, points } in &kin.chains {
             let mut segment_px = Vec::new();
             for w in points.windows(2) {
@@ -181,16 +180,11 @@ impl Rig {
                         .collect(),
                 ));
             }
-            let dims = RigLeg {
+            chains.push(RigLeg {
                 leg: *leg,
                 points: points.clone(),
                 segment_px,
-            };
-            if leg.is_head() {
-                head = Some(dims);
-            } else {
-                legs.push(dims);
-            }
+            });
         }
         let root_of = |front: bool| {
             kin.chains
@@ -206,7 +200,8 @@ impl Rig {
             ),
             _ => 0.0,
         };
-        let leg_len = legs.iter().map(RigLeg::length_px).fold(0.0, f64::max);
+        let legs = chains.iter().filter(|c| !c.leg.is_head());
+        let leg_len = legs.map(RigLeg::length_px).fold(0.0, f64::max);
         let body_width_px = if body_length_px > 0.0 {
             body_length_px / 5.0
         } else {
@@ -218,13 +213,30 @@ impl Rig {
         } else {
             0.0
         };
-        Ok(Rig {
-            legs,
+        Ok(Rig::from_chains(
+            chains,
+            body_length_px,
+            body_width_px,
+            speed_px_per_s,
+        ))
+    }
+
+    /// A rig of these chains (the legs and at most one head chain, in any order; the head
+    /// becomes [`Rig::head`]) and body dimensions, as measured or as a link reads them.
+    pub fn from_chains(
+        mut chains: Vec<RigLeg>,
+        body_length_px: f64,
+        body_width_px: f64,
+        speed_px_per_s: f64,
+    ) -> Rig {
+        let head = (chains.iter().position(|l| l.leg.is_head())).map(|i| chains.remove(i));
+        Rig {
+            legs: chains,
             head,
             body_length_px,
             body_width_px,
             speed_px_per_s,
-        })
+        }
     }
 
     /// Checks a rig from outside (a link, JS, a page's worker) before its numbers become
