@@ -17,10 +17,9 @@ function graph() {
     const m = queue.shift();
     if (seen.has(m)) continue;
     seen.add(m);
-    // The wasm package's own imports (its snippet) live in a folder named per build.
-    if (m.startsWith('pkg/')) continue;
+    // The package (www/pkg, built) is followed too: its snippets' folder has a fixed name.
     const src = readFileSync(join(www, m), 'utf8');
-    for (const [, dep] of src.matchAll(/from '(\.{1,2}\/[\w/.-]+\.js)'/g)) queue.push(normalize(join(dirname(m), dep)));
+    for (const [, dep] of src.matchAll(/from ['"](\.{1,2}\/[\w/.-]+\.js)['"]/g)) queue.push(normalize(join(dirname(m), dep)));
   }
   return seen;
 }

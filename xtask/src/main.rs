@@ -134,6 +134,7 @@ fn build_wasm_package() -> Result {
         "gaitwave",
         wasm.to_str().expect("the wasm path is ASCII"),
     ]))?;
+    stable_snippets(Path::new("www/pkg"))?;
     optimise_wasm(
         wasm_opt.as_ref(),
         WASM_OPT_ARGS,
@@ -142,6 +143,44 @@ fn build_wasm_package() -> Result {
     )?;
     npm::write_package(Path::new("www/pkg"))?;
     precompress(Path::new("www"))
+}
+
+/// The folder of the package's JS snippets (wasm-bindgen's `inline_js`) under a name that
+/// does not depend on the build: wasm-bindgen names it `snippets/gaitwave-<hash>` after a hash
+/// it derives from the compiled crate (the same in two clones on one toolchain, not promised
+/// across toolchains or versions), so `www/index.html` could not preload the snippets and the browser found them only once it
+/// had parsed the package (docs/build.md, "Page load"). The package's `import` lines are
+/// rewritten to the new folder; a folder left by an earlier build is replaced.
+fn stable_snippets(pkg: &Path) -> Result {
+    let js_path = pkg.join("gaitwave.js");
+    let js = std::fs::read_to_string(&js_path)
+        .map_err(|e| format!("cannot read {}: {e}", js_path.display()))?;
+    let Some(start) = js.find("./snippets/gaitwave-") else {
+        return Ok(());
+    };
+    let name_at = start + "./snippets/".len();
+    let name_len = js[name_at..]
+        .find('/')
+        .ok_or("a snippet import without a file")?;
+    let hashed = &js[name_at..name_at + name_len];
+    let (from, to) = (
+        pkg.join("snippets").join(hashed),
+        pkg.join("snippets/gaitwave"),
+    );
+    if to.exists() {
+        std::fs::remove_dir_all(&to).map_err(|e| format!("cannot remove {}: {e}", to.display()))?;
+    }
+    std::fs::rename(&from, &to).map_err(|e| format!("cannot rename {}: {e}", from.display()))?;
+    // Only the `import` lines: the import object's keys are the module names the wasm file
+    // itself asks for, which stay as they are.
+    let (old, new) = (format!("./snippets/{hashed}/"), "./snippets/gaitwave/");
+    let js: String = (js.split_inclusive('\n'))
+        .map(|line| match line.starts_with("import ") {
+            true => line.replace(&old, new),
+            false => line.to_string(),
+        })
+        .collect();
+    std::fs::write(&js_path, js).map_err(|e| format!("cannot write {}: {e}", js_path.display()))
 }
 
 /// The extensions of the files under `www/` that get precompressed copies: what the page
