@@ -3,6 +3,7 @@
 // joint map; a multi-animal file offers its individuals.
 import { readFileSync } from 'node:fs';
 import { test, expect, ready, analyses, nextAnalysis, canvasData, dataFile } from './fixtures.mjs';
+import { bigDlc } from '../../bench/bigfile-data.mjs';
 
 const clips = [
   ['20210201_JONES_WALK_12_1612185743461.csv', 24],
@@ -109,4 +110,34 @@ test('multi-animal file offers individuals', async ({ page, goto }) => {
   await page.waitForSelector('#individual-field:not([hidden])');
   expect((await page.locator('#individual option').count()) >= 2).toBeTruthy();
   expect((await page.locator('#jm-points li').count()) > 0).toBeTruthy();
+});
+
+test('the file chosen last is the one shown, even when an earlier one is still read', async ({ page, goto }) => {
+  await goto('/');
+  await ready(page);
+  const small = '20210201_cojac_walk_44_1612197647308.csv';
+  const demo = await page.evaluate(() => fetch('samples/20210201_JONES_WALK_12_1612185743461.csv').then((r) => r.text()));
+  // Over the page's 2 MiB threshold: read and analysed in the worker, so it ends after the
+  // small file that follows it, which the page analyses itself.
+  const large = bigDlc(demo, 6000);
+  expect(large.length > 2 * 1024 * 1024).toBeTruthy();
+  const n = await analyses(page);
+  // Both in one task: the second choice comes while the first is being read.
+  await page.evaluate(([largeText, smallName, smallText]) => {
+    const input = document.getElementById('file-input');
+    for (const [name, text] of [['large.csv', largeText], [smallName, smallText]]) {
+      const files = new DataTransfer();
+      files.items.add(new File([text], name, { type: 'text/csv' }));
+      input.files = files.files;
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+    }
+  }, [large, small, readFileSync(dataFile(`niknejad-dlc-horse/${small}`), 'utf8')]);
+  await nextAnalysis(page, n);
+  // The worker's answer for the large file comes later; it must change nothing.
+  await page.waitForFunction(() => !document.documentElement.dataset.busy, null, { timeout: 30000 });
+  await page.waitForTimeout(300);
+  expect(await page.textContent('#status')).toMatch(new RegExp(`^Analysed ${small.replace('.', '\\.')}`));
+  expect(await page.getAttribute('html', 'data-mode')).toBe('file');
+  expect(await analyses(page)).toBe(n + 1);
+  expect(await page.isVisible('#error')).toBe(false);
 });

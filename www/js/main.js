@@ -66,12 +66,20 @@ async function main() {
   const canReanalyse = () => Boolean(app.input && kinds[app.input.kind].update);
   const writeAddress = (m = app.link) => writeView({ signal: current()?.name ?? null, k: app.k, m });
 
+  // Each open takes a ticket: only the newest may change the session and the screen, so the
+  // last input chosen is the one shown (a file picked while a large one is in the worker wins).
+  let tickets = 0;
+
   /** The one load path: `input` (sources.js) becomes the analysis on screen; false if it did not. */
   async function open(input, { again = false } = {}) {
+    const ticket = ++tickets;
+    const latest = () => ticket === tickets;
     let outcome;
     try {
-      outcome = await kinds[input.kind].open(input);
+      outcome = await kinds[input.kind].open(input, latest);
+      if (!latest()) return false;
     } catch (err) {
+      if (!latest()) return false;
       fail(err, errorPrefix(input));
       if (input.kind !== 'model') ui.setStatus(dom, notAnalysed(input.name, app.input));
       // A file read but given no stride takes the next settings (and the stride control).
@@ -84,7 +92,7 @@ async function main() {
     }
     if (!outcome.pending) {
       await nextTask(); // the analysis and the drawing in tasks of their own
-      return install(outcome, { fresh: true });
+      return latest() && install(outcome, { fresh: true });
     }
     // A file whose points fit no preset (`again`: the same one, another individual).
     app.pending = outcome.pending;
@@ -96,10 +104,15 @@ async function main() {
   /** The one re-analysis path: the open input with `settings`; on error the analysis stays. */
   async function reanalyse(settings, what = '', record = true) {
     if (!canReanalyse()) return false;
+    // An input opened meanwhile wins; this takes no ticket, so an open under way still lands.
+    const ticket = tickets;
+    const latest = () => ticket === tickets;
     let outcome;
     try {
-      outcome = await kinds[app.input.kind].update(app.input, settings, app.result.signals.map((s) => s.name));
+      outcome = await kinds[app.input.kind].update(app.input, settings, app.result.signals.map((s) => s.name), latest);
+      if (!latest()) return false;
     } catch (err) {
+      if (!latest()) return false;
       fail(err, what ? `${what}: ` : '');
       prompts.failed(dom.errorText.textContent, (L) => reanalyse({ ...settings, strideFrames: L }, 'Stride'));
       return false;

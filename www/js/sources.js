@@ -2,10 +2,13 @@
 // 'file' (a file read and analysed here), 'big' (a large file, read and analysed in the worker;
 // the session then shows its model with the measured rig) and 'model' (a model alone: a link,
 // a model JSON, or one kept from the last visit). For each kind:
-//   open(input)                   -> an outcome `{ input, settings, result, link?, worker? }`,
+//   open(input, latest)           -> an outcome `{ input, settings, result, link?, worker? }`,
 //                                    or `{ pending }`: a file whose points fit no preset waits
 //                                    for the joint map (`pending` is the input to open then);
-//   update(input, settings, names) -> the outcome for new settings (not for a model alone);
+//   update(input, settings, names, latest) -> the outcome for new settings (not for a model
+//                                    alone).
+// `latest()` says whether the request is still the newest (main.js's tickets): once it is not,
+// the session is left alone (it holds the newer input) and `{ superseded: true }` returned.
 //   csv(input, options)           -> the CSV of every stage (not for a model alone).
 // They throw (or reject) with the core's message; the session keeps what it showed then.
 
@@ -14,6 +17,9 @@ import { analysisOptions, PAGE_LIMITS } from './state.js';
 import { hooks } from './testhooks.js';
 import { nextTask } from './timing.js';
 import { progressText } from './words.js';
+
+/** What a request no longer the newest gives instead of an outcome. */
+const SUPERSEDED = { superseded: true };
 
 /** The input for a new file (a File or Blob, or text): 'big' when the worker should read it. */
 export function newFile(name, { blob = null, text = null }, settings) {
@@ -53,7 +59,7 @@ export function sources(api, worker, onProgress) {
 
   const file = {
     /** `input`: `{ name, text | blob, description?, settings, names? }` (no description: described here; `names`: a kept record's signals). */
-    async open(input) {
+    async open(input, latest) {
       const text = input.text ?? (await input.blob.text());
       const description = input.description || api.describe(text, input.settings.individual);
       const settings = { ...input.settings, individual: input.settings.individual ?? description.individual };
@@ -61,6 +67,7 @@ export function sources(api, worker, onProgress) {
         return { pending: { kind: 'file', name: input.name, text, description, settings } };
       }
       await nextTask(); // reading and analysing: a task each, neither long
+      if (!latest()) return SUPERSEDED;
       // A kept record names its signals: its stride starts are sent again.
       const result = api.load(text, analysisOptions(settings, input.names ?? null));
       return { input: { kind: 'file', name: input.name, text, description }, settings, result };
@@ -80,7 +87,7 @@ export function sources(api, worker, onProgress) {
 
   const big = {
     /** `input`: `{ name, blob, settings }`; the outcome's `worker` has its start and the worker's ms. */
-    async open(input) {
+    async open(input, latest) {
       hooks.resetLongestTask();
       const startedAt = performance.now();
       const res = await inWorker(input.name, 'analyse', {
@@ -89,6 +96,7 @@ export function sources(api, worker, onProgress) {
         individual: input.settings.individual,
       });
       const { description, result, rig } = res;
+      if (!latest()) return SUPERSEDED;
       if (!result) return { pending: { kind: 'big', name: input.name, blob: input.blob, description, settings: input.settings } };
       api.loadModel(result.model, rig);
       return {
@@ -99,8 +107,9 @@ export function sources(api, worker, onProgress) {
       };
     },
     /** The worker keeps its file: only the options cross. */
-    async update(input, settings, names) {
+    async update(input, settings, names, latest) {
       const res = await inWorker(input.name, 'update', { options: analysisOptions(settings, names) });
+      if (!latest()) return SUPERSEDED;
       api.loadModel(res.result.model, res.rig);
       return { input, settings, result: res.result };
     },
@@ -116,8 +125,9 @@ export function sources(api, worker, onProgress) {
      * page; a failure leaves the session as it was), then shown here cut to what the page
      * shows; the outcome's `cut` is the model's own count of bins when it was cut.
      */
-    async open(input) {
+    async open(input, latest) {
       const opened = await model.cut(input);
+      if (!latest()) return SUPERSEDED;
       const checked = api.loadModel(opened.model, opened.rig);
       const result = { model: checked, signals: checked.signals, fps: checked.fps, strideFrames: checked.strideFrames, warnings: [] };
       const cut = opened.components > checked.components ? opened.components : null;
