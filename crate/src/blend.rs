@@ -19,8 +19,10 @@ pub const WEIGHT_SUM_TOLERANCE: f64 = 1e-6;
 /// Grid points per stride of the correlation search before its Newton refinement.
 const ALIGN_GRID: usize = 720;
 
-/// How the models are phase-aligned before their coefficients are interpolated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// How the models are phase-aligned before their coefficients are interpolated (in options,
+/// `"correlation"` or `"none"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Align {
     /// Each model is shifted by the delay that maximises the summed cross-correlation of its
     /// angle signals with the reference model's over one stride (docs/blend.md, section 2).
@@ -29,6 +31,17 @@ pub enum Align {
     /// As the models come: their own time origins (each signal's `startFrame`) are kept.
     None,
 }
+
+/// The options of a blend from outside (`blendModels(models, weights, { align })`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
+pub struct BlendOptions {
+    /// How the models are aligned (default: by correlation).
+    #[serde(default)]
+    pub align: Align,
+}
+
+/// The names [`BlendOptions`] reads, for [`crate::settings::check_option_names`].
+pub const BLEND_OPTION_FIELDS: [&str; 1] = ["align"];
 
 /// A blend and what it did.
 #[derive(Debug, Clone, PartialEq)]
@@ -388,6 +401,16 @@ pub fn retime(model: &GaitModel, stride_scale: f64) -> Result<GaitModel> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn blend_options_read_align_by_name() {
+        let read = |json: &str| serde_json::from_str::<BlendOptions>(json).map(|o| o.align);
+        assert_eq!(read("{}").unwrap(), Align::Correlation);
+        assert_eq!(read(r#"{"align":"none"}"#).unwrap(), Align::None);
+        assert_eq!(read(r#"{"align":"correlation"}"#).unwrap(), Align::Correlation);
+        let e = read(r#"{"align":"peak"}"#).unwrap_err().to_string();
+        assert!(e.contains("correlation") && e.contains("none"), "{e}");
+    }
 
     #[test]
     fn the_correlation_finds_a_known_delay() {

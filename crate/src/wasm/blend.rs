@@ -1,12 +1,12 @@
 //! The functions for new gaits (docs/blend.md; docs/js-api.md, "Functions"): plain models
 //! and rigs in, a plain model (and rig) out.
 
-use js_sys::{Array, Reflect};
+use js_sys::Array;
 use wasm_bindgen::prelude::*;
 
 use super::share::{model_from_js, rig_from_js, ModelAndRig};
-use super::to_js;
-use crate::blend::{blend_with, retime, Align};
+use super::{convert::read_options, to_js};
+use crate::blend::{blend_with, retime, BlendOptions, BLEND_OPTION_FIELDS};
 use crate::model::GaitModel;
 
 /// `blendModels(models, weights, options?)`: [`blend_with`], options `{ align }`.
@@ -23,21 +23,9 @@ pub fn blend_models(
     let models: Vec<GaitModel> = (Array::from(&models).iter().enumerate())
         .map(|(i, m)| model_from_js(m, &format!("models[{i}]: must be a model object")))
         .collect::<Result<_, _>>()?;
-    let align = match options.is_undefined() || options.is_null() {
-        true => JsValue::UNDEFINED,
-        false => Reflect::get(&options, &JsValue::from_str("align"))
-            .map_err(|_| JsError::new("options: must be an object { align }"))?,
-    };
-    let align = match align.as_string().as_deref() {
-        None if align.is_undefined() => Align::Correlation,
-        Some("correlation") => Align::Correlation,
-        Some("none") => Align::None,
-        _ => {
-            return Err(JsError::new(
-                "options.align: must be \"correlation\" or \"none\"",
-            ))
-        }
-    };
+    let example = "{ align: \"none\" }";
+    let options: Option<BlendOptions> = read_options(options, &BLEND_OPTION_FIELDS, example)?;
+    let align = options.unwrap_or_default().align;
     let refs: Vec<&GaitModel> = models.iter().collect();
     to_js(&blend_with(&refs, weights, align)?.model)
 }
