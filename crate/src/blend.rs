@@ -407,7 +407,10 @@ mod tests {
         let read = |json: &str| serde_json::from_str::<BlendOptions>(json).map(|o| o.align);
         assert_eq!(read("{}").unwrap(), Align::Correlation);
         assert_eq!(read(r#"{"align":"none"}"#).unwrap(), Align::None);
-        assert_eq!(read(r#"{"align":"correlation"}"#).unwrap(), Align::Correlation);
+        assert_eq!(
+            read(r#"{"align":"correlation"}"#).unwrap(),
+            Align::Correlation
+        );
         let e = read(r#"{"align":"peak"}"#).unwrap_err().to_string();
         assert!(e.contains("correlation") && e.contains("none"), "{e}");
     }

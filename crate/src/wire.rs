@@ -13,6 +13,7 @@
 
 use std::cell::RefCell;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
@@ -33,7 +34,34 @@ struct Buffer {
     /// By the array's address and length: the same array, not an equal one, so that a value
     /// of many equal arrays costs no comparisons (hashing by content would cost as much as
     /// copying).
-    placed: HashMap<(usize, usize), usize>,
+    placed: HashMap<(usize, usize), usize, BuildHasherDefault<AddressHasher>>,
+}
+
+/// The hasher of [`Buffer::placed`], whose keys are this module's own addresses and lengths
+/// (never a caller's data, so nothing to flood): a rotate, xor and multiply per word, as
+/// rustc's FxHash does. std's SipHash took 14 % of a 16-signal summary's writing (callgrind,
+/// natively).
+#[derive(Default)]
+struct AddressHasher(u64);
+
+impl Hasher for AddressHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        bytes.iter().for_each(|&b| self.write_u64(u64::from(b)));
+    }
+
+    fn write_u64(&mut self, word: u64) {
+        self.0 = (self.0.rotate_left(5) ^ word).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+
+    fn write_usize(&mut self, word: usize) {
+        self.write_u64(word as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        // The product's low bits, which pick the bucket, depend only on the words' low bits
+        // (zero in an aligned address): the high bits are brought down.
+        self.0.rotate_left(26)
+    }
 }
 
 impl Buffer {
