@@ -19,10 +19,8 @@ pub const WEIGHT_SUM_TOLERANCE: f64 = 1e-6;
 /// Grid points per stride of the correlation search before its Newton refinement.
 const ALIGN_GRID: usize = 720;
 
-/// How the models are phase-aligned before their coefficients are interpolated (in options,
-/// `"correlation"` or `"none"`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
+/// How the models are phase-aligned before their coefficients are interpolated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Align {
     /// Each model is shifted by the delay that maximises the summed cross-correlation of its
     /// angle signals with the reference model's over one stride (docs/blend.md, section 2).
@@ -32,15 +30,21 @@ pub enum Align {
     None,
 }
 
-/// The options of a blend from outside (`blendModels(models, weights, { align })`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
-pub struct BlendOptions {
-    /// How the models are aligned (default: by correlation).
-    #[serde(default)]
-    pub align: Align,
+impl Align {
+    /// The names an option gives the alignments, in [`Align::from_name`]'s order.
+    pub const NAMES: [&'static str; 2] = ["correlation", "none"];
+
+    /// The alignment an option names (`"correlation"` or `"none"`), `None` for any other.
+    pub fn from_name(name: &str) -> Option<Align> {
+        match name {
+            "correlation" => Some(Align::Correlation),
+            "none" => Some(Align::None),
+            _ => None,
+        }
+    }
 }
 
-/// The names [`BlendOptions`] reads, for [`crate::settings::check_option_names`].
+/// The names `blendModels`' options may have, for [`crate::settings::check_option_names`].
 pub const BLEND_OPTION_FIELDS: [&str; 1] = ["align"];
 
 /// A blend and what it did.
@@ -403,16 +407,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn blend_options_read_align_by_name() {
-        let read = |json: &str| serde_json::from_str::<BlendOptions>(json).map(|o| o.align);
-        assert_eq!(read("{}").unwrap(), Align::Correlation);
-        assert_eq!(read(r#"{"align":"none"}"#).unwrap(), Align::None);
-        assert_eq!(
-            read(r#"{"align":"correlation"}"#).unwrap(),
-            Align::Correlation
-        );
-        let e = read(r#"{"align":"peak"}"#).unwrap_err().to_string();
-        assert!(e.contains("correlation") && e.contains("none"), "{e}");
+    fn alignments_are_read_by_name() {
+        assert_eq!(Align::from_name("correlation"), Some(Align::Correlation));
+        assert_eq!(Align::from_name("none"), Some(Align::None));
+        assert_eq!(Align::from_name("peak"), None);
+        let named: Vec<_> = Align::NAMES.iter().map(|n| Align::from_name(n)).collect();
+        assert_eq!(named, [Some(Align::Correlation), Some(Align::None)]);
     }
 
     #[test]

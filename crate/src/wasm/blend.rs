@@ -1,12 +1,12 @@
 //! The functions for new gaits (docs/blend.md; docs/js-api.md, "Functions"): plain models
 //! and rigs in, a plain model (and rig) out.
 
-use js_sys::Array;
+use js_sys::{Array, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::share::{model_from_js, rig_from_js, ModelAndRig};
-use super::{convert::read_options, to_js};
-use crate::blend::{blend_with, retime, BlendOptions, BLEND_OPTION_FIELDS};
+use super::{convert::option_names, optional, to_js};
+use crate::blend::{blend_with, retime, Align, BLEND_OPTION_FIELDS};
 use crate::model::GaitModel;
 
 /// `blendModels(models, weights, options?)`: [`blend_with`], options `{ align }`.
@@ -23,11 +23,19 @@ pub fn blend_models(
     let models: Vec<GaitModel> = (Array::from(&models).iter().enumerate())
         .map(|(i, m)| model_from_js(m, &format!("models[{i}]: must be a model object")))
         .collect::<Result<_, _>>()?;
-    let example = "{ align: \"none\" }";
-    let options: Option<BlendOptions> = read_options(options, &BLEND_OPTION_FIELDS, example)?;
-    let align = options.unwrap_or_default().align;
+    let align = optional(options, |o| {
+        option_names(&o, &BLEND_OPTION_FIELDS, "{ align: \"none\" }")?;
+        let align = Reflect::get(&o, &JsValue::from_str("align")).unwrap_or(JsValue::UNDEFINED);
+        match align.is_undefined() {
+            true => Ok(Align::default()),
+            false => (align.as_string().as_deref().and_then(Align::from_name)).ok_or_else(|| {
+                let names = Align::NAMES.map(|n| format!("\"{n}\""));
+                JsError::new(&format!("options: align: must be {}", names.join(" or ")))
+            }),
+        }
+    })?;
     let refs: Vec<&GaitModel> = models.iter().collect();
-    to_js(&blend_with(&refs, weights, align)?.model)
+    to_js(&blend_with(&refs, weights, align.unwrap_or_default())?.model)
 }
 
 /// `retimeModel(model, strideScale)`: [`retime`], the stride `strideScale` times as long.

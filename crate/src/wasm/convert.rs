@@ -89,16 +89,7 @@ pub(crate) fn read_options<T: DeserializeOwned>(
     example: &str,
 ) -> Result<Option<T>, JsError> {
     optional(options, |options| {
-        if !options.is_object() || Array::is_array(&options) {
-            let message = format!("options: must be an object such as {example}");
-            return Err(JsError::new(&message));
-        }
-        let keys = Object::keys(&Object::from(options.clone()));
-        let names: Vec<String> = keys
-            .iter()
-            .map(|k| k.as_string().unwrap_or_default())
-            .collect();
-        crate::settings::check_option_names(&names, fields)?;
+        let (keys, names) = option_names(&options, fields, example)?;
         serde_wasm_bindgen::from_value(options.clone()).map_err(|e| {
             // The first option that fails alone is the one to name.
             for (key, name) in keys.iter().zip(&names) {
@@ -121,6 +112,26 @@ pub(crate) fn read_options<T: DeserializeOwned>(
             ))
         })
     })
+}
+
+/// An options object's keys, as JS values and as names, once it is checked to be an object
+/// whose keys are all in `fields` (`example` shown for a value that is no object).
+pub(crate) fn option_names(
+    options: &JsValue,
+    fields: &[&str],
+    example: &str,
+) -> Result<(Array, Vec<String>), JsError> {
+    if !options.is_object() || Array::is_array(options) {
+        let message = format!("options: must be an object such as {example}");
+        return Err(JsError::new(&message));
+    }
+    let keys = Object::keys(&Object::from(options.clone()));
+    let names: Vec<String> = keys
+        .iter()
+        .map(|k| k.as_string().unwrap_or_default())
+        .collect();
+    crate::settings::check_option_names(&names, fields)?;
+    Ok((keys, names))
 }
 
 /// Reads the analysis options object (`undefined` or `null` for all defaults).
