@@ -7,6 +7,7 @@
 use crate::chains::{detect_preset, validate_chains, Chain};
 use crate::condition::plan::StridePlan;
 use crate::error::{Error, Result};
+use crate::fft::Complex;
 use crate::gait::GaitEvents;
 use crate::kinematics::{self, Kinematics};
 use crate::model::estimate::{clip_error, clip_error_at, Grids, Plans};
@@ -16,7 +17,7 @@ use crate::model::{
 use crate::parse::{parse, Content, Layout, ParseOptions, Parsed};
 use crate::rig::Rig;
 use crate::settings::{Settings, StartFrame};
-use crate::spectrum::{stride_harmonics, Spectrum};
+use crate::spectrum::Spectrum;
 use crate::synthesis::side_lags;
 use crate::track::{resolve_fps, Tracks};
 
@@ -202,13 +203,13 @@ impl Pipeline {
     ) -> Result<(Vec<f64>, SeriesError)> {
         let points = plot_points(components, analysis.settings.samples);
         let sa = analysis.series_signal(signal, components)?;
-        let model = closed_form(sa, components, &analysis.settings);
+        let (model, dft) = closed_form(&mut self.plans, sa, components, &analysis.settings);
         let mut out = vec![0.0; points];
         let analyzer = self.plans.plot_analyzer(points)?;
         analyzer.series_into(&model.amplitude, &model.phase, &mut out);
         let harmonics = components / sa.conditioned.repeats.max(1);
         let series = CompiledSeries::new(&model, analysis.model.period_s(), analysis.model.repeats);
-        let error = (self.plans).stride_error(&sa.conditioned, &model, &series, harmonics)?;
+        let error = (self.plans).stride_error(&sa.conditioned, &model, &series, harmonics, &dft)?;
         Ok((out, error))
     }
 
@@ -272,7 +273,7 @@ impl Pipeline {
                 clip_error: SeriesError { rms: 0.0, max: 0.0 },
                 mean_stride,
             };
-            let model = closed_form(&sa, components, settings);
+            let (model, dft) = closed_form(&mut self.plans, &sa, components, settings);
             // Compiled once for the stride grid's error and the clip's.
             let series = CompiledSeries::new(&model, period_s, settings.repeats);
             if settings.keep_grids {
@@ -281,7 +282,7 @@ impl Pipeline {
             } else {
                 let harmonics = components / settings.repeats;
                 sa.error =
-                    (self.plans).stride_error(&sa.conditioned, &model, &series, harmonics)?;
+                    (self.plans).stride_error(&sa.conditioned, &model, &series, harmonics, &dft)?;
             }
             compiled.push(series);
             models.push(model);
@@ -362,13 +363,22 @@ fn chains_for(tracks: &Tracks, settings: &Settings) -> Result<(Vec<Chain>, Optio
     Ok((p.all_chains(), Some(p.name)))
 }
 
-/// The model of one conditioned signal from the closed form: no spline sampling, no N-point
-/// FFT.
-fn closed_form(sa: &SignalAnalysis, components: usize, settings: &Settings) -> SignalModel {
+/// The model of one conditioned signal from the closed form
+/// ([`crate::spectrum::stride_harmonics`], by the plans' tables): no spline sampling, no
+/// N-point FFT. Also the stride's L-point DFT, which its error estimate reads.
+fn closed_form(
+    plans: &mut Plans,
+    sa: &SignalAnalysis,
+    components: usize,
+    settings: &Settings,
+) -> (SignalModel, Vec<Complex<f64>>) {
     let c = &sa.conditioned;
-    let harmonics = stride_harmonics(&c.stride, components / c.repeats.max(1));
+    let tables = plans.stride_tables(c.stride.len(), components / c.repeats.max(1));
+    let dft = tables.dft(&c.stride);
+    let harmonics = tables.harmonics(&dft);
     let (samples, thesis) = (settings.samples, settings.thesis_exact);
-    SignalModel::from_harmonics(&sa.signal, c, &harmonics, components, samples, thesis)
+    let model = SignalModel::from_harmonics(&sa.signal, c, &harmonics, components, samples, thesis);
+    (model, dft)
 }
 
 /// What a run keeps from reading the file.

@@ -112,14 +112,48 @@ impl Analyzer {
     /// real FFT: `out[i] = a0 + sum_{k=1..K} amplitude[k] cos(2 pi k i / N + phase[k])`, where
     /// `amplitude` and `phase` hold bins `0 ..= K` (K below N/2).
     pub fn series_into(&mut self, amplitude: &[f64], phase: &[f64], out: &mut [f64]) {
+        let k_max = amplitude.len().min(phase.len());
+        self.inverse_into(
+            k_max,
+            |k, scale| Complex::from_polar(amplitude[k] * scale, phase[k]),
+            out,
+        );
+    }
+
+    /// [`Analyzer::series_into`] with each phase given by its cosine and sine (`cos[k]`,
+    /// `sin[k]` of `phase[k]`), for a caller that has them already: the same numbers, with no
+    /// trigonometry.
+    pub fn series_of_phasors_into(
+        &mut self,
+        amplitude: &[f64],
+        cos: &[f64],
+        sin: &[f64],
+        out: &mut [f64],
+    ) {
+        let k_max = amplitude.len().min(cos.len()).min(sin.len());
+        // As `Complex::from_polar` makes it: the scaled amplitude times the cosine and sine.
+        let bin = |k: usize, scale: f64| {
+            let a = amplitude[k] * scale;
+            Complex::new(a * cos[k], a * sin[k])
+        };
+        self.inverse_into(k_max, bin, out);
+    }
+
+    /// The inverse real FFT of bins `0 .. k_max` (clamped below N/2), bin k being
+    /// `bin(k, scale)`, divided by N into `out`.
+    fn inverse_into(
+        &mut self,
+        k_max: usize,
+        bin: impl Fn(usize, f64) -> Complex<f64>,
+        out: &mut [f64],
+    ) {
         let half = self.samples() / 2;
         let n = self.samples() as f64;
         self.complex_buf.fill(Complex::new(0.0, 0.0));
-        let k_max = amplitude.len().min(phase.len()).min(half);
-        for k in 0..k_max {
+        for k in 0..k_max.min(half) {
             // Bin 0 counts once in the inverse sum, every other bin twice (with its mirror).
             let scale = if k == 0 { n } else { n / 2.0 };
-            self.complex_buf[k] = Complex::from_polar(amplitude[k] * scale, phase[k]);
+            self.complex_buf[k] = bin(k, scale);
         }
         // The inverse reads bins 0 and N/2 as real, which they are for a cosine series.
         self.fft.inverse(&self.complex_buf, &mut self.real_buf);
@@ -216,14 +250,11 @@ mod tests {
 /// N-point FFT of the upsampled R-stride extension divided by N, up to aliasing of about
 /// 1e-14 of the largest coefficient: the model needs no spline sampling and no FFT of N points.
 pub fn stride_harmonics(stride: &[f64], harmonics: usize) -> Vec<Complex<f64>> {
-    let l = stride.len();
-    if l == 0 {
+    if stride.is_empty() {
         return vec![Complex::new(0.0, 0.0); harmonics + 1];
     }
-    let p = stride_dft(stride);
-    (0..=harmonics)
-        .map(|h| p[h % l] * spline_kernel(h, l))
-        .collect()
+    let tables = StrideTables::new(stride.len(), harmonics);
+    tables.harmonics(&tables.dft(stride))
 }
 
 /// The L-point DFT `P_j = sum_n x[n] e^(-2 pi i j n / L)` of one stride, directly: strides are
@@ -232,16 +263,91 @@ pub fn stride_dft(stride: &[f64]) -> Vec<Complex<f64>> {
     (0..stride.len()).map(|j| dft_bin(stride, j)).collect()
 }
 
-/// Bin j of [`stride_dft`], the twiddles by rotation.
+/// Bin j of [`stride_dft`], the twiddles by rotation ([`twiddles`]).
 pub fn dft_bin(stride: &[f64], j: usize) -> Complex<f64> {
-    let step = Complex::from_polar(1.0, -std::f64::consts::TAU * j as f64 / stride.len() as f64);
-    let mut w = Complex::new(1.0, 0.0);
+    dot(twiddles(stride.len(), j), stride)
+}
+
+/// The twiddles `e^(-2 pi i j n / L)`, `n = 0 .. L`, of bin j, by rotation: one `sin` and
+/// `cos` per bin, not per term.
+fn twiddles(l: usize, j: usize) -> impl Iterator<Item = Complex<f64>> {
+    let step = Complex::from_polar(1.0, -std::f64::consts::TAU * j as f64 / l as f64);
+    std::iter::successors(Some(Complex::new(1.0, 0.0)), move |w| Some(w * step)).take(l)
+}
+
+/// `sum_n w_n x[n]`, in order.
+fn dot(w: impl Iterator<Item = Complex<f64>>, x: &[f64]) -> Complex<f64> {
     let mut sum = Complex::new(0.0, 0.0);
-    for &x in stride {
+    for (w, &x) in w.zip(x) {
         sum += w * x;
-        w *= step;
     }
     sum
+}
+
+/// The largest stride whose twiddles [`StrideTables`] keeps (L^2 of them, 1 MiB): longer
+/// strides make theirs per bin, as [`dft_bin`] does.
+const MAX_TABLED_FRAMES: usize = 256;
+
+/// What the closed form ([`stride_harmonics`]) needs for strides of L frames and H harmonics
+/// beyond the stride's own values, made once for every signal of an analysis: the DFT's
+/// twiddles (as [`dft_bin`] makes them, so the bins are the same numbers) and the spline's
+/// kernel ([`spline_kernel`]) of harmonics `0 ..= H`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StrideTables {
+    frames: usize,
+    /// Row j holds bin j's twiddles; empty above [`MAX_TABLED_FRAMES`].
+    twiddles: Vec<Complex<f64>>,
+    kernel: Vec<f64>,
+}
+
+impl StrideTables {
+    /// The tables of strides of `frames` frames (at least 1) and harmonics `0 ..= harmonics`.
+    pub fn new(frames: usize, harmonics: usize) -> StrideTables {
+        let l = frames.max(1);
+        let twiddles = if l <= MAX_TABLED_FRAMES {
+            (0..l).flat_map(|j| twiddles(l, j)).collect()
+        } else {
+            Vec::new()
+        };
+        StrideTables {
+            frames: l,
+            twiddles,
+            kernel: (0..=harmonics).map(|h| spline_kernel(h, l)).collect(),
+        }
+    }
+
+    /// True when these are the tables of `frames` and `harmonics`.
+    pub fn fits(&self, frames: usize, harmonics: usize) -> bool {
+        self.frames == frames && self.kernel.len() == harmonics + 1
+    }
+
+    /// [`spline_kernel`] of harmonics `0 ..= H`.
+    pub fn kernel(&self) -> &[f64] {
+        &self.kernel
+    }
+
+    /// [`stride_dft`] of a stride of the tables' L frames, the same numbers.
+    pub fn dft(&self, stride: &[f64]) -> Vec<Complex<f64>> {
+        let l = stride.len();
+        if l != self.frames || self.twiddles.is_empty() {
+            return stride_dft(stride);
+        }
+        (self.twiddles.chunks_exact(l))
+            .map(|row| dot(row.iter().copied(), stride))
+            .collect()
+    }
+
+    /// The spline's stride harmonics `0 ..= H` from its stride's DFT `p` ([`StrideTables::dft`]),
+    /// as [`stride_harmonics`] gives them.
+    pub fn harmonics(&self, p: &[Complex<f64>]) -> Vec<Complex<f64>> {
+        let l = p.len();
+        if l == 0 {
+            return vec![Complex::new(0.0, 0.0); self.kernel.len()];
+        }
+        (self.kernel.iter().enumerate())
+            .map(|(h, k)| p[h % l] * *k)
+            .collect()
+    }
 }
 
 /// The factor `sinc^4(h / L) 3 / (2 + cos(2 pi h / L)) / L` that takes `P_(h mod L)` to the
@@ -272,6 +378,37 @@ pub fn tail_energy(stride: &[f64], harmonics: usize) -> f64 {
 mod closed_form_tests {
     use super::*;
     use crate::resample::upsample;
+
+    /// The tables give the very numbers of the direct DFT and kernel, for a tabled stride and
+    /// one too long to table.
+    #[test]
+    fn the_tables_are_the_direct_dft_and_kernel() {
+        for l in [23, MAX_TABLED_FRAMES + 3] {
+            let stride: Vec<f64> = (0..l).map(|i| ((i * 37) % 11) as f64 - 4.5).collect();
+            let tables = StrideTables::new(l, 60);
+            assert!(tables.fits(l, 60) && !tables.fits(l, 61) && !tables.fits(l + 1, 60));
+            let p = tables.dft(&stride);
+            assert_eq!(p, stride_dft(&stride));
+            let direct: Vec<Complex<f64>> =
+                (0..=60).map(|h| p[h % l] * spline_kernel(h, l)).collect();
+            assert_eq!(tables.harmonics(&p), direct);
+            assert_eq!(stride_harmonics(&stride, 60), direct);
+        }
+        assert_eq!(stride_harmonics(&[], 3), vec![Complex::new(0.0, 0.0); 4]);
+    }
+
+    /// With the phases' cosines and sines given, the series is the same numbers.
+    #[test]
+    fn the_series_of_phasors_is_the_series() {
+        let amp: Vec<f64> = (0..40).map(|k| 1.0 / (1.0 + k as f64)).collect();
+        let phase: Vec<f64> = (0..40).map(|k| 0.37 * k as f64 - 2.0).collect();
+        let (sin, cos): (Vec<f64>, Vec<f64>) = phase.iter().map(|p| p.sin_cos()).unzip();
+        let mut a = Analyzer::new(256).unwrap();
+        let (mut y, mut z) = (vec![0.0; 256], vec![0.0; 256]);
+        a.series_into(&amp, &phase, &mut y);
+        a.series_of_phasors_into(&amp, &cos, &sin, &mut z);
+        assert_eq!(y, z);
+    }
 
     #[test]
     fn closed_form_matches_the_full_fft() {

@@ -8,8 +8,9 @@ use super::SignalModel;
 use super::{error_between, reconstruct_into, CompiledSeries, GaitModel, SeriesError};
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
+use crate::fft::Complex;
 use crate::resample::PeriodicSpline;
-use crate::spectrum::{Analyzer, Spectrum};
+use crate::spectrum::{Analyzer, Spectrum, StrideTables};
 
 /// The FFT plans and buffers an analysis reuses: the N-point analyzer, the lean analysis's
 /// stride grid and a chart series' analyzer, each planned again only for a new size.
@@ -18,6 +19,7 @@ pub struct Plans {
     analyzer: Option<Analyzer>,
     stride_grid: Option<StrideGrid>,
     plot_analyzer: Option<Analyzer>,
+    stride_tables: Option<StrideTables>,
 }
 
 impl Plans {
@@ -39,9 +41,20 @@ impl Plans {
         planned(&mut self.plot_analyzer, points)
     }
 
+    /// The closed form's tables for strides of `frames` frames and `harmonics` stride
+    /// harmonics, made anew only for another (L, H): every signal of an analysis shares them.
+    pub fn stride_tables(&mut self, frames: usize, harmonics: usize) -> &StrideTables {
+        let slot = &mut self.stride_tables;
+        if !slot.as_ref().is_some_and(|t| t.fits(frames, harmonics)) {
+            *slot = None;
+        }
+        slot.get_or_insert_with(|| StrideTables::new(frames, harmonics))
+    }
+
     /// The error of a lean analysis: the model's series against the spline through the
     /// conditioned stride, on the stride grid for `harmonics` stride harmonics
-    /// ([`stride_grid_points`]); `series` is `model` compiled.
+    /// ([`stride_grid_points`]); `series` is `model` compiled and `dft` the stride's L-point
+    /// DFT ([`crate::spectrum::stride_dft`]).
     ///
     /// # Errors
     ///
@@ -52,6 +65,7 @@ impl Plans {
         model: &SignalModel,
         series: &CompiledSeries,
         harmonics: usize,
+        dft: &[Complex<f64>],
     ) -> Result<SeriesError> {
         let points = stride_grid_points(c.stride_frames, harmonics);
         if self
@@ -65,7 +79,7 @@ impl Plans {
             .stride_grid
             .as_mut()
             .ok_or_else(|| Error::analysis("internal: no FFT plan"))?;
-        Ok(grid.error(c, model, series))
+        Ok(grid.error(c, model, series, dft))
     }
 }
 
@@ -207,7 +221,8 @@ mod tests {
         assert_eq!(grids.error, sa.error);
         let h = a.model.components / a.model.repeats;
         let series = CompiledSeries::new(sm, a.model.period_s(), a.model.repeats);
-        let lean = plans.stride_error(&sa.conditioned, sm, &series, h).unwrap();
+        let dft = crate::spectrum::stride_dft(&sa.conditioned.stride);
+        let lean = (plans.stride_error(&sa.conditioned, sm, &series, h, &dft)).unwrap();
         assert!(
             (lean.rms - sa.error.rms).abs() < 1e-6,
             "{lean:?} {:?}",

@@ -279,6 +279,10 @@ pub struct CompiledSeries {
     re: Vec<f64>,
     /// Imaginary parts.
     im: Vec<f64>,
+    /// The cosines of the phases of the same bins (also where the amplitude was dropped).
+    cos: Vec<f64>,
+    /// Their sines.
+    sin: Vec<f64>,
     /// Bin spacing of the coefficients.
     step: usize,
     /// The series' period T, seconds.
@@ -297,19 +301,40 @@ impl CompiledSeries {
         } else {
             1
         };
-        let (mut re, mut im) = (Vec::new(), Vec::new());
+        let count = n.div_ceil(step);
+        let mut c = CompiledSeries {
+            re: Vec::with_capacity(count),
+            im: Vec::with_capacity(count),
+            cos: Vec::with_capacity(count),
+            sin: Vec::with_capacity(count),
+            step,
+            period_s,
+        };
         for k in (0..n).step_by(step) {
             let (sp, cp) = signal.phase[k].sin_cos();
             let a = if keep(k) { signal.amplitude[k] } else { 0.0 };
-            re.push(a * cp);
-            im.push(a * sp);
+            c.re.push(a * cp);
+            c.im.push(a * sp);
+            c.cos.push(cp);
+            c.sin.push(sp);
         }
-        CompiledSeries {
-            re,
-            im,
-            step,
-            period_s,
+        c
+    }
+
+    /// The cosines and sines of the phases of bins `0, every, 2 every, ...`, `count` of them,
+    /// as compiled (`phase.sin_cos()`), so that a caller needs no trigonometry of its own;
+    /// `None` when the series does not hold those bins.
+    pub fn phase_trig(&self, every: usize, count: usize) -> Option<(Vec<f64>, Vec<f64>)> {
+        if every == 0 || every % self.step != 0 {
+            return None;
         }
+        let stride = every / self.step;
+        let last = count.checked_sub(1).map_or(0, |c| c * stride);
+        if count > 0 && last >= self.cos.len() {
+            return None;
+        }
+        let pick = |v: &[f64]| v.iter().step_by(stride).take(count).copied().collect();
+        Some((pick(&self.cos), pick(&self.sin)))
     }
 
     /// How many times the series repeats within its period T: `repeats` when it holds only
@@ -583,6 +608,13 @@ mod tests {
         let m = model(amp, ph);
         let c = CompiledSeries::new(&m, 1.7, 3);
         assert_eq!(c.step, 3);
+        // The phases' trigonometry, every R-th bin or every 2R-th, as the phases give it.
+        let (cos, sin) = c.phase_trig(3, 11).unwrap();
+        for (h, (cos, sin)) in cos.iter().zip(&sin).enumerate() {
+            assert_eq!((*sin, *cos), m.phase[3 * h].sin_cos());
+        }
+        assert_eq!(c.phase_trig(6, 6).unwrap().0[5], m.phase[30].cos());
+        assert!(c.phase_trig(6, 7).is_none() && c.phase_trig(2, 3).is_none());
         for i in 0..50 {
             let t = i as f64 * 0.0931 - 1.0;
             assert!((c.eval(t) - m.series(1.7, t)).abs() < 1e-12, "t {t}");

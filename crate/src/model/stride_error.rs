@@ -6,7 +6,7 @@ use crate::condition::Conditioned;
 use crate::error::Result;
 use crate::fft::Complex;
 use crate::resample::PeriodicSpline;
-use crate::spectrum::{dft_bin, spline_kernel, Analyzer};
+use crate::spectrum::{spline_kernel, Analyzer};
 
 /// Points per stride of the grid on which a lean analysis looks for each series' largest
 /// error, for a stride of L frames and a series of H stride harmonics. The residual is
@@ -75,19 +75,30 @@ impl StrideGrid {
     /// harmonics `R h` against the spline's, plus the energy of the spline's harmonics above
     /// the model's. The maximum is refined from the grid's highest peaks by a golden-section
     /// search on the exact residual, so that it does not depend on the grid either. `series`
-    /// is `model` compiled ([`CompiledSeries::new`], with the analysis's repeats).
+    /// is `model` compiled ([`CompiledSeries::new`], with the analysis's repeats) and `dft`
+    /// the stride's L-point DFT ([`crate::spectrum::stride_dft`]), which the closed form has
+    /// made already.
     pub fn error(
         &mut self,
         c: &Conditioned,
         model: &SignalModel,
         series: &CompiledSeries,
+        dft: &[Complex<f64>],
     ) -> SeriesError {
         let g = self.analyzer.samples();
         let r = c.repeats.max(1);
         let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
         let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
-        let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
-        let rms = self.mean_square(&c.stride, &amp, &phase).sqrt();
+        // The phases' cosines and sines, as the compiled series made them.
+        let (cos, sin) = series.phase_trig(r, bins).unwrap_or_else(|| {
+            (0..bins)
+                .map(|h| {
+                    let (sin, cos) = model.phase[r * h].sin_cos();
+                    (cos, sin)
+                })
+                .unzip()
+        });
+        let rms = self.mean_square(dft, &amp, &cos, &sin).sqrt();
         let StrideGrid {
             analyzer,
             spline: spline_grid,
@@ -96,7 +107,7 @@ impl StrideGrid {
         } = self;
         let spline = PeriodicSpline::new(&c.stride);
         spline.sample_into(spline_grid);
-        analyzer.series_into(&amp, &phase, residual);
+        analyzer.series_of_phasors_into(&amp, &cos, &sin, residual);
         let mut grid_max = 0.0f64;
         for (d, y) in residual.iter_mut().zip(spline_grid.iter()) {
             *d = (*d - y).abs();
@@ -140,12 +151,13 @@ impl StrideGrid {
         SeriesError { rms, max }
     }
 
-    /// The mean square over one stride of the series of stride harmonics `amp`, `phase`
-    /// (harmonic h: `amp[h] cos(2 pi h u + phase[h])`, u in strides) minus the spline through
-    /// `stride`, by Parseval: `d_0^2 + 2 sum_h |d_h|^2` over the harmonics' differences `d_h`,
-    /// the spline's harmonics above the series' included.
-    fn mean_square(&mut self, stride: &[f64], amp: &[f64], phase: &[f64]) -> f64 {
-        let l = stride.len();
+    /// The mean square over one stride of the series of stride harmonics `amp` (harmonic h:
+    /// `amp[h] cos(2 pi h u + phase[h])`, u in strides, the phase given by its `cos` and `sin`)
+    /// minus the spline through the stride whose L-point DFT is `dft`, by Parseval:
+    /// `d_0^2 + 2 sum_h |d_h|^2` over the harmonics' differences `d_h`, the spline's harmonics
+    /// above the series' included.
+    fn mean_square(&mut self, dft: &[Complex<f64>], amp: &[f64], cos: &[f64], sin: &[f64]) -> f64 {
+        let l = dft.len();
         if l == 0 {
             return amp.iter().map(|a| a * a / 2.0).sum();
         }
@@ -155,11 +167,16 @@ impl StrideGrid {
             Some(p) if fresh(p) => p,
             _ => self.parseval.insert(Parseval::new(l, above)),
         };
-        let p = real_dft(stride);
+        let p = real_dft(dft);
         let mut ms = 0.0;
-        for (h, ((a, ph), k)) in amp.iter().zip(phase).zip(&weights.kernel).enumerate() {
+        for (h, (((a, cos), sin), k)) in amp
+            .iter()
+            .zip(cos)
+            .zip(sin)
+            .zip(&weights.kernel)
+            .enumerate()
+        {
             let spline = p[h % l] * *k;
-            let (sin, cos) = ph.sin_cos();
             if h == 0 {
                 // The series' constant is a cos(phase); the spline's is real (its mean).
                 let d = a * cos - spline.re;
@@ -197,17 +214,16 @@ impl Parseval {
     }
 }
 
-/// The L-point DFT of real values, each bin above L/2 the conjugate of its mirror: half the
-/// work of [`crate::spectrum::stride_dft`], equal to it within rounding (which the error
-/// measure, a difference of coefficients and a sum of squares, does not see).
-fn real_dft(stride: &[f64]) -> Vec<Complex<f64>> {
-    let l = stride.len();
-    let mut p = vec![Complex::new(0.0, 0.0); l];
-    for j in 0..=l / 2 {
-        let sum = dft_bin(stride, j);
-        p[j] = sum;
-        if j != 0 && l - j != j {
-            p[l - j] = sum.conj();
+/// A real stride's L-point DFT `dft` with each bin above L/2 replaced by the conjugate of its
+/// mirror: exactly conjugate symmetric, as a real signal's spectrum is, where the bins made
+/// one by one differ from it in rounding (which the error measure, a difference of
+/// coefficients and a sum of squares, does not see).
+fn real_dft(dft: &[Complex<f64>]) -> Vec<Complex<f64>> {
+    let l = dft.len();
+    let mut p = dft.to_vec();
+    for j in 1..=l / 2 {
+        if l - j != j {
+            p[l - j] = dft[j].conj();
         }
     }
     p
@@ -296,9 +312,11 @@ mod tests {
                 .collect();
             let phase: Vec<f64> = c.iter().map(|v| v.im.atan2(v.re) - perturb).collect();
             let mut grid = StrideGrid::new(1024).unwrap();
-            let fast = grid.mean_square(&stride, &amp, &phase);
+            let dft = crate::spectrum::stride_dft(&stride);
+            let (sin, cos): (Vec<f64>, Vec<f64>) = phase.iter().map(|p| p.sin_cos()).unzip();
+            let fast = grid.mean_square(&dft, &amp, &cos, &sin);
             // Twice, to use the cached tail weights.
-            assert_eq!(fast, grid.mean_square(&stride, &amp, &phase));
+            assert_eq!(fast, grid.mean_square(&dft, &amp, &cos, &sin));
             let slow = (0..dense)
                 .map(|i| {
                     let u = i as f64 / dense as f64;
