@@ -141,15 +141,21 @@ pub fn clip_error(
         (model.repeats * model.stride_frames / series.repeats_per_period().max(1)).max(1);
     let start = signal.start_frame % period_frames;
     let synth: Vec<f64> = if period_frames <= n_frames {
-        let one_period: Vec<f64> = (0..period_frames)
-            .map(|j| signal.bias + series.eval(j as f64 / fps))
+        let times_s: Vec<f64> = (0..period_frames).map(|j| j as f64 / fps).collect();
+        let one_period: Vec<f64> = (series.eval_all(&times_s).iter())
+            .map(|v| signal.bias + v)
             .collect();
         (0..n_frames)
             .map(|f| one_period[(f + period_frames - start) % period_frames])
             .collect()
     } else {
-        (0..n_frames)
-            .map(|f| signal.bias + series.eval((f as f64 - start as f64) / fps))
+        let times_s: Vec<f64> = (0..n_frames)
+            .map(|f| (f as f64 - start as f64) / fps)
+            .collect();
+        series
+            .eval_all(&times_s)
+            .iter()
+            .map(|v| signal.bias + v)
             .collect()
     };
     error_between(&synth, values)
@@ -164,9 +170,8 @@ pub fn clip_error_at(
     values: &[f64],
     times_s: &[f64],
 ) -> SeriesError {
-    let synth: Vec<f64> = times_s
-        .iter()
-        .map(|&t| signal.bias + series.eval(t))
+    let synth: Vec<f64> = (series.eval_all(times_s).iter())
+        .map(|v| signal.bias + v)
         .collect();
     error_between(&synth, values)
 }

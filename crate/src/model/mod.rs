@@ -348,12 +348,42 @@ impl CompiledSeries {
         self.eval_over(t_s, self.period_s)
     }
 
+    /// [`CompiledSeries::eval`] at each of `times_s`, the same numbers: four times at once, so
+    /// that four rotations run side by side instead of one after the other (each step of one
+    /// waits on the step before).
+    pub fn eval_all(&self, times_s: &[f64]) -> Vec<f64> {
+        const LANES: usize = 4;
+        let mut out = Vec::with_capacity(times_s.len());
+        for chunk in times_s.chunks(LANES) {
+            let (mut c1, mut s1) = ([1.0; LANES], [0.0; LANES]);
+            for (i, &t) in chunk.iter().enumerate() {
+                (s1[i], c1[i]) = self.turn_of(t, self.period_s);
+            }
+            let (mut ck, mut sk, mut sum) = ([1.0; LANES], [0.0; LANES], [0.0; LANES]);
+            for (re, im) in self.re.iter().zip(&self.im) {
+                for i in 0..LANES {
+                    sum[i] += re * ck[i] - im * sk[i];
+                    let next = ck[i] * c1[i] - sk[i] * s1[i];
+                    sk[i] = sk[i] * c1[i] + ck[i] * s1[i];
+                    ck[i] = next;
+                }
+            }
+            out.extend_from_slice(&sum[..chunk.len()]);
+        }
+        out
+    }
+
+    /// `(sin, cos)` of the series' fundamental at `t` in a unit whose period is `period`.
+    fn turn_of(&self, t: f64, period: f64) -> (f64, f64) {
+        let turns = (t / period * self.step as f64).rem_euclid(1.0);
+        (std::f64::consts::TAU * turns).sin_cos()
+    }
+
     /// The series at `t` in a unit whose period is `period` (the lean error's strides, where
     /// the period is R): one compiled series serves both the clip and the stride grid.
     pub fn eval_over(&self, t: f64, period: f64) -> f64 {
-        let turns = (t / period * self.step as f64).rem_euclid(1.0);
         // cos(k theta + phase) = Re(c_k e^{i k theta}), with e^{i k theta} by rotation.
-        let (s1, c1) = (std::f64::consts::TAU * turns).sin_cos();
+        let (s1, c1) = self.turn_of(t, period);
         let (mut ck, mut sk) = (1.0, 0.0);
         let mut sum = 0.0;
         for (re, im) in self.re.iter().zip(&self.im) {
@@ -615,6 +645,10 @@ mod tests {
         }
         assert_eq!(c.phase_trig(6, 6).unwrap().0[5], m.phase[30].cos());
         assert!(c.phase_trig(6, 7).is_none() && c.phase_trig(2, 3).is_none());
+        // Many times at once are the same numbers as one at a time.
+        let times: Vec<f64> = (0..11).map(|i| i as f64 * 0.173 - 0.5).collect();
+        let one: Vec<f64> = times.iter().map(|&t| c.eval(t)).collect();
+        assert_eq!(c.eval_all(&times), one);
         for i in 0..50 {
             let t = i as f64 * 0.0931 - 1.0;
             assert!((c.eval(t) - m.series(1.7, t)).abs() < 1e-12, "t {t}");
