@@ -58,6 +58,26 @@ impl PeriodicSpline {
         self.segment(j, t - j as f64)
     }
 
+    /// The spline and its first and second derivatives (per frame, per frame squared) at
+    /// position `t` frames, as [`PeriodicSpline::eval`] places it.
+    pub fn eval_with_derivatives(&self, t: f64) -> [f64; 3] {
+        let n = self.y.len();
+        if n == 0 {
+            return [0.0; 3];
+        }
+        let t = t.rem_euclid(n as f64);
+        let j = (t.floor() as usize).min(n - 1);
+        let u = t - j as f64;
+        let k = if j + 1 == n { 0 } else { j + 1 };
+        let v = 1.0 - u;
+        let (mj, mk) = (self.m[j], self.m[k]);
+        [
+            self.segment(j, u),
+            self.y[k] - self.y[j] + ((1.0 - 3.0 * v * v) * mj + (3.0 * u * u - 1.0) * mk) / 6.0,
+            v * mj + u * mk,
+        ]
+    }
+
     /// The cubic on knot interval `j` at fraction `u` in [0, 1].
     #[inline]
     fn segment(&self, j: usize, u: f64) -> f64 {
@@ -167,6 +187,27 @@ mod tests {
             assert!((s.eval(j as f64) - v).abs() < 1e-12);
         }
         assert!((s.eval(7.0) - y[0]).abs() < 1e-12, "periodic");
+    }
+
+    /// The derivatives are those of the values (central differences), and the value is
+    /// `eval`'s, anywhere in the period and beyond it.
+    #[test]
+    fn the_derivatives_are_the_slopes_of_the_values() {
+        let s = PeriodicSpline::new(&[0.5, 2.0, -1.0, 3.0, 0.0, 1.5]);
+        let h = 1e-5;
+        for i in 0..40 {
+            let t = i as f64 * 0.37 - 3.0;
+            let [v, d1, d2] = s.eval_with_derivatives(t);
+            assert_eq!(v, s.eval(t));
+            let slope = (s.eval(t + h) - s.eval(t - h)) / (2.0 * h);
+            let bend = (s.eval(t + h) - 2.0 * v + s.eval(t - h)) / (h * h);
+            assert!((d1 - slope).abs() < 1e-6, "t {t}: {d1} vs {slope}");
+            assert!((d2 - bend).abs() < 1e-3, "t {t}: {d2} vs {bend}");
+        }
+        assert_eq!(
+            PeriodicSpline::new(&[]).eval_with_derivatives(1.0),
+            [0.0; 3]
+        );
     }
 
     #[test]

@@ -373,6 +373,27 @@ impl CompiledSeries {
         out
     }
 
+    /// The series and its first and second derivatives (per unit of `t`, per unit squared) at
+    /// `t` in a unit whose period is `period`, in one pass of the rotation.
+    pub fn eval_with_derivatives_over(&self, t: f64, period: f64) -> [f64; 3] {
+        let (s1, c1) = self.turn_of(t, period);
+        // d/dt of the angle of compiled bin 1.
+        let w = std::f64::consts::TAU * self.step as f64 / period;
+        let (mut ck, mut sk) = (1.0, 0.0);
+        let (mut f, mut d1, mut d2) = (0.0, 0.0, 0.0);
+        for (k, (re, im)) in self.re.iter().zip(&self.im).enumerate() {
+            let k = k as f64;
+            let (real, imag) = (re * ck - im * sk, re * sk + im * ck);
+            f += real;
+            d1 += k * imag;
+            d2 += k * k * real;
+            let next = ck * c1 - sk * s1;
+            sk = sk * c1 + ck * s1;
+            ck = next;
+        }
+        [f, -w * d1, -w * w * d2]
+    }
+
     /// `(sin, cos)` of the series' fundamental at `t` in a unit whose period is `period`.
     fn turn_of(&self, t: f64, period: f64) -> (f64, f64) {
         let turns = (t / period * self.step as f64).rem_euclid(1.0);
@@ -649,6 +670,22 @@ mod tests {
         let times: Vec<f64> = (0..11).map(|i| i as f64 * 0.173 - 0.5).collect();
         let one: Vec<f64> = times.iter().map(|&t| c.eval(t)).collect();
         assert_eq!(c.eval_all(&times), one);
+        // The derivatives are the slopes of the values, the value eval_over's.
+        let h = 1e-6;
+        for &t in &times {
+            let [v, d1, d2] = c.eval_with_derivatives_over(t, 1.7);
+            assert_eq!(v, c.eval_over(t, 1.7));
+            let (up, down) = (c.eval_over(t + h, 1.7), c.eval_over(t - h, 1.7));
+            assert!(
+                (d1 - (up - down) / (2.0 * h)).abs() < 1e-5 * (1.0 + d1.abs()),
+                "t {t}"
+            );
+            let bend = (up - 2.0 * v + down) / (h * h);
+            assert!(
+                (d2 - bend).abs() < 1e-3 * (1.0 + d2.abs()),
+                "t {t}: {d2} vs {bend}"
+            );
+        }
         for i in 0..50 {
             let t = i as f64 * 0.0931 - 1.0;
             assert!((c.eval(t) - m.series(1.7, t)).abs() < 1e-12, "t {t}");

@@ -140,12 +140,27 @@ impl StrideGrid {
         let heights: Vec<f64> = peaks.iter().map(|p| -p.0).collect();
         let order = crate::sort::order_by(&heights);
         let frames = c.stride.len() as f64;
-        // |series - spline| at `u` strides (the series' period is R strides).
+        // series - spline at `u` strides (the series' period is R strides), and its first
+        // and second derivatives per stride.
+        let residual_at = |u: f64| {
+            let f = series.eval_with_derivatives_over(u, r as f64);
+            let s = spline.eval_with_derivatives(u * frames);
+            [
+                f[0] - s[0],
+                f[1] - s[1] * frames,
+                f[2] - s[2] * frames * frames,
+            ]
+        };
         let exact = |u: f64| (series.eval_over(u, r as f64) - spline.eval(u * frames)).abs();
         let mut max = grid_max;
         for &j in order.iter().take(REFINED_PEAKS) {
-            let i = peaks[j].1 as f64;
-            let found = golden_max(&exact, (i - 1.0) / g as f64, (i + 1.0) / g as f64);
+            let i = peaks[j].1;
+            let (lo, hi) = ((i as f64 - 1.0) / g as f64, (i as f64 + 1.0) / g as f64);
+            let y0 = residual[if i == 0 { g - 1 } else { i - 1 }];
+            let y2 = residual[if i + 1 == g { 0 } else { i + 1 }];
+            let start = (i as f64 + vertex_offset(y0, residual[i], y2)) / g as f64;
+            let found = newton_max(&residual_at, lo, hi, start)
+                .unwrap_or_else(|| golden_max(&exact, lo, hi));
             max = max.max(found);
         }
         SeriesError { rms, max }
@@ -258,6 +273,54 @@ fn tail_weights(l: usize, above: usize) -> Vec<f64> {
         .collect()
 }
 
+/// Where the parabola through `(-1, y0)`, `(0, y1)`, `(1, y2)` peaks, from 0, clamped to
+/// half a step either way (0 when it does not bend down).
+fn vertex_offset(y0: f64, y1: f64, y2: f64) -> f64 {
+    let curve = y0 - 2.0 * y1 + y2;
+    if curve < 0.0 {
+        ((y0 - y2) / (2.0 * curve)).clamp(-0.5, 0.5)
+    } else {
+        0.0
+    }
+}
+
+/// Newton steps on the derivative a residual that is exact to the last bit needs at most:
+/// from a parabola's vertex on a grid of 11 or more points per cycle (a peak missed by
+/// 1e-2 of a cycle or less) three or four reach the peak to rounding.
+const NEWTON_STEPS: usize = 8;
+
+/// The largest `|e|` on `[a, b]` near `start`, `e` and its two derivatives given by
+/// `residual`, by Newton's method on `e' = 0`: `None` when a step leaves the interval, points
+/// away from a maximum of `|e|` or does not settle in [`NEWTON_STEPS`], for the caller's
+/// golden-section search ([`golden_max`]). Near the peak the height's error falls as the
+/// square of the position's, and the position's as the square of the step before, so the
+/// height is found to the residual's own rounding in three or four evaluations where the
+/// golden-section search takes 32.
+fn newton_max(residual: &impl Fn(f64) -> [f64; 3], a: f64, b: f64, start: f64) -> Option<f64> {
+    let mut u = start;
+    let mut best = 0.0f64;
+    for _ in 0..NEWTON_STEPS {
+        let [e, d1, d2] = residual(u);
+        best = best.max(e.abs());
+        // A maximum of |e| bends towards zero (and a NaN does not).
+        let bends_down = e * d2 < 0.0;
+        if !bends_down {
+            return None;
+        }
+        let step = -d1 / d2;
+        // Settled: the next point's height differs from this one's by about `d1 step / 2`,
+        // below the last bit of `e`.
+        if (d1 * step).abs() <= 1e-17 * e.abs() {
+            return Some(best);
+        }
+        u += step;
+        if !(a..=b).contains(&u) {
+            return None;
+        }
+    }
+    None
+}
+
 /// The largest value of `f` on `[a, b]` by golden-section search (`f` unimodal there). Near
 /// a smooth peak the value's error falls as the square of the interval, so 30 steps take a
 /// peak missed by 1e-3 (a coarse grid) to about 1e-16.
@@ -287,6 +350,46 @@ fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Newton's maximum is the golden-section search's, in a few evaluations, and it gives up
+    /// (for the search) where it cannot find a maximum.
+    #[test]
+    fn newton_finds_the_golden_section_maximum() {
+        // |e| peaks at u = 0.3 (a maximum of e) and at 0.8 (a minimum).
+        let e = |u: f64| {
+            let w = std::f64::consts::TAU;
+            let x = w * (u - 0.3);
+            [
+                2.0 * x.cos() + 0.1,
+                -2.0 * w * x.sin(),
+                -2.0 * w * w * x.cos(),
+            ]
+        };
+        let abs = |u: f64| e(u)[0].abs();
+        let calls = std::cell::Cell::new(0);
+        let counted = |u: f64| {
+            calls.set(calls.get() + 1);
+            e(u)
+        };
+        for (a, b, start) in [(0.28, 0.32, 0.305), (0.25, 0.36, 0.28), (0.78, 0.83, 0.795)] {
+            calls.set(0);
+            let newton = newton_max(&counted, a, b, start).unwrap();
+            assert!(calls.get() <= 5, "{} evaluations", calls.get());
+            let golden = golden_max(&abs, a, b);
+            assert!(
+                (newton - golden).abs() <= 1e-15 * golden,
+                "{newton} vs {golden}"
+            );
+            let want = if a < 0.5 { 2.1 } else { 1.9 };
+            assert!((newton - want).abs() <= 1e-15 * want, "{newton}");
+        }
+        // From a minimum of |e|, or stepping out of the interval, it leaves it to the search.
+        assert_eq!(newton_max(&e, 0.5, 0.6, 0.55), None);
+        assert_eq!(newton_max(&e, 0.31, 0.4, 0.33), None);
+        assert_eq!(vertex_offset(1.0, 2.0, 1.0), 0.0);
+        assert_eq!(vertex_offset(1.0, 1.0, 1.0), 0.0);
+        assert!((vertex_offset(0.0, 3.0, 2.0) - 0.25).abs() < 1e-15);
+    }
 
     /// The Parseval mean square against the mean square on a dense grid, for a series that
     /// matches the spline below H, one that does not (the coefficients perturbed, the constant
