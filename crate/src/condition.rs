@@ -108,9 +108,7 @@ fn lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
     // A power of two of 1024 or more always plans; the direct sum stays the answer otherwise.
     let fft = (n > 512).then(|| crate::fft::RealFft::new(size)).flatten();
     let Some(mut fft) = fft else {
-        return (0..=max_lag)
-            .map(|lag| x[..n - lag].iter().zip(&x[lag..]).map(|(a, b)| a * b).sum())
-            .collect();
+        return direct_lagged_products(x, max_lag);
     };
     let mut buf = vec![0.0; size];
     buf[..n].copy_from_slice(x);
@@ -122,6 +120,46 @@ fn lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
     fft.inverse(&spec, &mut buf);
     buf[..=max_lag].iter().map(|v| v / size as f64).collect()
 }
+
+/// [`lagged_products`] by their sums, [`LAGS`] lags at a time: each lag's products are
+/// added in the order of `t`, as one sum per lag adds them, so the numbers are the same, but
+/// the lags' additions run side by side instead of each waiting on the one before.
+fn direct_lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
+    let n = x.len();
+    let mut out = Vec::with_capacity(max_lag + 1);
+    let mut lag = 0;
+    while lag + LAGS <= max_lag + 1 {
+        // Lag `lag + i` sums `t < n - lag - i`: all of them over `t < n - lag - (LAGS - 1)`,
+        // then each its own last terms.
+        let common = n - lag - (LAGS - 1);
+        // As `Iterator::sum` starts: -0.0 + p is p for every p.
+        let mut sums = [-0.0f64; LAGS];
+        for (t, a) in x[..common].iter().enumerate() {
+            let b = &x[t + lag..t + lag + LAGS];
+            for (s, b) in sums.iter_mut().zip(b) {
+                *s += a * b;
+            }
+        }
+        for (i, s) in sums.iter_mut().enumerate() {
+            for t in common..n - lag - i {
+                *s += x[t] * x[t + lag + i];
+            }
+        }
+        out.extend_from_slice(&sums);
+        lag += LAGS;
+    }
+    out.extend((lag..=max_lag).map(|lag| {
+        x[..n - lag]
+            .iter()
+            .zip(&x[lag..])
+            .map(|(a, b)| a * b)
+            .sum::<f64>()
+    }));
+    out
+}
+
+/// How many lags [`direct_lagged_products`] sums at a time.
+const LAGS: usize = 4;
 
 /// Proposes the stride length of an animal from its signals' autocorrelation.
 ///
@@ -485,6 +523,20 @@ pub fn condition(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Four lags at a time are the very sums of one lag at a time.
+    #[test]
+    fn the_lags_side_by_side_are_the_one_by_one_sums() {
+        for (n, max_lag) in [(150, 100), (9, 7), (30, 28), (13, 3), (40, 0)] {
+            let x: Vec<f64> = (0..n)
+                .map(|i| ((i * 7919) % 97) as f64 * 0.31 - 14.0)
+                .collect();
+            let one_by_one: Vec<f64> = (0..=max_lag)
+                .map(|lag| x[..n - lag].iter().zip(&x[lag..]).map(|(a, b)| a * b).sum())
+                .collect();
+            assert_eq!(direct_lagged_products(&x, max_lag), one_by_one, "n {n}");
+        }
+    }
     use std::f64::consts::PI;
 
     fn gait(n: usize, period: f64, phase: f64) -> Vec<f64> {
