@@ -4,6 +4,7 @@
 use crate::error::{Error, Result};
 use crate::gait::StrideProposal;
 use crate::kinematics::{Signal, SignalKind};
+use crate::lanes::F64x2;
 
 pub mod plan;
 
@@ -132,14 +133,17 @@ fn direct_lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
         // Lag `lag + i` sums `t < n - lag - i`: all of them over `t < n - lag - (LAGS - 1)`,
         // then each its own last terms.
         let common = n - lag - (LAGS - 1);
-        // As `Iterator::sum` starts: -0.0 + p is p for every p.
-        let mut sums = [-0.0f64; LAGS];
-        for (t, a) in x[..common].iter().enumerate() {
+        // As `Iterator::sum` starts: -0.0 + p is p for every p. Lags `lag, lag + 1` in one
+        // SIMD pair, `lag + 2, lag + 3` in the other ([`crate::lanes`]).
+        let mut pairs = [F64x2::splat(-0.0); 2];
+        for (t, &a) in x[..common].iter().enumerate() {
+            let a = F64x2::splat(a);
             let b = &x[t + lag..t + lag + LAGS];
-            for (s, b) in sums.iter_mut().zip(b) {
-                *s += a * b;
-            }
+            pairs[0] = pairs[0] + a * F64x2::new(b[0], b[1]);
+            pairs[1] = pairs[1] + a * F64x2::new(b[2], b[3]);
         }
+        let ([s0, s1], [s2, s3]) = (pairs[0].to_array(), pairs[1].to_array());
+        let mut sums = [s0, s1, s2, s3];
         for (i, s) in sums.iter_mut().enumerate() {
             for t in common..n - lag - i {
                 *s += x[t] * x[t + lag + i];
@@ -158,7 +162,7 @@ fn direct_lagged_products(x: &[f64], max_lag: usize) -> Vec<f64> {
     out
 }
 
-/// How many lags [`direct_lagged_products`] sums at a time.
+/// How many lags [`direct_lagged_products`] sums at a time (two SIMD pairs).
 const LAGS: usize = 4;
 
 /// Proposes the stride length of an animal from its signals' autocorrelation.

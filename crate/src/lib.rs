@@ -79,6 +79,7 @@ pub mod fft;
 pub mod gait;
 pub mod harmonics;
 pub mod kinematics;
+mod lanes;
 pub mod link;
 pub mod model;
 pub mod parse;

@@ -7,6 +7,7 @@ use crate::chains::Leg;
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
 use crate::kinematics::{Signal, SignalId, SignalKind};
+use crate::lanes::F64x2;
 use crate::spectrum::{Analyzer, Spectrum};
 
 pub mod estimate;
@@ -349,26 +350,34 @@ impl CompiledSeries {
     }
 
     /// [`CompiledSeries::eval`] at each of `times_s`, the same numbers: four times at once, so
-    /// that four rotations run side by side instead of one after the other (each step of one
-    /// waits on the step before).
+    /// that four rotations run side by side (in two SIMD pairs, [`crate::lanes`]) instead of
+    /// one after the other (each step of one waits on the step before).
     pub fn eval_all(&self, times_s: &[f64]) -> Vec<f64> {
-        const LANES: usize = 4;
         let mut out = Vec::with_capacity(times_s.len());
-        for chunk in times_s.chunks(LANES) {
-            let (mut c1, mut s1) = ([1.0; LANES], [0.0; LANES]);
-            for (i, &t) in chunk.iter().enumerate() {
-                (s1[i], c1[i]) = self.turn_of(t, self.period_s);
+        for chunk in times_s.chunks(4) {
+            // (sin, cos) of each time's fundamental; a missing time turns by 0.
+            let mut turn = [(0.0, 1.0); 4];
+            for (tu, &t) in turn.iter_mut().zip(chunk) {
+                *tu = self.turn_of(t, self.period_s);
             }
-            let (mut ck, mut sk, mut sum) = ([1.0; LANES], [0.0; LANES], [0.0; LANES]);
-            for (re, im) in self.re.iter().zip(&self.im) {
-                for i in 0..LANES {
-                    sum[i] += re * ck[i] - im * sk[i];
-                    let next = ck[i] * c1[i] - sk[i] * s1[i];
-                    sk[i] = sk[i] * c1[i] + ck[i] * s1[i];
-                    ck[i] = next;
+            let pair = |i: usize, f: fn((f64, f64)) -> f64| F64x2::new(f(turn[i]), f(turn[i + 1]));
+            let c1 = [pair(0, |t| t.1), pair(2, |t| t.1)];
+            let s1 = [pair(0, |t| t.0), pair(2, |t| t.0)];
+            let mut ck = [F64x2::splat(1.0); 2];
+            let mut sk = [F64x2::splat(0.0); 2];
+            let mut sum = [F64x2::splat(0.0); 2];
+            for (&re, &im) in self.re.iter().zip(&self.im) {
+                let (re, im) = (F64x2::splat(re), F64x2::splat(im));
+                for p in 0..2 {
+                    sum[p] = sum[p] + (re * ck[p] - im * sk[p]);
+                    let next = ck[p] * c1[p] - sk[p] * s1[p];
+                    sk[p] = sk[p] * c1[p] + ck[p] * s1[p];
+                    ck[p] = next;
                 }
             }
-            out.extend_from_slice(&sum[..chunk.len()]);
+            let [a, b] = sum[0].to_array();
+            let [c, d] = sum[1].to_array();
+            out.extend_from_slice(&[a, b, c, d][..chunk.len()]);
         }
         out
     }
