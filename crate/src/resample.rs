@@ -210,6 +210,33 @@ mod tests {
         );
     }
 
+    /// The samples are each point's own interval's cubic at its own fraction, also with more
+    /// knots than points.
+    #[test]
+    fn each_sample_is_its_intervals_cubic() {
+        for (knots, points) in [(30, 1024), (7, 7), (23, 64), (50, 8), (3, 1000)] {
+            let y: Vec<f64> = (0..knots).map(|i| ((i * 13) % 7) as f64 - 2.5).collect();
+            let s = PeriodicSpline::new(&y);
+            let mut got = vec![0.0; points];
+            s.sample_into(&mut got);
+            let want: Vec<f64> = (0..points)
+                .map(|i| {
+                    let (j, rem) = (i * knots / points, i * knots % points);
+                    let (k, u) = ((j + 1) % knots, rem as f64 * (1.0 / points as f64));
+                    let (yj, yk, mj, mk) = (y[j], y[k], s.m[j], s.m[k]);
+                    let c = [
+                        yj,
+                        yk - yj - (2.0 * mj + mk) / 6.0,
+                        mj / 2.0,
+                        (mk - mj) / 6.0,
+                    ];
+                    c[0] + u * (c[1] + u * (c[2] + u * c[3]))
+                })
+                .collect();
+            assert_eq!(got, want, "{knots} knots, {points} points");
+        }
+    }
+
     #[test]
     fn second_derivative_is_continuous_at_every_knot() {
         let y = [0.5, 2.0, -1.0, 3.0, 0.0];
