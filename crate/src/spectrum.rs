@@ -157,8 +157,17 @@ impl Analyzer {
         }
         // The inverse reads bins 0 and N/2 as real, which they are for a cosine series.
         self.fft.inverse(&self.complex_buf, &mut self.real_buf);
-        for (o, v) in out.iter_mut().zip(&self.real_buf) {
-            *o = v / n;
+        if self.samples().is_power_of_two() {
+            // Dividing by a power of two is multiplying by its exact inverse: the same
+            // numbers, without a division per sample.
+            let inv = 1.0 / n;
+            for (o, v) in out.iter_mut().zip(&self.real_buf) {
+                *o = v * inv;
+            }
+        } else {
+            for (o, v) in out.iter_mut().zip(&self.real_buf) {
+                *o = v / n;
+            }
         }
     }
 }
