@@ -20,9 +20,15 @@ impl PeriodicSpline {
     /// `m[j-1] + 4 m[j] + m[j+1] = 6 (y[j+1] - 2 y[j] + y[j-1])` (indices modulo the period),
     /// by the Thomas algorithm with a Sherman-Morrison correction for the corners.
     pub fn new(samples: &[f64]) -> Self {
+        Self::with_system(samples, &SplineSystem::new(samples.len()))
+    }
+
+    /// [`PeriodicSpline::new`] with the system of its number of knots solved already
+    /// ([`SplineSystem::new`]), for many splines of one length: the same spline.
+    pub fn with_system(samples: &[f64], system: &SplineSystem) -> Self {
         let n = samples.len();
         let y = samples.to_vec();
-        let rhs: Vec<f64> = (0..n)
+        let mut rhs: Vec<f64> = (0..n)
             .map(|j| {
                 let prev = y[(j + n - 1) % n];
                 let next = y[(j + 1) % n];
@@ -36,7 +42,11 @@ impl PeriodicSpline {
                 (4.0 * rhs[0] - 2.0 * rhs[1]) / 12.0,
                 (4.0 * rhs[1] - 2.0 * rhs[0]) / 12.0,
             ],
-            _ => solve_cyclic(&rhs),
+            _ if system.knots() != n => return Self::new(samples),
+            _ => {
+                system.solve_cyclic(&mut rhs);
+                rhs
+            }
         };
         PeriodicSpline { y, m }
     }
@@ -129,42 +139,92 @@ impl PeriodicSpline {
     }
 }
 
-/// Solves the cyclic system with 4 on the diagonal and 1 off it (and in the corners).
-fn solve_cyclic(rhs: &[f64]) -> Vec<f64> {
-    let n = rhs.len();
-    // Sherman-Morrison: A = B + u v^T with u = (gamma, 0.., 1), v = (1, 0.., 1/gamma), where B
-    // is tridiagonal with its first and last diagonal adjusted.
-    let gamma = -4.0;
-    let mut diag = vec![4.0; n];
-    diag[0] -= gamma;
-    diag[n - 1] -= 1.0 / gamma;
-    let x = solve_tridiagonal(&diag, rhs);
-    let mut u = vec![0.0; n];
-    u[0] = gamma;
-    u[n - 1] = 1.0;
-    let z = solve_tridiagonal(&diag, &u);
-    let factor = (x[0] + x[n - 1] / gamma) / (1.0 + z[0] + z[n - 1] / gamma);
-    x.iter().zip(&z).map(|(xi, zi)| xi - factor * zi).collect()
+/// The corner weight of the Sherman-Morrison correction ([`SplineSystem`]).
+const GAMMA: f64 = -4.0;
+
+/// What solving a periodic spline's system (4 on the diagonal, 1 off it and in the corners)
+/// needs beyond its right-hand side, for one number of knots (3 or more): by Sherman-Morrison
+/// the system is a tridiagonal one with its first and last diagonal adjusted plus `u v^T`,
+/// `u = (gamma, 0.., 1)`, `v = (1, 0.., 1/gamma)`; this keeps the Thomas algorithm's pivots
+/// for that tridiagonal system and its solution for `u`, so that each spline of that length
+/// solves only its own right-hand side.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SplineSystem {
+    /// The Thomas algorithm's pivots `diag[i] - 1 / pivot[i - 1]`.
+    pivots: Vec<f64>,
+    /// Their reciprocals.
+    inverses: Vec<f64>,
+    /// The tridiagonal system's solution for `u`.
+    z: Vec<f64>,
+    /// `1 + v^T z`.
+    z_denominator: f64,
 }
 
-/// Thomas algorithm for a tridiagonal system with 1 off the diagonal.
-fn solve_tridiagonal(diag: &[f64], rhs: &[f64]) -> Vec<f64> {
-    let n = diag.len();
-    let mut c = vec![0.0; n];
-    let mut d = vec![0.0; n];
-    c[0] = 1.0 / diag[0];
-    d[0] = rhs[0] / diag[0];
-    for i in 1..n {
-        let denom = diag[i] - c[i - 1];
-        c[i] = 1.0 / denom;
-        d[i] = (rhs[i] - d[i - 1]) / denom;
+impl SplineSystem {
+    /// The system of `knots` knots (empty below 3, where [`PeriodicSpline`] needs none).
+    pub fn new(knots: usize) -> SplineSystem {
+        let n = knots;
+        if n < 3 {
+            let (pivots, inverses, z) = (Vec::new(), Vec::new(), Vec::new());
+            return SplineSystem {
+                pivots,
+                inverses,
+                z,
+                z_denominator: 1.0,
+            };
+        }
+        let mut diag = vec![4.0; n];
+        diag[0] -= GAMMA;
+        diag[n - 1] -= 1.0 / GAMMA;
+        let (mut pivots, mut inverses) = (vec![0.0; n], vec![0.0; n]);
+        pivots[0] = diag[0];
+        inverses[0] = 1.0 / diag[0];
+        for i in 1..n {
+            pivots[i] = diag[i] - inverses[i - 1];
+            inverses[i] = 1.0 / pivots[i];
+        }
+        let mut system = SplineSystem {
+            pivots,
+            inverses,
+            z: vec![0.0; n],
+            z_denominator: 1.0,
+        };
+        let mut z = vec![0.0; n];
+        z[0] = GAMMA;
+        z[n - 1] = 1.0;
+        system.solve_tridiagonal(&mut z);
+        system.z_denominator = 1.0 + z[0] + z[n - 1] / GAMMA;
+        system.z = z;
+        system
     }
-    let mut x = vec![0.0; n];
-    x[n - 1] = d[n - 1];
-    for i in (0..n - 1).rev() {
-        x[i] = d[i] - c[i] * x[i + 1];
+
+    /// The number of knots it solves for (0 below 3).
+    pub fn knots(&self) -> usize {
+        self.pivots.len()
     }
-    x
+
+    /// Solves the cyclic system for `rhs`, in place.
+    fn solve_cyclic(&self, rhs: &mut [f64]) {
+        let n = rhs.len();
+        self.solve_tridiagonal(rhs);
+        let factor = (rhs[0] + rhs[n - 1] / GAMMA) / self.z_denominator;
+        for (x, z) in rhs.iter_mut().zip(&self.z) {
+            *x -= factor * z;
+        }
+    }
+
+    /// The Thomas algorithm on the adjusted tridiagonal system (1 off the diagonal), in
+    /// place: forward elimination by the kept pivots, then back substitution.
+    fn solve_tridiagonal(&self, r: &mut [f64]) {
+        let n = r.len();
+        r[0] /= self.pivots[0];
+        for i in 1..n {
+            r[i] = (r[i] - r[i - 1]) / self.pivots[i];
+        }
+        for i in (0..n - 1).rev() {
+            r[i] -= self.inverses[i] * r[i + 1];
+        }
+    }
 }
 
 /// Upsamples one period of samples to `n` points (endpoint excluded) by a periodic cubic spline.
@@ -235,6 +295,56 @@ mod tests {
                 .collect();
             assert_eq!(got, want, "{knots} knots, {points} points");
         }
+    }
+
+    /// The kept system gives the very second derivatives of solving both tridiagonal systems
+    /// afresh (the Thomas algorithm written out), for any number of knots, and a system of
+    /// another length is not used.
+    #[test]
+    fn the_kept_system_is_solving_afresh() {
+        fn thomas(diag: &[f64], rhs: &[f64]) -> Vec<f64> {
+            let n = diag.len();
+            let (mut c, mut d) = (vec![0.0; n], vec![0.0; n]);
+            c[0] = 1.0 / diag[0];
+            d[0] = rhs[0] / diag[0];
+            for i in 1..n {
+                let denom = diag[i] - c[i - 1];
+                c[i] = 1.0 / denom;
+                d[i] = (rhs[i] - d[i - 1]) / denom;
+            }
+            let mut x = vec![0.0; n];
+            x[n - 1] = d[n - 1];
+            for i in (0..n - 1).rev() {
+                x[i] = d[i] - c[i] * x[i + 1];
+            }
+            x
+        }
+        for n in [3, 4, 7, 30, 101] {
+            let y: Vec<f64> = (0..n).map(|i| ((i * 31) % 17) as f64 * 0.7 - 5.0).collect();
+            let rhs: Vec<f64> = (0..n)
+                .map(|j| 6.0 * (y[(j + 1) % n] - 2.0 * y[j] + y[(j + n - 1) % n]))
+                .collect();
+            let mut diag = vec![4.0; n];
+            diag[0] += 4.0;
+            diag[n - 1] += 0.25;
+            let x = thomas(&diag, &rhs);
+            let mut u = vec![0.0; n];
+            (u[0], u[n - 1]) = (-4.0, 1.0);
+            let z = thomas(&diag, &u);
+            let factor = (x[0] + x[n - 1] / -4.0) / (1.0 + z[0] + z[n - 1] / -4.0);
+            let want: Vec<f64> = x.iter().zip(&z).map(|(x, z)| x - factor * z).collect();
+            let system = SplineSystem::new(n);
+            assert_eq!(system.knots(), n);
+            assert_eq!(PeriodicSpline::with_system(&y, &system).m, want, "n {n}");
+            assert_eq!(PeriodicSpline::new(&y).m, want, "n {n}");
+            let other = PeriodicSpline::with_system(&y, &SplineSystem::new(n + 1));
+            assert_eq!(other.m, want, "n {n}, another length's system");
+        }
+        assert_eq!(SplineSystem::new(2).knots(), 0);
+        assert_eq!(
+            PeriodicSpline::with_system(&[1.0, 3.0], &SplineSystem::new(2)).m,
+            [12.0, -12.0]
+        );
     }
 
     #[test]

@@ -5,7 +5,7 @@ use super::{CompiledSeries, SeriesError, SignalModel};
 use crate::condition::Conditioned;
 use crate::error::Result;
 use crate::fft::Complex;
-use crate::resample::PeriodicSpline;
+use crate::resample::{PeriodicSpline, SplineSystem};
 use crate::spectrum::{spline_kernel, Analyzer};
 
 /// Points per stride of the grid on which a lean analysis looks for each series' largest
@@ -47,6 +47,8 @@ pub struct StrideGrid {
     /// What the mean square of the last (L, H) asked for needs beyond the stride: every
     /// signal of an analysis shares it.
     parseval: Option<Parseval>,
+    /// The spline system of the last stride length, shared the same way.
+    spline_system: Option<SplineSystem>,
 }
 
 impl StrideGrid {
@@ -61,6 +63,7 @@ impl StrideGrid {
             spline: vec![0.0; points],
             series: vec![0.0; points],
             parseval: None,
+            spline_system: None,
         })
     }
 
@@ -103,9 +106,19 @@ impl StrideGrid {
             analyzer,
             spline: spline_grid,
             series: residual,
+            spline_system,
             ..
         } = self;
-        let spline = PeriodicSpline::new(&c.stride);
+        let knots = if c.stride.len() >= 3 {
+            c.stride.len()
+        } else {
+            0
+        };
+        if spline_system.as_ref().is_some_and(|s| s.knots() != knots) {
+            *spline_system = None;
+        }
+        let system = spline_system.get_or_insert_with(|| SplineSystem::new(knots));
+        let spline = PeriodicSpline::with_system(&c.stride, system);
         spline.sample_into(spline_grid);
         analyzer.series_of_phasors_into(&amp, &cos, &sin, residual);
         let mut grid_max = 0.0f64;
