@@ -43,19 +43,6 @@ impl F64x2 {
     }
 }
 
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-macro_rules! lanewise {
-    ($trait:ident, $method:ident, $simd:ident, $op:tt) => {
-        impl $trait for F64x2 {
-            type Output = F64x2;
-            #[inline(always)]
-            fn $method(self, other: F64x2) -> F64x2 {
-                F64x2($simd(self.0, other.0))
-            }
-        }
-    };
-}
-
 #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
 impl F64x2 {
     /// Lanes `a` and `b`.
@@ -77,14 +64,19 @@ impl F64x2 {
     }
 }
 
-#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+/// `impl $trait for F64x2` by the SIMD instruction `$simd` or, without simd128, `$op` on each
+/// lane.
 macro_rules! lanewise {
     ($trait:ident, $method:ident, $simd:ident, $op:tt) => {
         impl $trait for F64x2 {
             type Output = F64x2;
             #[inline(always)]
             fn $method(self, other: F64x2) -> F64x2 {
-                F64x2([self.0[0] $op other.0[0], self.0[1] $op other.0[1]])
+                #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+                let lanes = $simd(self.0, other.0);
+                #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+                let lanes = [self.0[0] $op other.0[0], self.0[1] $op other.0[1]];
+                F64x2(lanes)
             }
         }
     };
