@@ -272,7 +272,7 @@ pub fn stride_dft(stride: &[f64]) -> Vec<Complex<f64>> {
     (0..stride.len()).map(|j| dft_bin(stride, j)).collect()
 }
 
-/// Bin j of [`stride_dft`], the twiddles by rotation ([`twiddles`]).
+/// Bin j of [`stride_dft`], the twiddles by rotation (`twiddles`).
 pub fn dft_bin(stride: &[f64], j: usize) -> Complex<f64> {
     dot(twiddles(stride.len(), j), stride)
 }

@@ -350,7 +350,7 @@ impl CompiledSeries {
     }
 
     /// [`CompiledSeries::eval`] at each of `times_s`, the same numbers: four times at once, so
-    /// that four rotations run side by side (in two SIMD pairs, [`crate::lanes`]) instead of
+    /// that four rotations run side by side (in two SIMD pairs, `crate::lanes`) instead of
     /// one after the other (each step of one waits on the step before).
     pub fn eval_all(&self, times_s: &[f64]) -> Vec<f64> {
         let mut out = Vec::with_capacity(times_s.len());

@@ -77,7 +77,7 @@ impl StrideGrid {
     /// spectrum of the spline ([`crate::spectrum::stride_harmonics`]): the model's stride
     /// harmonics `R h` against the spline's, plus the energy of the spline's harmonics above
     /// the model's. The maximum is refined from the grid's highest peaks by Newton's method on
-    /// the exact residual's derivative ([`newton_max`], a golden-section search where it gives
+    /// the exact residual's derivative (`newton_max`, a golden-section search where it gives
     /// up), so that it does not depend on the grid either. `series`
     /// is `model` compiled ([`CompiledSeries::new`], with the analysis's repeats) and `dft`
     /// the stride's L-point DFT ([`crate::spectrum::stride_dft`]), which the closed form has
