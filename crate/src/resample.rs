@@ -4,6 +4,8 @@
 //! The knots are uniformly spaced (one per frame), so the spline is computed in units of one
 //! frame; the sample after the last is the first, which makes the spline `C2` at the seam.
 
+use crate::lanes::F64x2;
+
 /// A periodic cubic spline through uniformly spaced samples.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PeriodicSpline {
@@ -124,17 +126,23 @@ impl PeriodicSpline {
             .collect();
         // Step through the knots with integer arithmetic (point i sits at i n / n_out
         // frames) so that the grid stays exact for any sizes, without a division per point.
+        // Interval by interval (its points are those with `rem` below `n_out`), two points at
+        // a time in a SIMD pair ([`crate::lanes`]): each lane the same arithmetic.
         let inv = 1.0 / n_out as f64;
-        let (mut j, mut rem) = (0usize, 0usize);
-        for o in out.iter_mut() {
-            let c = &coeffs[j];
-            let u = rem as f64 * inv;
-            *o = c[0] + u * (c[1] + u * (c[2] + u * c[3]));
-            rem += n;
-            while rem >= n_out {
-                rem -= n_out;
-                j += 1;
+        let (mut i, mut rem) = (0usize, 0usize);
+        for c in &coeffs {
+            let [c0, c1, c2, c3] = c.map(F64x2::splat);
+            while rem + n < n_out && i + 1 < n_out {
+                let u = F64x2::new(rem as f64 * inv, (rem + n) as f64 * inv);
+                [out[i], out[i + 1]] = (c0 + u * (c1 + u * (c2 + u * c3))).to_array();
+                (i, rem) = (i + 2, rem + 2 * n);
             }
+            if rem < n_out && i < n_out {
+                let u = rem as f64 * inv;
+                out[i] = c[0] + u * (c[1] + u * (c[2] + u * c[3]));
+                (i, rem) = (i + 1, rem + n);
+            }
+            rem -= n_out;
         }
     }
 }
