@@ -293,15 +293,25 @@ pub struct CompiledSeries {
 impl CompiledSeries {
     /// Compiles a signal's series of period `period_s`, stepping by `repeats` when it can.
     pub fn new(signal: &SignalModel, period_s: f64, repeats: usize) -> Self {
-        let big = signal.amplitude.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        // A comparison, not `f64::max`, which is a libm call in wasm (both skip a NaN).
+        let mut big = 0.0f64;
+        for a in &signal.amplitude {
+            if a.abs() > big {
+                big = a.abs();
+            }
+        }
         let keep = |k: usize| signal.amplitude[k].abs() > 1e-12 * big;
         let n = signal.amplitude.len().min(signal.phase.len());
         let r = repeats.max(1);
-        let step = if (0..n).all(|k| k % r == 0 || !keep(k)) {
-            r
-        } else {
-            1
-        };
+        // Every bin off the multiples of R dropped (the bins between them, counted without
+        // a division per bin).
+        let mut only_multiples = true;
+        let mut k = 0;
+        while k < n && only_multiples {
+            only_multiples = (k + 1..(k + r).min(n)).all(|j| !keep(j));
+            k += r;
+        }
+        let step = if only_multiples { r } else { 1 };
         let count = n.div_ceil(step);
         let mut c = CompiledSeries {
             re: Vec::with_capacity(count),
