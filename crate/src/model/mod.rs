@@ -7,6 +7,7 @@ use crate::chains::Leg;
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
 use crate::kinematics::{Signal, SignalId, SignalKind};
+use crate::lanes::F64x2;
 use crate::spectrum::{Analyzer, Spectrum};
 
 pub mod estimate;
@@ -279,6 +280,10 @@ pub struct CompiledSeries {
     re: Vec<f64>,
     /// Imaginary parts.
     im: Vec<f64>,
+    /// The cosines of the phases of the same bins (also where the amplitude was dropped).
+    cos: Vec<f64>,
+    /// Their sines.
+    sin: Vec<f64>,
     /// Bin spacing of the coefficients.
     step: usize,
     /// The series' period T, seconds.
@@ -288,28 +293,59 @@ pub struct CompiledSeries {
 impl CompiledSeries {
     /// Compiles a signal's series of period `period_s`, stepping by `repeats` when it can.
     pub fn new(signal: &SignalModel, period_s: f64, repeats: usize) -> Self {
-        let big = signal.amplitude.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        // A comparison, not `f64::max`, which is a libm call in wasm (both skip a NaN).
+        let mut big = 0.0f64;
+        for a in &signal.amplitude {
+            if a.abs() > big {
+                big = a.abs();
+            }
+        }
         let keep = |k: usize| signal.amplitude[k].abs() > 1e-12 * big;
         let n = signal.amplitude.len().min(signal.phase.len());
         let r = repeats.max(1);
-        let step = if (0..n).all(|k| k % r == 0 || !keep(k)) {
-            r
-        } else {
-            1
+        // Every bin off the multiples of R dropped (the bins between them, counted without
+        // a division per bin).
+        let mut only_multiples = true;
+        let mut k = 0;
+        while k < n && only_multiples {
+            only_multiples = (k + 1..(k + r).min(n)).all(|j| !keep(j));
+            k += r;
+        }
+        let step = if only_multiples { r } else { 1 };
+        let count = n.div_ceil(step);
+        let mut c = CompiledSeries {
+            re: Vec::with_capacity(count),
+            im: Vec::with_capacity(count),
+            cos: Vec::with_capacity(count),
+            sin: Vec::with_capacity(count),
+            step,
+            period_s,
         };
-        let (mut re, mut im) = (Vec::new(), Vec::new());
         for k in (0..n).step_by(step) {
             let (sp, cp) = signal.phase[k].sin_cos();
             let a = if keep(k) { signal.amplitude[k] } else { 0.0 };
-            re.push(a * cp);
-            im.push(a * sp);
+            c.re.push(a * cp);
+            c.im.push(a * sp);
+            c.cos.push(cp);
+            c.sin.push(sp);
         }
-        CompiledSeries {
-            re,
-            im,
-            step,
-            period_s,
+        c
+    }
+
+    /// The cosines and sines of the phases of bins `0, every, 2 every, ...`, `count` of them,
+    /// as compiled (`phase.sin_cos()`), so that a caller needs no trigonometry of its own;
+    /// `None` when the series does not hold those bins.
+    pub fn phase_trig(&self, every: usize, count: usize) -> Option<(Vec<f64>, Vec<f64>)> {
+        if every == 0 || every % self.step != 0 {
+            return None;
         }
+        let stride = every / self.step;
+        let last = count.checked_sub(1).map_or(0, |c| c * stride);
+        if count > 0 && last >= self.cos.len() {
+            return None;
+        }
+        let pick = |v: &[f64]| v.iter().step_by(stride).take(count).copied().collect();
+        Some((pick(&self.cos), pick(&self.sin)))
     }
 
     /// How many times the series repeats within its period T: `repeats` when it holds only
@@ -323,12 +359,71 @@ impl CompiledSeries {
         self.eval_over(t_s, self.period_s)
     }
 
+    /// [`CompiledSeries::eval`] at each of `times_s`, the same numbers: four times at once, so
+    /// that four rotations run side by side (in two SIMD pairs, `crate::lanes`) instead of
+    /// one after the other (each step of one waits on the step before).
+    pub fn eval_all(&self, times_s: &[f64]) -> Vec<f64> {
+        let mut out = Vec::with_capacity(times_s.len());
+        for chunk in times_s.chunks(4) {
+            // (sin, cos) of each time's fundamental; a missing time turns by 0.
+            let mut turn = [(0.0, 1.0); 4];
+            for (tu, &t) in turn.iter_mut().zip(chunk) {
+                *tu = self.turn_of(t, self.period_s);
+            }
+            let pair = |i: usize, f: fn((f64, f64)) -> f64| F64x2::new(f(turn[i]), f(turn[i + 1]));
+            let c1 = [pair(0, |t| t.1), pair(2, |t| t.1)];
+            let s1 = [pair(0, |t| t.0), pair(2, |t| t.0)];
+            let mut ck = [F64x2::splat(1.0); 2];
+            let mut sk = [F64x2::splat(0.0); 2];
+            let mut sum = [F64x2::splat(0.0); 2];
+            for (&re, &im) in self.re.iter().zip(&self.im) {
+                let (re, im) = (F64x2::splat(re), F64x2::splat(im));
+                for p in 0..2 {
+                    sum[p] = sum[p] + (re * ck[p] - im * sk[p]);
+                    let next = ck[p] * c1[p] - sk[p] * s1[p];
+                    sk[p] = sk[p] * c1[p] + ck[p] * s1[p];
+                    ck[p] = next;
+                }
+            }
+            let [a, b] = sum[0].to_array();
+            let [c, d] = sum[1].to_array();
+            out.extend_from_slice(&[a, b, c, d][..chunk.len()]);
+        }
+        out
+    }
+
+    /// The series and its first and second derivatives (per unit of `t`, per unit squared) at
+    /// `t` in a unit whose period is `period`, in one pass of the rotation.
+    pub fn eval_with_derivatives_over(&self, t: f64, period: f64) -> [f64; 3] {
+        let (s1, c1) = self.turn_of(t, period);
+        // d/dt of the angle of compiled bin 1.
+        let w = std::f64::consts::TAU * self.step as f64 / period;
+        let (mut ck, mut sk) = (1.0, 0.0);
+        let (mut f, mut d1, mut d2) = (0.0, 0.0, 0.0);
+        for (k, (re, im)) in self.re.iter().zip(&self.im).enumerate() {
+            let k = k as f64;
+            let (real, imag) = (re * ck - im * sk, re * sk + im * ck);
+            f += real;
+            d1 += k * imag;
+            d2 += k * k * real;
+            let next = ck * c1 - sk * s1;
+            sk = sk * c1 + ck * s1;
+            ck = next;
+        }
+        [f, -w * d1, -w * w * d2]
+    }
+
+    /// `(sin, cos)` of the series' fundamental at `t` in a unit whose period is `period`.
+    fn turn_of(&self, t: f64, period: f64) -> (f64, f64) {
+        let turns = (t / period * self.step as f64).rem_euclid(1.0);
+        (std::f64::consts::TAU * turns).sin_cos()
+    }
+
     /// The series at `t` in a unit whose period is `period` (the lean error's strides, where
     /// the period is R): one compiled series serves both the clip and the stride grid.
     pub fn eval_over(&self, t: f64, period: f64) -> f64 {
-        let turns = (t / period * self.step as f64).rem_euclid(1.0);
         // cos(k theta + phase) = Re(c_k e^{i k theta}), with e^{i k theta} by rotation.
-        let (s1, c1) = (std::f64::consts::TAU * turns).sin_cos();
+        let (s1, c1) = self.turn_of(t, period);
         let (mut ck, mut sk) = (1.0, 0.0);
         let mut sum = 0.0;
         for (re, im) in self.re.iter().zip(&self.im) {
@@ -583,6 +678,33 @@ mod tests {
         let m = model(amp, ph);
         let c = CompiledSeries::new(&m, 1.7, 3);
         assert_eq!(c.step, 3);
+        // The phases' trigonometry, every R-th bin or every 2R-th, as the phases give it.
+        let (cos, sin) = c.phase_trig(3, 11).unwrap();
+        for (h, (cos, sin)) in cos.iter().zip(&sin).enumerate() {
+            assert_eq!((*sin, *cos), m.phase[3 * h].sin_cos());
+        }
+        assert_eq!(c.phase_trig(6, 6).unwrap().0[5], m.phase[30].cos());
+        assert!(c.phase_trig(6, 7).is_none() && c.phase_trig(2, 3).is_none());
+        // Many times at once are the same numbers as one at a time.
+        let times: Vec<f64> = (0..11).map(|i| i as f64 * 0.173 - 0.5).collect();
+        let one: Vec<f64> = times.iter().map(|&t| c.eval(t)).collect();
+        assert_eq!(c.eval_all(&times), one);
+        // The derivatives are the slopes of the values, the value eval_over's.
+        let h = 1e-6;
+        for &t in &times {
+            let [v, d1, d2] = c.eval_with_derivatives_over(t, 1.7);
+            assert_eq!(v, c.eval_over(t, 1.7));
+            let (up, down) = (c.eval_over(t + h, 1.7), c.eval_over(t - h, 1.7));
+            assert!(
+                (d1 - (up - down) / (2.0 * h)).abs() < 1e-5 * (1.0 + d1.abs()),
+                "t {t}"
+            );
+            let bend = (up - 2.0 * v + down) / (h * h);
+            assert!(
+                (d2 - bend).abs() < 1e-3 * (1.0 + d2.abs()),
+                "t {t}: {d2} vs {bend}"
+            );
+        }
         for i in 0..50 {
             let t = i as f64 * 0.0931 - 1.0;
             assert!((c.eval(t) - m.series(1.7, t)).abs() < 1e-12, "t {t}");

@@ -5,8 +5,8 @@ use super::{CompiledSeries, SeriesError, SignalModel};
 use crate::condition::Conditioned;
 use crate::error::Result;
 use crate::fft::Complex;
-use crate::resample::PeriodicSpline;
-use crate::spectrum::{dft_bin, spline_kernel, Analyzer};
+use crate::resample::{PeriodicSpline, SplineSystem};
+use crate::spectrum::{spline_kernel, Analyzer};
 
 /// Points per stride of the grid on which a lean analysis looks for each series' largest
 /// error, for a stride of L frames and a series of H stride harmonics. The residual is
@@ -47,6 +47,8 @@ pub struct StrideGrid {
     /// What the mean square of the last (L, H) asked for needs beyond the stride: every
     /// signal of an analysis shares it.
     parseval: Option<Parseval>,
+    /// The spline system of the last stride length, shared the same way.
+    spline_system: Option<SplineSystem>,
 }
 
 impl StrideGrid {
@@ -61,6 +63,7 @@ impl StrideGrid {
             spline: vec![0.0; points],
             series: vec![0.0; points],
             parseval: None,
+            spline_system: None,
         })
     }
 
@@ -73,30 +76,52 @@ impl StrideGrid {
     /// series both repeat every stride). The RMS is exact, by Parseval from the closed-form
     /// spectrum of the spline ([`crate::spectrum::stride_harmonics`]): the model's stride
     /// harmonics `R h` against the spline's, plus the energy of the spline's harmonics above
-    /// the model's. The maximum is refined from the grid's highest peaks by a golden-section
-    /// search on the exact residual, so that it does not depend on the grid either. `series`
-    /// is `model` compiled ([`CompiledSeries::new`], with the analysis's repeats).
+    /// the model's. The maximum is refined from the grid's highest peaks by Newton's method on
+    /// the exact residual's derivative (`newton_max`, a golden-section search where it gives
+    /// up), so that it does not depend on the grid either. `series`
+    /// is `model` compiled ([`CompiledSeries::new`], with the analysis's repeats) and `dft`
+    /// the stride's L-point DFT ([`crate::spectrum::stride_dft`]), which the closed form has
+    /// made already.
     pub fn error(
         &mut self,
         c: &Conditioned,
         model: &SignalModel,
         series: &CompiledSeries,
+        dft: &[Complex<f64>],
     ) -> SeriesError {
         let g = self.analyzer.samples();
         let r = c.repeats.max(1);
         let bins = (model.amplitude.len().saturating_sub(1) / r + 1).min(g / 2);
         let amp: Vec<f64> = (0..bins).map(|h| model.amplitude[r * h]).collect();
-        let phase: Vec<f64> = (0..bins).map(|h| model.phase[r * h]).collect();
-        let rms = self.mean_square(&c.stride, &amp, &phase).sqrt();
+        // The phases' cosines and sines, as the compiled series made them.
+        let (cos, sin) = series.phase_trig(r, bins).unwrap_or_else(|| {
+            (0..bins)
+                .map(|h| {
+                    let (sin, cos) = model.phase[r * h].sin_cos();
+                    (cos, sin)
+                })
+                .unzip()
+        });
+        let rms = self.mean_square(dft, &amp, &cos, &sin).sqrt();
         let StrideGrid {
             analyzer,
             spline: spline_grid,
             series: residual,
+            spline_system,
             ..
         } = self;
-        let spline = PeriodicSpline::new(&c.stride);
+        let knots = if c.stride.len() >= 3 {
+            c.stride.len()
+        } else {
+            0
+        };
+        if spline_system.as_ref().is_some_and(|s| s.knots() != knots) {
+            *spline_system = None;
+        }
+        let system = spline_system.get_or_insert_with(|| SplineSystem::new(knots));
+        let spline = PeriodicSpline::with_system(&c.stride, system);
         spline.sample_into(spline_grid);
-        analyzer.series_into(&amp, &phase, residual);
+        analyzer.series_of_phasors_into(&amp, &cos, &sin, residual);
         let mut grid_max = 0.0f64;
         for (d, y) in residual.iter_mut().zip(spline_grid.iter()) {
             *d = (*d - y).abs();
@@ -129,23 +154,39 @@ impl StrideGrid {
         let heights: Vec<f64> = peaks.iter().map(|p| -p.0).collect();
         let order = crate::sort::order_by(&heights);
         let frames = c.stride.len() as f64;
-        // |series - spline| at `u` strides (the series' period is R strides).
+        // series - spline at `u` strides (the series' period is R strides), and its first
+        // and second derivatives per stride.
+        let residual_at = |u: f64| {
+            let f = series.eval_with_derivatives_over(u, r as f64);
+            let s = spline.eval_with_derivatives(u * frames);
+            [
+                f[0] - s[0],
+                f[1] - s[1] * frames,
+                f[2] - s[2] * frames * frames,
+            ]
+        };
         let exact = |u: f64| (series.eval_over(u, r as f64) - spline.eval(u * frames)).abs();
         let mut max = grid_max;
         for &j in order.iter().take(REFINED_PEAKS) {
-            let i = peaks[j].1 as f64;
-            let found = golden_max(&exact, (i - 1.0) / g as f64, (i + 1.0) / g as f64);
+            let i = peaks[j].1;
+            let (lo, hi) = ((i as f64 - 1.0) / g as f64, (i as f64 + 1.0) / g as f64);
+            let y0 = residual[if i == 0 { g - 1 } else { i - 1 }];
+            let y2 = residual[if i + 1 == g { 0 } else { i + 1 }];
+            let start = (i as f64 + vertex_offset(y0, residual[i], y2)) / g as f64;
+            let found = newton_max(&residual_at, lo, hi, start)
+                .unwrap_or_else(|| golden_max(&exact, lo, hi));
             max = max.max(found);
         }
         SeriesError { rms, max }
     }
 
-    /// The mean square over one stride of the series of stride harmonics `amp`, `phase`
-    /// (harmonic h: `amp[h] cos(2 pi h u + phase[h])`, u in strides) minus the spline through
-    /// `stride`, by Parseval: `d_0^2 + 2 sum_h |d_h|^2` over the harmonics' differences `d_h`,
-    /// the spline's harmonics above the series' included.
-    fn mean_square(&mut self, stride: &[f64], amp: &[f64], phase: &[f64]) -> f64 {
-        let l = stride.len();
+    /// The mean square over one stride of the series of stride harmonics `amp` (harmonic h:
+    /// `amp[h] cos(2 pi h u + phase[h])`, u in strides, the phase given by its `cos` and `sin`)
+    /// minus the spline through the stride whose L-point DFT is `dft`, by Parseval:
+    /// `d_0^2 + 2 sum_h |d_h|^2` over the harmonics' differences `d_h`, the spline's harmonics
+    /// above the series' included.
+    fn mean_square(&mut self, dft: &[Complex<f64>], amp: &[f64], cos: &[f64], sin: &[f64]) -> f64 {
+        let l = dft.len();
         if l == 0 {
             return amp.iter().map(|a| a * a / 2.0).sum();
         }
@@ -155,11 +196,16 @@ impl StrideGrid {
             Some(p) if fresh(p) => p,
             _ => self.parseval.insert(Parseval::new(l, above)),
         };
-        let p = real_dft(stride);
+        let p = real_dft(dft);
         let mut ms = 0.0;
-        for (h, ((a, ph), k)) in amp.iter().zip(phase).zip(&weights.kernel).enumerate() {
+        for (h, (((a, cos), sin), k)) in amp
+            .iter()
+            .zip(cos)
+            .zip(sin)
+            .zip(&weights.kernel)
+            .enumerate()
+        {
             let spline = p[h % l] * *k;
-            let (sin, cos) = ph.sin_cos();
             if h == 0 {
                 // The series' constant is a cos(phase); the spline's is real (its mean).
                 let d = a * cos - spline.re;
@@ -197,17 +243,16 @@ impl Parseval {
     }
 }
 
-/// The L-point DFT of real values, each bin above L/2 the conjugate of its mirror: half the
-/// work of [`crate::spectrum::stride_dft`], equal to it within rounding (which the error
-/// measure, a difference of coefficients and a sum of squares, does not see).
-fn real_dft(stride: &[f64]) -> Vec<Complex<f64>> {
-    let l = stride.len();
-    let mut p = vec![Complex::new(0.0, 0.0); l];
-    for j in 0..=l / 2 {
-        let sum = dft_bin(stride, j);
-        p[j] = sum;
-        if j != 0 && l - j != j {
-            p[l - j] = sum.conj();
+/// A real stride's L-point DFT `dft` with each bin above L/2 replaced by the conjugate of its
+/// mirror: exactly conjugate symmetric, as a real signal's spectrum is, where the bins made
+/// one by one differ from it in rounding (which the error measure, a difference of
+/// coefficients and a sum of squares, does not see).
+fn real_dft(dft: &[Complex<f64>]) -> Vec<Complex<f64>> {
+    let l = dft.len();
+    let mut p = dft.to_vec();
+    for j in 1..=l / 2 {
+        if l - j != j {
+            p[l - j] = dft[j].conj();
         }
     }
     p
@@ -242,6 +287,54 @@ fn tail_weights(l: usize, above: usize) -> Vec<f64> {
         .collect()
 }
 
+/// Where the parabola through `(-1, y0)`, `(0, y1)`, `(1, y2)` peaks, from 0, clamped to
+/// half a step either way (0 when it does not bend down).
+fn vertex_offset(y0: f64, y1: f64, y2: f64) -> f64 {
+    let curve = y0 - 2.0 * y1 + y2;
+    if curve < 0.0 {
+        ((y0 - y2) / (2.0 * curve)).clamp(-0.5, 0.5)
+    } else {
+        0.0
+    }
+}
+
+/// Newton steps on the derivative a residual that is exact to the last bit needs at most:
+/// from a parabola's vertex on a grid of 11 or more points per cycle (a peak missed by
+/// 1e-2 of a cycle or less) three or four reach the peak to rounding.
+const NEWTON_STEPS: usize = 8;
+
+/// The largest `|e|` on `[a, b]` near `start`, `e` and its two derivatives given by
+/// `residual`, by Newton's method on `e' = 0`: `None` when a step leaves the interval, points
+/// away from a maximum of `|e|` or does not settle in [`NEWTON_STEPS`], for the caller's
+/// golden-section search ([`golden_max`]). Near the peak the height's error falls as the
+/// square of the position's, and the position's as the square of the step before, so the
+/// height is found to the residual's own rounding in three or four evaluations where the
+/// golden-section search takes 32.
+fn newton_max(residual: &impl Fn(f64) -> [f64; 3], a: f64, b: f64, start: f64) -> Option<f64> {
+    let mut u = start;
+    let mut best = 0.0f64;
+    for _ in 0..NEWTON_STEPS {
+        let [e, d1, d2] = residual(u);
+        best = best.max(e.abs());
+        // A maximum of |e| bends towards zero (and a NaN does not).
+        let bends_down = e * d2 < 0.0;
+        if !bends_down {
+            return None;
+        }
+        let step = -d1 / d2;
+        // Settled: the next point's height differs from this one's by about `d1 step / 2`,
+        // below the last bit of `e`.
+        if (d1 * step).abs() <= 1e-17 * e.abs() {
+            return Some(best);
+        }
+        u += step;
+        if !(a..=b).contains(&u) {
+            return None;
+        }
+    }
+    None
+}
+
 /// The largest value of `f` on `[a, b]` by golden-section search (`f` unimodal there). Near
 /// a smooth peak the value's error falls as the square of the interval, so 30 steps take a
 /// peak missed by 1e-3 (a coarse grid) to about 1e-16.
@@ -272,6 +365,46 @@ fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
 mod tests {
     use super::*;
 
+    /// Newton's maximum is the golden-section search's, in a few evaluations, and it gives up
+    /// (for the search) where it cannot find a maximum.
+    #[test]
+    fn newton_finds_the_golden_section_maximum() {
+        // |e| peaks at u = 0.3 (a maximum of e) and at 0.8 (a minimum).
+        let e = |u: f64| {
+            let w = std::f64::consts::TAU;
+            let x = w * (u - 0.3);
+            [
+                2.0 * x.cos() + 0.1,
+                -2.0 * w * x.sin(),
+                -2.0 * w * w * x.cos(),
+            ]
+        };
+        let abs = |u: f64| e(u)[0].abs();
+        let calls = std::cell::Cell::new(0);
+        let counted = |u: f64| {
+            calls.set(calls.get() + 1);
+            e(u)
+        };
+        for (a, b, start) in [(0.28, 0.32, 0.305), (0.25, 0.36, 0.28), (0.78, 0.83, 0.795)] {
+            calls.set(0);
+            let newton = newton_max(&counted, a, b, start).unwrap();
+            assert!(calls.get() <= 5, "{} evaluations", calls.get());
+            let golden = golden_max(&abs, a, b);
+            assert!(
+                (newton - golden).abs() <= 1e-15 * golden,
+                "{newton} vs {golden}"
+            );
+            let want = if a < 0.5 { 2.1 } else { 1.9 };
+            assert!((newton - want).abs() <= 1e-15 * want, "{newton}");
+        }
+        // From a minimum of |e|, or stepping out of the interval, it leaves it to the search.
+        assert_eq!(newton_max(&e, 0.5, 0.6, 0.55), None);
+        assert_eq!(newton_max(&e, 0.31, 0.4, 0.33), None);
+        assert_eq!(vertex_offset(1.0, 2.0, 1.0), 0.0);
+        assert_eq!(vertex_offset(1.0, 1.0, 1.0), 0.0);
+        assert!((vertex_offset(0.0, 3.0, 2.0) - 0.25).abs() < 1e-15);
+    }
+
     /// The Parseval mean square against the mean square on a dense grid, for a series that
     /// matches the spline below H, one that does not (the coefficients perturbed, the constant
     /// off), and one with no constant.
@@ -296,9 +429,11 @@ mod tests {
                 .collect();
             let phase: Vec<f64> = c.iter().map(|v| v.im.atan2(v.re) - perturb).collect();
             let mut grid = StrideGrid::new(1024).unwrap();
-            let fast = grid.mean_square(&stride, &amp, &phase);
+            let dft = crate::spectrum::stride_dft(&stride);
+            let (sin, cos): (Vec<f64>, Vec<f64>) = phase.iter().map(|p| p.sin_cos()).unzip();
+            let fast = grid.mean_square(&dft, &amp, &cos, &sin);
             // Twice, to use the cached tail weights.
-            assert_eq!(fast, grid.mean_square(&stride, &amp, &phase));
+            assert_eq!(fast, grid.mean_square(&dft, &amp, &cos, &sin));
             let slow = (0..dense)
                 .map(|i| {
                     let u = i as f64 / dense as f64;
