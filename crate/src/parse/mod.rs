@@ -101,8 +101,11 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
         )));
     }
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let quoted = check_is_text(text)?;
-    let table = Table::read(text, quoted)?;
+    let (quoted, lines) = check_is_text(text)?;
+    // The cells of a quote-free file, all rows together: one allocation instead of one per
+    // row (100,000 rows: 100,000 fewer allocations, and in wasm hundreds fewer memory grows).
+    let mut cells = Vec::new();
+    let table = Table::read(text, quoted, lines, &mut cells)?;
     match detect(&table) {
         Layout::DeepLabCut => dlc::read(&table, options),
         Layout::Sleap => sleap::read(&table, options),
@@ -112,8 +115,9 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
 }
 
 /// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML; says
-/// whether the text has a `"` anywhere (found in the same pass over the bytes).
-fn check_is_text(text: &str) -> Result<bool> {
+/// whether the text has a `"` anywhere and how many `\n` it has (found in the same pass over
+/// the bytes).
+fn check_is_text(text: &str) -> Result<(bool, usize)> {
     if text.trim().is_empty() {
         return Err(Error::layout("the file is empty"));
     }
@@ -123,22 +127,27 @@ fn check_is_text(text: &str) -> Result<bool> {
     // Blocks of printable ASCII and line ends (nearly every block of a CSV file) are passed
     // over whole: the flag is a branch-free OR over the block, which the compiler vectorises.
     const BLOCK: usize = 64;
-    // Whether a block is clean, and whether it has a quote.
+    // Whether a block is clean, whether it has a quote, and its line feeds.
     let scan = |block: &[u8]| {
-        block.iter().fold((true, false), |(clean, quote), &b| {
-            (
-                clean & !((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f),
-                quote | (b == b'"'),
-            )
-        })
+        block
+            .iter()
+            .fold((true, false, 0u8), |(clean, quote, feeds), &b| {
+                (
+                    clean & !((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f),
+                    quote | (b == b'"'),
+                    feeds + u8::from(b == b'\n'),
+                )
+            })
     };
     let mut quoted = false;
+    let mut lines = 0usize;
     let mut block = 0;
     let mut hit = None;
     'blocks: while block < bytes.len() {
         let end = (block + BLOCK).min(bytes.len());
-        let (clean, quote) = scan(&bytes[block..end]);
+        let (clean, quote, feeds) = scan(&bytes[block..end]);
         quoted |= quote;
+        lines += usize::from(feeds);
         if end - block < BLOCK || !clean {
             for i in block..end {
                 let bad = match bytes[i] {
@@ -183,7 +192,7 @@ fn check_is_text(text: &str) -> Result<bool> {
             "the file looks like JSON, XML or HTML, not a CSV table",
         ));
     }
-    Ok(quoted)
+    Ok((quoted, lines))
 }
 
 /// Which layout a tokenised table is (see the module doc).
@@ -226,8 +235,9 @@ impl Row<'_> {
 /// file: nothing to unescape, so nothing to copy), the `csv` crate's record otherwise.
 #[derive(Debug, Clone)]
 pub(crate) enum Fields<'a> {
-    /// Cells of a file without quotes, pointing into its text.
-    Slices(Vec<&'a str>),
+    /// Cells of a file without quotes, pointing into its text (the row's run of the cells of
+    /// every row, which lie together in one vector).
+    Slices(&'a [&'a str]),
     /// A record tokenised by the `csv` crate (one allocation for the whole row).
     Record(csv::StringRecord),
 }
@@ -270,8 +280,14 @@ pub(crate) struct Table<'a> {
 
 impl<'a> Table<'a> {
     /// Skips leading `#` comment and blank lines, sniffs the delimiter, tokenises the rest;
-    /// `quoted` says whether the text has a `"` anywhere.
-    fn read(text: &'a str, quoted: bool) -> Result<Table<'a>> {
+    /// `quoted` says whether the text has a `"` anywhere, `lines` how many `\n` it has (for
+    /// the capacities); a quote-free text's cells go into `cells`, which the rows borrow.
+    fn read(
+        text: &'a str,
+        quoted: bool,
+        lines: usize,
+        cells: &'a mut Vec<&'a str>,
+    ) -> Result<Table<'a>> {
         let mut start = 0usize;
         let mut comment_lines = 0usize;
         for line in text.split_inclusive('\n') {
@@ -292,11 +308,11 @@ impl<'a> Table<'a> {
         let first_line = body.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
         let delimiter = sniff_delimiter(first_line);
 
-        let lines = LineCounter::new(text);
+        let counter = LineCounter::new(text);
         let mut rows = if quoted {
-            read_quoted(body, start, delimiter, lines)?
+            read_quoted(body, start, delimiter, counter)?
         } else {
-            read_plain(body, start, delimiter, lines)?
+            read_plain(body, start, delimiter, counter, lines, cells)?
         };
         if rows.is_empty() {
             return Err(Error::layout("the file has no rows"));
@@ -386,17 +402,20 @@ fn check_row(line: u64, fields: usize, rows_before: usize) -> Result<()> {
 
 /// Tokenises text with no `"` in it, as the `csv` crate does: `\r`, `\n` and `\r\n` end a
 /// record, blank lines are skipped, the delimiter splits fields, nothing is unescaped; each
-/// field is a trimmed slice of the text. `start` is where `body` begins in the file.
+/// field is a trimmed slice of the text, pushed onto `cells`, which the rows then borrow.
+/// `start` is where `body` begins in the file; `lines` (its `\n` count) sizes the vectors.
 fn read_plain<'a>(
     body: &'a str,
     start: usize,
     delimiter: u8,
     mut lines: LineCounter<'_>,
+    line_feeds: usize,
+    cells: &'a mut Vec<&'a str>,
 ) -> Result<Vec<Row<'a>>> {
     let bytes = body.as_bytes();
     let cell = |from: usize, to: usize| trimmed(body.get(from..to).unwrap_or(""));
-    let mut rows: Vec<Row<'a>> = Vec::new();
-    let mut width = 0usize;
+    // Each row's line and the end of its run in `cells`.
+    let mut ends: Vec<(u64, usize)> = Vec::with_capacity(line_feeds.saturating_add(1));
     let mut pos = 0usize;
     while pos < bytes.len() {
         if matches!(bytes[pos], b'\n' | b'\r') {
@@ -404,7 +423,6 @@ fn read_plain<'a>(
             continue;
         }
         let record_start = pos;
-        let mut cells = Vec::with_capacity(width);
         let mut count = 0usize;
         let mut from = pos;
         loop {
@@ -425,14 +443,30 @@ fn read_plain<'a>(
         }
         count += 1;
         let line = lines.line_at(start.saturating_add(record_start));
-        check_row(line, count, rows.len())?;
-        width = cells.len();
-        rows.push(Row {
-            line,
-            fields: Fields::Slices(cells),
-        });
+        check_row(line, count, ends.len())?;
+        if ends.is_empty() {
+            // Every row about as wide as the first: room for all the cells at once, but no
+            // more than one per two bytes and a row (past that the vector grows as usual).
+            let rows = line_feeds.saturating_add(1);
+            let most = (bytes.len() / 2).saturating_add(rows);
+            let wanted = rows.saturating_mul(cells.len()).min(most);
+            cells.reserve(wanted.saturating_sub(cells.len()));
+        }
+        ends.push((line, cells.len()));
     }
-    Ok(rows)
+    let cells: &'a [&'a str] = cells;
+    let mut from = 0;
+    Ok(ends
+        .into_iter()
+        .map(|(line, to)| {
+            let row = Row {
+                line,
+                fields: Fields::Slices(cells.get(from..to).unwrap_or(&[])),
+            };
+            from = to;
+            row
+        })
+        .collect())
 }
 
 /// The first delimiter or line end (`\n`, `\r`) at or after `pos`, or the length: eight
@@ -1064,7 +1098,10 @@ mod tests {
         };
         for text in texts {
             for delimiter in [b',', b';', b'\t'] {
-                let plain = read_plain(text, 0, delimiter, LineCounter::new(text)).unwrap();
+                let feeds = text.matches('\n').count();
+                let mut cells = Vec::new();
+                let counter = LineCounter::new(text);
+                let plain = read_plain(text, 0, delimiter, counter, feeds, &mut cells).unwrap();
                 let quoted = read_quoted(text, 0, delimiter, LineCounter::new(text)).unwrap();
                 assert_eq!(fields(&plain), fields(&quoted), "{text:?}");
             }
