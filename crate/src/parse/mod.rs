@@ -339,11 +339,13 @@ impl<'a> Table<'a> {
         let first_line = body.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
         let delimiter = sniff_delimiter(first_line);
 
-        let counter = LineCounter::new(text);
         let mut rows = if quoted {
-            read_quoted(body, start, delimiter, counter)?
+            read_quoted(body, start, delimiter, LineCounter::new(text))?
         } else {
-            read_plain(body, start, delimiter, counter, lines, cells)?
+            let skipped = text.as_bytes().get(..start).unwrap_or(&[]);
+            let feeds = skipped.iter().filter(|&&b| b == b'\n').count();
+            let first_line = 1 + u64::try_from(feeds).unwrap_or(u64::MAX - 1);
+            read_plain(body, first_line, delimiter, lines, cells)?
         };
         if rows.is_empty() {
             return Err(Error::layout("the file has no rows"));
@@ -434,12 +436,13 @@ fn check_row(line: u64, fields: usize, rows_before: usize) -> Result<()> {
 /// Tokenises text with no `"` in it, as the `csv` crate does: `\r`, `\n` and `\r\n` end a
 /// record, blank lines are skipped, the delimiter splits fields, nothing is unescaped; each
 /// field is a trimmed slice of the text, pushed onto `cells`, which the rows then borrow.
-/// `start` is where `body` begins in the file; `lines` (its `\n` count) sizes the vectors.
+/// `first_line` is the line `body` begins on in the file; `line_feeds` (about its `\n`
+/// count) sizes the vectors. A record holds no line end, so the line feeds between records
+/// count the lines: no second pass over the text.
 fn read_plain<'a>(
     body: &'a str,
-    start: usize,
+    first_line: u64,
     delimiter: u8,
-    mut lines: LineCounter<'_>,
     line_feeds: usize,
     cells: &'a mut Vec<&'a str>,
 ) -> Result<Vec<Row<'a>>> {
@@ -448,12 +451,13 @@ fn read_plain<'a>(
     // Each row's line and the end of its run in `cells`.
     let mut ends: Vec<(u64, usize)> = Vec::with_capacity(line_feeds.saturating_add(1));
     let mut pos = 0usize;
-    while pos < bytes.len() {
-        if matches!(bytes[pos], b'\n' | b'\r') {
+    let mut line = first_line;
+    while let Some(&b) = bytes.get(pos) {
+        if matches!(b, b'\n' | b'\r') {
+            line = line.saturating_add(u64::from(b == b'\n'));
             pos += 1;
             continue;
         }
-        let record_start = pos;
         let mut count = 0usize;
         let mut from = pos;
         loop {
@@ -473,7 +477,6 @@ fn read_plain<'a>(
             cells.push(cell(from, pos));
         }
         count += 1;
-        let line = lines.line_at(start.saturating_add(record_start));
         check_row(line, count, ends.len())?;
         if ends.is_empty() {
             // Every row about as wide as the first: room for all the cells at once, but no
@@ -1131,8 +1134,7 @@ mod tests {
             for delimiter in [b',', b';', b'\t'] {
                 let feeds = text.matches('\n').count();
                 let mut cells = Vec::new();
-                let counter = LineCounter::new(text);
-                let plain = read_plain(text, 0, delimiter, counter, feeds, &mut cells).unwrap();
+                let plain = read_plain(text, 1, delimiter, feeds, &mut cells).unwrap();
                 let quoted = read_quoted(text, 0, delimiter, LineCounter::new(text)).unwrap();
                 assert_eq!(fields(&plain), fields(&quoted), "{text:?}");
             }
