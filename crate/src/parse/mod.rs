@@ -156,19 +156,31 @@ fn check_is_text(text: &str) -> Result<(bool, usize)> {
     // U+0080..U+009F, which UTF-8 writes as 0xC2 0x80..0x9F. Only a hit is decoded.
     let bytes = text.as_bytes();
     // Blocks of printable ASCII and line ends (nearly every block of a CSV file) are passed
-    // over whole: the flag is a branch-free OR over the block, which the compiler vectorises.
+    // over whole, eight bytes at a time.
     const BLOCK: usize = 64;
-    // Whether a block is clean, whether it has a quote, and its line feeds.
+    // Whether a block is clean (no byte below 0x20 but tab and line ends, none from 0x7F),
+    // whether it has a quote, and its line feeds.
     let scan = |block: &[u8]| {
-        block
-            .iter()
-            .fold((true, false, 0u8), |(clean, quote, feeds), &b| {
-                (
-                    clean & !((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f),
-                    quote | (b == b'"'),
-                    feeds + u8::from(b == b'\n'),
-                )
-            })
+        let (mut dirty, mut quotes, mut feeds) = (0u64, 0u64, 0u32);
+        let mut words = block.chunks_exact(8);
+        for chunk in &mut words {
+            let word = u64::from_le_bytes(chunk.try_into().unwrap_or([0; 8]));
+            let allowed = equal_bytes(word, b'\t') | equal_bytes(word, b'\r');
+            let newlines = equal_bytes(word, b'\n');
+            dirty |= (word & HIGHS)
+                | (below_0x20(word) & !(allowed | newlines))
+                | equal_bytes(word, 0x7f);
+            quotes |= equal_bytes(word, b'"');
+            feeds += newlines.count_ones();
+        }
+        let mut clean = dirty == 0;
+        let mut quote = quotes != 0;
+        for &b in words.remainder() {
+            clean &= !((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f);
+            quote |= b == b'"';
+            feeds += u32::from(b == b'\n');
+        }
+        (clean, quote, feeds)
     };
     let mut quoted = false;
     let mut lines = 0usize;
@@ -178,7 +190,7 @@ fn check_is_text(text: &str) -> Result<(bool, usize)> {
         let end = (block + BLOCK).min(bytes.len());
         let (clean, quote, feeds) = scan(&bytes[block..end]);
         quoted |= quote;
-        lines += usize::from(feeds);
+        lines += feeds as usize;
         if end - block < BLOCK || !clean {
             for i in block..end {
                 let bad = match bytes[i] {
@@ -224,6 +236,26 @@ fn check_is_text(text: &str) -> Result<(bool, usize)> {
         ));
     }
     Ok((quoted, lines))
+}
+
+/// Each byte's lowest bit (`0x01` in every byte).
+const ONES: u64 = 0x0101_0101_0101_0101;
+/// Each byte's highest bit.
+const HIGHS: u64 = 0x8080_8080_8080_8080;
+/// Each byte's seven low bits.
+const LOWS: u64 = !HIGHS;
+
+/// The high bit of each byte of `word` that is `byte`, and of no other (no carry crosses a
+/// byte: the low seven bits plus `0x7F` stay below `0x100`).
+fn equal_bytes(word: u64, byte: u8) -> u64 {
+    let x = word ^ (ONES * u64::from(byte));
+    !(((x & LOWS) + LOWS) | x) & HIGHS
+}
+
+/// The high bit of each byte of `word` below `0x20`, exact for the bytes below `0x80` (the
+/// others have their own high bit set anyway).
+fn below_0x20(word: u64) -> u64 {
+    !((word & LOWS) + ONES * 0x60) & HIGHS
 }
 
 /// Which layout a tokenised table is (see the module doc).
@@ -506,8 +538,6 @@ fn read_plain<'a>(
 /// The first delimiter or line end (`\n`, `\r`) at or after `pos`, or the length: eight
 /// bytes at a time, where a cell of a tracking file is about as long.
 fn next_special(bytes: &[u8], mut pos: usize, delimiter: u8) -> usize {
-    const ONES: u64 = 0x0101_0101_0101_0101;
-    const HIGHS: u64 = 0x8080_8080_8080_8080;
     // A high bit in each byte of `x` that is zero; wrongly also in some bytes above a zero
     // byte (the borrow), never below the first one, which is all that is read.
     let zero_bytes = |x: u64| x.wrapping_sub(ONES) & !x & HIGHS;
@@ -1137,6 +1167,49 @@ mod tests {
                 let plain = read_plain(text, 1, delimiter, feeds, &mut cells).unwrap();
                 let quoted = read_quoted(text, 0, delimiter, LineCounter::new(text)).unwrap();
                 assert_eq!(fields(&plain), fields(&quoted), "{text:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn bytes_are_classified_eight_at_a_time() {
+        // Every byte value at every place of a word, among neighbours of every kind (a zero
+        // byte, a high byte, the byte itself).
+        for b in 0..=255u8 {
+            for place in 0..8 {
+                for filler in [0u8, b' ', 0x7f, 0x80, 0xff, b] {
+                    let mut bytes = [filler; 8];
+                    bytes[place] = b;
+                    let word = u64::from_le_bytes(bytes);
+                    for c in [b'\t', b'\n', b'\r', b'"', 0x7f, 0] {
+                        let expected = bytes
+                            .iter()
+                            .enumerate()
+                            .filter(|(_, &x)| x == c)
+                            .fold(0u64, |m, (i, _)| m | 0x80 << (8 * i));
+                        assert_eq!(equal_bytes(word, c), expected, "{b:#x} {place} {c:#x}");
+                    }
+                    for (i, &x) in bytes.iter().enumerate() {
+                        if x < 0x80 {
+                            let flagged = below_0x20(word) & (0x80 << (8 * i)) != 0;
+                            assert_eq!(flagged, x < 0x20, "{x:#x} at {i}");
+                        }
+                    }
+                }
+            }
+        }
+        // Quotes and line feeds are found in blocks of every length and alignment.
+        let text = "a,\"b\"\n1,2\r\n\n\t3,4\u{e9}\n".repeat(9);
+        for from in 0..20 {
+            for to in (from..text.len()).step_by(7) {
+                let Some(part) = text.get(from..to) else {
+                    continue;
+                };
+                if part.trim().is_empty() {
+                    continue;
+                }
+                let expected = (part.contains('"'), part.matches('\n').count());
+                assert_eq!(check_is_text(part).unwrap(), expected, "{part:?}");
             }
         }
     }
