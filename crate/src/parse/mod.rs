@@ -146,8 +146,8 @@ fn reserve_heap(text_bytes: usize) {
 }
 
 /// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML; says
-/// whether the text has a `"` anywhere and how many `\n` it has (found in the same pass over
-/// the bytes).
+/// whether the text has a `"` anywhere (found in the same pass over the bytes) and how many
+/// `\n` it has.
 fn check_is_text(text: &str) -> Result<(bool, usize)> {
     if text.trim().is_empty() {
         return Err(Error::layout("the file is empty"));
@@ -156,41 +156,24 @@ fn check_is_text(text: &str) -> Result<(bool, usize)> {
     // U+0080..U+009F, which UTF-8 writes as 0xC2 0x80..0x9F. Only a hit is decoded.
     let bytes = text.as_bytes();
     // Blocks of printable ASCII and line ends (nearly every block of a CSV file) are passed
-    // over whole, eight bytes at a time.
+    // over whole: the flag is a branch-free OR over the block, which the compiler vectorises.
     const BLOCK: usize = 64;
-    // Whether a block is clean (no byte below 0x20 but tab and line ends, none from 0x7F),
-    // whether it has a quote, and its line feeds.
+    // Whether a block is clean, and whether it has a quote.
     let scan = |block: &[u8]| {
-        let (mut dirty, mut quotes, mut feeds) = (0u64, 0u64, 0u32);
-        let mut words = block.chunks_exact(8);
-        for chunk in &mut words {
-            let word = u64::from_le_bytes(chunk.try_into().unwrap_or([0; 8]));
-            let allowed = equal_bytes(word, b'\t') | equal_bytes(word, b'\r');
-            let newlines = equal_bytes(word, b'\n');
-            dirty |= (word & HIGHS)
-                | (below_0x20(word) & !(allowed | newlines))
-                | equal_bytes(word, 0x7f);
-            quotes |= equal_bytes(word, b'"');
-            feeds += newlines.count_ones();
-        }
-        let mut clean = dirty == 0;
-        let mut quote = quotes != 0;
-        for &b in words.remainder() {
-            clean &= !((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f);
-            quote |= b == b'"';
-            feeds += u32::from(b == b'\n');
-        }
-        (clean, quote, feeds)
+        block.iter().fold((true, false), |(clean, quote), &b| {
+            (
+                clean & !((b < 0x20 && b != b'\n' && b != b'\r' && b != b'\t') || b >= 0x7f),
+                quote | (b == b'"'),
+            )
+        })
     };
     let mut quoted = false;
-    let mut lines = 0usize;
     let mut block = 0;
     let mut hit = None;
     'blocks: while block < bytes.len() {
         let end = (block + BLOCK).min(bytes.len());
-        let (clean, quote, feeds) = scan(&bytes[block..end]);
+        let (clean, quote) = scan(&bytes[block..end]);
         quoted |= quote;
-        lines += feeds as usize;
         if end - block < BLOCK || !clean {
             for i in block..end {
                 let bad = match bytes[i] {
@@ -235,27 +218,10 @@ fn check_is_text(text: &str) -> Result<(bool, usize)> {
             "the file looks like JSON, XML or HTML, not a CSV table",
         ));
     }
+    // A pass of its own, which the compiler vectorises (counted in the pass above, the
+    // scan was not).
+    let lines = bytes.iter().filter(|&&b| b == b'\n').count();
     Ok((quoted, lines))
-}
-
-/// Each byte's lowest bit (`0x01` in every byte).
-const ONES: u64 = 0x0101_0101_0101_0101;
-/// Each byte's highest bit.
-const HIGHS: u64 = 0x8080_8080_8080_8080;
-/// Each byte's seven low bits.
-const LOWS: u64 = !HIGHS;
-
-/// The high bit of each byte of `word` that is `byte`, and of no other (no carry crosses a
-/// byte: the low seven bits plus `0x7F` stay below `0x100`).
-fn equal_bytes(word: u64, byte: u8) -> u64 {
-    let x = word ^ (ONES * u64::from(byte));
-    !(((x & LOWS) + LOWS) | x) & HIGHS
-}
-
-/// The high bit of each byte of `word` below `0x20`, exact for the bytes below `0x80` (the
-/// others have their own high bit set anyway).
-fn below_0x20(word: u64) -> u64 {
-    !((word & LOWS) + ONES * 0x60) & HIGHS
 }
 
 /// Which layout a tokenised table is (see the module doc).
@@ -538,6 +504,8 @@ fn read_plain<'a>(
 /// The first delimiter or line end (`\n`, `\r`) at or after `pos`, or the length: eight
 /// bytes at a time, where a cell of a tracking file is about as long.
 fn next_special(bytes: &[u8], mut pos: usize, delimiter: u8) -> usize {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    const HIGHS: u64 = 0x8080_8080_8080_8080;
     // A high bit in each byte of `x` that is zero; wrongly also in some bytes above a zero
     // byte (the borrow), never below the first one, which is all that is read.
     let zero_bytes = |x: u64| x.wrapping_sub(ONES) & !x & HIGHS;
@@ -1172,33 +1140,7 @@ mod tests {
     }
 
     #[test]
-    fn bytes_are_classified_eight_at_a_time() {
-        // Every byte value at every place of a word, among neighbours of every kind (a zero
-        // byte, a high byte, the byte itself).
-        for b in 0..=255u8 {
-            for place in 0..8 {
-                for filler in [0u8, b' ', 0x7f, 0x80, 0xff, b] {
-                    let mut bytes = [filler; 8];
-                    bytes[place] = b;
-                    let word = u64::from_le_bytes(bytes);
-                    for c in [b'\t', b'\n', b'\r', b'"', 0x7f, 0] {
-                        let expected = bytes
-                            .iter()
-                            .enumerate()
-                            .filter(|(_, &x)| x == c)
-                            .fold(0u64, |m, (i, _)| m | 0x80 << (8 * i));
-                        assert_eq!(equal_bytes(word, c), expected, "{b:#x} {place} {c:#x}");
-                    }
-                    for (i, &x) in bytes.iter().enumerate() {
-                        if x < 0x80 {
-                            let flagged = below_0x20(word) & (0x80 << (8 * i)) != 0;
-                            assert_eq!(flagged, x < 0x20, "{x:#x} at {i}");
-                        }
-                    }
-                }
-            }
-        }
-        // Quotes and line feeds are found in blocks of every length and alignment.
+    fn quotes_and_line_feeds_are_counted_in_the_text_check() {
         let text = "a,\"b\"\n1,2\r\n\n\t3,4\u{e9}\n".repeat(9);
         for from in 0..20 {
             for to in (from..text.len()).step_by(7) {
