@@ -100,7 +100,6 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
             MAX_TEXT_BYTES
         )));
     }
-    reserve_heap(text.len());
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let (quoted, lines) = check_is_text(text)?;
     // The cells of a quote-free file, all rows together: one allocation instead of one per
@@ -113,36 +112,6 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
         Layout::Positions => positions::read(&table),
         Layout::Signals => signals::read(&table),
     }
-}
-
-/// In wasm, grows the memory at once to the heap a file of `text_bytes` is read and analysed
-/// in, the first time a file that large comes: the allocator would otherwise grow it 64 KB
-/// at a time, and V8 pays for every grow (a large file's first read took hundreds of grows,
-/// each with its share of garbage collection; the later reads reuse the memory, which wasm
-/// never gives back). Nothing is reserved when the memory cannot grow so far: the work then
-/// grows it as it goes, as before.
-fn reserve_heap(text_bytes: usize) {
-    #[cfg(target_arch = "wasm32")]
-    {
-        use std::sync::atomic::{AtomicUsize, Ordering};
-        // How much heap reading and analysing a file takes beyond its text, about, per byte
-        // of text: the 100,000-frame DeepLabCut file of `bench/bigfile.mjs` (54 MB) took the
-        // memory from 54 to 341 MB.
-        const HEAP_PER_TEXT_BYTE: usize = 5;
-        // The largest heap reserved so far: the memory it took stays the allocator's.
-        static RESERVED: AtomicUsize = AtomicUsize::new(0);
-        let wanted = text_bytes.saturating_mul(HEAP_PER_TEXT_BYTE);
-        if wanted > RESERVED.load(Ordering::Relaxed) {
-            RESERVED.store(wanted, Ordering::Relaxed);
-            let mut heap: Vec<u8> = Vec::new();
-            if heap.try_reserve_exact(wanted).is_ok() {
-                // Allocated and freed at once, which the optimiser must not remove.
-                std::hint::black_box(&mut heap);
-            }
-        }
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    let _ = text_bytes;
 }
 
 /// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML; says
