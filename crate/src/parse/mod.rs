@@ -101,8 +101,11 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
         )));
     }
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let quoted = check_is_text(text)?;
-    let table = Table::read(text, quoted)?;
+    let (quoted, lines) = check_is_text(text)?;
+    // The cells of a quote-free file, all rows together: one allocation instead of one per
+    // row (100,000 rows: 100,000 fewer allocations, and in wasm hundreds fewer memory grows).
+    let mut cells = Vec::new();
+    let table = Table::read(text, quoted, lines, &mut cells)?;
     match detect(&table) {
         Layout::DeepLabCut => dlc::read(&table, options),
         Layout::Sleap => sleap::read(&table, options),
@@ -112,8 +115,9 @@ pub fn parse(text: &str, options: &ParseOptions) -> Result<Parsed> {
 }
 
 /// Refuses empty text, binary bytes and UTF-16 (NUL characters), and JSON / XML / HTML; says
-/// whether the text has a `"` anywhere (found in the same pass over the bytes).
-fn check_is_text(text: &str) -> Result<bool> {
+/// whether the text has a `"` anywhere (found in the same pass over the bytes) and how many
+/// `\n` it has.
+fn check_is_text(text: &str) -> Result<(bool, usize)> {
     if text.trim().is_empty() {
         return Err(Error::layout("the file is empty"));
     }
@@ -183,7 +187,10 @@ fn check_is_text(text: &str) -> Result<bool> {
             "the file looks like JSON, XML or HTML, not a CSV table",
         ));
     }
-    Ok(quoted)
+    // A pass of its own, which the compiler vectorises (counted in the pass above, the
+    // scan was not).
+    let lines = bytes.iter().filter(|&&b| b == b'\n').count();
+    Ok((quoted, lines))
 }
 
 /// Which layout a tokenised table is (see the module doc).
@@ -226,8 +233,9 @@ impl Row<'_> {
 /// file: nothing to unescape, so nothing to copy), the `csv` crate's record otherwise.
 #[derive(Debug, Clone)]
 pub(crate) enum Fields<'a> {
-    /// Cells of a file without quotes, pointing into its text.
-    Slices(Vec<&'a str>),
+    /// Cells of a file without quotes, pointing into its text (the row's run of the cells of
+    /// every row, which lie together in one vector).
+    Slices(&'a [&'a str]),
     /// A record tokenised by the `csv` crate (one allocation for the whole row).
     Record(csv::StringRecord),
 }
@@ -270,8 +278,14 @@ pub(crate) struct Table<'a> {
 
 impl<'a> Table<'a> {
     /// Skips leading `#` comment and blank lines, sniffs the delimiter, tokenises the rest;
-    /// `quoted` says whether the text has a `"` anywhere.
-    fn read(text: &'a str, quoted: bool) -> Result<Table<'a>> {
+    /// `quoted` says whether the text has a `"` anywhere, `lines` how many `\n` it has (for
+    /// the capacities); a quote-free text's cells go into `cells`, which the rows borrow.
+    fn read(
+        text: &'a str,
+        quoted: bool,
+        lines: usize,
+        cells: &'a mut Vec<&'a str>,
+    ) -> Result<Table<'a>> {
         let mut start = 0usize;
         let mut comment_lines = 0usize;
         for line in text.split_inclusive('\n') {
@@ -292,11 +306,13 @@ impl<'a> Table<'a> {
         let first_line = body.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
         let delimiter = sniff_delimiter(first_line);
 
-        let lines = LineCounter::new(text);
         let mut rows = if quoted {
-            read_quoted(body, start, delimiter, lines)?
+            read_quoted(body, start, delimiter, LineCounter::new(text))?
         } else {
-            read_plain(body, start, delimiter, lines)?
+            let skipped = text.as_bytes().get(..start).unwrap_or(&[]);
+            let feeds = skipped.iter().filter(|&&b| b == b'\n').count();
+            let first_line = 1 + u64::try_from(feeds).unwrap_or(u64::MAX - 1);
+            read_plain(body, first_line, delimiter, lines, cells)?
         };
         if rows.is_empty() {
             return Err(Error::layout("the file has no rows"));
@@ -386,25 +402,29 @@ fn check_row(line: u64, fields: usize, rows_before: usize) -> Result<()> {
 
 /// Tokenises text with no `"` in it, as the `csv` crate does: `\r`, `\n` and `\r\n` end a
 /// record, blank lines are skipped, the delimiter splits fields, nothing is unescaped; each
-/// field is a trimmed slice of the text. `start` is where `body` begins in the file.
+/// field is a trimmed slice of the text, pushed onto `cells`, which the rows then borrow.
+/// `first_line` is the line `body` begins on in the file; `line_feeds` (about its `\n`
+/// count) sizes the vectors. A record holds no line end, so the line feeds between records
+/// count the lines: no second pass over the text.
 fn read_plain<'a>(
     body: &'a str,
-    start: usize,
+    first_line: u64,
     delimiter: u8,
-    mut lines: LineCounter<'_>,
+    line_feeds: usize,
+    cells: &'a mut Vec<&'a str>,
 ) -> Result<Vec<Row<'a>>> {
     let bytes = body.as_bytes();
     let cell = |from: usize, to: usize| trimmed(body.get(from..to).unwrap_or(""));
-    let mut rows: Vec<Row<'a>> = Vec::new();
-    let mut width = 0usize;
+    // Each row's line and the end of its run in `cells`.
+    let mut ends: Vec<(u64, usize)> = Vec::with_capacity(line_feeds.saturating_add(1));
     let mut pos = 0usize;
-    while pos < bytes.len() {
-        if matches!(bytes[pos], b'\n' | b'\r') {
+    let mut line = first_line;
+    while let Some(&b) = bytes.get(pos) {
+        if matches!(b, b'\n' | b'\r') {
+            line = line.saturating_add(u64::from(b == b'\n'));
             pos += 1;
             continue;
         }
-        let record_start = pos;
-        let mut cells = Vec::with_capacity(width);
         let mut count = 0usize;
         let mut from = pos;
         loop {
@@ -424,15 +444,30 @@ fn read_plain<'a>(
             cells.push(cell(from, pos));
         }
         count += 1;
-        let line = lines.line_at(start.saturating_add(record_start));
-        check_row(line, count, rows.len())?;
-        width = cells.len();
-        rows.push(Row {
-            line,
-            fields: Fields::Slices(cells),
-        });
+        check_row(line, count, ends.len())?;
+        if ends.is_empty() {
+            // Every row about as wide as the first: room for all the cells at once, but no
+            // more than one per two bytes and a row (past that the vector grows as usual).
+            let rows = line_feeds.saturating_add(1);
+            let most = (bytes.len() / 2).saturating_add(rows);
+            let wanted = rows.saturating_mul(cells.len()).min(most);
+            cells.reserve(wanted.saturating_sub(cells.len()));
+        }
+        ends.push((line, cells.len()));
     }
-    Ok(rows)
+    let cells: &'a [&'a str] = cells;
+    let mut from = 0;
+    Ok(ends
+        .into_iter()
+        .map(|(line, to)| {
+            let row = Row {
+                line,
+                fields: Fields::Slices(cells.get(from..to).unwrap_or(&[])),
+            };
+            from = to;
+            row
+        })
+        .collect())
 }
 
 /// The first delimiter or line end (`\n`, `\r`) at or after `pos`, or the length: eight
@@ -1064,9 +1099,28 @@ mod tests {
         };
         for text in texts {
             for delimiter in [b',', b';', b'\t'] {
-                let plain = read_plain(text, 0, delimiter, LineCounter::new(text)).unwrap();
+                let feeds = text.matches('\n').count();
+                let mut cells = Vec::new();
+                let plain = read_plain(text, 1, delimiter, feeds, &mut cells).unwrap();
                 let quoted = read_quoted(text, 0, delimiter, LineCounter::new(text)).unwrap();
                 assert_eq!(fields(&plain), fields(&quoted), "{text:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn quotes_and_line_feeds_are_counted_in_the_text_check() {
+        let text = "a,\"b\"\n1,2\r\n\n\t3,4\u{e9}\n".repeat(9);
+        for from in 0..20 {
+            for to in (from..text.len()).step_by(7) {
+                let Some(part) = text.get(from..to) else {
+                    continue;
+                };
+                if part.trim().is_empty() {
+                    continue;
+                }
+                let expected = (part.contains('"'), part.matches('\n').count());
+                assert_eq!(check_is_text(part).unwrap(), expected, "{part:?}");
             }
         }
     }
