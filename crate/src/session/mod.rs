@@ -70,8 +70,11 @@ impl Session {
     /// # Errors
     ///
     /// Whatever the analysis refuses ([`Pipeline::analyze`]).
-    pub fn load(&mut self, text: &str, settings: &Settings) -> Result<&Analysis> {
-        let analysis = self.pipeline.analyze(text, settings)?;
+    pub fn load(&mut self, text: impl Into<String>, settings: &Settings) -> Result<&Analysis> {
+        // Kept for `update`: taken as it comes (a caller's String is not copied, which for a
+        // large file is tens of MB of fresh memory).
+        let text = text.into();
+        let analysis = self.pipeline.analyze(&text, settings)?;
         Ok(self.show(text, analysis))
     }
 
@@ -86,11 +89,12 @@ impl Session {
     /// As [`Session::load`]; on error what was shown stays.
     pub fn load_described(
         &mut self,
-        text: &str,
+        text: impl Into<String>,
         settings: &Settings,
     ) -> Result<(FileDescription, Option<&Analysis>)> {
+        let text = text.into();
         let individual = settings.individual.clone();
-        let parsed = parse(text, &ParseOptions { individual })?;
+        let parsed = parse(&text, &ParseOptions { individual })?;
         let description = describe_parsed(&parsed);
         let tracks = description.layout != Layout::Signals;
         if tracks && description.chains.is_empty() && settings.chains.is_none() {
@@ -101,8 +105,8 @@ impl Session {
     }
 
     /// Shows a new file's analysis.
-    fn show(&mut self, text: &str, analysis: Analysis) -> &Analysis {
-        self.text = text.to_string();
+    fn show(&mut self, text: String, analysis: Analysis) -> &Analysis {
+        self.text = text;
         self.view = None;
         self.forget_series();
         self.analysis.insert(analysis)

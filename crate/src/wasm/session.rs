@@ -6,7 +6,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::backend::Backend;
-use super::{from_js, optional, options_from_js, summary_to_js, to_js};
+use super::{from_js, optional, options_from_js, summary_to_js, text_from_js, to_js};
 use crate::plot::charts::Chart;
 use crate::session::{check_svg_size, Session as Core};
 use crate::summary::{AnalysisSummary, FileDescription};
@@ -36,20 +36,23 @@ impl Session {
         Session::default()
     }
 
-    /// `load(text, options?)`: [`Core::load`], the result `analyze` gives.
-    pub fn load(&mut self, text: &str, options: JsValue) -> Result<JsValue, JsError> {
+    /// `load(text, options?)`: [`Core::load`] after [`text_from_js`] (type and size first),
+    /// the result `analyze` gives.
+    pub fn load(&mut self, text: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+        let text = text_from_js(&text)?;
         summary_to_js(self.core.load(text, &options_from_js(options)?)?)
     }
 
-    /// `loadDescribed(text, options?, raw?)`: [`Core::load_described`], `{ description,
-    /// result }`, the signals' `raw` left empty when `raw` is `false`.
+    /// `loadDescribed(text, options?, raw?)`: [`Core::load_described`] after [`text_from_js`],
+    /// `{ description, result }`, the signals' `raw` left empty when `raw` is `false`.
     #[wasm_bindgen(js_name = loadDescribed)]
     pub fn load_described(
         &mut self,
-        text: &str,
+        text: JsValue,
         options: JsValue,
         raw: Option<bool>,
     ) -> Result<JsValue, JsError> {
+        let text = text_from_js(&text)?;
         let (description, analysis) = self.core.load_described(text, &options_from_js(options)?)?;
         let mut result = analysis.map(|a| a.summary());
         if raw == Some(false) {

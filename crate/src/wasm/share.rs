@@ -125,8 +125,9 @@ pub fn import_json(text: &str) -> Result<JsValue, JsError> {
 
 /// `exportCsv(text, options?)`: [`csv::to_csv`] of the analysis `analyze` makes of them.
 #[wasm_bindgen(js_name = exportCsv)]
-pub fn export_csv(text: &str, options: JsValue) -> Result<String, JsError> {
-    Ok(csv::to_csv(&super::analysis(text, options)?))
+pub fn export_csv(text: JsValue, options: JsValue) -> Result<String, JsError> {
+    let text = super::text_from_js(&text)?;
+    Ok(csv::to_csv(&super::analysis(&text, options)?))
 }
 
 /// `exportBvh(model, rig, options?)`: [`bvh::to_bvh`], the walk as BVH.
