@@ -6,10 +6,10 @@
 //                                    or `{ pending }`: a file whose points fit no preset waits
 //                                    for the joint map (`pending` is the input to open then);
 //   update(input, settings, names, latest) -> the outcome for new settings (not for a model
-//                                    alone).
+//                                    alone);
+//   csv(input, options)           -> the CSV of every stage (not for a model alone).
 // `latest()` says whether the request is still the newest (main.js's tickets): once it is not,
 // the session is left alone (it holds the newer input) and `{ superseded: true }` returned.
-//   csv(input, options)           -> the CSV of every stage (not for a model alone).
 // They throw (or reject) with the core's message; the session keeps what it showed then.
 
 import { WORKER_THRESHOLD } from './analyst.js';
