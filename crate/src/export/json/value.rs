@@ -161,17 +161,23 @@ impl<'a> Reader<'a> {
 
     /// After an array's element: true at a `,` (consumed), false at the `]` (consumed).
     pub fn element_end(&mut self) -> JResult<bool> {
+        self.comma_or(b']', "expected `,` or `]`", "EOF while parsing a list")
+    }
+
+    /// After a member of an array or object closed by `close`: true at a `,`, false at
+    /// `close` (either consumed); `other` or `eof` (serde_json's words) otherwise.
+    fn comma_or(&mut self, close: u8, other: &str, eof: &str) -> JResult<bool> {
         match self.peek() {
             Some(b',') => {
                 self.pos += 1;
                 Ok(true)
             }
-            Some(b']') => {
+            Some(b) if b == close => {
                 self.pos += 1;
                 Ok(false)
             }
-            Some(_) => fail(self.pos, "expected `,` or `]`"),
-            None => fail(self.pos, "EOF while parsing a list"),
+            Some(_) => fail(self.pos, other),
+            None => fail(self.pos, eof),
         }
     }
 
@@ -197,18 +203,7 @@ impl<'a> Reader<'a> {
 
     /// After an object's member: true at a `,` (consumed), false at the `}` (consumed).
     pub fn member_end(&mut self) -> JResult<bool> {
-        match self.peek() {
-            Some(b',') => {
-                self.pos += 1;
-                Ok(true)
-            }
-            Some(b'}') => {
-                self.pos += 1;
-                Ok(false)
-            }
-            Some(_) => fail(self.pos, "expected `,` or `}`"),
-            None => fail(self.pos, "EOF while parsing an object"),
-        }
+        self.comma_or(b'}', "expected `,` or `}`", "EOF while parsing an object")
     }
 
     /// One value at nesting `depth`.
