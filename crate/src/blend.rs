@@ -42,6 +42,22 @@ impl Align {
             _ => None,
         }
     }
+
+    /// The alignment of an `align` option: the default when it is absent (`None`), else the
+    /// one it names.
+    ///
+    /// # Errors
+    ///
+    /// A name that is none of [`Align::NAMES`] (a value that is no string reads as `""`).
+    pub fn from_option(name: Option<&str>) -> Result<Align> {
+        let Some(name) = name else {
+            return Ok(Align::default());
+        };
+        Align::from_name(name).ok_or_else(|| {
+            let names = Align::NAMES.map(|n| format!("\"{n}\""));
+            Error::analysis(format!("options: align: must be {}", names.join(" or ")))
+        })
+    }
 }
 
 /// The names `blendModels`' options may have, for [`crate::settings::check_option_names`].
@@ -413,6 +429,12 @@ mod tests {
         assert_eq!(Align::from_name("peak"), None);
         let named: Vec<_> = Align::NAMES.iter().map(|n| Align::from_name(n)).collect();
         assert_eq!(named, [Some(Align::Correlation), Some(Align::None)]);
+        assert_eq!(Align::from_option(None).unwrap(), Align::default());
+        assert_eq!(Align::from_option(Some("none")).unwrap(), Align::None);
+        assert_eq!(
+            Align::from_option(Some("")).unwrap_err().to_string(),
+            "options: align: must be \"correlation\" or \"none\""
+        );
     }
 
     #[test]

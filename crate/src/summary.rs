@@ -381,6 +381,41 @@ pub struct FileDescription {
     pub warnings: Vec<String>,
 }
 
+/// What `Session.loadDescribed` returns: the file's description and, when it could be
+/// analysed, the result `analyze` gives.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Described<'a> {
+    /// What the file holds.
+    pub description: FileDescription,
+    /// Its analysis, `None` when its points fit no preset and no chains were given.
+    pub result: Option<AnalysisSummary<'a>>,
+}
+
+impl<'a> Described<'a> {
+    /// The description and the summary of `analysis`; with `raw` false the signals' raw
+    /// values are left out (the worker then sends the page only what it draws).
+    pub fn new(description: FileDescription, analysis: Option<&'a Analysis>, raw: bool) -> Self {
+        let mut result = analysis.map(Analysis::summary);
+        if !raw {
+            let signals = result.iter_mut().flat_map(|r| r.signals.iter_mut());
+            signals.for_each(|s| s.raw = &[]);
+        }
+        Described {
+            description,
+            result,
+        }
+    }
+}
+
+/// A model and its rig, as `decodeWalk` and `retargetModel` return them.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelAndRig<'a> {
+    /// The model.
+    pub model: &'a GaitModel,
+    /// Its rig, `null` when there is none.
+    pub rig: Option<&'a crate::rig::Rig>,
+}
+
 /// Reads a file and says what it holds, without analysing it.
 ///
 /// # Errors
@@ -470,5 +505,22 @@ mod tests {
         let json = serde_json::to_value(&summary).unwrap();
         assert_eq!(json["signals"][0]["leg"], "front-left");
         assert_eq!(json["signals"][0]["kind"], "angle");
+    }
+
+    #[test]
+    fn a_description_without_raw_values_keeps_everything_else() {
+        let a = crate::pipeline::analyze(JONES, &Settings::default()).unwrap();
+        let description = super::describe(JONES, None).unwrap();
+        let with = super::Described::new(description.clone(), Some(&a), true);
+        let without = super::Described::new(description.clone(), Some(&a), false);
+        let (with, without) = (with.result.unwrap(), without.result.unwrap());
+        assert!(with.signals.iter().all(|s| !s.raw.is_empty()));
+        assert!(without.signals.iter().all(|s| s.raw.is_empty()));
+        let mut restored = without.clone();
+        for (s, w) in restored.signals.iter_mut().zip(&with.signals) {
+            s.raw = w.raw;
+        }
+        assert_eq!(restored, with);
+        assert_eq!(super::Described::new(description, None, false).result, None);
     }
 }

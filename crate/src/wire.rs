@@ -6,9 +6,10 @@
 //! bytes) skip the text, whose decimal digits would cost more than all the rest: the fields
 //! that hold them serialize through [`numbers`], which during [`to_wire`] copies their values
 //! into one flat buffer, exactly and in one go (the same array met twice, as a summary's
-//! signals borrow their model's coefficients, is copied once), and writes the marker `{"\u0000":[start,len]}` in their place. The shell's
-//! `from_wire` (JS) parses the text and puts each array back as a plain `Array`, so a result
-//! is what `JSON.stringify` round-trips. Outside [`to_wire`] (the model JSON, tests) those
+//! signals borrow their model's coefficients, is copied once), and writes the marker
+//! `{"\u0000":[start,len]}` in their place. The shell's `from_wire` (`crate/js/wire.js`)
+//! parses the text and puts each array back as a plain `Array`, so a result is what
+//! `JSON.stringify` round-trips. Outside [`to_wire`] (the model JSON, tests) those
 //! fields serialize as the plain arrays they are.
 
 use std::cell::RefCell;

@@ -145,11 +145,11 @@ fn build_wasm_package() -> Result {
     precompress(Path::new("www"))
 }
 
-/// The folder of the package's JS snippets (wasm-bindgen's `inline_js`) under a name that
+/// The folder of the package's JS snippets (the shell's glue, `crate/js/`) under a name that
 /// does not depend on the build: wasm-bindgen names it `snippets/gaitwave-<hash>` after a hash
 /// it derives from the compiled crate (the same in two clones on one toolchain, not promised
-/// across toolchains or versions), so `www/index.html` could not preload the snippets and the browser found them only once it
-/// had parsed the package (docs/build.md, "Page load"). The package's `import` lines are
+/// across toolchains or versions), so `www/index.html` could not preload the snippets and the
+/// browser found them only once it had parsed the package (docs/build.md, "Page load"). The package's `import` lines are
 /// rewritten to the new folder; a folder left by an earlier build is replaced.
 fn stable_snippets(pkg: &Path) -> Result {
     let js_path = pkg.join("gaitwave.js");

@@ -27,6 +27,7 @@ use serde::Serialize;
 use crate::error::Error;
 use crate::kinematics::{Signal, SignalId};
 
+pub mod backend;
 pub mod charts;
 pub mod extension;
 pub mod footfall;
@@ -474,6 +475,15 @@ pub fn fixed_advance_size(size_px: f64, text: &str) -> (u32, u32) {
     (width as u32, height as u32)
 }
 
+/// A measured text width (CSS px, fractional) in whole pixels as a page lays the text out:
+/// ceiled to the 1/64 px layout unit, then rounded, as the `<span>` plotters measures in the
+/// page is, so that captions and legends measured by a canvas land where they did. `None`
+/// for a width that is negative or not finite.
+pub fn layout_width_px(width_px: f64) -> Option<u32> {
+    let ok = width_px.is_finite() && width_px >= 0.0;
+    ok.then(|| ((width_px * 64.0).ceil() / 64.0).round() as u32)
+}
+
 /// Entries kept in each of those maps; more (many canvas sizes, long sessions) starts again.
 const TEXTS_KEPT: usize = 256;
 
@@ -844,6 +854,18 @@ mod tests {
         assert!(decimate(&[], 600).is_empty());
         let z = vec![f64::NAN; 5000];
         assert!(decimate(&z, 10).is_empty());
+    }
+
+    #[test]
+    fn widths_are_laid_out_in_64ths_then_whole_pixels() {
+        assert_eq!(layout_width_px(0.0), Some(0));
+        assert_eq!(layout_width_px(10.45), Some(10));
+        // 10.49 ceils to 10.5 (672/64), which rounds up: a plain rounding would give 10.
+        assert_eq!(layout_width_px(10.49), Some(11));
+        assert_eq!(layout_width_px(10.5), Some(11));
+        assert_eq!(layout_width_px(-1.0), None);
+        assert_eq!(layout_width_px(f64::NAN), None);
+        assert_eq!(layout_width_px(f64::INFINITY), None);
     }
 
     #[test]

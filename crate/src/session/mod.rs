@@ -15,6 +15,7 @@ use crate::error::{Error, Result};
 use crate::model::{GaitModel, SeriesError};
 use crate::parse::{parse, Layout, ParseOptions};
 use crate::pipeline::{Analysis, Pipeline};
+use crate::plot::backend::Backend;
 use crate::plot::charts::{Chart, ChartInput};
 use crate::plot::series::{draw_series_kept, SeriesCurves, SeriesLabels, UpsampledMemo};
 use crate::plot::{conditioned_label_of, ChartInfo};
@@ -238,8 +239,8 @@ impl Session {
         self.ensure_series(signal, components)
     }
 
-    /// Draws one chart of one signal on any backend; `components` is the series chart's K
-    /// (the model's when `None`).
+    /// Draws one chart of one signal on any backend, then presents it (an SVG document is
+    /// then complete); `components` is the series chart's K (the model's when `None`).
     ///
     /// # Errors
     ///
@@ -253,7 +254,34 @@ impl Session {
         components: Option<usize>,
     ) -> Result<ChartInfo> {
         self.prepare(chart, signal, components)?;
-        self.draw_on(root, chart, signal)
+        let info = self.draw_on(root, chart, signal)?;
+        root.present().map_err(crate::plot::plot_error)?;
+        Ok(info)
+    }
+
+    /// One chart of one signal as an SVG document of `width` x `height` px (the page's SVG
+    /// export), drawn through [`Backend`]`<S>` so that a build which draws on the screen
+    /// backend `S` compiles the charts once; text is sized by the ambient measure.
+    ///
+    /// # Errors
+    ///
+    /// A side outside [`SVG_SIDE_PX`], and as [`Session::draw`].
+    pub fn svg<S: DrawingBackend>(
+        &mut self,
+        chart: Chart,
+        signal: usize,
+        components: Option<usize>,
+        width: u32,
+        height: u32,
+    ) -> Result<String> {
+        check_svg_size(width, height)?;
+        let mut out = String::new();
+        {
+            let svg = SVGBackend::with_string(&mut out, (width, height));
+            let root = Backend::<S>::Svg(svg).into_drawing_area();
+            self.draw(&root, chart, signal, components)?;
+        }
+        Ok(out)
     }
 
     /// The read-out of a chart's data at data x, e.g. `"frame 52 (3.47 s): 163.2 deg"`.

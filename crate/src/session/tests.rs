@@ -23,15 +23,9 @@ fn page_settings() -> Settings {
     }
 }
 
-/// Draws a chart into a 600 x 300 SVG.
+/// A chart as the page's 600 x 300 SVG export.
 fn svg(session: &mut Session, chart: Chart, signal: usize, k: Option<usize>) -> Result<String> {
-    let mut out = String::new();
-    {
-        let root = SVGBackend::with_string(&mut out, (600, 300)).into_drawing_area();
-        session.draw(&root, chart, signal, k)?;
-        root.present().unwrap();
-    }
-    Ok(out)
+    session.svg::<SVGBackend>(chart, signal, k, 600, 300)
 }
 
 fn message<T: std::fmt::Debug>(r: Result<T>) -> String {

@@ -9,6 +9,7 @@ use plotters::prelude::*;
 use crate::error::Result;
 use crate::kinematics::Kinematics;
 use crate::model::GaitModel;
+use crate::plot::plot_error;
 use crate::plot::rig_view::{draw_3d_as, draw_side_as, Look, SideExtras, Window};
 use crate::retarget::plant::Planter;
 use crate::rig::{Camera, Pose, Rig, Walk};
@@ -187,7 +188,7 @@ impl Walker {
 
     /// Draws the side view at `t_s` seconds (0 when not finite): `moving` walks forward at
     /// the animal's speed (else in place), `trails` draws the hoof paths of the last stride,
-    /// `measured` the clip's pose behind (while the clip lasts).
+    /// `measured` the clip's pose behind (while the clip lasts); the area is then presented.
     ///
     /// # Errors
     ///
@@ -225,10 +226,12 @@ impl Walker {
             Window::around(&walk.rig, ground_y),
             extras,
             self.look,
-        )
+        )?;
+        area.present().map_err(plot_error)
     }
 
-    /// Draws the perspective view at `t_s` seconds (0 when not finite) through the camera.
+    /// Draws the perspective view at `t_s` seconds (0 when not finite) through the camera,
+    /// then presents the area.
     ///
     /// # Errors
     ///
@@ -251,7 +254,8 @@ impl Walker {
             ground_y,
             grid,
             self.look,
-        )
+        )?;
+        area.present().map_err(plot_error)
     }
 }
 

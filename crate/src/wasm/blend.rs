@@ -4,10 +4,11 @@
 use js_sys::{Array, Reflect};
 use wasm_bindgen::prelude::*;
 
-use super::share::{model_from_js, rig_from_js, ModelAndRig};
+use super::share::{model_from_js, rig_from_js};
 use super::{convert::option_names, optional, to_js};
 use crate::blend::{blend_with, retime, Align, BLEND_OPTION_FIELDS};
 use crate::model::GaitModel;
+use crate::summary::ModelAndRig;
 
 /// `blendModels(models, weights, options?)`: [`blend_with`], options `{ align }`.
 #[wasm_bindgen(js_name = blendModels)]
@@ -26,13 +27,8 @@ pub fn blend_models(
     let align = optional(options, |o| {
         option_names(&o, &BLEND_OPTION_FIELDS, "{ align: \"none\" }")?;
         let align = Reflect::get(&o, &JsValue::from_str("align")).unwrap_or(JsValue::UNDEFINED);
-        match align.is_undefined() {
-            true => Ok(Align::default()),
-            false => (align.as_string().as_deref().and_then(Align::from_name)).ok_or_else(|| {
-                let names = Align::NAMES.map(|n| format!("\"{n}\""));
-                JsError::new(&format!("options: align: must be {}", names.join(" or ")))
-            }),
-        }
+        let name = (!align.is_undefined()).then(|| align.as_string().unwrap_or_default());
+        Ok(Align::from_option(name.as_deref())?)
     })?;
     let refs: Vec<&GaitModel> = models.iter().collect();
     to_js(&blend_with(&refs, weights, align.unwrap_or_default())?.model)

@@ -8,33 +8,9 @@ use wasm_bindgen::prelude::*;
 use crate::pipeline::Analysis;
 use crate::settings::{Options, Settings};
 
-#[wasm_bindgen(inline_js = "export function from_wire(json, numbers) {
-  const arrays = new Map();
-  const fix = (v) => {
-    if (typeof v !== 'object' || v === null) return v;
-    if (Array.isArray(v)) {
-      for (let i = 0; i < v.length; i++) v[i] = fix(v[i]);
-      return v;
-    }
-    const at = v['\\0'];
-    if (at === undefined) {
-      for (const key in v) v[key] = fix(v[key]);
-      return v;
-    }
-    let out = arrays.get(at[0]);
-    if (out === undefined || out.length !== at[1]) {
-      out = new Array(at[1]);
-      for (let i = 0; i < at[1]; i++) out[i] = numbers[at[0] + i];
-      arrays.set(at[0], out);
-    }
-    return out;
-  };
-  return fix(JSON.parse(json));
-}")]
+#[wasm_bindgen(module = "/js/wire.js")]
 extern "C" {
-    /// The value of a [`crate::wire::Wire`]: its JSON parsed, each marker replaced by a plain
-    /// array of its numbers (one array per place; a loop, as `Array.from` of a typed array
-    /// takes V8's slow iterator path).
+    /// The value of a [`crate::wire::Wire`], its markers replaced by plain arrays of numbers.
     fn from_wire(json: &str, numbers: &[f64]) -> JsValue;
 }
 

@@ -3,9 +3,10 @@
 //!
 //! Only this module touches wasm-bindgen, web-sys and js-sys: `convert` and `text` carry
 //! values across (results by [`crate::wire`]), `session` and `walker` are the page's handles,
-//! `share` and `blend` the functions on models, `backend` the one drawing backend over canvas
-//! and SVG. Each entry converts its arguments, calls the core function its doc names, and
-//! converts the result; the maths, checks and policies are the core's.
+//! `share` and `blend` the functions on models; charts draw on canvases through
+//! [`crate::plot::backend`], and the JS glue is in `crate/js/`. Each entry converts its
+//! arguments, calls the core function its doc names, and converts the result; the maths,
+//! checks and policies are the core's.
 //!
 //! # Errors
 //!
@@ -21,7 +22,6 @@ use wasm_bindgen::prelude::*;
 
 use crate::pipeline::Pipeline;
 
-mod backend;
 mod blend;
 mod convert;
 mod session;
@@ -41,12 +41,18 @@ thread_local! {
     static PIPELINE: RefCell<Pipeline> = RefCell::new(Pipeline::new());
 }
 
-/// Presents a drawn canvas or SVG document.
-fn present(
-    area: &plotters::prelude::DrawingArea<backend::Backend<'_>, plotters::coord::Shift>,
-) -> Result<(), JsError> {
-    area.present()
-        .map_err(|e| JsError::new(&format!("plot: {e}")))
+/// The backend the charts are compiled for: a canvas, or an SVG document being written.
+type Backend<'a> = crate::plot::backend::Backend<'a, plotters_canvas::CanvasBackend>;
+
+/// The drawing area of a canvas's 2-D context, or an error for a canvas that has none.
+fn canvas_area(
+    canvas: web_sys::HtmlCanvasElement,
+) -> Result<plotters::prelude::DrawingArea<Backend<'static>, plotters::coord::Shift>, JsError> {
+    let canvas = plotters_canvas::CanvasBackend::with_canvas_object(canvas);
+    let canvas = canvas.ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
+    Ok(plotters::prelude::IntoDrawingArea::into_drawing_area(
+        Backend::Screen(canvas),
+    ))
 }
 
 /// One analysis by the module's pipeline (its FFT plans kept for the next call).

@@ -1,15 +1,13 @@
 //! The page's handle (docs/js-api.md, "`Session`"): [`crate::session::Session`] with JS values
 //! in and out, and charts drawn onto canvases or written as SVG.
 
-use plotters::prelude::*;
-use serde::Serialize;
+use plotters_canvas::CanvasBackend;
 use wasm_bindgen::prelude::*;
 
-use super::backend::Backend;
 use super::{from_js, optional, options_from_js, summary_to_js, text_from_js, to_js};
 use crate::plot::charts::Chart;
-use crate::session::{check_svg_size, Session as Core};
-use crate::summary::{AnalysisSummary, FileDescription};
+use crate::session::Session as Core;
+use crate::summary::Described;
 
 mod studio;
 
@@ -19,13 +17,6 @@ mod studio;
 #[derive(Default)]
 pub struct Session {
     core: Core,
-}
-
-/// What `loadDescribed` returns.
-#[derive(Serialize)]
-struct Described<'a> {
-    description: FileDescription,
-    result: Option<AnalysisSummary<'a>>,
 }
 
 #[wasm_bindgen]
@@ -54,15 +45,7 @@ impl Session {
     ) -> Result<JsValue, JsError> {
         let text = text_from_js(&text)?;
         let (description, analysis) = self.core.load_described(text, &options_from_js(options)?)?;
-        let mut result = analysis.map(|a| a.summary());
-        if raw == Some(false) {
-            let signals = result.iter_mut().flat_map(|r| r.signals.iter_mut());
-            signals.for_each(|s| s.raw = &[]);
-        }
-        to_js(&Described {
-            description,
-            result,
-        })
+        to_js(&Described::new(description, analysis, raw != Some(false)))
     }
 
     /// `loadModel(model, rig?)`: [`Core::show_model`], the model as the page keeps it.
@@ -98,7 +81,7 @@ impl Session {
         self.core.is_default_rig()
     }
 
-    /// `svg(chart, signal, k?, width, height)`: [`Core::draw`] on plotters' SVG backend.
+    /// `svg(chart, signal, k?, width, height)`: [`Core::svg`].
     pub fn svg(
         &mut self,
         chart: &str,
@@ -108,21 +91,13 @@ impl Session {
         height: u32,
     ) -> Result<String, JsError> {
         let chart = Chart::from_name(chart)?;
-        check_svg_size(width, height)?;
-        let mut out = String::new();
-        {
-            let root = Backend::Svg(SVGBackend::with_string(&mut out, (width, height)))
-                .into_drawing_area();
-            let mut draw = || self.core.draw(&root, chart, signal, components);
-            // plotters sizes text in the page's DOM, which traps where there is none (Node,
-            // a worker): there the text is sized by a fixed advance instead.
-            match super::text::has_dom() {
-                true => draw()?,
-                false => crate::plot::with_fixed_advance_text(&mut draw)?,
-            };
-            super::present(&root)?;
-        }
-        Ok(out)
+        let mut svg = || (self.core).svg::<CanvasBackend>(chart, signal, components, width, height);
+        // plotters sizes text in the page's DOM, which traps where there is none (Node,
+        // a worker): there the text is sized by a fixed advance instead.
+        Ok(match super::text::has_dom() {
+            true => svg()?,
+            false => crate::plot::with_fixed_advance_text(&mut svg)?,
+        })
     }
 
     /// `update(options)`: [`Core::update`], the file analysed again with new options.
@@ -163,13 +138,12 @@ impl Session {
     ) -> Result<JsValue, JsError> {
         let chart = Chart::from_name(chart)?;
         let measure = Box::new(super::text::CanvasText::of(&canvas)?);
-        let root = Backend::canvas(canvas)?.into_drawing_area();
+        let root = super::canvas_area(canvas)?;
         let info = crate::plot::with_min_scale(min_scale.unwrap_or(0.5), || {
             crate::plot::with_text_measure(measure, || {
                 self.core.draw(&root, chart, signal, components)
             })
         })?;
-        super::present(&root)?;
         to_js(&info)
     }
 

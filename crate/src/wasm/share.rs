@@ -1,7 +1,6 @@
 //! The functions on models for sharing and exports (docs/js-api.md, "Functions"): plain
 //! values in, a string or a plain model object out.
 
-use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{from_js, to_js};
@@ -9,35 +8,15 @@ use crate::export::{bvh, csv, json};
 use crate::link;
 use crate::model::GaitModel;
 use crate::rig::Rig;
+use crate::summary::ModelAndRig;
 
 /// What the exports say of a model argument that is no object.
 const NOT_A_MODEL: &str = "model: must be the model object of an analyze result (or decodeModel's)";
 
-#[wasm_bindgen(inline_js = "export function model_lengths(model) {
-  const get = (o, key) => { try { return o?.[key]; } catch { return undefined; } };
-  const signals = get(model, 'signals');
-  if (!Array.isArray(signals)) return undefined;
-  const length = (v) => (Array.isArray(v) || v instanceof Float64Array ? v.length : 0);
-  const out = new Float64Array(2 * signals.length);
-  for (let i = 0; i < signals.length; i++) {
-    out[2 * i] = length(get(signals[i], 'amplitude'));
-    out[2 * i + 1] = length(get(signals[i], 'phase'));
-  }
-  return out;
-}")]
+#[wasm_bindgen(module = "/js/model.js")]
 extern "C" {
-    /// `[amplitude.length, phase.length]` per signal of a model-shaped object, flat in one
-    /// `Float64Array`; `undefined` when its `signals` is no array.
+    /// `[amplitude.length, phase.length]` per signal, flat; `undefined` for no `signals` array.
     fn model_lengths(model: &JsValue) -> JsValue;
-}
-
-/// A model and its rig, as `decodeWalk` and `retargetModel` return them.
-#[derive(Serialize)]
-pub(crate) struct ModelAndRig<'a> {
-    /// The model.
-    pub model: &'a GaitModel,
-    /// Its rig, `null` when there is none.
-    pub rig: Option<&'a Rig>,
 }
 
 /// Reads and validates a model object; `not_object` is the message for a value that is none.

@@ -6,16 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::parse::MAX_TEXT_BYTES;
 
-#[wasm_bindgen(inline_js = "const encoder = new TextEncoder();
-export function encode_utf8(text, start, memory, ptr, capacity, progress) {
-  const r = encoder.encodeInto(start ? text.slice(start) : text, new Uint8Array(memory.buffer, ptr, capacity));
-  const out = new Uint32Array(memory.buffer, progress, 2);
-  out[0] = r.read;
-  out[1] = r.written;
-}
-export function has_dom() {
-  return typeof document !== 'undefined' && document !== null && document.body != null;
-}")]
+#[wasm_bindgen(module = "/js/text.js")]
 extern "C" {
     /// `TextEncoder.encodeInto` of `text` from UTF-16 unit `start` into `capacity` bytes of
     /// wasm memory at `ptr`; writes the units read and the bytes written to `progress[0..2]`.
@@ -91,31 +82,9 @@ fn utf8_from_js(text: &JsString, units: usize) -> String {
     String::from_utf8(bytes).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
 }
 
-#[wasm_bindgen]
-extern "C" {
-    /// A canvas's 2-D context, for the calls web-sys's features here leave out.
-    #[wasm_bindgen(js_name = CanvasRenderingContext2D)]
-    type Context2d;
-
-    /// `ctx.font = font`.
-    #[wasm_bindgen(method, setter = font)]
-    fn set_font(this: &Context2d, font: &str);
-
-    /// `ctx.measureText(text)`.
-    #[wasm_bindgen(method, js_name = measureText)]
-    fn measure_text(this: &Context2d, text: &str) -> TextAdvance;
-
-    /// The `TextMetrics` of `measureText`; only its width is read.
-    type TextAdvance;
-
-    /// The advance width, CSS px of the context's font (fractional).
-    #[wasm_bindgen(method, getter)]
-    fn width(this: &TextAdvance) -> f64;
-}
-
 /// The charts' text measure on a canvas (see [`crate::plot::with_text_measure`]).
 pub(crate) struct CanvasText {
-    context: Context2d,
+    context: web_sys::CanvasRenderingContext2d,
 }
 
 impl CanvasText {
@@ -132,12 +101,10 @@ impl CanvasText {
 }
 
 impl crate::plot::TextMeasure for CanvasText {
-    /// `measureText`, rounded as the page rounds the `<span>` plotters measures otherwise (its
-    /// width ceiled to the 1/64 px layout unit, then to a whole pixel), so that the captions
-    /// and legends land where they did.
+    /// `measureText`'s width as the page lays it out ([`crate::plot::layout_width_px`]).
     fn width_px(&self, font: &str, text: &str) -> Option<u32> {
         self.context.set_font(font);
-        let w = self.context.measure_text(text).width();
-        (w.is_finite() && w >= 0.0).then(|| ((w * 64.0).ceil() / 64.0).round() as u32)
+        let metrics = self.context.measure_text(text).ok()?;
+        crate::plot::layout_width_px(metrics.width())
     }
 }

@@ -1,11 +1,9 @@
 //! The walk for the page (docs/js-api.md, "`Walker`"): [`crate::session::Walker`] drawn onto
 //! canvases, one instant per call, so the page's animation loop only chooses the time.
 
-use plotters::prelude::IntoDrawingArea;
 use wasm_bindgen::prelude::*;
 
-use super::backend::Backend;
-use super::{present, to_js};
+use super::{canvas_area, to_js};
 use crate::plot::rig_view::Look;
 use crate::session::Walker as Core;
 
@@ -71,17 +69,13 @@ impl Walker {
         trails: bool,
         measured: bool,
     ) -> Result<(), JsError> {
-        let area = Backend::canvas(canvas)?.into_drawing_area();
-        self.core.draw_side(&area, t, moving, trails, measured)?;
-        present(&area)
+        Ok((self.core).draw_side(&canvas_area(canvas)?, t, moving, trails, measured)?)
     }
 
     /// `draw3d(canvas, t)`: [`Core::draw_3d`], the perspective view through the camera.
     #[wasm_bindgen(js_name = draw3d)]
     pub fn draw_3d(&self, canvas: web_sys::HtmlCanvasElement, t: f64) -> Result<(), JsError> {
-        let area = Backend::canvas(canvas)?.into_drawing_area();
-        self.core.draw_3d(&area, t)?;
-        present(&area)
+        Ok(self.core.draw_3d(&canvas_area(canvas)?, t)?)
     }
 
     /// `setComponents(k)`: plays bins `0..=k` only (all at or above the model's own K).
