@@ -38,7 +38,7 @@ fn built_with_simd128() {
 
 #[wasm_bindgen_test]
 fn analyze_jones_returns_the_documented_shape() {
-    let a = analyze(JONES, opts(r#"{"fps": 15}"#)).expect("analysis");
+    let a = analyze(JONES.into(), opts(r#"{"fps": 15}"#)).expect("analysis");
     assert_eq!(get(&a, "fps").as_f64(), Some(15.0));
     assert_eq!(get(&a, "frames").as_f64(), Some(128.0));
     assert_eq!(get(&a, "strideFrames").as_f64(), Some(24.0));
@@ -75,7 +75,7 @@ fn analyze_jones_returns_the_documented_shape() {
 
 #[wasm_bindgen_test]
 fn synthesize_reproduces_the_stride_at_its_frames() {
-    let a = analyze(JONES, opts(r#"{"fps": 15}"#)).unwrap();
+    let a = analyze(JONES.into(), opts(r#"{"fps": 15}"#)).unwrap();
     let model = JSON::parse(&String::from(JSON::stringify(&get(&a, "model")).unwrap())).unwrap();
     let signals: Array = get(&a, "signals").dyn_into().unwrap();
     let s0 = signals.get(0);
@@ -122,7 +122,7 @@ fn one_sided_files_get_half_stride_twins() {
                 )
             })
             .collect::<String>();
-    let a = analyze(&text, opts(r#"{"fps": 20, "chains": [{"leg": "front-left", "points": ["shoulder", "knee", "front_hoof"]}]}"#))
+    let a = analyze(text.as_str().into(), opts(r#"{"fps": 20, "chains": [{"leg": "front-left", "points": ["shoulder", "knee", "front_hoof"]}]}"#))
         .expect("analysis");
     assert_eq!(get(&a, "strideFrames").as_f64(), Some(20.0));
     let out = synthesize(get(&a, "model"), &[0.0, 0.25, 0.5]).unwrap();
@@ -137,27 +137,30 @@ fn one_sided_files_get_half_stride_twins() {
 
 #[wasm_bindgen_test]
 fn bad_input_throws_errors_and_the_module_keeps_working() {
-    let msg = error_message(analyze("", JsValue::UNDEFINED));
+    let msg = error_message(analyze("".into(), JsValue::UNDEFINED));
     assert!(!msg.is_empty());
-    let msg = error_message(analyze("frame,a_x,a_y\n0,1,abc\n", JsValue::UNDEFINED));
+    let msg = error_message(analyze(
+        "frame,a_x,a_y\n0,1,abc\n".into(),
+        JsValue::UNDEFINED,
+    ));
     assert!(msg.contains("line 2"), "{msg}");
-    let msg = error_message(analyze(JONES, opts(r#"{"fps": -3}"#)));
+    let msg = error_message(analyze(JONES.into(), opts(r#"{"fps": -3}"#)));
     assert!(msg.contains("fps"), "{msg}");
-    let msg = error_message(analyze(JONES, opts(r#"{"fps": "fast"}"#)));
+    let msg = error_message(analyze(JONES.into(), opts(r#"{"fps": "fast"}"#)));
     assert!(msg.starts_with("options:"), "{msg}");
-    let msg = error_message(analyze(JONES, opts(r#"{"fsp": 15}"#)));
+    let msg = error_message(analyze(JONES.into(), opts(r#"{"fsp": 15}"#)));
     assert!(msg.contains("fsp"), "{msg}");
-    let msg = error_message(analyze(JONES, JsString::from("15").into()));
+    let msg = error_message(analyze(JONES.into(), JsString::from("15").into()));
     assert!(msg.contains("options"), "{msg}");
     let msg = error_message(analyze(
-        JONES,
+        JONES.into(),
         opts(r#"{"chains": [{"leg": "front-left", "points": ["Withers", "Nope"]}]}"#),
     ));
     assert!(msg.contains("\"Nope\""), "{msg}");
     let bad_model = Object::new().into();
     assert!(synthesize(bad_model, &[0.0]).is_err());
     // The next valid call works.
-    let a = analyze(JONES, opts(r#"{"fps": 15}"#)).expect("still working");
+    let a = analyze(JONES.into(), opts(r#"{"fps": 15}"#)).expect("still working");
     assert_eq!(get(&a, "strideFrames").as_f64(), Some(24.0));
 }
 

@@ -4,7 +4,7 @@
 //! `tests/fixtures/bad/README.md` (checked against it by `bad_inputs.rs`).
 #![cfg(target_arch = "wasm32")]
 
-use gaitwave::wasm::{analyze_js, describe};
+use gaitwave::wasm::{analyze, describe};
 use js_sys::{Error as JsErr, JsString, Reflect, JSON};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -97,7 +97,7 @@ fn message(r: Result<JsValue, wasm_bindgen::JsError>, case: &str) -> String {
 }
 
 fn still_works() {
-    let a = analyze_js(JONES.into(), opts(r#"{"fps": 15}"#)).expect("the next valid call works");
+    let a = analyze(JONES.into(), opts(r#"{"fps": 15}"#)).expect("the next valid call works");
     let l = Reflect::get(&a, &"strideFrames".into()).unwrap();
     assert_eq!(l.as_f64(), Some(24.0));
 }
@@ -106,7 +106,7 @@ fn still_works() {
 fn catalogue_files_throw_their_message() {
     for (name, bytes, expected) in FILES {
         let text = String::from_utf8_lossy(bytes).into_owned();
-        let m = message(analyze_js(text.into(), JsValue::UNDEFINED), name);
+        let m = message(analyze(text.into(), JsValue::UNDEFINED), name);
         assert!(m.contains(expected), "{name}: {m}");
         assert!(m.len() < 700, "{name}: {m}");
         still_works();
@@ -152,14 +152,14 @@ fn bad_and_wrong_typed_options_name_the_option() {
         (r#""fps""#, "options: must be an object"),
     ];
     for (json, expected) in cases {
-        let m = message(analyze_js(JONES.into(), opts(json)), json);
+        let m = message(analyze(JONES.into(), opts(json)), json);
         assert!(m.contains(expected), "{json}: {m}");
         still_works();
     }
     // NaN cannot be written in JSON.
     let o = opts("{}");
     Reflect::set(&o, &"fps".into(), &JsValue::from_f64(f64::NAN)).unwrap();
-    assert!(message(analyze_js(JONES.into(), o), "NaN").contains("setting fps:"));
+    assert!(message(analyze(JONES.into(), o), "NaN").contains("setting fps:"));
 }
 
 #[wasm_bindgen_test]
@@ -170,7 +170,7 @@ fn a_text_that_is_no_string_is_refused() {
         (JsValue::UNDEFINED, "undefined"),
         (opts(r#"{"text": "a,b"}"#), "object"),
     ] {
-        let m = message(analyze_js(text.clone(), JsValue::UNDEFINED), kind);
+        let m = message(analyze(text.clone(), JsValue::UNDEFINED), kind);
         assert!(
             m.contains(&format!(
                 "text: must be the file's text as a string, got {kind}"
@@ -188,7 +188,7 @@ fn a_200_mb_text_is_refused_before_it_is_copied() {
     // Built in JS and never copied into wasm memory: the check reads its length only.
     let row: JsString = "12,1500.5,480.25,1490.5,590.75\n".into();
     let big = row.repeat(200 * 1024 * 1024 / 31 + 1);
-    let m = message(analyze_js(big.clone().into(), JsValue::UNDEFINED), "200 MB");
+    let m = message(analyze(big.clone().into(), JsValue::UNDEFINED), "200 MB");
     assert!(m.contains("the limit is 67108864 bytes (64 MiB)"), "{m}");
     assert!(message(describe(big.into(), None), "200 MB").contains("64 MiB"));
     still_works();

@@ -5,6 +5,7 @@ use js_sys::{Array, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::share::{model_from_js, rig_from_js};
+use super::JsResult;
 use super::{convert::option_names, optional, to_js};
 use crate::blend::{blend_with, retime, Align, BLEND_OPTION_FIELDS};
 use crate::model::GaitModel;
@@ -12,11 +13,7 @@ use crate::summary::ModelAndRig;
 
 /// `blendModels(models, weights, options?)`: [`blend_with`], options `{ align }`.
 #[wasm_bindgen(js_name = blendModels)]
-pub fn blend_models(
-    models: JsValue,
-    weights: &[f64],
-    options: JsValue,
-) -> Result<JsValue, JsError> {
+pub fn blend_models(models: JsValue, weights: &[f64], options: JsValue) -> JsResult {
     if !Array::is_array(&models) {
         let message = "models: must be an array of model objects (analyze results' `model`)";
         return Err(JsError::new(message));
@@ -36,14 +33,14 @@ pub fn blend_models(
 
 /// `retimeModel(model, strideScale)`: [`retime`], the stride `strideScale` times as long.
 #[wasm_bindgen(js_name = retimeModel)]
-pub fn retime_model(model: JsValue, stride_scale: f64) -> Result<JsValue, JsError> {
+pub fn retime_model(model: JsValue, stride_scale: f64) -> JsResult {
     let model = model_from_js(model, "model: must be a model object")?;
     to_js(&retime(&model, stride_scale)?)
 }
 
 /// `retargetModel(model, from, to)`: [`crate::retarget::retarget`], `{ model, rig }`.
 #[wasm_bindgen(js_name = retargetModel)]
-pub fn retarget_model(model: JsValue, from: JsValue, to: JsValue) -> Result<JsValue, JsError> {
+pub fn retarget_model(model: JsValue, from: JsValue, to: JsValue) -> JsResult {
     let model = model_from_js(model, "model: must be a model object")?;
     let (model, rig) = crate::retarget::retarget(&model, &rig_from_js(from)?, &rig_from_js(to)?)?;
     to_js(&ModelAndRig {

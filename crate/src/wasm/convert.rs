@@ -5,6 +5,7 @@ use js_sys::{Array, Object, Reflect};
 use serde::{de::DeserializeOwned, Serialize};
 use wasm_bindgen::prelude::*;
 
+use super::JsResult;
 use crate::pipeline::Analysis;
 use crate::settings::{Options, Settings};
 
@@ -15,22 +16,22 @@ extern "C" {
 }
 
 /// A result as plain JS objects and arrays (`JSON.stringify`-able).
-pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> JsResult {
     let wire = crate::wire::to_wire(value)
         .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))?;
     Ok(from_wire(&wire.json, &wire.numbers))
 }
 
 /// Reads a JS value as `T`, a failure named by `what` (`"rig: missing field legs"`).
-pub(crate) fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
+pub(crate) fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> JsResult<T> {
     serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("{what}: {e}")))
 }
 
 /// `read(value)` for a value given, `None` for `undefined` or `null`.
 pub(crate) fn optional<T>(
     value: JsValue,
-    read: impl FnOnce(JsValue) -> Result<T, JsError>,
-) -> Result<Option<T>, JsError> {
+    read: impl FnOnce(JsValue) -> JsResult<T>,
+) -> JsResult<Option<T>> {
     match value.is_undefined() || value.is_null() {
         true => Ok(None),
         false => read(value).map(Some),
@@ -38,21 +39,21 @@ pub(crate) fn optional<T>(
 }
 
 /// `object` (built here, so it cannot fail) with `object[key] = value`.
-pub(crate) fn with(object: JsValue, key: &str, value: &JsValue) -> Result<JsValue, JsError> {
+pub(crate) fn with(object: JsValue, key: &str, value: &JsValue) -> JsResult {
     Reflect::set(&object, &JsValue::from_str(key), value)
         .map_err(|_| JsError::new("internal: could not build the result"))?;
     Ok(object)
 }
 
 /// A plain object of the given fields, in order.
-fn object(fields: &[(&str, JsValue)]) -> Result<JsValue, JsError> {
+fn object(fields: &[(&str, JsValue)]) -> JsResult {
     (fields.iter()).try_fold(Object::new().into(), |out, (key, value)| {
         with(out, key, value)
     })
 }
 
 /// An analysis's summary as a plain JS object (what `analyze` returns).
-pub(crate) fn summary_to_js(analysis: &Analysis) -> Result<JsValue, JsError> {
+pub(crate) fn summary_to_js(analysis: &Analysis) -> JsResult {
     to_js(&analysis.summary())
 }
 
@@ -63,7 +64,7 @@ pub(crate) fn read_options<T: DeserializeOwned>(
     options: JsValue,
     fields: &[&str],
     example: &str,
-) -> Result<Option<T>, JsError> {
+) -> JsResult<Option<T>> {
     optional(options, |options| {
         let (keys, names) = option_names(&options, fields, example)?;
         serde_wasm_bindgen::from_value(options.clone()).map_err(|e| {
@@ -96,7 +97,7 @@ pub(crate) fn option_names(
     options: &JsValue,
     fields: &[&str],
     example: &str,
-) -> Result<(Array, Vec<String>), JsError> {
+) -> JsResult<(Array, Vec<String>)> {
     if !options.is_object() || Array::is_array(options) {
         let message = format!("options: must be an object such as {example}");
         return Err(JsError::new(&message));
@@ -111,7 +112,7 @@ pub(crate) fn option_names(
 }
 
 /// Reads the analysis options object (`undefined` or `null` for all defaults).
-pub(crate) fn options_from_js(options: JsValue) -> Result<Settings, JsError> {
+pub(crate) fn options_from_js(options: JsValue) -> JsResult<Settings> {
     let o: Option<Options> = read_options(options, &Options::FIELDS, "{ fps: 15 }")?;
     // JS callers get the closed-form analysis: the N-point grids of a signal are made only
     // when a chart needs them (the result carries none of them anyway).

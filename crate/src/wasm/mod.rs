@@ -36,6 +36,9 @@ pub use share::*;
 pub use text::text_from_js;
 pub use walker::Walker;
 
+/// What every entry returns: its value, or the JS `Error` it throws.
+pub type JsResult<T = JsValue> = Result<T, JsError>;
+
 thread_local! {
     /// One pipeline per module instance, so that FFT plans outlive a call.
     static PIPELINE: RefCell<Pipeline> = RefCell::new(Pipeline::new());
@@ -47,7 +50,7 @@ type Backend<'a> = crate::plot::backend::Backend<'a, plotters_canvas::CanvasBack
 /// The drawing area of a canvas's 2-D context, or an error for a canvas that has none.
 fn canvas_area(
     canvas: web_sys::HtmlCanvasElement,
-) -> Result<plotters::prelude::DrawingArea<Backend<'static>, plotters::coord::Shift>, JsError> {
+) -> JsResult<plotters::prelude::DrawingArea<Backend<'static>, plotters::coord::Shift>> {
     let canvas = plotters_canvas::CanvasBackend::with_canvas_object(canvas);
     let canvas = canvas.ok_or_else(|| JsError::new("canvas: no 2-D context"))?;
     Ok(plotters::prelude::IntoDrawingArea::into_drawing_area(
@@ -56,25 +59,21 @@ fn canvas_area(
 }
 
 /// One analysis by the module's pipeline (its FFT plans kept for the next call).
-fn analysis(text: &str, options: JsValue) -> Result<crate::Analysis, JsError> {
+fn analysis(text: &str, options: JsValue) -> JsResult<crate::Analysis> {
     let settings = options_from_js(options)?;
     Ok(PIPELINE.with(|p| p.borrow_mut().analyze(text, &settings))?)
 }
 
-/// `analyze(text, options?)`: [`analyze`] after [`text_from_js`] (type and size first).
-#[wasm_bindgen(js_name = analyze)]
-pub fn analyze_js(text: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    analyze(&text_from_js(&text)?, options)
-}
-
-/// [`crate::pipeline::Pipeline::analyze`] of a text, its summary as JS objects.
-pub fn analyze(text: &str, options: JsValue) -> Result<JsValue, JsError> {
-    summary_to_js(&analysis(text, options)?)
+/// `analyze(text, options?)`: [`crate::pipeline::Pipeline::analyze`] after [`text_from_js`]
+/// (type and size first), the summary as JS objects.
+#[wasm_bindgen]
+pub fn analyze(text: JsValue, options: JsValue) -> JsResult {
+    summary_to_js(&analysis(&text_from_js(&text)?, options)?)
 }
 
 /// `synthesize(model, timesS)`: [`crate::synthesis::synthesize`], `values` as `Float64Array`s.
 #[wasm_bindgen]
-pub fn synthesize(model: JsValue, times_s: &[f64]) -> Result<Array, JsError> {
+pub fn synthesize(model: JsValue, times_s: &[f64]) -> JsResult<Array> {
     share::check_model_counts(&model)?;
     let model = from_js(model, "model")?;
     crate::synthesis::check_synthesis(&model, times_s)?;
@@ -88,7 +87,7 @@ pub fn synthesize(model: JsValue, times_s: &[f64]) -> Result<Array, JsError> {
 
 /// `charts()`: [`crate::plot::charts::listing`], the charts `Session.draw` takes.
 #[wasm_bindgen]
-pub fn charts() -> Result<JsValue, JsError> {
+pub fn charts() -> JsResult {
     to_js(&crate::plot::charts::listing())
 }
 
@@ -100,7 +99,7 @@ pub fn simd_enabled() -> bool {
 
 /// `describe(text, individual?)`: [`crate::summary::describe`], what the joint map shows.
 #[wasm_bindgen]
-pub fn describe(text: JsValue, individual: Option<String>) -> Result<JsValue, JsError> {
+pub fn describe(text: JsValue, individual: Option<String>) -> JsResult {
     to_js(&crate::summary::describe(
         &text_from_js(&text)?,
         individual,

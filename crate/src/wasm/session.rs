@@ -4,6 +4,7 @@
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::prelude::*;
 
+use super::JsResult;
 use super::{from_js, optional, options_from_js, summary_to_js, text_from_js, to_js};
 use crate::plot::charts::Chart;
 use crate::session::Session as Core;
@@ -29,7 +30,7 @@ impl Session {
 
     /// `load(text, options?)`: [`Core::load`] after [`text_from_js`] (type and size first),
     /// the result `analyze` gives.
-    pub fn load(&mut self, text: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+    pub fn load(&mut self, text: JsValue, options: JsValue) -> JsResult {
         let text = text_from_js(&text)?;
         summary_to_js(self.core.load(text, &options_from_js(options)?)?)
     }
@@ -42,7 +43,7 @@ impl Session {
         text: JsValue,
         options: JsValue,
         raw: Option<bool>,
-    ) -> Result<JsValue, JsError> {
+    ) -> JsResult {
         let text = text_from_js(&text)?;
         let (description, analysis) = self.core.load_described(text, &options_from_js(options)?)?;
         to_js(&Described::new(description, analysis, raw != Some(false)))
@@ -50,7 +51,7 @@ impl Session {
 
     /// `loadModel(model, rig?)`: [`Core::show_model`], the model as the page keeps it.
     #[wasm_bindgen(js_name = loadModel)]
-    pub fn load_model(&mut self, model: JsValue, rig: JsValue) -> Result<JsValue, JsError> {
+    pub fn load_model(&mut self, model: JsValue, rig: JsValue) -> JsResult {
         let not_object = "model: must be a model object (from decodeModel or importJson)";
         let model = super::share::model_from_js(model, not_object)?;
         let rig = optional(rig, |r| from_js(r, "rig"))?;
@@ -59,13 +60,13 @@ impl Session {
 
     /// `shareLink()`: [`Core::share_link`], the link fragment's value for what is shown.
     #[wasm_bindgen(js_name = shareLink)]
-    pub fn share_link(&self) -> Result<String, JsError> {
+    pub fn share_link(&self) -> JsResult<String> {
         Ok(self.core.share_link()?)
     }
 
     /// `openLink(text)`: [`Core::open_link`], the model of a link, shown.
     #[wasm_bindgen(js_name = openLink)]
-    pub fn open_link(&mut self, text: &str) -> Result<JsValue, JsError> {
+    pub fn open_link(&mut self, text: &str) -> JsResult {
         to_js(self.core.open_link(text)?)
     }
 
@@ -89,7 +90,7 @@ impl Session {
         components: Option<usize>,
         width: u32,
         height: u32,
-    ) -> Result<String, JsError> {
+    ) -> JsResult<String> {
         let chart = Chart::from_name(chart)?;
         let mut svg = || (self.core).svg::<CanvasBackend>(chart, signal, components, width, height);
         // plotters sizes text in the page's DOM, which traps where there is none (Node,
@@ -101,28 +102,28 @@ impl Session {
     }
 
     /// `update(options)`: [`Core::update`], the file analysed again with new options.
-    pub fn update(&mut self, options: JsValue) -> Result<JsValue, JsError> {
+    pub fn update(&mut self, options: JsValue) -> JsResult {
         summary_to_js(self.core.update(&options_from_js(options)?)?)
     }
 
     /// `summary()`: the current analysis's result (as `analyze` returns it), or `null`.
-    pub fn summary(&self) -> Result<JsValue, JsError> {
+    pub fn summary(&self) -> JsResult {
         (self.core.analysis()).map_or(Ok(JsValue::NULL), summary_to_js)
     }
 
     /// `model()`: the current model (what a link or an export carries), or `null`.
-    pub fn model(&self) -> Result<JsValue, JsError> {
+    pub fn model(&self) -> JsResult {
         self.core.model().map_or(Ok(JsValue::NULL), to_js)
     }
 
     /// `walker()`: [`Core::walker`], the walk of what is shown.
-    pub fn walker(&self) -> Result<super::Walker, JsError> {
+    pub fn walker(&self) -> JsResult<super::Walker> {
         Ok(self.core.walker()?.into())
     }
 
     /// `seriesError(signal, k)`: [`Core::series_error`], `{ rmsError, maxError }`.
     #[wasm_bindgen(js_name = seriesError)]
-    pub fn series_error(&mut self, signal: usize, components: usize) -> Result<JsValue, JsError> {
+    pub fn series_error(&mut self, signal: usize, components: usize) -> JsResult {
         to_js(&self.core.series_error(signal, components)?)
     }
 
@@ -135,7 +136,7 @@ impl Session {
         signal: usize,
         components: Option<usize>,
         min_scale: Option<f64>,
-    ) -> Result<JsValue, JsError> {
+    ) -> JsResult {
         let chart = Chart::from_name(chart)?;
         let measure = Box::new(super::text::CanvasText::of(&canvas)?);
         let root = super::canvas_area(canvas)?;
@@ -154,7 +155,7 @@ impl Session {
         signal: usize,
         x: f64,
         components: Option<usize>,
-    ) -> Result<String, JsError> {
+    ) -> JsResult<String> {
         let chart = Chart::from_name(chart)?;
         Ok(self.core.readout(chart, signal, x, components)?)
     }

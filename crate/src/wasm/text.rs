@@ -4,6 +4,7 @@
 use js_sys::JsString;
 use wasm_bindgen::prelude::*;
 
+use super::JsResult;
 use crate::parse::MAX_TEXT_BYTES;
 
 #[wasm_bindgen(module = "/js/text.js")]
@@ -25,7 +26,7 @@ extern "C" {
 
 /// The file's text from JS: a string, refused before it is copied into wasm memory when it
 /// has more UTF-16 units than the parser's byte limit (it then has at least as many bytes).
-pub fn text_from_js(text: &JsValue) -> Result<String, JsError> {
+pub fn text_from_js(text: &JsValue) -> JsResult<String> {
     let Some(s) = text.dyn_ref::<JsString>() else {
         let kind = if text.is_null() {
             "null".to_string()
@@ -89,7 +90,7 @@ pub(crate) struct CanvasText {
 
 impl CanvasText {
     /// The measure of a canvas's 2-D context (the one plotters' backend draws with).
-    pub(crate) fn of(canvas: &web_sys::HtmlCanvasElement) -> Result<CanvasText, JsError> {
+    pub(crate) fn of(canvas: &web_sys::HtmlCanvasElement) -> JsResult<CanvasText> {
         let context = canvas
             .get_context("2d")
             .ok()

@@ -3,6 +3,7 @@
 
 use wasm_bindgen::prelude::*;
 
+use super::JsResult;
 use super::{canvas_area, to_js};
 use crate::plot::rig_view::Look;
 use crate::session::Walker as Core;
@@ -68,13 +69,13 @@ impl Walker {
         moving: bool,
         trails: bool,
         measured: bool,
-    ) -> Result<(), JsError> {
+    ) -> JsResult<()> {
         Ok((self.core).draw_side(&canvas_area(canvas)?, t, moving, trails, measured)?)
     }
 
     /// `draw3d(canvas, t)`: [`Core::draw_3d`], the perspective view through the camera.
     #[wasm_bindgen(js_name = draw3d)]
-    pub fn draw_3d(&self, canvas: web_sys::HtmlCanvasElement, t: f64) -> Result<(), JsError> {
+    pub fn draw_3d(&self, canvas: web_sys::HtmlCanvasElement, t: f64) -> JsResult<()> {
         Ok(self.core.draw_3d(&canvas_area(canvas)?, t)?)
     }
 
@@ -101,17 +102,17 @@ impl Walker {
     }
 
     /// `camera()`: `{ yawDeg, pitchDeg, distancePx, focal, target }`.
-    pub fn camera(&self) -> Result<JsValue, JsError> {
+    pub fn camera(&self) -> JsResult {
         to_js(self.core.camera())
     }
 
     /// `pose(t)`: [`Core::pose`], `{ legs: [{ leg, twin, points }] }`, px.
-    pub fn pose(&self, t: f64) -> Result<JsValue, JsError> {
+    pub fn pose(&self, t: f64) -> JsResult {
         to_js(&self.core.pose(t))
     }
 
     /// `rig()`: the rig's dimensions, `{ legs, bodyLengthPx, bodyWidthPx, speedPxPerS }`.
-    pub fn rig(&self) -> Result<JsValue, JsError> {
+    pub fn rig(&self) -> JsResult {
         to_js(self.core.rig())
     }
 }
