@@ -106,3 +106,33 @@ test('resize redraws', async ({ page, goto }) => {
     return JSON.parse(c.dataset.info).plot.right < c.width;
   });
 });
+
+test('every text on the page is in the type scale laid out with the first layout', async ({ page, goto }) => {
+  // style.css, header: each new size and weight waits on a font query the first time it is
+  // laid out, so index.html's .type-scale lays one letter of each out first. A text in a size
+  // or weight the scale lacks would bring that wait back; this keeps the two lists together.
+  await goto('/');
+  await ready(page);
+  // The studio, the small multiples, the stages, the walk and the footfall are all shown now.
+  await page.waitForFunction(() => document.querySelector('#multiples .multiple canvas[data-drawn-at]'));
+  const { scale, outside } = await page.evaluate(() => {
+    const key = (el) => {
+      const s = getComputedStyle(el);
+      return `${s.fontSize} ${s.fontWeight} ${s.fontStyle}`;
+    };
+    const scale = [...document.querySelectorAll('.type-scale > *')].map(key);
+    const title = document.querySelector('.masthead h1');
+    const outside = new Map();
+    for (const el of document.body.querySelectorAll('*')) {
+      if (el.closest('.type-scale') || el === title || el.closest('script, style, noscript, svg, canvas')) continue;
+      const own = [...el.childNodes].some((n) => n.nodeType === Node.TEXT_NODE && n.textContent.trim());
+      const control = el.matches('input:not([type=range]):not([type=checkbox]):not([type=radio]):not([type=file]), select, textarea, button');
+      if (!(own || control) || el.getClientRects().length === 0) continue;
+      const k = key(el);
+      if (!scale.includes(k) && !outside.has(k)) outside.set(k, el.outerHTML.slice(0, 120));
+    }
+    return { scale, outside: [...outside] };
+  });
+  expect(scale.length, 'the type scale is on the page').toBeGreaterThan(4);
+  expect(outside, `sizes and weights outside the type scale (${scale.join(', ')})`).toStrictEqual([]);
+});
