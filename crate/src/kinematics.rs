@@ -32,7 +32,7 @@ impl SignalKind {
 
 /// What a signal is, from kinematics to synthesis: every stage's per-signal type carries one
 /// (written flat into its JSON and JS objects, beside the stage's own fields, by
-/// [`serialize_with_id`]).
+/// `serialize_with_id`).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SignalId {

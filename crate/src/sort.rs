@@ -25,7 +25,7 @@ pub fn order_by(keys: &[f64]) -> Vec<usize> {
 /// The indices `0 .. n` in the order `cmp` gives, ties in index order: what `sort_by(cmp)` (the
 /// standard stable sort) does to the records those indices name. `cmp` must be a total order.
 ///
-/// A bottom-up merge sort: runs of [`RUN`] by insertion, then merges of doubling width, each
+/// A bottom-up merge sort: runs of 8 (`RUN`) by insertion, then merges of doubling width, each
 /// taking from the left run on ties (hence stable). `O(n log n)` comparisons, one buffer of `n`.
 pub fn order_with(n: usize, cmp: &dyn Fn(usize, usize) -> Ordering) -> Vec<usize> {
     let mut order: Vec<usize> = (0..n).collect();

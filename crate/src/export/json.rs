@@ -5,9 +5,10 @@
 //! `schema: "gaitwave-model"` and two derived, informational fields, `periodS` and `strideS`.
 //! [`from_json`] also reads the bare `model` object of an `analyze` result.
 //!
-//! The JSON itself is [`value`]'s (serde_json's text and messages, without serde_json).
+//! The JSON itself is `value`'s (`json/value.rs`, internal to the crate): serde_json's text and
+//! messages, without serde_json.
 
-pub mod value;
+pub(crate) mod value;
 
 use value::{array, num, object, string, uint, Fields, JResult, Json, Node, Reader};
 

@@ -1,7 +1,7 @@
 //! A session: what one page (or any interactive caller) has on screen, kept between calls so
 //! that a slider recomputes only what changed. It shows either a file's analysis or a model
 //! alone (from a link or a model JSON, [`ModelView`]), which has no raw signals: only the
-//! spectrum, the series and the walk ([`Walker`], on a [`default_rig`] unless one is given).
+//! spectrum, the series and the walk ([`Walker`], on a [`default_rig()`] unless one is given).
 //!
 //! Every chart is drawn here on the caller's plotters backend, so the wasm shell only makes
 //! the canvas or SVG backend and converts values.
