@@ -20,60 +20,64 @@ test('a 100000-frame file keeps the page responsive', async ({ page, goto, shots
   writeFileSync(file, text);
   console.log(`      file: 100000 frames, 60 data columns, ${(text.length / 1048576).toFixed(1)} MB`);
 
-  // A frame counter and the longest gap between frames, from now on.
+  // Every frame's time, from now on, kept in the page: what the frame rate was while the
+  // worker worked is read from them afterwards, however long the work took (sampling it from
+  // here, one round trip at a time, saw only one window of a file analysed in 1.1 s).
   await page.evaluate(() => {
-    window.__gap = 0;
-    window.__frames = 0;
-    let last = performance.now();
+    window.__times = [];
     const tick = (now) => {
-      window.__gap = Math.max(window.__gap, now - last);
-      last = now;
-      window.__frames += 1;
+      window.__times.push(now);
       requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
   });
   const n = await analyses(page);
   const started = Date.now();
+  const startedAt = await page.evaluate(() => performance.now());
   await page.setInputFiles('#file-input', file);
   await page.waitForSelector('#progress:not([hidden])', { timeout: 30000 });
   expect(await page.textContent('#progress-text')).toMatch(/(Reading|Analysing) big-100000-frames\.csv… \d+\.\d s/);
-  await shots.of('.panel.data', 'progress');
-  // While the worker works: frames keep coming and a click is handled at once.
-  const samples = [];
+  // While the worker works, a click is handled at once.
+  const clicks = [];
   while ((await analyses(page)) === n) {
-    const f0 = await page.evaluate(() => window.__frames);
+    if (clicks.length === 0) await shots.of('.panel.data', 'progress');
     const t0 = Date.now();
     const pressedBefore = await page.getAttribute('#walk-play', 'aria-pressed');
     await page.click('#walk-play', { timeout: 5000 });
-    const clickMs = Date.now() - t0;
+    clicks.push(Date.now() - t0);
     expect(await page.getAttribute('#walk-play', 'aria-pressed'), 'the click was handled').not.toBe(pressedBefore);
-    // Short windows, so that a file analysed in about a second is still sampled twice.
     await page.waitForTimeout(100);
-    const f1 = await page.evaluate(() => window.__frames);
-    samples.push({ frames: f1 - f0, ms: Date.now() - t0, clickMs });
     if (Date.now() - started > 240000) throw new Error('the large file took more than 4 minutes');
   }
   const seconds = (Date.now() - started) / 1000;
-  const stats = await page.evaluate(() => ({
-    gap: window.__gap,
-    bigMs: Number(document.documentElement.dataset.bigMs),
-    workerMs: Number(document.documentElement.dataset.bigWorkerMs),
-    longest: Number(document.documentElement.dataset.bigLongestTask || 0),
-  }));
+  const stats = await page.evaluate((from) => {
+    const to = performance.now();
+    const t = window.__times.filter((x) => x >= from);
+    // The fewest frames in any 500 ms from the file's choice to its result on screen (windows
+    // a quarter-second apart; none when that took under 500 ms), and the longest gap.
+    let fewest = Infinity;
+    for (let w = from; w + 500 <= to; w += 250) fewest = Math.min(fewest, t.filter((x) => x >= w && x < w + 500).length);
+    let gap = 0;
+    for (let i = 1; i < t.length; i++) gap = Math.max(gap, t[i] - t[i - 1]);
+    return {
+      fewest,
+      gap,
+      workerMs: Number(document.documentElement.dataset.bigWorkerMs),
+      longest: Number(document.documentElement.dataset.bigLongestTask || 0),
+    };
+  }, startedAt);
   console.log('      status: ' + (await page.textContent('#status')));
   expect(await page.getAttribute('html', 'data-mode')).toBe('big');
   expect(await page.textContent('#status')).toMatch(/Analysed big-100000-frames\.csv: 22 signals, 100000 frames at 15 fps/);
   expect(await page.isVisible('#error'), await page.textContent('#error-text')).toBe(false);
-  expect(samples.length >= 2, 'sampled while it ran').toBeTruthy();
-  // At least 10 frames a second in every window but the last (5 per 500 ms before).
-  for (const s of samples.slice(0, -1)) expect(s.frames * 100 >= s.ms, `frames kept coming (${JSON.stringify(samples)})`).toBeTruthy();
-  const maxClick = Math.max(...samples.map((s) => s.clickMs));
+  expect(clicks.length >= 1, 'a click while it ran').toBeTruthy();
   console.log(
     `      analysed in ${seconds.toFixed(1)} s (worker ${(stats.workerMs / 1000).toFixed(1)} s); longest main-thread task ` +
-      `${stats.longest} ms; longest gap between frames ${stats.gap.toFixed(0)} ms; slowest click ${maxClick} ms; ` +
-      `${samples.length} samples`,
+      `${stats.longest} ms; longest gap between frames ${stats.gap.toFixed(0)} ms; fewest frames in 500 ms ` +
+      `${stats.fewest}; slowest click ${Math.max(...clicks)} ms; ${clicks.length} clicks`,
   );
+  // At least 10 frames a second throughout (5 in every 500 ms), and no gap of 2 s.
+  expect(stats.fewest >= 5, `frames kept coming (fewest in 500 ms: ${stats.fewest})`).toBeTruthy();
   expect(stats.gap < 2000, `no frame gap of 2 s or more (longest ${stats.gap.toFixed(0)} ms)`).toBeTruthy();
   // The model's charts and the walk are there.
   for (const id of ['chart-amplitude', 'chart-series']) {
