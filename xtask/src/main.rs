@@ -335,7 +335,7 @@ const STEPS: &[Step] = &[
         run: step_format,
     },
     Step {
-        name: "lint (clippy, native and wasm32)",
+        name: "lint (clippy and rustdoc, native and wasm32)",
         run: step_clippy,
     },
     Step {
@@ -395,7 +395,8 @@ fn step_format() -> Result {
 }
 
 /// Step 2: clippy with warnings as errors, natively and for the wasm build, whose
-/// `cfg(target_arch = "wasm32")` code native clippy never sees.
+/// `cfg(target_arch = "wasm32")` code native clippy never sees; then the crate's API docs,
+/// both ways too, with rustdoc's warnings (a broken, private or ambiguous link) as errors.
 fn step_clippy() -> Result {
     tools::ensure_rustup_component("clippy")?;
     run(Cmd::new("cargo").args([
@@ -417,7 +418,17 @@ fn step_clippy() -> Result {
         "--",
         "-D",
         "warnings",
-    ]))
+    ]))?;
+    for target in ["", WASM_TARGET] {
+        let mut args = vec!["doc", "-p", "gaitwave", "--no-deps"];
+        if !target.is_empty() {
+            args.extend(["--target", target]);
+        }
+        run(Cmd::new("cargo")
+            .args(args)
+            .env("RUSTDOCFLAGS", "-D warnings"))?;
+    }
+    Ok(())
 }
 
 /// Step 3: the native unit, integration and doc tests of every workspace member.
