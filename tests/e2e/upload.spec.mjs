@@ -1,6 +1,7 @@
 // Bringing one's own file: every horse clip at 15 fps shows its stride; a bad file shows the
 // error and leaves the previous analysis on screen; a file whose names fit no preset opens the
-// joint map; a multi-animal file offers its individuals.
+// joint map; a multi-animal file offers its individuals. The last choice wins: of two files,
+// and of a load and a signal picked or a setting changed while it is still drawn in steps.
 import { readFileSync } from 'node:fs';
 import { test, expect, ready, analyses, nextAnalysis, canvasData, dataFile } from './fixtures.mjs';
 import { bigDlc } from '../../bench/bigfile-data.mjs';
@@ -139,5 +140,73 @@ test('the file chosen last is the one shown, even when an earlier one is still r
   expect(await page.textContent('#status')).toMatch(new RegExp(`^Analysed ${small.replace('.', '\\.')}`));
   expect(await page.getAttribute('html', 'data-mode')).toBe('file');
   expect(await analyses(page)).toBe(n + 1);
+  expect(await page.isVisible('#error')).toBe(false);
+});
+
+/**
+ * Uploads `name` (a horse clip) and, the moment its first words are on the page and its
+ * steps (view.js) are still to run, sets the control `#id` to `value` (its change event);
+ * records the charts drawn from then on (`chartdrawn`: { chart, signal }) in `window.__draws`.
+ */
+async function uploadAndSetBetweenSteps(page, name, id, value) {
+  await page.evaluate(([id, value]) => {
+    window.__draws = null;
+    const summary = document.getElementById('sum-stride');
+    const observer = new MutationObserver(() => {
+      observer.disconnect();
+      window.__draws = [];
+      document.addEventListener('chartdrawn', (e) => window.__draws.push(e.detail), { capture: true });
+      // The studio's step has not run yet: it waits for the page to be laid out.
+      window.__studioBefore = document.getElementById('studio-data').textContent;
+      const control = document.getElementById(id);
+      control.value = value;
+      control.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    observer.observe(summary, { childList: true, characterData: true, subtree: true, attributes: true });
+  }, [id, value]);
+  await page.setInputFiles('#file-input', dataFile(`niknejad-dlc-horse/${name}`));
+}
+
+test('a signal picked between the steps of a load is the one the later steps draw', async ({ page, goto }) => {
+  await goto('/');
+  await ready(page);
+  const n = await analyses(page);
+  const name = '20210201_cojac_walk_44_1612197647308.csv';
+  await uploadAndSetBetweenSteps(page, name, 'signal', '3');
+  await nextAnalysis(page, n);
+  await page.waitForFunction(() => document.querySelector('#multiples .multiple[aria-pressed="true"]'));
+  await page.waitForTimeout(300);
+  const { draws, studioBefore } = await page.evaluate(() => ({ draws: window.__draws, studioBefore: window.__studioBefore }));
+  expect(draws, 'the pick came while the load was being shown').not.toBeNull();
+  expect(studioBefore, 'before the studio step of the new file').not.toContain(name);
+  // Every stage chart was drawn after the pick, and the last drawing of each is signal 3's.
+  const last = {};
+  for (const d of draws) last[d.chart] = d.signal;
+  for (const chart of ['raw', 'extension', 'upsampled', 'amplitude', 'phase', 'series']) {
+    expect(last[chart], `${chart} last drawn for the picked signal (draws: ${JSON.stringify(draws)})`).toBe(3);
+  }
+  expect(await page.inputValue('#signal')).toBe('3');
+  const picked = await page.evaluate(() => document.querySelector('#signal option:checked').textContent);
+  expect(await page.textContent('#seam-fact')).toContain(picked.split(' ')[0]);
+  expect(await page.getAttribute('#multiples .multiple[aria-pressed="true"]', 'data-signal')).toBe('3');
+  expect(await page.textContent('#studio-data')).toContain(name);
+  expect(await analyses(page)).toBe(n + 1);
+  expect(await page.isVisible('#error')).toBe(false);
+});
+
+test('new settings between the steps of a load supersede its remaining steps', async ({ page, goto }) => {
+  await goto('/');
+  await ready(page);
+  const n = await analyses(page);
+  const name = '20210201_cojac_walk_44_1612197647308.csv';
+  await uploadAndSetBetweenSteps(page, name, 'fps', '20');
+  await page.waitForFunction(() => /at 20 fps/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
+  await page.waitForTimeout(300);
+  // The load's own last step (its status at 15 fps, and its count) never ran: the show of the
+  // new settings replaced it, once.
+  expect(await page.textContent('#status')).toMatch(new RegExp(`^Analysed ${name.replace('.', '\\.')}: .* at 20 fps`));
+  expect(await analyses(page)).toBe(n + 1);
+  expect(await page.textContent('#studio-data')).toMatch(/at 20 fps/);
+  expect(await page.inputValue('#fps')).toBe('20');
   expect(await page.isVisible('#error')).toBe(false);
 });
