@@ -13,6 +13,8 @@ const clips = [
   ['20210201_rico_walk_0_1612214095930.csv', 20],
   ['20210315_tula_walk_40_1615829530225.csv', 22],
 ];
+/** A small clip that is not the demo (the page analyses it itself). */
+const cojac = clips[1][0];
 
 test('each horse clip shows its stride', async ({ page, goto, shots }) => {
   await goto('/');
@@ -116,7 +118,7 @@ test('multi-animal file offers individuals', async ({ page, goto }) => {
 test('the file chosen last is the one shown, even when an earlier one is still read', async ({ page, goto }) => {
   await goto('/');
   await ready(page);
-  const small = '20210201_cojac_walk_44_1612197647308.csv';
+  const small = cojac;
   const demo = await page.evaluate(() => fetch('samples/20210201_JONES_WALK_12_1612185743461.csv').then((r) => r.text()));
   // Over the page's 2 MiB threshold: read and analysed in the worker, so it ends after the
   // small file that follows it, which the page analyses itself.
@@ -171,7 +173,7 @@ test('a signal picked between the steps of a load is the one the later steps dra
   await goto('/');
   await ready(page);
   const n = await analyses(page);
-  const name = '20210201_cojac_walk_44_1612197647308.csv';
+  const name = cojac;
   await uploadAndSetBetweenSteps(page, name, 'signal', '3');
   await nextAnalysis(page, n);
   await page.waitForFunction(() => document.querySelector('#multiples .multiple[aria-pressed="true"]'));
@@ -198,7 +200,7 @@ test('new settings between the steps of a load supersede its remaining steps', a
   await goto('/');
   await ready(page);
   const n = await analyses(page);
-  const name = '20210201_cojac_walk_44_1612197647308.csv';
+  const name = cojac;
   await uploadAndSetBetweenSteps(page, name, 'fps', '20');
   await page.waitForFunction(() => /at 20 fps/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
   await page.waitForTimeout(300);
