@@ -5,8 +5,7 @@ use js_sys::{Array, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::share::{model_from_js, rig_from_js};
-use super::JsResult;
-use super::{convert::option_names, optional, to_js};
+use super::{convert::option_names, optional, to_js, JsResult};
 use crate::blend::{blend_with, retime, Align, BLEND_OPTION_FIELDS};
 use crate::model::GaitModel;
 use crate::summary::ModelAndRig;

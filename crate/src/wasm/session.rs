@@ -4,8 +4,7 @@
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::prelude::*;
 
-use super::JsResult;
-use super::{from_js, optional, options_from_js, summary_to_js, text_from_js, to_js};
+use super::{from_js, optional, options_from_js, summary_to_js, text_from_js, to_js, JsResult};
 use crate::plot::charts::Chart;
 use crate::session::Session as Core;
 use crate::summary::Described;

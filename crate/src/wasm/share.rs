@@ -3,8 +3,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::JsResult;
-use super::{from_js, to_js};
+use super::{from_js, to_js, JsResult};
 use crate::export::{bvh, csv, json};
 use crate::link;
 use crate::model::GaitModel;

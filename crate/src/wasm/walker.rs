@@ -3,8 +3,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::JsResult;
-use super::{canvas_area, to_js};
+use super::{canvas_area, to_js, JsResult};
 use crate::plot::rig_view::Look;
 use crate::session::Walker as Core;
 

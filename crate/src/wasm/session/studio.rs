@@ -4,8 +4,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::super::JsResult;
-use super::super::{from_js, optional, to_js, Walker};
+use super::super::{from_js, optional, to_js, JsResult, Walker};
 use super::Session;
 use crate::harmonics::HarmonicEdit;
 
