@@ -1,6 +1,6 @@
 // The page loads with the bundled demo analysed, without console or page errors, shows the
 // attribution, and looks right at a desktop and a phone width (screenshots of every stage).
-import { test, expect, ready, withTestSwitch } from './fixtures.mjs';
+import { test, expect, ready, nextAnalysis, withTestSwitch } from './fixtures.mjs';
 
 test('loads with title', async ({ page, goto }) => {
   const response = await goto('/');
@@ -113,8 +113,10 @@ test('every text on the page is in the type scale laid out with the first layout
   // or weight the scale lacks would bring that wait back; this keeps the two lists together.
   await goto('/');
   await ready(page);
-  // The studio, the small multiples, the stages, the walk and the footfall are all shown now.
-  await page.waitForFunction(() => document.querySelector('#multiples .multiple canvas[data-drawn-at]'));
+  // Everything the load shows: its last step (the status and the walk, which counts the
+  // analysis), then the footfall diagram drawn after it.
+  await nextAnalysis(page, 0);
+  await page.waitForSelector('#footfall:not([hidden])');
   const { scale, outside } = await page.evaluate(() => {
     const key = (el) => {
       const s = getComputedStyle(el);

@@ -173,14 +173,13 @@ test('a signal picked between the steps of a load is the one the later steps dra
   await goto('/');
   await ready(page);
   const n = await analyses(page);
-  const name = cojac;
-  await uploadAndSetBetweenSteps(page, name, 'signal', '3');
+  await uploadAndSetBetweenSteps(page, cojac, 'signal', '3');
   await nextAnalysis(page, n);
   await page.waitForFunction(() => document.querySelector('#multiples .multiple[aria-pressed="true"]'));
   await page.waitForTimeout(300);
   const { draws, studioBefore } = await page.evaluate(() => ({ draws: window.__draws, studioBefore: window.__studioBefore }));
   expect(draws, 'the pick came while the load was being shown').not.toBeNull();
-  expect(studioBefore, 'before the studio step of the new file').not.toContain(name);
+  expect(studioBefore, 'before the studio step of the new file').not.toContain(cojac);
   // Every stage chart was drawn after the pick, and the last drawing of each is signal 3's.
   const last = {};
   for (const d of draws) last[d.chart] = d.signal;
@@ -191,7 +190,7 @@ test('a signal picked between the steps of a load is the one the later steps dra
   const picked = await page.evaluate(() => document.querySelector('#signal option:checked').textContent);
   expect(await page.textContent('#seam-fact')).toContain(picked.split(' ')[0]);
   expect(await page.getAttribute('#multiples .multiple[aria-pressed="true"]', 'data-signal')).toBe('3');
-  expect(await page.textContent('#studio-data')).toContain(name);
+  expect(await page.textContent('#studio-data')).toContain(cojac);
   expect(await analyses(page)).toBe(n + 1);
   expect(await page.isVisible('#error')).toBe(false);
 });
@@ -200,13 +199,12 @@ test('new settings between the steps of a load supersede its remaining steps', a
   await goto('/');
   await ready(page);
   const n = await analyses(page);
-  const name = cojac;
-  await uploadAndSetBetweenSteps(page, name, 'fps', '20');
+  await uploadAndSetBetweenSteps(page, cojac, 'fps', '20');
   await page.waitForFunction(() => /at 20 fps/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
   await page.waitForTimeout(300);
   // The load's own last step (its status at 15 fps, and its count) never ran: the show of the
   // new settings replaced it, once.
-  expect(await page.textContent('#status')).toMatch(new RegExp(`^Analysed ${name.replace('.', '\\.')}: .* at 20 fps`));
+  expect(await page.textContent('#status')).toMatch(new RegExp(`^Analysed ${cojac.replace('.', '\\.')}: .* at 20 fps`));
   expect(await analyses(page)).toBe(n + 1);
   expect(await page.textContent('#studio-data')).toMatch(/at 20 fps/);
   expect(await page.inputValue('#fps')).toBe('20');

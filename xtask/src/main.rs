@@ -149,8 +149,9 @@ fn build_wasm_package() -> Result {
 /// does not depend on the build: wasm-bindgen names it `snippets/gaitwave-<hash>` after a hash
 /// it derives from the compiled crate (the same in two clones on one toolchain, not promised
 /// across toolchains or versions), so `www/index.html` could not preload the snippets and the
-/// browser found them only once it had parsed the package (docs/build.md, "Page load"). The package's `import` lines are
-/// rewritten to the new folder; a folder left by an earlier build is replaced.
+/// browser found them only once it had parsed the package (docs/build.md, "Page load"). The
+/// package's `import` lines are rewritten to the new folder; a folder left by an earlier build
+/// is replaced.
 fn stable_snippets(pkg: &Path) -> Result {
     let js_path = pkg.join("gaitwave.js");
     let js = std::fs::read_to_string(&js_path)
@@ -419,11 +420,9 @@ fn step_clippy() -> Result {
         "-D",
         "warnings",
     ]))?;
-    for target in ["", WASM_TARGET] {
+    for target in [None, Some(WASM_TARGET)] {
         let mut args = vec!["doc", "-p", "gaitwave", "--no-deps"];
-        if !target.is_empty() {
-            args.extend(["--target", target]);
-        }
+        args.extend(target.iter().flat_map(|t| ["--target", t]));
         run(Cmd::new("cargo")
             .args(args)
             .env("RUSTDOCFLAGS", "-D warnings"))?;
