@@ -63,7 +63,7 @@ function inProcesses(id, what, args) {
   console.log(`INFO\t${id}.processes\t${medians.map((m) => m.toFixed(1)).join(" ")}`);
   console.log(`RESULT\t${id}\t${Math.min(...medians).toFixed(3)}\tus\t101\t20\t${what}; lowest median of ${PROCESSES} processes`);
 }
-// gaitwave's FFT (crate/src/fft.rs) in each build, and realfft, which it replaced, in the
+// gaitwave's FFT (crate/core/src/fft.rs) in each build, and realfft, which it replaced, in the
 // simd128 build as the reference.
 const fftBuilds = [
   ["wasm.fft", "fft-simd", "gaitwave::fft 32768, +simd128 and rustfft wasm_simd"],

@@ -1,5 +1,5 @@
 // A walk that looks like an animal (issue 18, items 1 and 4): the horse's neck and head, and a
-// small animal tracked from one side (the synthetic mouse of crate/tests/animals.rs, whose
+// small animal tracked from one side (the synthetic mouse of crate/core/tests/animals.rs, whose
 // copy is tests/fixtures/synthetic-mouse-side.csv). Each is paused at four phases of its
 // stride and both views are photographed (tests/screenshots/animals--*); the pictures must
 // differ from phase to phase, and the head's signals are in the page's list.

@@ -1,11 +1,11 @@
-// The module's JS glue (crate/js/), tested on its own: what the wasm shell relies on when it
+// The module's JS glue (crate/web/js/), tested on its own: what the wasm shell relies on when it
 // reads a result back, sizes a model before converting it, and copies a file's text in.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { from_wire } from '../../crate/js/wire.js';
-import { model_lengths } from '../../crate/js/model.js';
-import { encode_utf8, has_dom } from '../../crate/js/text.js';
+import { from_wire } from '../../crate/web/js/wire.js';
+import { model_lengths } from '../../crate/web/js/model.js';
+import { encode_utf8, has_dom } from '../../crate/web/js/text.js';
 
 test('from_wire puts each marked array back, one array per place', () => {
   const numbers = new Float64Array([1, 2, 3, 4, 5]);

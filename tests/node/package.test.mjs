@@ -29,7 +29,7 @@ test("npm pack of www/pkg installs into an empty folder and analyses the JONES c
   t.after(() => rmSync(dir, { recursive: true, force: true }));
 
   const manifest = JSON.parse(readFileSync(join(pkgDir, "package.json"), "utf8"));
-  const crateVersion = readFileSync(join(root, "crate", "Cargo.toml"), "utf8").match(
+  const crateVersion = readFileSync(join(root, "crate", "core", "Cargo.toml"), "utf8").match(
     /^version = "([^"]+)"/m,
   )[1];
   assert.equal(manifest.name, "gaitwave");

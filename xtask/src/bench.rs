@@ -12,7 +12,7 @@
 //!    `bench/wasm-fft` three ways (simd128 + `wasm_simd`; scalar; `wasm_simd` without simd128).
 //! 3. Installs what the runners lack: `bench/node_modules` (`npm ci`: fft.js) and NumPy/SciPy
 //!    (into a venv under `target/bench/venv` when `python3` cannot import them).
-//! 4. Runs the native example (`crate/examples/bench.rs`), `bench/wasm.mjs` in Node,
+//! 4. Runs the native example (`crate/web/examples/bench.rs`), `bench/wasm.mjs` in Node,
 //!    `bench/scipy_pipeline.py` (the thesis pipeline) and `bench/scipy_closed_form.py` (the
 //!    same closed-form work as `analyze`, batched), `bench/bigfile.mjs` (the 100,000-frame
 //!    file through the API in Node) and `bench/page.mjs` (headless Chromium against this
@@ -61,7 +61,7 @@ pub fn bench() -> Result {
     crate::tools::ensure_e2e_node_modules()?;
 
     let mut lines = Vec::new();
-    println!("\n==> native (crate/examples/bench.rs)");
+    println!("\n==> native (crate/web/examples/bench.rs)");
     lines.extend(capture(
         "cargo",
         &[
@@ -69,7 +69,7 @@ pub fn bench() -> Result {
             "--release",
             "-q",
             "-p",
-            "gaitwave",
+            "gaitwave-web",
             "--example",
             "bench",
             "--",
@@ -326,7 +326,7 @@ fn build_scalar_package() -> Result {
         "--target",
         WASM_TARGET,
         "-p",
-        "gaitwave",
+        "gaitwave-web",
         "--target-dir",
         SCALAR_TARGET_DIR,
         "--config",
@@ -336,7 +336,7 @@ fn build_scalar_package() -> Result {
         &Path::new(SCALAR_TARGET_DIR)
             .join(WASM_TARGET)
             .join("release")
-            .join("gaitwave.wasm"),
+            .join("gaitwave_web.wasm"),
         "pkg-scalar",
         "gaitwave",
     )?;

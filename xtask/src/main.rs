@@ -104,8 +104,9 @@ fn serve_only(port: u16) -> Result {
 ///
 /// The page imports `./pkg/gaitwave.js`; `--target web` makes that an ES module that
 /// fetches `gaitwave_bg.wasm` itself, so no bundler is needed. The name section (function
-/// names, 11 % of the module) is left out of the shipped module; the one cargo writes,
-/// `target/wasm32-unknown-unknown/release/gaitwave.wasm`, keeps it for `twiggy`.
+/// names, 11 % of the module) is left out of the shipped module; the one cargo writes for the
+/// web package, `target/wasm32-unknown-unknown/release/gaitwave_web.wasm`, keeps it for
+/// `twiggy`.
 fn build_wasm_package() -> Result {
     tools::ensure_wasm_target()?;
     tools::ensure_wasm_bindgen()?;
@@ -117,12 +118,12 @@ fn build_wasm_package() -> Result {
         "--target",
         WASM_TARGET,
         "-p",
-        "gaitwave",
+        "gaitwave-web",
     ]))?;
     let wasm = Path::new("target")
         .join(WASM_TARGET)
         .join("release")
-        .join("gaitwave.wasm");
+        .join("gaitwave_web.wasm");
     run(Cmd::new("wasm-bindgen").args([
         "--target",
         "web",
@@ -145,8 +146,8 @@ fn build_wasm_package() -> Result {
     precompress(Path::new("www"))
 }
 
-/// The folder of the package's JS snippets (the shell's glue, `crate/js/`) under a name that
-/// does not depend on the build: wasm-bindgen names it `snippets/gaitwave-<hash>` after a hash
+/// The folder of the package's JS snippets (the shell's glue, `crate/web/js/`) under a name that
+/// does not depend on the build: wasm-bindgen names it `snippets/gaitwave-web-<hash>` after a hash
 /// it derives from the compiled crate (the same in two clones on one toolchain, not promised
 /// across toolchains or versions), so `www/index.html` could not preload the snippets and the
 /// browser found them only once it had parsed the package (docs/build.md, "Page load"). The
@@ -156,7 +157,7 @@ fn stable_snippets(pkg: &Path) -> Result {
     let js_path = pkg.join("gaitwave.js");
     let js = std::fs::read_to_string(&js_path)
         .map_err(|e| format!("cannot read {}: {e}", js_path.display()))?;
-    let Some(start) = js.find("./snippets/gaitwave-") else {
+    let Some(start) = js.find("./snippets/gaitwave-web-") else {
         return Ok(());
     };
     let name_at = start + "./snippets/".len();
@@ -413,6 +414,10 @@ fn step_clippy() -> Result {
         "clippy",
         "-p",
         "gaitwave",
+        "-p",
+        "gaitwave-web",
+        "-p",
+        "gaitwave-fixtures",
         "--target",
         WASM_TARGET,
         "--all-targets",
@@ -421,7 +426,7 @@ fn step_clippy() -> Result {
         "warnings",
     ]))?;
     for target in [None, Some(WASM_TARGET)] {
-        let mut args = vec!["doc", "-p", "gaitwave", "--no-deps"];
+        let mut args = vec!["doc", "-p", "gaitwave", "-p", "gaitwave-web", "--no-deps"];
         args.extend(target.iter().flat_map(|t| ["--target", t]));
         run(Cmd::new("cargo")
             .args(args)
@@ -442,7 +447,8 @@ fn step_native_tests() -> Result {
         .env("GAITWAVE_REQUIRE_BLENDER", "1"))
 }
 
-/// Step 4: the crate's tests compiled to wasm32 and run by `wasm-bindgen-test-runner`.
+/// Step 4: the core's and the web package's tests compiled to wasm32 and run by
+/// `wasm-bindgen-test-runner`.
 ///
 /// Chromium is installed first so that suites configured with `run_in_browser` really run in
 /// headless Chromium (through chromedriver). Should it still be missing,
@@ -459,7 +465,15 @@ fn step_wasm_tests() -> Result {
     let tmp = repo_root().join("target").join("tmp");
     std::fs::create_dir_all(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut cmd = Cmd::new("cargo")
-        .args(["test", "--target", WASM_TARGET, "-p", "gaitwave"])
+        .args([
+            "test",
+            "--target",
+            WASM_TARGET,
+            "-p",
+            "gaitwave",
+            "-p",
+            "gaitwave-web",
+        ])
         .env(
             "TMPDIR",
             tmp.to_str().expect("the repository path is UTF-8"),

@@ -54,16 +54,16 @@ Gaitwave repository's README; `gaitwave.d.ts` lists their signatures. Bad input 
 ///
 /// # Errors
 ///
-/// When `crate/Cargo.toml` or the workspace manifest cannot be read or lack the fields, or a
+/// When `crate/core/Cargo.toml` or the workspace manifest cannot be read or lack the fields, or a
 /// file cannot be written.
 pub fn write_package(dir: &Path) -> Result {
     let read = |p: &str| std::fs::read_to_string(p).map_err(|e| format!("cannot read {p}: {e}"));
-    let version = toml_string(&read("crate/Cargo.toml")?, "version")
-        .ok_or("crate/Cargo.toml has no version = \"...\"")?;
+    let version = toml_string(&read("crate/core/Cargo.toml")?, "version")
+        .ok_or("crate/core/Cargo.toml has no version = \"...\"")?;
     let license = toml_string(&read("Cargo.toml")?, "license")
         .ok_or("Cargo.toml has no workspace license = \"...\"")?;
-    let description = toml_string(&read("crate/Cargo.toml")?, "description")
-        .ok_or("crate/Cargo.toml has no description = \"...\"")?;
+    let description = toml_string(&read("crate/core/Cargo.toml")?, "description")
+        .ok_or("crate/core/Cargo.toml has no description = \"...\"")?;
     let files = [
         (
             "package.json",
