@@ -190,20 +190,46 @@ mod tests {
         assert!(text.contains("the mean") && text.contains("rad"), "{text}");
     }
 
+    /// An x outside the chart reads what the nearest end of its range shows: the first or
+    /// last frame of the raw and extension charts, the mean or the last bin of the stems;
+    /// the time charts clamp a negative t to 0 and read a later t at its phase in the
+    /// (periodic) stride, so 10^12 s, a whole number of 2 s periods, reads sample 0.
     #[test]
     fn out_of_range_x_is_clamped_not_a_panic() {
         let sa = testing::analysis();
-        for chart in [
-            Chart::Raw,
-            Chart::Extension,
-            Chart::Upsampled,
-            Chart::Amplitude,
-            Chart::Phase,
-            Chart::Series,
+        let series = Some((5, sa.upsampled.as_slice()));
+        let at = |chart, x| readout(chart, &sa, testing::FPS, 2.0, series, x);
+        let last_frame = (sa.signal.values.len() - 1) as f64;
+        let last_bin = (sa.spectrum.bins.len() - 1) as f64;
+        for (chart, last) in [
+            (Chart::Raw, last_frame),
+            (Chart::Extension, last_frame),
+            (Chart::Amplitude, last_bin),
+            (Chart::Phase, last_bin),
         ] {
-            for x in [-1e12, -1.0, 0.0, 1e12] {
-                let _ = readout(chart, &sa, testing::FPS, 2.0, Some((5, &sa.upsampled)), x);
-            }
+            let (first, end) = (at(chart, 0.0), at(chart, last));
+            // The two ends differ, so an equality below says which end was read.
+            assert_ne!(first, end, "{chart:?}");
+            assert!(!first.is_empty(), "{chart:?}");
+            assert_eq!(at(chart, -1.0), first, "{chart:?}");
+            assert_eq!(at(chart, -1e12), first, "{chart:?}");
+            assert_eq!(at(chart, last + 1.0), end, "{chart:?}");
+            assert_eq!(at(chart, 1e12), end, "{chart:?}");
         }
+        assert!(at(Chart::Raw, 1e12).starts_with(&format!("frame {last_frame} (")));
+        assert!(at(Chart::Amplitude, 1e12).starts_with(&format!("bin {last_bin}")));
+        for chart in [Chart::Upsampled, Chart::Series] {
+            let first = at(chart, 0.0);
+            assert!(!first.is_empty(), "{chart:?}");
+            assert_eq!(at(chart, -1.0), first, "{chart:?}");
+            assert_eq!(at(chart, -1e12), first, "{chart:?}");
+        }
+        let n = sa.upsampled.len();
+        assert!(
+            at(Chart::Upsampled, 1e12).ends_with(&format!("(sample 0 of {n})")),
+            "{}",
+            at(Chart::Upsampled, 1e12)
+        );
+        assert_eq!(at(Chart::Series, 1e12), at(Chart::Series, 0.0));
     }
 }
