@@ -437,14 +437,17 @@ fn step_clippy() -> Result {
 
 /// Step 3: the native unit, integration and doc tests of every workspace member.
 ///
-/// Tests install nothing themselves; the one that needs a tool beyond Rust (the BVH import
-/// into Blender) gets it here, and `GAITWAVE_REQUIRE_BLENDER` turns its "skipped: blender
-/// is missing" into a failure.
+/// Tests install nothing themselves; the two that need a tool beyond Rust (the BVH import
+/// into Blender, the NumPy evaluation of the model JSON) get it here, and
+/// `GAITWAVE_REQUIRE_BLENDER` and `GAITWAVE_REQUIRE_NUMPY` turn their "skipped: ... is
+/// missing" into a failure.
 fn step_native_tests() -> Result {
     tools::ensure_blender()?;
+    tools::ensure_numpy()?;
     run(Cmd::new("cargo")
         .args(["test", "--workspace"])
-        .env("GAITWAVE_REQUIRE_BLENDER", "1"))
+        .env("GAITWAVE_REQUIRE_BLENDER", "1")
+        .env("GAITWAVE_REQUIRE_NUMPY", "1"))
 }
 
 /// Step 4: the core's and the web package's tests compiled to wasm32 and run by

@@ -281,6 +281,38 @@ pub fn ensure_blender() -> Result {
     }
 }
 
+/// Whether `python3` imports numpy.
+pub fn numpy_present() -> bool {
+    output_of(Cmd::new("python3").args(["-c", "import numpy"])).is_some()
+}
+
+/// Ensures numpy for the `python3` on `PATH` (`python3 -m pip install numpy`, from PyPI,
+/// about 10 s when missing), for the test that evaluates the model JSON with the NumPy
+/// snippet of docs/model-json.md. The test itself installs nothing; it fails when
+/// `GAITWAVE_REQUIRE_NUMPY` is set and numpy is missing, which is how `cargo xtask test` runs
+/// it.
+///
+/// pip rather than Debian's `python3-numpy`: the `python3` first on `PATH` may not be
+/// Debian's (a pyenv one here), and only its own pip installs where it looks.
+pub fn ensure_numpy() -> Result {
+    if numpy_present() {
+        return Ok(());
+    }
+    run(Cmd::new("python3").args([
+        "-m",
+        "pip",
+        "install",
+        "--disable-pip-version-check",
+        "--no-input",
+        "numpy",
+    ]))?;
+    if numpy_present() {
+        Ok(())
+    } else {
+        Err("numpy installed, but `python3 -c \"import numpy\"` fails".into())
+    }
+}
+
 /// `apt-get install -y <args>` (package names, and options such as
 /// `--no-install-recommends`), as root or through password-less
 /// `sudo`. `apt-get update` runs only when the install fails without it: a fresh image's

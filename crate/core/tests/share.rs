@@ -152,7 +152,9 @@ fn json_round_trip_of_a_real_model_is_exact() {
 }
 
 /// The NumPy evaluation of docs/model-json.md (tests/fixtures/eval_model_json.py) gives the
-/// model's values; skipped, saying so, where python3 with numpy is missing.
+/// model's values. The test installs nothing: `cargo xtask test` installs numpy and sets
+/// `GAITWAVE_REQUIRE_NUMPY`, under which a missing numpy fails the test; a plain `cargo test`
+/// without numpy skips it with a message.
 #[test]
 fn numpy_snippet_evaluates_the_json() {
     let has_numpy = std::process::Command::new("python3")
@@ -160,7 +162,14 @@ fn numpy_snippet_evaluates_the_json() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !has_numpy {
-        println!("skipped: python3 with numpy is not installed");
+        assert!(
+            std::env::var_os("GAITWAVE_REQUIRE_NUMPY").is_none(),
+            "numpy is required (GAITWAVE_REQUIRE_NUMPY is set) but `python3 -c \"import numpy\"` fails"
+        );
+        println!(
+            "SKIPPED numpy_snippet_evaluates_the_json: python3 with numpy is not installed \
+             (`cargo xtask test` installs it; or `python3 -m pip install numpy`)"
+        );
         return;
     }
     let a = horse(JONES);
