@@ -69,16 +69,25 @@ test("bad input throws an Error and the module keeps working", () => {
   assert.equal(analyze(clip("JONES"), { fps: 15 }).strideFrames, 24);
 });
 
-test("timing of one analyze of the JONES clip (reported, not asserted)", () => {
+// Sixteen analyses of one clip in one module must give one result: the wasm core keeps no
+// state between calls (no cache, no RNG, no growing scratch buffer changing a sum's order)
+// that could change a value. The median time is printed for the log only; bench/wasm.mjs is
+// where analyze is timed (warmed up, 101 runs, its figure in BENCHMARKS.md).
+test("repeated analyze of the JONES clip gives identical results (median time printed)", () => {
   const text = clip("JONES");
-  analyze(text, { fps: 15 });
+  const first = analyze(text, { fps: 15 });
+  assert.equal(first.strideFrames, 24);
   const times = [];
   for (let i = 0; i < 15; i++) {
     const t0 = performance.now();
-    analyze(text, { fps: 15 });
+    const again = analyze(text, { fps: 15 });
     times.push(performance.now() - t0);
+    assert.deepStrictEqual(again, first, `run ${i + 2} differs from the first`);
   }
+  // A clock that did not advance, or ran backwards, would make the printed figure a lie.
+  assert.ok(times.every((t) => Number.isFinite(t) && t >= 0), `times ${times}`);
   times.sort((a, b) => a - b);
+  assert.ok(times[7] > 0, `median ${times[7]} ms: performance.now() did not advance`);
   console.log(`analyze(JONES, { fps: 15 }) in Node: median ${times[7].toFixed(1)} ms over 15 runs`);
 });
 
