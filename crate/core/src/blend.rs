@@ -164,11 +164,22 @@ fn best_shift(pairs: &[HarmonicPair]) -> f64 {
     u.rem_euclid(1.0)
 }
 
-/// Checks the blend's inputs: one or more valid models, as many weights, each finite and
+/// Checks the blend's inputs: one to [`crate::limits::MAX_BLEND_MODELS`] valid models, as many weights, each finite and
 /// non-negative, summing to 1, and one kind of amplitudes (thesis-exact or not).
 fn check(models: &[&GaitModel], weights: &[f64]) -> Result<()> {
     if models.is_empty() {
         return Err(Error::setting("models", "must hold at least one model"));
+    }
+    // Before any model is read: the alignment's work grows with the count.
+    if models.len() > crate::limits::MAX_BLEND_MODELS {
+        return Err(Error::setting(
+            "models",
+            format!(
+                "holds {} models, more than the {} a blend takes",
+                models.len(),
+                crate::limits::MAX_BLEND_MODELS
+            ),
+        ));
     }
     if weights.len() != models.len() {
         return Err(Error::setting(

@@ -244,7 +244,8 @@ pub fn edit_harmonics(harmonics: &Harmonics, name: &str, edits: &[HarmonicEdit])
 /// # Errors
 ///
 /// An edit naming no signal of the model, harmonic 0, a harmonic above those the model holds,
-/// or a gain or shift that is not finite or out of range.
+/// a gain or shift that is not finite or out of range, or edits that together take the model
+/// out of the number envelope ([`GaitModel::validate`]).
 pub fn apply_edits(
     model: &GaitModel,
     edits: &[HarmonicEdit],
@@ -254,10 +255,13 @@ pub fn apply_edits(
     let r = model.repeats.max(1);
     for e in edits {
         let bad = |msg: String| Err(Error::setting("edits", msg));
-        if !(e.gain.is_finite() && (0.0..=MAX_GAIN).contains(&e.gain) && e.shift_rad.is_finite()) {
+        let shift_ok = e.shift_rad.abs() <= crate::limits::MAX_PHASE_RAD;
+        if !(e.gain.is_finite() && (0.0..=MAX_GAIN).contains(&e.gain) && shift_ok) {
             return bad(format!(
-                "harmonic {} of {}: gain must be 0 to {MAX_GAIN} and the shift finite",
-                e.harmonic, e.signal
+                "harmonic {} of {}: gain must be 0 to {MAX_GAIN} and the shift at most {} rad in size",
+                e.harmonic,
+                e.signal,
+                crate::limits::short_number(crate::limits::MAX_PHASE_RAD)
             ));
         }
         let Some(s) = out.signals.iter_mut().find(|s| s.id.name == e.signal) else {
@@ -278,6 +282,9 @@ pub fn apply_edits(
         s.amplitude[k] *= e.factor();
         s.phase[k] += e.shift_rad;
     }
+    // Stacked edits multiply (400 gains of 10) and add (shifts of 1e308): the edited model
+    // must stay in the number envelope, or the walk and the exports would go infinite.
+    out.validate_made("edits")?;
     Ok(out.with_components(components.min(model.components)))
 }
 

@@ -16,6 +16,46 @@ pub const MAX_FPS: f64 = 10_000.0;
 /// Frame rate assumed when neither the caller nor the file gives one (the thesis's 24 fps).
 pub const DEFAULT_FPS: f64 = 24.0;
 
+/// The number envelope of a model (docs/robustness.md, "The number envelope"): the largest
+/// size of a signal's bias or of one of its amplitudes, in the signal's unit (deg or px). The
+/// thesis-exact amplitudes are N/2 times the series' (about 1.6e6 for a 100 deg swing at
+/// N = 32768), so the bound leaves room for them; with at most 65,537 bins a signal then stays
+/// below 1e14 and every position a rig makes of it is finite.
+pub const MAX_MODEL_VALUE: f64 = 1e9;
+/// The largest size of a model's phase, radians (phases are angles: a shift by whole turns
+/// changes nothing, but a sum of huge shifts would overflow).
+pub const MAX_PHASE_RAD: f64 = 1e6;
+/// The shortest leg (or head chain) of a rig, px: a retarget divides by a leg's length, so a
+/// rig of vanishing legs would blow the model up.
+pub const MIN_LEG_PX: f64 = 1e-3;
+/// The largest size of a time a model is played at, seconds (31 years): within it every
+/// travel `speed * t` of a rig stays finite.
+pub const MAX_TIME_S: f64 = 1e9;
+/// The most models one blend takes: the blend's alignment compares each with the heaviest,
+/// and past a few dozen the weights of each are too small to see.
+pub const MAX_BLEND_MODELS: usize = 64;
+
+/// `value` when it is finite and of at most `max` in size, else an error of setting `what`
+/// (`must be a finite number of at most 1e9 in size, got 1e300`).
+///
+/// # Errors
+///
+/// A value that is NaN, infinite or larger than `max` in size.
+pub fn check_size(what: &str, value: f64, max: f64) -> Result<f64> {
+    if value.is_finite() && value.abs() <= max {
+        Ok(value)
+    } else {
+        Err(Error::setting(
+            what,
+            format!(
+                "must be a finite number of at most {} in size, got {}",
+                short_number(max),
+                short_number(value)
+            ),
+        ))
+    }
+}
+
 /// True for a frame rate in [`MIN_FPS`, `MAX_FPS`] (false for NaN).
 pub fn fps_in_range(fps: f64) -> bool {
     (MIN_FPS..=MAX_FPS).contains(&fps)
@@ -90,6 +130,20 @@ mod tests {
             "{e}"
         );
         assert_eq!(check_fps("fps", "must be in", 30.0).unwrap(), 30.0);
+    }
+
+    #[test]
+    fn sizes_are_checked_with_the_value_shown_briefly() {
+        assert_eq!(check_size("bias", -5.0, 10.0).unwrap(), -5.0);
+        let e = check_size("bias", 1e300, MAX_MODEL_VALUE)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("bias") && e.contains("1000000000") && e.contains("1e300"),
+            "{e}"
+        );
+        assert!(check_size("x", f64::NAN, 1.0).is_err());
+        assert!(check_size("x", f64::NEG_INFINITY, 1.0).is_err());
     }
 
     #[test]

@@ -1231,8 +1231,10 @@ mod tests {
         assert!(err(&one(15.0, f32::NAN, 1)).contains("step"));
         assert!(err(&one(15.0, 0.0, 1)).contains("step"));
         assert!(err(&one(15.0, -1.0, 1)).contains("step"));
-        // The largest parts stay finite (f32 step times i64 is below 1e58): Ok, not a panic.
-        assert!(decode(&one(15.0, f32::MAX, i64::MAX / 2)).is_ok());
+        // The largest parts stay finite (f32 step times i64 is below 1e58), but far outside the
+        // model's number envelope: a clear error, not a panic and not a clamped value.
+        let e = err(&one(15.0, f32::MAX, i64::MAX / 2));
+        assert!(e.contains("outside the model's range"), "{e}");
         // Bad tags.
         for (tag, part) in [
             (6u8 | (1 << 7), "leg code 6"),

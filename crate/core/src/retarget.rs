@@ -159,7 +159,9 @@ pub fn retarget(model: &GaitModel, from: &Rig, to: &Rig) -> Result<(GaitModel, R
         s.bias *= ratio;
         s.amplitude.iter_mut().for_each(|v| *v *= ratio);
     }
+    out.validate_made("rig")?;
     let mut rig = to.clone();
     rig.speed_px_per_s = planted_speed_px_per_s(&rig, &out).unwrap_or(to.speed_px_per_s);
+    rig.validate()?;
     Ok((out, rig))
 }

@@ -243,8 +243,8 @@ impl Rig {
 
     /// Checks a rig from outside (a link, JS, a page's worker) before its numbers become
     /// positions: finite numbers of at most [`MAX_RIG_PX`] in size, lengths not negative,
-    /// segments positive, one more point than segments, at most [`MAX_LEG_POINTS`] points a
-    /// leg, each leg once (so at most four); the head chain, when present, by the same rules
+    /// segments positive, a leg at least [`crate::limits::MIN_LEG_PX`] long, one more point
+    /// than segments, at most [`MAX_LEG_POINTS`] points a leg, each leg once (so at most four); the head chain, when present, by the same rules
     /// and only as `head`.
     ///
     /// # Errors
@@ -314,17 +314,28 @@ impl Rig {
                     ),
                 );
             }
-            if let Some(s) = l
-                .segment_px
-                .iter()
-                .find(|s| !(s.is_finite() && **s > 0.0 && **s <= MAX_RIG_PX))
-            {
+            if let Some(s) = l.segment_px.iter().find(|s| {
+                !(s.is_finite() && **s > 0.0 && **s <= MAX_RIG_PX)
+            }) {
                 return bad(
                     "legs",
                     format!(
                         "{}: segment lengths must be positive and at most {MAX_RIG_PX} px, got {}",
                         l.leg,
                         crate::limits::short_number(*s)
+                    ),
+                );
+            }
+            // A retarget divides by a leg's length.
+            let length_px: f64 = l.segment_px.iter().sum();
+            if length_px < crate::limits::MIN_LEG_PX {
+                return bad(
+                    "legs",
+                    format!(
+                        "{}: is {} px long, less than the {} px a leg must be",
+                        l.leg,
+                        crate::limits::short_number(length_px),
+                        crate::limits::MIN_LEG_PX
                     ),
                 );
             }

@@ -142,6 +142,43 @@ pub struct ModelLegEvents {
 }
 
 impl SignalModel {
+    /// Refuses a signal outside the number envelope: a bias or amplitude larger than
+    /// [`crate::limits::MAX_MODEL_VALUE`] in size, or a phase larger than
+    /// [`crate::limits::MAX_PHASE_RAD`], naming the first and showing it briefly.
+    ///
+    /// # Errors
+    ///
+    /// A track error naming the signal and the number.
+    pub fn check_envelope(&self) -> Result<()> {
+        use crate::limits::{short_number, MAX_MODEL_VALUE, MAX_PHASE_RAD};
+        let out = |what: String, v: f64, max: f64| {
+            Err(Error::track(
+                crate::chains::clip(&self.id.name),
+                format!(
+                    "{what} is {}, outside the model's range (at most {} in size)",
+                    short_number(v),
+                    short_number(max)
+                ),
+            ))
+        };
+        // A non-finite number is `check_finite`'s to name.
+        let outside = |v: f64, max: f64| v.is_finite() && v.abs() > max;
+        if outside(self.bias, MAX_MODEL_VALUE) {
+            return out("bias".into(), self.bias, MAX_MODEL_VALUE);
+        }
+        if let Some((k, &a)) =
+            (self.amplitude.iter().enumerate()).find(|(_, a)| outside(**a, MAX_MODEL_VALUE))
+        {
+            return out(format!("amplitude[{k}]"), a, MAX_MODEL_VALUE);
+        }
+        if let Some((k, &p)) =
+            (self.phase.iter().enumerate()).find(|(_, p)| outside(**p, MAX_PHASE_RAD))
+        {
+            return out(format!("phase[{k}]"), p, MAX_PHASE_RAD);
+        }
+        Ok(())
+    }
+
     /// Builds a signal's model from its spectrum, keeping bins `0 ..= components`.
     ///
     /// With `thesis_exact`, bin 0 is dropped and the amplitudes are the unscaled `|X[k]|` of
@@ -522,6 +559,9 @@ impl GaitModel {
                 format!("hold {total} bins in all, more than {MAX_TOTAL_BINS}"),
             );
         }
+        for s in &self.signals {
+            s.check_envelope()?;
+        }
         if let Some(e) = &self.events {
             let spans = e
                 .legs
@@ -546,6 +586,17 @@ impl GaitModel {
             }
         }
         self.check_finite()
+    }
+
+    /// [`GaitModel::validate`] for a model this crate made from another (a blend, a retime,
+    /// a retarget, the studio's edits): the same rules, the error said as `what` made it.
+    ///
+    /// # Errors
+    ///
+    /// A setting error of `what` saying which rule the made model breaks.
+    pub fn validate_made(&self, what: &str) -> Result<()> {
+        self.validate()
+            .map_err(|e| Error::setting(what, format!("would give a model out of range ({e})")))
     }
 
     /// Refuses a model holding a non-finite number (a bias, amplitude or phase), naming the
