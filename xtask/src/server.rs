@@ -12,12 +12,18 @@
 //! xtask build`) goes out as that copy when the request's `Accept-Encoding` takes it (brotli
 //! first), with `Content-Encoding` and the original's Content-Type, and every response for
 //! such a file says `Vary: Accept-Encoding`. A copy older than its file is never sent.
+//!
+//! What a client may send is bounded ([`LIMITS`]): a request line or header line of at most
+//! 8 KiB, at most 100 header lines and 64 KiB of head, the head whole within 10 s of its first
+//! byte, 5 s idle between requests. Beyond them the request is answered 414, 431, 400 or 408
+//! and the connection closed, the server having read no more than the limits (lines are read
+//! through `take`), so no request grows its memory.
 
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader, ErrorKind, Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use crate::Result;
 
@@ -40,6 +46,11 @@ pub fn serve(root: &Path, port: u16) -> Result {
 /// Serves `root` on an already bound listener until the process ends; `log` prints a line
 /// per request.
 pub fn serve_on(listener: TcpListener, root: PathBuf, log: bool) {
+    serve_within(listener, root, log, LIMITS);
+}
+
+/// [`serve_on`] within `limits`.
+fn serve_within(listener: TcpListener, root: PathBuf, log: bool, limits: Limits) {
     let headers = Arc::new(site_headers(&root));
     for stream in listener.incoming() {
         let Ok(stream) = stream else { continue };
@@ -48,7 +59,7 @@ pub fn serve_on(listener: TcpListener, root: PathBuf, log: bool) {
         // A thread per connection: browsers open several at once, and one slow or idle
         // connection must not hold up the others.
         std::thread::spawn(move || {
-            if let Err(e) = handle(stream, &root, &headers, log) {
+            if let Err(e) = handle(stream, &root, &headers, log, &limits) {
                 eprintln!("serve: {e}");
             }
         });
@@ -123,75 +134,237 @@ fn accepts(accept_encoding: &str, encoding: &str) -> bool {
     })
 }
 
-/// How long a kept-alive connection may sit idle before the server closes it.
-const IDLE: Duration = Duration::from_secs(5);
+/// What a client may send and how long it may take; beyond them a request is refused with a
+/// status (414, 431, 400 or 408) and its connection closed, having read no more than the limits
+/// allow (a 300 MB header line once took the server to 311 MB).
+#[derive(Clone, Copy, Debug)]
+struct Limits {
+    /// The longest request line or header line, in bytes, its line end included (else 414 for
+    /// the request line, 431 for a header line).
+    line: usize,
+    /// The most header lines of one request (else 431).
+    headers: usize,
+    /// The most bytes of one request's head, request line and header lines together (else 431).
+    head: usize,
+    /// How long a connection may sit idle waiting for its next request (it is then closed).
+    idle: Duration,
+    /// How long a request's head may take to arrive whole, from its first byte (else 408): a
+    /// client sending a byte now and then cannot hold its connection.
+    head_time: Duration,
+}
+
+/// The server's limits (docs/build.md, "The xtask server's limits").
+const LIMITS: Limits = Limits {
+    line: 8 * 1024,
+    headers: 100,
+    head: 64 * 1024,
+    idle: Duration::from_secs(5),
+    head_time: Duration::from_secs(10),
+};
+
+/// After a refusal, how much more of the request is read (and dropped) and for how long, so
+/// that the client sees the answer rather than a reset of the connection.
+const LINGER_BYTES: usize = 4 * 1024 * 1024;
+const LINGER_TIME: Duration = Duration::from_secs(2);
+
+/// The connection's stream, read with a deadline: each read may wait only until `deadline`
+/// (the socket's read timeout is set before every read), so the time a request may take is a
+/// total, not a wait per read.
+struct Timed {
+    stream: TcpStream,
+    deadline: Instant,
+}
+
+impl Read for Timed {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let left = self.deadline.saturating_duration_since(Instant::now());
+        if left.is_zero() {
+            return Err(ErrorKind::TimedOut.into());
+        }
+        self.stream.set_read_timeout(Some(left))?;
+        self.stream.read(buf)
+    }
+}
+
+/// Whether an error is a read that ran out of time.
+fn timed_out(e: &std::io::Error) -> bool {
+    matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut)
+}
+
+/// The head of a request: what the server reads of it.
+#[derive(Debug, PartialEq)]
+struct Head {
+    method: String,
+    target: String,
+    version: String,
+    accept_encoding: String,
+    /// The Connection header, lower-cased.
+    connection: String,
+}
+
+/// Why no head was read.
+#[derive(Debug)]
+enum Unread {
+    /// The client closed the connection (or sent only part of a head before closing).
+    Closed,
+    /// A head this server refuses: the status and reason to answer with.
+    Refused(u16, &'static str),
+    /// Another error of the connection.
+    Failed(std::io::Error),
+}
+
+/// One line of at most `max` bytes into `line` (cleared first), its line end included; never
+/// reads more than `max` bytes. `Ok(false)` when no whole line came: either `max` bytes without
+/// a line end (too long) or the end of the input.
+fn read_line(reader: &mut impl BufRead, max: usize, line: &mut Vec<u8>) -> std::io::Result<bool> {
+    line.clear();
+    Read::take(&mut *reader, max as u64).read_until(b'\n', line)?;
+    Ok(line.ends_with(b"\n"))
+}
+
+/// Reads one request's head (request line and header lines, to the empty line), within
+/// `limits`: never more than `limits.head` plus one line's bytes, whatever the client sends.
+fn read_head(reader: &mut impl BufRead, limits: &Limits) -> std::result::Result<Head, Unread> {
+    let mut line = Vec::new();
+    let mut total = 0;
+    // One line; `too_long` is the refusal for a line over the limit.
+    let mut next = |line: &mut Vec<u8>, too_long: (u16, &'static str)| {
+        let whole = read_line(reader, limits.line, line).map_err(|e| {
+            if timed_out(&e) {
+                Unread::Refused(408, "Request Timeout")
+            } else {
+                Unread::Failed(e)
+            }
+        })?;
+        total += line.len();
+        if !whole && line.len() < limits.line {
+            return Err(Unread::Closed);
+        }
+        if !whole {
+            return Err(Unread::Refused(too_long.0, too_long.1));
+        }
+        if total > limits.head {
+            return Err(Unread::Refused(431, "Request Header Fields Too Large"));
+        }
+        while line.last().is_some_and(|b| *b == b'\n' || *b == b'\r') {
+            line.pop();
+        }
+        Ok(())
+    };
+    const BAD: Unread = Unread::Refused(400, "Bad Request");
+    next(&mut line, (414, "URI Too Long"))?;
+    let request_line = std::str::from_utf8(&line).map_err(|_| BAD)?;
+    let parts: Vec<&str> = request_line.split(' ').collect();
+    let [method, target, version] = parts[..] else {
+        return Err(BAD);
+    };
+    if method.is_empty() || target.is_empty() || !version.starts_with("HTTP/1.") {
+        return Err(BAD);
+    }
+    let mut head = Head {
+        method: method.to_owned(),
+        target: target.to_owned(),
+        version: version.to_owned(),
+        accept_encoding: String::new(),
+        connection: String::new(),
+    };
+    // Only Accept-Encoding and Connection are needed, but a client may wait until all have
+    // been read.
+    let too_large = (431, "Request Header Fields Too Large");
+    for _ in 0..=limits.headers {
+        next(&mut line, too_large)?;
+        if line.is_empty() {
+            return Ok(head);
+        }
+        // Header values may hold bytes that are not UTF-8 (obs-text); only two are read.
+        let text = String::from_utf8_lossy(&line);
+        let Some((name, value)) = text.split_once(':') else {
+            return Err(BAD);
+        };
+        let name = name.trim();
+        if name.eq_ignore_ascii_case("accept-encoding") {
+            head.accept_encoding = value.trim().to_owned();
+        } else if name.eq_ignore_ascii_case("connection") {
+            head.connection = value.trim().to_ascii_lowercase();
+        }
+    }
+    Err(Unread::Refused(too_large.0, too_large.1))
+}
 
 /// Serves the requests of one connection, one after another, until the client closes it, asks
-/// for `Connection: close` (or speaks HTTP/1.0 without asking to keep it), or stays idle for
-/// [`IDLE`]. Keeping connections open matters for the page: it loads about forty files, and a
-/// new connection (and thread) for each one held its last module back by a hundred
-/// milliseconds and more on a loaded machine (BENCHMARKS.md, "Targets of issue 16").
+/// for `Connection: close` (or speaks HTTP/1.0 without asking to keep it), stays idle for
+/// `limits.idle`, or sends a head beyond `limits` (answered with its status, then closed).
+/// Keeping connections open matters for the page: it loads about forty files, and a new
+/// connection (and thread) for each one held its last module back by a hundred milliseconds
+/// and more on a loaded machine (BENCHMARKS.md, "Targets of issue 16").
 fn handle(
     stream: TcpStream,
     root: &Path,
     headers: &[(String, String)],
     log: bool,
+    limits: &Limits,
 ) -> std::io::Result<()> {
-    stream.set_read_timeout(Some(IDLE))?;
     stream.set_nodelay(true)?;
-    let mut reader = BufReader::new(stream.try_clone()?);
+    let mut reader = BufReader::new(Timed {
+        stream: stream.try_clone()?,
+        deadline: Instant::now(),
+    });
     loop {
-        let mut request_line = String::new();
-        match reader.read_line(&mut request_line) {
-            // The client closed the connection, or it sat idle: done.
-            Ok(0) => return Ok(()),
-            Err(e)
-                if matches!(
-                    e.kind(),
-                    std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
-                ) =>
-            {
-                return Ok(())
-            }
+        // Idle until the next request's first byte, then its head within `head_time`.
+        reader.get_mut().deadline = Instant::now() + limits.idle;
+        match reader.fill_buf() {
+            Ok([]) => return Ok(()),
+            Err(e) if timed_out(&e) => return Ok(()),
             Err(e) => return Err(e),
             Ok(_) => {}
         }
-        // Only Accept-Encoding and Connection are needed, but a client may wait until all
-        // have been read.
-        let mut header = String::new();
-        let mut accept_encoding = String::new();
-        let mut connection = String::new();
-        while reader.read_line(&mut header)? > 0 && header != "\r\n" && header != "\n" {
-            if let Some((name, value)) = header.split_once(':') {
-                let name = name.trim();
-                if name.eq_ignore_ascii_case("accept-encoding") {
-                    accept_encoding = value.trim().to_string();
-                } else if name.eq_ignore_ascii_case("connection") {
-                    connection = value.trim().to_ascii_lowercase();
+        reader.get_mut().deadline = Instant::now() + limits.head_time;
+        let head = match read_head(&mut reader, limits) {
+            Ok(head) => head,
+            Err(Unread::Closed) => return Ok(()),
+            Err(Unread::Failed(e)) => return Err(e),
+            Err(Unread::Refused(status, reason)) => {
+                if log {
+                    println!("serve: refused a request: {status} {reason}");
                 }
+                let response = Response::error(status, reason);
+                write_response(&stream, &response, headers, false, false)?;
+                linger(&stream, reader.get_mut());
+                return Ok(());
             }
-            header.clear();
-        }
-        let mut parts = request_line.split_whitespace();
-        let (method, target) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
-        let version = parts.next().unwrap_or("");
-        let keep_alive = if version == "HTTP/1.1" {
-            !connection.split(',').any(|t| t.trim() == "close")
-        } else {
-            connection.split(',').any(|t| t.trim() == "keep-alive")
         };
-        let response = match method {
-            "GET" | "HEAD" => respond(root, target, &accept_encoding),
+        let keep_alive = if head.version == "HTTP/1.1" {
+            !head.connection.split(',').any(|t| t.trim() == "close")
+        } else {
+            head.connection.split(',').any(|t| t.trim() == "keep-alive")
+        };
+        let response = match head.method.as_str() {
+            "GET" | "HEAD" => respond(root, &head.target, &head.accept_encoding),
             _ => Response::error(405, "Method Not Allowed"),
         };
         if log {
-            println!("serve: {method} {target} {}", response.status);
+            println!("serve: {} {} {}", head.method, head.target, response.status);
         }
-        // A request this server cannot read (no method) ends the connection too.
-        let keep_alive = keep_alive && !method.is_empty();
-        write_response(&stream, &response, headers, method == "HEAD", keep_alive)?;
+        let head_only = head.method == "HEAD";
+        write_response(&stream, &response, headers, head_only, keep_alive)?;
         if !keep_alive {
             return Ok(());
+        }
+    }
+}
+
+/// Closes a refused connection: no more writes, then what the client still sends is read and
+/// dropped (into a fixed buffer, at most [`LINGER_BYTES`] for at most [`LINGER_TIME`]) so
+/// that the answer is not lost to a reset; the connection closes when the thread ends.
+fn linger(stream: &TcpStream, reader: &mut Timed) {
+    let _ = stream.shutdown(std::net::Shutdown::Write);
+    reader.deadline = Instant::now() + LINGER_TIME;
+    let mut sink = [0u8; 8192];
+    let mut dropped = 0;
+    while dropped < LINGER_BYTES {
+        match reader.read(&mut sink) {
+            Ok(0) | Err(_) => return,
+            Ok(n) => dropped += n,
         }
     }
 }
@@ -363,6 +536,11 @@ mod tests {
     }
 
     fn site(name: &str) -> Site {
+        site_within(name, LIMITS)
+    }
+
+    /// [`site`] served within `limits`.
+    fn site_within(name: &str, limits: Limits) -> Site {
         let root = std::env::temp_dir().join(format!("xtask-serve-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&root);
         // The guard exists before the first write, so a failed write leaves nothing behind.
@@ -383,8 +561,29 @@ mod tests {
         )
         .unwrap();
         let served = root.clone();
-        std::thread::spawn(move || serve_on(listener, served, true));
+        std::thread::spawn(move || serve_within(listener, served, true, limits));
         site
+    }
+
+    /// Sends `raw` as it is on a new connection and returns (status line, headers, body).
+    fn raw_request(addr: SocketAddr, raw: &[u8]) -> (String, String, Vec<u8>) {
+        let mut stream = TcpStream::connect(addr).unwrap();
+        stream.write_all(raw).unwrap();
+        read_response(&mut stream)
+    }
+
+    /// Reads one response to the end of the connection: (status line, headers, body).
+    fn read_response(stream: &mut TcpStream) -> (String, String, Vec<u8>) {
+        let mut raw = Vec::new();
+        stream.read_to_end(&mut raw).unwrap();
+        let split = raw.windows(4).position(|w| w == b"\r\n\r\n").unwrap();
+        let head = String::from_utf8(raw[..split].to_vec()).unwrap();
+        let (status, headers) = head.split_once("\r\n").unwrap();
+        (
+            status.to_string(),
+            headers.to_string(),
+            raw[split + 4..].to_vec(),
+        )
     }
 
     /// Sends one raw request and returns (status line, headers, body).
@@ -405,16 +604,281 @@ mod tests {
             "{method} {target} HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n{more}\r\n"
         )
         .unwrap();
+        read_response(&mut stream)
+    }
+
+    /// A reader that counts the bytes read from it.
+    struct Counted<R> {
+        inner: R,
+        read: std::rc::Rc<std::cell::Cell<usize>>,
+    }
+
+    impl<R: Read> Read for Counted<R> {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            let n = self.inner.read(buf)?;
+            self.read.set(self.read.get() + n);
+            Ok(n)
+        }
+    }
+
+    /// An endless input: `start`, then `line` over and over; read through a BufReader, with
+    /// the count of the bytes taken from it.
+    fn endless(
+        start: &[u8],
+        line: &[u8],
+    ) -> (
+        BufReader<Counted<IterRead>>,
+        std::rc::Rc<std::cell::Cell<usize>>,
+    ) {
+        let read = std::rc::Rc::new(std::cell::Cell::new(0));
+        let lines = std::iter::repeat(line.to_vec());
+        let bytes = std::iter::once(start.to_vec()).chain(lines).flatten();
+        let counted = Counted {
+            inner: IterRead(Box::new(bytes)),
+            read: std::rc::Rc::clone(&read),
+        };
+        (BufReader::new(counted), read)
+    }
+
+    /// Bytes from an iterator, as a reader.
+    struct IterRead(Box<dyn Iterator<Item = u8>>);
+
+    impl Read for IterRead {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            let mut n = 0;
+            for slot in buf.iter_mut() {
+                let Some(b) = self.0.next() else { break };
+                *slot = b;
+                n += 1;
+            }
+            Ok(n)
+        }
+    }
+
+    /// The most a head may make the server read: the head's limit, one more line, and what
+    /// the BufReader buffers ahead (8 KiB).
+    const MOST_READ: usize = LIMITS.head + LIMITS.line + 8 * 1024;
+
+    fn refusal(result: std::result::Result<Head, Unread>) -> u16 {
+        match result {
+            Err(Unread::Refused(status, _)) => status,
+            other => panic!("not refused: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn an_endless_line_is_refused_having_read_no_more_than_its_limit() {
+        let (mut reader, read) = endless(b"GET /", b"a");
+        assert_eq!(refusal(read_head(&mut reader, &LIMITS)), 414);
+        assert!(read.get() <= LIMITS.line + 8 * 1024, "read {}", read.get());
+        let (mut reader, read) = endless(b"GET / HTTP/1.1\r\nX-Long: ", b"b");
+        assert_eq!(refusal(read_head(&mut reader, &LIMITS)), 431);
+        assert!(read.get() <= MOST_READ, "read {}", read.get());
+    }
+
+    #[test]
+    fn endless_headers_are_refused_having_read_no_more_than_the_limit() {
+        let (mut reader, read) = endless(b"GET / HTTP/1.1\r\n", b"X-A: b\r\n");
+        assert_eq!(refusal(read_head(&mut reader, &LIMITS)), 431);
+        assert!(read.get() <= MOST_READ, "read {}", read.get());
+        // Headers of 4 KiB each, under the line limit: the head's 64 KiB stop them.
+        let line = format!("X-B: {}\r\n", "c".repeat(4000));
+        let (mut reader, read) = endless(b"GET / HTTP/1.1\r\n", line.as_bytes());
+        assert_eq!(refusal(read_head(&mut reader, &LIMITS)), 431);
+        assert!(read.get() <= MOST_READ, "read {}", read.get());
+    }
+
+    #[test]
+    fn a_head_is_read_to_its_empty_line() {
+        let text =
+            "GET /a?b HTTP/1.1\r\nHost: x\r\nAccept-Encoding: br\r\nConnection: Close\r\n\r\nnext";
+        let mut reader = BufReader::new(text.as_bytes());
+        let head = read_head(&mut reader, &LIMITS).unwrap();
+        assert_eq!(
+            head,
+            Head {
+                method: "GET".into(),
+                target: "/a?b".into(),
+                version: "HTTP/1.1".into(),
+                accept_encoding: "br".into(),
+                connection: "close".into(),
+            }
+        );
+        let mut rest = String::new();
+        reader.read_to_string(&mut rest).unwrap();
+        assert_eq!(rest, "next");
+        // A head cut short is a closed connection, not a request.
+        let mut reader = BufReader::new(&b"GET / HTTP/1.1\r\nHost: x\r\n"[..]);
+        assert!(matches!(
+            read_head(&mut reader, &LIMITS),
+            Err(Unread::Closed)
+        ));
+    }
+
+    /// The process's resident memory, in bytes (Linux); None elsewhere.
+    fn resident() -> Option<usize> {
+        let status = std::fs::read_to_string("/proc/self/status").ok()?;
+        let line = status.lines().find(|l| l.starts_with("VmRSS:"))?;
+        let kb: usize = line.split_whitespace().nth(1)?.parse().ok()?;
+        Some(kb * 1024)
+    }
+
+    #[test]
+    fn a_long_request_line_gets_414_and_a_long_header_431() {
+        let site = site("long");
+        for (start, want) in [
+            ("GET /", "HTTP/1.1 414 URI Too Long"),
+            (
+                "GET / HTTP/1.1\r\nX-Long: ",
+                "HTTP/1.1 431 Request Header Fields Too Large",
+            ),
+        ] {
+            let mut stream = TcpStream::connect(site.addr).unwrap();
+            let mut writer = stream.try_clone().unwrap();
+            // 1 MiB without a line end, written beside the read (the server stops reading).
+            let sending = std::thread::spawn(move || {
+                let chunk = [b'a'; 64 * 1024];
+                let _ = writer.write_all(start.as_bytes());
+                for _ in 0..16 {
+                    if writer.write_all(&chunk).is_err() {
+                        break;
+                    }
+                }
+            });
+            let (status, headers, _) = read_response(&mut stream);
+            assert_eq!(status, want);
+            assert!(headers.contains("Connection: close"), "{headers}");
+            sending.join().unwrap();
+        }
+        // The server still serves.
+        let (status, _, body) = request(site.addr, "GET", "/");
+        assert_eq!(status, "HTTP/1.1 200 OK");
+        assert_eq!(body, b"<title>Gaitwave</title>");
+    }
+
+    #[test]
+    fn a_256_mb_header_line_does_not_grow_the_server() {
+        let site = site("memory");
+        let before = resident();
+        let mut stream = TcpStream::connect(site.addr).unwrap();
+        let mut writer = stream.try_clone().unwrap();
+        let sending = std::thread::spawn(move || {
+            let chunk = [b'a'; 64 * 1024];
+            let _ = writer.write_all(b"GET / HTTP/1.1\r\nX-Long: ");
+            let mut sent = 0;
+            for _ in 0..4096 {
+                match writer.write_all(&chunk) {
+                    Ok(()) => sent += chunk.len(),
+                    Err(_) => break,
+                }
+            }
+            sent
+        });
+        // The answer may be lost to a reset once the server stops reading; the memory is what counts.
+        let mut raw = Vec::new();
+        let _ = stream.read_to_end(&mut raw);
+        let sent = sending.join().unwrap();
+        assert!(
+            sent < 64 * 1024 * 1024,
+            "the server read {sent} bytes of one header"
+        );
+        if let (Some(before), Some(after)) = (before, resident()) {
+            let grown = after.saturating_sub(before);
+            assert!(grown < 16 * 1024 * 1024, "grew by {grown} bytes");
+        }
+        let (status, _, _) = request(site.addr, "GET", "/");
+        assert_eq!(status, "HTTP/1.1 200 OK");
+    }
+
+    #[test]
+    fn too_many_headers_are_refused_and_a_normal_request_still_served() {
+        let site = site("headercount");
+        let headers = |n: usize| (0..n).map(|i| format!("X-{i}: v\r\n")).collect::<String>();
+        // Host and Connection are two of the hundred.
+        let (status, _, _) = request_with(site.addr, "GET", "/", &headers(98));
+        assert_eq!(status, "HTTP/1.1 200 OK");
+        let (status, headers_sent, _) = request_with(site.addr, "GET", "/", &headers(99));
+        assert_eq!(status, "HTTP/1.1 431 Request Header Fields Too Large");
+        assert!(headers_sent.contains("Connection: close"));
+        let (status, _, body) = request(site.addr, "GET", "/index.html");
+        assert_eq!(status, "HTTP/1.1 200 OK");
+        assert_eq!(body, b"<title>Gaitwave</title>");
+    }
+
+    #[test]
+    fn malformed_heads_get_400() {
+        let site = site("malformed");
+        for raw in [
+            &b"GARBAGE\r\n\r\n"[..],
+            b"\r\n\r\n",
+            b"GET / HTTP/1.1 extra\r\n\r\n",
+            b"GET / SPDY/3\r\n\r\n",
+            b"GET /\xff HTTP/1.1\r\n\r\n",
+            b"GET / HTTP/1.1\r\nno colon here\r\n\r\n",
+        ] {
+            let (status, _, _) = raw_request(site.addr, raw);
+            assert_eq!(
+                status,
+                "HTTP/1.1 400 Bad Request",
+                "{}",
+                String::from_utf8_lossy(raw)
+            );
+        }
+        // A header value that is not UTF-8 is no reason to refuse.
+        let (status, _, _) = raw_request(
+            site.addr,
+            b"GET / HTTP/1.1\r\nX-A: \xe9\r\nConnection: close\r\n\r\n",
+        );
+        assert_eq!(status, "HTTP/1.1 200 OK");
+    }
+
+    /// Limits with short times, for the tests of time.
+    const QUICK: Limits = Limits {
+        idle: Duration::from_millis(300),
+        head_time: Duration::from_millis(500),
+        ..LIMITS
+    };
+
+    #[test]
+    fn a_head_sent_a_byte_at_a_time_is_cut_off_with_408() {
+        let site = site_within("trickle", QUICK);
+        let mut stream = TcpStream::connect(site.addr).unwrap();
+        let mut writer = stream.try_clone().unwrap();
+        // A header byte every 50 ms: each read has something, the head never ends.
+        let started = Instant::now();
+        let sending = std::thread::spawn(move || {
+            let _ = writer.write_all(b"GET / HTTP/1.1\r\nX-Slow: ");
+            for _ in 0..100 {
+                std::thread::sleep(Duration::from_millis(50));
+                if writer.write_all(b"s").is_err() {
+                    break;
+                }
+            }
+        });
+        let (status, _, _) = read_response(&mut stream);
+        let took = started.elapsed();
+        assert_eq!(status, "HTTP/1.1 408 Request Timeout");
+        assert!(took < Duration::from_secs(3), "took {took:?}");
+        sending.join().unwrap();
+    }
+
+    #[test]
+    fn an_idle_connection_is_closed() {
+        let site = site_within("idle", QUICK);
+        let mut stream = TcpStream::connect(site.addr).unwrap();
+        let started = Instant::now();
         let mut raw = Vec::new();
         stream.read_to_end(&mut raw).unwrap();
-        let split = raw.windows(4).position(|w| w == b"\r\n\r\n").unwrap();
-        let head = String::from_utf8(raw[..split].to_vec()).unwrap();
-        let (status, headers) = head.split_once("\r\n").unwrap();
-        (
-            status.to_string(),
-            headers.to_string(),
-            raw[split + 4..].to_vec(),
-        )
+        assert!(raw.is_empty());
+        assert!(started.elapsed() < Duration::from_secs(3));
+        // After a request too: the connection kept alive is closed once idle.
+        let mut stream = TcpStream::connect(site.addr).unwrap();
+        write!(stream, "GET / HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
+        let mut raw = Vec::new();
+        stream.read_to_end(&mut raw).unwrap();
+        assert!(String::from_utf8(raw)
+            .unwrap()
+            .ends_with("<title>Gaitwave</title>"));
     }
 
     #[test]
