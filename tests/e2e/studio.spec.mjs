@@ -2,8 +2,10 @@
 // partial sum and the walk together on the first screen at 1440x900 (the first two screens at
 // 390x844); every slider step repaints the series and the walk; stems read out, toggle and
 // scale by pointer and keyboard, with undo; the error and energy chart follows H; the exports
-// and the link follow the screen; thesis mode is explained. Two timings are printed, never
-// asserted: slider step -> repainted series and walk, stem toggle and drag -> repainted walk.
+// and the link follow the screen; thesis mode is explained. Timings are printed, never
+// asserted: slider step -> repainted series and walk, stem toggle and drag -> repainted walk,
+// and one hover repaint drawn in JS against the nearest pictures through Session.draw.
+import { loadavg } from 'node:os';
 import { test, expect, ready, canvasData, withTestSwitch } from './fixtures.mjs';
 
 const spectrum = '[role="img"][aria-label*="spectrum" i]';
@@ -394,4 +396,96 @@ test('timing: slider step -> series and walk repainted; stem toggle and drag -> 
       `-> walk repainted ${of(step, 'walk')} ms; stem toggle: work ${of(toggle, 'work')} ms, -> walk repainted ${of(toggle, 'walk')} ms; ` +
       `stem drag: work ${of(drag, 'work')} ms, -> walk repainted ${of(drag, 'walk')} ms`,
   );
+});
+
+/**
+ * Times a studio hover repaint both ways on `page` (ready, at the studio's size): the JS
+ * pictures (studio-draw.js: the spectrum of the stride harmonics and the partial sum's four
+ * 257-point curves) and the nearest pictures of the Rust stack (Session.draw: the amplitude
+ * stems of the first 100 bins and the K-term series), 100 repaints each way, in blocks of 10
+ * timed together (performance.now() is coarsened to 0.1 ms), the two ways alternating, once
+ * as calls and once with both canvases read back (a one-pixel getImageData waits for the
+ * drawing to be rasterised). Returns per-repaint ms: `{ js, rust, jsRead, rustRead, curves }`.
+ */
+async function repaintTimes(page) {
+  return page.evaluate(async () => {
+    const { Session } = await import('/pkg/gaitwave.js'); // the page's instance, started
+    const { fit } = await import('/js/canvas.js');
+    const { drawSeries, drawSpectrum } = await import('/js/studio-draw.js');
+    const text = await (await fetch('/samples/20210201_JONES_WALK_12_1612185743461.csv')).text();
+    const session = new Session();
+    session.load(text, { fps: 15 });
+    const like = document.getElementById('studio-spectrum');
+    const canvas = () => {
+      const c = document.createElement('canvas');
+      c.style.cssText = `position:absolute;left:0;top:0;width:${like.clientWidth}px;height:${like.clientHeight}px`;
+      document.body.append(c);
+      fit(c);
+      return c;
+    };
+    const [jsSpectrum, jsSeries, rsSpectrum, rsSeries] = [canvas(), canvas(), canvas(), canvas()];
+    const minScale = 0.9 * (window.devicePixelRatio || 1); // as wasm.js draws
+    const st = session.studio(0, [], 256);
+    const H = st.maxHarmonic;
+    const curves = Array.from({ length: H }, (_, i) => session.studioCurves(0, H, i + 1, [], 256));
+    const read = (...cs) => cs.forEach((c) => c.getContext('2d').getImageData(0, 0, 1, 1));
+    const ways = {
+      js: (i, flush) => {
+        drawSpectrum(jsSpectrum, st, H, 1 + (i % H), []);
+        drawSeries(jsSeries, st, curves[i % H], H, 1 + (i % H));
+        if (flush) read(jsSpectrum, jsSeries);
+      },
+      rust: (i, flush) => {
+        session.draw('amplitude', rsSpectrum, 0, undefined, minScale);
+        session.draw('series', rsSeries, 0, st.repeats * (1 + (i % H)), minScale);
+        if (flush) read(rsSpectrum, rsSeries);
+      },
+      curves: (i) => session.studioCurves(0, H, 1 + (i % H), [], 256),
+    };
+    const out = { js: [], rust: [], jsRead: [], rustRead: [], curves: [] };
+    for (const way of Object.values(ways)) way(0, true); // warm: compiled, sized
+    const frame = () => new Promise((res) => requestAnimationFrame(res));
+    for (let round = 0; round < 20; round++) {
+      const flush = round % 2 === 1;
+      const order = round % 4 < 2 ? ['js', 'rust', 'curves'] : ['rust', 'js', 'curves'];
+      for (const name of order) {
+        if (name === 'curves' && flush) continue;
+        const t0 = performance.now();
+        for (let i = 0; i < 10; i++) ways[name](round * 10 + i, flush);
+        out[flush ? `${name}Read` : name].push((performance.now() - t0) / 10);
+        await frame();
+      }
+    }
+    session.free();
+    for (const c of [jsSpectrum, jsSeries, rsSpectrum, rsSeries]) c.remove();
+    return out;
+  });
+}
+
+test('timing: a studio hover repaint drawn in JS against the same pictures through Session.draw', async ({ page, goto, browser, baseURL }) => {
+  // docs/architecture.md, "Charts drawn in JS": the studio repaints its spectrum and its series
+  // on every pointer move over a stem. Measured at 1440x900 at 1x, and on a phone's 390x844
+  // at 2x with the CPU slowed 4 times (Chromium's CPU throttling). Printed, never asserted.
+  const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1].toFixed(2);
+  const said = (r) =>
+    `JS ${median(r.js)} ms (read back ${median(r.jsRead)} ms), Session.draw ${median(r.rust)} ms (read back ${median(r.rustRead)} ms); ` +
+    `the JS path's curves (studioCurves) ${median(r.curves)} ms`;
+  await page.setViewportSize({ width: 1440, height: 900 });
+  await goto('/');
+  await ready(page);
+  await page.click('#walk-play'); // paused: no walk frames between the draws
+  const desk = await repaintTimes(page);
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 });
+  const p2 = await phone.newPage();
+  await p2.goto(withTestSwitch(`${baseURL}/`));
+  await ready(p2);
+  await p2.click('#walk-play');
+  const cdp = await phone.newCDPSession(p2);
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate: 4 });
+  const slow = await repaintTimes(p2);
+  await phone.close();
+  for (const r of [desk, slow]) for (const [k, list] of Object.entries(r)) expect(list.length, k).toBe(10);
+  const load = loadavg()[0].toFixed(2);
+  console.log(`      studio hover repaint, per repaint (median of 10 blocks of 10, load ${load}): 1440x900 at 1x: ${said(desk)}`);
+  console.log(`      390x844 at 2x, CPU / 4: ${said(slow)}`);
 });
