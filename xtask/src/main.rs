@@ -353,7 +353,7 @@ const STEPS: &[Step] = &[
         run: build_wasm_package,
     },
     Step {
-        name: "headless API in Node (tests/node, node --test)",
+        name: "package types (tsc --strict, tests/types) and headless API in Node (tests/node)",
         run: step_node_api,
     },
     Step {
@@ -488,9 +488,42 @@ fn step_wasm_tests() -> Result {
     run(cmd)
 }
 
-/// Step 6: the built package through its documented headless API, in Node.
+/// Step 6: the package's declarations under `tsc --strict` (`tests/types/consumer.ts`, the
+/// README's calls, a misspelt field refused), then the built package through its documented
+/// headless API, in Node.
 fn step_node_api() -> Result {
+    ensure_typescript()?;
+    run(Cmd::new("node").args(["tests/node_modules/typescript/bin/tsc", "-p", "tests/types"]))?;
     run(Cmd::new("node").args(["--test", "tests/node/"]))
+}
+
+/// `tests/node_modules` with the TypeScript that `tests/package-lock.json` locks:
+/// [`tools::ensure_e2e_node_modules`] looks at @playwright/test's version only, so a folder
+/// installed before (or with another) typescript gets `npm ci` once more.
+fn ensure_typescript() -> Result {
+    tools::ensure_e2e_node_modules()?;
+    let version = |path: &str, key: &str| -> Option<String> {
+        let text = std::fs::read_to_string(path).ok()?;
+        let rest = &text[text.find(key)?..];
+        let rest = rest[rest.find("\"version\"")? + "\"version\"".len()..].trim_start();
+        let rest = rest.strip_prefix(':')?.trim_start().strip_prefix('"')?;
+        Some(rest[..rest.find('"')?].to_string())
+    };
+    let wanted = version("tests/package-lock.json", "\"node_modules/typescript\"")
+        .ok_or("tests/package-lock.json does not lock `typescript`")?;
+    let installed = || version("tests/node_modules/typescript/package.json", "{");
+    if installed().as_deref() != Some(wanted.as_str()) {
+        run(Cmd::new("npm")
+            .args(["ci", "--no-audit", "--no-fund"])
+            .env("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1")
+            .current_dir("tests"))?;
+    }
+    match installed() {
+        Some(v) if v == wanted => Ok(()),
+        _ => Err(format!(
+            "`npm ci` in tests/ did not install typescript {wanted}"
+        )),
+    }
 }
 
 /// Step 7: the page in headless Chromium: `tests/e2e/*.spec.mjs` run by @playwright/test
