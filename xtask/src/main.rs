@@ -489,11 +489,13 @@ fn step_wasm_tests() -> Result {
 }
 
 /// Step 6: the package's declarations under `tsc --strict` (`tests/types/consumer.ts`, the
-/// README's calls, a misspelt field refused), then the built package through its documented
-/// headless API, in Node.
+/// README's calls, a misspelt field refused) and against what the module returns
+/// (`tests/types/shapes.test.mjs`), then the built package through its documented headless
+/// API, in Node.
 fn step_node_api() -> Result {
     ensure_typescript()?;
     run(Cmd::new("node").args(["tests/node_modules/typescript/bin/tsc", "-p", "tests/types"]))?;
+    run(Cmd::new("node").args(["--test", "tests/types/"]))?;
     run(Cmd::new("node").args(["--test", "tests/node/"]))
 }
 
