@@ -13,6 +13,9 @@
 //! - `cargo xtask bench`: the benchmarks of BENCHMARKS.md, printed as medians (never a test).
 
 mod bench;
+// The layering check of the core and the web package: a test only (`cargo test -p xtask`).
+#[cfg(test)]
+mod layers;
 mod npm;
 mod server;
 mod tools;
