@@ -39,7 +39,10 @@ export async function keeper(dom, app, undo) {
     hooks.set('kept', null);
     const r = await save(kept);
     hooks.set('kept', r.kept);
-    if (!r.kept) ui.addStatus(dom, `Not kept for the next visit: ${r.reason}.`);
+    // Storage the page goes without (store.js) is said once; later saves are skipped quietly.
+    if (r.unavailable) {
+      if (!r.quiet) ui.addStatus(dom, `Your work is not kept this time: ${r.reason}.`);
+    } else if (!r.kept) ui.addStatus(dom, `Not kept for the next visit: ${r.reason}.`);
     else if (!dom.status.textContent.endsWith(SAVED)) ui.addStatus(dom, SAVED);
     if (warning && r.kept) ui.addStatus(dom, warning);
     warning = null;

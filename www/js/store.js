@@ -20,25 +20,82 @@ const TAB_KEY = 'gaitwave-tab';
 /** The largest file kept (characters of text, or bytes of a large file's Blob). */
 export const MAX_KEPT_CHARS = 64 * 1024 * 1024;
 
-function openDb() {
+/** How long the page waits on the browser's storage (to open it, to read what it kept) before it goes on without it. */
+export const STORAGE_WAIT_MS = 1000;
+const TIMED_OUT = Symbol('timed out');
+
+/** `promise`, or TIMED_OUT once `ms` have passed first. */
+function within(promise, ms) {
+  let timer;
+  const late = new Promise((ok) => (timer = setTimeout(() => ok(TIMED_OUT), ms)));
+  return Promise.race([promise, late]).finally(() => clearTimeout(timer));
+}
+
+/** The browser's IndexedDB, or null: none at all, or none to this page (reading it can throw). */
+function factory() {
+  try {
+    return globalThis.indexedDB || null;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * Opens the database within STORAGE_WAIT_MS: rejects at once when there is no IndexedDB, when
+ * `open` throws or fails, or when the open is blocked (another tab holds the database at an
+ * older version and does not let go), and once the wait is over (an upgrade waiting before this
+ * one, a slow disk). A connection that comes after that is closed at once: the page went on
+ * without it. `onLost(reason)` hears that an open connection closed (another tab upgrades the
+ * database: this one lets go of it at once, so that tab is not blocked).
+ */
+function openDb(onLost) {
   return new Promise((ok, fail) => {
-    if (typeof indexedDB === 'undefined') return fail(new Error('this browser has no IndexedDB'));
-    const req = indexedDB.open(DB, 1);
-    req.onupgradeneeded = () => req.result.createObjectStore(STORE);
-    req.onsuccess = () => ok(req.result);
-    req.onerror = () => fail(req.error || new Error('IndexedDB did not open'));
+    let settled = false;
+    const settle = (f, value) => {
+      if (settled) return;
+      settled = true;
+      clearTimeout(timer);
+      f(value);
+    };
+    const timer = setTimeout(() => settle(fail, new Error(`this browser's storage did not answer within ${STORAGE_WAIT_MS / 1000} s`)), STORAGE_WAIT_MS);
+    const idb = factory();
+    if (!idb) return settle(fail, new Error('this browser gives this page no storage (IndexedDB)'));
+    let req;
+    try {
+      req = idb.open(DB, 1);
+    } catch (err) {
+      return settle(fail, new Error(`this browser's storage did not open (${err && err.message ? err.message : err})`));
+    }
+    req.onupgradeneeded = () => {
+      if (!req.result.objectStoreNames.contains(STORE)) req.result.createObjectStore(STORE);
+    };
+    req.onblocked = () => settle(fail, new Error('another tab of this page holds its storage open at an older version'));
+    req.onsuccess = () => {
+      const d = req.result;
+      if (settled) return d.close();
+      d.onversionchange = () => (d.close(), onLost('another tab opened a newer version of this page\'s storage'));
+      d.onclose = () => onLost('the browser closed this page\'s storage');
+      settle(ok, d);
+    };
+    req.onerror = (event) => {
+      event.preventDefault(); // said by the page, not logged as uncaught
+      settle(fail, req.error || new Error('IndexedDB did not open'));
+    };
   });
 }
 
 /**
  * False when this origin surely has no database of kept work (`indexedDB.databases()` does not
  * list it): a browser that has never kept anything has nothing to restore, and no database is
- * created just to find that out (creating one takes a while; the first save does it).
+ * created just to find that out (creating one takes a while; the first save does it). True
+ * when it cannot say within STORAGE_WAIT_MS (the restore then finds out, as fast).
  */
 export async function mayHoldWork() {
   try {
-    if (typeof indexedDB === 'undefined' || typeof indexedDB.databases !== 'function') return true;
-    return (await indexedDB.databases()).some((d) => d.name === DB);
+    const idb = factory();
+    if (!idb || typeof idb.databases !== 'function') return true;
+    const listed = await within(idb.databases(), STORAGE_WAIT_MS);
+    return listed === TIMED_OUT || listed.some((d) => d.name === DB);
   } catch {
     return true; // the record itself says
   }
@@ -61,13 +118,16 @@ async function claimId() {
   }
   const hold = (id) =>
     new Promise((ok) => {
-      if (!navigator.locks) return ok(true);
-      navigator.locks
-        .request(`${TAB_KEY}:${id}`, { ifAvailable: true }, (lock) => {
-          ok(Boolean(lock));
-          return lock ? new Promise(() => {}) : null; // held until the tab goes
-        })
-        .catch(() => ok(true));
+      try {
+        navigator.locks
+          .request(`${TAB_KEY}:${id}`, { ifAvailable: true }, (lock) => {
+            ok(Boolean(lock));
+            return lock ? new Promise(() => {}) : null; // held until the tab goes
+          })
+          .catch(() => ok(true));
+      } catch {
+        ok(true); // no Web Locks (or none to this page)
+      }
     });
   let id = inherited;
   if (!id || !(await hold(id))) {
@@ -89,11 +149,35 @@ async function claimId() {
 export async function tabStore(onOther = () => {}) {
   const { id, inherited } = await claimId();
   const own = `tab:${id}`;
+  // Once the storage failed this page (none, blocked, too slow, taken by a newer version), it
+  // is not used again until a reload: saves are skipped, said once (`told`).
+  let unavailable = null;
+  let told = false;
+  const lose = (reason) => {
+    unavailable ??= reason;
+  };
+  /** A save skipped: `quiet` once it has been said. */
+  const skipped = () => {
+    const quiet = told;
+    told = true;
+    return { kept: false, unavailable: true, quiet, reason: unavailable };
+  };
   let dbPromise = null;
-  const db = () => (dbPromise ??= openDb().catch((err) => ((dbPromise = null), Promise.reject(err))));
+  const db = () => {
+    if (unavailable) return Promise.reject(new Error(unavailable));
+    return (dbPromise ??= openDb(lose).catch((err) => {
+      lose(err && err.message ? err.message : String(err));
+      throw err;
+    }));
+  };
   // The tabs open now and what each shows: asked at start, told on every save.
   const others = new Map();
-  const channel = typeof BroadcastChannel === 'undefined' ? null : new BroadcastChannel(DB);
+  let channel = null;
+  try {
+    channel = typeof BroadcastChannel === 'undefined' ? null : new BroadcastChannel(DB);
+  } catch {
+    // none to this page: the tabs do not hear of each other
+  }
   let mine = null; // the name of the work this tab keeps
   if (channel) {
     channel.onmessage = ({ data }) => {
@@ -107,9 +191,8 @@ export async function tabStore(onOther = () => {}) {
     addEventListener('pagehide', () => channel.postMessage({ type: 'bye', tab: id }));
   }
 
-  /** Runs `action(store)` in one transaction; resolves with its last request's result once the transaction completed (durably). */
-  async function run(mode, action) {
-    const d = await db();
+  /** Runs `action(store)` in one transaction on `d`; resolves with its last request's result once the transaction completed (durably). */
+  function transact(d, mode, action) {
     return new Promise((ok, fail) => {
       const tx = d.transaction(STORE, mode, { durability: 'strict' });
       const req = action(tx.objectStore(STORE));
@@ -122,6 +205,7 @@ export async function tabStore(onOther = () => {}) {
       tx.onabort = () => fail(tx.error || new Error('IndexedDB transaction aborted'));
     });
   }
+  const run = async (mode, action) => transact(await db(), mode, action);
   const get = (key) => run('readonly', (s) => s.get(key)).catch(() => null);
   /** Notes this tab's save; the records of the oldest tabs beyond MAX_TABS go (never this one's: it saved just now). */
   const prune = () =>
@@ -152,12 +236,14 @@ export async function tabStore(onOther = () => {}) {
       if (size > MAX_KEPT_CHARS) {
         return { kept: false, reason: `the file is larger than ${MAX_KEPT_CHARS / 1024 / 1024} MB, the most this page keeps` };
       }
+      if (unavailable) return skipped();
       try {
         await run('readwrite', (s) => {
           s.put({ ...work, tab: id, savedAt: Date.now() }, own);
           return s.put({ tab: id }, LAST);
         });
       } catch (err) {
+        if (unavailable) return skipped();
         return { kept: false, reason: err && err.message ? err.message : String(err) };
       }
       prune().catch(() => {});
@@ -168,25 +254,43 @@ export async function tabStore(onOther = () => {}) {
     /**
      * The work to restore (this tab's after a reload, else the work saved last), marked
      * `opening` first; `{ work }`, `{ broken: name }` for a record that broke the page when it
-     * was restored last (not restored again), or `{}`.
+     * was restored last (not restored again), or `{}`. Resolves within STORAGE_WAIT_MS: a
+     * storage that has not answered by then is not used by this page again (`{ unavailable }`:
+     * what it kept stays for the next visit, nothing is written over it).
      */
     async restore() {
-      const last = await get(LAST);
-      // `current`: the one record of the page before records per tab.
-      const keys = [inherited && `tab:${inherited}`, last && last.tab && `tab:${last.tab}`, 'current'].filter(Boolean);
-      for (const key of keys) {
-        const work = await get(key);
-        if (!work || (work.kind !== 'file' && work.kind !== 'model')) continue;
-        if (work.opening) return { broken: work.name };
-        try {
-          await run('readwrite', (s) => s.put({ ...work, opening: true }, key));
-        } catch {
-          return {}; // a record that cannot be marked is not restored
+      let gaveUp = false;
+      const lookup = async () => {
+        const last = await get(LAST);
+        // `current`: the one record of the page before records per tab.
+        const keys = [inherited && `tab:${inherited}`, last && last.tab && `tab:${last.tab}`, 'current'].filter(Boolean);
+        for (const key of keys) {
+          const work = await get(key);
+          if (gaveUp) return {};
+          if (!work || (work.kind !== 'file' && work.kind !== 'model')) continue;
+          if (work.opening) return { broken: work.name };
+          try {
+            const d = await db();
+            await transact(d, 'readwrite', (s) => s.put({ ...work, opening: true }, key));
+            // Marked after the page went on without it: the mark goes again, or the next visit
+            // would take the record for one that broke the page.
+            if (gaveUp) return transact(d, 'readwrite', (s) => s.put(work, key)).then(() => ({}), () => ({}));
+          } catch {
+            return {}; // a record that cannot be marked is not restored
+          }
+          if (key !== own) restoredFrom = key;
+          return { work };
         }
-        if (key !== own) restoredFrom = key;
-        return { work };
-      }
-      return {};
+        return {};
+      };
+      const start = performance.now();
+      const found = await within(lookup(), STORAGE_WAIT_MS);
+      // How long the start waited on the storage (a User Timing measure, as timing.js's).
+      performance.measure('gaitwave:storage-restore', { start, end: performance.now() });
+      if (found !== TIMED_OUT) return found;
+      gaveUp = true;
+      lose(`this browser's storage did not answer within ${STORAGE_WAIT_MS / 1000} s`);
+      return { unavailable };
     },
     /** The restored work opened: the record it came from (another tab's) loses its mark. */
     async opened() {
