@@ -28,7 +28,7 @@ const benchDir = resolve(benchArg);
 const signals = readFileSync(signalsPath, "utf8");
 const horse = readFileSync(horsePath, "utf8");
 
-// The analysis options, the same in every runner (xtask/src/bench.rs documents them).
+// The analysis options, the same in every runner (BENCHMARKS.md, "Inputs", lists them).
 const options = { fps: 24, strideFrames: 30, startFrame: 10, repeats: 5, samples: 32768, components: 250 };
 /** Times `f` ([`medianTime`]) and prints the median per call in us. */
 function measure(id, what, runs, batch, f) {
