@@ -5,12 +5,16 @@
 //! `schema: "gaitwave-model"` and two derived, informational fields, `periodS` and `strideS`.
 //! [`from_json`] also reads the bare `model` object of an `analyze` result.
 //!
-//! The JSON itself is `value`'s (`json/value.rs`, internal to the crate): serde_json's text and
-//! messages, without serde_json.
+//! The document is built as a `value` tree (`json/value.rs`, internal to the crate) and
+//! written by serde_json's serializer, the one the web package's wire already ships. It is read
+//! by `value`'s own reader, which gives serde_json's messages and positions without serde_json's
+//! deserializer in the wasm module.
 
 pub(crate) mod value;
 
-use value::{array, num, object, string, uint, write, Fields, JResult, Json, Node, Reader};
+use value::reader::Reader;
+use value::typed::Fields;
+use value::{array, num, object, string, uint, write, JResult, Json, Node};
 
 use crate::chains::Leg;
 use crate::error::{Error, Result};

@@ -1,6 +1,11 @@
-//! The reader and writer against serde_json, and the typed reads' messages.
+//! The reader and the tree's writing against serde_json, and the typed reads' messages.
 
 use super::*;
+
+/// A float as [`write`] writes it.
+fn f64_text(x: f64) -> String {
+    write(&Node::new(Json::Num(Number::F(x))), false)
+}
 
 /// Our tree as a serde_json value, to compare the two readers.
 fn to_serde(v: &Json) -> serde_json::Value {
