@@ -314,9 +314,11 @@ impl Rig {
                     ),
                 );
             }
-            if let Some(s) = l.segment_px.iter().find(|s| {
-                !(s.is_finite() && **s > 0.0 && **s <= MAX_RIG_PX)
-            }) {
+            if let Some(s) = l
+                .segment_px
+                .iter()
+                .find(|s| !(s.is_finite() && **s > 0.0 && **s <= MAX_RIG_PX))
+            {
                 return bad(
                     "legs",
                     format!(

@@ -59,6 +59,15 @@ use crate::synthesis::Player;
 /// The most frames one file holds.
 pub const MAX_FRAMES: usize = 100_000;
 
+/// The most numbers (frames times channels) one file holds: about 20 MB of text, written in
+/// well under a second natively, so that a call is refused before the work rather than
+/// running for seconds (a four-legged rig with a head has about 60 channels: 33,000 frames).
+pub const MAX_NUMBERS: usize = 2_000_000;
+
+/// The range of `scale` (file units per px): beyond it a coordinate's text runs to hundreds
+/// of digits, or to `inf`.
+pub const SCALE_RANGE: std::ops::RangeInclusive<f64> = 1e-6..=1e6;
+
 /// Samples of one stride for the rest offsets and the ground.
 const STRIDE_SAMPLES: usize = 64;
 
@@ -201,10 +210,15 @@ pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<Stri
         ));
     }
     let scale = options.scale.unwrap_or(1.0);
-    if !(scale.is_finite() && scale > 0.0) {
+    if !SCALE_RANGE.contains(&scale) {
         return Err(Error::setting(
             "scale",
-            format!("must be a positive number (file units per px), got {scale}"),
+            format!(
+                "must be a positive number (file units per px) from {} to {}, got {}",
+                crate::limits::short_number(*SCALE_RANGE.start()),
+                crate::limits::short_number(*SCALE_RANGE.end()),
+                crate::limits::short_number(scale)
+            ),
         ));
     }
 
@@ -243,6 +257,18 @@ pub fn to_bvh(model: &GaitModel, rig: &Rig, options: &BvhOptions) -> Result<Stri
             rest_root: [mean(0), mean(1), side_z(rig, leg)],
             rest_deg: if leg.is_head() { 0.0 } else { -90.0 },
         });
+    }
+    // The body's 6 channels, then per chain its root's 6 and 3 for each joint below it.
+    let channels: usize = 6 + legs.iter().map(|l| 3 + 3 * l.names.len()).sum::<usize>();
+    if frames.saturating_mul(channels) > MAX_NUMBERS {
+        return Err(Error::setting(
+            "frames",
+            format!(
+                "{frames} frames of {channels} channels are more than the {MAX_NUMBERS} numbers a file holds \
+                 (at most {} frames for this rig)",
+                MAX_NUMBERS / channels
+            ),
+        ));
     }
     let ground_y = samples
         .iter()
