@@ -34,8 +34,9 @@ export function exporters(dom, api, { app, csvOf, shared, fail }) {
   const said = (what) => {
     dom.exportNote.textContent = `${what}: ${api.studioNote(edits(), app.k)}.`;
   };
-  const canvasOf = (chart) =>
-    chart === 'walk-side' ? dom.walk.side : chart === 'walk-3d' ? dom.walk.persp : dom.charts[chart];
+  const canvasOf = (chart) => dom.charts[chart];
+  /** True when the chosen chart is drawn frame by frame on canvas (the walk views): PNG only. */
+  const pngOnly = () => dom.exportChart.selectedOptions[0]?.dataset.pngOnly === 'true';
 
   return {
     share: guarded('Share', async () => {
@@ -77,16 +78,17 @@ export function exporters(dom, api, { app, csvOf, shared, fail }) {
     }),
     svg: guarded('SVG', () => {
       const chart = dom.exportChart.value;
-      if (chart.startsWith('walk')) return; // the button is disabled for them (chartChosen)
+      if (pngOnly()) return; // the button is disabled for them (chartChosen)
       const canvas = canvasOf(chart);
       const width = Math.max(600, Math.round(canvas.clientWidth || 600));
       const height = Math.max(300, Math.round(width * ((canvas.clientHeight || 300) / (canvas.clientWidth || 600))));
-      const svg = api.svg(chart, app.signal, chart === 'series' ? app.k : undefined, width, height);
+      // K is the series' own; the other charts take no K.
+      const svg = api.svg(chart, app.signal, app.k, width, height);
       saveText(`gaitwave-${chart}.svg`, 'image/svg+xml', svg);
     }),
-    /** A chart chosen: the SVG button serves the stage charts only, and says why not. */
+    /** A chart chosen: the SVG button serves the session's charts only, and says why not. */
     chartChosen() {
-      const walk = dom.exportChart.value.startsWith('walk');
+      const walk = pngOnly();
       dom.exportSvg.disabled = walk;
       dom.exportSvg.title = walk ? 'The walk views are drawn frame by frame on canvas: PNG only.' : '';
       dom.exportReason.textContent = walk ? 'SVG: the walk views are drawn frame by frame on canvas, so they export as PNG only.' : '';

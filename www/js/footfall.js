@@ -7,6 +7,7 @@
 
 import { chartView } from './charts.js';
 import { $ } from './dom.js';
+import { OWN_VIEWS } from './registry.js';
 import { legLabel } from './state.js';
 
 /** Hildebrand's row order: the left hind, the left fore, the right fore, the right hind. */
@@ -76,13 +77,16 @@ export function footfallLines(result) {
 
 /**
  * The footfall view drawing with the session `api` (its `draw` and `readout`, as for the
- * stage charts); `onError(err)` shows a failure. `show(result)` draws the diagram and its
- * numbers for a file's analysis (hidden for a model alone, which has no events); a resize
- * draws it again.
+ * stage charts) the registry's footfall chart (`table`: registry.js's chartTable);
+ * `onError(err)` shows a failure. `show(result)` draws the diagram and its numbers for a
+ * file's analysis (hidden for a model alone, which has no events); a resize draws it again.
  */
-export function footfallView(api, onError) {
+export function footfallView(api, table, onError) {
   const el = elements();
-  const chart = chartView(el.canvas, 'footfall', {
+  const { name, title } = table.byName.get(OWN_VIEWS.footfall);
+  const named = `Hildebrand ${title.toLowerCase()}`;
+  el.canvas.setAttribute('aria-label', named);
+  const chart = chartView(el.canvas, name, {
     draw: (name, canvas, signal, k) => api.draw(name, canvas, signal, k),
     readout: (name, signal, x, k) => api.readout(name, signal, x, k),
     onError,
@@ -107,7 +111,7 @@ export function footfallView(api, onError) {
       const g = result.gait;
       el.canvas.setAttribute(
         'aria-label',
-        `Hildebrand footfall diagram: stance bars per leg over frames ${result.firstRow} to ${result.firstRow + result.frames}` +
+        `${named}: stance bars per leg over frames ${result.firstRow} to ${result.firstRow + result.frames}` +
           (g ? `; ${g.name}, hind duty factor ${fmt(g.hindDutyFactor)}, fore lag ${fmt(g.foreLagFraction)}` : ''),
       );
       el.caption.textContent =

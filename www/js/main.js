@@ -8,7 +8,7 @@
 import { analyst } from './analyst.js';
 import { animalName, comparer } from './compare.js';
 import { wire } from './controls.js';
-import { lookup } from './dom.js';
+import { lookup, placeCharts } from './dom.js';
 import { historySteps } from './edits.js';
 import { exporters } from './exports.js';
 import { fetchDemo } from './files.js';
@@ -24,6 +24,7 @@ import * as ui from './ui.js';
 import { history } from './undo.js';
 import { nextTask } from './timing.js';
 import { readView, writeView } from './url.js';
+import { chartTable } from './registry.js';
 import { analysisView } from './view.js';
 import { message, start } from './wasm.js';
 import { cutModel, errorPrefix, inBackground, notAnalysed } from './words.js';
@@ -50,13 +51,17 @@ async function main() {
     return;
   }
   dom.buildInfo.textContent = api.simd ? 'WebAssembly build with SIMD.' : 'WebAssembly build without SIMD.';
+  // The charts, from the one registry (registry.js): the canvases named, the export menu.
+  const charts = chartTable(api.charts);
+  Object.assign(dom, placeCharts(charts));
+  ui.showChartMenu(dom, charts.menu);
 
   const keeping = await keeperReady;
   const fail = (err, prefix = '') => ui.showError(dom, prefix + message(err));
   /** Runs `work`, a drawing step: a failure is shown, the state stays. */
   const drawing = (work) => { try { work(); } catch (err) { fail(err); } }; // prettier-ignore
-  const view = analysisView(dom, api, fail, (edits, record) => steps.edited(edits, record));
-  const footfall = footfallView(api, fail);
+  const view = analysisView(dom, api, charts, fail, (edits, record) => steps.edited(edits, record));
+  const footfall = footfallView(api, charts, fail);
   const prompts = gaitPrompts(dom, {
     setting: (key, value, what) => setting(key, value, what),
     fps: (fps) => setting('fps', fps, 'Frame rate (fps)'),
@@ -217,7 +222,7 @@ async function main() {
     },
     fail,
   });
-  wire(dom, view.raw, {
+  wire(dom, view.stride, {
     ...exports,
     ...handlers({ app, dom, view, drawing, writeAddress, current, open, openNew, openLink, restoreAddress, loadDemo, reanalyse, setting, steps, keeping }),
   });

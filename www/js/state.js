@@ -35,9 +35,6 @@ export const MAX_COMPONENTS = 250;
  */
 export const PAGE_LIMITS = { components: MAX_COMPONENTS, signals: 256 };
 
-/** The stages that need the raw signals: not drawn for a model alone or a large file. */
-export const RAW_STAGES = ['raw', 'extension', 'upsampled'];
-
 /** The user's settings before any file is read: the demo's frame rate, the core's defaults. */
 export function initialSettings() {
   return {

@@ -1,7 +1,7 @@
 // What the page shows, in the elements of dom.js: the analysis's facts, messages, the pickers
 // and the state of the controls, always as text (never as markup). No events, no wasm.
 
-import { RAW_STAGES, fmt, groupByLeg, legLabel, shortLabel, signalLabel } from './state.js';
+import { fmt, groupByLeg, legLabel, shortLabel, signalLabel } from './state.js';
 import { hooks } from './testhooks.js';
 
 function clear(el) {
@@ -258,9 +258,9 @@ export function showModelSummary(dom, sourceName, model) {
   dom.sumLag.textContent = `${model.signals.length} signals`;
 }
 
-/** Shows or hides stages 1 to 3 (they need the raw signals) and says why. */
+/** Shows or hides the stages that need the raw signals (1 to 3) and says why. */
 export function showRawStages(dom, shown, notice = '') {
-  for (const e of [dom.stageRaw, dom.stageExtension, dom.stageUpsampled]) e.hidden = !shown;
+  for (const e of dom.fileStages) e.hidden = !shown;
   dom.modelNotice.textContent = notice;
   dom.modelNotice.hidden = !notice;
   dom.multiples.hidden = !shown;
@@ -301,13 +301,30 @@ export function showShare(dom, text, link, select) {
   }
 }
 
+/**
+ * The export menu's charts (registry.js's `menu`): an option per chart, named by its title,
+ * marked when it needs the file or exports as PNG only, the first chosen one selected.
+ */
+export function showChartMenu(dom, menu) {
+  dom.exportChart.replaceChildren(
+    ...menu.map(({ chart, label, pngOnly, chosen }) => {
+      const o = new Option(label, chart.name, chosen, chosen);
+      if (chart.needsFile) o.dataset.needsFile = 'true';
+      if (pngOnly) o.dataset.pngOnly = 'true';
+      return o;
+    }),
+  );
+}
+
 /** Enables the exports that need a file (CSV) or a chart that is drawn. */
 export function setExports(dom, { hasFile, modelOnly }) {
   dom.exportCsv.disabled = !hasFile;
   for (const o of dom.exportChart.options) {
-    o.disabled = modelOnly && RAW_STAGES.includes(o.value);
+    o.disabled = modelOnly && o.dataset.needsFile === 'true';
   }
-  if (dom.exportChart.selectedOptions[0]?.disabled) dom.exportChart.value = 'series';
+  if (dom.exportChart.selectedOptions[0]?.disabled) {
+    dom.exportChart.value = [...dom.exportChart.options].find((o) => o.defaultSelected)?.value ?? '';
+  }
 }
 
 /** True when a key press is typing into a text field (undo there is the field's own). */

@@ -1,10 +1,12 @@
 // The analysis on screen: its summary, warnings and signal picker, the studio (studio.js),
-// the stage charts (1 to 5) and the small multiples, K, and the walk. It reads the controller's state (`app`: input,
-// result, signal, k) and never writes it; a chart whose canvas is resized is drawn again.
+// the stages' charts (the registry's pipeline, registry.js) and the small multiples, K, and
+// the walk. It reads the controller's state (`app`: input, result, signal, k) and never
+// writes it; a chart whose canvas is resized is drawn again.
 
 import { watch } from './canvas.js';
 import { chartView } from './charts.js';
-import { componentsOf, errorText, RAW_STAGES } from './state.js';
+import { OWN_VIEWS } from './registry.js';
+import { componentsOf, errorText } from './state.js';
 import { hooks } from './testhooks.js';
 import { studioView } from './studio.js';
 import { laidOut, nextTask, timed } from './timing.js';
@@ -13,24 +15,24 @@ import { message } from './wasm.js';
 import { walkView } from './walk.js';
 import { analysedStatus, DEFAULT_RIG_NOTICE, rawNotice, rigText } from './words.js';
 
-/** The stage charts, each on the canvas `dom.charts[chart]`. */
-const STAGE_CHARTS = ['raw', 'extension', 'upsampled', 'amplitude', 'phase', 'series'];
-
 /**
- * The view over `dom` (dom.js) drawing with the session `api`; `onError(err, prefix)` shows
- * a message, `onEdits(edits, record)` takes the studio's harmonic edits. Returns `{ show,
- * showSignal, kChanged, editsChanged, raw }` (`raw`: stage 1's chart, whose stride
- * controls.js lets the user drag).
+ * The view over `dom` (dom.js, its canvases placed) drawing with the session `api` the
+ * charts of `table` (registry.js's chartTable: each pipeline chart on `dom.charts[name]`);
+ * `onError(err, prefix)` shows a message, `onEdits(edits, record)` takes the studio's harmonic
+ * edits. Returns `{ show, showSignal, kChanged, editsChanged, stride }` (`stride`: the first
+ * stage's chart, the raw signal, whose stride controls.js lets the user drag).
  */
-export function analysisView(dom, api, onError, onEdits) {
+export function analysisView(dom, api, table, onError, onEdits) {
   let app = null; // the state shown last
   const bindings = {
     draw: (chart, canvas, signal, k) => api.draw(chart, canvas, signal, k),
     readout: (chart, signal, x, k) => api.readout(chart, signal, x, k),
     onError,
   };
-  const views = Object.fromEntries(STAGE_CHARTS.map((c) => [c, chartView(dom.charts[c], c, bindings)]));
-  const byCanvas = new Map(Object.values(views).map((v) => [v.canvas, v]));
+  const views = table.pipeline.map((c) =>
+    Object.assign(chartView(dom.charts[c.name], c.name, bindings), { stage: c.stage, needsFile: c.needsFile, takesK: c.stage === table.kStage }),
+  );
+  const byCanvas = new Map(views.map((v) => [v.canvas, v]));
   let multiples = [];
   let multiplesLeg; // the leg the small multiples show
   let shows = 0; // how many shows have started (a newer one supersedes an older one's steps)
@@ -39,7 +41,7 @@ export function analysisView(dom, api, onError, onEdits) {
 
   /** True when the raw-signal stages (1 to 3) and the small multiples can be drawn. */
   const hasRaw = () => Boolean(app) && app.input.kind === 'file';
-  const shown = (v) => hasRaw() || !RAW_STAGES.includes(v.chart);
+  const shown = (v) => hasRaw() || !v.needsFile;
   const current = () => app.result.signals[app.signal];
 
   const sizes = watch((canvases) => {
@@ -53,16 +55,18 @@ export function analysisView(dom, api, onError, onEdits) {
       }
     }
   });
-  for (const v of Object.values(views)) sizes.observe(v.canvas);
+  for (const v of views) sizes.observe(v.canvas);
 
-  // Stage 5 for app.k: its error and its chart. A K change keeps the canvas's size (see
+  // The K stage for app.k: its error and its chart. A K change keeps the canvas's size (see
   // chartView's render: checking it would cost a layout of the whole page).
   const seriesError = () => api.seriesError(app.signal, app.k);
-  const drawSeries = (keepSize) => views.series.render(app.signal, app.k, { keepSize });
+  const drawSeries = (keepSize) => {
+    for (const v of views) if (v.takesK) v.render(app.signal, app.k, { keepSize });
+  };
   const showSeriesError = (err) => ui.showKError(dom, `${errorText(err, current().unit)} (K = ${app.k})`);
 
   function drawStages() {
-    for (const v of Object.values(views)) if (v !== views.series && shown(v)) v.render(app.signal);
+    for (const v of views) if (!v.takesK && shown(v)) v.render(app.signal);
     drawSeries(false);
     showSeriesError(seriesError());
   }
@@ -76,7 +80,7 @@ export function analysisView(dom, api, onError, onEdits) {
     multiplesLeg = undefined;
     if (!hasRaw()) return;
     multiples = ui.showMultiples(dom, app.result.signals, app.signal).map(({ canvas, index }) => {
-      const v = chartView(canvas, 'rawCompact', { ...bindings, readout: null });
+      const v = chartView(canvas, OWN_VIEWS.multiples, { ...bindings, readout: null });
       v.signal = index;
       byCanvas.set(canvas, v);
       sizes.observe(canvas);
@@ -130,7 +134,7 @@ export function analysisView(dom, api, onError, onEdits) {
   }
 
   return {
-    raw: views.raw,
+    stride: views.find((v) => v.stage === table.stages[0]),
     /**
      * Everything that shows an analysis, after a load or new settings, in steps (the first
      * screen first). `stepped` (a new input) runs each step in a task of its own, the first

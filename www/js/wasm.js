@@ -4,6 +4,7 @@
 import init, {
   analyze,
   blendModels,
+  charts,
   decodeModel,
   describe,
   encodeModel,
@@ -40,6 +41,8 @@ export async function start() {
   let session = new Session();
   return {
     simd: simdEnabled(),
+    /** The charts the session draws, read once: `[{ name, title, stage, needsFile }]`. */
+    charts: charts(),
     /** `{ layout, points, frames, individuals, individual, preset, chains, warnings }`. */
     describe: (text, individual) => describe(text, individual == null ? undefined : individual),
     /** A new file: the analysis result, as `analyze` returns it. */
