@@ -25,7 +25,7 @@ fn print_hoof_traces() {
             println!("== {name} {hoof}");
             println!("frame      x      y   lik     dx     dy  speed");
             let lik = p.likelihood.as_ref().unwrap();
-            for f in 0..p.x_px.len() {
+            for (f, l) in lik.iter().enumerate() {
                 let (dx, dy) = if f > 0 {
                     (p.x_px[f] - p.x_px[f - 1], p.y_px[f] - p.y_px[f - 1])
                 } else {
@@ -35,7 +35,7 @@ fn print_hoof_traces() {
                     "{f:5} {:7.1} {:6.1} {:5.2} {dx:6.1} {dy:6.1} {:6.1}",
                     p.x_px[f],
                     p.y_px[f],
-                    lik[f],
+                    l,
                     dx.hypot(dy)
                 );
             }

@@ -1,7 +1,7 @@
 //! Cycles, duty factors, limb phases and Hildebrand's gait names (docs/gait-events.md,
 //! sections 2 and 3).
 
-use super::{CutStances, Stance};
+use super::{CutStances, Stance, StanceUncertainty};
 use crate::chains::Leg;
 
 /// One gait cycle of a leg: foot strike to the same foot's next strike, file frames (in the
@@ -57,6 +57,9 @@ pub struct LegEvents {
     /// cycle, only the stride's phase uses them (empty unless set by
     /// [`LegEvents::with_cut_stances`]).
     pub cut_stances: CutStances,
+    /// Per stance (in its order), how well its two events are known, frames; empty unless
+    /// set by [`LegEvents::with_uncertainty`].
+    pub uncertainty: Vec<StanceUncertainty>,
 }
 
 /// Mean and sample standard deviation of numbers (`None` for the SD below two).
@@ -103,7 +106,32 @@ impl LegEvents {
             cycle_mean_s: mean.zip(per_s).map(|(m, f)| m / f),
             cycle_sd_s: sd.zip(per_s).map(|(s, f)| s / f),
             cut_stances: CutStances::default(),
+            uncertainty: Vec::new(),
         }
+    }
+
+    /// The same leg with its stances' uncertainties (one per stance, in its order; a list of
+    /// another length is ignored).
+    #[must_use]
+    pub fn with_uncertainty(mut self, uncertainty: Vec<StanceUncertainty>) -> Self {
+        if uncertainty.len() == self.stances.len() {
+            self.uncertainty = uncertainty;
+        }
+        self
+    }
+
+    /// How many of its stances' events are not clear (known to a frame either way or worse,
+    /// [`StanceUncertainty`]), and how many events there are.
+    pub fn unclear_events(&self) -> (usize, usize) {
+        let unclear = self
+            .uncertainty
+            .iter()
+            .map(|u| {
+                usize::from(u.strike_frames > super::CLEAR_EVENT_FRAMES)
+                    + usize::from(u.foot_off_frames > super::CLEAR_EVENT_FRAMES)
+            })
+            .sum();
+        (unclear, 2 * self.uncertainty.len())
     }
 
     /// The same leg with the events of its cut stances.

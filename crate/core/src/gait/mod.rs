@@ -24,7 +24,9 @@ pub use cycles::{
 };
 pub use phase::StridePhase;
 pub use stance::{
-    detect_events, detect_stances, estimate_ground_speed, CutStances, Stance, StanceOptions,
+    detect_events, detect_foot_events, detect_stances, estimate_ground_speed, CutStances,
+    FootEvents, Stance, StanceOptions, StanceUncertainty, AMBIGUOUS_EVENT_FRAMES,
+    CLEAR_EVENT_FRAMES, PLACE_TOLERANCE_JITTERS,
 };
 pub use stride::{
     aligned_cycles, kept_bounds, mean_stride, propose_stride, MeanStride, StrideProposal,
@@ -127,7 +129,11 @@ pub fn detect_legs(feet: &[(Leg, FootPath)], fps: f64, options: &StanceOptions) 
     let events = stance::detect_feet(&masked, options.ground_speed_px_per_frame, options);
     feet.iter()
         .zip(events)
-        .map(|((leg, _), (stances, cut))| LegEvents::new(*leg, stances, fps).with_cut_stances(cut))
+        .map(|((leg, _), e)| {
+            LegEvents::new(*leg, e.stances, fps)
+                .with_cut_stances(e.cut)
+                .with_uncertainty(e.uncertainty)
+        })
         .collect()
 }
 

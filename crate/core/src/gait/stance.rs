@@ -14,6 +14,16 @@ use std::collections::BinaryHeap;
 
 use super::{quantile, FootPath};
 
+/// The default [`StanceOptions::place_tolerance_jitters`]: the grid value with the least
+/// event error on the five horse walks' annotation (docs/validation.md); leave-one-clip-out,
+/// four of the five folds chose it from the other four clips, the fifth (JONES held out)
+/// chose 1.5.
+pub const PLACE_TOLERANCE_JITTERS: f64 = 2.0;
+
+/// The most frames an event moves from where the speed thresholds put it: the definition
+/// corrects the thresholds' bias (a frame or so), it does not look for another event.
+const MAX_EVENT_SHIFT_FRAMES: usize = 2;
+
 /// How stances are detected. The defaults suit 15 to 250 fps clips of walking and trotting.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StanceOptions {
@@ -37,6 +47,16 @@ pub struct StanceOptions {
     /// A step leaves stance when its speed rises above this fraction of the swing speed (the
     /// gap between the two fractions is the hysteresis).
     pub moving_fraction: f64,
+    /// The events are placed by the field's definition (docs/gait-events.md, section 1): the
+    /// foot strike is the first frame at the stance's place, the foot off the first frame
+    /// away from it. "At the place" is within this many times the foot's tracking jitter (the
+    /// median step speed in stance) of it; 0 keeps the speed thresholds' events (the
+    /// detector before issue "Numbers a researcher can cite").
+    pub place_tolerance_jitters: f64,
+    /// The stance's place at each end is the median position of this many of its frames
+    /// next to the event (after the event's own frame): a foot point may drift slowly
+    /// through the stance as the hoof rolls over, so the place is the local one.
+    pub place_frames: usize,
 }
 
 impl Default for StanceOptions {
@@ -48,6 +68,8 @@ impl Default for StanceOptions {
             relative_min_phase: 0.4,
             still_fraction: 0.2,
             moving_fraction: 0.35,
+            place_tolerance_jitters: PLACE_TOLERANCE_JITTERS,
+            place_frames: 3,
         }
     }
 }
@@ -75,12 +97,57 @@ impl Stance {
     }
 }
 
+/// How well one event is known, frames: the half-width of the frames it could lie on.
+///
+/// [`EventUncertainty::CLEAR`] (half a frame): the frame is decided, the instant lies between
+/// it and the frame before. [`EventUncertainty::AMBIGUOUS`] (one frame): the frame on one
+/// side is within twice the place tolerance, so one frame either way could be argued. More
+/// when the event or the frame before it was bridged over a gap (a missing, low-likelihood or
+/// masked frame): half a frame more per bridged frame.
+pub type EventUncertainty = f64;
+
+/// The uncertainty of a clear event, frames.
+pub const CLEAR_EVENT_FRAMES: EventUncertainty = 0.5;
+
+/// The uncertainty of an ambiguous event, frames.
+pub const AMBIGUOUS_EVENT_FRAMES: EventUncertainty = 1.0;
+
+/// The uncertainties of one stance's two events, frames ([`EventUncertainty`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StanceUncertainty {
+    /// Of the foot strike.
+    pub strike_frames: f64,
+    /// Of the foot off.
+    pub foot_off_frames: f64,
+}
+
+impl StanceUncertainty {
+    /// True when both events are clear (half a frame).
+    pub fn is_clear(&self) -> bool {
+        self.strike_frames <= CLEAR_EVENT_FRAMES && self.foot_off_frames <= CLEAR_EVENT_FRAMES
+    }
+}
+
+/// One foot's events with their uncertainties: [`detect_events`]'s stances and cut stances,
+/// and per stance (in its order) and per cut event how well it is known.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FootEvents {
+    /// The stances whose two events were seen, in time order.
+    pub stances: Vec<Stance>,
+    /// The single events of stances cut by the clip's ends or a long gap.
+    pub cut: CutStances,
+    /// Per stance, its events' uncertainties.
+    pub uncertainty: Vec<StanceUncertainty>,
+}
+
 /// A foot's path after cleaning: positions where `ok`, segments of usable frames.
 struct Cleaned {
     x: Vec<f64>,
     y: Vec<f64>,
     /// Maximal runs of usable frames, `(first, last)` inclusive, at least two frames each.
     segments: Vec<(usize, usize)>,
+    /// Frames whose position was bridged over a gap (a straight line, not a sighting).
+    bridged: Vec<bool>,
 }
 
 /// Drops outliers and bridges short gaps (see the module docs).
@@ -120,6 +187,7 @@ fn clean(foot: &FootPath, max_gap_frames: usize) -> Cleaned {
         ok[f] &= !glitch[f];
     }
     // Bridge short gaps between seen frames.
+    let mut bridged = vec![false; n];
     let mut f = 0;
     while f < n {
         if ok[f] {
@@ -137,6 +205,7 @@ fn clean(foot: &FootPath, max_gap_frames: usize) -> Cleaned {
                 x[g] = x[a] + u * (x[b] - x[a]);
                 y[g] = y[a] + u * (y[b] - y[a]);
                 ok[g] = true;
+                bridged[g] = true;
             }
         }
     }
@@ -155,7 +224,12 @@ fn clean(foot: &FootPath, max_gap_frames: usize) -> Cleaned {
             segments.push((start, f - 1));
         }
     }
-    Cleaned { x, y, segments }
+    Cleaned {
+        x,
+        y,
+        segments,
+        bridged,
+    }
 }
 
 /// The median of a few finite numbers as [`quantile`] takes it (nearest rank), sorted in
@@ -288,6 +362,16 @@ pub fn detect_events(
     ground_speed_px_per_frame: f64,
     options: &StanceOptions,
 ) -> (Vec<Stance>, CutStances) {
+    let e = detect_foot_events(foot, ground_speed_px_per_frame, options);
+    (e.stances, e.cut)
+}
+
+/// [`detect_events`] with every stance's events' uncertainties ([`FootEvents`]).
+pub fn detect_foot_events(
+    foot: &FootPath,
+    ground_speed_px_per_frame: f64,
+    options: &StanceOptions,
+) -> FootEvents {
     events(
         &clean(foot, options.max_gap_frames),
         ground_speed_px_per_frame,
@@ -297,12 +381,13 @@ pub fn detect_events(
 
 /// The events of every foot against one ground speed (`ground_speed_px_per_frame`, or
 /// [`estimate_ground_speed`] of the feet when `None`, 0 when that has none): each foot
-/// cleaned once for both, the same as [`estimate_ground_speed`] then [`detect_events`].
+/// cleaned once for both, the same as [`estimate_ground_speed`] then
+/// [`detect_foot_events`].
 pub(crate) fn detect_feet(
     feet: &[FootPath],
     ground_speed_px_per_frame: Option<f64>,
     options: &StanceOptions,
-) -> Vec<(Vec<Stance>, CutStances)> {
+) -> Vec<FootEvents> {
     let cleaned: Vec<Cleaned> = feet
         .iter()
         .map(|foot| clean(foot, options.max_gap_frames))
@@ -314,11 +399,7 @@ pub(crate) fn detect_feet(
 }
 
 /// [`detect_events`] of a foot already cleaned.
-fn events(
-    c: &Cleaned,
-    ground_speed_px_per_frame: f64,
-    options: &StanceOptions,
-) -> (Vec<Stance>, CutStances) {
+fn events(c: &Cleaned, ground_speed_px_per_frame: f64, options: &StanceOptions) -> FootEvents {
     let g = if ground_speed_px_per_frame.is_finite() {
         ground_speed_px_per_frame
     } else {
@@ -335,7 +416,7 @@ fn events(
         .flat_map(|&(a, b)| (a..b).map(speed))
         .collect();
     let Some(swing_speed) = quantile(&all, 0.9).filter(|s| *s > 0.0) else {
-        return (Vec::new(), CutStances::default());
+        return FootEvents::default();
     };
     let (lo, hi) = (
         options.still_fraction * swing_speed,
@@ -393,39 +474,191 @@ fn events(
         });
     }
     merge_short_phases(&mut segment_runs, options.relative_min_phase);
-    let mut stances = Vec::new();
-    let mut cut = CutStances::default();
+    let place = Place {
+        c,
+        ground_px_per_frame: g,
+        tolerance_px: (options.place_tolerance_jitters * jitter).max(0.0),
+        frames: options.place_frames.max(1),
+    };
+    let mut out = FootEvents::default();
     for runs in &segment_runs {
-        if let [first, _, ..] = runs.as_slice() {
+        // Each still run's events by the definition, in time order, so that a strike never
+        // moves before the foot off that precedes it, nor a foot off past the next strike.
+        // (strike, its uncertainty) and (foot off, its uncertainty) where seen.
+        let mut placed: Vec<(Option<Placed>, Option<Placed>)> = Vec::new();
+        let mut previous_off: Option<usize> = None;
+        for (i, r) in runs.iter().enumerate() {
+            if !r.still {
+                continue;
+            }
+            // The thresholds' events: the first frame of the first still step, the first
+            // frame after the last still step's end.
+            let (a, b) = (r.first, r.last + 1);
+            let strike = (i > 0).then(|| {
+                let earliest = previous_off.map_or(runs[i - 1].first + 1, |o| o + 1);
+                place.strike(a, b, earliest)
+            });
+            let from = strike.map_or(a, |s| s.0);
+            let off = runs.get(i + 1).map(|next| place.off(from, b, next.last));
+            previous_off = off.map(|o| o.0);
+            placed.push((strike, off));
+        }
+        if let (Some(first), Some(&(None, Some((o, _))))) = (runs.first(), placed.first()) {
             if first.still {
-                cut.foot_off_frames.push(first.last + 2);
+                out.cut.foot_off_frames.push(o);
             }
         }
-        if let [.., _, last] = runs.as_slice() {
-            if last.still {
-                cut.strike_frames.push(last.first);
+        if let (Some(last), Some(&(Some((s, _)), None))) = (runs.last(), placed.last()) {
+            if last.still && runs.len() > 1 {
+                out.cut.strike_frames.push(s);
             }
         }
         // A stance's strike is seen when a swing precedes it, its foot off when one follows.
-        let strikes: Vec<usize> = runs
-            .iter()
-            .skip(1)
-            .filter(|r| r.still)
-            .map(|r| r.first)
-            .collect();
-        let interior = runs.iter().skip(1).take(runs.len().saturating_sub(2));
-        for r in interior.filter(|r| r.still) {
-            stances.push(Stance {
-                start_frame: r.first,
-                end_frame: r.last + 2,
+        let strikes: Vec<usize> = placed.iter().filter_map(|p| p.0.map(|s| s.0)).collect();
+        for p in &placed {
+            let (Some((s, us)), Some((o, uo))) = (p.0, p.1) else {
+                continue;
+            };
+            out.stances.push(Stance {
+                start_frame: s,
+                end_frame: o,
                 // The strikes are in time order: the next one by bisection.
-                next_strike_frame: strikes
-                    .get(strikes.partition_point(|&s| s <= r.first))
-                    .copied(),
+                next_strike_frame: strikes.get(strikes.partition_point(|&x| x <= s)).copied(),
+            });
+            out.uncertainty.push(StanceUncertainty {
+                strike_frames: us,
+                foot_off_frames: uo,
             });
         }
     }
-    (stances, cut)
+    out
+}
+
+/// An event placed: its frame and its uncertainty, frames.
+type Placed = (usize, f64);
+
+/// Where a stance's foot stands, and the events by the definition (docs/gait-events.md,
+/// section 1): the foot strike is the first frame at the stance's place, the foot off the
+/// first frame away from it, "at" meaning within `tolerance_px` in ground coordinates.
+struct Place<'a> {
+    c: &'a Cleaned,
+    ground_px_per_frame: f64,
+    tolerance_px: f64,
+    frames: usize,
+}
+
+impl Place<'_> {
+    /// The foot at frame `f` in ground coordinates (on a belt the stance foot stands still
+    /// in them).
+    fn at(&self, f: usize) -> (f64, f64) {
+        (
+            self.c.x[f] - self.ground_px_per_frame * f as f64,
+            self.c.y[f],
+        )
+    }
+
+    /// The median position of frames `lo ..= hi`.
+    fn median(&self, lo: usize, hi: usize) -> (f64, f64) {
+        let (xs, ys): (Vec<f64>, Vec<f64>) = (lo..=hi).map(|f| self.at(f)).unzip();
+        (
+            quantile(&xs, 0.5).unwrap_or(f64::NAN),
+            quantile(&ys, 0.5).unwrap_or(f64::NAN),
+        )
+    }
+
+    /// How far frame `f` lies from `place`, px.
+    fn distance(&self, f: usize, place: (f64, f64)) -> f64 {
+        let (x, y) = self.at(f);
+        (x - place.0).hypot(y - place.1)
+    }
+
+    /// How well an event between frames `before` (the last of the other phase) and `after`
+    /// (the first of its own) is known ([`EventUncertainty`]): `outside_px` is how far the
+    /// frame on the far side of the event lies from the place.
+    fn uncertainty(&self, before: usize, after: usize, outside_px: f64) -> f64 {
+        let base = if outside_px > 2.0 * self.tolerance_px {
+            CLEAR_EVENT_FRAMES
+        } else {
+            AMBIGUOUS_EVENT_FRAMES
+        };
+        let bridged = [before, after]
+            .iter()
+            .filter(|&&f| self.c.bridged.get(f).copied().unwrap_or(false))
+            .count();
+        base + 0.5 * bridged as f64
+    }
+
+    /// The foot strike of the stance whose still steps span frames `a ..= b` (the
+    /// thresholds' strike `a`), not before frame `earliest`: the first frame within the
+    /// tolerance of the place the stance's first frames give, within
+    /// [`MAX_EVENT_SHIFT_FRAMES`] of `a`; and its uncertainty.
+    fn strike(&self, a: usize, b: usize, earliest: usize) -> (usize, f64) {
+        // The place from the frames after the thresholds' strike, which may be short of it.
+        let (lo, hi) = ((a + 1).min(b), (a + self.frames).min(b));
+        let place = self.median(lo, hi);
+        let d = self.tolerance_px;
+        // A NaN distance (a position not known) counts as away.
+        let far = |f: usize| {
+            let r = self.distance(f, place);
+            r.is_nan() || r > d
+        };
+        let mut s = a;
+        if d > 0.0 && place.0.is_finite() {
+            if far(s) {
+                // Still short of the place: the foot lands later than the speed fell.
+                while far(s) && s + 1 < b && s < a + MAX_EVENT_SHIFT_FRAMES {
+                    s += 1;
+                }
+            } else {
+                // Already there: it landed earlier than the speed fell.
+                while s > earliest && !far(s - 1) && s + MAX_EVENT_SHIFT_FRAMES > a {
+                    s -= 1;
+                }
+            }
+        }
+        let outside = s
+            .checked_sub(1)
+            .map_or(f64::INFINITY, |f| self.distance(f, place));
+        (s, self.uncertainty(s.saturating_sub(1), s, outside))
+    }
+
+    /// The foot off of the stance that starts at frame `s` and whose still steps end at frame
+    /// `b` (the thresholds' foot off `b + 1`), not after frame `latest`: the first frame
+    /// beyond the tolerance of the place the stance's last frames give, within
+    /// [`MAX_EVENT_SHIFT_FRAMES`] of `b + 1`; and its uncertainty.
+    fn off(&self, s: usize, b: usize, latest: usize) -> (usize, f64) {
+        // The place from the frames before the thresholds' last still frame, which may
+        // already be on its way.
+        let hi = b.saturating_sub(1).max(s);
+        let lo = b.saturating_sub(self.frames).max(s).min(hi);
+        let place = self.median(lo, hi);
+        let d = self.tolerance_px;
+        // A NaN distance (a position not known) counts as away.
+        let far = |f: usize| {
+            let r = self.distance(f, place);
+            r.is_nan() || r > d
+        };
+        let mut o = b + 1;
+        if d > 0.0 && place.0.is_finite() {
+            if far(o - 1) {
+                // Away before the speed rose: the foot left earlier.
+                while o > s + 2 && far(o - 1) && o + MAX_EVENT_SHIFT_FRAMES > b + 1 {
+                    o -= 1;
+                }
+            } else {
+                // Still there when the speed rose: it left later.
+                while o < latest && !far(o) && o < b + 1 + MAX_EVENT_SHIFT_FRAMES {
+                    o += 1;
+                }
+            }
+        }
+        let outside = if o < self.c.x.len() {
+            self.distance(o, place)
+        } else {
+            f64::INFINITY
+        };
+        (o, self.uncertainty(o - 1, o, outside))
+    }
 }
 
 /// A run's duration in frames between its events: a stance of k still steps holds k + 1
