@@ -12,10 +12,10 @@
 
 use std::collections::HashMap;
 
-use super::{
-    check_row_widths, choose_individual, col_number, is_missing, plain_name, shorten, Content,
-    Layout, ParseOptions, Parsed, Row, Table,
-};
+use super::columns::{check_row_widths, choose_individual, col_number, plain_name, shorten};
+use super::number::{is_missing, read_columns, Numbers};
+use super::tokenize::{Row, Table};
+use super::{Content, Layout, ParseOptions, Parsed};
 use crate::error::{Error, Result};
 use crate::track::{PointTrack, Tracks};
 
@@ -214,7 +214,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
         .map(|p| Some([p.x?, p.y?]).map(|xy| xy.into_iter().chain(p.likelihood)))
         .collect::<Option<Vec<_>>>()
         .map(|parts| parts.into_iter().flatten().collect());
-    if let Some(mut read) = columns.and_then(|cols| super::read_columns(&rows, &cols, numbers)) {
+    if let Some(mut read) = columns.and_then(|cols| read_columns(&rows, &cols, numbers)) {
         let mut next = || read.next().unwrap_or_default();
         let points: Vec<PointTrack> = taken
             .iter()
@@ -362,7 +362,7 @@ fn read_parts(header: &Header<'_>, index_width: usize, width: usize) -> Result<V
 }
 
 /// A row's frame number, and whether it came from an image name.
-fn frame_of(row: &Row, index_width: usize, numbers: super::Numbers) -> Result<(f64, bool)> {
+fn frame_of(row: &Row, index_width: usize, numbers: Numbers) -> Result<(f64, bool)> {
     let col = index_width.saturating_sub(1);
     let cell = row.get(col);
     if is_missing(cell) {

@@ -5,10 +5,11 @@
 
 use std::collections::HashMap;
 
-use super::{
+use super::columns::{
     check_row_widths, col_number, column, frames_and_times, index_column, named_columns, shorten,
-    Content, Layout, Parsed, Table,
 };
+use super::tokenize::{Fields, Table};
+use super::{Content, Layout, Parsed};
 use crate::error::{Error, Result};
 use crate::track::{PointTrack, Tracks};
 
@@ -46,7 +47,7 @@ fn split_coord(name: &str) -> Option<(&str, Axis)> {
 
 /// Whether every named column besides frame and time is a coordinate and some point has both
 /// x and y (the positions rule of the module doc of `parse`).
-pub(crate) fn looks_like_positions(header: &super::Fields<'_>) -> bool {
+pub(crate) fn looks_like_positions(header: &Fields<'_>) -> bool {
     let mut xs = Vec::new();
     let mut ys = Vec::new();
     for name in header.iter() {

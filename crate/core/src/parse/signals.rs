@@ -6,9 +6,9 @@
 //! otherwise it is an angle in degrees, or in radians when the name ends in `_rad`, which is
 //! converted to degrees. Both [`ColumnKind::AngleDeg`].
 
-use super::{
-    check_row_widths, column, frames_and_times, named_columns, Content, Layout, Parsed, Table,
-};
+use super::columns::{check_row_widths, column, frames_and_times, named_columns};
+use super::tokenize::Table;
+use super::{Content, Layout, Parsed};
 use crate::error::{Error, Result};
 use crate::track::{ColumnKind, SignalColumn, SignalTable};
 

@@ -7,10 +7,10 @@
 //! `<node>.score` is the likelihood; an empty score (a user-labelled instance) counts as 1
 //! where the point has x and y.
 
-use super::{
-    check_row_widths, choose_individual, col_number, shorten, Content, Layout, ParseOptions,
-    Parsed, Row, Table, MAX_ROWS,
-};
+use super::columns::{check_row_widths, choose_individual, col_number, shorten};
+use super::number::Numbers;
+use super::tokenize::{Row, Table};
+use super::{Content, Layout, ParseOptions, Parsed, MAX_ROWS};
 use crate::error::{Error, Result};
 use crate::track::{PointTrack, Tracks};
 
@@ -229,7 +229,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
 }
 
 /// A row's `frame_idx` as a whole number of at most 2^53.
-fn frame_number(row: &Row, col: usize, name: &str, numbers: super::Numbers) -> Result<u64> {
+fn frame_number(row: &Row, col: usize, name: &str, numbers: Numbers) -> Result<u64> {
     let v = numbers.cell(row, col, name)?;
     let bad = |msg: &str| Error::parse(row.line, Some(col_number(col)), msg.to_owned());
     if v.is_nan() {
