@@ -3,8 +3,10 @@
 #
 #   fuzz/run.sh [target] [seconds]     (default: csv_reader 60; from anywhere in the repository)
 #
-# Targets: csv_reader, analyze, link_decoder, link_show, exports, model_json (see
-# fuzz/fuzz_targets/).
+# Targets: csv_reader, analyze, link_decoder, link_show, exports, model_json (their bodies in
+# fuzz/src/, wrapped for libFuzzer by fuzz/fuzz_targets/). The committed corpora need no
+# nightly to be replayed: `cargo xtask test` runs fuzz/tests/replay.rs (by hand:
+# `cargo test --manifest-path fuzz/Cargo.toml --no-default-features --test replay`).
 # One job, one worker (the machine is shared). Needs the nightly toolchain and
 # cargo-fuzz (`cargo install cargo-fuzz`). The corpus grows in fuzz/corpus/<target>/, crashes
 # land in fuzz/artifacts/<target>/ (both untracked); the last lines printed give the

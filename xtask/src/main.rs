@@ -444,13 +444,25 @@ fn step_clippy() -> Result {
 /// into Blender, the NumPy evaluation of the model JSON) get it here, and
 /// `GAITWAVE_REQUIRE_BLENDER` and `GAITWAVE_REQUIRE_NUMPY` turn their "skipped: ... is
 /// missing" into a failure.
+///
+/// Then the fuzz corpora replayed through their targets (`fuzz/tests/replay.rs`, about 30 s):
+/// the fuzz crate is outside the workspace (cargo-fuzz keeps its own), so `--workspace` does
+/// not reach it; `--no-default-features` leaves libFuzzer out, which needs no nightly.
 fn step_native_tests() -> Result {
     tools::ensure_blender()?;
     tools::ensure_numpy()?;
     run(Cmd::new("cargo")
         .args(["test", "--workspace"])
         .env("GAITWAVE_REQUIRE_BLENDER", "1")
-        .env("GAITWAVE_REQUIRE_NUMPY", "1"))
+        .env("GAITWAVE_REQUIRE_NUMPY", "1"))?;
+    run(Cmd::new("cargo").args([
+        "test",
+        "--manifest-path",
+        "fuzz/Cargo.toml",
+        "--no-default-features",
+        "--test",
+        "replay",
+    ]))
 }
 
 /// Step 4: the core's and the web package's tests compiled to wasm32 and run by
