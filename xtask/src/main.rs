@@ -445,7 +445,7 @@ fn step_clippy() -> Result {
 /// `GAITWAVE_REQUIRE_BLENDER` and `GAITWAVE_REQUIRE_NUMPY` turn their "skipped: ... is
 /// missing" into a failure.
 ///
-/// Then the fuzz corpora replayed through their targets (`fuzz/tests/replay.rs`, about 30 s):
+/// Then the fuzz corpora replayed through their targets (`fuzz/tests/replay.rs`, 30 to 50 s):
 /// the fuzz crate is outside the workspace (cargo-fuzz keeps its own), so `--workspace` does
 /// not reach it; `--no-default-features` leaves libFuzzer out, which needs no nightly.
 fn step_native_tests() -> Result {
