@@ -138,3 +138,40 @@ test('every text on the page is in the type scale laid out with the first layout
   expect(scale.length, 'the type scale is on the page').toBeGreaterThan(4);
   expect(outside, `sizes and weights outside the type scale (${scale.join(', ')})`).toStrictEqual([]);
 });
+
+test('every chart canvas, its name, read-out and menu entry come from the chart registry', async ({ page, goto }) => {
+  // registry.js: the session's charts (charts()) and the pictures drawn outside Session.draw,
+  // one table; dom.js names the canvases from it, ui.js builds the export menu from it.
+  await goto('/');
+  await ready(page);
+  const r = await page.evaluate(async () => {
+    const { charts } = await import('/pkg/gaitwave.js'); // the page's instance, started
+    const { chartTable } = await import('/js/registry.js');
+    const t = chartTable(charts());
+    const label = (el) => el.getAttribute('aria-label') || '';
+    const stages = t.pipeline.map((c) => {
+      const canvas = document.getElementById(`chart-${c.name}`);
+      return {
+        name: c.name,
+        inStage: canvas?.closest('[data-stage]')?.dataset.stage === String(c.stage),
+        chart: canvas?.dataset.chart,
+        titled: label(canvas).startsWith(`${c.title}: `),
+        readout: canvas?.getAttribute('aria-describedby') === `readout-${c.name}` && Boolean(document.getElementById(`readout-${c.name}`)),
+        drawn: Boolean(canvas?.dataset.drawnAt),
+      };
+    });
+    const titles = t.charts.map((c) => c.title.toLowerCase());
+    // Every canvas on the page but the small multiples' and the compared walks' (each named by
+    // its button or its caption).
+    const unnamed = [...document.querySelectorAll('canvas')]
+      .filter((c) => !c.closest('#multiples, #compare-walks'))
+      .filter((c) => !titles.some((title) => label(c).toLowerCase().includes(title)))
+      .map((c) => c.id || c.outerHTML.slice(0, 80));
+    const menu = [...document.querySelectorAll('#export-chart option')].map((o) => [o.value, o.textContent, o.selected]);
+    return { stages, unnamed, menu, expected: t.menu.map((o) => [o.chart.name, o.label, o.chosen]), listed: charts().length };
+  });
+  expect(r.stages.length, 'the stages show every chart charts() lists but the own views').toBe(r.listed - 2);
+  for (const s of r.stages) expect(s, s.name).toStrictEqual({ name: s.name, inStage: true, chart: s.name, titled: true, readout: true, drawn: true });
+  expect(r.unnamed, 'every chart canvas is named by a title of the registry').toStrictEqual([]);
+  expect(r.menu, 'the export menu is the registry\'s').toStrictEqual(r.expected);
+});

@@ -80,3 +80,35 @@ test('an undo history is saved and taken back only onto its own present', async 
   expect(other.canUndo).toBe(false);
   expect(history({ b: [1], a: 3 }).load({ past: [], present: { a: 3, b: [1] }, future: [] })).toBe(true);
 });
+
+test('the page\'s chart table is the session\'s listing with the pictures drawn outside Session.draw', async () => {
+  const { chartTable, OWN_VIEWS, PAGE_CHARTS } = await import('../../www/js/registry.js');
+  // A listing of the shape charts() gives; the names are the test's own.
+  const row = (name, stage, needsFile = stage <= 3) => ({ name, title: `${name} title`, stage, needsFile });
+  const listing = [row('a', 1), row(OWN_VIEWS.multiples, 1), row('b', 2), row('c', 4), row('d', 4), row('e', 5), row(OWN_VIEWS.footfall, 1, true)];
+  const t = chartTable(listing);
+  // The stages' charts: every chart but the own views', in the listing's order.
+  expect(t.pipeline.map((c) => c.name)).toStrictEqual(['a', 'b', 'c', 'd', 'e']);
+  expect(t.stages).toStrictEqual([1, 2, 4, 5]);
+  expect(t.kStage).toBe(5);
+  expect(t.charts.length).toBe(listing.length + PAGE_CHARTS.length);
+  expect(new Set(t.charts.map((c) => c.name)).size, 'no name twice').toBe(t.charts.length);
+  expect(t.byName.get('b')).toStrictEqual({ name: 'b', title: 'b title', stage: 2, needsFile: true, drawnBy: 'session' });
+  expect(new Set(PAGE_CHARTS.map((c) => c.drawnBy))).toStrictEqual(new Set(['page', 'walker']));
+  // The export menu: the stages' charts by stage and title, the footfall diagram, the walker's
+  // views as PNG only; the K stage's chart chosen.
+  const menu = t.menu.map((o) => [o.chart.name, o.label, o.pngOnly, o.chosen]);
+  expect(menu.slice(0, 6)).toStrictEqual([
+    ['a', '1 a title', false, false],
+    ['b', '2 b title', false, false],
+    ['c', '4 c title', false, false],
+    ['d', '4 d title', false, false],
+    ['e', '5 e title', false, true],
+    [OWN_VIEWS.footfall, `${OWN_VIEWS.footfall} title`, false, false],
+  ]);
+  expect(menu.slice(6).every(([name, label, png]) => t.byName.get(name).drawnBy === 'walker' && label.endsWith('(PNG)') && png)).toBe(true);
+  // Not a listing, or one without a chart a view of its own shows: a clear error.
+  expect(() => chartTable({})).toThrow(/charts\(\): not a list/);
+  expect(() => chartTable([{ name: 'a' }])).toThrow(/charts\(\): not a list/);
+  expect(() => chartTable(listing.filter((c) => c.name !== OWN_VIEWS.footfall))).toThrow(/no chart ".*" for the footfall/);
+});
