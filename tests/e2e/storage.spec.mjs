@@ -8,14 +8,15 @@ import { test, expect, ready, kept, withTestSwitch } from './fixtures.mjs';
 /**
  * The most the start may take, from the navigation to the first analysis on screen (ms), on a
  * machine where the start without storage trouble takes well under a second. On a loaded
- * machine the bound is that start (measured first, in a fresh browser context) plus 1.5 s: the
- * storage's 1 s and some slack. The start's wait on storage itself (store.js's measure
+ * machine (the start alone took 2 to 6 s at a load of 10 on two cores) the bound is that start
+ * (measured first, in a fresh browser context) plus 2 s: the storage's 1 s and the noise of
+ * such a machine. The start's wait on storage itself (store.js's measure
  * `gaitwave:storage-restore`) must stay under STORAGE_WAIT_MS whatever the load.
  */
 const READY_MS = 2000;
 const STORAGE_WAIT_MS = 1500;
 let baseline = 0;
-const readyBound = () => Math.max(READY_MS, baseline + 1500);
+const readyBound = () => Math.max(READY_MS, baseline + 2000);
 
 test.beforeAll(async ({ browser }) => {
   const context = await browser.newContext();
@@ -92,7 +93,7 @@ test('without storage trouble: kept, no notice', async ({ page, goto }) => {
   expect(await page.textContent('#status')).not.toMatch(NOT_KEPT);
 });
 
-test('(a) no IndexedDB at all: ready within 2 s, not kept this time', async ({ page, goto }) => {
+test('(a) no IndexedDB at all: the start does not wait, not kept this time', async ({ page, goto }) => {
   await page.addInitScript(noteReadyAt);
   await page.addInitScript(() => {
     delete window.indexedDB;
@@ -112,7 +113,7 @@ test('(a) no IndexedDB at all: ready within 2 s, not kept this time', async ({ p
   expect((await page.textContent('#status')).match(new RegExp(NOT_KEPT.source, 'g')) || []).toHaveLength(1);
 });
 
-test('(a) `open` throwing (as in some private modes): ready within 2 s, not kept this time', async ({ page, goto }) => {
+test('(a) `open` throwing (as in some private modes): the start does not wait, not kept this time', async ({ page, goto }) => {
   await page.addInitScript(noteReadyAt);
   await page.addInitScript(() => {
     IDBFactory.prototype.open = () => {
@@ -126,7 +127,7 @@ test('(a) `open` throwing (as in some private modes): ready within 2 s, not kept
   expect(status).toMatch(/did not open \(The user denied permission/);
 });
 
-test('(b) an open that never answers: ready within 2 s, and the kept work stays for the next visit', async ({ context, baseURL }) => {
+test('(b) an open that never answers: the start does not wait, and the kept work stays for the next visit', async ({ context, baseURL }) => {
   // A visit that keeps its work (K 30).
   const first = await app(context, baseURL);
   const errors = watch(first);
@@ -158,7 +159,7 @@ test('(b) an open that never answers: ready within 2 s, and the kept work stays 
   expect(errors).toStrictEqual([]);
 });
 
-test('(b) an open that never answers, on a first visit: ready within 2 s, not kept this time', async ({ page, goto }) => {
+test('(b) an open that never answers, on a first visit: the start does not wait, not kept this time', async ({ page, goto }) => {
   await page.addInitScript(noteReadyAt);
   await page.addInitScript(() => {
     IDBFactory.prototype.open = () => ({});
@@ -170,7 +171,7 @@ test('(b) an open that never answers, on a first visit: ready within 2 s, not ke
   expect(status).toMatch(/did not answer within 1 s/);
 });
 
-test('(c) an upgrade blocked by another tab: ready within 2 s, not kept this time', async ({ context, baseURL }) => {
+test('(c) an upgrade blocked by another tab: the start does not wait, not kept this time', async ({ context, baseURL }) => {
   // Another tab (an older page) holds the database at version 1 and ignores `versionchange`.
   const old = await bare(context, baseURL);
   await old.evaluate(
