@@ -72,7 +72,7 @@ test("every result has the fields its interface declares, and no others", () => 
   shaped("AnalyzeResult", a);
   shaped("Signal", a.signals[0]);
   shaped("Leg", a.legs[0]);
-  shaped("Stance", a.legs[0].stances[0]);
+  shaped("LegStance", a.legs[0].stances[0]);
   shaped("Stance", a.meanCycles[0]);
   shaped("Cycle", a.legs[0].cycles[0]);
   shaped("StrideProposal", a.strideFromCycles);

@@ -105,6 +105,7 @@ impl Pipeline {
             }
             _ => GaitEvents::default(),
         };
+        warnings.extend(gait.warnings());
         let context = Context {
             gait,
             layout: parsed.layout,

@@ -265,7 +265,7 @@ fn leave_one_clip_out() {
     let stems: Vec<String> = table[0].iter().map(|(s, _, _)| s.clone()).collect();
     println!("| held out | tolerance chosen (jitters) | place frames | events | within 1 frame | within 2 frames | missed | mean error | stances | stance length bias |");
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
-    let mut held = Score::default();
+    let (mut held, mut held_clear) = (Score::default(), Score::default());
     let mut chosen = Vec::new();
     for (k, stem) in stems.iter().enumerate() {
         // The option with the least mean absolute error over the other four clips' events.
@@ -293,12 +293,24 @@ fn leave_one_clip_out() {
             cells[2]
         );
         held.add(s);
+        held_clear.add(&table[best][k].2);
         chosen.push(best);
     }
     println!(
         "| all five, held out | | |{}",
         held.row("").splitn(3, '|').nth(2).unwrap()
     );
+    println!(
+        "| all five, held out, clear events | | |{}",
+        held_clear.row("").splitn(3, '|').nth(2).unwrap()
+    );
+    // What the issue asks of the detector, on the held-out clips: no systematic stance
+    // length bias (within half a frame), events within a frame where the tracks are clean.
+    assert!(held.stance_bias().abs() <= 0.5, "{:?}", held.stance_diffs);
+    // Measured 60 of 64 (94 %): cojac's right hind's last foot off (two frames before the
+    // clip ends) is not detected, tula's right hind's strike at 49 comes 3 frames late.
+    assert!(held_clear.within(1) >= 0.9, "{}", held_clear.within(1));
+    assert!(held.within(1) >= 0.85, "{}", held.within(1));
     // On all five clips, for the default.
     let all_best = (0..options.len())
         .min_by(|&a, &b| {
@@ -327,6 +339,170 @@ fn leave_one_clip_out() {
             s.mean_abs_error(),
             100.0 * s.within(1),
             s.stance_bias()
+        );
+    }
+}
+
+/// The hind legs' duty factors over the five clips, with the speed thresholds' events (the
+/// detector before) and by the definition (the default).
+#[test]
+fn hind_duty_factors_before_and_after() {
+    let before = StanceOptions {
+        place_tolerance_jitters: 0.0,
+        ..StanceOptions::default()
+    };
+    let after = StanceOptions::default();
+    println!("| clip | before: rear-left / rear-right | after | read (the annotation's stances) |");
+    println!("| --- | --- | --- | --- |");
+    let reads = annotation();
+    let (mut b, mut a, mut r) = (Vec::new(), Vec::new(), Vec::new());
+    for (stem, text) in clips() {
+        let duty = |o: &StanceOptions| -> Vec<Option<f64>> {
+            let legs = detect(&text, o);
+            [Leg::RearLeft, Leg::RearRight]
+                .iter()
+                .map(|l| {
+                    legs.iter()
+                        .find(|e| e.leg == *l)
+                        .and_then(|e| e.duty_factor)
+                })
+                .collect()
+        };
+        // The annotation's duty factor per hind leg: its read stances over its read
+        // strike-to-strike cycles (a cycle counts when its first stance's two events are read).
+        let read: Vec<Option<f64>> = [Leg::RearLeft, Leg::RearRight]
+            .iter()
+            .map(|&leg| {
+                let mine: Vec<&Read> = reads
+                    .iter()
+                    .filter(|x| x.clip == stem && x.leg == leg)
+                    .collect();
+                let (mut stance, mut cycle) = (0usize, 0usize);
+                for w in mine.windows(3) {
+                    if w[0].strike && !w[1].strike && w[2].strike && !w[0].cut && !w[1].cut {
+                        stance += w[1].frame - w[0].frame;
+                        cycle += w[2].frame - w[0].frame;
+                    }
+                }
+                (cycle > 0).then(|| stance as f64 / cycle as f64)
+            })
+            .collect();
+        let (db, da) = (duty(&before), duty(&after));
+        let cell = |v: &[Option<f64>]| {
+            v.iter()
+                .map(|d| d.map_or("-".into(), |d| format!("{d:.2}")))
+                .collect::<Vec<String>>()
+                .join(" / ")
+        };
+        println!(
+            "| {} | {} | {} | {} |",
+            short(&stem),
+            cell(&db),
+            cell(&da),
+            cell(&read)
+        );
+        b.extend(db.into_iter().flatten());
+        a.extend(da.into_iter().flatten());
+        r.extend(read.into_iter().flatten());
+    }
+    let mean_sd = |v: &[f64]| {
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        let sd = (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt();
+        (m, sd)
+    };
+    let ((mb, sb), (ma, sa), (mr, sr)) = (mean_sd(&b), mean_sd(&a), mean_sd(&r));
+    println!(
+        "| mean ± SD over the hind legs with cycles | {mb:.2} ± {sb:.2} ({} legs) | {ma:.2} ± {sa:.2} ({} legs) | {mr:.2} ± {sr:.2} ({} legs) |",
+        b.len(),
+        a.len(),
+        r.len()
+    );
+    // The definition's events shorten the stance: the hind duty factors come down towards
+    // the annotation's.
+    assert!(
+        ma < mb && (ma - mr).abs() < (mb - mr).abs(),
+        "{mb} {ma} {mr}"
+    );
+}
+
+#[test]
+#[ignore = "lists the events more than a frame from the reading; run with --ignored --nocapture"]
+fn list_the_misses() {
+    let reads = annotation();
+    for (stem, text) in clips() {
+        let legs = detect(&text, &StanceOptions::default());
+        for r in reads.iter().filter(|r| r.clip == stem) {
+            let e = legs.iter().find(|e| e.leg == r.leg).unwrap();
+            let nearest = detected(e, r.strike)
+                .into_iter()
+                .min_by_key(|&f| f.abs_diff(r.frame));
+            if nearest.is_none_or(|f| f.abs_diff(r.frame) > 1) {
+                println!(
+                    "{} {:?} {} read {} ({}) detected {:?}",
+                    short(&stem),
+                    r.leg,
+                    if r.strike { "strike" } else { "off" },
+                    r.frame,
+                    if r.clear { "clear" } else { "unclear" },
+                    nearest
+                );
+            }
+        }
+    }
+}
+
+/// The detector's own uncertainty against its error: the events it calls clear (half a
+/// frame) should lie within a frame of the reading more often than those it calls ambiguous.
+#[test]
+fn the_uncertainty_says_which_events_to_trust() {
+    let reads = annotation();
+    // Per uncertainty class: (events, within one frame of the reading).
+    let mut classes: Vec<(f64, usize, usize)> = Vec::new();
+    println!("| clip | leg | unclear events (detector) | events |");
+    println!("| --- | --- | --- | --- |");
+    for (stem, text) in clips() {
+        let legs = detect(&text, &StanceOptions::default());
+        for e in &legs {
+            let (unclear, n) = e.unclear_events();
+            println!("| {} | {:?} | {unclear} | {n} |", short(&stem), e.leg);
+            for (s, u) in e.stances.iter().zip(&e.uncertainty) {
+                for (frame, strike, unc) in [
+                    (s.start_frame, true, u.strike_frames),
+                    (s.end_frame, false, u.foot_off_frames),
+                ] {
+                    // The reading of this event: the nearest read event of its kind.
+                    let Some(r) = reads
+                        .iter()
+                        .filter(|r| r.clip == stem && r.leg == e.leg && r.strike == strike)
+                        .min_by_key(|r| r.frame.abs_diff(frame))
+                        .filter(|r| r.frame.abs_diff(frame) <= 3)
+                    else {
+                        continue;
+                    };
+                    let class = if unc <= gait::CLEAR_EVENT_FRAMES {
+                        0.5
+                    } else {
+                        1.0
+                    };
+                    let near = usize::from(r.frame.abs_diff(frame) <= 1);
+                    match classes.iter_mut().find(|c| c.0 == class) {
+                        Some(c) => (c.1, c.2) = (c.1 + 1, c.2 + near),
+                        None => classes.push((class, 1, near)),
+                    }
+                }
+            }
+        }
+    }
+    classes.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (class, n, near) in &classes {
+        println!(
+            "uncertainty {}: {n} events matched to the reading, {near} within a frame ({:.0} %)",
+            if *class <= 0.5 {
+                "0.5 (clear)"
+            } else {
+                "1 or more"
+            },
+            100.0 * *near as f64 / *n as f64
         );
     }
 }

@@ -6,7 +6,7 @@ use serde::Serialize;
 use gaitwave::analysis::Analysis;
 use gaitwave::chains::{detect_preset, Chain, Leg};
 use gaitwave::condition::StrideSource;
-use gaitwave::gait::{Gait, LegEvents, LimbPhases, Phase, StrideProposal};
+use gaitwave::gait::{Gait, LegEvents, LimbPhases, Phase, StrideProposal, AMBIGUOUS_EVENT_FRAMES};
 use gaitwave::kinematics::SignalId;
 use gaitwave::model::{GaitModel, SignalModel};
 use gaitwave::parse::{parse, Content, Layout, ParseOptions, Parsed};
@@ -54,6 +54,23 @@ pub struct StanceSummary {
     pub start: usize,
     /// The foot off: the first frame off the ground again.
     pub end: usize,
+}
+
+/// A leg's stance in the JS result: its two events, 0-based file frames, and how well each
+/// is known, frames (`{ start, end, startUncertaintyFrames, endUncertaintyFrames }`;
+/// docs/gait-events.md, section 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LegStanceSummary {
+    /// The foot strike: the first frame with the foot on the ground.
+    pub start: usize,
+    /// The foot off: the first frame off the ground again.
+    pub end: usize,
+    /// The strike's uncertainty, frames: 0.5 when the frame is decided, 1 when a frame either
+    /// way could be argued, more across a bridged gap.
+    pub start_uncertainty_frames: f64,
+    /// The foot off's uncertainty, frames (the same scale).
+    pub end_uncertainty_frames: f64,
 }
 
 /// One limb phase: when a foot strike follows another, as a fraction of the cycle.
@@ -183,9 +200,11 @@ pub struct LegSummary {
     pub points: Vec<String>,
     /// True when measured, false when it is the half-stride twin of the opposite leg.
     pub measured: bool,
-    /// Its events: `stances` `[{ start, end }]`, `cycles` `[{ start, end, stanceFrames }]`,
-    /// `dutyFactor`, `cycleMeanFrames`, `cycleSdFrames`, `cycleCv`, `cycleMeanS`, `cycleSdS`
-    /// (empty lists and nulls without a tracked foot; see [`LegEvents`]).
+    /// Its events: `stances` `[{ start, end, startUncertaintyFrames, endUncertaintyFrames }]`,
+    /// `unclearEvents` (how many of them are known only to a frame or more),
+    /// `cycles` `[{ start, end, stanceFrames }]`, `dutyFactor`, `cycleMeanFrames`,
+    /// `cycleSdFrames`, `cycleCv`, `cycleMeanS`, `cycleSdS` (empty lists and nulls without a
+    /// tracked foot; see [`LegEvents`]).
     pub events: LegEvents,
 }
 
@@ -195,11 +214,30 @@ impl Serialize for LegSummary {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
         let e = &self.events;
-        let mut out = serializer.serialize_struct("LegSummary", 11)?;
+        let mut out = serializer.serialize_struct("LegSummary", 12)?;
         out.serialize_field("leg", &self.leg)?;
         out.serialize_field("points", &self.points)?;
         out.serialize_field("measured", &self.measured)?;
-        out.serialize_field("stances", &e.stances)?;
+        let stances: Vec<LegStanceSummary> = e
+            .stances
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                // Events without a measured uncertainty (none is set) count as ambiguous.
+                let u = e.uncertainty.get(i);
+                let (a, b) = u.map_or((AMBIGUOUS_EVENT_FRAMES, AMBIGUOUS_EVENT_FRAMES), |u| {
+                    (u.strike_frames, u.foot_off_frames)
+                });
+                LegStanceSummary {
+                    start: s.start_frame,
+                    end: s.end_frame,
+                    start_uncertainty_frames: a,
+                    end_uncertainty_frames: b,
+                }
+            })
+            .collect();
+        out.serialize_field("stances", &stances)?;
+        out.serialize_field("unclearEvents", &e.unclear_events().0)?;
         out.serialize_field("cycles", &e.cycles)?;
         out.serialize_field("dutyFactor", &e.duty_factor)?;
         out.serialize_field("cycleMeanFrames", &e.cycle_mean_frames)?;

@@ -113,11 +113,24 @@ fn horse_clips_carry_their_events_into_the_summary() {
             let e = leg(serde_json::from_value(l["leg"].clone()).unwrap());
             let stances = l["stances"].as_array().unwrap();
             assert_eq!(stances.len(), e.stances.len(), "{stem}");
-            for (s, t) in stances.iter().zip(&e.stances) {
+            for ((s, t), u) in stances.iter().zip(&e.stances).zip(&e.uncertainty) {
                 let (a0, b0) = (s["start"].as_u64().unwrap(), s["end"].as_u64().unwrap());
                 assert_eq!((a0 as usize, b0 as usize), (t.start_frame, t.end_frame));
                 assert!(first <= a0 && a0 < b0 && b0 <= last, "{stem}: {s}");
+                // Each event with its uncertainty, half a frame at the least.
+                assert_eq!(s["startUncertaintyFrames"].as_f64(), Some(u.strike_frames));
+                assert_eq!(s["endUncertaintyFrames"].as_f64(), Some(u.foot_off_frames));
+                assert!(u.strike_frames >= 0.5 && u.foot_off_frames >= 0.5, "{u:?}");
             }
+            assert_eq!(e.uncertainty.len(), e.stances.len());
+            let (unclear, n) = e.unclear_events();
+            assert_eq!(l["unclearEvents"].as_u64(), Some(unclear as u64));
+            // A leg whose events are mostly unclear says so.
+            let said = a
+                .warnings
+                .iter()
+                .any(|w| w.starts_with(&format!("the {} foot's events are unclear", e.leg)));
+            assert_eq!(said, n >= 2 && 2 * unclear > n, "{stem}: {:?}", a.warnings);
             assert_eq!(l["cycles"].as_array().unwrap().len(), e.cycles.len());
             assert_eq!(l["dutyFactor"].as_f64(), e.duty_factor);
             assert_eq!(l["cycleMeanS"].as_f64(), e.cycle_mean_s);
@@ -249,6 +262,7 @@ fn noise(f: usize, salt: u64) -> f64 {
 /// duty factor of `duty`, the legs' strikes at the lateral-sequence phases (left hind 0, left
 /// fore 0.25, right hind 0.5, right fore 0.75). Over ground the body moves forward and the
 /// stance hoof stands still; on a belt the body stays and the stance hoof moves back.
+#[derive(Debug, Clone)]
 struct Quadruped {
     cycle: f64,
     duty: f64,
@@ -260,6 +274,21 @@ struct Quadruped {
     joint_noise_px: f64,
     /// Frames whose likelihood is low for every point (the animal out of view).
     hidden: Vec<usize>,
+    /// A hoof of a real walk, not the eased ideal: after the strike it slides forward this
+    /// many px over the first eighth of the stance (on the ground all the while), before the
+    /// foot off it rolls over its toe, the hoof point moving this many px forward and half as
+    /// much up over the last eighth (still on the ground), and it lands and leaves with speed
+    /// (`landing`: the share of the swing's x travel made at a constant speed, 0 for the
+    /// eased swing that starts and stops at rest).
+    hoof: Hoof,
+}
+
+/// How a synthetic hoof moves around its events (see [`Quadruped::hoof`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct Hoof {
+    slide_px: f64,
+    breakover_px: f64,
+    landing: f64,
 }
 
 const LEGS: [(Leg, &str, f64); 4] = [
@@ -272,19 +301,39 @@ const LEGS: [(Leg, &str, f64); 4] = [
 impl Quadruped {
     const STRIDE_PX: f64 = 200.0;
 
-    /// The hoof of a leg with phase `p` at time `t`, ground frame x and lift.
+    /// The hoof of a leg with phase `p` at time `t`: ground frame x, px from its first place,
+    /// and lift, px. On the ground from each strike to its foot off (the times
+    /// [`Quadruped::stances`] gives), whatever [`Hoof`] makes it do there.
     fn hoof(&self, p: f64, t: f64) -> (f64, f64) {
         let c = t / self.cycle - p + 0.3;
         let k = c.floor();
         let u = c - k;
+        let pi = std::f64::consts::PI;
+        let ease = |v: f64| 0.5 - 0.5 * (pi * v.clamp(0.0, 1.0)).cos();
+        let h = self.hoof;
         // A foot plants where the body is at its strike: the legs' footfalls are spread by
         // their phases (feet on one spot would be taken for a tracker's jump).
+        let place = (k + p) * Self::STRIDE_PX;
+        // Where the hoof point is during the stance at progress v in [0, 1].
+        let on_ground = |v: f64| {
+            let roll = ease((v - 0.875) / 0.125);
+            (
+                h.slide_px * ease(v / 0.125) + h.breakover_px * roll,
+                0.5 * h.breakover_px * roll,
+            )
+        };
         if u < self.duty {
-            (k + p, 0.0)
+            let (dx, lift) = on_ground(u / self.duty);
+            (place + dx, lift)
         } else {
             let s = (u - self.duty) / (1.0 - self.duty);
-            let pi = std::f64::consts::PI;
-            (k + p + 0.5 - 0.5 * (pi * s).cos(), (pi * s).sin())
+            let (x0, lift0) = on_ground(1.0);
+            let x1 = Self::STRIDE_PX;
+            let travel = (1.0 - h.landing) * ease(s) + h.landing * s;
+            (
+                place + x0 + (x1 - x0) * travel,
+                30.0 * (pi * s).sin() + lift0 * (1.0 - s),
+            )
         }
     }
 
@@ -327,10 +376,10 @@ impl Quadruped {
                 let hip = (300.0 + body + if fore { 250.0 } else { 0.0 }, 400.0);
                 let (gx, lift) = self.hoof(p, t);
                 // The belt carries the ground backward under a still body.
-                let hoof_x = 300.0 + gx * Self::STRIDE_PX + if fore { 250.0 } else { 0.0 }
+                let hoof_x = 300.0 + gx + if fore { 250.0 } else { 0.0 }
                     - if self.belt { v * t } else { 0.0 };
                 let left = matches!(leg, Leg::FrontLeft | Leg::RearLeft);
-                let hoof = (hoof_x, if left { 700.0 } else { 690.0 } - 30.0 * lift);
+                let hoof = (hoof_x, if left { 700.0 } else { 690.0 } - lift);
                 // The knee bends forward from the middle of hip and hoof: segments of 180 px.
                 let (dx, dy) = (hoof.0 - hip.0, hoof.1 - hip.1);
                 let d = dx.hypot(dy).min(359.0);
@@ -441,6 +490,177 @@ impl Quadruped {
     }
 }
 
+/// Detected events against a clip's planted ones: signed errors (detected minus true,
+/// frames) of the events matched within 3 frames, the events missed, and the detected minus
+/// the true stance lengths.
+#[derive(Debug, Default)]
+struct EventErrors {
+    errors: Vec<i64>,
+    missed: usize,
+    stance_diffs: Vec<i64>,
+}
+
+impl EventErrors {
+    fn within(&self, k: i64) -> f64 {
+        let n = self.errors.len() + self.missed;
+        self.errors.iter().filter(|e| e.abs() <= k).count() as f64 / n.max(1) as f64
+    }
+
+    fn stance_bias(&self) -> f64 {
+        self.stance_diffs.iter().sum::<i64>() as f64 / self.stance_diffs.len().max(1) as f64
+    }
+}
+
+impl Quadruped {
+    /// The planted stances of leg phase `p` wholly in view and inside the kept frames
+    /// `first..last`.
+    fn truth(&self, p: f64, first: usize, last: usize) -> Vec<(usize, usize)> {
+        self.stances(p)
+            .into_iter()
+            .filter(|&(s, o)| {
+                (s.saturating_sub(2)..o + 3).all(|f| !self.hidden.contains(&f))
+                    && s > first
+                    && o + 3 < last
+            })
+            .collect()
+    }
+
+    /// The analysis's events against the planted ones.
+    fn event_errors(&self, a: &Analysis) -> EventErrors {
+        let first = a.kinematics.first_row;
+        let last = first + a.kinematics.frames();
+        let mut out = EventErrors::default();
+        for &(leg, _, p) in &LEGS {
+            let e = a.gait.legs.iter().find(|e| e.leg == leg).unwrap();
+            for (s, o) in self.truth(p, first, last) {
+                for (truth, found) in [
+                    (
+                        s,
+                        e.stances.iter().map(|t| t.start_frame).collect::<Vec<_>>(),
+                    ),
+                    (o, e.stances.iter().map(|t| t.end_frame).collect()),
+                ] {
+                    match found
+                        .iter()
+                        .map(|&f| f as i64 - truth as i64)
+                        .min_by_key(|d| d.abs())
+                    {
+                        Some(d) if d.abs() <= 3 => out.errors.push(d),
+                        _ => out.missed += 1,
+                    }
+                }
+                if let Some(t) = e.stances.iter().find(|t| t.start_frame.abs_diff(s) <= 3) {
+                    out.stance_diffs.push(t.frames() as i64 - (o - s) as i64);
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The events against the planted truth on synthetic quadrupeds (docs/validation.md): the
+/// eased hoof of the tests above, and a hoof that slides after its strike, rolls over its toe
+/// before its foot off and lands and leaves with speed, over ground and on a belt, with
+/// tracking noise. The detector's parameters were chosen on the horse walks, not here.
+/// `cargo test -p gaitwave-web --test gait_pipeline synthetic_events -- --nocapture` prints
+/// the table.
+#[test]
+fn synthetic_events_against_their_truth() {
+    let base = Quadruped {
+        cycle: 24.0,
+        duty: 0.65,
+        frames: 200,
+        belt: false,
+        noise_px: 1.0,
+        joint_noise_px: 0.0,
+        hidden: Vec::new(),
+        hoof: Hoof::default(),
+    };
+    let real = Hoof {
+        slide_px: 3.0,
+        breakover_px: 6.0,
+        landing: 0.3,
+    };
+    let cases = [
+        (
+            "eased hoof, over ground, 1 px noise",
+            Quadruped { ..base.clone() },
+        ),
+        (
+            "eased hoof, on a belt, 1 px noise",
+            Quadruped {
+                belt: true,
+                ..base.clone()
+            },
+        ),
+        (
+            "eased hoof, gaps, 1.5 px noise, 22-frame cycle",
+            Quadruped {
+                hidden: vec![40, 41, 90, 137, 138],
+                cycle: 22.0,
+                duty: 0.6,
+                noise_px: 1.5,
+                ..base.clone()
+            },
+        ),
+        (
+            "sliding and rolling hoof, over ground, 1 px noise",
+            Quadruped {
+                hoof: real,
+                ..base.clone()
+            },
+        ),
+        (
+            "sliding and rolling hoof, on a belt, 1 px noise",
+            Quadruped {
+                hoof: real,
+                belt: true,
+                ..base.clone()
+            },
+        ),
+        (
+            "sliding and rolling hoof, over ground, 2.5 px noise",
+            Quadruped {
+                hoof: real,
+                noise_px: 2.5,
+                ..base.clone()
+            },
+        ),
+        (
+            "sliding and rolling hoof, 15 fps-like (18-frame cycle), 2 px noise",
+            Quadruped {
+                hoof: real,
+                cycle: 18.0,
+                noise_px: 2.0,
+                ..base.clone()
+            },
+        ),
+    ];
+    println!("| synthetic clip | events | within 1 frame | within 2 frames | missed | mean error, frames | stances | stance length bias, frames |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
+    for (what, clip) in &cases {
+        let a =
+            analyze(&clip.csv(), &clip.settings("one")).unwrap_or_else(|e| panic!("{what}: {e}"));
+        let e = clip.event_errors(&a);
+        let mean = e.errors.iter().sum::<i64>() as f64 / e.errors.len().max(1) as f64;
+        println!(
+            "| {what} | {} | {:.0} % | {:.0} % | {} | {mean:+.2} | {} | {:+.2} |",
+            e.errors.len() + e.missed,
+            100.0 * e.within(1),
+            100.0 * e.within(2),
+            e.missed,
+            e.stance_diffs.len(),
+            e.stance_bias()
+        );
+        assert!(e.errors.len() >= 20, "{what}: {e:?}");
+        // The eased hoof's events to a frame, all of them.
+        if clip.hoof.slide_px == 0.0 {
+            assert_eq!(e.within(1), 1.0, "{what}: {e:?}");
+            assert!(e.stance_bias().abs() <= 0.5, "{what}: {e:?}");
+        }
+    }
+}
+
 #[test]
 fn synthetic_clips_over_ground_and_on_a_belt() {
     let base = Quadruped {
@@ -451,6 +671,7 @@ fn synthetic_clips_over_ground_and_on_a_belt() {
         noise_px: 1.0,
         joint_noise_px: 0.0,
         hidden: Vec::new(),
+        hoof: Hoof::default(),
     };
     base.check("over ground");
     Quadruped {
@@ -467,6 +688,7 @@ fn synthetic_clips_over_ground_and_on_a_belt() {
         belt: false,
         noise_px: 1.5,
         joint_noise_px: 0.0,
+        hoof: Hoof::default(),
     }
     .check("with gaps");
 }
@@ -481,6 +703,7 @@ fn an_animal_entering_and_leaving_the_frame() {
         noise_px: 1.0,
         joint_noise_px: 0.0,
         hidden: (0..25).chain(195..220).collect(),
+        hoof: Hoof::default(),
     };
     let a = clip.check("entering and leaving");
     // The kept frames start after the animal came in; every event lies within them.
@@ -513,6 +736,7 @@ fn weak_repetition_with_long_gaps_is_a_warning() {
             .chain(129..150)
             .chain(176..200)
             .collect(),
+        hoof: Hoof::default(),
     };
     let a = analyze(&clip.csv(), &clip.settings("one")).unwrap();
     let stances: usize = a.gait.legs.iter().map(|l| l.stances.len()).sum();

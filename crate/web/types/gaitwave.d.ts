@@ -289,6 +289,14 @@ export interface Stance {
   end: number;
 }
 
+/** A leg's stance: its foot strike and foot off, 0-based file frames, and how well each is known. */
+export interface LegStance extends Stance {
+  /** Frames either way the strike could lie: 0.5 when decided, 1 when a frame either way could be argued, more across a gap. */
+  startUncertaintyFrames: number;
+  /** The same for the foot off. */
+  endUncertaintyFrames: number;
+}
+
 /** A gait cycle: foot strike to the next, 0-based file frames. */
 export interface Cycle {
   start: number;
@@ -304,7 +312,9 @@ export interface Leg {
   points: string[];
   /** False for the half-stride twin of the opposite leg. */
   measured: boolean;
-  stances: Stance[];
+  stances: LegStance[];
+  /** How many of its stances' events are known only to a frame or more either way. */
+  unclearEvents: number;
   cycles: Cycle[];
   dutyFactor: number | null;
   cycleMeanFrames: number | null;

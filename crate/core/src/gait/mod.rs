@@ -164,6 +164,26 @@ impl GaitEvents {
         GaitEvents { legs, phases, gait }
     }
 
+    /// What the student should know of the events: each leg more than half of whose events
+    /// are unclear (known only to a frame or more either way, [`StanceUncertainty`]) is named,
+    /// since its duty factor and limb phase rest on them.
+    pub fn warnings(&self) -> Vec<String> {
+        self.legs
+            .iter()
+            .filter_map(|e| {
+                let (unclear, n) = e.unclear_events();
+                (n >= 2 && 2 * unclear > n).then(|| {
+                    format!(
+                        "the {} foot's events are unclear: {unclear} of its {n} are known only to \
+                         a frame or more either way (the tracker swapping hooves, gaps or a slow \
+                         lift-off near them), and its duty factor and limb phase rest on them",
+                        e.leg
+                    )
+                })
+            })
+            .collect()
+    }
+
     /// The stride's phase over the kept file frames `kept` from every leg's events
     /// ([`StridePhase::from_events`]), at a mean cycle of `cycle_frames`; `None` without limb
     /// phases or below two whole strides.
