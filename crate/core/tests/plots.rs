@@ -2,12 +2,16 @@
 //! what must be there (series, labels, legends), and written to `target/plots/` for a person
 //! to look at.
 
+use gaitwave::plot::context::DrawContext;
 use gaitwave::plot::extension::{draw_extension, seam_frames};
+use gaitwave::plot::labels::{conditioned_label, fmt_num, value_label};
+use gaitwave::plot::layout::ChartInfo;
+use gaitwave::plot::palette;
+use gaitwave::plot::points::decimate;
 use gaitwave::plot::raw::draw_raw;
 use gaitwave::plot::series::{draw_series, SeriesLabels};
 use gaitwave::plot::stems::{draw_stems, is_harmonic, StemMode};
 use gaitwave::plot::upsampled::draw_upsampled;
-use gaitwave::plot::{conditioned_label, decimate, fmt_num, palette, value_label, ChartInfo};
 use gaitwave::settings::{Options, Settings};
 use gaitwave::spectrum::Analyzer;
 use gaitwave::{analyze, Analysis, SignalAnalysis};
@@ -16,6 +20,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 const JONES: &str = gaitwave_fixtures::JONES_PATH;
+
+/// The context the charts are drawn with here: the SVG export's (the default).
+const CX: DrawContext<'static> = DrawContext::new();
 
 fn analysis() -> Analysis {
     let text = std::fs::read_to_string(JONES).expect("the JONES clip");
@@ -104,28 +111,29 @@ fn render_all(a: &Analysis, size: (u32, u32)) -> Vec<(&'static str, String, Char
     };
     let mut out = Vec::new();
     let mut add = |name, (s, i)| out.push((name, s, i));
-    add("fig12-13-raw", svg(size, |ar| draw_raw(ar, sa, a.fps)));
+    add("fig12-13-raw", svg(size, |ar| draw_raw(ar, &CX, sa, a.fps)));
     add(
         "fig14-extension",
-        svg(size, |ar| draw_extension(ar, sa, a.fps)),
+        svg(size, |ar| draw_extension(ar, &CX, sa, a.fps)),
     );
     add(
         "fig16-upsampled",
-        svg(size, |ar| draw_upsampled(ar, sa, a.fps)),
+        svg(size, |ar| draw_upsampled(ar, &CX, sa, a.fps)),
     );
     add(
         "fig17-amplitude",
-        svg(size, |ar| draw_stems(ar, sa, 100, StemMode::Amplitude)),
+        svg(size, |ar| draw_stems(ar, &CX, sa, 100, StemMode::Amplitude)),
     );
     add(
         "fig18-phase",
-        svg(size, |ar| draw_stems(ar, sa, 100, StemMode::Phase)),
+        svg(size, |ar| draw_stems(ar, &CX, sa, 100, StemMode::Phase)),
     );
     add(
         "fig20-series",
         svg(size, |ar| {
             draw_series(
                 ar,
+                &CX,
                 labels,
                 &sa.upsampled,
                 &sa.reconstructed,
@@ -155,7 +163,7 @@ fn every_chart_of_a_real_clip_is_written_for_a_person_to_look_at() {
 fn raw_chart_of_jones() {
     let a = analysis();
     let sa = angle(&a);
-    let (s, info) = svg((600, 300), |ar| draw_raw(ar, sa, a.fps));
+    let (s, info) = svg((600, 300), |ar| draw_raw(ar, &CX, sa, a.fps));
     assert!(has_text(&s, "frame (1 frame = 1/15 s)"));
     assert!(has_text(&s, &value_label(&sa.signal)));
     assert!(has_text(&s, "angle (deg)"));
@@ -174,7 +182,7 @@ fn raw_chart_of_jones() {
 fn extension_chart_of_jones() {
     let a = analysis();
     let sa = angle(&a);
-    let (s, info) = svg((600, 300), |ar| draw_extension(ar, sa, a.fps));
+    let (s, info) = svg((600, 300), |ar| draw_extension(ar, &CX, sa, a.fps));
     let legend = format!("seam jump {} deg", fmt_num(sa.conditioned.seam_jump, 2));
     assert!(has_text(&s, &legend), "{legend}");
     assert_eq!(info.series.len(), 3);
@@ -190,7 +198,7 @@ fn extension_chart_of_jones() {
 fn upsampled_chart_of_jones() {
     let a = analysis();
     let sa = angle(&a);
-    let (s, info) = svg((600, 300), |ar| draw_upsampled(ar, sa, a.fps));
+    let (s, info) = svg((600, 300), |ar| draw_upsampled(ar, &CX, sa, a.fps));
     let m = sa.conditioned.extended.len();
     assert_eq!(m, 5 * a.stride_frames);
     assert_eq!(count(&s, "circle", "fill", &hex(palette::MODEL)), m + 1);
@@ -211,7 +219,7 @@ fn stems_of_jones() {
     let harmonics = (0..100).filter(|&k| is_harmonic(k, r)).count();
     assert_eq!(harmonics, 19);
     for mode in [StemMode::Amplitude, StemMode::Phase] {
-        let (s, info) = svg((600, 300), |ar| draw_stems(ar, sa, 100, mode));
+        let (s, info) = svg((600, 300), |ar| draw_stems(ar, &CX, sa, 100, mode));
         let marked = count(&s, "polyline", "stroke", &hex(palette::MODEL));
         let other = count(&s, "polyline", "stroke", &hex(palette::MUTED));
         // One stem per bin, and one legend glyph per colour.
@@ -223,7 +231,7 @@ fn stems_of_jones() {
     // With R repeats the energy is in the harmonics: the first harmonic's stem is the tallest
     // (highest on the page, smallest y) of the non-zero bins.
     let (s, _) = svg((600, 300), |ar| {
-        draw_stems(ar, sa, 100, StemMode::Amplitude)
+        draw_stems(ar, &CX, sa, 100, StemMode::Amplitude)
     });
     // Stems are vertical (legend glyphs are not); the grey ones start with bin 0, the mean.
     let top = |c: RGBColor, skip: usize| {
@@ -258,7 +266,7 @@ fn series_chart_of_jones_and_a_short_series() {
         &mut short,
     );
     let (s, info) = svg((600, 300), |ar| {
-        draw_series(ar, labels, &sa.upsampled, &short, period, k)
+        draw_series(ar, &CX, labels, &sa.upsampled, &short, period, k)
     });
     assert!(s.contains(&format!("{}: 5-term series, error RMS", sa.signal.id.name)));
     assert!(has_text(&s, "Fourier series, K = 5"));

@@ -197,6 +197,7 @@ fn measured_pose_is_the_tracks_around_their_centre() {
 
 #[test]
 fn both_views_render_every_leg_and_change_with_time() {
+    use gaitwave::plot::context::DrawContext;
     use gaitwave::plot::rig_view::{draw_3d, draw_side, SideExtras, Window};
     use gaitwave::rig::{Camera, Walk};
     use plotters::prelude::*;
@@ -217,7 +218,14 @@ fn both_views_render_every_leg_and_change_with_time() {
                 ground_y: walk.ground_y,
                 forward_px: walk.forward_px(t, true),
             };
-            draw_side(&area, &walk.rig.pose(&walk.model, t), window, extras).unwrap();
+            draw_side(
+                &area,
+                &DrawContext::new(),
+                &walk.rig.pose(&walk.model, t),
+                window,
+                extras,
+            )
+            .unwrap();
             area.present().unwrap();
         }
         svg
@@ -240,6 +248,7 @@ fn both_views_render_every_leg_and_change_with_time() {
             let area = SVGBackend::with_string(&mut svg, (640, 320)).into_drawing_area();
             draw_3d(
                 &area,
+                &DrawContext::new(),
                 &walk.rig.pose(&walk.model, 0.5),
                 &cam(yaw),
                 walk.ground_y,

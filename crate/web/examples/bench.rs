@@ -12,6 +12,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use gaitwave::pipeline::Pipeline;
+use gaitwave::plot::context::DrawContext;
 use gaitwave::plot::series::{draw_series, SeriesLabels};
 use gaitwave::resample::PeriodicSpline;
 use gaitwave::rig::Walk;
@@ -226,7 +227,7 @@ fn main() {
         },
     );
     let (values, _) = pipeline.reconstruct(&analysis, 0, 250).unwrap();
-    let y_desc = gaitwave::plot::conditioned_label(&sa.signal);
+    let y_desc = gaitwave::plot::labels::conditioned_label(&sa.signal);
     let mut svg = String::new();
     measure(
         "native.k_change_draw_svg",
@@ -244,6 +245,7 @@ fn main() {
                 };
                 draw_series(
                     &root,
+                    &DrawContext::new(),
                     labels,
                     &sa.upsampled,
                     &values,

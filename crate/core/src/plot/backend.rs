@@ -5,18 +5,52 @@
 //! draws on a screen and also writes SVG exports draws both through [`Backend`], which hands
 //! each call to the one it holds: the charts are then compiled once (the wasm module draws on
 //! canvases this way, issue 7's size target). Native callers can stay with `SVGBackend`.
+//!
+//! How an SVG export sizes its text is the backend's choice too ([`SvgText`]): where there
+//! is no page to lay text out in, [`Backend::SvgFixedAdvance`] sizes it by a fixed advance.
 
 use plotters::prelude::SVGBackend;
 use plotters_backend::{
     BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
 };
 
+use super::text::fixed_advance_size;
+
 /// A screen's backend `S` (the page's canvas) or an SVG document being written.
 pub enum Backend<'a, S> {
     /// The screen's backend.
     Screen(S),
-    /// SVG text written into a string.
+    /// SVG text written into a string, text sized by plotters' font (in the browser, by
+    /// laying it out in the page).
     Svg(SVGBackend<'a>),
+    /// SVG text written into a string, text sized by [`fixed_advance_size`] instead of any
+    /// font.
+    ///
+    /// plotters' wasm build sizes text by laying out a `<span>` in the page, which traps
+    /// where there is no page (Node, a worker): the SVG export is drawn on this there, with
+    /// the estimate plotters' native build uses (the native tests' SVGs are sized the same
+    /// way).
+    SvgFixedAdvance(SVGBackend<'a>),
+}
+
+/// How an SVG export sizes its text (see [`Backend::svg`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SvgText {
+    /// By plotters' font, as [`Backend::Svg`] does.
+    #[default]
+    Font,
+    /// By the fixed advance, as [`Backend::SvgFixedAdvance`] does.
+    FixedAdvance,
+}
+
+impl<'a, S> Backend<'a, S> {
+    /// The SVG backend `svg` with its text sized as `text` says.
+    pub fn svg(svg: SVGBackend<'a>, text: SvgText) -> Self {
+        match text {
+            SvgText::Font => Backend::Svg(svg),
+            SvgText::FixedAdvance => Backend::SvgFixedAdvance(svg),
+        }
+    }
 }
 
 /// A failure of either backend, as its message.
@@ -53,7 +87,7 @@ macro_rules! forward {
         ) -> Result<$out, DrawingErrorKind<BackendError>> {
             match self {
                 Backend::Screen(b) => b.$name($($arg),*).map_err(lift),
-                Backend::Svg(b) => b.$name($($arg),*).map_err(lift),
+                Backend::Svg(b) | Backend::SvgFixedAdvance(b) => b.$name($($arg),*).map_err(lift),
             }
         }
     )*};
@@ -65,7 +99,7 @@ impl<S: DrawingBackend> DrawingBackend for Backend<'_, S> {
     fn get_size(&self) -> (u32, u32) {
         match self {
             Backend::Screen(b) => b.get_size(),
-            Backend::Svg(b) => b.get_size(),
+            Backend::Svg(b) | Backend::SvgFixedAdvance(b) => b.get_size(),
         }
     }
 
@@ -95,13 +129,10 @@ impl<S: DrawingBackend> DrawingBackend for Backend<'_, S> {
         text: &str,
         style: &T,
     ) -> Result<(u32, u32), DrawingErrorKind<BackendError>> {
-        // Where there is no page to lay text out in (super::with_fixed_advance_text).
-        if super::fixed_advance_text() {
-            return Ok(super::fixed_advance_size(style.size(), text));
-        }
         match self {
             Backend::Screen(b) => b.estimate_text_size(text, style).map_err(lift),
             Backend::Svg(b) => b.estimate_text_size(text, style).map_err(lift),
+            Backend::SvgFixedAdvance(_) => Ok(fixed_advance_size(style.size(), text)),
         }
     }
 }
@@ -116,7 +147,14 @@ mod tests {
 
     /// The fixture's amplitude stems (captions, legend, mesh and lines), drawn on `area`.
     fn drawn<DB: DrawingBackend>(area: DrawingArea<DB, plotters::coord::Shift>) {
-        draw_stems(&area, &fixture::analysis(), 100, StemMode::Amplitude).unwrap();
+        draw_stems(
+            &area,
+            &fixture::CX,
+            &fixture::analysis(),
+            100,
+            StemMode::Amplitude,
+        )
+        .unwrap();
         area.present().unwrap();
     }
 
@@ -131,6 +169,21 @@ mod tests {
         assert!(alone.contains("<polyline") && alone.len() > 2000, "{alone}");
         assert_eq!(screen, alone);
         assert_eq!(svg, alone);
+    }
+
+    #[test]
+    fn the_fixed_advance_sizes_text_as_the_native_build_does() {
+        let (mut font, mut fixed) = (String::new(), String::new());
+        let inner = SVGBackend::with_string(&mut font, (600, 300));
+        drawn(Backend::<SVGBackend>::svg(inner, SvgText::Font).into_drawing_area());
+        let inner = SVGBackend::with_string(&mut fixed, (600, 300));
+        let b = Backend::<SVGBackend>::svg(inner, SvgText::FixedAdvance);
+        let style = TextStyle::from(("sans-serif", 14.0).into_font());
+        let native = b.estimate_text_size("K = 40", &style).unwrap();
+        assert_eq!(native, fixed_advance_size(14.0, "K = 40"));
+        drawn(b.into_drawing_area());
+        // Natively plotters' font is the same estimate: the same SVG.
+        assert_eq!(fixed, font);
     }
 
     /// A screen whose every drawing call fails, as a canvas that is gone would.

@@ -4,10 +4,15 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{columns, decimate, entry, finish, finite_range, fmt_num, line_glyph, padded, palette};
-use super::{plot_error, value_label, ChartInfo, Frame};
+use super::context::DrawContext;
+use super::frame::Frame;
+use super::input::ExtensionInput;
+use super::labels::{fmt_num, value_label};
+use super::layout::{columns, plot_error, ChartInfo};
+use super::legend::{entry, finish, line_glyph};
+use super::palette;
+use super::points::{decimate, finite_range, no_finite_value, on_new_pixels, padded};
 use crate::error::Error;
-use crate::plot::charts::ExtensionInput;
 
 /// The extension's value at every frame of the clip: the conditioned stride plus its bias,
 /// repeated from the stride's start backwards and forwards, as the FFT sees the signal.
@@ -47,6 +52,7 @@ pub fn seam_frames<'a>(input: impl Into<ExtensionInput<'a>>) -> Vec<usize> {
 /// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_extension<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     input: impl Into<ExtensionInput<'a>>,
     fps: f64,
 ) -> Result<ChartInfo, Error> {
@@ -68,7 +74,7 @@ pub fn draw_extension<'a, DB: DrawingBackend>(
             .copied()
             .chain(jump.map(|j| wrap_to + j)),
     )
-    .ok_or_else(|| super::raw::no_finite_value(sa.signal))?;
+    .ok_or_else(|| no_finite_value(sa.signal))?;
     let last = raw.len().saturating_sub(1).max(1) as f64;
     let caption = format!(
         "{}: periodic extension of the stride (frames {s} .. {}) over the clip",
@@ -85,7 +91,7 @@ pub fn draw_extension<'a, DB: DrawingBackend>(
         y: padded(lo, hi, 0.08),
         legend_rows: 3,
     }
-    .draw(area)?;
+    .draw(area, cx)?;
     let cols = columns(&chart);
 
     let raw_name = "raw signal".to_string();
@@ -93,7 +99,7 @@ pub fn draw_extension<'a, DB: DrawingBackend>(
     let keep = decimate(raw, cols);
     chart
         .draw_series(LineSeries::new(
-            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, raw[i]))),
+            on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, raw[i]))),
             raw_style,
         ))
         .map_err(plot_error)?;
@@ -103,7 +109,7 @@ pub fn draw_extension<'a, DB: DrawingBackend>(
     let keep = decimate(&ext, cols);
     chart
         .draw_series(LineSeries::new(
-            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, ext[i]))),
+            on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, ext[i]))),
             ext_style,
         ))
         .map_err(plot_error)?;
@@ -165,12 +171,12 @@ pub fn draw_extension<'a, DB: DrawingBackend>(
         entry(ext_name, line_glyph(ext_style, sc)),
         entry(seam_name, seam_glyph),
     ];
-    finish(&mut chart, sc, legend)
+    finish(&mut chart, cx, sc, legend)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::fixture::{analysis, count, hex, svg, FPS};
+    use super::super::fixture::{analysis, count, hex, svg, CX, FPS};
     use super::*;
 
     #[test]
@@ -192,7 +198,7 @@ mod tests {
     #[test]
     fn extension_chart_marks_every_seam() {
         let sa = analysis();
-        let (s, info) = svg(|a| draw_extension(a, &sa, FPS));
+        let (s, info) = svg(|a| draw_extension(a, &CX, &sa, FPS));
         let info = info.unwrap();
         let jump = format!("seam jump {} deg", fmt_num(sa.conditioned.seam_jump, 2));
         assert!(s.contains(&jump), "{jump}");
@@ -212,7 +218,7 @@ mod tests {
     fn no_seam_marks_when_the_clip_ends_at_the_seam() {
         let mut sa = analysis();
         sa.signal.values.truncate(25);
-        let (s, info) = svg(|a| draw_extension(a, &sa, FPS));
+        let (s, info) = svg(|a| draw_extension(a, &CX, &sa, FPS));
         info.unwrap();
         assert!(s.contains("seam jump unknown"));
         // Only the legend glyph.

@@ -6,7 +6,11 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{caption_font, fmt_num, info_of, palette, plot_error, tick, ChartInfo, Scale};
+use super::context::DrawContext;
+use super::labels::{fmt_num, tick};
+use super::layout::{info_of, plot_error, ChartInfo, Scale};
+use super::palette;
+use super::text::caption_font;
 use crate::analysis::Analysis;
 use crate::chains::Leg;
 use crate::error::{Error, Result};
@@ -125,6 +129,7 @@ fn row_y(i: usize) -> f64 {
 /// No foot with a stance, an empty frame range, or the backend's drawing errors.
 pub fn draw_footfall<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     input: &FootfallInput,
 ) -> Result<ChartInfo> {
     if input.legs.iter().all(|l| l.stances.is_empty()) {
@@ -136,7 +141,7 @@ pub fn draw_footfall<DB: DrawingBackend>(
     if input.frames.end <= input.frames.start + 1 {
         return Err(Error::analysis("footfalls: empty frame range"));
     }
-    let s = Scale::of(area);
+    let s = Scale::of(area, cx);
     area.fill(&palette::BACKGROUND).map_err(plot_error)?;
     let caption = match input.gait {
         Some((name, duty, lag)) => format!(
@@ -271,7 +276,7 @@ mod tests {
     #[test]
     fn svg_draws_a_bar_per_stance_and_says_the_gait() {
         let input = input();
-        let (svg, info) = fixture::svg(|a| draw_footfall(a, &input));
+        let (svg, info) = fixture::svg(|a| draw_footfall(a, &fixture::CX, &input));
         let info = info.unwrap();
         assert_eq!(info.x_range, [2.0, 70.0]);
         // Eight stances, four hind in the signal colour and four fore in the model colour.
@@ -317,7 +322,7 @@ mod tests {
         for l in &mut input.legs {
             l.stances.clear();
         }
-        let (_, r) = fixture::svg(|a| draw_footfall(a, &input));
+        let (_, r) = fixture::svg(|a| draw_footfall(a, &fixture::CX, &input));
         assert!(r.unwrap_err().to_string().starts_with("footfalls: no foot"));
     }
 }

@@ -3,11 +3,15 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{columns, decimate, entry, finish, finite_range, fmt_num, line_glyph, padded, palette};
-use super::{info_of, tick, value_label, ChartInfo, Frame, Scale};
+use super::context::DrawContext;
+use super::frame::Frame;
+use super::input::RawInput;
+use super::labels::{fmt_num, tick, value_label};
+use super::layout::{columns, info_of, plot_error, ChartInfo, Scale};
+use super::legend::{entry, finish, line_glyph};
+use super::palette;
+use super::points::{decimate, on_new_pixels, padded, value_range};
 use crate::error::Error;
-use crate::kinematics::Signal;
-use crate::plot::charts::RawInput;
 
 /// Draws one signal's raw values per frame, with frames `s .. s + L` (the stride the
 /// conditioning took) shaded. `fps` only labels the x axis: frames are what the student picks.
@@ -19,6 +23,7 @@ use crate::plot::charts::RawInput;
 /// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_raw<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     input: impl Into<RawInput<'a>>,
     fps: f64,
 ) -> Result<ChartInfo, Error> {
@@ -47,7 +52,7 @@ pub fn draw_raw<'a, DB: DrawingBackend>(
         // The signal and the stride, and the mean stride and its band when there is one.
         legend_rows: if has_mean { 4 } else { 2 },
     }
-    .draw(area)?;
+    .draw(area, cx)?;
 
     // The shade goes first so that the signal is drawn over it.
     let shade = palette::SHADE.mix(0.45).filled();
@@ -58,7 +63,7 @@ pub fn draw_raw<'a, DB: DrawingBackend>(
     chart
         .plotting_area()
         .draw(&Rectangle::new([(x0, y.start), (x1, y.end)], shade))
-        .map_err(super::plot_error)?;
+        .map_err(plot_error)?;
 
     // The mean stride's SD band and mean, under the raw signal.
     let mut mean_legend = Vec::new();
@@ -76,14 +81,14 @@ pub fn draw_raw<'a, DB: DrawingBackend>(
         chart
             .plotting_area()
             .draw(&Polygon::new(upper.chain(lower).collect::<Vec<_>>(), band))
-            .map_err(super::plot_error)?;
+            .map_err(plot_error)?;
         let mean_style = palette::MODEL.stroke_width(sc.stroke(1.5));
         chart
             .draw_series(LineSeries::new(
                 frames.map(|f| (f as f64, ms.mean[at(f)])),
                 mean_style,
             ))
-            .map_err(super::plot_error)?;
+            .map_err(plot_error)?;
         mean_legend.push(entry(
             format!("mean of {} cycles", ms.cycles),
             line_glyph(mean_style, sc),
@@ -104,10 +109,10 @@ pub fn draw_raw<'a, DB: DrawingBackend>(
     let keep = decimate(values, columns(&chart));
     chart
         .draw_series(LineSeries::new(
-            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, values[i]))),
+            on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, values[i]))),
             style,
         ))
-        .map_err(super::plot_error)?;
+        .map_err(plot_error)?;
 
     // The shade's legend entry after the signal's.
     let mut legend = vec![
@@ -120,7 +125,7 @@ pub fn draw_raw<'a, DB: DrawingBackend>(
         }),
     ];
     legend.extend(mean_legend);
-    finish(&mut chart, sc, legend)
+    finish(&mut chart, cx, sc, legend)
 }
 
 /// The raw chart as a small multiple: the signal and its shaded stride with a few ticks, no
@@ -132,19 +137,20 @@ pub fn draw_raw<'a, DB: DrawingBackend>(
 /// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_raw_compact<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     input: impl Into<RawInput<'a>>,
 ) -> Result<ChartInfo, Error> {
     let sa = input.into();
     let values = &sa.signal.values;
     let (y, last, (s, l)) = (sa.value_axis()?, sa.last_frame(), sa.stride());
-    let sc = Scale::of(area);
-    area.fill(&palette::BACKGROUND).map_err(super::plot_error)?;
+    let sc = Scale::of(area, cx);
+    area.fill(&palette::BACKGROUND).map_err(plot_error)?;
     let mut chart = ChartBuilder::on(area)
         .margin(sc.px(6.0))
         .x_label_area_size(sc.px(22.0))
         .y_label_area_size(sc.px(40.0))
         .build_cartesian_2d(0.0..last, y.clone())
-        .map_err(super::plot_error)?;
+        .map_err(plot_error)?;
     chart
         .configure_mesh()
         .x_labels(4)
@@ -162,7 +168,7 @@ pub fn draw_raw_compact<'a, DB: DrawingBackend>(
         )
         .set_all_tick_mark_size(sc.px(3.0))
         .draw()
-        .map_err(super::plot_error)?;
+        .map_err(plot_error)?;
     let (x0, x1) = (s as f64, ((s + l) as f64).min(last));
     chart
         .plotting_area()
@@ -170,14 +176,14 @@ pub fn draw_raw_compact<'a, DB: DrawingBackend>(
             [(x0, y.start), (x1, y.end)],
             palette::SHADE.mix(0.45).filled(),
         ))
-        .map_err(super::plot_error)?;
+        .map_err(plot_error)?;
     let keep = decimate(values, columns(&chart));
     chart
         .draw_series(LineSeries::new(
-            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, values[i]))),
+            on_new_pixels(&chart, keep.iter().map(|&i| (i as f64, values[i]))),
             palette::SIGNAL.stroke_width(sc.stroke(1.2)),
         ))
-        .map_err(super::plot_error)?;
+        .map_err(plot_error)?;
     Ok(info_of(
         &chart,
         vec![
@@ -205,28 +211,15 @@ impl RawInput<'_> {
     }
 }
 
-/// The finite range of a signal's values, or an error naming the signal (a chart of nothing).
-pub(super) fn value_range(signal: &Signal) -> Result<(f64, f64), Error> {
-    finite_range(signal.values.iter().copied()).ok_or_else(|| no_finite_value(signal))
-}
-
-/// The error of a chart of a signal with no finite value.
-pub(super) fn no_finite_value(signal: &Signal) -> Error {
-    Error::analysis(format!(
-        "plot: signal \"{}\" has no finite value",
-        signal.id.name
-    ))
-}
-
 #[cfg(test)]
 mod tests {
-    use super::super::fixture::{analysis, count, hex, svg, FPS};
+    use super::super::fixture::{analysis, count, hex, svg, CX, FPS};
     use super::*;
 
     #[test]
     fn raw_chart_has_signal_stride_labels_and_legend() {
         let sa = analysis();
-        let (s, info) = svg(|a| draw_raw(a, &sa, FPS));
+        let (s, info) = svg(|a| draw_raw(a, &CX, &sa, FPS));
         let info = info.unwrap();
         assert!(s.contains("front-left.knee.angle: raw signal, stride of 18 frames from frame 7"));
         assert!(s.contains("frame (1 frame = 1/15 s)"));
@@ -253,7 +246,7 @@ mod tests {
         let values = sa.signal.values.clone();
         let cycles: Vec<(usize, usize)> = (0..4).map(|c| (7 + 18 * c, 25 + 18 * c)).collect();
         sa.mean_stride = Some(crate::gait::mean_stride(&values, &cycles, 18).unwrap());
-        let (s, info) = svg(|a| draw_raw(a, &sa, FPS));
+        let (s, info) = svg(|a| draw_raw(a, &CX, &sa, FPS));
         let info = info.unwrap();
         assert!(s.contains("raw signal, mean stride of 4 cycles (18 frames) from frame 7"));
         assert!(s.contains("mean of 4 cycles"));
@@ -263,14 +256,14 @@ mod tests {
         assert_eq!(count(&s, "polyline", "stroke", &hex(palette::MODEL)), 2);
         assert_eq!(count(&s, "polygon", "fill", &hex(palette::MODEL)), 1);
         // The one-stride chart has neither.
-        let (plain, _) = svg(|a| draw_raw(a, &analysis(), FPS));
+        let (plain, _) = svg(|a| draw_raw(a, &CX, &analysis(), FPS));
         assert!(!plain.contains("mean of"));
     }
 
     #[test]
     fn compact_chart_has_signal_and_stride_but_no_words() {
         let sa = analysis();
-        let (s, info) = svg(|a| draw_raw_compact(a, &sa));
+        let (s, info) = svg(|a| draw_raw_compact(a, &CX, &sa));
         let info = info.unwrap();
         assert!(!s.contains("raw signal"), "no legend or caption");
         assert!(!s.contains("angle (deg)"), "no axis title");
@@ -288,21 +281,21 @@ mod tests {
             let i = svg.rfind("font-size=\"").unwrap() + 11;
             svg[i..].split('"').next().unwrap().parse().unwrap()
         };
-        let draw_small = || {
+        let draw_small = |cx: &DrawContext| {
             let mut s = String::new();
             {
                 use plotters::backend::SVGBackend;
                 let area = SVGBackend::with_string(&mut s, (300, 150)).into_drawing_area();
-                draw_raw(&area, &sa, FPS).unwrap();
+                draw_raw(&area, cx, &sa, FPS).unwrap();
                 area.present().unwrap();
             }
             s
         };
-        let plain = draw_small();
-        let kept = super::super::with_min_scale(1.0, draw_small);
+        let plain = draw_small(&CX);
+        let kept = draw_small(&CX.with_min_scale(1.0));
         assert!((font_size(&kept) / font_size(&plain) - 2.0).abs() < 0.1);
-        // The minimum is restored afterwards.
-        assert_eq!(font_size(&draw_small()), font_size(&plain));
+        // The minimum is the context's only: the default draws as before.
+        assert_eq!(font_size(&draw_small(&CX)), font_size(&plain));
     }
 
     #[test]
@@ -312,11 +305,11 @@ mod tests {
         {
             use plotters::backend::SVGBackend;
             let area = SVGBackend::with_string(&mut s, (1200, 600)).into_drawing_area();
-            let info = draw_raw(&area, &sa, FPS).unwrap();
+            let info = draw_raw(&area, &CX, &sa, FPS).unwrap();
             assert!(info.plot.right > 1000, "{:?}", info.plot);
             area.present().unwrap();
         }
-        let (small, _) = svg(|a| draw_raw(a, &sa, FPS));
+        let (small, _) = svg(|a| draw_raw(a, &CX, &sa, FPS));
         let font_size = |svg: &str| -> f64 {
             let i = svg.find("font-size=\"").unwrap() + 11;
             svg[i..].split('"').next().unwrap().parse().unwrap()
@@ -328,7 +321,7 @@ mod tests {
     fn degenerate_input_is_an_error_not_a_panic() {
         let mut sa = analysis();
         sa.signal.values = vec![f64::NAN; 90];
-        let (_, r) = svg(|a| draw_raw(a, &sa, FPS));
+        let (_, r) = svg(|a| draw_raw(a, &CX, &sa, FPS));
         assert!(r.unwrap_err().to_string().starts_with("plot: "));
         // A flat signal and a tiny area still draw.
         let mut sa = analysis();
@@ -337,7 +330,7 @@ mod tests {
         {
             use plotters::backend::SVGBackend;
             let area = SVGBackend::with_string(&mut s, (20, 10)).into_drawing_area();
-            let _ = draw_raw(&area, &sa, FPS);
+            let _ = draw_raw(&area, &CX, &sa, FPS);
         }
     }
 }

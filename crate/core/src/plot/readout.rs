@@ -1,8 +1,9 @@
 //! Hover read-outs: the values under the cursor of each chart, in words, with units.
 
-use crate::plot::charts::{Chart, ChartInput};
-use crate::plot::fmt_num;
+use crate::plot::charts::Chart;
 use crate::plot::footfall::{leg_words, FootfallInput, ROWS};
+use crate::plot::input::ChartInput;
+use crate::plot::labels::fmt_num;
 use crate::plot::stems::amplitude_db;
 
 /// What the chart shows at data x (frames, seconds or a bin, by chart). `series` is the

@@ -6,7 +6,9 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{palette, plot_error, Scale};
+use super::context::DrawContext;
+use super::layout::{plot_error, Scale};
+use super::palette;
 use crate::chains::Leg;
 use crate::error::Error;
 use crate::rig::{Camera, Pose, Rig};
@@ -107,9 +109,9 @@ pub fn leg_colour(leg: Leg) -> RGBColor {
     }
     match (leg.is_front(), leg.is_left()) {
         (true, true) => palette::SIGNAL,
-        (true, false) => RGBColor(140, 185, 220),
+        (true, false) => palette::SIGNAL_LIGHT,
         (false, true) => palette::MODEL,
-        (false, false) => RGBColor(245, 185, 120),
+        (false, false) => palette::MODEL_LIGHT,
     }
 }
 
@@ -133,11 +135,12 @@ pub struct SideExtras<'a> {
 /// The backend's drawing errors.
 pub fn draw_side<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     pose: &Pose,
     window: Window,
     extras: SideExtras<'_>,
 ) -> Result<(), Error> {
-    draw_side_as(area, pose, window, extras, Look::Sticks)
+    draw_side_as(area, cx, pose, window, extras, Look::Sticks)
 }
 
 /// Draws the side view of `pose` in `window` with the given look.
@@ -147,12 +150,13 @@ pub fn draw_side<DB: DrawingBackend>(
 /// The backend's drawing errors.
 pub fn draw_side_as<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     pose: &Pose,
     window: Window,
     extras: SideExtras<'_>,
     look: Look,
 ) -> Result<(), Error> {
-    let s = Scale::of(area);
+    let s = Scale::of(area, cx);
     area.fill(&palette::BACKGROUND).map_err(plot_error)?;
     let m = Mapper::new(window.shifted(extras.forward_px), area.dim_in_pixel());
     let shift = |p: &[f64; 3]| [p[0] + extras.forward_px, p[1]];
@@ -292,12 +296,13 @@ fn draw_body_side<DB: DrawingBackend>(
 /// The backend's drawing errors.
 pub fn draw_3d<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     pose: &Pose,
     camera: &Camera,
     ground_y: f64,
     grid_px: f64,
 ) -> Result<(), Error> {
-    draw_3d_as(area, pose, camera, ground_y, grid_px, Look::Sticks)
+    draw_3d_as(area, cx, pose, camera, ground_y, grid_px, Look::Sticks)
 }
 
 /// Projects world points to an area's pixels through a camera.
@@ -334,13 +339,14 @@ impl Projector<'_> {
 /// The backend's drawing errors.
 pub fn draw_3d_as<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     pose: &Pose,
     camera: &Camera,
     ground_y: f64,
     grid_px: f64,
     look: Look,
 ) -> Result<(), Error> {
-    let s = Scale::of(area);
+    let s = Scale::of(area, cx);
     area.fill(&palette::BACKGROUND).map_err(plot_error)?;
     let (w, h) = area.dim_in_pixel();
     let view = Projector {

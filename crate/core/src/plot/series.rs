@@ -3,9 +3,13 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::context::DrawContext;
+use super::frame::Frame;
+use super::labels::fmt_num;
+use super::layout::{columns, plot_error, ChartInfo};
+use super::legend::{entry, finish, line_glyph};
 use super::palette;
-use super::{columns, decimate, entry, finish, finite_range, fmt_num, line_glyph, padded};
-use super::{plot_error, ChartInfo, Frame};
+use super::points::{decimate, finite_range, on_new_pixels, padded};
 use crate::error::Error;
 use crate::model::{error_between, SeriesError};
 
@@ -30,6 +34,7 @@ pub struct SeriesLabels<'a> {
 /// Curves of different lengths, an empty period, or the backend's drawing errors.
 pub fn draw_series<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     labels: SeriesLabels<'_>,
     upsampled: &[f64],
     reconstructed: &[f64],
@@ -43,6 +48,7 @@ pub fn draw_series<DB: DrawingBackend>(
     };
     draw_series_kept(
         area,
+        cx,
         labels,
         curves,
         &mut UpsampledMemo::default(),
@@ -84,6 +90,7 @@ pub struct UpsampledMemo {
 /// Curves of different lengths, an empty period, or the backend's drawing errors.
 pub fn draw_series_kept<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     labels: SeriesLabels<'_>,
     curves: SeriesCurves<'_>,
     memo: &mut UpsampledMemo,
@@ -132,7 +139,7 @@ pub fn draw_series_kept<DB: DrawingBackend>(
         y: padded(lo, hi, 0.08),
         legend_rows: 2,
     }
-    .draw(area)?;
+    .draw(area, cx)?;
     let cols = columns(&chart);
 
     // The signal wide and light under the series narrow and dark: where they agree (most
@@ -164,18 +171,18 @@ pub fn draw_series_kept<DB: DrawingBackend>(
         let style = colour.stroke_width(sc.stroke(width));
         chart
             .draw_series(LineSeries::new(
-                super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64 * dt, y[i]))),
+                on_new_pixels(&chart, keep.iter().map(|&i| (i as f64 * dt, y[i]))),
                 style,
             ))
             .map_err(plot_error)?;
         legend.push(entry(name, line_glyph(style, sc)));
     }
-    finish(&mut chart, sc, legend)
+    finish(&mut chart, cx, sc, legend)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::fixture::{analysis, count, hex, svg};
+    use super::super::fixture::{analysis, count, hex, svg, CX};
     use super::*;
 
     fn labels() -> SeriesLabels<'static> {
@@ -190,7 +197,7 @@ mod tests {
     fn series_chart_names_k_and_the_error() {
         let sa = analysis();
         let (s, info) =
-            svg(|a| draw_series(a, labels(), &sa.upsampled, &sa.reconstructed, 6.0, 40));
+            svg(|a| draw_series(a, &CX, labels(), &sa.upsampled, &sa.reconstructed, 6.0, 40));
         let info = info.unwrap();
         let caption = format!(
             "front-left.knee.angle: 40-term series, error RMS {} deg, max {} deg",
@@ -211,7 +218,7 @@ mod tests {
     fn a_kept_memo_and_a_given_error_draw_the_same_chart() {
         let sa = analysis();
         let (plain, _) =
-            svg(|a| draw_series(a, labels(), &sa.upsampled, &sa.reconstructed, 6.0, 40));
+            svg(|a| draw_series(a, &CX, labels(), &sa.upsampled, &sa.reconstructed, 6.0, 40));
         let mut memo = UpsampledMemo::default();
         for error in [None, Some(sa.error), Some(sa.error)] {
             let curves = SeriesCurves {
@@ -219,7 +226,7 @@ mod tests {
                 reconstructed: &sa.reconstructed,
                 error,
             };
-            let (kept, _) = svg(|a| draw_series_kept(a, labels(), curves, &mut memo, 6.0, 40));
+            let (kept, _) = svg(|a| draw_series_kept(a, &CX, labels(), curves, &mut memo, 6.0, 40));
             assert_eq!(kept, plain);
         }
         assert!(memo.decimated.is_some() && memo.range.is_some());
@@ -228,10 +235,20 @@ mod tests {
     #[test]
     fn mismatched_grids_are_an_error() {
         let sa = analysis();
-        let (_, r) =
-            svg(|a| draw_series(a, labels(), &sa.upsampled, &sa.reconstructed[1..], 6.0, 40));
+        let (_, r) = svg(|a| {
+            draw_series(
+                a,
+                &CX,
+                labels(),
+                &sa.upsampled,
+                &sa.reconstructed[1..],
+                6.0,
+                40,
+            )
+        });
         assert!(r.unwrap_err().to_string().starts_with("plot: "));
-        let (_, r) = svg(|a| draw_series(a, labels(), &sa.upsampled, &sa.reconstructed, 0.0, 40));
+        let (_, r) =
+            svg(|a| draw_series(a, &CX, labels(), &sa.upsampled, &sa.reconstructed, 0.0, 40));
         assert!(r.is_err());
     }
 }

@@ -5,9 +5,13 @@ use std::f64::consts::PI;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{entry, finish, line_glyph, palette, plot_error, ChartInfo, Frame};
+use super::context::DrawContext;
+use super::frame::Frame;
+use super::input::SpectrumInput;
+use super::layout::{plot_error, ChartInfo};
+use super::legend::{entry, finish, line_glyph};
+use super::palette;
 use crate::error::Error;
-use crate::plot::charts::SpectrumInput;
 
 /// The lowest amplitude drawn, dB: bins between the stride harmonics hold only rounding
 /// noise (near -300 dB), which would squash the scale of the harmonics that matter.
@@ -61,6 +65,7 @@ pub fn shown_phase(phase: f64, amplitude: f64, largest: f64) -> f64 {
 /// A spectrum with no bins, or the backend's drawing errors.
 pub fn draw_stems<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     input: impl Into<SpectrumInput<'a>>,
     bins: usize,
     mode: StemMode,
@@ -120,7 +125,7 @@ pub fn draw_stems<'a, DB: DrawingBackend>(
         y,
         legend_rows: 2,
     }
-    .draw(area)?;
+    .draw(area, cx)?;
 
     let r_px = sc.px(2.0);
     let mut legend = Vec::new();
@@ -154,12 +159,12 @@ pub fn draw_stems<'a, DB: DrawingBackend>(
             .map_err(plot_error)?;
         legend.push(entry(name, line_glyph(style, sc)));
     }
-    finish(&mut chart, sc, legend)
+    finish(&mut chart, cx, sc, legend)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::fixture::{analysis, count, hex, svg};
+    use super::super::fixture::{analysis, count, hex, svg, CX};
     use super::*;
 
     #[test]
@@ -176,7 +181,7 @@ mod tests {
     fn a_hundred_stems_with_the_harmonics_marked() {
         let sa = analysis();
         for mode in [StemMode::Amplitude, StemMode::Phase] {
-            let (s, info) = svg(|a| draw_stems(a, &sa, 100, mode));
+            let (s, info) = svg(|a| draw_stems(a, &CX, &sa, 100, mode));
             let info = info.unwrap();
             // Bins 5, 10, .., 95: 19 harmonics, 81 other bins, each colour with one legend glyph.
             assert_eq!(
@@ -216,18 +221,18 @@ mod tests {
         assert_eq!(shown_phase(1.2, 1.1e-3, 10.0), 1.2);
         assert_eq!(shown_phase(1.2, 0.9e-3, 10.0), 0.0);
         assert_eq!(shown_phase(-2.0, 0.0, 0.0), 0.0);
-        let (s, _) = svg(|a| draw_stems(a, &analysis(), 100, StemMode::Phase));
+        let (s, _) = svg(|a| draw_stems(a, &CX, &analysis(), 100, StemMode::Phase));
         assert!(s.contains("(bins 80 dB below the largest at 0)"));
     }
 
     #[test]
     fn fewer_bins_than_asked_are_clamped() {
         let sa = analysis();
-        let (s, _) = svg(|a| draw_stems(a, &sa, 1_000_000, StemMode::Phase));
+        let (s, _) = svg(|a| draw_stems(a, &CX, &sa, 1_000_000, StemMode::Phase));
         let stems = count(&s, "polyline", "stroke", &hex(palette::MODEL))
             + count(&s, "polyline", "stroke", &hex(palette::MUTED));
         assert_eq!(stems, sa.spectrum.bins.len() + 2);
-        let (_, r) = svg(|a| draw_stems(a, &sa, 0, StemMode::Phase));
+        let (_, r) = svg(|a| draw_stems(a, &CX, &sa, 0, StemMode::Phase));
         assert!(r.is_err());
     }
 }

@@ -3,11 +3,15 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::line_glyph;
-use super::{columns, conditioned_label, decimate, entry, finish, finite_range, fmt_num};
-use super::{padded, palette, plot_error, ChartInfo, Frame};
+use super::context::DrawContext;
+use super::frame::Frame;
+use super::input::UpsampledInput;
+use super::labels::{conditioned_label, fmt_num};
+use super::layout::{columns, plot_error, ChartInfo};
+use super::legend::{entry, finish, line_glyph};
+use super::palette;
+use super::points::{decimate, finite_range, on_new_pixels, padded};
 use crate::error::Error;
-use crate::plot::charts::UpsampledInput;
 
 /// Draws the `R * L` conditioned samples as points at `i / fps` seconds and the N upsampled
 /// samples as a line at `i * T / N` seconds (`T = R * L / fps`, the endpoint excluded as the
@@ -18,6 +22,7 @@ use crate::plot::charts::UpsampledInput;
 /// A signal with no finite value, or the backend's drawing errors.
 pub fn draw_upsampled<'a, DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    cx: &DrawContext,
     input: impl Into<UpsampledInput<'a>>,
     fps: f64,
 ) -> Result<ChartInfo, Error> {
@@ -66,14 +71,14 @@ pub fn draw_upsampled<'a, DB: DrawingBackend>(
         y: padded(lo, hi, 0.08),
         legend_rows: 2,
     }
-    .draw(area)?;
+    .draw(area, cx)?;
 
     let up_name = format!("upsampled, periodic cubic spline ({} samples)", up.len());
     let up_style = palette::SIGNAL.stroke_width(sc.stroke(1.5));
     let keep = decimate(up, columns(&chart));
     chart
         .draw_series(LineSeries::new(
-            super::on_new_pixels(&chart, keep.iter().map(|&i| (i as f64 * dt_up, up[i]))),
+            on_new_pixels(&chart, keep.iter().map(|&i| (i as f64 * dt_up, up[i]))),
             up_style,
         ))
         .map_err(plot_error)?;
@@ -97,18 +102,18 @@ pub fn draw_upsampled<'a, DB: DrawingBackend>(
             Circle::new((x + sc.px(8.0), y), r, pt_style)
         }),
     ];
-    finish(&mut chart, sc, legend)
+    finish(&mut chart, cx, sc, legend)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::fixture::{analysis, count, hex, svg, FPS};
+    use super::super::fixture::{analysis, count, hex, svg, CX, FPS};
     use super::*;
 
     #[test]
     fn upsampled_chart_has_points_and_line() {
         let sa = analysis();
-        let (s, info) = svg(|a| draw_upsampled(a, &sa, FPS));
+        let (s, info) = svg(|a| draw_upsampled(a, &CX, &sa, FPS));
         let info = info.unwrap();
         // 90 conditioned samples and the legend's point.
         assert_eq!(count(&s, "circle", "fill", &hex(palette::MODEL)), 91);
@@ -124,7 +129,7 @@ mod tests {
     #[test]
     fn the_line_is_decimated_but_keeps_its_extremes() {
         let sa = analysis();
-        let (s, _) = svg(|a| draw_upsampled(a, &sa, FPS));
+        let (s, _) = svg(|a| draw_upsampled(a, &CX, &sa, FPS));
         let el = s
             .split("<polyline")
             .find(|e| e.contains(&hex(palette::SIGNAL)))

@@ -1,7 +1,8 @@
 //! A session: what one page (or any interactive caller) has on screen, kept between calls so
 //! that a slider recomputes only what changed. It shows either a file's analysis or a model
 //! alone (from a link or a model JSON, [`ModelView`]), which has no raw signals: only the
-//! spectrum, the series and the walk ([`Walker`], on a [`default_rig()`] unless one is given).
+//! spectrum, the series and the walk ([`Walker`], on a
+//! [`default_rig()`](gaitwave::rig::defaults::default_rig) unless one is given).
 //!
 //! Every chart is drawn here on the caller's plotters backend, so the wasm shell only makes
 //! the canvas or SVG backend and converts values.
@@ -17,10 +18,14 @@ use gaitwave::error::{Error, Result};
 use gaitwave::model::{GaitModel, SeriesError};
 use gaitwave::parse::{parse, Layout, ParseOptions};
 use gaitwave::pipeline::Pipeline;
-use gaitwave::plot::backend::Backend;
-use gaitwave::plot::charts::{Chart, ChartInput};
+use gaitwave::plot::backend::{Backend, SvgText};
+use gaitwave::plot::charts::Chart;
+use gaitwave::plot::context::DrawContext;
+use gaitwave::plot::footfall::{draw_footfall, FootfallInput};
+use gaitwave::plot::input::{needs_file, ChartInput};
+use gaitwave::plot::labels::conditioned_label_of;
+use gaitwave::plot::layout::{plot_error, ChartInfo};
 use gaitwave::plot::series::{draw_series_kept, SeriesCurves, SeriesLabels, UpsampledMemo};
-use gaitwave::plot::{conditioned_label_of, ChartInfo};
 use gaitwave::rig::Rig;
 use gaitwave::settings::Settings;
 
@@ -238,8 +243,9 @@ impl Session {
         self.ensure_series(signal, components)
     }
 
-    /// Draws one chart of one signal on any backend, then presents it (an SVG document is
-    /// then complete); `components` is the series chart's K (the model's when `None`).
+    /// Draws one chart of one signal on any backend with the caller's context (the minimum
+    /// scale, the text measure), then presents it (an SVG document is then complete);
+    /// `components` is the series chart's K (the model's when `None`).
     ///
     /// # Errors
     ///
@@ -248,19 +254,21 @@ impl Session {
     pub fn draw<DB: DrawingBackend>(
         &mut self,
         root: &DrawingArea<DB, Shift>,
+        cx: &DrawContext,
         chart: Chart,
         signal: usize,
         components: Option<usize>,
     ) -> Result<ChartInfo> {
         self.prepare(chart, signal, components)?;
-        let info = self.draw_on(root, chart, signal)?;
-        root.present().map_err(gaitwave::plot::plot_error)?;
+        let info = self.draw_on(root, cx, chart, signal)?;
+        root.present().map_err(plot_error)?;
         Ok(info)
     }
 
     /// One chart of one signal as an SVG document of `width` x `height` px (the page's SVG
     /// export), drawn through [`Backend`]`<S>` so that a build which draws on the screen
-    /// backend `S` compiles the charts once; text is sized by the ambient measure.
+    /// backend `S` compiles the charts once; its text is sized as `text` says (by the fixed
+    /// advance where there is no page to lay it out in), at the default scale.
     ///
     /// # Errors
     ///
@@ -272,13 +280,14 @@ impl Session {
         components: Option<usize>,
         width: u32,
         height: u32,
+        text: SvgText,
     ) -> Result<String> {
         check_svg_size(width, height)?;
         let mut out = String::new();
         {
             let svg = SVGBackend::with_string(&mut out, (width, height));
-            let root = Backend::<S>::Svg(svg).into_drawing_area();
-            self.draw(&root, chart, signal, components)?;
+            let root = Backend::<S>::svg(svg, text).into_drawing_area();
+            self.draw(&root, &DrawContext::new(), chart, signal, components)?;
         }
         Ok(out)
     }
@@ -301,7 +310,7 @@ impl Session {
         self.prepare(chart, signal, components)?;
         if chart == Chart::Footfall {
             let a = self.analysis.as_ref().ok_or_else(no_file)?;
-            let input = gaitwave::plot::footfall::FootfallInput::from_analysis(a);
+            let input = FootfallInput::from_analysis(a);
             return Ok(gaitwave::plot::readout::footfall(&input, x));
         }
         let (input, fps, model) = self.input(signal)?;
@@ -344,7 +353,7 @@ impl Session {
             self.complete(signal)?;
         }
         if self.model_only() && chart.needs_clip() {
-            return Err(gaitwave::plot::charts::needs_file());
+            return Err(needs_file());
         }
         if chart == Chart::Series {
             let k = match components {
@@ -360,6 +369,7 @@ impl Session {
     fn draw_on<DB: DrawingBackend>(
         &self,
         root: &DrawingArea<DB, Shift>,
+        cx: &DrawContext,
         chart: Chart,
         signal: usize,
     ) -> Result<ChartInfo> {
@@ -367,8 +377,8 @@ impl Session {
         match chart {
             Chart::Footfall => {
                 let a = self.analysis.as_ref().ok_or_else(no_file)?;
-                let input = gaitwave::plot::footfall::FootfallInput::from_analysis(a);
-                gaitwave::plot::footfall::draw_footfall(root, &input)
+                let input = FootfallInput::from_analysis(a);
+                draw_footfall(root, cx, &input)
             }
             Chart::Series => {
                 let series = self
@@ -396,6 +406,7 @@ impl Session {
                 };
                 draw_series_kept(
                     root,
+                    cx,
                     labels,
                     curves,
                     memo,
@@ -403,7 +414,7 @@ impl Session {
                     series.components,
                 )
             }
-            other => other.draw(root, &input, fps),
+            other => other.draw(root, cx, &input, fps),
         }
     }
 

@@ -24,7 +24,7 @@ fn page_settings() -> Settings {
 
 /// A chart as the page's 600 x 300 SVG export.
 fn svg(session: &mut Session, chart: Chart, signal: usize, k: Option<usize>) -> Result<String> {
-    session.svg::<SVGBackend>(chart, signal, k, 600, 300)
+    session.svg::<SVGBackend>(chart, signal, k, 600, 300, SvgText::Font)
 }
 
 fn message<T: std::fmt::Debug>(r: Result<T>) -> String {

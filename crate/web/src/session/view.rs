@@ -5,7 +5,7 @@ use gaitwave::error::{Error, Result};
 use gaitwave::fft::Complex;
 use gaitwave::kinematics::SignalId;
 use gaitwave::model::{error_between, GaitModel, SeriesError};
-use gaitwave::plot::charts::{ChartInput, SpectrumInput};
+use gaitwave::plot::input::{ChartInput, SpectrumInput};
 use gaitwave::rig::Rig;
 use gaitwave::spectrum::{Analyzer, Spectrum};
 

@@ -9,7 +9,8 @@ use plotters::prelude::*;
 use gaitwave::error::Result;
 use gaitwave::kinematics::Kinematics;
 use gaitwave::model::GaitModel;
-use gaitwave::plot::plot_error;
+use gaitwave::plot::context::DrawContext;
+use gaitwave::plot::layout::plot_error;
 use gaitwave::plot::rig_view::{draw_3d_as, draw_side_as, Look, SideExtras, Window};
 use gaitwave::retarget::plant::Planter;
 use gaitwave::rig::{Camera, Pose, Rig, Walk};
@@ -196,6 +197,7 @@ impl Walker {
     pub fn draw_side<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
+        cx: &DrawContext,
         t_s: f64,
         moving: bool,
         trails: bool,
@@ -222,6 +224,7 @@ impl Walker {
         };
         draw_side_as(
             area,
+            cx,
             &self.drawn_pose(t),
             Window::around(&walk.rig, ground_y),
             extras,
@@ -239,6 +242,7 @@ impl Walker {
     pub fn draw_3d<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
+        cx: &DrawContext,
         t_s: f64,
     ) -> Result<()> {
         let walk = self.walk();
@@ -249,6 +253,7 @@ impl Walker {
         };
         draw_3d_as(
             area,
+            cx,
             &self.drawn_pose(t_s),
             &self.camera,
             ground_y,
@@ -313,6 +318,9 @@ mod tests {
     use super::*;
     use gaitwave::rig::defaults::default_rig;
     use gaitwave::testing::four_leg_model;
+
+    /// The context the views are drawn with here: the default, as the page draws them.
+    const CX: DrawContext<'static> = DrawContext::new();
 
     fn walker() -> Walker {
         let model = four_leg_model();
@@ -395,20 +403,20 @@ mod tests {
                     forward_px: walk.forward_px(t, true),
                 };
                 let window = Window::around(&walk.rig, walk.ground_y);
-                draw_side(area, &walk.pose(t), window, extras)
+                draw_side(area, &CX, &walk.pose(t), window, extras)
             });
-            let sticks = svg(|area| w.draw_side(area, t, true, true, true));
+            let sticks = svg(|area| w.draw_side(area, &CX, t, true, true, true));
             assert_eq!(sticks, today, "the side view's sticks at {t}");
             let today_3d =
-                svg(|area| draw_3d(area, &walk.pose(t), w.camera(), walk.ground_y, grid));
-            assert_eq!(svg(|area| w.draw_3d(area, t)), today_3d, "3-D at {t}");
+                svg(|area| draw_3d(area, &CX, &walk.pose(t), w.camera(), walk.ground_y, grid));
+            assert_eq!(svg(|area| w.draw_3d(area, &CX, t)), today_3d, "3-D at {t}");
             assert_eq!(w.drawn_pose(t), walk.pose(t), "the model's own pose");
         }
         w.set_look(Look::Solids);
         let t = 0.37;
-        assert_ne!(svg(|area| w.draw_side(area, t, true, true, true)), {
+        assert_ne!(svg(|area| w.draw_side(area, &CX, t, true, true, true)), {
             w.set_look(Look::Sticks);
-            let s = svg(|area| w.draw_side(area, t, true, true, true));
+            let s = svg(|area| w.draw_side(area, &CX, t, true, true, true));
             w.set_look(Look::Solids);
             s
         });
@@ -436,8 +444,8 @@ mod tests {
             let mut svg = String::new();
             {
                 let area = SVGBackend::with_string(&mut svg, (400, 300)).into_drawing_area();
-                w.draw_side(&area, t, true, true, true).unwrap();
-                w.draw_3d(&area, t).unwrap();
+                w.draw_side(&area, &CX, t, true, true, true).unwrap();
+                w.draw_3d(&area, &CX, t).unwrap();
                 area.present().unwrap();
             }
             assert!(svg.contains("<polyline") || svg.contains("<line"), "{t}");

@@ -7,7 +7,10 @@ use wasm_bindgen::prelude::*;
 use super::{from_js, optional, options_from_js, summary_to_js, text_from_js, to_js, JsResult};
 use crate::session::Session as Core;
 use crate::summary::Described;
+use gaitwave::plot::backend::SvgText;
 use gaitwave::plot::charts::Chart;
+use gaitwave::plot::context::DrawContext;
+use gaitwave::plot::text::TextCache;
 
 mod studio;
 
@@ -17,6 +20,9 @@ mod studio;
 #[derive(Default)]
 pub struct Session {
     core: Core,
+    /// What the canvases' text measure gave, kept between draws (a legend line is measured
+    /// once per session, not once per draw).
+    text: TextCache,
 }
 
 #[wasm_bindgen]
@@ -91,13 +97,13 @@ impl Session {
         height: u32,
     ) -> JsResult<String> {
         let chart = Chart::from_name(chart)?;
-        let mut svg = || (self.core).svg::<CanvasBackend>(chart, signal, components, width, height);
         // plotters sizes text in the page's DOM, which traps where there is none (Node,
         // a worker): there the text is sized by a fixed advance instead.
-        Ok(match super::text::has_dom() {
-            true => svg()?,
-            false => gaitwave::plot::with_fixed_advance_text(&mut svg)?,
-        })
+        let text = match super::text::has_dom() {
+            true => SvgText::Font,
+            false => SvgText::FixedAdvance,
+        };
+        Ok((self.core).svg::<CanvasBackend>(chart, signal, components, width, height, text)?)
     }
 
     /// `update(options)`: [`Core::update`], the file analysed again with new options.
@@ -137,14 +143,12 @@ impl Session {
         min_scale: Option<f64>,
     ) -> JsResult {
         let chart = Chart::from_name(chart)?;
-        let measure = Box::new(super::text::CanvasText::of(&canvas)?);
+        let measure = super::text::CanvasText::of(&canvas)?;
         let root = super::canvas_area(canvas)?;
-        let info = gaitwave::plot::with_min_scale(min_scale.unwrap_or(0.5), || {
-            gaitwave::plot::with_text_measure(measure, || {
-                self.core.draw(&root, chart, signal, components)
-            })
-        })?;
-        to_js(&info)
+        let cx = DrawContext::new()
+            .with_min_scale(min_scale.unwrap_or(0.5))
+            .with_text_measure(&measure, &self.text);
+        to_js(&self.core.draw(&root, &cx, chart, signal, components)?)
     }
 
     /// `readout(chart, signal, x, k?)`: [`Core::readout`], e.g. `"frame 52 (3.47 s): 163.2 deg"`.

@@ -83,7 +83,8 @@ fn utf8_from_js(text: &JsString, units: usize) -> String {
     String::from_utf8(bytes).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
 }
 
-/// The charts' text measure on a canvas (see [`gaitwave::plot::with_text_measure`]).
+/// The charts' text measure on a canvas (see
+/// [`DrawContext::with_text_measure`](gaitwave::plot::context::DrawContext::with_text_measure)).
 pub(crate) struct CanvasText {
     context: web_sys::CanvasRenderingContext2d,
 }
@@ -101,11 +102,11 @@ impl CanvasText {
     }
 }
 
-impl gaitwave::plot::TextMeasure for CanvasText {
-    /// `measureText`'s width as the page lays it out ([`gaitwave::plot::layout_width_px`]).
+impl gaitwave::plot::text::TextMeasure for CanvasText {
+    /// `measureText`'s width as the page lays it out ([`gaitwave::plot::text::layout_width_px`]).
     fn width_px(&self, font: &str, text: &str) -> Option<u32> {
         self.context.set_font(font);
         let metrics = self.context.measure_text(text).ok()?;
-        gaitwave::plot::layout_width_px(metrics.width())
+        gaitwave::plot::text::layout_width_px(metrics.width())
     }
 }

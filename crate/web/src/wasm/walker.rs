@@ -5,6 +5,7 @@ use wasm_bindgen::prelude::*;
 
 use super::{canvas_area, to_js, JsResult};
 use crate::session::Walker as Core;
+use gaitwave::plot::context::DrawContext;
 use gaitwave::plot::rig_view::Look;
 
 /// The model walking on its rig, made by `Session.walker()` or `walkerFor`.
@@ -69,13 +70,16 @@ impl Walker {
         trails: bool,
         measured: bool,
     ) -> JsResult<()> {
-        Ok((self.core).draw_side(&canvas_area(canvas)?, t, moving, trails, measured)?)
+        let (area, cx) = (canvas_area(canvas)?, DrawContext::new());
+        Ok((self.core).draw_side(&area, &cx, t, moving, trails, measured)?)
     }
 
     /// `draw3d(canvas, t)`: [`Core::draw_3d`], the perspective view through the camera.
     #[wasm_bindgen(js_name = draw3d)]
     pub fn draw_3d(&self, canvas: web_sys::HtmlCanvasElement, t: f64) -> JsResult<()> {
-        Ok(self.core.draw_3d(&canvas_area(canvas)?, t)?)
+        Ok(self
+            .core
+            .draw_3d(&canvas_area(canvas)?, &DrawContext::new(), t)?)
     }
 
     /// `setComponents(k)`: plays bins `0..=k` only (all at or above the model's own K).

@@ -7,8 +7,10 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{clamp_px, leg_colour, plot_error, Mapper, Projector};
+use super::{clamp_px, leg_colour, Mapper, Projector};
 use crate::error::Error;
+use crate::plot::layout::plot_error;
+use crate::plot::palette::{COAT, HOOF};
 use crate::rig::Pose;
 
 /// A limb's width at its root and at its tip, fractions of its length (a horse's forearm
@@ -21,10 +23,6 @@ const BODY_DEPTH: (f64, f64) = (0.42, 0.55);
 
 /// The neck's width at the withers and the muzzle's, fractions of the head chain's length.
 const HEAD_WIDTH: (f64, f64) = (0.17, 0.06);
-
-/// The body's coat, and the hooves'.
-const COAT: RGBColor = RGBColor(176, 156, 134);
-const HOOF: RGBColor = RGBColor(60, 52, 48);
 
 /// Where the light comes from (above, in front, on the animal's left): unit vector.
 const LIGHT: [f64; 3] = [0.32, 0.86, 0.40];
