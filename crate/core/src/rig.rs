@@ -577,7 +577,7 @@ pub(crate) fn one_leg_rig() -> Rig {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::signed_angle_deg;
+    use crate::kinematics::angles::signed_angle_deg;
 
     #[test]
     fn forward_kinematics_inverts_the_measured_angles() {
