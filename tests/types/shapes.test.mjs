@@ -86,6 +86,7 @@ test("every result has the fields its interface declares, and no others", () => 
   shaped("SignalIdentity", Object.fromEntries(["name", "leg", "joint", "kind", "unit"].map((k) => [k, a.signals[0][k]])));
   shaped("ModelEvents", a.model.events);
   shaped("ModelLegEvents", a.model.events.legs[0]);
+  shaped("ModelSignalSpread", a.model.events.spread[0]);
 
   const description = g.describe(text);
   shaped("FileDescription", description);

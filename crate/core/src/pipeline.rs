@@ -14,7 +14,8 @@ use crate::kinematics::{self, Kinematics};
 use crate::limits::StrideModel;
 use crate::model::estimate::{clip_error, clip_error_at, Grids, Plans};
 use crate::model::{
-    plot_points, CompiledSeries, GaitModel, ModelEvents, SeriesError, SignalModel, MODEL_FORMAT,
+    plot_points, CompiledSeries, GaitModel, ModelEvents, SeriesError, SignalModel, SignalSpread,
+    MODEL_FORMAT,
 };
 use crate::parse::{parse, Content, Layout, ParseOptions, Parsed};
 use crate::rig::Rig;
@@ -290,6 +291,23 @@ impl Pipeline {
         } else {
             StrideModel::One
         };
+        let mut events = ModelEvents::from_gait(&context.gait, kin.first_row, &plan.mean_cycles);
+        if let Some(e) = events.as_mut() {
+            // A mean stride's spread goes with the model (docs/model-json.md).
+            e.spread = signals
+                .iter()
+                .filter_map(|sa| {
+                    let ms = sa.mean_stride.as_ref()?;
+                    Some(SignalSpread {
+                        signal: sa.signal.id.name.clone(),
+                        mean: ms.mean.clone(),
+                        sd: ms.sd.clone(),
+                        cycles: ms.cycles,
+                        partial_cycles: ms.partial_cycles,
+                    })
+                })
+                .collect();
+        }
         let model = GaitModel {
             format: MODEL_FORMAT,
             fps: context.fps,
@@ -299,7 +317,7 @@ impl Pipeline {
             thesis_exact: settings.thesis_exact,
             stride_model,
             signals: models,
-            events: ModelEvents::from_gait(&context.gait, kin.first_row, &plan.mean_cycles),
+            events,
         };
         // The last guard: whatever the numbers did on the way, no NaN leaves an analysis.
         model.check_finite()?;

@@ -42,9 +42,15 @@ pub struct SignalSummary<'a> {
     /// With `strideModel` "mean": the cycles' mean stride, one value per stride frame (the
     /// raw values the model was made from; `null` for the one-stride model).
     pub stride_mean: Option<Vec<f64>>,
-    /// With `strideModel` "mean": the SD across the cycles at each stride frame (`null` for
-    /// the one-stride model).
+    /// With `strideModel` "mean": the SD across the whole cycles at each stride frame (the
+    /// partial cycles at the clip's ends left out of it; `null` for the one-stride model).
     pub stride_sd: Option<Vec<f64>>,
+    /// With `strideModel` "mean": how many whole cycles the mean and the SD rest on (`null`
+    /// for the one-stride model).
+    pub stride_cycles: Option<usize>,
+    /// With `strideModel` "mean": how many parts of cycles at the clip's ends the mean
+    /// averages besides (left out of the SD; `null` for the one-stride model).
+    pub stride_partial_cycles: Option<usize>,
 }
 
 /// A stance: foot strike to foot off, 0-based file frames (the count `firstRow` uses).
@@ -188,6 +194,8 @@ gaitwave::serialize_with_id!(
     raw => "raw" as crate::wire::Numbers,
     stride_mean => "strideMean" as crate::wire::OptionalNumbers,
     stride_sd => "strideSd" as crate::wire::OptionalNumbers,
+    stride_cycles => "strideCycles",
+    stride_partial_cycles => "stridePartialCycles",
 );
 
 /// One leg of the rig as the JS API reports it: `leg`, `points`, `measured`, then its events'
@@ -393,6 +401,8 @@ pub fn summary(analysis: &Analysis) -> AnalysisSummary<'_> {
             raw: &sa.signal.values,
             stride_mean: sa.mean_stride.as_ref().map(|m| m.mean.clone()),
             stride_sd: sa.mean_stride.as_ref().map(|m| m.sd.clone()),
+            stride_cycles: sa.mean_stride.as_ref().map(|m| m.cycles),
+            stride_partial_cycles: sa.mean_stride.as_ref().map(|m| m.partial_cycles),
         })
         .collect();
     let measured: Vec<Leg> = analysis
@@ -588,7 +598,9 @@ mod tests {
                 "filledFrames",
                 "raw",
                 "strideMean",
-                "strideSd"
+                "strideSd",
+                "strideCycles",
+                "stridePartialCycles"
             ]
         );
         // A model's signal has the model JSON's fields, in its order.

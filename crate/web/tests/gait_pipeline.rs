@@ -201,9 +201,78 @@ fn mean_stride_model_on_the_horse_clips() {
             json["meanCycles"].as_array().unwrap().len(),
             mean.mean_cycles.len()
         );
-        let back = gaitwave::export::json::from_json(&gaitwave::export::json::to_json(&mean.model))
-            .unwrap();
+        // Each signal's spread: the SD across the whole cycles, their count, the partial
+        // cycles at the ends left out of it (docs/gait-events.md, section 5).
+        for (sa, js) in mean.signals.iter().zip(json["signals"].as_array().unwrap()) {
+            let ms = sa.mean_stride.as_ref().unwrap();
+            assert_eq!(js["strideCycles"].as_u64(), Some(ms.cycles as u64));
+            assert_eq!(
+                js["stridePartialCycles"].as_u64(),
+                Some(ms.partial_cycles as u64)
+            );
+            assert!(
+                ms.cycles >= 2 && ms.cycles + ms.partial_cycles >= 3,
+                "{stem}: {ms:?}"
+            );
+        }
+        let json_text = gaitwave::export::json::to_json(&mean.model);
+        let back = gaitwave::export::json::from_json(&json_text).unwrap();
         assert_eq!(back.stride_model, StrideModel::Mean);
+        // The model JSON carries every signal's mean and SD, read back as written.
+        let spread = &back.events.as_ref().unwrap().spread;
+        assert_eq!(spread.len(), mean.signals.len(), "{stem}");
+        for (sp, sa) in spread.iter().zip(&mean.signals) {
+            let ms = sa.mean_stride.as_ref().unwrap();
+            assert_eq!(sp.signal, sa.signal.id.name);
+            assert_eq!((&sp.mean, &sp.sd), (&ms.mean, &ms.sd));
+            assert_eq!(
+                (sp.cycles, sp.partial_cycles),
+                (ms.cycles, ms.partial_cycles)
+            );
+        }
+        // A document written before the spread was recorded still reads, without it.
+        let mut old: serde_json::Value = serde_json::from_str(&json_text).unwrap();
+        old["events"].as_object_mut().unwrap().remove("spread");
+        let old = gaitwave::export::json::from_json(&old.to_string()).unwrap();
+        assert!(old.events.as_ref().unwrap().spread.is_empty());
+        assert_eq!(old.signals, back.signals);
+        // A spread that does not fit the model is refused.
+        let mut bad: serde_json::Value = serde_json::from_str(&json_text).unwrap();
+        bad["events"]["spread"][0]["sd"][0] = serde_json::json!(-1.0);
+        let e = gaitwave::export::json::from_json(&bad.to_string())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("events.spread"), "{e}");
+        // The CSV lays the mean and the SD over the clip, as it lays the conditioned stride.
+        let csv = gaitwave::export::csv::to_csv(&mean);
+        assert!(
+            csv.contains(&format!(
+                "SD across the {} whole cycles",
+                mean.signals[0].mean_stride.as_ref().unwrap().cycles
+            )),
+            "{stem}"
+        );
+        let rows: Vec<Vec<&str>> = csv
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .map(|l| l.split(',').collect())
+            .collect();
+        for (sa, sm) in mean.signals.iter().zip(&mean.model.signals).take(3) {
+            let ms = sa.mean_stride.as_ref().unwrap();
+            let unit = if sm.id.unit == "deg" { "deg" } else { "px" };
+            for (stage, values) in [("stride_mean", &ms.mean), ("stride_sd", &ms.sd)] {
+                let name = format!("{}.{stage}_{unit}", sm.id.name);
+                let c = rows[0]
+                    .iter()
+                    .position(|h| *h == name)
+                    .unwrap_or_else(|| panic!("{name}"));
+                for (f, row) in rows[1..].iter().enumerate() {
+                    let i = (f as i64 - sm.start_frame as i64).rem_euclid(values.len() as i64);
+                    let v: f64 = row[c].parse().unwrap();
+                    assert_eq!(v, values[i as usize], "{name} frame {f}");
+                }
+            }
+        }
         // The model JSON records the events in kept frames, startFrame's count.
         let events = mean.model.events.as_ref().unwrap();
         assert_eq!(back.events.as_ref(), Some(events));
@@ -796,4 +865,40 @@ fn weak_repetition_with_long_gaps_is_a_warning() {
     .unwrap();
     let err = analyze(&table, &plain).unwrap_err().to_string();
     assert!(err.starts_with("no clear stride"), "{err}");
+}
+
+/// The SD of a mean stride rests on the whole cycles only. On JONES the first frame's SD was
+/// 7.1 deg against 1.6 to 3.6 for the next frames; without the partial cycles it is 7.7: the
+/// spread there is the whole strides' own. Frame 0 is the left hind's strike, where the left
+/// fore's withers angle rises up to 15 deg a frame (the fore foot leaving), so the events'
+/// half a frame of timing is several degrees there (82 and 99 deg in two strides).
+#[test]
+fn the_spread_rests_on_whole_cycles() {
+    let text = horse(CLIPS[0].0);
+    let a = analyze(&text, &settings("mean")).unwrap();
+    let kin = &a.kinematics;
+    let kept = kin.first_row..kin.first_row + kin.frames();
+    let cycle = a.stride_proposal.unwrap().mean_cycle_frames;
+    let phase = a.gait.stride_phase(kept, cycle).unwrap();
+    let sa = &a.signals[0];
+    let samples = phase
+        .stride_samples(&sa.signal.values, a.stride_frames)
+        .unwrap();
+    // The SD every stride would give, the partial ones too: what the result gave before.
+    let sd_all = |j: usize| {
+        let v: Vec<f64> = samples.rows.iter().filter_map(|r| r[j]).collect();
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
+    };
+    let ms = sa.mean_stride.as_ref().unwrap();
+    println!(
+        "{}: {} whole cycles, {} partial; SD at frames 0-4 with the partial cycles {:?}, whole cycles only {:?}",
+        sa.signal.id.name,
+        ms.cycles,
+        ms.partial_cycles,
+        (0..5).map(|j| (sd_all(j) * 10.0).round() / 10.0).collect::<Vec<_>>(),
+        ms.sd[..5].iter().map(|s| (s * 10.0).round() / 10.0).collect::<Vec<_>>()
+    );
+    assert_eq!(ms.cycles, samples.whole.iter().filter(|&&w| w).count());
+    assert_eq!(ms.cycles + ms.partial_cycles, samples.rows.len());
 }

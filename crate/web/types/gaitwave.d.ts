@@ -158,6 +158,22 @@ export interface ModelEvents {
   legs: ModelLegEvents[];
   /** The cycles the mean stride averaged, `[start, end)` (empty for one stride). */
   meanCycles: [number, number][];
+  /** With a mean stride, each signal's mean stride and its spread (absent for one stride and in older documents). */
+  spread?: ModelSignalSpread[];
+}
+
+/** One signal's mean stride and its SD across the clip's whole cycles, as a model records them. */
+export interface ModelSignalSpread {
+  /** The model signal's name. */
+  signal: string;
+  /** The mean stride, one value per stride frame from the model's start. */
+  mean: number[];
+  /** The SD across the whole cycles at each stride frame. */
+  sd: number[];
+  /** The whole cycles the SD rests on. */
+  cycles: number;
+  /** The parts of cycles at the clip's ends the mean averages besides (not in the SD). */
+  partialCycles: number;
 }
 
 /** A model as the calls take it: what `Model` holds, the fields a reader defaults optional. */
@@ -279,8 +295,12 @@ export interface Signal extends SignalIdentity {
   raw: number[];
   /** With `strideModel: "mean"`, the mean stride per frame; else null. */
   strideMean: number[] | null;
-  /** With `strideModel: "mean"`, the SD across cycles per frame; else null. */
+  /** With `strideModel: "mean"`, the SD across the whole cycles per frame (the partial cycles at the clip's ends left out); else null. */
   strideSd: number[] | null;
+  /** With `strideModel: "mean"`, the whole cycles the mean and the SD rest on; else null. */
+  strideCycles: number | null;
+  /** With `strideModel: "mean"`, the parts of cycles at the clip's ends the mean averages besides (not in the SD); else null. */
+  stridePartialCycles: number | null;
 }
 
 /** A stance (foot strike to foot off), or a cycle a mean stride averaged: 0-based file frames. */

@@ -15,6 +15,12 @@
 //! | `reconstructed` | the K-term series `y((f - s) / fps)`, bias not added: the model against `conditioned` |
 //! | `synthesized` | `b + y((f - s) / fps)`: the model's walk against `raw`, as `synthesize` gives it |
 //!
+//! With a mean-stride model (`strideModel` "mean") each signal has two more columns after its
+//! four, `<signal>.stride_mean_<unit>` and `<signal>.stride_sd_<unit>`: the mean stride the
+//! model was made from and its SD across the clip's whole cycles, laid over the clip as
+//! `conditioned` is (`mean[(f - s) mod L]`); a `#` line says how many whole cycles the SD
+//! rests on and how many partial ones the mean averages besides.
+//!
 //! A neck-and-head chain's signals (`head.<point>.angle`) are columns like the legs'; the head
 //! has no twin and no stance column. A leg that was not tracked but gets a half-stride twin of its opposite leg adds one
 //! `<twin signal>.synthesized_<unit>` column per signal. Last, each leg whose foot gave gait
@@ -56,6 +62,18 @@ pub fn to_csv(analysis: &Analysis) -> String {
         out.push_str(&line);
         out.push('\n');
     }
+    // A mean stride's spread: what its columns rest on, said once (every signal's counts are
+    // the clip's strides, the same for all).
+    if let Some(ms) = analysis
+        .signals
+        .iter()
+        .find_map(|sa| sa.mean_stride.as_ref())
+    {
+        out.push_str(&format!(
+            "# <signal>.stride_mean_<unit>, <signal>.stride_sd_<unit>: the mean stride the model was made from and its SD across the {} whole cycles (the mean also averages {} partial cycles at the clip's ends, left out of the SD), laid over the clip as conditioned is: mean[(f - s) mod L]\n",
+            ms.cycles, ms.partial_cycles
+        ));
+    }
 
     let mut header = vec!["time_s".to_string()];
     let mut columns: Vec<Vec<f64>> = Vec::new();
@@ -84,6 +102,24 @@ pub fn to_csv(analysis: &Analysis) -> String {
                 .map(|f| model.value(sm, f as f64 / fps, 0.0))
                 .collect(),
         );
+        if let Some(ms) = &sa.mean_stride {
+            header.extend(
+                ["stride_mean", "stride_sd"]
+                    .iter()
+                    .map(|stage| format!("{}.{stage}_{unit}", sm.id.name)),
+            );
+            for v in [&ms.mean, &ms.sd] {
+                let n = v.len().max(1) as i64;
+                columns.push(
+                    (0..frames)
+                        .map(|f| {
+                            let i = (f as i64 - s).rem_euclid(n) as usize;
+                            v.get(i).copied().unwrap_or(f64::NAN)
+                        })
+                        .collect(),
+                );
+            }
+        }
     }
     for v in voices(model).into_iter().filter(|v| v.delay_s != 0.0) {
         header.push(format!(

@@ -21,7 +21,9 @@ use crate::error::{Error, Result};
 use crate::harmonics::HarmonicEdit;
 use crate::kinematics::{SignalId, SignalKind};
 use crate::limits::StrideModel;
-use crate::model::{GaitModel, ModelEvents, ModelLegEvents, SignalModel, MODEL_FORMAT};
+use crate::model::{
+    GaitModel, ModelEvents, ModelLegEvents, SignalModel, SignalSpread, MODEL_FORMAT,
+};
 
 /// The value of the document's `schema` field.
 pub const SCHEMA: &str = "gaitwave-model";
@@ -70,7 +72,7 @@ fn events_node(e: &ModelEvents) -> Node<'_> {
             ("cycles", pairs(&l.cycles)),
         ])
     });
-    object(vec![
+    let mut members = vec![
         (
             "gait",
             e.gait.as_deref().map_or(Node::new(Json::Null), string),
@@ -79,7 +81,22 @@ fn events_node(e: &ModelEvents) -> Node<'_> {
         ("foreLagFraction", opt_num(e.fore_lag_fraction)),
         ("legs", array(legs.collect())),
         ("meanCycles", pairs(&e.mean_cycles)),
-    ])
+    ];
+    // Written only with a mean stride: documents without it read as before.
+    if !e.spread.is_empty() {
+        let list = |v: &[f64]| array(v.iter().map(|&x| num(x)).collect());
+        let spread = e.spread.iter().map(|sp| {
+            object(vec![
+                ("signal", string(&sp.signal)),
+                ("mean", list(&sp.mean)),
+                ("sd", list(&sp.sd)),
+                ("cycles", uint(sp.cycles)),
+                ("partialCycles", uint(sp.partial_cycles)),
+            ])
+        });
+        members.push(("spread", array(spread.collect())));
+    }
+    object(members)
 }
 
 /// The model as pretty-printed JSON (numbers written so that they read back exactly;
@@ -260,7 +277,11 @@ const EVENTS_FIELDS: &[&str] = &[
     "foreLagFraction",
     "legs",
     "meanCycles",
+    "spread",
 ];
+
+/// One signal's spread's fields.
+const SPREAD_FIELDS: &[&str] = &["signal", "mean", "sd", "cycles", "partialCycles"];
 
 /// One leg's events' fields.
 const LEG_EVENTS_FIELDS: &[&str] = &["leg", "dutyFactor", "stances", "cycles"];
@@ -292,6 +313,18 @@ fn read_signal(v: &Node) -> JResult<SignalModel> {
     })
 }
 
+/// One signal's spread in the document's events.
+fn spread(v: &Node) -> JResult<SignalSpread> {
+    let f: Fields = v.fields("struct SignalSpread", SPREAD_FIELDS, true)?;
+    Ok(SignalSpread {
+        signal: f.get("signal")?.str()?.to_string(),
+        mean: f.get("mean")?.list(Node::f64)?,
+        sd: f.get("sd")?.list(Node::f64)?,
+        cycles: f.get("cycles")?.usize()?,
+        partial_cycles: f.get("partialCycles")?.usize()?,
+    })
+}
+
 /// The gait events of the document.
 fn read_events(v: &Node) -> JResult<ModelEvents> {
     let f = v.fields("struct ModelEvents", EVENTS_FIELDS, true)?;
@@ -310,6 +343,7 @@ fn read_events(v: &Node) -> JResult<ModelEvents> {
         fore_lag_fraction: f.opt("foreLagFraction", Node::f64)?,
         legs: f.get("legs")?.list(leg)?,
         mean_cycles: f.get("meanCycles")?.list(Node::pair)?,
+        spread: f.opt("spread", |v| v.list(spread))?.unwrap_or_default(),
     })
 }
 
@@ -582,6 +616,13 @@ mod tests {
                 cycles: vec![],
             }],
             mean_cycles: vec![[0, 24]],
+            spread: vec![SignalSpread {
+                signal: "x".into(),
+                mean: vec![1.5, -2.0e-9],
+                sd: vec![0.25, 0.0],
+                cycles: 3,
+                partial_cycles: 2,
+            }],
         });
         for m in [plain, m] {
             let doc = Document {

@@ -22,7 +22,7 @@ pub use cycles::{
     classify, limb_phases, name_gait, phase_between, Cycle, Gait, GaitName, LegEvents, LimbPhases,
     Phase,
 };
-pub use phase::StridePhase;
+pub use phase::{StridePhase, StrideSamples};
 pub use stance::{
     detect_events, detect_foot_events, detect_stances, estimate_ground_speed, CutStances,
     FootEvents, Stance, StanceOptions, StanceUncertainty, AMBIGUOUS_EVENT_FRAMES,

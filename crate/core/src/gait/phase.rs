@@ -192,18 +192,18 @@ impl StridePhase {
             .collect()
     }
 
-    /// The mean stride of `values` (the kept frames): sample `j` of `stride_frames` is the
-    /// mean, over every stride of the clip (the partial ones at its ends too), of the signal
-    /// at phase `k + j / stride_frames` (a cubic through the neighbouring frames where that
-    /// falls between frames), with the sample SD across them; the closing value is the same
-    /// at `j = stride_frames`. Its `cycles` is the fewest strides any sample rests on.
+    /// Every stride's samples of `values` (the kept frames): row `i` is stride
+    /// `first_stride + i`, its sample `j` of `stride_frames + 1` the signal at phase
+    /// `k + j / stride_frames` (a cubic through the neighbouring frames where that falls
+    /// between frames), `None` where that phase lies outside the clip. A stride is whole when
+    /// all its samples lie inside the clip; the first and the last are usually parts.
     ///
     /// # Errors
     ///
     /// [`Error::Setting`] for a stride under two frames; [`Error::Analysis`] when `values`
-    /// are not the kept frames the phase was made for, or a value the mean needs is not
+    /// are not the kept frames the phase was made for, or a value the samples need is not
     /// finite.
-    pub fn mean_stride(&self, values: &[f64], stride_frames: usize) -> Result<MeanStride> {
+    pub fn stride_samples(&self, values: &[f64], stride_frames: usize) -> Result<StrideSamples> {
         let l = stride_frames;
         if l < 2 {
             return Err(Error::setting(
@@ -220,35 +220,112 @@ impl StridePhase {
         }
         let (lo, hi) = self.clip_span();
         let last = self.frames.saturating_sub(1) as f64;
-        let mut mean = Vec::with_capacity(l + 1);
-        let mut sd = Vec::with_capacity(l + 1);
-        let mut fewest = usize::MAX;
-        for j in 0..=l {
-            let u = j as f64 / l as f64;
-            let mut samples = Vec::new();
-            let mut k = (lo - u).ceil();
-            while k + u <= hi {
-                // At the clip's first and last frame the inverse may miss by a rounding error.
-                let x = self.frame_at(k + u).clamp(0.0, last);
+        // The strides that hold a sample: from the one holding the first frame's phase to the
+        // one holding the last's.
+        let first = lo.floor();
+        let count = (hi.floor() - first) as usize + 1;
+        let mut rows = vec![vec![None; l + 1]; count];
+        for (i, row) in rows.iter_mut().enumerate() {
+            let k = first + i as f64;
+            for (j, cell) in row.iter_mut().enumerate() {
+                let phase = k + j as f64 / l as f64;
+                // A sample counts when its phase lies within the clip's (to a rounding error
+                // at the ends, where the inverse may miss).
+                if phase < lo - 1e-9 || phase > hi + 1e-9 {
+                    continue;
+                }
+                let x = self.frame_at(phase).clamp(0.0, last);
                 let v = cubic_at(values, x).ok_or_else(|| {
                     Error::analysis("the mean stride crosses a value that is missing")
                 })?;
-                samples.push(v);
-                k += 1.0;
+                *cell = Some(v);
             }
-            fewest = fewest.min(samples.len());
-            let (m, s) = super::cycles::mean_sd(&samples);
+        }
+        let whole = rows.iter().map(|r| r.iter().all(Option::is_some)).collect();
+        Ok(StrideSamples {
+            first_stride: first as i64,
+            rows,
+            whole,
+        })
+    }
+
+    /// The mean stride of `values` (the kept frames): sample `j` of `stride_frames` is the
+    /// mean, over every stride of the clip (the partial ones at its ends too, which hold the
+    /// sample), of the signal at phase `k + j / stride_frames`
+    /// ([`StridePhase::stride_samples`]); the closing value is the same at
+    /// `j = stride_frames`. The SD is across the whole strides only (`cycles` of them, about
+    /// their own mean): the partial strides at the clip's ends are left out of it, since
+    /// their timing is run on at the mean cycle past the last event and the tracks there are
+    /// the clip's poorest (on JONES they made the first frame's SD 7.1 deg against 1.7 to 3
+    /// deg for the next frames).
+    ///
+    /// # Errors
+    ///
+    /// As [`StridePhase::stride_samples`]; [`Error::Analysis`] when a sample rests on no
+    /// stride.
+    pub fn mean_stride(&self, values: &[f64], stride_frames: usize) -> Result<MeanStride> {
+        let samples = self.stride_samples(values, stride_frames)?;
+        samples.mean_stride(None)
+    }
+}
+
+/// A signal sampled stride by stride at the stride's phase ([`StridePhase::stride_samples`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StrideSamples {
+    /// The first row's stride number (a reference strike at each whole phase).
+    pub first_stride: i64,
+    /// Per stride, its `L + 1` samples (`None` outside the clip).
+    pub rows: Vec<Vec<Option<f64>>>,
+    /// Per stride, whether all its samples lie inside the clip.
+    pub whole: Vec<bool>,
+}
+
+impl StrideSamples {
+    /// The mean stride of the rows but row `left_out` (when given): the mean over every row
+    /// holding each sample, the SD across the whole rows, `cycles` the whole rows used and
+    /// `partial_cycles` the parts of strides used.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Analysis`] when a sample rests on no row.
+    pub fn mean_stride(&self, left_out: Option<usize>) -> Result<MeanStride> {
+        let l1 = self.rows.first().map_or(0, Vec::len);
+        let used = |i: usize| Some(i) != left_out;
+        let mut mean = Vec::with_capacity(l1);
+        let mut sd = Vec::with_capacity(l1);
+        for j in 0..l1 {
+            let all: Vec<f64> = (0..self.rows.len())
+                .filter(|&i| used(i))
+                .filter_map(|i| self.rows[i][j])
+                .collect();
+            let whole: Vec<f64> = (0..self.rows.len())
+                .filter(|&i| used(i) && self.whole[i])
+                .filter_map(|i| self.rows[i][j])
+                .collect();
+            let (m, _) = super::cycles::mean_sd(&all);
             mean.push(m.ok_or_else(|| Error::analysis("the events cover no stride"))?);
-            sd.push(s.unwrap_or(0.0));
+            sd.push(super::cycles::mean_sd(&whole).1.unwrap_or(0.0));
         }
         let closing = mean.pop().unwrap_or(0.0);
         sd.pop();
+        let cycles = (0..self.rows.len())
+            .filter(|&i| used(i) && self.whole[i])
+            .count();
+        let partial = (0..self.rows.len())
+            .filter(|&i| used(i) && !self.whole[i])
+            .count();
         Ok(MeanStride {
             mean,
             sd,
             closing,
-            cycles: fewest,
+            cycles,
+            partial_cycles: partial,
         })
+    }
+
+    /// The rows of whole strides, by index.
+    pub fn whole_strides(&self) -> Vec<usize> {
+        (0..self.rows.len()).filter(|&i| self.whole[i]).collect()
     }
 }
 

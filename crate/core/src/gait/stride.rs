@@ -110,8 +110,12 @@ pub struct MeanStride {
     /// The mean of the cycles' closing values (at the next strike): where the mean stride
     /// would go on to, for its seam.
     pub closing: f64,
-    /// How many cycles were averaged.
+    /// How many whole cycles were averaged: the SD rests on them (the JS signal's
+    /// `strideCycles`).
     pub cycles: usize,
+    /// How many parts of cycles (at the clip's ends) the mean averaged besides, left out of
+    /// the SD (the JS signal's `stridePartialCycles`; 0 for [`mean_stride`]).
+    pub partial_cycles: usize,
 }
 
 impl MeanStride {
@@ -196,6 +200,7 @@ pub fn mean_stride(
         sd,
         closing: closings.iter().sum::<f64>() / k,
         cycles: resampled.len(),
+        partial_cycles: 0,
     })
 }
 

@@ -42,6 +42,8 @@ impl ModelEvents {
                 })
                 .collect(),
             mean_cycles: mean_cycles.iter().map(|&(a, b)| [a, b]).collect(),
+            // The signals' spread is the pipeline's to add: the events do not know it.
+            spread: Vec::new(),
         })
     }
 }

@@ -125,6 +125,28 @@ pub struct ModelEvents {
     pub legs: Vec<ModelLegEvents>,
     /// The cycles the mean stride averaged, `[start, end)` (empty for one stride).
     pub mean_cycles: Vec<[usize; 2]>,
+    /// With a mean stride, each signal's mean stride and its spread across the clip's cycles
+    /// (empty for one stride, and in documents written before it was recorded).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub spread: Vec<SignalSpread>,
+}
+
+/// One signal's mean stride and its spread, as a model records them (docs/model-json.md):
+/// the raw values the model was made from, before conditioning.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct SignalSpread {
+    /// The signal's name (a model signal's `name`).
+    pub signal: String,
+    /// The mean stride, one value per stride frame from the model's start, in the signal's
+    /// unit.
+    pub mean: Vec<f64>,
+    /// The sample SD across the whole cycles at each stride frame.
+    pub sd: Vec<f64>,
+    /// The whole cycles the SD rests on.
+    pub cycles: usize,
+    /// The parts of cycles at the clip's ends the mean averages besides (not in the SD).
+    pub partial_cycles: usize,
 }
 
 /// One leg's events in a model.
@@ -583,6 +605,31 @@ impl GaitModel {
                     "events",
                     "duty factors and the fore lag must be fractions from 0 to 1".to_string(),
                 );
+            }
+            for sp in &e.spread {
+                let fits = sp.mean.len() == self.stride_frames && sp.sd.len() == sp.mean.len();
+                let finite = sp.mean.iter().all(|v| v.is_finite())
+                    && sp.sd.iter().all(|v| v.is_finite() && *v >= 0.0);
+                if !fits || !finite {
+                    return bad(
+                        "events.spread",
+                        format!(
+                            "\"{}\": the mean and the SD must hold strideFrames ({}) finite \
+                             numbers each, the SD none below 0",
+                            crate::chains::clip(&sp.signal),
+                            self.stride_frames
+                        ),
+                    );
+                }
+                if !self.signals.iter().any(|s| s.id.name == sp.signal) {
+                    return bad(
+                        "events.spread",
+                        format!(
+                            "names \"{}\", which is no signal of the model",
+                            crate::chains::clip(&sp.signal)
+                        ),
+                    );
+                }
             }
         }
         self.check_finite()
