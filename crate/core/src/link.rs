@@ -51,16 +51,22 @@
 //! a damaged or truncated deflate stream, a payload inflating past [`MAX_PAYLOAD_BYTES`],
 //! counts and lengths past the caps below, trailing bytes, non-finite numbers, and any model
 //! that [`GaitModel::validate`] refuses.
+//!
+//! # The code
+//!
+//! This file has the formats' constants and codes, the checks before a link is written and the
+//! calls; `link/write.rs` writes the payloads (rounding, varints, deflate, base64) and
+//! `link/read.rs` reads them back (base64, inflating under a cap, every read checked).
 
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
-use base64::Engine;
+mod read;
+mod write;
 
 use crate::chains::Leg;
 use crate::error::{Error, Result};
 use crate::kinematics::{SignalId, SignalKind};
-use crate::limits::StrideModel;
-use crate::model::{GaitModel, SignalModel, MODEL_FORMAT};
-use crate::rig::{Rig, RigLeg};
+use crate::model::GaitModel;
+use crate::rig::Rig;
+use write::{model_payload, pack, walk_payload};
 
 /// The format byte this version writes and reads.
 pub const LINK_FORMAT: u8 = 1;
@@ -195,68 +201,6 @@ fn opens(link: String) -> Result<String> {
     }
 }
 
-/// The payload of format 1: the model alone.
-fn model_payload(model: &GaitModel, options: &LinkOptions) -> Vec<u8> {
-    let r = model.repeats.max(1);
-    let h_max = (model.components / r).min(options.harmonics);
-    let mut w = Vec::new();
-    w.extend_from_slice(&model.fps.to_le_bytes());
-    put_u(&mut w, model.stride_frames as u64);
-    put_u(&mut w, model.repeats as u64);
-    put_u(&mut w, model.components as u64);
-    w.push(u8::from(model.thesis_exact) | u8::from(model.stride_model == StrideModel::Mean) << 1);
-    put_u(&mut w, h_max as u64);
-    put_u(&mut w, model.signals.len() as u64);
-    for s in &model.signals {
-        let leg_code = s.id.leg.map_or(0, leg_code);
-        let kind_code = kind_code(s.id.kind);
-        let standard =
-            s.id.leg
-                .is_some_and(|l| s.id.name == format!("{l}.{}.{}", s.id.joint, s.id.kind.name()));
-        let name_mode: u8 = if standard {
-            0
-        } else if s.id.name == s.id.joint {
-            1
-        } else {
-            2
-        };
-        let unit_default = s.id.unit == default_unit(s.id.kind);
-        w.push(leg_code | (kind_code << 3) | (name_mode << 5) | (u8::from(unit_default) << 7));
-        put_str(&mut w, &s.id.joint);
-        if name_mode == 2 {
-            put_str(&mut w, &s.id.name);
-        }
-        if !unit_default {
-            put_str(&mut w, &s.id.unit);
-        }
-        put_u(&mut w, s.start_frame as u64);
-        let step = step_for(s, r, h_max, options);
-        w.extend_from_slice(&(step as f32).to_le_bytes());
-        // Round with the step as stored, so that the decoder multiplies by the same number.
-        let step = f64::from(step as f32);
-        let q = |v: f64| (v / step).round() as i64;
-        put_s(&mut w, q(s.bias));
-        let a0 = coefficient(s, 0).0;
-        put_s(&mut w, q(a0));
-        let pairs: Vec<(i64, i64)> = (1..=h_max)
-            .map(|h| {
-                let (re, im) = coefficient(s, r * h);
-                (q(re), q(im))
-            })
-            .collect();
-        let kept = pairs
-            .iter()
-            .rposition(|&p| p != (0, 0))
-            .map_or(0, |i| i + 1);
-        put_u(&mut w, kept as u64);
-        for &(re, im) in &pairs[..kept] {
-            put_s(&mut w, re);
-            put_s(&mut w, im);
-        }
-    }
-    w
-}
-
 /// Encodes a model and the rig it walks on (format 2), with the default precision.
 ///
 /// # Errors
@@ -282,37 +226,6 @@ pub fn encode_walk(model: &GaitModel, rig: &Rig) -> Result<String> {
     opens(pack(LINK_FORMAT_WITH_RIG, &walk_payload(model, rig)))
 }
 
-/// The payload of format 2: the model, then the rig.
-fn walk_payload(model: &GaitModel, rig: &Rig) -> Vec<u8> {
-    let mut w = model_payload(model, &LinkOptions::default());
-    let q = |v: f64| (v.max(0.0) / RIG_STEP_PX).round() as u64;
-    // The head chain is one more entry of the legs' list, with its own code (5): a link
-    // without it reads as before.
-    let chains: Vec<&RigLeg> = rig.legs.iter().chain(&rig.head).collect();
-    put_u(&mut w, chains.len() as u64);
-    for l in chains {
-        w.push(leg_code(l.leg));
-        put_u(&mut w, l.points.len() as u64);
-        for p in &l.points {
-            put_str(&mut w, p);
-        }
-        for &len in &l.segment_px {
-            put_u(&mut w, q(len));
-        }
-    }
-    put_u(&mut w, q(rig.body_length_px));
-    put_u(&mut w, q(rig.body_width_px));
-    put_s(&mut w, (rig.speed_px_per_s / RIG_STEP_PX).round() as i64);
-    w
-}
-
-/// Format byte, deflate, base64.
-fn pack(format: u8, payload: &[u8]) -> String {
-    let mut bytes = vec![format];
-    bytes.extend(miniz_oxide::deflate::compress_to_vec(payload, 10));
-    URL_SAFE_NO_PAD.encode(bytes)
-}
-
 /// Decodes a link fragment (with or without a leading `#m=`, or a whole URL holding one).
 ///
 /// # Errors
@@ -328,167 +241,13 @@ pub fn decode(link: &str) -> Result<GaitModel> {
 ///
 /// As [`decode`], and a rig that does not validate ([`Rig::validate`]).
 pub fn decode_walk(link: &str) -> Result<(GaitModel, Option<Rig>)> {
-    let bad = |msg: String| Err(Error::setting("link", msg));
-    if link.len() > MAX_LINK_CHARS {
-        return bad(format!(
-            "is {} characters long, more than the {MAX_LINK_CHARS} a model link may have",
-            link.len()
-        ));
-    }
-    let mut text = link.trim();
-    if let Some(i) = text.rfind("#m=") {
-        text = &text[i + 3..];
-    } else if let Some(rest) = text.strip_prefix("m=") {
-        text = rest;
-    }
-    if let Some(i) = text.find('&') {
-        text = &text[..i];
-    }
-    // Some mailers and chat apps add padding or keep it: accept it.
-    let text = text.trim_end_matches('=');
-    if text.is_empty() {
-        return bad("is empty: it holds no model".into());
-    }
-    let bytes = match URL_SAFE_NO_PAD.decode(text) {
-        Ok(b) => b,
-        Err(e) => {
-            return bad(format!(
-                "is damaged (not URL-safe base64: {e}); copy the whole link again"
-            ))
-        }
-    };
-    let Some((&format, deflated)) = bytes.split_first() else {
-        return bad("is empty: it holds no model".into());
-    };
-    if format != LINK_FORMAT && format != LINK_FORMAT_WITH_RIG {
-        return bad(format!(
-            "has format {format}, this version of Gaitwave reads formats {LINK_FORMAT} and \
-             {LINK_FORMAT_WITH_RIG} (the link may come from a newer version, or be damaged)"
-        ));
-    }
-    let payload = match inflate(deflated, MAX_PAYLOAD_BYTES) {
-        Ok((p, used)) if used == deflated.len() => p,
-        Ok((_, used)) => {
-            return bad(format!(
-                "is damaged ({} bytes after the end of its compressed data)",
-                deflated.len() - used
-            ))
-        }
-        Err(status) => {
-            use miniz_oxide::inflate::TINFLStatus;
-            let why = match status {
-                TINFLStatus::HasMoreOutput => format!(
-                    "expands to more than {MAX_PAYLOAD_BYTES} bytes, more than any model link"
-                ),
-                TINFLStatus::FailedCannotMakeProgress | TINFLStatus::NeedsMoreInput => {
-                    "is truncated (its compressed data ends early); copy the whole link again"
-                        .to_string()
-                }
-                _ => "is damaged (its compressed data is invalid)".to_string(),
-            };
-            return bad(why);
-        }
-    };
-    let mut reader = Reader {
-        bytes: &payload,
-        pos: 0,
-    };
-    let model = read_payload(&mut reader)?;
-    let rig = if format == LINK_FORMAT_WITH_RIG {
-        Some(read_rig(&mut reader)?)
-    } else {
-        None
-    };
-    if reader.pos != reader.bytes.len() {
-        return Err(damaged(format!(
-            "{} unexpected bytes after the last {}",
-            reader.bytes.len() - reader.pos,
-            if rig.is_some() {
-                "rig dimension"
-            } else {
-                "signal"
-            }
-        )));
-    }
+    let (format, payload) = read::unpack(link)?;
+    let (model, rig) = read::model_and_rig(format, &payload)?;
     model.validate()?;
     if let Some(r) = &rig {
         r.validate()?;
     }
     Ok((model, rig))
-}
-
-/// Inflates raw deflate data into at most `limit` bytes, with how many input bytes the stream
-/// took (miniz_oxide's `decompress_to_vec_with_limit` does not say, so bytes after the stream
-/// would pass unseen); the same loop as that function's.
-fn inflate(
-    deflated: &[u8],
-    limit: usize,
-) -> std::result::Result<(Vec<u8>, usize), miniz_oxide::inflate::TINFLStatus> {
-    use miniz_oxide::inflate::core::{decompress, inflate_flags, DecompressorOxide};
-    use miniz_oxide::inflate::TINFLStatus;
-    let flags = inflate_flags::TINFL_FLAG_USING_NON_WRAPPING_OUTPUT_BUF;
-    let mut out = vec![0; deflated.len().saturating_mul(2).clamp(64, limit.max(64))];
-    let mut state = Box::<DecompressorOxide>::default();
-    let (mut used, mut out_pos) = (0, 0);
-    loop {
-        let (status, read, written) =
-            decompress(&mut state, &deflated[used..], &mut out, out_pos, flags);
-        used = (used + read).min(deflated.len());
-        out_pos += written;
-        match status {
-            TINFLStatus::Done => {
-                out.truncate(out_pos);
-                return Ok((out, used));
-            }
-            TINFLStatus::HasMoreOutput if out.len() < limit => {
-                let grown = out.len().saturating_mul(2).min(limit);
-                out.resize(grown, 0);
-            }
-            other => return Err(other),
-        }
-    }
-}
-
-/// Reads the rig block of a format 2 payload.
-fn read_rig(r: &mut Reader) -> Result<Rig> {
-    let len = |v: u64| v as f64 * RIG_STEP_PX;
-    let n_legs = r.count("the rig's leg count", Leg::WITH_HEAD.len())?;
-    let mut legs: Vec<RigLeg> = Vec::with_capacity(n_legs);
-    for i in 0..n_legs {
-        let leg = match r.u8("a rig leg's code")? {
-            c @ 1..=5 => Leg::WITH_HEAD[usize::from(c) - 1],
-            c => return Err(damaged(format!("rig leg {} has leg code {c}", i + 1))),
-        };
-        if legs.iter().any(|l| l.leg == leg) {
-            return Err(damaged(format!("the rig has leg {leg} twice")));
-        }
-        let n_points = r.count("a rig leg's point count", MAX_RIG_POINTS)?;
-        if n_points < 2 {
-            return Err(damaged(format!(
-                "rig leg {leg} has {n_points} points, fewer than 2"
-            )));
-        }
-        let points = (0..n_points)
-            .map(|_| r.str("a rig point's name"))
-            .collect::<Result<Vec<_>>>()?;
-        let segment_px = (1..n_points)
-            .map(|_| r.u("a segment length").map(len))
-            .collect::<Result<Vec<_>>>()?;
-        legs.push(RigLeg {
-            leg,
-            points,
-            segment_px,
-        });
-    }
-    let body_length_px = len(r.u("the body length")?);
-    let body_width_px = len(r.u("the body width")?);
-    let speed_px_per_s = r.s("the speed")? as f64 * RIG_STEP_PX;
-    Ok(Rig::from_chains(
-        legs,
-        body_length_px,
-        body_width_px,
-        speed_px_per_s,
-    ))
 }
 
 /// A leg's code in a link: 1 to 4 in [`Leg::ALL`] order, 5 the head chain.
@@ -516,77 +275,6 @@ fn default_unit(kind: SignalKind) -> &'static str {
     }
 }
 
-/// Bin `k`'s complex coefficient `amplitude e^(i phase)`, zero past the model's bins.
-fn coefficient(s: &SignalModel, k: usize) -> (f64, f64) {
-    match (s.amplitude.get(k), s.phase.get(k)) {
-        (Some(&a), Some(&p)) => (a * p.cos(), a * p.sin()),
-        _ => (0.0, 0.0),
-    }
-}
-
-/// The rounding step of one signal, in its unit.
-fn step_for(s: &SignalModel, r: usize, h_max: usize, options: &LinkOptions) -> f64 {
-    let step = match s.id.unit.as_str() {
-        "deg" => options.angle_step_deg,
-        "px" => options.length_step_px,
-        _ => {
-            let largest = (0..=h_max)
-                .map(|h| {
-                    let (re, im) = coefficient(s, r * h);
-                    re.abs().max(im.abs())
-                })
-                .fold(0.0f64, f64::max);
-            largest / 4096.0
-        }
-    };
-    // A step that f32 cannot hold, or that would overflow i64 for the bias, falls back.
-    let bias_ok = |st: f64| (s.bias.abs() / st) < 1e15;
-    if step.is_finite() && step as f32 > 0.0 && (step as f32).is_finite() && bias_ok(step) {
-        step
-    } else {
-        let fallback = (s.bias.abs() / 1e12).max(1e-6);
-        if (fallback as f32).is_finite() {
-            fallback
-        } else {
-            1.0
-        }
-    }
-}
-
-/// Appends an unsigned LEB128 varint.
-fn put_u(w: &mut Vec<u8>, mut v: u64) {
-    loop {
-        let byte = (v & 0x7f) as u8;
-        v >>= 7;
-        if v == 0 {
-            w.push(byte);
-            return;
-        }
-        w.push(byte | 0x80);
-    }
-}
-
-/// Appends a zigzag-signed varint.
-fn put_s(w: &mut Vec<u8>, v: i64) {
-    put_u(w, ((v << 1) ^ (v >> 63)) as u64);
-}
-
-/// Appends a length-prefixed UTF-8 string, cut (at a character boundary) to the cap.
-fn put_str(w: &mut Vec<u8>, s: &str) {
-    let mut end = s.len().min(MAX_STRING_BYTES);
-    while !s.is_char_boundary(end) {
-        end -= 1;
-    }
-    put_u(w, end as u64);
-    w.extend_from_slice(&s.as_bytes()[..end]);
-}
-
-/// A cursor over the inflated payload; every read checks the length.
-struct Reader<'a> {
-    bytes: &'a [u8],
-    pos: usize,
-}
-
 /// A signal's identity from its decoded fields (the encoder's inverse, also of the tests'
 /// random models).
 fn signal_id(
@@ -605,194 +293,16 @@ fn signal_id(
     }
 }
 
-/// An error about the payload's contents.
-fn damaged(what: impl std::fmt::Display) -> Error {
-    Error::setting("link", format!("is damaged: {what}"))
-}
-
-impl Reader<'_> {
-    fn take(&mut self, n: usize, what: &str) -> Result<&[u8]> {
-        let end = self
-            .pos
-            .checked_add(n)
-            .filter(|&e| e <= self.bytes.len())
-            .ok_or_else(|| damaged(format!("it ends inside {what}")))?;
-        let out = &self.bytes[self.pos..end];
-        self.pos = end;
-        Ok(out)
-    }
-
-    fn u8(&mut self, what: &str) -> Result<u8> {
-        Ok(self.take(1, what)?[0])
-    }
-
-    fn u(&mut self, what: &str) -> Result<u64> {
-        let mut v = 0u64;
-        for i in 0..10 {
-            let b = self.u8(what)?;
-            let bits = u64::from(b & 0x7f);
-            if i == 9 && bits > 1 {
-                break;
-            }
-            v |= bits << (7 * i);
-            if b & 0x80 == 0 {
-                return Ok(v);
-            }
-        }
-        Err(damaged(format!("{what} is not a valid number")))
-    }
-
-    fn count(&mut self, what: &str, max: usize) -> Result<usize> {
-        let v = self.u(what)?;
-        if v > max as u64 {
-            return Err(damaged(format!("{what} is {v}, more than {max}")));
-        }
-        Ok(v as usize)
-    }
-
-    fn s(&mut self, what: &str) -> Result<i64> {
-        let v = self.u(what)?;
-        Ok((v >> 1) as i64 ^ -((v & 1) as i64))
-    }
-
-    fn f64(&mut self, what: &str) -> Result<f64> {
-        let b = self.take(8, what)?;
-        let mut a = [0u8; 8];
-        a.copy_from_slice(b);
-        Ok(f64::from_le_bytes(a))
-    }
-
-    fn f32(&mut self, what: &str) -> Result<f32> {
-        let b = self.take(4, what)?;
-        let mut a = [0u8; 4];
-        a.copy_from_slice(b);
-        Ok(f32::from_le_bytes(a))
-    }
-
-    fn str(&mut self, what: &str) -> Result<String> {
-        let n = self.count(&format!("the length of {what}"), MAX_STRING_BYTES)?;
-        let b = self.take(n, what)?;
-        String::from_utf8(b.to_vec()).map_err(|_| damaged(format!("{what} is not UTF-8 text")))
-    }
-}
-
-/// Reads a whole payload into a model (not yet validated).
-fn read_payload(r: &mut Reader) -> Result<GaitModel> {
-    let fps = r.f64("fps")?;
-    let stride_frames = r.count("strideFrames", 100_000)?;
-    let repeats = r.count("repeats", 64)?;
-    let components = r.count("components", crate::settings::MAX_SAMPLES)?;
-    let flags = r.u8("the flags")?;
-    if flags > 3 {
-        return Err(damaged(format!("unknown flags {flags:#x}")));
-    }
-    let harmonics = r.count("the harmonic count", MAX_BINS)?;
-    if repeats == 0 {
-        return Err(damaged("repeats is 0"));
-    }
-    let bins = repeats * harmonics;
-    if bins > MAX_BINS {
-        return Err(damaged(format!(
-            "{harmonics} harmonics of {repeats} repeats make {bins} bins, more than {MAX_BINS}"
-        )));
-    }
-    if bins > components {
-        return Err(damaged(format!(
-            "{harmonics} harmonics of {repeats} repeats make {bins} bins, more than the model's {components} components"
-        )));
-    }
-    let n_signals = r.count("the signal count", MAX_SIGNALS)?;
-    if n_signals.saturating_mul(bins + 1) > MAX_TOTAL_BINS {
-        return Err(damaged(format!(
-            "{n_signals} signals of {} bins are more than {MAX_TOTAL_BINS} bins in all",
-            bins + 1
-        )));
-    }
-    let mut signals: Vec<SignalModel> = Vec::with_capacity(n_signals);
-    for i in 0..n_signals {
-        let at = |what: &str| format!("signal {}'s {what}", i + 1);
-        let tag = r.u8(&at("tag"))?;
-        let leg = match tag & 7 {
-            0 => None,
-            c @ 1..=5 => Some(Leg::WITH_HEAD[usize::from(c) - 1]),
-            c => return Err(damaged(format!("{} has leg code {c}", at("tag")))),
-        };
-        let kind = match (tag >> 3) & 3 {
-            0 => SignalKind::Angle,
-            1 => SignalKind::X,
-            2 => SignalKind::Y,
-            c => return Err(damaged(format!("{} has kind code {c}", at("tag")))),
-        };
-        let joint = r.str(&at("joint"))?;
-        let name = match ((tag >> 5) & 3, leg) {
-            (0, Some(l)) => format!("{l}.{joint}.{}", kind.name()),
-            (1, _) => joint.clone(),
-            (2, _) => r.str(&at("name"))?,
-            (c, _) => {
-                return Err(damaged(format!(
-                    "{} has name code {c} (without a leg)",
-                    at("tag")
-                )))
-            }
-        };
-        if signals.iter().any(|s| s.id.name == name) {
-            return Err(damaged(format!(
-                "two signals are named \"{}\"",
-                crate::chains::clip(&name)
-            )));
-        }
-        let unit = if tag >> 7 == 1 {
-            default_unit(kind).to_string()
-        } else {
-            r.str(&at("unit"))?
-        };
-        let start_frame = r.count(&at("startFrame"), MAX_START_FRAME)?;
-        let step = f64::from(r.f32(&at("step"))?);
-        if !(step.is_finite() && step > 0.0) {
-            return Err(damaged(format!("{} is {step}", at("step"))));
-        }
-        let bias = r.s(&at("bias"))? as f64 * step;
-        let a0 = r.s(&at("bin 0"))? as f64 * step;
-        let kept = r.count(&at("harmonic count"), harmonics)?;
-        let mut amplitude = vec![0.0; bins + 1];
-        let mut phase = vec![0.0; bins + 1];
-        amplitude[0] = a0.abs();
-        phase[0] = if a0 < 0.0 { std::f64::consts::PI } else { 0.0 };
-        for h in 1..=kept {
-            let re = r.s(&at("harmonics"))? as f64 * step;
-            let im = r.s(&at("harmonics"))? as f64 * step;
-            amplitude[repeats * h] = re.hypot(im);
-            phase[repeats * h] = im.atan2(re);
-        }
-        signals.push(SignalModel {
-            id: signal_id(name, leg, joint, kind, unit),
-            bias,
-            start_frame,
-            amplitude,
-            phase,
-        });
-    }
-    Ok(GaitModel {
-        format: MODEL_FORMAT,
-        fps,
-        stride_frames,
-        repeats,
-        components: bins,
-        thesis_exact: flags & 1 == 1,
-        stride_model: if flags & 2 == 2 {
-            StrideModel::Mean
-        } else {
-            StrideModel::One
-        },
-        signals,
-        // A link carries what plays the model; the events stay in the model JSON.
-        events: None,
-    })
-}
-
 #[cfg(test)]
 mod tests {
+    use base64::engine::general_purpose::URL_SAFE_NO_PAD;
+    use base64::Engine;
+
+    use super::write::{put_s, put_str, put_u, step_for};
     use super::*;
+    use crate::limits::StrideModel;
+    use crate::model::{SignalModel, MODEL_FORMAT};
+    use crate::rig::RigLeg;
 
     /// A small deterministic generator (xorshift64*), so that the property test needs no crate.
     struct Rng(u64);

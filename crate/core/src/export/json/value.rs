@@ -8,7 +8,7 @@
 //! that. It reads what serde_json reads, with serde_json's messages and positions: numbers
 //! exactly, by the standard library's correctly rounded parser (serde_json's `float_roundtrip`
 //! gave the same numbers), integers kept as integers as serde_json keeps them; the tests below
-//! compare the two. Writing is serde_json's own ([`write`]): its serializer ships in the
+//! compare the two. Writing is serde_json's own ([`write()`]): its serializer ships in the
 //! module anyway (the web package's wire), so the model JSON has no writer of its own.
 
 use std::borrow::Cow;
