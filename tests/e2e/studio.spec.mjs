@@ -37,8 +37,9 @@ test('the studio holds the slider, spectrum, series and walk on the first screen
   // The spectrum is large enough to point at one stem (50 harmonics).
   const sp = await page.locator(spectrum).boundingBox();
   expect(sp.width / 50 >= 8, `${sp.width / 50} px a stem`).toBeTruthy();
-  // The bin beside the slider.
-  expect(await page.textContent('#h-bin')).toMatch(/bin R·H = 5·50 = 250/);
+  // The bin beside the slider, for the H on screen (the build-up starts at H = 1 and steps up).
+  const [, h, bin] = /bin R·H = 5·(\d+) = (\d+)/.exec(await page.textContent('#h-bin'));
+  expect(Number(bin), `bin of H = ${h}`).toBe(5 * Number(h));
   await page.screenshot({ path: shots.path('studio-1440x900') });
 });
 
@@ -105,7 +106,9 @@ test('stems read out by pointer and keys, toggle with undo, and scale by a drag'
   await page.setViewportSize({ width: 1440, height: 900 });
   await goto('/');
   await ready(page);
-  await page.click('#walk-play');
+  await page.click('#walk-play'); // the walk paused (and the build-up stopped)
+  await slider(page).fill('50'); // every harmonic kept
+  await page.waitForFunction(() => document.getElementById('h-value').textContent === '50');
   // Hover: harmonic 2's cosine and the sum up to it are drawn, and the read-out names it.
   const series0 = await canvasData(page, 'studio-series');
   const stem2 = await stemAt(page, 2);
@@ -294,6 +297,8 @@ test('on a touch screen a tap reads out a stem and a chart, and never moves the 
   const page = await context.newPage();
   await page.goto(withTestSwitch(`${baseURL}/`));
   await ready(page);
+  await slider(page).fill('50'); // every harmonic kept (the build-up stops)
+  await page.waitForFunction(() => document.getElementById('h-value').textContent === '50');
   // First tap picks the stem (its read-out and cosine), the second turns it off.
   const stem = await stemAt(page, 3);
   await page.locator(spectrum).scrollIntoViewIfNeeded();

@@ -78,6 +78,8 @@ test('K slider changes the walk', async ({ page, goto, shots }) => {
   await page.click('#walk-play');
   await page.waitForTimeout(100);
   await drawnAfter(page, () => page.locator('#walk-time').fill('0.7'));
+  // All 50 harmonics (the page opens building up from one).
+  await drawnAfter(page, () => page.locator('#k-slider').fill('250'));
   const full = await pixels(page, 'walk-side');
   await drawnAfter(page, () => page.locator('#k-slider').fill('5'));
   expect(await pixels(page, 'walk-side'), '1 harmonic walks differently from 50').not.toBe(full);

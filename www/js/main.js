@@ -6,9 +6,10 @@
 // controls' events controls.js's, and what each control asks of the controller handlers.js's.
 
 import { analyst } from './analyst.js';
+import { buildUp, START_H } from './buildup.js';
 import { animalName, comparer } from './compare.js';
 import { wire } from './controls.js';
-import { lookup, placeCharts } from './dom.js';
+import { $, lookup, placeCharts } from './dom.js';
 import { historySteps } from './edits.js';
 import { exporters } from './exports.js';
 import { fetchDemo } from './files.js';
@@ -244,7 +245,16 @@ async function main() {
     if (!shown) notice = dom.errorText.textContent;
   }
   if (!shown) ({ shown, notice = notice } = await keeping.restore(open));
-  if (!shown) await loadDemo();
+  // The demo at a first start builds the series up before the student touches anything
+  // (buildup.js: H from 1, a harmonic a second); a view in the address (its K) or the work
+  // kept from the last visit is shown as it was.
+  const building = buildUp({ slider: dom.studio.hSlider, button: $('buildup-play'), line: $('buildup-line') });
+  if (!shown) {
+    const fresh = opening.k == null;
+    if (fresh) app.k = app.settings.repeats * START_H;
+    await loadDemo();
+    if (fresh && app.result) building.play();
+  }
   if (notice) {
     ui.showError(dom, notice);
     restoreAddress();

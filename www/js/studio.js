@@ -21,6 +21,10 @@ const SAMPLES = 256;
 /** A pointer moved this far (CSS px) vertically on a stem drags its amplitude. */
 const DRAG_PX = 4;
 
+/** What the blue partial sum holds, in words: the mean alone, harmonic 1, or harmonics 1 to H. */
+export const sumWords = (h) =>
+  h === 0 ? 'the mean alone (no harmonic yet)' : h === 1 ? 'the mean and harmonic 1' : `the sum of the mean and harmonics 1 to ${h}`;
+
 /** The stride harmonics H that K bins of an R-repeat model hold. */
 export const harmonicsOf = (k, repeats) => Math.floor(k / Math.max(1, repeats));
 
@@ -84,7 +88,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
       `With H = ${h} harmonics the series misses the signal by ${fmt(c.rms[h])} ${st.unit} RMS and holds ` +
       `${fmt(c.energyPct[h])} % of its energy; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %.`;
     s.seriesCaption.textContent =
-      `Grey: ${st.name} over one stride of ${st.strideFrames} frames; blue: the sum of the mean and harmonics 1 to ${h}` +
+      `Grey: ${st.name} over one stride of ${st.strideFrames} frames; blue: ${sumWords(h)}` +
       `; orange, a focused harmonic alone (on the mean); green dashed, the sum up to it.`;
     hooks.set('harmonics', h, s.hSlider);
   }

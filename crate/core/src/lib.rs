@@ -90,6 +90,7 @@ pub mod rig;
 pub mod settings;
 pub mod sort;
 pub mod spectrum;
+pub mod study;
 pub mod synthesis;
 #[cfg(any(test, feature = "testing"))]
 pub mod testing;
