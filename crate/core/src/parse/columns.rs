@@ -2,26 +2,11 @@
 //! columns, the named columns, one column's values, the individual to take, and the column
 //! numbers and shortened names of messages.
 
+use super::message::{col_number, shorten};
 use super::number::Numbers;
 use super::tokenize::Row;
 use super::MAX_ROWS;
 use crate::error::{Error, Result};
-
-/// A 0-based column index as the 1-based column number of messages.
-pub(crate) fn col_number(col: usize) -> u64 {
-    u64::try_from(col).unwrap_or(u64::MAX).saturating_add(1)
-}
-
-/// Text cut to at most `max` characters (an ellipsis marks the cut), for messages.
-pub(crate) fn shorten(text: &str, max: usize) -> String {
-    if text.chars().count() <= max {
-        text.to_owned()
-    } else {
-        let mut s: String = text.chars().take(max).collect();
-        s.push('…');
-        s
-    }
-}
 
 /// Checks data rows against the header width: a longer row is an error, a shorter one is read
 /// with missing trailing values and reported in `warnings`.

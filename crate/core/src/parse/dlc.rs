@@ -12,7 +12,8 @@
 
 use std::collections::HashMap;
 
-use super::columns::{check_row_widths, choose_individual, col_number, plain_name, shorten};
+use super::columns::{check_row_widths, choose_individual, plain_name};
+use super::message::{col_number, shorten};
 use super::number::{is_missing, read_columns, Numbers};
 use super::tokenize::{Row, Table};
 use super::{Content, Layout, ParseOptions, Parsed};
@@ -175,7 +176,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
     }
 
     // Frame numbers, and the order of the rows.
-    let numbers = table.numbers();
+    let numbers = Numbers::of(&table);
     let mut frames = Vec::with_capacity(data.len());
     let mut from_images = false;
     for row in data {

@@ -44,6 +44,7 @@
 mod columns;
 mod detect;
 mod dlc;
+mod message;
 mod number;
 mod positions;
 mod signals;

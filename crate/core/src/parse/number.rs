@@ -1,8 +1,8 @@
 //! Cells as numbers: plain decimals read fast, a decimal comma where the delimiter allows it,
 //! the missing spellings (`NaN`), and errors that name the cell's line, column and header.
 
-use super::columns::{col_number, shorten};
-use super::tokenize::{trimmed, Row};
+use super::message::{col_number, shorten};
+use super::tokenize::{trimmed, Row, Table};
 use super::MAX_CELL_MAGNITUDE;
 use crate::error::{Error, Result};
 
@@ -17,6 +17,13 @@ pub(crate) struct Numbers {
 const OUT_OF_RANGE: &str = "a number too large (at most 1e100 in size)";
 
 impl Numbers {
+    /// The number reader for a table's delimiter: a decimal comma unless the delimiter is `,`.
+    pub fn of(table: &Table<'_>) -> Numbers {
+        Numbers {
+            decimal_comma: table.delimiter != b',',
+        }
+    }
+
     /// A cell's value: `NaN` when missing, an error naming line, column and header otherwise.
     ///
     /// `col` is 0-based; messages give it 1-based.

@@ -5,9 +5,9 @@
 
 use std::collections::HashMap;
 
-use super::columns::{
-    check_row_widths, col_number, column, frames_and_times, index_column, named_columns, shorten,
-};
+use super::columns::{check_row_widths, column, frames_and_times, index_column, named_columns};
+use super::message::{col_number, shorten};
+use super::number::Numbers;
 use super::tokenize::{Fields, Table};
 use super::{Content, Layout, Parsed};
 use crate::error::{Error, Result};
@@ -77,7 +77,7 @@ pub(crate) fn read(table: &Table) -> Result<Parsed> {
     let header = table.header();
     let data = table.rows.as_slice();
     check_row_widths(data, header.fields.len(), &mut warnings)?;
-    let numbers = table.numbers();
+    let numbers = Numbers::of(&table);
     let (frame_index, time_s) = frames_and_times(header, data, numbers)?;
 
     let mut points: Vec<Point> = Vec::new();

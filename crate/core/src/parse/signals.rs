@@ -7,6 +7,7 @@
 //! converted to degrees. Both [`ColumnKind::AngleDeg`].
 
 use super::columns::{check_row_widths, column, frames_and_times, named_columns};
+use super::number::Numbers;
 use super::tokenize::Table;
 use super::{Content, Layout, Parsed};
 use crate::error::{Error, Result};
@@ -34,7 +35,7 @@ pub(crate) fn read(table: &Table) -> Result<Parsed> {
     let mut warnings = Vec::new();
     let header = table.header();
     let data = table.rows.as_slice();
-    let numbers = table.numbers();
+    let numbers = Numbers::of(&table);
     let numeric = |c: &str| !c.is_empty() && numbers.value(c).is_ok_and(f64::is_finite);
     if header.fields.iter().all(numeric) {
         return Err(Error::parse(

@@ -7,7 +7,8 @@
 //! `<node>.score` is the likelihood; an empty score (a user-labelled instance) counts as 1
 //! where the point has x and y.
 
-use super::columns::{check_row_widths, choose_individual, col_number, shorten};
+use super::columns::{check_row_widths, choose_individual};
+use super::message::{col_number, shorten};
 use super::number::Numbers;
 use super::tokenize::{Row, Table};
 use super::{Content, Layout, ParseOptions, Parsed, MAX_ROWS};
@@ -134,7 +135,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
     let chosen_name = tracks.get(chosen).cloned().unwrap_or_default();
 
     // The chosen track's rows and their frame numbers.
-    let numbers = table.numbers();
+    let numbers = Numbers::of(&table);
     let frame_name = header.get(frame_col);
     let mut rows: Vec<(u64, &Row)> = Vec::new();
     for row in data.iter().filter(|r| r.get(track_col) == chosen_name) {

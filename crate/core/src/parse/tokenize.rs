@@ -3,7 +3,6 @@
 //! crate's for a text with them (quoted fields unescaped), with each row's line in the file and
 //! the size limits checked row by row.
 
-use super::number::Numbers;
 use super::{MAX_COLUMNS, MAX_ROWS};
 use crate::error::{Error, Result};
 
@@ -123,13 +122,6 @@ impl<'a> Table<'a> {
     /// The first row (the header for one-header-row layouts).
     pub fn header(&self) -> &Row<'a> {
         &self.header
-    }
-
-    /// The number reader for this table's delimiter.
-    pub fn numbers(&self) -> Numbers {
-        Numbers {
-            decimal_comma: self.delimiter != b',',
-        }
     }
 }
 
