@@ -175,3 +175,26 @@ test('every chart canvas, its name, read-out and menu entry come from the chart 
   expect(r.unnamed, 'every chart canvas is named by a title of the registry').toStrictEqual([]);
   expect(r.menu, 'the export menu is the registry\'s').toStrictEqual(r.expected);
 });
+
+test('the page\'s colours are the palette\'s: the stylesheet\'s first paint and the variables set at start', async ({ page, goto }) => {
+  // palette.js sets a CSS variable per palette colour at start; style.css declares those it
+  // uses with the same values for the paint before the module starts. A colour changed in the
+  // core's plot/palette.rs and not in style.css fails here.
+  await goto('/');
+  await ready(page);
+  const r = await page.evaluate(async () => {
+    const { palette } = await import('/pkg/gaitwave.js'); // the page's instance, started
+    const { cssVariable } = await import('/js/palette.js');
+    const swatches = palette();
+    const root = [...document.styleSheets].flatMap((s) => [...s.cssRules]).filter((rule) => rule.selectorText === ':root');
+    const declared = swatches
+      .map((s) => [s.name, s.hex, root.map((rule) => rule.style.getPropertyValue(cssVariable(s.name)).trim()).find(Boolean)])
+      .filter(([, , css]) => css);
+    const live = swatches.filter((s) => document.documentElement.style.getPropertyValue(cssVariable(s.name)) !== s.hex).map((s) => s.name);
+    return { declared, live, count: swatches.length };
+  });
+  expect(r.count).toBeGreaterThan(5);
+  expect(r.live, 'every palette colour set on the root at start').toStrictEqual([]);
+  expect(r.declared.map(([name]) => name), 'style.css uses the palette').toEqual(expect.arrayContaining(['ink', 'signal', 'model', 'accent', 'background']));
+  for (const [name, hex, css] of r.declared) expect(css, `style.css's ${name}`).toBe(hex);
+});

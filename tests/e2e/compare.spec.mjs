@@ -2,6 +2,7 @@
 // overlaid over a normalised stride and in their stride harmonics, with a legend naming the
 // three animals, and walk side by side; the blend of the first two walks as a model alone on
 // JONES's proportions, shares and exports.
+import { loadavg } from 'node:os';
 import { test, expect, ready, analyses, nextAnalysis, walkFrames, dataFile } from './fixtures.mjs';
 
 test('three horses overlaid, and their blend walks, shares and exports', async ({ page, goto, shots }) => {
@@ -81,4 +82,48 @@ test('a model file added to the compare panel walks beside the page\'s animal; a
   await page.setInputFiles('#compare-input', { name: 'bad-model.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
   await page.waitForFunction(() => !document.getElementById('error').hidden && /fps/.test(document.getElementById('error-text').textContent));
   await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'jones-model']);
+});
+
+test('timing: the compare charts redrawn in JS against one model crossing into wasm', async ({ page, goto }) => {
+  // docs/architecture.md, "Charts drawn in JS": the compare charts overlay several animals'
+  // models, which no Session holds, so a chart of the Rust stack would take them across the
+  // boundary at every redraw. Three animals' stride and harmonics charts are redrawn 100 times
+  // in JS (as calls, and with both canvases read back), against 100 calls taking one model
+  // into wasm (synthesize at one instant: nearly all of it the model's conversion). Printed,
+  // never asserted.
+  await goto('/');
+  await ready(page);
+  await page.click('#walk-play');
+  const r = await page.evaluate(async () => {
+    const pkg = await import('/pkg/gaitwave.js'); // the page's instance, started
+    const { drawStride, drawSpectrum, strideCurves } = await import('/js/compare-draw.js');
+    const text = await (await fetch('/samples/20210201_JONES_WALK_12_1612185743461.csv')).text();
+    const model = pkg.analyze(text, { fps: 15 }).model;
+    const c = Object.fromEntries(pkg.palette().map((s) => [s.name, s.hex]));
+    const api = { synthesize: (m, t) => pkg.synthesize(m, t) };
+    const entries = [c.signal, c.model, c.accent].map((colour) => ({ model, colour, curves: strideCurves(api, model) }));
+    const key = [...entries[0].curves.keys()][0];
+    const [a, b] = ['compare-chart', 'compare-spectrum'].map((id) => document.getElementById(id));
+    const time = (f) => {
+      const t0 = performance.now();
+      for (let i = 0; i < 100; i++) f();
+      return (performance.now() - t0) / 100;
+    };
+    const draw = () => (drawStride(a, entries, key, c), drawSpectrum(b, entries, key, c));
+    const read = () => [a, b].forEach((x) => x.getContext('2d').getImageData(0, 0, 1, 1));
+    const t = new Float64Array([0]);
+    return {
+      js: time(draw),
+      jsRead: time(() => (draw(), read())),
+      model: time(() => pkg.synthesize(model, t)),
+      signals: model.signals.length,
+      bins: model.signals[0].amplitude.length,
+    };
+  });
+  expect(r.signals).toBe(22);
+  const load = loadavg()[0].toFixed(2);
+  console.log(
+    `      compare redraw, 3 animals (mean of 100, load ${load}): JS ${r.js.toFixed(2)} ms (read back ${r.jsRead.toFixed(2)} ms); ` +
+      `one ${r.signals}-signal, ${r.bins}-bin model into wasm ${r.model.toFixed(2)} ms a call`,
+  );
 });

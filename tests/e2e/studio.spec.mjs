@@ -414,9 +414,11 @@ test('timing: slider step -> series and walk repainted; stem toggle and drag -> 
  */
 async function repaintTimes(page) {
   return page.evaluate(async () => {
-    const { Session } = await import('/pkg/gaitwave.js'); // the page's instance, started
+    const { palette, Session } = await import('/pkg/gaitwave.js'); // the page's instance, started
     const { fit } = await import('/js/canvas.js');
+    const { colours } = await import('/js/palette.js');
     const { drawSeries, drawSpectrum } = await import('/js/studio-draw.js');
+    const c = colours(palette());
     const text = await (await fetch('/samples/20210201_JONES_WALK_12_1612185743461.csv')).text();
     const session = new Session();
     session.load(text, { fps: 15 });
@@ -436,8 +438,8 @@ async function repaintTimes(page) {
     const read = (...cs) => cs.forEach((c) => c.getContext('2d').getImageData(0, 0, 1, 1));
     const ways = {
       js: (i, flush) => {
-        drawSpectrum(jsSpectrum, st, H, 1 + (i % H), []);
-        drawSeries(jsSeries, st, curves[i % H], H, 1 + (i % H));
+        drawSpectrum(jsSpectrum, st, H, 1 + (i % H), [], c);
+        drawSeries(jsSeries, st, curves[i % H], H, 1 + (i % H), c);
         if (flush) read(jsSpectrum, jsSeries);
       },
       rust: (i, flush) => {

@@ -9,7 +9,7 @@ import { fileURLToPath } from "node:url";
 import { dirname, join } from "node:path";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
-const { initSync, analyze, describe, synthesize, simdEnabled } = await import(
+const { initSync, analyze, describe, palette, synthesize, simdEnabled } = await import(
   join(root, "www", "pkg", "gaitwave.js")
 );
 initSync({ module: readFileSync(join(root, "www", "pkg", "gaitwave_bg.wasm")) });
@@ -161,4 +161,23 @@ test("strideModel mean: the cycles' mean stride with its SD, recorded in the mod
   const out = synthesize(mean.model, new Float64Array([0, 0.5]));
   assert.equal(out.length, mean.signals.length);
   assert.throws(() => analyze(clip("JONES"), { fps: 15, strideModel: "median" }), /strideModel/);
+});
+
+test("palette() lists every colour once as { name, hex, role }, plain data", () => {
+  const swatches = palette();
+  assert.ok(Array.isArray(swatches) && swatches.length > 5);
+  for (const s of swatches) {
+    assert.deepEqual(Object.keys(s), ["name", "hex", "role"]);
+    assert.match(s.name, /^[a-z][A-Za-z]*$/, "a camelCase name");
+    assert.match(s.hex, /^#[0-9a-f]{6}$/, `${s.name}: a lower-case #rrggbb`);
+    assert.ok(s.role.length > 10, `${s.name}: says what it is drawn for`);
+  }
+  assert.equal(new Set(swatches.map((s) => s.name)).size, swatches.length, "no name twice");
+  // The charts' own colours, as the page and a Node caller name them.
+  const hex = Object.fromEntries(swatches.map((s) => [s.name, s.hex]));
+  assert.equal(hex.background, "#ffffff");
+  assert.equal(hex.signal, "#1f77b4");
+  assert.equal(hex.model, "#e67300");
+  assert.deepEqual(JSON.parse(JSON.stringify(swatches)), swatches);
+  assert.deepEqual(palette(), swatches, "the same table every call");
 });

@@ -1,5 +1,6 @@
 // The compare panel's charts (compare.js): every compared animal's signal over one normalised
-// stride and its stride harmonics' amplitudes, each animal in its own colour, on 2-D canvases.
+// stride and its stride harmonics' amplitudes, each animal in its own colour, on 2-D canvases;
+// the axes box and labels in the palette's `muted` and `ink` (`c`: palette.js's `colours`).
 
 export const SAMPLES = 200;
 /** Stride harmonics shown in the spectrum overlay. */
@@ -22,10 +23,10 @@ export function strideCurves(api, model) {
 }
 
 /** Draws the curves of `key` of every entry on the canvas, 0 to 100 % of the stride. */
-export function drawStride(canvas, entries, key) {
+export function drawStride(canvas, entries, key, c) {
   const ctx = canvas.getContext('2d');
   const [w, h, pad] = [canvas.width, canvas.height, 40];
-  frame(ctx, w, h, pad);
+  frame(ctx, w, h, pad, c);
   const shown = entries.filter((e) => e.curves.has(key));
   const all = shown.flatMap((e) => Array.from(e.curves.get(key).values));
   if (all.length === 0) return;
@@ -48,16 +49,16 @@ export function drawStride(canvas, entries, key) {
 }
 
 /** Clears a canvas and draws the axes box, with the text style of the labels. */
-function frame(ctx, w, h, pad) {
+function frame(ctx, w, h, pad, c) {
   ctx.clearRect(0, 0, w, h);
-  ctx.strokeStyle = '#888';
+  ctx.strokeStyle = c.muted;
   ctx.strokeRect(pad, pad, w - 2 * pad, h - 2 * pad);
-  ctx.fillStyle = '#333';
+  ctx.fillStyle = c.ink;
   ctx.font = '12px sans-serif';
 }
 
 /** The amplitude of stride harmonics 1 to HARMONICS of signal `key` of every entry. */
-export function drawSpectrum(canvas, entries, key) {
+export function drawSpectrum(canvas, entries, key, c) {
   const ctx = canvas.getContext('2d');
   const [w, h, pad] = [canvas.width, canvas.height, 40];
   const series = entries
@@ -69,7 +70,7 @@ export function drawSpectrum(canvas, entries, key) {
       return { colour: e.colour, amps, unit: s.unit };
     })
     .filter(Boolean);
-  frame(ctx, w, h, pad);
+  frame(ctx, w, h, pad, c);
   if (series.length === 0) return;
   const hi = Math.max(1e-9, ...series.flatMap((s) => s.amps));
   const x = (i) => pad + ((w - 2 * pad) * i) / (HARMONICS - 1);

@@ -6,8 +6,13 @@
 
 import { $ } from './dom.js';
 import { drawSpectrum, drawStride, strideCurves } from './compare-draw.js';
+import { colours } from './palette.js';
 import { analysisOptions } from './state.js';
 
+/**
+ * Each animal's colour, in the order added: the compare panel's own categorical sequence (the
+ * palette, palette.js, has one colour per quantity, not per animal).
+ */
 const COLOURS = ['#1f5fa8', '#c0392b', '#2e8b57', '#8e44ad', '#d68910', '#17a2b8'];
 
 /** A file name as the animal it names: the DLC_Horse clips' second field, else the stem. */
@@ -18,7 +23,7 @@ export function animalName(fileName) {
 }
 
 /**
- * The panel over `api` (wasm.js). `onScreen()` gives `{ name, model, walker }` of what the
+ * The panel over `api` (wasm.js; its charts' axes in the colours of `api.palette`). `onScreen()` gives `{ name, model, walker }` of what the
  * page shows (or null), compared with the first files added; `settings()` the page's settings
  * (the added CSVs are read with them); `openModel(name, model, rig)` shows a model alone;
  * `readModel(name, file)` opens a model JSON in the worker, cut to what the page shows;
@@ -40,6 +45,7 @@ export function comparer(api, { onScreen, settings, openModel, readModel, fail }
   };
   /** `{ name, model, walker, colour, curves, canvas }` per animal, in the order added. */
   const entries = [];
+  const c = colours(api.palette);
   let animating = false;
 
   const option = (key, name) => {
@@ -50,8 +56,8 @@ export function comparer(api, { onScreen, settings, openModel, readModel, fail }
   };
 
   function drawCharts() {
-    drawStride(el.chart, entries, el.signal.value);
-    drawSpectrum(el.spectrum, entries, el.signal.value);
+    drawStride(el.chart, entries, el.signal.value, c);
+    drawSpectrum(el.spectrum, entries, el.signal.value, c);
   }
 
   /** Every walk side by side, in place, at the same time. */

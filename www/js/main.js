@@ -25,6 +25,7 @@ import * as ui from './ui.js';
 import { history } from './undo.js';
 import { nextTask } from './timing.js';
 import { readView, writeView } from './url.js';
+import { colours, paintStyles } from './palette.js';
 import { chartTable } from './registry.js';
 import { analysisView } from './view.js';
 import { message, start } from './wasm.js';
@@ -52,7 +53,9 @@ async function main() {
     return;
   }
   dom.buildInfo.textContent = api.simd ? 'WebAssembly build with SIMD.' : 'WebAssembly build without SIMD.';
-  // The charts, from the one registry (registry.js): the canvases named, the export menu.
+  // The charts, from the one registry (registry.js): the canvases named, the export menu; the
+  // stylesheet's colours from the one palette (palette.js).
+  paintStyles(colours(api.palette));
   const charts = chartTable(api.charts);
   Object.assign(dom, placeCharts(charts));
   ui.showChartMenu(dom, charts.menu);

@@ -3,25 +3,21 @@
 // one stride (with a focused harmonic's cosine and the running sum up to it), and the error
 // and energy against H. Every number comes from the session (`Session.studio`,
 // `Session.studioCurves`); this module only scales and strokes them. Legends sit in a strip
-// above each plot, so they never cover data.
+// above each plot, so they never cover data. The colours are the palette's (`c`: palette.js's
+// `colours`), named as there.
 
 import { fit, ratioOf } from './canvas.js';
+import { faded } from './palette.js';
 import { fmt } from './state.js';
-
-const INK = '#282830';
-const SOFT = '#555a66';
-const GRID = '#e4e6ea';
-const SIGNAL = '#1f77b4';
-const MODEL = '#e67300';
-const SUM = '#2a9d55';
-const CUT = '#c81e2d';
-const GREY = '#b8bdc7';
 
 /** Plot margins in CSS px: the legend strip on top, axes left and below (and right when asked). */
 const MARGIN = { top: 28, left: 54, bottom: 34, right: 16 };
 
-/** The canvas ready to draw in CSS px; returns `{ ctx, w, h, plot }` (plot: `{ x, y, w, h }`). */
-export function begin(canvas, right = MARGIN.right) {
+/**
+ * The canvas ready to draw in CSS px, on the palette's background `c.background`; returns `{
+ * ctx, w, h, plot }` (plot: `{ x, y, w, h }`).
+ */
+export function begin(canvas, c, right = MARGIN.right) {
   fit(canvas);
   const ratio = ratioOf(canvas);
   const ctx = canvas.getContext('2d');
@@ -29,7 +25,7 @@ export function begin(canvas, right = MARGIN.right) {
   const w = canvas.width / ratio;
   const h = canvas.height / ratio;
   ctx.clearRect(0, 0, w, h);
-  ctx.fillStyle = '#fff';
+  ctx.fillStyle = c.background;
   ctx.fillRect(0, 0, w, h);
   ctx.font = '12px system-ui, sans-serif';
   ctx.lineJoin = 'round';
@@ -37,8 +33,8 @@ export function begin(canvas, right = MARGIN.right) {
   return { ctx, w, h, plot };
 }
 
-/** The legend: `[label, colour, dash?]` items in the strip above the plot. */
-function legend(ctx, plot, items) {
+/** The legend: `[label, colour, dash?]` items in the strip above the plot, in `ink`. */
+function legend(ctx, plot, items, ink) {
   let x = plot.x;
   const width = items.reduce((w, [label]) => w + 39 + ctx.measureText(label).width, 0);
   if (width > plot.w + 40) ctx.font = `${Math.max(8, Math.floor((12 * (plot.w + 40)) / width))}px system-ui, sans-serif`;
@@ -53,7 +49,7 @@ function legend(ctx, plot, items) {
     ctx.lineTo(x + 18, 12);
     ctx.stroke();
     ctx.setLineDash([]);
-    ctx.fillStyle = INK;
+    ctx.fillStyle = ink;
     ctx.fillText(label, x + 23, 12);
     x += 23 + ctx.measureText(label).width + 16;
   }
@@ -72,12 +68,12 @@ function ticks(lo, hi, n = 5) {
 }
 
 /** Axes, grid and labels for data ranges `xr`, `yr`; returns the data-to-CSS maps. */
-function axes(ctx, plot, xr, yr, { xLabel, yLabel, xTicks }) {
+function axes(ctx, plot, xr, yr, { xLabel, yLabel, xTicks }, c) {
   const X = (v) => plot.x + ((v - xr[0]) / (xr[1] - xr[0] || 1)) * plot.w;
   const Y = (v) => plot.y + plot.h - ((v - yr[0]) / (yr[1] - yr[0] || 1)) * plot.h;
   ctx.lineWidth = 1;
-  ctx.strokeStyle = GRID;
-  ctx.fillStyle = SOFT;
+  ctx.strokeStyle = c.rule;
+  ctx.fillStyle = c.inkSoft;
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
   for (const v of ticks(yr[0], yr[1])) {
@@ -96,7 +92,7 @@ function axes(ctx, plot, xr, yr, { xLabel, yLabel, xTicks }) {
   ctx.rotate(-Math.PI / 2);
   ctx.fillText(yLabel, 0, -6);
   ctx.restore();
-  ctx.strokeStyle = SOFT;
+  ctx.strokeStyle = c.inkSoft;
   ctx.strokeRect(plot.x, plot.y, plot.w, plot.h);
   return { X, Y };
 }
@@ -132,27 +128,27 @@ export function editOf(edits, name, h) {
  * The spectrum of `st` (Session.studio) with H kept and `focus` marked. Returns the geometry
  * pointer and keyboard code needs: `{ hAt(cssX), ampAt(cssY) }`.
  */
-export function drawSpectrum(canvas, st, H, focus, edits) {
-  const { ctx, plot } = begin(canvas);
+export function drawSpectrum(canvas, st, H, focus, edits, c) {
+  const { ctx, plot } = begin(canvas, c);
   const hMax = Math.max(1, st.maxHarmonic);
   const top = Math.max(...st.fullAmplitude.slice(1), ...st.amplitude.slice(1), 1e-12) * 1.08;
   const { X, Y } = axes(ctx, plot, [0.5, hMax + 0.5], [0, top], {
     xLabel: `stride harmonic h (bin ${st.repeats}·h)`,
     yLabel: `amplitude (${st.unit})`,
     xTicks: [1, ...ticks(0, hMax, 10).filter((v) => v >= 5 && Number.isInteger(v))],
-  });
+  }, c);
   const band = plot.w / hMax;
   if (focus != null && focus >= 1 && focus <= hMax) {
-    ctx.fillStyle = 'rgba(230, 115, 0, 0.12)';
+    ctx.fillStyle = faded(c.model, 0.12);
     ctx.fillRect(X(focus) - band / 2, plot.y, band, plot.h);
   }
   const width = Math.max(1.5, Math.min(6, band * 0.45));
   for (let h = 1; h <= hMax; h++) {
     const { off, gain } = editOf(edits, st.name, h);
     const kept = h <= H && !off;
-    const colour = off ? CUT : kept ? SIGNAL : GREY;
+    const colour = off ? c.accent : kept ? c.signal : c.pale;
     if (gain !== 1 && !off) {
-      ctx.strokeStyle = GREY;
+      ctx.strokeStyle = c.pale;
       ctx.lineWidth = 1;
       ctx.setLineDash([3, 3]);
       ctx.strokeRect(X(h) - width / 2, Y(st.fullAmplitude[h]), width, Y(0) - Y(st.fullAmplitude[h]));
@@ -170,7 +166,7 @@ export function drawSpectrum(canvas, st, H, focus, edits) {
     ctx.beginPath();
     ctx.arc(X(h), Y(a), Math.max(2.5, width * 0.6), 0, 2 * Math.PI);
     if (off) {
-      ctx.fillStyle = '#fff';
+      ctx.fillStyle = c.background;
       ctx.fill();
       ctx.lineWidth = 1.5;
       ctx.stroke();
@@ -179,7 +175,7 @@ export function drawSpectrum(canvas, st, H, focus, edits) {
       ctx.fill();
     }
     if (h === focus) {
-      ctx.strokeStyle = MODEL;
+      ctx.strokeStyle = c.model;
       ctx.lineWidth = 2;
       ctx.beginPath();
       ctx.arc(X(h), Y(a), Math.max(6, width), 0, 2 * Math.PI);
@@ -188,7 +184,7 @@ export function drawSpectrum(canvas, st, H, focus, edits) {
   }
   // The cut-off, between harmonic H and H + 1.
   const cx = plot.x + H * band;
-  ctx.strokeStyle = CUT;
+  ctx.strokeStyle = c.accent;
   ctx.lineWidth = 1.5;
   ctx.setLineDash([6, 4]);
   ctx.beginPath();
@@ -196,15 +192,15 @@ export function drawSpectrum(canvas, st, H, focus, edits) {
   ctx.lineTo(cx, plot.y + plot.h);
   ctx.stroke();
   ctx.setLineDash([]);
-  ctx.fillStyle = CUT;
+  ctx.fillStyle = c.accent;
   ctx.textBaseline = 'top';
   ctx.textAlign = cx > plot.x + plot.w - 150 ? 'right' : 'left';
   ctx.fillText(`cut-off: H = ${H} (bin ${st.repeats * H})`, cx + (ctx.textAlign === 'left' ? 5 : -5), plot.y + 4);
   legend(ctx, plot, [
-    ['kept', SIGNAL],
-    ['above the cut-off', GREY],
-    ['turned off', CUT, [2, 2]],
-  ]);
+    ['kept', c.signal],
+    ['above the cut-off', c.pale],
+    ['turned off', c.accent, [2, 2]],
+  ], c.ink);
   return {
     hAt: (x) => {
       const h = Math.round(0.5 + (x - plot.x) / band);
@@ -215,61 +211,61 @@ export function drawSpectrum(canvas, st, H, focus, edits) {
 }
 
 /** The partial sum up to H (`curves`: Session.studioCurves) against the signal over one stride. */
-export function drawSeries(canvas, st, curves, H, focus) {
-  const { ctx, plot } = begin(canvas);
+export function drawSeries(canvas, st, curves, H, focus, c) {
+  const { ctx, plot } = begin(canvas, c);
   const mean = st.amplitude[0] * Math.cos(st.phase[0]);
   const lone = curves.cosine && curves.cosine.map((v) => v + mean);
   const yr = rangeOf([st.reference, curves.partial, lone, curves.upToFocus]);
   const { X, Y } = axes(ctx, plot, [0, st.strideFrames], yr, {
     xLabel: 'frame of the stride',
     yLabel: `${st.unit}, bias removed`,
-  });
-  line(ctx, X, Y, st.frames, st.reference, '#9aa0aa', 3);
-  if (curves.upToFocus && focus !== H) line(ctx, X, Y, st.frames, curves.upToFocus, SUM, 1.8, [6, 4]);
-  if (lone) line(ctx, X, Y, st.frames, lone, MODEL, 1.5);
-  line(ctx, X, Y, st.frames, curves.partial, SIGNAL, 2.2);
+  }, c);
+  line(ctx, X, Y, st.frames, st.reference, c.quiet, 3);
+  if (curves.upToFocus && focus !== H) line(ctx, X, Y, st.frames, curves.upToFocus, c.sum, 1.8, [6, 4]);
+  if (lone) line(ctx, X, Y, st.frames, lone, c.model, 1.5);
+  line(ctx, X, Y, st.frames, curves.partial, c.signal, 2.2);
   const items = [
-    ['signal', '#9aa0aa'],
-    [`sum to H = ${H}`, SIGNAL],
+    ['signal', c.quiet],
+    [`sum to H = ${H}`, c.signal],
   ];
-  if (lone) items.push([`harmonic ${focus} alone`, MODEL]);
-  if (curves.upToFocus && focus !== H) items.push([`sum to ${focus}`, SUM, [6, 4]]);
-  legend(ctx, plot, items);
+  if (lone) items.push([`harmonic ${focus} alone`, c.model]);
+  if (curves.upToFocus && focus !== H) items.push([`sum to ${focus}`, c.sum, [6, 4]]);
+  legend(ctx, plot, items, c.ink);
 }
 
 /** RMS and max error (left axis) and the energy share (right axis) against H, H marked. */
-export function drawErrorCurve(canvas, st, H) {
-  const { ctx, plot } = begin(canvas, 48);
+export function drawErrorCurve(canvas, st, H, c) {
+  const { ctx, plot } = begin(canvas, c, 48);
   const hs = st.curve.rms.map((_, i) => i);
   const top = Math.max(...st.curve.max, ...st.curve.rms, 1e-12) * 1.05;
   const { X, Y } = axes(ctx, plot, [0, st.maxHarmonic || 1], [0, top], {
     xLabel: 'number of harmonics H',
     yLabel: `error (${st.unit})`,
-  });
+  }, c);
   const E = (v) => plot.y + plot.h - (v / 100) * plot.h;
-  ctx.fillStyle = SOFT;
+  ctx.fillStyle = c.inkSoft;
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
   for (const v of [0, 25, 50, 75, 100]) ctx.fillText(`${v} %`, plot.x + plot.w + 5, E(v));
-  line(ctx, X, Y, hs, st.curve.max, SIGNAL, 1.5, [5, 3]);
-  line(ctx, X, Y, hs, st.curve.rms, SIGNAL, 2.2);
-  line(ctx, X, E, hs, st.curve.energyPct, MODEL, 2.2);
-  ctx.strokeStyle = CUT;
+  line(ctx, X, Y, hs, st.curve.max, c.signal, 1.5, [5, 3]);
+  line(ctx, X, Y, hs, st.curve.rms, c.signal, 2.2);
+  line(ctx, X, E, hs, st.curve.energyPct, c.model, 2.2);
+  ctx.strokeStyle = c.accent;
   ctx.lineWidth = 1.5;
   ctx.beginPath();
   ctx.moveTo(X(H), plot.y);
   ctx.lineTo(X(H), plot.y + plot.h);
   ctx.stroke();
-  for (const [y, c] of [[Y(st.curve.rms[H]), SIGNAL], [E(st.curve.energyPct[H]), MODEL]]) {
-    ctx.fillStyle = c;
+  for (const [y, colour] of [[Y(st.curve.rms[H]), c.signal], [E(st.curve.energyPct[H]), c.model]]) {
+    ctx.fillStyle = colour;
     ctx.beginPath();
     ctx.arc(X(H), y, 4, 0, 2 * Math.PI);
     ctx.fill();
   }
   legend(ctx, plot, [
-    ['RMS error', SIGNAL],
-    ['max', SIGNAL, [5, 3]],
-    ['energy (%)', MODEL],
-    [`H = ${H}`, CUT],
-  ]);
+    ['RMS error', c.signal],
+    ['max', c.signal, [5, 3]],
+    ['energy (%)', c.model],
+    [`H = ${H}`, c.accent],
+  ], c.ink);
 }

@@ -10,6 +10,7 @@
 
 import { watch } from './canvas.js';
 import { drawPhasors } from './phasors.js';
+import { colours } from './palette.js';
 import { editOf, drawErrorCurve, drawSeries, drawSpectrum } from './studio-draw.js';
 import { fmt } from './state.js';
 import { hooks } from './testhooks.js';
@@ -47,13 +48,15 @@ export function withEdit(edits, name, h, change) {
 }
 
 /**
- * The studio over `dom` (dom.js's `studio` and the K slider) with the session `api`. `walk`
+ * The studio over `dom` (dom.js's `studio` and the K slider) with the session `api` (its
+ * charts in the colours of `api.palette`). `walk`
  * is walk.js's view (its `edit(fn)` reaches the walker); `onEdits(edits, record)` hands a new
  * edit list to the controller; `onError(err)` shows a message. Returns `{ show, kChanged,
  * editsChanged, walkerChanged }`.
  */
 export function studioView(dom, api, { walk, onEdits, onError }) {
   const s = dom.studio;
+  const c = colours(api.palette);
   let app = null;
   let st = null; // Session.studio of the signal shown, edits applied
   let geometry = null; // the spectrum's drawSpectrum result
@@ -67,12 +70,12 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
 
   function drawCurves() {
     const curves = timed('gaitwave:h-step:compute', () => api.studioCurves(app.signal, H(), focus ?? undefined, edits(), SAMPLES));
-    timed('gaitwave:h-step:draw', () => drawSeries(s.series, st, curves, H(), focus));
+    timed('gaitwave:h-step:draw', () => drawSeries(s.series, st, curves, H(), focus, c));
     hooks.set('drawnAt', performance.now(), s.series);
   }
 
   function drawSpectrumNow() {
-    geometry = drawSpectrum(s.spectrum, st, H(), focus, edits());
+    geometry = drawSpectrum(s.spectrum, st, H(), focus, edits(), c);
     hooks.set('drawnAt', performance.now(), s.spectrum);
   }
 
@@ -114,7 +117,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
     showNumbers();
     drawSpectrumNow();
     drawCurves();
-    drawErrorCurve(s.error, st, H());
+    drawErrorCurve(s.error, st, H(), c);
     showReadout();
   }
 
@@ -225,7 +228,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
       showNumbers();
       drawCurves();
       drawSpectrumNow();
-      drawErrorCurve(s.error, st, H());
+      drawErrorCurve(s.error, st, H(), c);
       showReadout();
     },
     /** The edit list changed (a stem, undo or redo): the charts and the walk follow. */
@@ -239,7 +242,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
       if (!st || phasorsFailed) return;
       try {
         const pair = api.studioPhasors(app.signal, t, H(), edits());
-        const said = drawPhasors(s.phasors, pair, st.unit);
+        const said = drawPhasors(s.phasors, pair, st.unit, c);
         if (s.phasorsCaption.textContent !== said) s.phasorsCaption.textContent = said;
       } catch (err) {
         phasorsFailed = true;

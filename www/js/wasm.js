@@ -12,6 +12,7 @@ import init, {
   exportCsv,
   exportJson,
   importJson,
+  palette,
   retimeModel,
   Session,
   simdEnabled,
@@ -43,6 +44,8 @@ export async function start() {
     simd: simdEnabled(),
     /** The charts the session draws, read once: `[{ name, title, stage, needsFile }]`. */
     charts: charts(),
+    /** The palette, read once: `[{ name, hex, role }]` (palette.js). */
+    palette: palette(),
     /** `{ layout, points, frames, individuals, individual, preset, chains, warnings }`. */
     describe: (text, individual) => describe(text, individual == null ? undefined : individual),
     /** A new file: the analysis result, as `analyze` returns it. */

@@ -701,6 +701,9 @@ export function exportJson(model: ModelInput): string;
 /** The model of a model JSON. */
 export function importJson(text: string): Model;
 
+/** Every colour the charts, the rig and the page's own canvases are drawn in, once. */
+export function palette(): { name: string; hex: `#${string}`; role: string }[];
+
 /** A model made on rig `from` played on rig `to`. */
 export function retargetModel(model: ModelInput, from: RigInput, to: RigInput): ModelAndRig<Rig>;
 

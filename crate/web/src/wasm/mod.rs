@@ -91,6 +91,12 @@ pub fn charts() -> JsResult {
     to_js(&gaitwave::plot::charts::listing())
 }
 
+/// `palette()`: [`gaitwave::plot::palette::listing`], every colour as `{ name, hex, role }`.
+#[wasm_bindgen]
+pub fn palette() -> JsResult {
+    to_js(&gaitwave::plot::palette::listing())
+}
+
 /// `simdEnabled()`: true when this module was built with WebAssembly SIMD.
 #[wasm_bindgen(js_name = simdEnabled)]
 pub fn simd_enabled() -> bool {
