@@ -28,10 +28,11 @@ function perFrame(fn) {
 
 /**
  * Wires the controls of `dom` (dom.js) to `on`, the handlers: each named after its control,
- * the settings' returning a promise of true when the new value was analysed. `raw` is stage
- * 1's chart view (view.js); `on.stride()` gives the stride on screen `{ start, length, frames }`.
+ * the settings' returning a promise of true when the new value was analysed. `stride` is the
+ * first stage's chart view (view.js); `on.stride()` gives the stride on screen `{ start,
+ * length, frames }`.
  */
-export function wire(dom, raw, on) {
+export function wire(dom, stride, on) {
   wirePicker(dom.fileInput, on.file);
   wireDrop(dom.drop, on.file);
   dom.demoButton.addEventListener('click', on.demo);
@@ -79,7 +80,7 @@ export function wire(dom, raw, on) {
 
   // Stage 1: the stride, from the number fields and from the raw chart (charts.js).
   const setStride = perFrame(on.setStride);
-  strideEditing(raw, { getStride: on.stride, onStride: setStride });
+  strideEditing(stride, { getStride: on.stride, onStride: setStride });
   for (const [input, field, min] of [
     [dom.strideStart, 'start', 0],
     [dom.strideFrames, 'length', 1],
