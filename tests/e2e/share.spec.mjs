@@ -24,7 +24,9 @@ test('share writes the model and a fresh page shows it', async ({ page, goto, sh
   expect(m.length > 100 && m.length < 2000, `the demo's model part is ${m.length} characters`).toBeTruthy();
   expect(href.length < 2000, `the whole link is ${href.length} characters`).toBeTruthy();
   expect(after, 'Share replaces the address, it adds no history entry').toBe(before);
-  expect(hash, 'the view follows the model in the fragment').toMatch(/&signal=.+&k=250$/);
+  // The view follows the model in the fragment (K: where the Share press stopped the build-up).
+  expect(hash, 'the view follows the model in the fragment').toMatch(/&signal=.+&k=\d+$/);
+  const k = Number(/&k=(\d+)$/.exec(hash)[1]);
   expect(await page.textContent('#share-status')).toMatch(/Link copied|clipboard is not available/);
   expect(await page.inputValue('#share-link')).toBe(href);
   console.log(`      demo link: ${href.length} characters in all, the model ${m.length}`);
@@ -47,7 +49,7 @@ test('share writes the model and a fresh page shows it', async ({ page, goto, sh
     const info = JSON.parse(await other.getAttribute(`#${id}`, 'data-info'));
     expect(info.plot.right > info.plot.left, `${id} is drawn`).toBeTruthy();
   }
-  expect(await other.textContent('#k-error')).toMatch(/RMS error .* \(K = 250\)/);
+  expect(await other.textContent('#k-error')).toContain(`(K = ${k})`);
   // The link carries the rig (format 2): the walk keeps the horse's proportions.
   expect(await other.isVisible('#walk-notice'), 'no default proportions for a link with its rig').toBe(false);
   expect(await other.textContent('#walk-info')).toMatch(/Rig: front-left 23\d \+ 6\d \+ 3\d px/);

@@ -34,11 +34,13 @@ test('keyboard reaches the K slider', async ({ page, goto, shots }) => {
   // The focus is visible.
   const outline = await page.evaluate(() => getComputedStyle(document.activeElement).outlineStyle);
   expect(outline).not.toBe('none');
+  // The page opens building up from H = 1 (K = 5); the first key stops it where it is.
   const before = await page.textContent('#k-error');
-  await page.keyboard.press('ArrowLeft');
-  await page.keyboard.press('ArrowLeft');
-  await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 248)'));
-  expect(await page.inputValue('#k-slider')).toBe('248');
+  const k0 = Number(await page.inputValue('#k-slider'));
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction((k) => document.getElementById('k-error').textContent.includes(`K = ${k})`), k0 + 2);
+  expect(await page.inputValue('#k-slider')).toBe(String(k0 + 2));
   expect(await page.textContent('#k-error')).not.toBe(before);
   await page.keyboard.press('Home');
   await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 1)'));

@@ -76,6 +76,7 @@ test("every result has the fields its interface declares, and no others", () => 
   shaped("Stance", a.meanCycles[0]);
   shaped("Cycle", a.legs[0].cycles[0]);
   shaped("StrideProposal", a.strideFromCycles);
+  shaped("Validation", a.validation);
   shaped("LimbPhases", a.limbPhases);
   shaped("LegPhase", a.limbPhases.legs[0]);
   shaped("Phase", a.limbPhases.hindPair);

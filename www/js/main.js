@@ -28,6 +28,7 @@ import { readView, writeView } from './url.js';
 import { colours, paintStyles } from './palette.js';
 import { chartTable } from './registry.js';
 import { analysisView } from './view.js';
+import { editsOf } from './studio.js';
 import { message, start } from './wasm.js';
 import { cutModel, errorPrefix, inBackground, notAnalysed } from './words.js';
 
@@ -73,7 +74,8 @@ async function main() {
   const kinds = sources(api, analyst(), (text) => ui.showProgress(dom, text));
   const current = () => (app.result ? app.result.signals[app.signal] : null);
   const canReanalyse = () => Boolean(app.input && kinds[app.input.kind].update);
-  const writeAddress = (m = app.link) => writeView({ signal: current()?.name ?? null, k: app.k, m });
+  // The view in the address: the signal, K and, beside a shared model, the studio's edits.
+  const writeAddress = (m = app.link) => writeView({ signal: current()?.name ?? null, k: app.k, m, edits: editsOf(app) });
 
   // Each open takes a ticket: only the newest may change the session and the screen, so the
   // last input chosen is the one shown (a file picked while a large one is in the worker wins).
@@ -244,6 +246,8 @@ async function main() {
   let shown = false;
   let notice = null; // why the link or the kept work is not on screen, said after the demo
   if (opening.m) {
+    // A link is the sender's view: the whole model, its K and the stems the sender edited.
+    if (opening.edits) app.settings = { ...app.settings, edits: opening.edits };
     shown = await openLink(opening.m);
     if (!shown) notice = dom.errorText.textContent;
   }

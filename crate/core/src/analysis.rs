@@ -37,6 +37,20 @@ pub struct SignalAnalysis {
     pub mean_stride: Option<MeanStride>,
 }
 
+/// How the model the analysis returns fits strides it was not made from (docs/gait-events.md,
+/// section 6; the JS result's `validation`, camelCase).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Validation {
+    /// The mean, over the angle signals and the held-out strides, of the model's RMS error on
+    /// the held-out stride's frames, degrees.
+    pub held_out_rms_error_deg: f64,
+    /// How many strides were held out (one at a time).
+    pub strides: usize,
+    /// How it was measured, in words.
+    pub method: String,
+}
+
 /// A whole analysis: every stage's output and the model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Analysis {
@@ -74,6 +88,9 @@ pub struct Analysis {
     pub model: GaitModel,
     /// Measured left/right lags where both sides were tracked.
     pub side_lags: Vec<SideLag>,
+    /// The model's error on strides left out of it, one at a time; `None` below two whole
+    /// strides or without an angle signal.
+    pub validation: Option<Validation>,
     /// Everything the student should know, from every stage.
     pub warnings: Vec<String>,
     /// The rig's dimensions, when the signals came from tracked chains.

@@ -6,7 +6,7 @@
 
 use crate::analysis::{Analysis, SignalAnalysis};
 use crate::chains::{detect_preset, validate_chains, Chain};
-use crate::condition::plan::StridePlan;
+use crate::condition::plan::{ModelSettings, StridePlan};
 use crate::error::{Error, Result};
 use crate::fft::Complex;
 use crate::gait::GaitEvents;
@@ -22,7 +22,7 @@ use crate::rig::Rig;
 use crate::settings::{Settings, StartFrame};
 use crate::spectrum::Spectrum;
 use crate::synthesis::side_lags;
-use crate::track::{resolve_fps, FpsSource, Tracks};
+use crate::track::{fps_plausibility, gait_ranges, resolve_fps, FpsSource, Tracks};
 
 /// Runs analyses, keeping FFT plans and buffers between them.
 #[derive(Debug, Default)]
@@ -235,7 +235,7 @@ impl Pipeline {
         let plan = StridePlan::new(
             &kin.signals,
             &context.gait,
-            kept,
+            kept.clone(),
             settings.stride_frames,
             settings.stride_model == StrideModel::Mean,
             settings.start_frame != StartFrame::Auto,
@@ -329,9 +329,53 @@ impl Pipeline {
                 None => clip_error(&model, sm, series, &sa.signal.values),
             };
         }
+        // The returned model against strides it was not made from (docs/gait-events.md,
+        // section 6).
+        let starts: Vec<usize> = signals
+            .iter()
+            .map(|sa| sa.conditioned.start_frame)
+            .collect();
+        let validation = plan.validate(
+            &kin.signals,
+            &starts,
+            &context.gait,
+            kept,
+            &ModelSettings {
+                repeats: settings.repeats,
+                close_seam: settings.close_seam,
+                components,
+                samples,
+                thesis_exact: settings.thesis_exact,
+                fps: context.fps,
+            },
+        );
         let fps = context.fps;
+        let rig = Rig::from_kinematics(&kin, fps).ok();
+        // A frame rate off by a large factor shows in the stride's duration and the speed
+        // (docs/validation.md, section 4).
+        if let Some(ranges) = gait_ranges(context.preset) {
+            let cycle = plan
+                .proposal
+                .as_ref()
+                .map_or(stride_frames as f64, |p| p.mean_cycle_frames);
+            let leg_px = rig.as_ref().map_or(0.0, |r| {
+                r.legs.iter().map(|l| l.length_px()).fold(0.0, f64::max)
+            });
+            let speed = rig
+                .as_ref()
+                .filter(|_| leg_px > 0.0)
+                .map(|r| r.speed_px_per_s / leg_px);
+            warnings.extend(fps_plausibility(
+                &ranges,
+                Some(cycle / fps),
+                context.gait.gait.map(|g| g.name.is_walk()),
+                speed,
+                fps,
+                context.fps_source,
+            ));
+        }
         Ok(Analysis {
-            rig: Rig::from_kinematics(&kin, fps).ok(),
+            rig,
             layout: context.layout,
             individuals: context.individuals,
             individual: context.individual,
@@ -347,6 +391,7 @@ impl Pipeline {
             mean_cycles: plan.mean_cycles,
             signals,
             side_lags: side_lags(&model),
+            validation,
             model,
             warnings,
             settings: settings.clone(),

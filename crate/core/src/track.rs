@@ -158,6 +158,105 @@ pub fn resolve_fps(given: Option<f64>, time_s: Option<&[f64]>) -> (f64, FpsSourc
     }
 }
 
+/// What an animal's gait allows, for the frame-rate check ([`fps_plausibility`]): bounds
+/// well outside what is typical, so that only a frame rate off by a large factor trips them
+/// (the ranges and their sources: docs/validation.md, section 4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GaitRanges {
+    /// The animal, as the warning names it.
+    pub animal: &'static str,
+    /// What a walking stride typically lasts, s (said in the warning, not a bound).
+    pub typical_walk_stride_s: (f64, f64),
+    /// A walking stride outside these, s, is implausible.
+    pub walk_stride_s: (f64, f64),
+    /// A stride of any gait outside these, s, is implausible.
+    pub any_stride_s: (f64, f64),
+    /// A walk faster than this many leg lengths per second is implausible.
+    pub walk_leg_lengths_per_s: f64,
+    /// Any gait faster than this many leg lengths per second is implausible.
+    pub any_leg_lengths_per_s: f64,
+}
+
+/// The horse's ranges (the DLC_Horse and Horse-10 presets). Typical walking strides 0.9 to
+/// 1.6 s; a walking stride under 0.6 s is faster than a 500 kg horse's stride at the trot to
+/// gallop transition (0.53 s; Heglund, Taylor and McMahon 1974, 4.48 M^-0.14 strides per s),
+/// over 2.5 s half again the slowest typical one; no stride of any gait under 0.35 s. A walk
+/// faster than 3.2 leg lengths per second has a Froude number over 1 for a 1 m leg (a pony's;
+/// longer legs give more), which no walker reaches: its stance leg would have to pull the
+/// body down harder than gravity; no gait over 12 (a racehorse's 18 m/s over a 1.5 m leg).
+pub const HORSE: GaitRanges = GaitRanges {
+    animal: "horse",
+    typical_walk_stride_s: (0.9, 1.6),
+    walk_stride_s: (0.6, 2.5),
+    any_stride_s: (0.35, 2.5),
+    walk_leg_lengths_per_s: 3.2,
+    any_leg_lengths_per_s: 12.0,
+};
+
+/// The ranges of a preset's animal, when it has them (the horse presets; the rodent and
+/// thesis presets are not checked).
+pub fn gait_ranges(preset: Option<&str>) -> Option<GaitRanges> {
+    match preset? {
+        "DLC_Horse" | "Horse-10" => Some(HORSE),
+        _ => None,
+    }
+}
+
+/// Warnings when the stride's duration or the speed, at `fps` (from `source`), is implausible
+/// for the animal of `ranges`: `stride_s` the mean cycle's duration, `walk` whether the gait
+/// was named a walk, `leg_lengths_per_s` the body's speed over the longest leg chain. Empty
+/// when everything is plausible or unknown.
+pub fn fps_plausibility(
+    ranges: &GaitRanges,
+    stride_s: Option<f64>,
+    walk: Option<bool>,
+    leg_lengths_per_s: Option<f64>,
+    fps: f64,
+    source: FpsSource,
+) -> Vec<String> {
+    let source = match source {
+        FpsSource::Given => "given",
+        FpsSource::TimeColumn => "from the file's time column",
+        FpsSource::Assumed => "assumed",
+    };
+    let fps = crate::limits::short_number(fps);
+    let walking = walk == Some(true);
+    let mut out = Vec::new();
+    if let Some(t) = stride_s.filter(|t| t.is_finite() && *t > 0.0) {
+        let (lo, hi) = if walking {
+            ranges.walk_stride_s
+        } else {
+            ranges.any_stride_s
+        };
+        if t < lo || t > hi {
+            let (a, b) = ranges.typical_walk_stride_s;
+            out.push(format!(
+                "the stride lasts {t:.2} s at {fps} fps ({source}): implausible for a {}{} \
+                 (a walking stride is typically {a} to {b} s): is the frame rate right?",
+                ranges.animal,
+                if walking { " walking" } else { "" },
+            ));
+        }
+    }
+    if let Some(v) = leg_lengths_per_s.filter(|v| v.is_finite()) {
+        let max = if walking {
+            ranges.walk_leg_lengths_per_s
+        } else {
+            ranges.any_leg_lengths_per_s
+        };
+        if v.abs() > max {
+            out.push(format!(
+                "the body moves {:.1} leg lengths a second at {fps} fps ({source}): faster \
+                 than a {}{} can (at most {max}): is the frame rate right?",
+                v.abs(),
+                ranges.animal,
+                if walking { " walks" } else { " moves" },
+            ));
+        }
+    }
+    out
+}
+
 /// Estimates a frame rate from a time column: the median of the row-to-row steps.
 ///
 /// Returns `None` when there are fewer than two finite times or the steps are not positive.

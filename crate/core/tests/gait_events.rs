@@ -296,8 +296,10 @@ fn mean_stride_model_against_the_one_stride_model() {
         avg(&periodic),
         avg(&timed)
     );
-    // Measured: 0.899 and 0.807. The periodic figure misses the 0.8: both models
-    // drift against the clip's uneven cycles, which the events alone can undo.
+    // Measured 0.894 and 0.836 with the events by the definition (0.899 and 0.807 with the
+    // speed thresholds' events). In-sample figures (each model scored on the frames it was
+    // made from): the held-out comparison is crate/web/tests/gait_pipeline.rs's
+    // held_out_error_of_the_two_stride_models.
     assert!(avg(&periodic) < 0.92, "{periodic:?}");
     assert!(avg(&timed) < 0.85, "{timed:?}");
 }

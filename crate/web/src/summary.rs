@@ -317,6 +317,9 @@ pub struct AnalysisSummary<'a> {
     pub side_lags: &'a [SideLag],
     /// Half a stride, frames (the lag the thesis assumes).
     pub half_stride_frames: f64,
+    /// The model's error on strides left out of it, one at a time (`null` below two whole
+    /// strides): `{ heldOutRmsErrorDeg, strides, method }`.
+    pub validation: Option<&'a gaitwave::analysis::Validation>,
     /// Warnings.
     pub warnings: &'a [String],
     /// The model.
@@ -459,6 +462,7 @@ pub fn summary(analysis: &Analysis) -> AnalysisSummary<'_> {
         legs,
         side_lags: &analysis.side_lags,
         half_stride_frames: analysis.stride_frames as f64 / 2.0,
+        validation: analysis.validation.as_ref(),
         warnings: &analysis.warnings,
         model: &analysis.model,
     }

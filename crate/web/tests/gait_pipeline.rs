@@ -308,12 +308,13 @@ fn mean_stride_model_on_the_horse_clips() {
     }
     let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
     println!("| average | | | | | | | | | | | {avg:.3} |");
-    // Measured 0.777 (docs/gait-events.md, section 6): the mean stride time-normalised by all
-    // four feet's strikes and foot offs (those of stances cut by the clip's ends or a long
-    // gap too), averaged over every frame of the clip and played at the clip's own stride
-    // phase; 0.808 when it averaged only the frames between the first and the last event,
-    // 0.899 when it was cut at the reference strikes only and played periodically. The
-    // issue's target is 0.8.
+    // Measured 0.792 with the events by the definition (0.777 with the speed thresholds'
+    // events). This is no fair comparison of the two models and docs/gait-events.md no
+    // longer gives it as one: the mean stride is played at the clip's own stride phase on
+    // the very frames it averaged, the one-stride model rigidly, and the mean's form was
+    // chosen as the best of about twenty variants on these clips. The fair one, each model
+    // on strides left out of it and both played at the stride phase, is
+    // `held_out_error_of_the_two_stride_models`. Kept as a guard of the clip error.
     assert!(avg <= 0.8, "{ratios:?}");
 }
 
@@ -901,4 +902,54 @@ fn the_spread_rests_on_whole_cycles() {
     );
     assert_eq!(ms.cycles, samples.whole.iter().filter(|&&w| w).count());
     assert_eq!(ms.cycles + ms.partial_cycles, samples.rows.len());
+}
+
+/// The held-out comparison of the two stride models on the five horse clips
+/// (docs/gait-events.md, section 6): each model's `validation` (every whole stride left out in
+/// turn, the model rebuilt from the rest and played on it at the clip's stride phase from the
+/// footfalls, the same for both). `cargo test -p gaitwave-web --test gait_pipeline held_out
+/// -- --nocapture` prints the table.
+#[test]
+fn held_out_error_of_the_two_stride_models() {
+    println!("| clip | whole strides held out | held-out RMS error, one stride (deg) | held-out RMS error, mean stride (deg) | mean / one |");
+    println!("| --- | --- | --- | --- | --- |");
+    let mut pipeline = Pipeline::new();
+    let mut ratios = Vec::new();
+    for (stem, _) in CLIPS {
+        let text = horse(stem);
+        let one = pipeline.analyze(&text, &settings("one")).unwrap();
+        let mean = pipeline.rerun(&one, &text, &settings("mean")).unwrap();
+        let (v1, vm) = (
+            one.validation.as_ref().unwrap(),
+            mean.validation.as_ref().unwrap(),
+        );
+        assert_eq!(v1.strides, vm.strides, "{stem}: the same strides held out");
+        assert!(v1.method.contains("stride phase") && vm.method.contains("stride phase"));
+        let r = vm.held_out_rms_error_deg / v1.held_out_rms_error_deg;
+        let short = stem.split('_').nth(1).unwrap_or(stem);
+        println!(
+            "| {short} | {} | {:.2} | {:.2} | {r:.3} |",
+            v1.strides, v1.held_out_rms_error_deg, vm.held_out_rms_error_deg
+        );
+        ratios.push(r);
+        // The JS result carries it.
+        let json = serde_json::to_value(gaitwave_web::summary(&mean)).unwrap();
+        assert_eq!(
+            json["validation"]["heldOutRmsErrorDeg"].as_f64(),
+            Some(vm.held_out_rms_error_deg)
+        );
+        assert_eq!(
+            json["validation"]["strides"].as_u64(),
+            Some(vm.strides as u64)
+        );
+    }
+    let avg = ratios.iter().sum::<f64>() / ratios.len() as f64;
+    println!("| average | | | | {avg:.3} |");
+    // Measured 0.841 to 0.959 by clip, 0.892 on average (docs/gait-events.md, section 6):
+    // the mean stride is better on every clip's held-out strides, but short of the issue's
+    // aim of 0.85. Averaging only the whole strides (leaving the partial ones at the ends
+    // out of the mean too) was tried once: 0.872 / 0.850 / 0.845 on JONES, cojac and bob,
+    // and rico's two whole strides leave too few to hold one out; not taken.
+    assert!(ratios.iter().all(|&r| r < 1.0), "{ratios:?}");
+    assert!(avg < 0.95, "{ratios:?}");
 }

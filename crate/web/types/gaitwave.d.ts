@@ -317,6 +317,16 @@ export interface LegStance extends Stance {
   endUncertaintyFrames: number;
 }
 
+/** How the returned model fits strides it was not made from (docs/gait-events.md, section 6). */
+export interface Validation {
+  /** The mean over the angle signals and held-out strides of the RMS error on the held-out stride, degrees. */
+  heldOutRmsErrorDeg: number;
+  /** How many strides were held out, one at a time. */
+  strides: number;
+  /** How it was measured, in words. */
+  method: string;
+}
+
 /** A gait cycle: foot strike to the next, 0-based file frames. */
 export interface Cycle {
   start: number;
@@ -437,6 +447,8 @@ export interface AnalyzeResult {
   sideLags: SideLag[];
   /** Half a stride, frames (the lag the thesis assumes). */
   halfStrideFrames: number;
+  /** The model's error on strides left out of it, one at a time; null below two whole strides. */
+  validation: Validation | null;
   warnings: string[];
   model: Model;
 }

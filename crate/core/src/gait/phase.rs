@@ -323,6 +323,27 @@ impl StrideSamples {
         })
     }
 
+    /// The mean stride's `L + 1` values (its closing value last) without stride `row`: every
+    /// sample whose phase lies in that stride (its own, the closing sample of the stride
+    /// before it, the first sample of the stride after it) left out. `None` where a sample
+    /// then rests on no stride.
+    pub fn mean_without(&self, row: usize) -> Option<Vec<f64>> {
+        let l1 = self.rows.first().map_or(0, Vec::len);
+        (0..l1)
+            .map(|j| {
+                let kept = (0..self.rows.len()).filter(|&i| {
+                    let inside =
+                        i == row || (j + 1 == l1 && i + 1 == row) || (j == 0 && i == row + 1);
+                    !inside
+                });
+                let (sum, n) = kept
+                    .filter_map(|i| self.rows[i][j])
+                    .fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
+                (n > 0).then(|| sum / n as f64)
+            })
+            .collect()
+    }
+
     /// The rows of whole strides, by index.
     pub fn whole_strides(&self) -> Vec<usize> {
         (0..self.rows.len()).filter(|&i| self.whole[i]).collect()
