@@ -953,3 +953,64 @@ fn held_out_error_of_the_two_stride_models() {
     assert!(ratios.iter().all(|&r| r < 1.0), "{ratios:?}");
     assert!(avg < 0.95, "{ratios:?}");
 }
+
+/// How long the held-out validation takes on a long clip, against the whole analysis
+/// (`--ignored --nocapture`; debug builds are slower, the share is what matters).
+#[test]
+#[ignore = "a timing; run with --ignored --nocapture"]
+fn validation_cost_on_a_long_clip() {
+    use gaitwave::condition::plan::{ModelSettings, StridePlan};
+    let clip = Quadruped {
+        cycle: 24.0,
+        duty: 0.65,
+        frames: 20_000,
+        belt: false,
+        noise_px: 1.0,
+        joint_noise_px: 0.0,
+        hidden: Vec::new(),
+        hoof: Hoof::default(),
+    };
+    let text = clip.csv();
+    for model in ["one", "mean"] {
+        let t = std::time::Instant::now();
+        let a = analyze(&text, &clip.settings(model)).unwrap();
+        let whole = t.elapsed();
+        let kin = &a.kinematics;
+        let kept = kin.first_row..kin.first_row + kin.frames();
+        let plan = StridePlan::new(
+            &kin.signals,
+            &a.gait,
+            kept.clone(),
+            None,
+            model == "mean",
+            false,
+        )
+        .unwrap();
+        let starts: Vec<usize> = a
+            .signals
+            .iter()
+            .map(|s| s.conditioned.start_frame)
+            .collect();
+        let s = &a.settings;
+        let t = std::time::Instant::now();
+        let v = plan.validate(
+            &kin.signals,
+            &starts,
+            &a.gait,
+            kept,
+            &ModelSettings {
+                repeats: s.repeats,
+                close_seam: s.close_seam,
+                components: a.model.components,
+                samples: s.samples,
+                thesis_exact: s.thesis_exact,
+                fps: a.fps,
+            },
+        );
+        println!(
+            "{model}: analyze {:?}, of which the validation about {:?}: {v:?}",
+            whole,
+            t.elapsed()
+        );
+    }
+}

@@ -310,15 +310,19 @@ impl StridePlan {
                         return None;
                     }
                     let picked = spread_pick(whole.len(), MAX_HELD_OUT);
+                    let totals = samples.totals();
                     let mut count = 0;
                     for &w in &picked {
                         let row = whole[w];
                         let k = (samples.first_stride + row as i64) as f64;
-                        let frames: Vec<usize> = (0..values.len())
-                            .filter(|&f| {
-                                let p = phase.phase_at(f as f64);
-                                p >= k - 1e-9 && p < k + 1.0 - 1e-9
-                            })
+                        // The frames whose phase lies in [k, k + 1), found from the frame
+                        // at k on (the phase increases), not by a scan of the clip.
+                        let from = phase.frame_at(k).floor().max(0.0) as usize;
+                        let frames: Vec<usize> = (from.saturating_sub(1)..values.len())
+                            .map(|f| (f, phase.phase_at(f as f64)))
+                            .skip_while(|&(_, p)| p < k - 1e-9)
+                            .take_while(|&(_, p)| p < k + 1.0 - 1e-9)
+                            .map(|(f, _)| f)
                             .collect();
                         let (Some(&first), Some(&last)) = (frames.first(), frames.last()) else {
                             continue;
@@ -327,7 +331,7 @@ impl StridePlan {
                             continue;
                         }
                         let built = if mean {
-                            let Some(v) = samples.mean_without(row) else {
+                            let Some(v) = samples.mean_without(&totals, row) else {
                                 continue;
                             };
                             condition(&v, l, 0, m.repeats, m.close_seam).map(|c| (c, k))

@@ -326,20 +326,40 @@ impl StrideSamples {
     /// The mean stride's `L + 1` values (its closing value last) without stride `row`: every
     /// sample whose phase lies in that stride (its own, the closing sample of the stride
     /// before it, the first sample of the stride after it) left out. `None` where a sample
-    /// then rests on no stride.
-    pub fn mean_without(&self, row: usize) -> Option<Vec<f64>> {
+    /// then rests on no stride. `totals` is [`StrideSamples::totals`] (made once for every
+    /// stride left out: a long clip has thousands of rows).
+    pub fn mean_without(&self, totals: &[(f64, usize)], row: usize) -> Option<Vec<f64>> {
+        let l1 = totals.len();
+        (0..l1)
+            .map(|j| {
+                let (mut sum, mut n) = totals[j];
+                let mut drop = |i: Option<usize>| {
+                    if let Some(v) = i.and_then(|i| self.rows.get(i)).and_then(|r| r[j]) {
+                        sum -= v;
+                        n -= 1;
+                    }
+                };
+                drop(Some(row));
+                if j + 1 == l1 {
+                    drop(row.checked_sub(1));
+                }
+                if j == 0 {
+                    drop(Some(row + 1));
+                }
+                (n > 0).then(|| sum / n as f64)
+            })
+            .collect()
+    }
+
+    /// Per sample, the sum of the rows holding it and how many do.
+    pub fn totals(&self) -> Vec<(f64, usize)> {
         let l1 = self.rows.first().map_or(0, Vec::len);
         (0..l1)
             .map(|j| {
-                let kept = (0..self.rows.len()).filter(|&i| {
-                    let inside =
-                        i == row || (j + 1 == l1 && i + 1 == row) || (j == 0 && i == row + 1);
-                    !inside
-                });
-                let (sum, n) = kept
-                    .filter_map(|i| self.rows[i][j])
-                    .fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
-                (n > 0).then(|| sum / n as f64)
+                self.rows
+                    .iter()
+                    .filter_map(|r| r[j])
+                    .fold((0.0, 0), |(s, n), v| (s + v, n + 1))
             })
             .collect()
     }
