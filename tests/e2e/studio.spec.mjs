@@ -218,8 +218,11 @@ test('exports and the link follow the screen and say so; SVG is off for the walk
   await page.waitForFunction(() => location.hash.startsWith('#m='));
   const short = Number(await page.evaluate(() => document.documentElement.dataset.linkLength));
   expect(await page.textContent('#export-note')).toMatch(/^The link: as on screen: H = 4/);
-  // The link opens what the screen showed: 4 harmonics, harmonic 1 off.
+  // The link opens what the screen showed: 4 harmonics, harmonic 1 off, and the same figures
+  // (the link carries the whole model, H and the edits: the receiver compares the same sum
+  // with the same whole series).
   const link = await page.evaluate(() => location.href);
+  const figures = await page.textContent('#h-error');
   // A further edit moves the link in the address along (and undo moves it back).
   await page.locator(spectrum).focus();
   await page.keyboard.press('ArrowRight');
@@ -232,7 +235,11 @@ test('exports and the link follow the screen and say so; SVG is off for the walk
   await ready(other);
   expect(await other.getAttribute('html', 'data-mode')).toBe('model');
   expect(await other.inputValue('#h-slider')).toBe('4');
-  expect(await other.getAttribute('#h-slider', 'max')).toBe('4');
+  expect(await other.getAttribute('#h-slider', 'max'), 'the whole model: every harmonic').toBe('50');
+  expect(await other.textContent('#h-error'), 'the sender\'s figures').toBe(figures);
+  await other.locator(spectrum).focus();
+  await other.keyboard.press('Home');
+  await other.waitForFunction(() => /^Harmonic 1 .*turned off\.$/.test(document.getElementById('studio-readout').textContent));
   await other.close();
   expect(short < 20000, `${short} characters`).toBeTruthy();
   expect((await streamText(bvh)).startsWith('HIERARCHY')).toBeTruthy();

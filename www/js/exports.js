@@ -1,7 +1,7 @@
 // Share and export what is on screen: the link (the model in the address, copied), the model
-// JSON, the CSV of every stage, the BVH of the walk, and a chart's SVG or PNG. The link and
-// the model's exports follow the studio: H harmonics (K = R·H bins) and its edits, said in the
-// file (JSON, CSV) and in the share line. Reading a model JSON back in is a load (main.js).
+// JSON, the CSV of every stage, the BVH of the walk, and a chart's SVG or PNG. The model's
+// exports follow the studio: H harmonics (K = R·H bins) and its edits, said in the file (JSON,
+// CSV) and in the share line; the link carries the whole model with H and the edits beside it. Reading a model JSON back in is a load (main.js).
 
 import { copyText, saveCanvasPng, saveText } from './downloads.js';
 import { editsOf } from './studio.js';
@@ -39,8 +39,10 @@ export function exporters(dom, api, { app, csvOf, shared, fail }) {
   const pngOnly = () => dom.exportChart.selectedOptions[0]?.dataset.pngOnly === 'true';
 
   return {
+    // The link is the sender's view (url.js): the whole model, untouched, and beside it in
+    // the address K and the edits, so that the receiver's studio reads the sender's figures.
     share: guarded('Share', async () => {
-      const m = api.studioLink(edits(), app.k);
+      const m = api.studioLink([], app.result.model.components);
       shared(m);
       const link = currentLink();
       hooks.set('linkLength', m.length);
@@ -48,9 +50,9 @@ export function exporters(dom, api, { app, csvOf, shared, fail }) {
       ui.showShare(dom, shareText(copied, link, m), link, !copied);
       said('The link');
     }),
-    /** After an edit: a link in the address (shared or opened) carries the edited model. */
+    /** After an edit: a link in the address (shared or opened) carries the new edits. */
     relink() {
-      if (app.link) shared(api.studioLink(edits(), app.k));
+      if (app.link) shared(app.link);
     },
     json: guarded('Model JSON', () => {
       modelOnScreen();

@@ -69,8 +69,18 @@ export function handlers(c) {
     redo: () => steps.step(false),
     // A link pasted into the address bar of the open page.
     async hashchange() {
-      const { m } = readView();
-      if (m && m !== app.link && !(await openLink(m))) restoreAddress();
+      const { m, edits, signal, k, figures } = readView();
+      if (!m || m === app.link) return;
+      // The sender's view comes with the link's model (its edits and figures); the page keeps
+      // its own if the link does not open.
+      const before = { settings: app.settings, sent: app.sent, k: app.k };
+      app.settings = { ...app.settings, edits: edits || [] };
+      app.sent = { signal, k, edits: edits || [], figures };
+      if (k) app.k = k;
+      if (!(await openLink(m))) {
+        Object.assign(app, before);
+        restoreAddress();
+      }
     },
   };
 }

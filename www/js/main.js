@@ -24,11 +24,11 @@ import { hooks } from './testhooks.js';
 import * as ui from './ui.js';
 import { history } from './undo.js';
 import { nextTask } from './timing.js';
-import { readView, writeView } from './url.js';
+import { readView, sentFigures, writeView } from './url.js';
 import { colours, paintStyles } from './palette.js';
 import { chartTable } from './registry.js';
 import { analysisView } from './view.js';
-import { editsOf } from './studio.js';
+import { editsOf, SAMPLES } from './studio.js';
 import { message, start } from './wasm.js';
 import { cutModel, errorPrefix, inBackground, notAnalysed } from './words.js';
 
@@ -39,7 +39,7 @@ async function main() {
   // address (a shared or opened link), or null; `failed` the input whose opening failed last
   // (settings touched then apply to it, not to the analysis still on screen); `upload` the
   // name of the file the user gave last (its frame rate is asked for).
-  const app = { settings: initialSettings(), input: null, pending: null, failed: null, upload: null, result: null, signal: 0, k: readView().k || MAX_COMPONENTS, link: null };
+  const app = { settings: initialSettings(), input: null, pending: null, failed: null, upload: null, result: null, signal: 0, k: readView().k || MAX_COMPONENTS, link: null, sent: null };
   ui.showStart(dom, app.settings, app.k, MAX_COMPONENTS);
   ui.setAnalysed(dom, false);
   const undo = history(app.settings);
@@ -74,8 +74,27 @@ async function main() {
   const kinds = sources(api, analyst(), (text) => ui.showProgress(dom, text));
   const current = () => (app.result ? app.result.signals[app.signal] : null);
   const canReanalyse = () => Boolean(app.input && kinds[app.input.kind].update);
-  // The view in the address: the signal, K and, beside a shared model, the studio's edits.
-  const writeAddress = (m = app.link) => writeView({ signal: current()?.name ?? null, k: app.k, m, edits: editsOf(app) });
+  /**
+   * The figures a link carries (url.js): the sender's while the view is still the one a link
+   * sent, else this screen's own (the error and energy at H, as the studio shows them).
+   */
+  const figuresNow = () => {
+    if (!app.result) return null;
+    const edits = editsOf(app);
+    const sent = sentFigures(app.sent, { signal: current()?.name, k: app.k, edits });
+    if (sent) return sent;
+    try {
+      const st = api.studio(app.signal, edits, SAMPLES);
+      const h = Math.min(st.maxHarmonic, Math.floor(app.k / Math.max(1, st.repeats)));
+      return [st.curve.rms[h], st.curve.max[h], st.curve.energyPct[h]];
+    } catch {
+      return null;
+    }
+  };
+  // The view in the address: the signal, K and, beside a shared model, the studio's edits and
+  // figures.
+  const writeAddress = (m = app.link) =>
+    writeView({ signal: current()?.name ?? null, k: app.k, m, edits: editsOf(app), figures: m ? figuresNow() : null });
 
   // Each open takes a ticket: only the newest may change the session and the screen, so the
   // last input chosen is the one shown (a file picked while a large one is in the worker wins).
@@ -139,6 +158,8 @@ async function main() {
     // Whatever is shown now is what the next settings apply to.
     app.failed = null;
     if (fresh) app.upload = null;
+    // A link's figures are the sender's only while its model is on screen.
+    if (fresh && !outcome.link) app.sent = null;
     const wanted = fresh ? readView().signal ?? current()?.name : current()?.name;
     const settings = outcome.settings || app.settings;
     const described = app.input && outcome.input.description !== app.input.description;
@@ -248,6 +269,7 @@ async function main() {
   if (opening.m) {
     // A link is the sender's view: the whole model, its K and the stems the sender edited.
     if (opening.edits) app.settings = { ...app.settings, edits: opening.edits };
+    app.sent = { signal: opening.signal, k: opening.k, edits: opening.edits || [], figures: opening.figures };
     shown = await openLink(opening.m);
     if (!shown) notice = dom.errorText.textContent;
   }

@@ -16,9 +16,10 @@ import { fmt } from './state.js';
 import { hooks } from './testhooks.js';
 import { timed } from './timing.js';
 import { studioData, thesisNotice } from './studio-words.js';
+import { sentFigures } from './url.js';
 
 /** Points per stride of the studio's curves. */
-const SAMPLES = 256;
+export const SAMPLES = 256;
 /** A pointer moved this far (CSS px) vertically on a stem drags its amplitude. */
 const DRAG_PX = 4;
 
@@ -86,10 +87,18 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
     s.hValue.textContent = String(h);
     s.hSlider.value = String(h);
     s.hBin.textContent = `bin R·H = ${st.repeats}·${h} = ${st.repeats * h} of the FFT (K = ${app.k})`;
-    s.hError.textContent = `RMS ${fmt(c.rms[h])} ${st.unit} · max ${fmt(c.max[h])} ${st.unit} · ${fmt(c.energyPct[h])} % of the energy`;
+    // A link's view as it was sent shows the sender's figures (measured against the tracks,
+    // which the link does not carry); any other view of a model alone is measured against the
+    // model's own whole series.
+    const sent = sentFigures(app.sent, { signal: st.name, k: app.k, edits: edits() });
+    const [rms, max, pct] = sent || [c.rms[h], c.max[h], c.energyPct[h]];
+    const against = sent
+      ? ' (the sender\'s figures, measured against the tracks)'
+      : app.input.kind === 'model' ? ' (against the model\'s own whole series: a link carries no tracks)' : '';
+    s.hError.textContent = `RMS ${fmt(rms)} ${st.unit} · max ${fmt(max)} ${st.unit} · ${fmt(pct)} % of the energy`;
     s.errorCaption.textContent =
-      `With H = ${h} harmonics the series misses the signal by ${fmt(c.rms[h])} ${st.unit} RMS and holds ` +
-      `${fmt(c.energyPct[h])} % of its energy; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %.`;
+      `With H = ${h} harmonics the series misses the signal by ${fmt(rms)} ${st.unit} RMS and holds ` +
+      `${fmt(pct)} % of its energy${against}; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %.`;
     s.seriesCaption.textContent =
       `Grey: ${st.name} over one stride of ${st.strideFrames} frames; blue: ${sumWords(h)}` +
       `; orange, a focused harmonic alone (on the mean); green dashed, the sum up to it.`;
