@@ -24,7 +24,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use regex::Regex;
+use regex_lite::Regex;
 use serde::{Deserialize, Serialize};
 
 pub mod clip;
@@ -72,8 +72,9 @@ pub struct StudyOptions {
     /// Per file name, the options that differ for that clip (merged over `analysis`: each
     /// option set here replaces the common one).
     pub per_file: BTreeMap<String, Options>,
-    /// A regular expression (the `regex` crate's syntax) whose first capture group, found in
-    /// a file name, is the clip's group: `^(\d{8})_` groups by a leading date.
+    /// A regular expression (the `regex-lite` crate's syntax, the `regex` crate's but with
+    /// ASCII classes: `\d` is `[0-9]`) whose first capture group, found in a file name, is the
+    /// clip's group: `^(\d{8})_` groups by a leading date.
     pub group_pattern: Option<String>,
     /// Groups by file name; a name listed here takes this group whatever the pattern says.
     pub groups: BTreeMap<String, String>,
