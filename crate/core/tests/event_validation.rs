@@ -209,32 +209,46 @@ fn short(stem: &str) -> &str {
 
 const HEADER: &str = "| events | read | within 1 frame | within 2 frames | missed | mean error, frames | stances | stance length bias, frames |\n| --- | --- | --- | --- | --- | --- | --- | --- |";
 
+/// The detector before (the speed thresholds' events) and after (the events by the
+/// definition, the default) against the reading, on all five clips: not held out (for that,
+/// `leave_one_clip_out`).
 #[test]
 fn the_detector_against_the_reading() {
-    let per_clip = scores(&StanceOptions::default());
-    println!("{HEADER}");
-    let (mut all, mut clear) = (Score::default(), Score::default());
-    for (stem, a, c) in &per_clip {
-        println!("{}", a.row(&format!("{} (all)", short(stem))));
-        println!("{}", c.row(&format!("{} (clear)", short(stem))));
-        all.add(a);
-        clear.add(c);
-    }
-    println!("{}", all.row("five clips (all)"));
-    println!("{}", clear.row("five clips (clear)"));
-    for strike in [true, false] {
-        let reads = annotation();
-        let mut s = Score::default();
-        for (stem, text) in clips() {
-            let legs = detect(&text, &StanceOptions::default());
-            let mine: Vec<&Read> = reads
-                .iter()
-                .filter(|r| r.clip == stem && r.strike == strike)
-                .collect();
-            s.add(&score(&legs, &mine, false));
+    let before = StanceOptions {
+        place_tolerance_jitters: 0.0,
+        ..StanceOptions::default()
+    };
+    let after = StanceOptions::default();
+    let mut bias = Vec::new();
+    for (what, options) in [("before", before), ("after", after)] {
+        println!("{what}:\n{HEADER}");
+        let (mut all, mut clear) = (Score::default(), Score::default());
+        for (stem, a, c) in &scores(&options) {
+            println!("{}", a.row(&format!("{} (all)", short(stem))));
+            println!("{}", c.row(&format!("{} (clear)", short(stem))));
+            all.add(a);
+            clear.add(c);
         }
-        println!("{}", s.row(if strike { "strikes" } else { "foot offs" }));
+        println!("{}", all.row("five clips (all)"));
+        println!("{}", clear.row("five clips (clear)"));
+        let reads = annotation();
+        for strike in [true, false] {
+            let mut s = Score::default();
+            for (stem, text) in clips() {
+                let legs = detect(&text, &options);
+                let mine: Vec<&Read> = reads
+                    .iter()
+                    .filter(|r| r.clip == stem && r.strike == strike)
+                    .collect();
+                s.add(&score(&legs, &mine, false));
+            }
+            println!("{}", s.row(if strike { "strikes" } else { "foot offs" }));
+        }
+        bias.push(all.stance_bias());
     }
+    // The speed thresholds' stances were too long by a frame and a half; by the definition
+    // the bias is gone.
+    assert!(bias[0] > 1.0 && bias[1].abs() < 0.5, "{bias:?}");
 }
 
 /// The parameter grid the leave-one-out choice searches: the place tolerance in jitters (0:

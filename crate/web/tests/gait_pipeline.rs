@@ -47,11 +47,14 @@ fn angle_clip_rms(a: &Analysis) -> f64 {
 }
 
 fn fraction(p: Option<gaitwave::gait::Phase>) -> String {
-    p.map_or("-".into(), |p| format!("{:.2}", p.fraction))
+    p.map_or("-".into(), |p| {
+        format!("{:.2} ({}, {:.2})", p.fraction, p.cycles, p.consistency)
+    })
 }
 
 /// The events' cells of a table row: cycles and duty factors per leg (FL/FR/RL/RR), the
-/// hind and fore pairs' phases, the fore lag, and the gait with Hildebrand's two numbers.
+/// hind and fore pairs' phases and the fore lag (each with the cycles it rests on and its
+/// consistency), and the gait with Hildebrand's two numbers.
 fn event_cells(a: &Analysis) -> String {
     let g = &a.gait;
     let order = [

@@ -228,10 +228,11 @@ fn coincidence_px(feet: &[(Leg, FootPath)]) -> f64 {
 
 /// The feet with the tracker's jumps to another foot masked: where two feet sit on the same
 /// spot (within a fifth of a typical swing step, the median over the feet of their
-/// 90th-percentile step) in one frame or one frame apart, the one whose own path around that frame lies further away is
-/// masked there (both when neither has a path to compare). Two hooves are never on one spot
-/// at once; a tracker that jumps to the other foot is, and it would stop the swinging foot
-/// where the other stands.
+/// 90th-percentile step) in one frame or one frame apart, the one whose own path around that
+/// frame lies further away is masked there (both when neither has a path to compare). In a
+/// side view two hooves can share a spot in the image (one passing the other, or both
+/// standing at a halt); what tells a jump is that a label on the other foot lies off its own
+/// foot's path, and left in it would stop the swinging foot where the other stands.
 pub fn mask_coincident(feet: &[(Leg, FootPath)]) -> Vec<FootPath> {
     let mut out: Vec<FootPath> = feet.iter().map(|(_, p)| p.clone()).collect();
     let near = coincidence_px(feet);
