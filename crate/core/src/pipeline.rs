@@ -77,7 +77,7 @@ impl Pipeline {
     }
 
     /// Analyses a file already read by [`parse`] (with `settings.individual`), so that a
-    /// caller that also describes it ([`crate::summary::describe_parsed`]) reads it once.
+    /// caller that also describes it (the web package's `summary::describe_parsed`) reads it once.
     ///
     /// # Errors
     ///

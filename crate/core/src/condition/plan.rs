@@ -248,7 +248,7 @@ fn held_out_fits(l: usize, n: usize, first: usize, last: usize) -> bool {
 
 impl StridePlan {
     /// How the plan's model fits strides it was not made from (docs/gait-events.md, section
-    /// 6): each whole stride of the clip is left out in turn (at most [`MAX_HELD_OUT`],
+    /// 6): each whole stride of the clip is left out in turn (at most 16,
     /// evenly spread), the model rebuilt without it as the pipeline builds it, played on the
     /// held-out stride's frames, and its RMS error there averaged over the angle signals and
     /// the strides. A mean stride is rebuilt from the other strides (every sample whose phase

@@ -99,8 +99,8 @@ impl Stance {
 
 /// How well one event is known, frames: the half-width of the frames it could lie on.
 ///
-/// [`EventUncertainty::CLEAR`] (half a frame): the frame is decided, the instant lies between
-/// it and the frame before. [`EventUncertainty::AMBIGUOUS`] (one frame): the frame on one
+/// [`CLEAR_EVENT_FRAMES`] (half a frame): the frame is decided, the instant lies between
+/// it and the frame before. [`AMBIGUOUS_EVENT_FRAMES`] (one frame): the frame on one
 /// side is within twice the place tolerance, so one frame either way could be argued. More
 /// when the event or the frame before it was bridged over a gap (a missing, low-likelihood or
 /// masked frame): half a frame more per bridged frame.
