@@ -1,7 +1,7 @@
 // The studio's three charts drawn on canvas: the spectrum of stride harmonics (kept stems lit,
 // the cut-off at H dashed, turned-off stems hollow), the partial sum against the signal over
 // one stride (with a focused harmonic's cosine and the running sum up to it), and the error
-// and energy against H. Every number comes from the session (`Session.studio`,
+// and energy against H (the error on a log axis, 1 and 0.1 of the unit marked). Every number comes from the session (`Session.studio`,
 // `Session.studioCurves`); this module only scales and strokes them. Legends sit in a strip
 // above each plot, so they never cover data. The colours are the palette's (`c`: palette.js's
 // `colours`), named as there.
@@ -57,7 +57,7 @@ function legend(ctx, plot, items, ink) {
 }
 
 /** Nice tick values from lo to hi, about `n` of them. */
-function ticks(lo, hi, n = 5) {
+export function ticks(lo, hi, n = 5) {
   const span = hi - lo || 1;
   const raw = span / n;
   const mag = 10 ** Math.floor(Math.log10(raw));
@@ -231,17 +231,72 @@ export function drawSeries(canvas, st, curves, H, focus, c) {
   if (lone) items.push([`harmonic ${focus} alone`, c.model]);
   if (curves.upToFocus && focus !== H) items.push([`sum to ${focus}`, c.sum, [6, 4]]);
   legend(ctx, plot, items, c.ink);
+  return { X, plot };
 }
 
-/** RMS and max error (left axis) and the energy share (right axis) against H, H marked. */
+/** The smallest H whose value in `errors` (indexed by H) is at most `limit`, or null. */
+export function firstUnder(errors, limit) {
+  const h = errors.findIndex((v) => v <= limit);
+  return h < 0 ? null : h;
+}
+
+/** The error thresholds the error chart marks and its caption reads out, in the signal's unit. */
+export const THRESHOLDS = [1, 0.1];
+
+/**
+ * RMS and max error against H on a log axis (left; the thresholds of THRESHOLDS dashed) and the
+ * energy share on a linear one (right), H marked.
+ */
 export function drawErrorCurve(canvas, st, H, c) {
   const { ctx, plot } = begin(canvas, c, 48);
   const hs = st.curve.rms.map((_, i) => i);
-  const top = Math.max(...st.curve.max, ...st.curve.rms, 1e-12) * 1.05;
-  const { X, Y } = axes(ctx, plot, [0, st.maxHarmonic || 1], [0, top], {
-    xLabel: 'number of harmonics H',
-    yLabel: `error (${st.unit})`,
-  }, c);
+  const positive = [...st.curve.max, ...st.curve.rms].filter((v) => v > 0 && Number.isFinite(v));
+  const hiLog = Math.ceil(Math.log10(Math.max(...positive, 1e-12)));
+  const loLog = Math.min(hiLog - 1, Math.floor(Math.log10(Math.min(...positive, 10 ** hiLog))), -1);
+  const X = (v) => plot.x + (v / (st.maxHarmonic || 1)) * plot.w;
+  const Y = (v) => plot.y + plot.h - ((Math.log10(Math.max(v, 10 ** loLog)) - loLog) / (hiLog - loLog)) * plot.h;
+  ctx.lineWidth = 1;
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  // A label every decade, or every other when they would crowd.
+  const every = (hiLog - loLog) * 14 > plot.h ? 2 : 1;
+  for (let e = loLog; e <= hiLog; e++) {
+    ctx.strokeStyle = c.rule;
+    ctx.beginPath();
+    ctx.moveTo(plot.x, Y(10 ** e));
+    ctx.lineTo(plot.x + plot.w, Y(10 ** e));
+    ctx.stroke();
+    ctx.fillStyle = c.inkSoft;
+    if ((hiLog - e) % every === 0) ctx.fillText(e >= -3 ? fmt(10 ** e) : `1e${e}`, plot.x - 5, Y(10 ** e));
+  }
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (const v of ticks(0, st.maxHarmonic || 1, 8)) ctx.fillText(fmt(v), X(v), plot.y + plot.h + 4);
+  ctx.fillText('number of harmonics H', plot.x + plot.w / 2, plot.y + plot.h + 18);
+  ctx.save();
+  ctx.translate(12, plot.y + plot.h / 2);
+  ctx.rotate(-Math.PI / 2);
+  ctx.fillText(`error (${st.unit}, log)`, 0, -6);
+  ctx.restore();
+  ctx.strokeStyle = c.inkSoft;
+  ctx.strokeRect(plot.x, plot.y, plot.w, plot.h);
+  // The thresholds, and where the RMS first reaches them.
+  ctx.setLineDash([4, 3]);
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'bottom';
+  for (const limit of THRESHOLDS) {
+    if (limit < 10 ** loLog || limit > 10 ** hiLog) continue;
+    ctx.strokeStyle = c.inkSoft;
+    ctx.beginPath();
+    ctx.moveTo(plot.x, Y(limit));
+    ctx.lineTo(plot.x + plot.w, Y(limit));
+    ctx.stroke();
+    const at = firstUnder(st.curve.rms, limit);
+    ctx.fillStyle = c.inkSoft;
+    ctx.fillText(`${fmt(limit)} ${st.unit}${at == null ? '' : `: H = ${at}`}`, plot.x + 4 + (at == null ? 0 : Math.min(X(at), plot.x + plot.w - 90) - plot.x), Y(limit) - 1);
+  }
+  ctx.setLineDash([]);
   const E = (v) => plot.y + plot.h - (v / 100) * plot.h;
   ctx.fillStyle = c.inkSoft;
   ctx.textAlign = 'left';

@@ -11,7 +11,9 @@
 import { watch } from './canvas.js';
 import { drawPhasors } from './phasors.js';
 import { colours } from './palette.js';
-import { editOf, drawErrorCurve, drawSeries, drawSpectrum } from './studio-draw.js';
+import { editOf, drawErrorCurve, drawSeries, drawSpectrum, firstUnder, THRESHOLDS } from './studio-draw.js';
+import { dataToCss } from './state.js';
+import { ratioOf } from './canvas.js';
 import { fmt } from './state.js';
 import { hooks } from './testhooks.js';
 import { timed } from './timing.js';
@@ -55,9 +57,25 @@ export function withEdit(edits, name, h, change) {
  * edit list to the controller; `onError(err)` shows a message. Returns `{ show, kChanged,
  * editsChanged, walkerChanged }`.
  */
-export function studioView(dom, api, { walk, onEdits, onError }) {
+export function studioView(dom, api, { walk, onEdits, onError, raw = () => null }) {
   const s = dom.studio;
   const c = colours(api.palette);
+  // The walk's moment, marked on the series, on stage 1's chart and on the phasors; scrubbing
+  // the series or the phasors moves the walk (walk.seek).
+  const cursor = (canvas) => {
+    const line = document.createElement('div');
+    line.className = 'time-cursor';
+    line.setAttribute('aria-hidden', 'true');
+    line.hidden = true;
+    canvas.parentElement.append(line);
+    return line;
+  };
+  const seriesCursor = cursor(s.series);
+  let rawCursor = null;
+  let seriesMap = null; // drawSeries' { X, plot }
+  let phasorMap = null; // drawPhasors' { uAt }
+  let moment = { t: 0, u: 0 }; // the walk's time (s) and its frame of the stride
+  let boxes = null; // the canvases' offsets in their figures, read after a layout change
   let app = null;
   let st = null; // Session.studio of the signal shown, edits applied
   let geometry = null; // the spectrum's drawSpectrum result
@@ -71,7 +89,9 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
 
   function drawCurves() {
     const curves = timed('gaitwave:h-step:compute', () => api.studioCurves(app.signal, H(), focus ?? undefined, edits(), SAMPLES));
-    timed('gaitwave:h-step:draw', () => drawSeries(s.series, st, curves, H(), focus, c));
+    timed('gaitwave:h-step:draw', () => (seriesMap = drawSeries(s.series, st, curves, H(), focus, c)));
+    boxes = null;
+    placeCursors();
     hooks.set('drawnAt', performance.now(), s.series);
   }
 
@@ -98,7 +118,11 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
     s.hError.textContent = `RMS ${fmt(rms)} ${st.unit} · max ${fmt(max)} ${st.unit} · ${fmt(pct)} % of the energy`;
     s.errorCaption.textContent =
       `With H = ${h} harmonics the series misses the signal by ${fmt(rms)} ${st.unit} RMS and holds ` +
-      `${fmt(pct)} % of its energy${against}; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %.`;
+      `${fmt(pct)} % of its energy${against}; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %. ` +
+      `The RMS error (log axis) ${THRESHOLDS.map((limit) => {
+        const at = firstUnder(c.rms, limit);
+        return at == null ? `never falls to ${fmt(limit)} ${st.unit}` : `first falls to ${fmt(limit)} ${st.unit} at H = ${at}`;
+      }).join(' and ')}.`;
     s.seriesCaption.textContent =
       `Grey: ${st.name} over one stride of ${st.strideFrames} frames; blue: ${sumWords(h)}` +
       `; orange, a focused harmonic alone (on the mean); green dashed, the sum up to it.`;
@@ -121,6 +145,90 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
       `amplitude ${fmt(st.amplitude[focus])} ${st.unit}${scaled}, phase ${fmt(st.phase[focus])} rad, ` +
       `${fmt(share)} % of the energy; ${state}.`;
   }
+
+  /** The model's fps and the shown signal's start frame: the walk's t to a frame of the stride. */
+  function clock() {
+    const m = app.result.model;
+    const sm = m.signals.find((x) => x.name === st.name);
+    return { fps: m.fps, start: sm ? sm.startFrame : 0, L: st.strideFrames };
+  }
+  const frameOfStride = (t) => {
+    const { fps, start, L } = clock();
+    return (((t * fps - start) % L) + L) % L;
+  };
+
+  /** The cursors where the walk is now (their offsets read once per layout change). */
+  function placeCursors() {
+    if (!st || !seriesMap) return;
+    const v = raw();
+    if (!boxes || (!boxes.raw && v && v.info && v.canvas.getClientRects().length > 0)) {
+      if (v && v.canvas && !rawCursor) rawCursor = cursor(v.canvas);
+      boxes = {
+        series: { left: s.series.offsetLeft, top: s.series.offsetTop },
+        raw: v && v.canvas && v.info && v.canvas.getClientRects().length > 0 ? { left: v.canvas.offsetLeft, top: v.canvas.offsetTop, view: v, ratio: ratioOf(v.canvas) } : null,
+      };
+      const p = seriesMap.plot;
+      seriesCursor.style.top = `${boxes.series.top + p.y}px`;
+      seriesCursor.style.height = `${p.h}px`;
+      if (boxes.raw) {
+        const { top, bottom } = boxes.raw.view.info.plot;
+        rawCursor.style.top = `${boxes.raw.top + top / boxes.raw.ratio}px`;
+        rawCursor.style.height = `${(bottom - top) / boxes.raw.ratio}px`;
+      }
+    }
+    seriesCursor.hidden = false;
+    seriesCursor.style.transform = `translateX(${boxes.series.left + seriesMap.X(moment.u)}px)`;
+    if (rawCursor) {
+      const info = boxes.raw && boxes.raw.view.info;
+      const frame = moment.t * clock().fps;
+      const inside = info && frame >= info.xRange[0] && frame <= info.xRange[1];
+      rawCursor.hidden = !inside;
+      if (inside) rawCursor.style.transform = `translateX(${boxes.raw.left + dataToCss(info, frame, boxes.raw.ratio)}px)`;
+    }
+  }
+
+  /** Moves the walk to frame `u` of the stride, in the stride it is in now. */
+  function seekFrame(u) {
+    if (u == null || !st) return;
+    const { fps, start, L } = clock();
+    const n = Math.floor((moment.t * fps - start) / L);
+    let t = (n * L + u + start) / fps;
+    if (t < 0) t += L / fps;
+    walk.seek(t);
+  }
+
+  /** A drag (or a tap) on `canvas` scrubs the walk through `frameAt(offsetX)`. */
+  function scrubbing(canvas, frameAt) {
+    canvas.classList.add('scrub');
+    let id = null;
+    canvas.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0 || !st) return;
+      id = e.pointerId;
+      if (e.pointerType === 'mouse') canvas.setPointerCapture(id);
+      seekFrame(frameAt(e.offsetX));
+    });
+    canvas.addEventListener('pointermove', (e) => {
+      if (id === e.pointerId && e.buttons) seekFrame(frameAt(e.offsetX));
+    });
+    const end = (e) => {
+      if (e.pointerId === id) id = null;
+    };
+    canvas.addEventListener('pointerup', end);
+    canvas.addEventListener('pointercancel', end);
+    canvas.addEventListener('keydown', (e) => {
+      if (!st || (e.key !== 'ArrowLeft' && e.key !== 'ArrowRight')) return;
+      e.preventDefault();
+      const L = st.strideFrames;
+      seekFrame((moment.u + (e.key === 'ArrowRight' ? 0.5 : L - 0.5)) % L);
+    });
+  }
+  scrubbing(s.series, (x) => {
+    if (!seriesMap) return null;
+    const p = seriesMap.plot;
+    return Math.min(1, Math.max(0, (x - p.x) / p.w)) * st.strideFrames;
+  });
+  scrubbing(s.phasors, (x) => (phasorMap ? phasorMap.uAt(x) : null));
+  s.phasors.tabIndex = 0;
 
   function drawAll() {
     showNumbers();
@@ -225,6 +333,7 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
     show(state) {
       app = state;
       focus = null;
+      boxes = null;
       s.data.textContent = studioData(app);
       s.thesis.textContent = thesisNotice(app.result.model);
       s.thesis.hidden = !app.result.model.thesisExact;
@@ -248,11 +357,15 @@ export function studioView(dom, api, { walk, onEdits, onError }) {
     },
     /** The walk drew instant `t`: the phasors turn with it (a failure stops them, once said). */
     frame(t) {
-      if (!st || phasorsFailed) return;
+      if (!st) return;
+      moment = { t, u: frameOfStride(t) };
+      placeCursors();
+      if (phasorsFailed) return;
       try {
         const pair = api.studioPhasors(app.signal, t, H(), edits());
-        const said = drawPhasors(s.phasors, pair, st.unit, c);
-        if (s.phasorsCaption.textContent !== said) s.phasorsCaption.textContent = said;
+        const drawn = drawPhasors(s.phasors, pair, st.unit, c, { u: moment.u, L: st.strideFrames });
+        phasorMap = drawn;
+        if (s.phasorsCaption.textContent !== drawn.caption) s.phasorsCaption.textContent = drawn.caption;
       } catch (err) {
         phasorsFailed = true;
         onError(err);

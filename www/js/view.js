@@ -37,7 +37,8 @@ export function analysisView(dom, api, table, onError, onEdits) {
   let multiplesLeg; // the leg the small multiples show
   let shows = 0; // how many shows have started (a newer one supersedes an older one's steps)
   const walk = walkView(dom.walk, { onError: (err) => onError(err, 'Walk: '), onFrame: (t) => studio.frame(t) });
-  const studio = studioView(dom, api, { walk, onEdits, onError: (err) => onError(err, 'Studio: ') });
+  // The studio marks the walk's moment on the first stage's chart too.
+  const studio = studioView(dom, api, { walk, onEdits, onError: (err) => onError(err, 'Studio: '), raw: () => views.find((v) => v.stage === table.stages[0]) });
 
   /** True when the raw-signal stages (1 to 3) and the small multiples can be drawn. */
   const hasRaw = () => Boolean(app) && app.input.kind === 'file';

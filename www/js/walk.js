@@ -13,7 +13,8 @@ function spanOf(walker) {
 
 /**
  * Wires the walk section. `dom` holds the section's elements (see ui.lookup); `onError` shows
- * a message; `onFrame(t)`, when given, hears each instant drawn (the studio's phasors). Returns `{ setWalker, setComponents, edit }`.
+ * a message; `onFrame(t)`, when given, hears each instant drawn (the studio's phasors and time
+ * cursors). Returns `{ setWalker, setComponents, edit, seek }`.
  */
 export function walkView(dom, { onError, onFrame = null }) {
   let walker = null;
@@ -182,6 +183,14 @@ export function walkView(dom, { onError, onFrame = null }) {
     edit(change) {
       if (!walker) return;
       change(walker);
+      draw();
+    },
+    /** The walk at `t` seconds (the studio's scrubbing); it plays on from there if playing. */
+    seek(time) {
+      if (!walker || !Number.isFinite(time)) return;
+      const span = spanOf(walker);
+      t = ((time % span) + span) % span;
+      last = 0;
       draw();
     },
     /** Plays the model with its first K components. */
