@@ -6,20 +6,40 @@
 import { loadavg } from 'node:os';
 import { test, expect, ready, analyses, nextAnalysis, canvasData } from './fixtures.mjs';
 
-test('K slider changes the error', async ({ page, goto, shots }) => {
+test('K slider changes the error, one stride harmonic a step', async ({ page, goto, shots }) => {
   await goto('/');
   await ready(page);
+  await page.locator('#k-slider').fill('250');
+  await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 250)'));
   const before = await page.textContent('#k-error');
   const chartBefore = await canvasData(page, 'chart-series');
-  await page.locator('#k-slider').fill('3');
-  await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 3)'));
+  await page.locator('#k-slider').fill('15');
+  await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 15)'));
   const after = await page.textContent('#k-error');
   expect(after).not.toBe(before);
-  expect(await page.textContent('#k-value')).toBe('3');
+  expect(await page.textContent('#k-value')).toBe('15');
+  expect(await page.textContent('#k-harmonics')).toBe('= R·H = 5·3 (3 stride harmonics)');
   expect(await canvasData(page, 'chart-series')).not.toBe(chartBefore);
   const rms = (t) => Number(/RMS error ([\d.e+-]+)/.exec(t)[1]);
   expect(rms(after) > rms(before), `${after} vs ${before}`).toBeTruthy();
-  await shots.of('#stage-series', 'k-3');
+  await shots.of('#stage-series', 'k-15');
+  // No dead step: the slider steps R = 5 bins, and each of the first steps changes the chart
+  // and the error (K = 1, 2, 3, 4 drew the same flat line when it stepped bins).
+  expect(await page.getAttribute('#k-slider', 'step')).toBe('5');
+  const seen = new Set();
+  const errors = new Set();
+  const slider = page.locator('#k-slider');
+  await slider.focus();
+  await page.keyboard.press('Home');
+  await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 1)'));
+  for (let i = 0; i <= 4; i++) {
+    if (i > 0) await page.keyboard.press('ArrowRight');
+    await page.waitForFunction((k) => document.getElementById('k-error').textContent.includes(`K = ${k})`), Math.max(1, 5 * i));
+    seen.add(await canvasData(page, 'chart-series'));
+    errors.add(await page.textContent('#k-error'));
+  }
+  expect(seen.size, 'five steps, five pictures').toBe(5);
+  expect(errors.size, 'five steps, five errors').toBe(5);
 });
 
 test('keyboard reaches the K slider', async ({ page, goto, shots }) => {
@@ -39,8 +59,8 @@ test('keyboard reaches the K slider', async ({ page, goto, shots }) => {
   const k0 = Number(await page.inputValue('#k-slider'));
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('ArrowRight');
-  await page.waitForFunction((k) => document.getElementById('k-error').textContent.includes(`K = ${k})`), k0 + 2);
-  expect(await page.inputValue('#k-slider')).toBe(String(k0 + 2));
+  await page.waitForFunction((k) => document.getElementById('k-error').textContent.includes(`K = ${k})`), k0 + 10);
+  expect(await page.inputValue('#k-slider'), 'two steps of R = 5 bins').toBe(String(k0 + 10));
   expect(await page.textContent('#k-error')).not.toBe(before);
   await page.keyboard.press('Home');
   await page.waitForFunction(() => document.getElementById('k-error').textContent.includes('K = 1)'));

@@ -96,8 +96,10 @@ export function wire(dom, stride, on) {
 
   // Stage 5: K at once; the redraw once per frame at most; the address once the slider stops.
   const kFrame = perFrame(on.kFrame);
+  // Its steps are R bins, one stride harmonic each (studio.js sets the step); its 0 is K = 1,
+  // the mean alone, as the studio's H = 0.
   dom.kSlider.addEventListener('input', () => {
-    on.k(Number(dom.kSlider.value));
+    on.k(Math.max(1, Number(dom.kSlider.value)));
     kFrame();
   });
   dom.kSlider.addEventListener('change', on.kDone);

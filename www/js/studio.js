@@ -71,6 +71,7 @@ export function studioView(dom, api, { walk, onEdits, onError, raw = () => null 
     return line;
   };
   const seriesCursor = cursor(s.series);
+  const kHarmonics = document.getElementById('k-harmonics');
   let rawCursor = null;
   let seriesMap = null; // drawSeries' { X, plot }
   let phasorMap = null; // drawPhasors' { uAt }
@@ -126,6 +127,10 @@ export function studioView(dom, api, { walk, onEdits, onError, raw = () => null 
     s.seriesCaption.textContent =
       `Grey: ${st.name} over one stride of ${st.strideFrames} frames; blue: ${sumWords(h)}` +
       `; orange, a focused harmonic alone (on the mean); green dashed, the sum up to it.`;
+    // Stage 5's slider steps harmonics too: R bins a step.
+    dom.kSlider.step = String(st.repeats);
+    dom.kSlider.min = '0';
+    kHarmonics.textContent = app.k <= 1 && h === 0 ? '(the mean alone: H = 0)' : `= R·H = ${st.repeats}·${harmonicsOf(app.k, st.repeats)} (${harmonicsOf(app.k, st.repeats)} stride harmonic${harmonicsOf(app.k, st.repeats) === 1 ? '' : 's'})`;
     hooks.set('harmonics', h, s.hSlider);
   }
 
