@@ -5,9 +5,12 @@
 //! most [`StanceOptions::max_gap_frames`] bridged, longer gaps split the path into segments);
 //! each step between two frames is then still or moving by hysteresis on its speed relative to
 //! the ground, phases shorter than [`StanceOptions::min_phase_frames`] are merged into their
-//! neighbours, and a swing must carry the foot clearly further than the tracking jitter. Events
-//! are only read inside a segment: a phase cut by a gap or by the clip's ends has no event
-//! there.
+//! neighbours, and a swing must carry the foot clearly further than the tracking jitter. The
+//! thresholds find the stances; each stance's events are then placed by the field's
+//! definition (the foot strike the first frame at the stance's place, the foot off the first
+//! frame away from it, [`StanceOptions::place_tolerance_jitters`]), each with its
+//! uncertainty ([`StanceUncertainty`]). Events are only read inside a segment: a phase cut by
+//! a gap or by the clip's ends has no event there.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
