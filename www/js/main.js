@@ -7,6 +7,7 @@
 
 import { analyst } from './analyst.js';
 import { buildUp, START_H } from './buildup.js';
+import { lesson } from './lesson.js';
 import { animalName, comparer } from './compare.js';
 import { wire } from './controls.js';
 import { $, lookup, placeCharts } from './dom.js';
@@ -278,16 +279,34 @@ async function main() {
   // (buildup.js: H from 1, a harmonic a second); a view in the address (its K) or the work
   // kept from the last visit is shown as it was.
   const building = buildUp({ slider: dom.studio.hSlider, button: $('buildup-play'), line: $('buildup-line') });
+  const teaching = lesson({
+    button: $('lesson-button'),
+    card: $('lesson'),
+    counter: $('lesson-counter'),
+    title: $('lesson-title'),
+    body: $('lesson-body'),
+    task: $('lesson-task'),
+    check: $('lesson-check'),
+    back: $('lesson-back'),
+    next: $('lesson-next'),
+    close: $('lesson-close'),
+  });
   if (!shown) {
+    // A lesson's step in the address is a teacher's link: the page opens still at H = 1, at
+    // that step.
     const fresh = opening.k == null;
     if (fresh) app.k = app.settings.repeats * START_H;
     await loadDemo();
-    if (fresh && app.result) building.play();
+    if (fresh && app.result) {
+      if (opening.lesson) building.showFirst();
+      else building.play();
+    }
   }
   if (notice) {
     ui.showError(dom, notice);
     restoreAddress();
   }
+  teaching.fromAddress();
   hooks.set('ready', 'true');
 }
 
