@@ -14,6 +14,7 @@ use crate::settings::Settings;
 use crate::spectrum::Spectrum;
 use crate::synthesis::SideLag;
 use crate::track::FpsSource;
+use crate::validation::Validation;
 
 /// One signal through every stage.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,20 +36,6 @@ pub struct SignalAnalysis {
     /// With `strideModel` "mean": the cycles' mean stride and its SD per frame, which the
     /// conditioned stride was made from.
     pub mean_stride: Option<MeanStride>,
-}
-
-/// How the model the analysis returns fits strides it was not made from (docs/gait-events.md,
-/// section 6; the JS result's `validation`, camelCase).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct Validation {
-    /// The mean, over the angle signals and the held-out strides, of the model's RMS error on
-    /// the held-out stride's frames, degrees.
-    pub held_out_rms_error_deg: f64,
-    /// How many strides were held out (one at a time).
-    pub strides: usize,
-    /// How it was measured, in words.
-    pub method: String,
 }
 
 /// A whole analysis: every stage's output and the model.

@@ -95,6 +95,7 @@ pub mod synthesis;
 #[cfg(any(test, feature = "testing"))]
 pub mod testing;
 pub mod track;
+pub mod validation;
 
 pub use analysis::{Analysis, SignalAnalysis};
 pub use chains::{Chain, Leg};
