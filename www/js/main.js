@@ -8,6 +8,7 @@
 import { analyst } from './analyst.js';
 import { buildUp, START_H } from './buildup.js';
 import { lesson } from './lesson.js';
+import { help } from './help.js';
 import { animalName, comparer } from './compare.js';
 import { wire } from './controls.js';
 import { $, lookup, placeCharts } from './dom.js';
@@ -278,6 +279,7 @@ async function main() {
   // The demo at a first start builds the series up before the student touches anything
   // (buildup.js: H from 1, a harmonic a second); a view in the address (its K) or the work
   // kept from the last visit is shown as it was.
+  help($('help'));
   const building = buildUp({ slider: dom.studio.hSlider, button: $('buildup-play'), line: $('buildup-line') });
   const teaching = lesson({
     button: $('lesson-button'),

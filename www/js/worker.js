@@ -54,7 +54,7 @@ function openModel(api, { link, blob, model, rig, limits }) {
   const opened = api.openModel(source, limits.components);
   const n = opened.model.signals.length;
   if (n > limits.signals) {
-    throw new Error(`model: has ${n} signals, more than the ${limits.signals} this page shows at once (the API opens it: README, "The link")`);
+    throw new Error(`model: has ${n} signals, more than the ${limits.signals} this page shows at once (the JS API opens it, a page cannot show it)`);
   }
   return opened;
 }
