@@ -9,6 +9,7 @@ import { analyst } from './analyst.js';
 import { buildUp, START_H } from './buildup.js';
 import { lesson } from './lesson.js';
 import { help } from './help.js';
+import { explainHiddenStages } from './stage-why.js';
 import { animalName, comparer } from './compare.js';
 import { wire } from './controls.js';
 import { $, lookup, placeCharts } from './dom.js';
@@ -280,6 +281,7 @@ async function main() {
   // (buildup.js: H from 1, a harmonic a second); a view in the address (its K) or the work
   // kept from the last visit is shown as it was.
   help($('help'));
+  explainHiddenStages();
   const building = buildUp({ slider: dom.studio.hSlider, button: $('buildup-play'), line: $('buildup-line') });
   const teaching = lesson({
     button: $('lesson-button'),
