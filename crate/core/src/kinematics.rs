@@ -58,12 +58,31 @@ pub struct SignalId {
     pub unit: String,
 }
 
+impl SignalId {
+    /// Writes the identity's five fields (`name`, `leg`, `joint`, `kind`, `unit`) into a
+    /// struct being serialized, so that a stage's type (or a caller's result shape) can put
+    /// its own fields beside them in one flat object.
+    ///
+    /// # Errors
+    ///
+    /// What the serializer's struct writing returns.
+    pub fn serialize_fields<S: serde::ser::SerializeStruct>(
+        &self,
+        out: &mut S,
+    ) -> std::result::Result<(), S::Error> {
+        out.serialize_field("name", &self.name)?;
+        out.serialize_field("leg", &self.leg)?;
+        out.serialize_field("joint", &self.joint)?;
+        out.serialize_field("kind", &self.kind)?;
+        out.serialize_field("unit", &self.unit)
+    }
+}
+
 /// Implements `Serialize` for a struct that carries a [`SignalId`] in `id`: the identity's five
 /// fields first, then the listed fields under their API names, all in one flat object (as
 /// `#[serde(flatten)]` would, but without its buffered map, which cost the wasm module 6 KB
 /// gzipped). `field => "key" as Wrapper` serializes `Wrapper(&self.field)` instead (the
-/// number arrays of the web package's JS results).
-#[macro_export]
+/// number arrays). Another crate writes its own types with [`SignalId::serialize_fields`].
 macro_rules! serialize_with_id {
     ($ty:ty, $name:literal, $($field:ident => $key:literal $(as $wrap:path)?),* $(,)?) => {
         impl serde::Serialize for $ty {
@@ -74,17 +93,14 @@ macro_rules! serialize_with_id {
                 use serde::ser::SerializeStruct;
                 let keys: &[&str] = &[$($key),*];
                 let mut out = serializer.serialize_struct($name, 5 + keys.len())?;
-                out.serialize_field("name", &self.id.name)?;
-                out.serialize_field("leg", &self.id.leg)?;
-                out.serialize_field("joint", &self.id.joint)?;
-                out.serialize_field("kind", &self.id.kind)?;
-                out.serialize_field("unit", &self.id.unit)?;
+                self.id.serialize_fields(&mut out)?;
                 $(out.serialize_field($key, &$($wrap)?(&self.$field))?;)*
                 out.end()
             }
         }
     };
 }
+pub(crate) use serialize_with_id;
 
 /// One scalar per kept frame: a joint angle or a root translation component.
 #[derive(Debug, Clone, PartialEq)]

@@ -20,7 +20,7 @@ pub struct SynthSignal {
     pub values: Vec<f64>,
 }
 
-crate::serialize_with_id!(
+crate::kinematics::serialize_with_id!(
     SynthSignal,
     "SynthSignal",
     twin => "twin",

@@ -2,7 +2,7 @@
 //!
 //! - [`session`]: what one page has on screen between calls (a file's analysis or a model
 //!   alone, its charts, the studio, the walk), so that a slider recomputes only what changed;
-//! - [`summary`]: the results as the JS API returns them (field names of the page and the
+//! - [`summary`](mod@summary): the results as the JS API returns them (field names of the page and the
 //!   Node tests);
 //! - [`wire`]: a result as JSON text with its long number arrays apart, what crosses to JS;
 //! - `wasm` (built for `wasm32` only): the wasm-bindgen shell, the npm package `gaitwave`

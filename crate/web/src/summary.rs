@@ -179,24 +179,29 @@ impl From<Gait> for GaitSummary {
     }
 }
 
-gaitwave::serialize_with_id!(
-    SignalSummary<'_>,
-    "SignalSummary",
-    start_frame => "startFrame",
-    bias => "bias",
-    seam_jump => "seamJump",
-    amplitude => "amplitude" as crate::wire::Numbers,
-    phase => "phase" as crate::wire::Numbers,
-    rms_error => "rmsError",
-    max_error => "maxError",
-    clip_rms_error => "clipRmsError",
-    filled_frames => "filledFrames",
-    raw => "raw" as crate::wire::Numbers,
-    stride_mean => "strideMean" as crate::wire::OptionalNumbers,
-    stride_sd => "strideSd" as crate::wire::OptionalNumbers,
-    stride_cycles => "strideCycles",
-    stride_partial_cycles => "stridePartialCycles",
-);
+impl Serialize for SignalSummary<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use crate::wire::{Numbers, OptionalNumbers};
+        use serde::ser::SerializeStruct;
+        let mut out = serializer.serialize_struct("SignalSummary", 20)?;
+        self.id.serialize_fields(&mut out)?;
+        out.serialize_field("startFrame", &self.start_frame)?;
+        out.serialize_field("bias", &self.bias)?;
+        out.serialize_field("seamJump", &self.seam_jump)?;
+        out.serialize_field("amplitude", &Numbers(self.amplitude))?;
+        out.serialize_field("phase", &Numbers(self.phase))?;
+        out.serialize_field("rmsError", &self.rms_error)?;
+        out.serialize_field("maxError", &self.max_error)?;
+        out.serialize_field("clipRmsError", &self.clip_rms_error)?;
+        out.serialize_field("filledFrames", &self.filled_frames)?;
+        out.serialize_field("raw", &Numbers(self.raw))?;
+        out.serialize_field("strideMean", &OptionalNumbers(&self.stride_mean))?;
+        out.serialize_field("strideSd", &OptionalNumbers(&self.stride_sd))?;
+        out.serialize_field("strideCycles", &self.stride_cycles)?;
+        out.serialize_field("stridePartialCycles", &self.stride_partial_cycles)?;
+        out.end()
+    }
+}
 
 /// One leg of the rig as the JS API reports it: `leg`, `points`, `measured`, then its events'
 /// fields in one flat object.
@@ -217,7 +222,7 @@ pub struct LegSummary {
 }
 
 // Written by hand rather than with `#[serde(flatten)]`, whose buffered map costs the wasm
-// module kilobytes (see `kinematics::serialize_with_id`).
+// module kilobytes (as the core's own types are written).
 impl Serialize for LegSummary {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
@@ -319,7 +324,7 @@ pub struct AnalysisSummary<'a> {
     pub half_stride_frames: f64,
     /// The model's error on strides left out of it, one at a time (`null` below two whole
     /// strides): `{ heldOutRmsErrorDeg, strides, method }`.
-    pub validation: Option<&'a gaitwave::analysis::Validation>,
+    pub validation: Option<&'a gaitwave::validation::Validation>,
     /// Warnings.
     pub warnings: &'a [String],
     /// The model.
@@ -336,11 +341,7 @@ impl Serialize for SignalModelShape<'_> {
         use serde::ser::SerializeStruct;
         let (s, id) = (self.0, &self.0.id);
         let mut out = serializer.serialize_struct("SignalModel", 9)?;
-        out.serialize_field("name", &id.name)?;
-        out.serialize_field("leg", &id.leg)?;
-        out.serialize_field("joint", &id.joint)?;
-        out.serialize_field("kind", &id.kind)?;
-        out.serialize_field("unit", &id.unit)?;
+        id.serialize_fields(&mut out)?;
         out.serialize_field("bias", &s.bias)?;
         out.serialize_field("startFrame", &s.start_frame)?;
         out.serialize_field("amplitude", &crate::wire::Numbers(&s.amplitude))?;

@@ -41,7 +41,7 @@ pub struct SignalModel {
     pub phase: Vec<f64>,
 }
 
-crate::serialize_with_id!(
+crate::kinematics::serialize_with_id!(
     SignalModel,
     "SignalModel",
     bias => "bias",
