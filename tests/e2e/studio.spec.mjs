@@ -43,14 +43,17 @@ test('the studio holds the slider, spectrum, series and walk on the first screen
   await page.screenshot({ path: shots.path('studio-1440x900') });
 });
 
-test('on a phone the studio fits the first two screens and the charts let the page scroll', async ({ page, goto, shots }) => {
+test('on a phone the studio fits the first screens and the charts let the page scroll', async ({ page, goto, shots }) => {
   await page.setViewportSize({ width: 390, height: 844 });
   await goto('/');
   await ready(page);
   const widths = await page.evaluate(() => [document.documentElement.clientWidth, document.documentElement.scrollWidth]);
   expect(widths[1], 'no sideways scrolling').toBe(widths[0]);
+  // The slider, the series and the walk on the first screen (lesson-phone.spec.mjs); the
+  // spectrum follows the walk.
   for (const [name, box] of Object.entries(await boxes(page))) {
-    expect(box.y + box.height <= 2 * 844, `${name} within two screens: ${JSON.stringify(box)}`).toBeTruthy();
+    const screens = name === 'spectrum' ? 3 : 1;
+    expect(box.y + box.height <= screens * 844, `${name} within ${screens} screen(s): ${JSON.stringify(box)}`).toBeTruthy();
   }
   for (const sel of [spectrum, series, '#chart-raw', '#walk-3d', '#walk-side']) {
     const t = await page.locator(sel).first().evaluate((e) => getComputedStyle(e).touchAction);
