@@ -85,7 +85,7 @@ fn synthesize_reproduces_the_stride_at_its_frames() {
         .map(|v| v.as_f64().unwrap())
         .collect();
     let times: Vec<f64> = (0..24).map(|i| (start + i as f64) / 15.0).collect();
-    let out = synthesize(model, &times).expect("synthesis");
+    let out = synthesize(model, Float64Array::from(&times[..]).into()).expect("synthesis");
     assert_eq!(
         out.length(),
         22,
@@ -123,7 +123,11 @@ fn one_sided_files_get_half_stride_twins() {
     let a = analyze(text.as_str().into(), opts(r#"{"fps": 20, "chains": [{"leg": "front-left", "points": ["shoulder", "knee", "front_hoof"]}]}"#))
         .expect("analysis");
     assert_eq!(get(&a, "strideFrames").as_f64(), Some(20.0));
-    let out = synthesize(get(&a, "model"), &[0.0, 0.25, 0.5]).unwrap();
+    let out = synthesize(
+        get(&a, "model"),
+        Float64Array::from(&[0.0, 0.25, 0.5][..]).into(),
+    )
+    .unwrap();
     let twins = out
         .iter()
         .filter(|s| get(s, "twin").as_bool() == Some(true))
@@ -156,7 +160,7 @@ fn bad_input_throws_errors_and_the_module_keeps_working() {
     ));
     assert!(msg.contains("\"Nope\""), "{msg}");
     let bad_model = Object::new().into();
-    assert!(synthesize(bad_model, &[0.0]).is_err());
+    assert!(synthesize(bad_model, Float64Array::from(&[0.0][..]).into()).is_err());
     // The next valid call works.
     let a = analyze(JONES.into(), opts(r#"{"fps": 15}"#)).expect("still working");
     assert_eq!(get(&a, "strideFrames").as_f64(), Some(24.0));

@@ -175,7 +175,7 @@ fn a_text_that_is_no_string_is_refused() {
             )),
             "{m}"
         );
-        let m = message(describe(text, None), kind);
+        let m = message(describe(text, JsValue::UNDEFINED), kind);
         assert!(m.contains("text: must be"), "{m}");
         still_works();
     }
@@ -188,6 +188,6 @@ fn a_200_mb_text_is_refused_before_it_is_copied() {
     let big = row.repeat(200 * 1024 * 1024 / 31 + 1);
     let m = message(analyze(big.clone().into(), JsValue::UNDEFINED), "200 MB");
     assert!(m.contains("the limit is 67108864 bytes (64 MiB)"), "{m}");
-    assert!(message(describe(big.into(), None), "200 MB").contains("64 MiB"));
+    assert!(message(describe(big.into(), JsValue::UNDEFINED), "200 MB").contains("64 MiB"));
     still_works();
 }

@@ -188,7 +188,7 @@ impl Session {
         let (model, s) = self.model_signal(signal)?;
         let l = model.stride_frames as f64;
         let arms = |index: usize, name: String, delay_frames: f64| -> Result<Phasor> {
-            let sm = &model.signals[index];
+            let sm = super::pick(&model.signals, index)?;
             let h = edit_harmonics(&self.harmonics_of(index)?.0, &sm.id.name, edits);
             let shift = sm.start_frame as f64 + delay_frames;
             let u = (t_s * model.fps - shift).rem_euclid(l);

@@ -147,7 +147,7 @@ impl ModelView {
                 self.model.components
             )));
         }
-        let cut = self.model.signals[signal].with_components(components);
+        let cut = super::pick(&self.model.signals, signal)?.with_components(components);
         // One inverse FFT on the view's grid, as in `new`; planning it is small beside it.
         let mut analyzer = Analyzer::new(v.series.len())?;
         let mut values = vec![0.0; v.series.len()];

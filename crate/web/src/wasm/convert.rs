@@ -1,10 +1,12 @@
 //! Values across the boundary: results as plain JS objects ([`crate::wire`]: one JSON text and
-//! one view of its number arrays), arguments read by serde-wasm-bindgen, options checked.
+//! one view of its number arrays), option objects read from their plain copies ([`super::args`])
+//! and checked.
 
 use js_sys::{Array, Object, Reflect};
 use serde::{de::DeserializeOwned, Serialize};
 use wasm_bindgen::prelude::*;
 
+use super::args::{data, optional};
 use super::JsResult;
 use gaitwave::analysis::Analysis;
 use gaitwave::settings::{Options, Settings};
@@ -20,22 +22,6 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> JsResult {
     let wire = crate::wire::to_wire(value)
         .map_err(|e| JsError::new(&format!("internal: could not build the result: {e}")))?;
     Ok(from_wire(&wire.json, &wire.numbers))
-}
-
-/// Reads a JS value as `T`, a failure named by `what` (`"rig: missing field legs"`).
-pub(crate) fn from_js<T: DeserializeOwned>(value: JsValue, what: &str) -> JsResult<T> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("{what}: {e}")))
-}
-
-/// `read(value)` for a value given, `None` for `undefined` or `null`.
-pub(crate) fn optional<T>(
-    value: JsValue,
-    read: impl FnOnce(JsValue) -> JsResult<T>,
-) -> JsResult<Option<T>> {
-    match value.is_undefined() || value.is_null() {
-        true => Ok(None),
-        false => read(value).map(Some),
-    }
 }
 
 /// `object` (built here, so it cannot fail) with `object[key] = value`.
@@ -59,14 +45,15 @@ pub(crate) fn summary_to_js(analysis: &Analysis) -> JsResult {
 
 /// Reads an options object (`undefined` or `null` for `None`) whose keys must all be in
 /// `fields` ([`gaitwave::settings::check_option_names`]); `example` is shown for a value that is
-/// no object. A value of the wrong type is named by its option (serde names none).
+/// no object. A value of the wrong type is named by its option (serde names none). Read from
+/// the object's plain copy ([`data`]), so no getter of the caller's runs after it is copied.
 pub(crate) fn read_options<T: DeserializeOwned>(
-    options: JsValue,
+    options: &JsValue,
     fields: &[&str],
     example: &str,
 ) -> JsResult<Option<T>> {
     optional(options, |options| {
-        let (keys, names) = option_names(&options, fields, example)?;
+        let (options, keys, names) = option_names(options, fields, example)?;
         serde_wasm_bindgen::from_value(options.clone()).map_err(|e| {
             // The first option that fails alone is the one to name.
             for (key, name) in keys.iter().zip(&names) {
@@ -80,30 +67,35 @@ pub(crate) fn read_options<T: DeserializeOwned>(
                 if let Err(e) = serde_wasm_bindgen::from_value::<T>(one) {
                     let e = e.to_string();
                     let e = e.strip_prefix("Error: ").unwrap_or(&e);
-                    return JsError::new(&format!(
+                    return JsError::new(&super::args::clip(&format!(
                         "options: {}: {e}",
                         gaitwave::chains::clip(name)
-                    ));
+                    )));
                 }
             }
-            JsError::new(&format!(
+            JsError::new(&super::args::clip(&format!(
                 "options: {e} (known options: {})",
                 fields.join(", ")
-            ))
+            )))
         })
     })
 }
 
-/// An options object's keys, as JS values and as names, once it is checked to be an object
-/// whose keys are all in `fields` (`example` shown for a value that is no object).
+/// An options object's plain copy and its keys, as JS values and as names, once it is checked
+/// to be an object whose keys are all in `fields` (`example` shown for a value that is no
+/// object).
 pub(crate) fn option_names(
     options: &JsValue,
     fields: &[&str],
     example: &str,
-) -> JsResult<(Array, Vec<String>)> {
-    if !options.is_object() || Array::is_array(options) {
-        let message = format!("options: must be an object such as {example}");
-        return Err(JsError::new(&message));
+) -> JsResult<(JsValue, Array, Vec<String>)> {
+    let no_object = || JsError::new(&format!("options: must be an object such as {example}"));
+    if !options.is_object() {
+        return Err(no_object());
+    }
+    let options = data(options, "options")?;
+    if Array::is_array(&options) {
+        return Err(no_object());
     }
     let keys = Object::keys(&Object::from(options.clone()));
     let names: Vec<String> = keys
@@ -111,11 +103,11 @@ pub(crate) fn option_names(
         .map(|k| k.as_string().unwrap_or_default())
         .collect();
     gaitwave::settings::check_option_names(&names, fields)?;
-    Ok((keys, names))
+    Ok((options, keys, names))
 }
 
 /// Reads the analysis options object (`undefined` or `null` for all defaults).
-pub(crate) fn options_from_js(options: JsValue) -> JsResult<Settings> {
+pub(crate) fn options_from_js(options: &JsValue) -> JsResult<Settings> {
     let o: Option<Options> = read_options(options, &Options::FIELDS, "{ fps: 15 }")?;
     // JS callers get the closed-form analysis: the N-point grids of a signal are made only
     // when a chart needs them (the result carries none of them anyway).

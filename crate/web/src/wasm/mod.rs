@@ -12,16 +12,23 @@
 //!
 //! Every `Result` here throws a JS `Error` when an argument does not convert (the message names
 //! it) or when the core function fails (its `# Errors` say when; the crate's
-//! [`Error`](gaitwave::Error) crosses by `?`). Nothing here panics on input, so a bad call leaves
-//! the module usable for the next one.
+//! [`Error`](gaitwave::Error) crosses by `?`). Every entry reads all its arguments into plain
+//! Rust values first ([`args`]: no getter, Proxy trap or conversion of the caller's runs inside
+//! wasm, so no JS exception unwinds through it), and only then touches any state; nothing here
+//! panics on input. So a bad call leaves the module and every handle as they were
+//! (docs/robustness.md, "The boundary contract"; `tests/node/boundary.test.mjs` fuzzes it).
 
 use std::cell::RefCell;
 
+use gaitwave::limits::{short_number, MAX_TIME_S};
+use gaitwave::settings::Settings;
+use gaitwave::synthesis::MAX_SYNTH_TIMES;
 use js_sys::{Array, Float64Array};
 use wasm_bindgen::prelude::*;
 
 use gaitwave::pipeline::Pipeline;
 
+mod args;
 mod blend;
 mod convert;
 mod session;
@@ -30,7 +37,7 @@ mod text;
 mod walker;
 
 pub use blend::*;
-pub(crate) use convert::{from_js, optional, options_from_js, summary_to_js, to_js};
+pub(crate) use convert::{options_from_js, summary_to_js, to_js};
 pub use session::Session;
 pub use share::*;
 pub use text::text_from_js;
@@ -59,26 +66,40 @@ fn canvas_area(
 }
 
 /// One analysis by the module's pipeline (its FFT plans kept for the next call).
-fn analysis(text: &str, options: JsValue) -> JsResult<gaitwave::Analysis> {
-    let settings = options_from_js(options)?;
-    Ok(PIPELINE.with(|p| p.borrow_mut().analyze(text, &settings))?)
+fn analysis(text: &str, settings: &Settings) -> JsResult<gaitwave::Analysis> {
+    PIPELINE.with(|p| {
+        let mut pipeline = (p.try_borrow_mut())
+            .map_err(|_| JsError::new("internal: the module's pipeline is busy"))?;
+        Ok(pipeline.analyze(text, settings)?)
+    })
 }
 
 /// `analyze(text, options?)`: [`gaitwave::pipeline::Pipeline::analyze`] after [`text_from_js`]
 /// (type and size first), the summary as JS objects.
 #[wasm_bindgen]
 pub fn analyze(text: JsValue, options: JsValue) -> JsResult {
-    summary_to_js(&analysis(&text_from_js(&text)?, options)?)
+    let text = text_from_js(&text)?;
+    summary_to_js(&analysis(&text, &options_from_js(&options)?)?)
 }
 
-/// `synthesize(model, timesS)`: [`gaitwave::synthesis::synthesize`], `values` as `Float64Array`s.
+/// `synthesize(model, timesS)`: [`gaitwave::synthesis::synthesize`], `values` as `Float64Array`s;
+/// every time within ±[`MAX_TIME_S`].
 #[wasm_bindgen]
-pub fn synthesize(model: JsValue, times_s: &[f64]) -> JsResult<Array> {
+pub fn synthesize(model: JsValue, times_s: JsValue) -> JsResult<Array> {
     share::check_model_counts(&model)?;
-    let model = from_js(model, "model")?;
-    gaitwave::synthesis::check_synthesis(&model, times_s)?;
+    let model = args::from_js(&model, "model")?;
+    let too_many = format!("times, more than the {MAX_SYNTH_TIMES} one call takes");
+    let times_s = args::float64s(&times_s, "timesS", MAX_SYNTH_TIMES, &too_many)?;
+    gaitwave::synthesis::check_synthesis(&model, &times_s)?;
+    if let Some((i, t)) = (times_s.iter().enumerate()).find(|(_, t)| t.abs() > MAX_TIME_S) {
+        return Err(JsError::new(&format!(
+            "timesS[{i}]: must be a time of at most {} s in size, got {}",
+            short_number(MAX_TIME_S),
+            short_number(*t)
+        )));
+    }
     let out = Array::new();
-    for mut s in gaitwave::synthesis::synthesize(&model, times_s) {
+    for mut s in gaitwave::synthesis::synthesize(&model, &times_s) {
         let values = Float64Array::from(std::mem::take(&mut s.values).as_slice());
         out.push(&convert::with(to_js(&s)?, "values", &values)?);
     }
@@ -105,9 +126,10 @@ pub fn simd_enabled() -> bool {
 
 /// `describe(text, individual?)`: [`crate::summary::describe`], what the joint map shows.
 #[wasm_bindgen]
-pub fn describe(text: JsValue, individual: Option<String>) -> JsResult {
-    to_js(&crate::summary::describe(
-        &text_from_js(&text)?,
-        individual,
-    )?)
+pub fn describe(text: JsValue, individual: JsValue) -> JsResult {
+    let text = text_from_js(&text)?;
+    let individual = args::optional(&individual, |i| {
+        args::string(i, "individual", args::MAX_NAME_UNITS)
+    })?;
+    to_js(&crate::summary::describe(&text, individual)?)
 }

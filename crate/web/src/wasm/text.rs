@@ -26,6 +26,7 @@ extern "C" {
 
 /// The file's text from JS: a string, refused before it is copied into wasm memory when it
 /// has more UTF-16 units than the parser's byte limit (it then has at least as many bytes).
+/// Anything else is refused by its `typeof` (`got number`), never converted.
 pub fn text_from_js(text: &JsValue) -> JsResult<String> {
     let Some(s) = text.dyn_ref::<JsString>() else {
         let kind = if text.is_null() {
@@ -52,7 +53,7 @@ pub fn text_from_js(text: &JsValue) -> JsResult<String> {
 /// character (0.48 ms of a 115 KB clip) in Node; `encodeInto` takes a fraction of that. The
 /// buffer starts at one byte per unit (an ASCII file fits at once) and grows only by what the
 /// rest can need, so a large file with a few accented names is not given three times its size.
-fn utf8_from_js(text: &JsString, units: usize) -> String {
+pub(crate) fn utf8_from_js(text: &JsString, units: usize) -> String {
     let memory = wasm_bindgen::memory();
     let mut bytes: Vec<u8> = Vec::with_capacity(units);
     let mut read = 0usize;
