@@ -200,3 +200,181 @@ fn load_described_is_describe_then_load() {
     );
     assert_eq!(once.analysis(), twice.analysis());
 }
+
+/// A value's wire text with its numbers' bits, so that two states compare exactly.
+fn wired<T: serde::Serialize + ?Sized>(value: &T) -> String {
+    let w = crate::wire::to_wire(value).unwrap();
+    let bits: Vec<u64> = w.numbers.iter().map(|v| v.to_bits()).collect();
+    format!("{} {bits:?}", w.json)
+}
+
+/// What a failed call must leave as it was: the analysis's result as `summary()` gives it, the
+/// model, the view's flags, the link, a series' error and a pose of the walk.
+fn shown(s: &mut Session) -> String {
+    let summary = s.analysis().map(|a| wired(&crate::summary::summary(a)));
+    let model = s.model().map(gaitwave::export::json::to_json);
+    let flags = (s.model_only(), s.is_default_rig());
+    let link = s.share_link().map_err(|e| e.to_string());
+    let series = s.series_error(0, 1).map(|e| wired(&e));
+    let pose = s.walker().map(|w| wired(&w.pose(0.25)));
+    format!(
+        "{summary:?}\n{model:?}\n{flags:?}\n{link:?}\n{:?}\n{:?}",
+        series.map_err(|e| e.to_string()),
+        pose.map_err(|e| e.to_string())
+    )
+}
+
+/// A call on a session, its outcome as a message.
+type Call = Box<dyn Fn(&mut Session) -> std::result::Result<(), String>>;
+
+/// `f`'s result with its value dropped, its error as text.
+fn outcome<T>(r: Result<T>) -> std::result::Result<(), String> {
+    r.map(drop).map_err(|e| e.to_string())
+}
+
+/// Every failure class the boundary fuzzer (tests/node/boundary.test.mjs) found that reaches
+/// the session once the shell has read the arguments (the shell refuses the others before it
+/// borrows the session: wrong types, throwing getters, out-of-range numbers): each call fails
+/// with a message and leaves a session showing a file, one showing a model alone and an empty
+/// one exactly as they were (the same summary, model, flags, link, series and pose).
+#[test]
+fn a_session_survives_every_failure_class_unchanged() {
+    let settings = page_settings();
+    let mut file = Session::new();
+    file.load(JONES, &settings).unwrap();
+    let mut alone = Session::new();
+    alone
+        .open_link(&gaitwave::link::encode(&four_leg_model()).unwrap())
+        .unwrap();
+    let edit = |gain: f64, shift_rad: f64| gaitwave::harmonics::HarmonicEdit {
+        signal: "front-left.LeftKnee.angle".into(),
+        harmonic: 1,
+        off: false,
+        gain,
+        shift_rad,
+    };
+    let mut huge = four_leg_model();
+    huge.signals[0].amplitude[1] = 1e300;
+    let mut nan = four_leg_model();
+    nan.signals[1].phase[1] = f64::NAN;
+    let mut rig = default_rig(&four_leg_model()).unwrap();
+    rig.legs[0].segment_px = vec![1e-9; rig.legs[0].segment_px.len()];
+    let svg = |chart, signal, k, width| {
+        move |s: &mut Session| {
+            outcome(s.svg::<SVGBackend>(chart, signal, k, width, 300, SvgText::FixedAdvance))
+        }
+    };
+    let calls: Vec<(&str, Call)> = vec![
+        (
+            "a text that does not read",
+            Box::new(|s| outcome(s.load("not,a\nfile", &page_settings()))),
+        ),
+        (
+            "an empty text",
+            Box::new(|s| outcome(s.load("", &page_settings()))),
+        ),
+        (
+            "lone surrogates (as U+FFFD)",
+            Box::new(|s| outcome(s.load("\u{FFFD}\u{FFFE}", &page_settings()))),
+        ),
+        (
+            "a stride longer than the clip",
+            Box::new(|s| {
+                let o = Options {
+                    fps: Some(15.0),
+                    stride_frames: Some(100_000.0),
+                    ..Default::default()
+                };
+                outcome(s.update(&Settings::from_options(&o).unwrap()))
+            }),
+        ),
+        (
+            "a described text that does not read",
+            Box::new(|s| outcome(s.load_described("x", &page_settings()))),
+        ),
+        (
+            "an amplitude of 1e300",
+            Box::new(move |s| outcome(s.show_model(huge.clone(), None))),
+        ),
+        (
+            "a NaN phase",
+            Box::new(move |s| outcome(s.show_model(nan.clone(), None))),
+        ),
+        (
+            "a rig of vanishing legs",
+            Box::new(move |s| outcome(s.show_model(four_leg_model(), Some(rig.clone())))),
+        ),
+        (
+            "a damaged link",
+            Box::new(|s| outcome(s.open_link("#m=AAAA"))),
+        ),
+        (
+            "a 2 MB link",
+            Box::new(|s| outcome(s.open_link(&"A".repeat(1 << 21)))),
+        ),
+        (
+            "signal 4294967295",
+            Box::new(svg(Chart::Series, 4_294_967_295, Some(5), 600)),
+        ),
+        (
+            "an SVG 100000 px wide",
+            Box::new(svg(Chart::Amplitude, 0, None, 100_000)),
+        ),
+        ("K 0", Box::new(|s| outcome(s.series_error(0, 0)))),
+        (
+            "K 4294967295",
+            Box::new(|s| outcome(s.series_error(0, 4_294_967_295))),
+        ),
+        (
+            "a read-out of no signal",
+            Box::new(|s| outcome(s.readout(Chart::Raw, 99_999, 3.0, None))),
+        ),
+        (
+            "a read-out at NaN",
+            Box::new(|s| outcome(s.readout(Chart::Amplitude, 0, f64::NAN, None))),
+        ),
+        (
+            "4097 studio samples",
+            Box::new(|s| outcome(s.studio(0, &[], 4097))),
+        ),
+        (
+            "a gain of 1e308",
+            Box::new(move |s| outcome(s.studio_model(&[edit(1e308, 0.0)], 10))),
+        ),
+        (
+            "a shift of 1e300 rad",
+            Box::new(move |s| outcome(s.walk_model(&[edit(1.0, 1e300)]))),
+        ),
+        (
+            "a text kind pdf",
+            Box::new(|s| outcome(s.studio_text("pdf", &[], 10))),
+        ),
+        (
+            "phasors at NaN s",
+            Box::new(|s| outcome(s.studio_phasors(0, f64::NAN, 3, &[]))),
+        ),
+    ];
+    for (kind, session) in [
+        ("file", &mut file),
+        ("model", &mut alone),
+        ("empty", &mut Session::new()),
+    ] {
+        // Drawing a series completes its signal's grids (the analysis then says a little more
+        // precisely what it is): once first, so that `shown` reads a settled state.
+        shown(session);
+        for (what, call) in &calls {
+            let before = shown(session);
+            let Err(message) = call(session) else {
+                panic!("{kind}: {what}: succeeded");
+            };
+            assert!(!message.is_empty(), "{kind}: {what}: an empty message");
+            let after = shown(session);
+            let changed = (before.lines().zip(after.lines())).position(|(b, a)| b != a);
+            assert!(
+                changed.is_none() && before == after,
+                "{kind}: {what} ({message}) changed the session, in line {changed:?} of \
+                 (summary, model (its lines), flags, link, series, pose)"
+            );
+        }
+    }
+}
