@@ -317,7 +317,8 @@ function damage(value, label) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// A fake canvas whose 2-D context takes every call, so that draws get deep in Node.
+// A fake canvas whose 2-D context takes every call, so that draws get deep in Node (the module
+// takes instances of HTMLCanvasElement only; Node has none, so these stand in).
 
 globalThis.CanvasRenderingContext2D ??= class CanvasRenderingContext2D {
   constructor() {
@@ -331,21 +332,30 @@ globalThis.CanvasRenderingContext2D ??= class CanvasRenderingContext2D {
     });
   }
 };
-const fakeCanvas = (w = 400, h = 300) => ({
-  width: w,
-  height: h,
-  getContext: (kind) => (kind === "2d" ? new globalThis.CanvasRenderingContext2D() : null),
-});
+globalThis.HTMLCanvasElement ??= class HTMLCanvasElement {
+  constructor(width, height, getContext) {
+    this.width = width;
+    this.height = height;
+    if (getContext) this.getContext = getContext;
+  }
+  getContext(kind) {
+    return kind === "2d" ? new globalThis.CanvasRenderingContext2D() : null;
+  }
+};
+const fakeCanvas = (w = 400, h = 300, getContext) => new globalThis.HTMLCanvasElement(w, h, getContext);
 const CANVASES = [
   ["a canvas", () => fakeCanvas()],
   ["a 1x1 canvas", () => fakeCanvas(1, 1)],
   ["a 0x0 canvas", () => fakeCanvas(0, 0)],
   ["a canvas of 1e9 px", () => fakeCanvas(1e9, 1e9)],
   ["a canvas of NaN px", () => fakeCanvas(NaN, -5)],
-  ["a canvas with no context", () => ({ width: 10, height: 10, getContext: () => null })],
-  ["a canvas whose getContext throws", () => ({ width: 10, height: 10, getContext: thrower("getContext") })],
-  ["a canvas with a plain-object context", () => ({ width: 10, height: 10, getContext: () => ({}) })],
-  ["a canvas whose context throws", () => ({ width: 99, height: 99, getContext: () => throwingProxy(new globalThis.CanvasRenderingContext2D()) })],
+  ["a canvas with no context", () => fakeCanvas(10, 10, () => null)],
+  ["a canvas whose getContext throws", () => fakeCanvas(10, 10, thrower("getContext"))],
+  ["a canvas with a plain-object context", () => fakeCanvas(10, 10, () => ({}))],
+  ["a canvas whose context is a throwing Proxy", () => fakeCanvas(99, 99, () => throwingProxy(new globalThis.CanvasRenderingContext2D()))],
+  ["a canvas whose width getter throws", () => Object.defineProperty(fakeCanvas(), "width", { get: thrower("width") })],
+  ["a canvas-like object", () => ({ width: 10, height: 10, getContext: () => new globalThis.CanvasRenderingContext2D() })],
+  ["a throwing Proxy of a canvas", () => throwingProxy(fakeCanvas())],
 ];
 
 // ---------------------------------------------------------------------------------------------
@@ -482,8 +492,17 @@ function argument(kind) {
   return hostile();
 }
 
+/** A call's arguments: a quarter of the calls all valid (to reach the work and change the
+ * handles' states), a third with one argument damaged or hostile and the rest valid (to reach
+ * each argument's check), the rest each argument drawn alone. */
 function argumentsFor(kinds) {
-  const args = kinds.map(argument);
+  const mode = rng();
+  let args;
+  if (mode < 0.25) args = kinds.map(valid);
+  else if (mode < 0.6) {
+    const bad = int(0, kinds.length - 1);
+    args = kinds.map((k, i) => (i !== bad ? valid(k) : chance(0.5) ? damage(...valid(k)) : hostile()));
+  } else args = kinds.map(argument);
   if (args.length && chance(0.04)) args.length = int(0, args.length - 1);
   else if (chance(0.04)) args.push(hostile());
   return args;
@@ -620,6 +639,8 @@ test(`every entry survives ${CASES} hostile calls (seed ${SEED})`, async () => {
   const failures = new Map();
   const counts = { functions: 0, session: 0, walker: 0, threw: 0 };
   const slowest = [];
+  // family -> { ok, threw }: how deep the run got (an entry that never returned was only refused).
+  const outcomes = new Map();
   // class -> { count, by entry: example }
   const fail = (cls, family, example) => {
     const f = failures.get(cls) ?? { count: 0, entries: new Map() };
@@ -686,6 +707,9 @@ test(`every entry survives ${CASES} hostile calls (seed ${SEED})`, async () => {
       if (bad) fail(bad[0], family, `case ${n}: ${target}: ${bad[1]}`);
     }
     const ms = performance.now() - t0;
+    const tally = outcomes.get(family) ?? { ok: 0, threw: 0 };
+    tally[threw ? "threw" : "ok"] += 1;
+    outcomes.set(family, tally);
     slowest.push([ms, target]);
     slowest.sort((x, y) => y[0] - x[0]);
     slowest.length = Math.min(slowest.length, 3);
@@ -735,6 +759,11 @@ test(`every entry survives ${CASES} hostile calls (seed ${SEED})`, async () => {
       `${counts.functions} function calls, ${counts.session} Session calls, ${counts.walker} Walker calls, ` +
       `${counts.threw} threw; module started ${boots} time(s); slowest: ` +
       slowest.map(([ms, t]) => `${ms.toFixed(0)} ms ${t.slice(0, 80)}`).join("; "),
+  );
+  const never = [...outcomes].filter(([, t]) => t.ok === 0).map(([f]) => f);
+  console.log(
+    `boundary fuzzer: returned / threw per entry: ${[...outcomes].sort().map(([f, t]) => `${f} ${t.ok}/${t.threw}`).join(", ")}` +
+      (never.length ? `; never returned: ${never.join(", ")}` : ""),
   );
   if (failures.size) {
     const lines = [...failures]
