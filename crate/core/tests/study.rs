@@ -435,3 +435,148 @@ fn bad_study_options_name_the_option() {
     assert_eq!(o.harmonics, 5);
     assert!(serde_json::from_str::<StudyOptions>(r#"{"permutation": 1}"#).is_err());
 }
+
+/// The correlation of two curves of one length.
+fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        sab += (x - ma) * (y - mb);
+        saa += (x - ma) * (x - ma);
+        sbb += (y - mb) * (y - mb);
+    }
+    sab / (saa * sbb).sqrt()
+}
+
+#[test]
+fn the_aligned_coefficients_start_at_the_reference_strike() {
+    // The PCA's coefficients put the reference strike at phase 0; the clip's mean curve
+    // starts at that strike too. The first five harmonics from the coefficients should
+    // follow the mean curve: a misplaced phase (by a quarter stride, say) would not.
+    use gaitwave::study::clip::{reduce, Shape};
+    let shape = Shape {
+        points: 101,
+        harmonics: 5,
+        error_target_deg: 1.0,
+    };
+    for model in ["one", "mean"] {
+        let settings = gaitwave::Settings::from_options(&Options {
+            fps: Some(15.0),
+            stride_model: Some(model.into()),
+            ..Default::default()
+        })
+        .unwrap();
+        let mut correlations = Vec::new();
+        for (name, text) in gaitwave_fixtures::horses() {
+            let analysis = gaitwave::analyze(&text, &settings).unwrap();
+            let reduced = reduce(&name, None, &analysis, shape);
+            for (signal, data) in &reduced.data.signals {
+                let (Some(mean), Some(c)) = (&data.mean_curve, &data.coefficients_deg) else {
+                    continue;
+                };
+                let series: Vec<f64> = (0..101)
+                    .map(|j| {
+                        let x = j as f64 / 100.0;
+                        (1..=5)
+                            .map(|h| {
+                                let w = std::f64::consts::TAU * h as f64 * x;
+                                c[2 * (h - 1)] * w.cos() + c[2 * h - 1] * w.sin()
+                            })
+                            .sum()
+                    })
+                    .collect();
+                let r = correlation(&series, mean);
+                // A quarter stride late, for comparison.
+                let late: Vec<f64> = (0..101).map(|j| series[(j + 25) % 100]).collect();
+                correlations.push((r, correlation(&late, mean), format!("{name} {signal}")));
+            }
+        }
+        correlations.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let median = correlations[correlations.len() / 2].0;
+        let median_late = {
+            let mut l: Vec<f64> = correlations.iter().map(|c| c.1).collect();
+            l.sort_by(f64::total_cmp);
+            l[l.len() / 2]
+        };
+        println!(
+            "strideModel {model}: median correlation {median:.3} (a quarter stride late \
+             {median_late:.3}), lowest {:.3} ({})",
+            correlations[0].0, correlations[0].2
+        );
+        assert!(median > 0.9, "{model}: {median}");
+        assert!(median_late < 0.5, "{model}: {median_late}");
+    }
+}
+
+/// Timing for docs/study.md (`cargo test --release -p gaitwave --test study timing --
+/// --ignored --nocapture`): the best of ten runs, as the shared machine's load varies.
+#[test]
+#[ignore = "a measurement, not a check"]
+fn timing() {
+    let horses = gaitwave_fixtures::horses();
+    let best = |f: &mut dyn FnMut()| {
+        (0..10)
+            .map(|_| {
+                let t = Instant::now();
+                f();
+                t.elapsed().as_secs_f64()
+            })
+            .fold(f64::MAX, f64::min)
+    };
+    let options = by_date();
+    let study = best(&mut || {
+        run(horses.iter().map(|(n, t)| (n, t)), &options).unwrap();
+    });
+    let mut settings = gaitwave::Settings::from_options(&options.analysis).unwrap();
+    settings.keep_grids = false;
+    let analyses = best(&mut || {
+        let mut p = gaitwave::Pipeline::new();
+        for (_, t) in &horses {
+            p.analyze(t, &settings).unwrap();
+        }
+    });
+    println!(
+        "five horses: study {:.1} ms ({:.0} clips/s), their analyses alone {:.1} ms",
+        1e3 * study,
+        5.0 / study,
+        1e3 * analyses
+    );
+    // A difference planted: without an observed cluster the permutations are skipped.
+    let mut rng = SplitMix64::new(1);
+    let a = curves(50, 0.0, &mut rng);
+    let b = curves(50, 8.0, &mut rng);
+    let ar: Vec<&[f64]> = a.iter().map(Vec::as_slice).collect();
+    let br: Vec<&[f64]> = b.iter().map(Vec::as_slice).collect();
+    let t = Instant::now();
+    cluster_test(&ar, &br, 0.05, 10_000, 1).unwrap();
+    println!(
+        "one cluster test, 50 + 50 clips, 101 points, 10,000 permutations: {:.0} ms",
+        1e3 * t.elapsed().as_secs_f64()
+    );
+}
+
+#[test]
+fn the_tabled_error_curve_is_the_studio_s() {
+    // partial_sum_rms is Harmonics::error_curve's rms, computed faster.
+    use gaitwave::harmonics::Harmonics;
+    use gaitwave::resample::PeriodicSpline;
+    let settings = gaitwave::Settings::from_options(&Options {
+        fps: Some(15.0),
+        ..Default::default()
+    })
+    .unwrap();
+    let (_, text) = &gaitwave_fixtures::horses()[0];
+    let a = gaitwave::analyze(text, &settings).unwrap();
+    for (sa, sm) in a.signals.iter().zip(&a.model.signals).take(6) {
+        let h = Harmonics::of(sm, a.model.stride_frames, a.model.repeats, 1.0);
+        let mut reference = vec![0.0; 256];
+        PeriodicSpline::new(&sa.conditioned.stride).sample_into(&mut reference);
+        let slow = h.error_curve(&h, &reference).rms;
+        let fast = gaitwave::study::clip::partial_sum_rms(&h, &reference);
+        assert_eq!(slow.len(), fast.len());
+        for (x, y) in slow.iter().zip(&fast) {
+            assert!((x - y).abs() < 1e-9 * (1.0 + x), "{x} {y}");
+        }
+    }
+}

@@ -194,6 +194,34 @@ fn aligning_strike(strikes: &[usize], start: usize, stride: usize) -> Option<usi
         .or_else(|| strikes.iter().copied().min_by_key(|&s| s.abs_diff(start)))
 }
 
+/// The RMS error against `reference` (one stride at its points) of the partial sums of
+/// `harmonics` up to H, for H = 0 ..= H_max: [`Harmonics::error_curve`]'s `rms`, with each
+/// cosine read from one table of the stride's angles instead of a `cos` per point and
+/// harmonic (fourteen signals of fifty harmonics at 256 points are 180,000 of them a clip,
+/// most of a study's time beside the analyses).
+pub fn partial_sum_rms(harmonics: &Harmonics, reference: &[f64]) -> Vec<f64> {
+    let n = reference.len();
+    if n == 0 {
+        return vec![0.0; harmonics.amplitude.len()];
+    }
+    let table: Vec<(f64, f64)> = (0..n)
+        .map(|k| (TAU * k as f64 / n as f64).sin_cos())
+        .collect();
+    let mut sum = vec![0.0; n];
+    let mut out = Vec::with_capacity(harmonics.amplitude.len());
+    for (h, (a, p)) in harmonics.amplitude.iter().zip(&harmonics.phase).enumerate() {
+        // a cos(w + p) = (a cos p) cos w - (a sin p) sin w.
+        let (sp, cp) = p.sin_cos();
+        let (ac, asn) = (a * cp, a * sp);
+        for (j, v) in sum.iter_mut().enumerate() {
+            let (sw, cw) = table[(h * j) % n];
+            *v += ac * cw - asn * sw;
+        }
+        out.push(crate::model::error_between(&sum, reference).rms);
+    }
+    out
+}
+
 /// The study's settings that shape a clip's data.
 #[derive(Debug, Clone, Copy)]
 pub struct Shape {
@@ -293,7 +321,7 @@ pub fn reduce(name: &str, group: Option<String>, analysis: &Analysis, shape: Sha
                 reference_stride.iter().sum::<f64>() / reference_stride.len() as f64;
             harmonics.phase[0] = 0.0;
         }
-        error_curves.push(harmonics.error_curve(&harmonics, &reference_stride).rms);
+        error_curves.push(partial_sum_rms(&harmonics, &reference_stride));
         clip_rms.push(sa.clip_error.rms);
         series_rms.push(sa.error.rms);
         let data = SignalData {

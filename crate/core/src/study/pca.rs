@@ -210,24 +210,7 @@ pub fn pca(
                 .collect()
         })
         .collect();
-    let q = kept.len();
-    let mut cov = vec![vec![0.0; q]; q];
-    for i in 0..q {
-        for j in 0..=i {
-            let c = z.iter().map(|r| r[i] * r[j]).sum::<f64>() / (n - 1) as f64;
-            cov[i][j] = c;
-            cov[j][i] = c;
-        }
-    }
-    let eigen = symmetric_eigen(&cov)?;
-    let total: f64 = eigen.values.iter().filter(|v| **v > 0.0).sum();
-    let keep = eigen
-        .values
-        .iter()
-        .take(n - 1)
-        .take_while(|v| **v > 1e-10 * total)
-        .count();
-    let loadings: Vec<Vec<f64>> = eigen.vectors[..keep].to_vec();
+    let (variance, loadings) = components(&z, n < kept.len())?;
     let scores = rows
         .iter()
         .zip(&z)
@@ -245,16 +228,98 @@ pub fn pca(
         signals,
         features: kept.iter().map(|&f| features[f].clone()).collect(),
         constant_features: constant,
-        variance: eigen.values[..keep].to_vec(),
-        explained: eigen.values[..keep].iter().map(|v| v / total).collect(),
+        // Each standardized feature has variance 1: the total is their number.
+        explained: variance.iter().map(|v| v / kept.len() as f64).collect(),
+        variance,
         loadings,
         scores,
     })
 }
 
+/// The components of the standardized rows `z` (n clips of q features): the variances (at
+/// most `n - 1`, none below `1e-10` of the total) and the unit loadings.
+///
+/// With `dual`, from the `n x n` Gram matrix `Z Z^T / (n - 1)` instead of the `q x q`
+/// covariance `Z^T Z / (n - 1)`: the two share their nonzero eigenvalues, and an eigenvector
+/// `u` of the first gives the covariance's `Z^T u / sqrt((n - 1) lambda)`. Five clips with 140
+/// features then take a 5 x 5 decomposition instead of a 140 x 140 one (0.1 ms, not 70).
+fn components(z: &[Vec<f64>], dual: bool) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
+    let n = z.len();
+    let q = z.first().map_or(0, Vec::len);
+    let d = (n - 1) as f64;
+    let size = if dual { n } else { q };
+    let entry = |i: usize, j: usize| -> f64 {
+        if dual {
+            z[i].iter().zip(&z[j]).map(|(a, b)| a * b).sum::<f64>() / d
+        } else {
+            z.iter().map(|r| r[i] * r[j]).sum::<f64>() / d
+        }
+    };
+    // Each pair once, in one order, so that the matrix is exactly symmetric.
+    let m: Vec<Vec<f64>> = (0..size)
+        .map(|i| (0..size).map(|j| entry(i.max(j), i.min(j))).collect())
+        .collect();
+    let total: f64 = m.iter().enumerate().map(|(i, row)| row[i]).sum();
+    let eigen = symmetric_eigen(&m)?;
+    let keep = eigen
+        .values
+        .iter()
+        .take(n - 1)
+        .take_while(|v| **v > 1e-10 * total)
+        .count();
+    let variance = eigen.values[..keep].to_vec();
+    let loadings = if dual {
+        eigen.vectors[..keep]
+            .iter()
+            .zip(&variance)
+            .map(|(u, lambda)| {
+                let s = (d * lambda).sqrt();
+                let mut v: Vec<f64> = (0..q)
+                    .map(|f| z.iter().zip(u).map(|(r, ui)| r[f] * ui).sum::<f64>() / s)
+                    .collect();
+                // The same sign rule as the eigen solver's: the largest entry positive.
+                let big = v
+                    .iter()
+                    .copied()
+                    .fold(0.0f64, |m, x| if x.abs() > m.abs() { x } else { m });
+                if big < 0.0 {
+                    v.iter_mut().for_each(|x| *x = -*x);
+                }
+                v
+            })
+            .collect()
+    } else {
+        eigen.vectors[..keep].to_vec()
+    };
+    Ok((variance, loadings))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_gram_matrix_gives_the_covariance_s_components() {
+        // 4 clips, 6 features: both ways give the same variances, loadings and so scores.
+        let mut rng = crate::study::stats::SplitMix64::new(9);
+        let z: Vec<Vec<f64>> = (0..4)
+            .map(|_| {
+                (0..6)
+                    .map(|_| (rng.next_u64() >> 11) as f64 / 2f64.powi(53) - 0.5)
+                    .collect()
+            })
+            .collect();
+        let (v1, l1) = components(&z, false).unwrap();
+        let (v2, l2) = components(&z, true).unwrap();
+        assert_eq!(v1.len(), 3);
+        assert_eq!(v2.len(), 3);
+        for (a, b) in v1.iter().zip(&v2) {
+            assert!((a - b).abs() < 1e-12, "{v1:?} {v2:?}");
+        }
+        for (a, b) in l1.iter().flatten().zip(l2.iter().flatten()) {
+            assert!((a - b).abs() < 1e-9, "{l1:?} {l2:?}");
+        }
+    }
 
     fn check_decomposition(m: &[Vec<f64>], e: &Eigen) {
         let n = m.len();
