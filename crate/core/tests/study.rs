@@ -291,6 +291,11 @@ fn five_horses_in_two_groups_by_date() {
         .iter()
         .min_by(|a, b| a.test.p.total_cmp(&b.test.p))
         .unwrap();
+    let at_floor = t.amplitudes.iter().filter(|m| m.test.p <= 0.1 + 1e-12).count();
+    println!(
+        "{at_floor} of {} amplitude tests at the floor p = 0.1",
+        t.amplitudes.len()
+    );
     println!(
         "smallest amplitude p: {} {:+.2} deg, p {:.2}, Holm {:.2}",
         smallest.measure, smallest.test.difference, smallest.test.p, smallest.p_holm
