@@ -60,8 +60,9 @@ pub const DEFAULT_HARMONICS: usize = 5;
 pub const MAX_HARMONICS: usize = 20;
 /// The most clips one study takes.
 pub const MAX_CLIPS: usize = 10_000;
-/// The seed of the permutations unless the options say otherwise ("gaitwave" in ASCII).
-pub const DEFAULT_SEED: u64 = 0x6761_6974_7761_7665;
+/// The seed of the permutations unless the options say otherwise ("gaitwa" in ASCII): below
+/// 2^53, like any seed a JS caller should give, so that a JS number carries it exactly.
+pub const DEFAULT_SEED: u64 = 0x6761_6974_7761;
 
 /// What a study runs with (all optional in JSON, camelCase).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -206,6 +207,10 @@ pub struct StudyReport {
     pub table: String,
     /// What the study should say of itself (no PCA and why, options for unknown files, ...).
     pub notes: Vec<String>,
+    /// The random labelings per test asked for (a test reports what it used).
+    pub permutations: usize,
+    /// The seed the tests' own seeds were derived from, to report with the results.
+    pub seed: u64,
 }
 
 /// A group's running sums.
@@ -469,6 +474,8 @@ impl Study {
             pca,
             tests,
             notes,
+            permutations: o.permutations,
+            seed: o.seed,
         }
     }
 
