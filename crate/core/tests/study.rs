@@ -291,7 +291,11 @@ fn five_horses_in_two_groups_by_date() {
         .iter()
         .min_by(|a, b| a.test.p.total_cmp(&b.test.p))
         .unwrap();
-    let at_floor = t.amplitudes.iter().filter(|m| m.test.p <= 0.1 + 1e-12).count();
+    let at_floor = t
+        .amplitudes
+        .iter()
+        .filter(|m| m.test.p <= 0.1 + 1e-12)
+        .count();
     println!(
         "{at_floor} of {} amplitude tests at the floor p = 0.1",
         t.amplitudes.len()
