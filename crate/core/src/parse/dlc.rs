@@ -176,7 +176,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
     }
 
     // Frame numbers, and the order of the rows.
-    let numbers = Numbers::of(&table);
+    let numbers = Numbers::of(table);
     let mut frames = Vec::with_capacity(data.len());
     let mut from_images = false;
     for row in data {

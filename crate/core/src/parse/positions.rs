@@ -77,7 +77,7 @@ pub(crate) fn read(table: &Table) -> Result<Parsed> {
     let header = table.header();
     let data = table.rows.as_slice();
     check_row_widths(data, header.fields.len(), &mut warnings)?;
-    let numbers = Numbers::of(&table);
+    let numbers = Numbers::of(table);
     let (frame_index, time_s) = frames_and_times(header, data, numbers)?;
 
     let mut points: Vec<Point> = Vec::new();

@@ -35,7 +35,7 @@ pub(crate) fn read(table: &Table) -> Result<Parsed> {
     let mut warnings = Vec::new();
     let header = table.header();
     let data = table.rows.as_slice();
-    let numbers = Numbers::of(&table);
+    let numbers = Numbers::of(table);
     let numeric = |c: &str| !c.is_empty() && numbers.value(c).is_ok_and(f64::is_finite);
     if header.fields.iter().all(numeric) {
         return Err(Error::parse(

@@ -135,7 +135,7 @@ pub(crate) fn read(table: &Table, options: &ParseOptions) -> Result<Parsed> {
     let chosen_name = tracks.get(chosen).cloned().unwrap_or_default();
 
     // The chosen track's rows and their frame numbers.
-    let numbers = Numbers::of(&table);
+    let numbers = Numbers::of(table);
     let frame_name = header.get(frame_col);
     let mut rows: Vec<(u64, &Row)> = Vec::new();
     for row in data.iter().filter(|r| r.get(track_col) == chosen_name) {
