@@ -545,6 +545,10 @@ function badThrow(e) {
   }
   if (!e.message) return ["an Error with no message", ""];
   if (POISON.test(e.message)) return ["a poisoned handle or module", e.message];
+  // wasm-bindgen's class check of a handle argument (`editWalk(walker)`) runs in the glue
+  // before the call starts, so nothing is touched: its `instanceof` of a revoked Proxy throws
+  // the engine's TypeError there. The one raw error the glue may give.
+  if (e instanceof TypeError && !throughWasm && /at _assertClass /.test(e.stack ?? "")) return null;
   if (e.constructor !== Error) {
     const what = throughWasm ? "unwound through wasm" : "from the glue";
     return [`a ${e.constructor.name} ${what} (not the shell's Error)`, e.message];
