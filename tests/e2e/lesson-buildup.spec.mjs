@@ -17,7 +17,7 @@ test('the studio opens at H = 1, builds up on its own, stops at a key and replay
   // The gap is visible: one harmonic misses the signal by degrees, not by 1e-4.
   const rms = Number(/RMS ([\d.e+-]+)/.exec(await page.textContent('#h-error'))[1]);
   expect(rms > 1, `RMS at H = ${first}: ${rms}`).toBeTruthy();
-  expect(await page.textContent('#studio-series-caption')).toMatch(/harmonic 1\b|the mean alone/);
+  expect(await page.textContent('#studio-series-caption')).toMatch(/the first H harmonics \(H = 1\)|the mean alone/);
   await page.screenshot({ path: shots.path('first-frame') });
   // It rises on its own, the walk's K with it (K = R·H on stage 5).
   await page.waitForFunction(() => Number(document.getElementById('h-value').textContent) >= 3, null, { timeout: 20000 });

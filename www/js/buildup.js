@@ -39,11 +39,11 @@ export function buildUp({ slider, button, line }) {
     button.setAttribute('aria-pressed', String(next === 'playing'));
     line.textContent =
       next === 'playing'
-        ? `Adding one harmonic a second: H = ${h} of ${REST_H}. Touch any control to stop.`
+        ? `A harmonic a second: H = ${h} of ${REST_H}; any touch stops it.`
         : next === 'resting'
-          ? `H = ${REST_H}: ${REST_H} harmonics already follow the signal closely. Move the slider to see more or fewer.`
+          ? `H = ${REST_H}: eight harmonics already follow the signal closely.`
           : next === 'still'
-            ? 'One harmonic: the blue sum is a single cosine around the grey signal. Play the build-up to add more.'
+            ? 'H = 1: one cosine around the grey signal. Play to add more.'
             : '';
   }
 

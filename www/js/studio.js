@@ -26,8 +26,11 @@ export const SAMPLES = 256;
 const DRAG_PX = 4;
 
 /** What the blue partial sum holds, in words: the mean alone, harmonic 1, or harmonics 1 to H. */
-export const sumWords = (h) =>
-  h === 0 ? 'the mean alone (no harmonic yet)' : h === 1 ? 'the mean and harmonic 1' : `the sum of the mean and harmonics 1 to ${h}`;
+export const sumWords = (h) => (h === 0 ? 'the mean alone (H = 0, no harmonic yet)' : `the mean plus the first H harmonics (H = ${h})`);
+
+/** The share of the energy in words: a sum of stems scaled up can hold more than the signal. */
+export const energyWords = (pct) =>
+  pct > 100.05 ? `more energy than the signal (${fmt(pct)} %: a stem scaled up)` : `${fmt(pct)} % of the energy`;
 
 /** The stride harmonics H that K bins of an R-repeat model hold. */
 export const harmonicsOf = (k, repeats) => Math.floor(k / Math.max(1, repeats));
@@ -116,10 +119,10 @@ export function studioView(dom, api, { walk, onEdits, onError, raw = () => null 
     const against = sent
       ? ' (the sender\'s figures, measured against the tracks)'
       : app.input.kind === 'model' ? ' (against the model\'s own whole series: a link carries no tracks)' : '';
-    s.hError.textContent = `RMS ${fmt(rms)} ${st.unit} · max ${fmt(max)} ${st.unit} · ${fmt(pct)} % of the energy`;
+    s.hError.textContent = `RMS ${fmt(rms)} ${st.unit} · max ${fmt(max)} ${st.unit} · ${energyWords(pct)}`;
     s.errorCaption.textContent =
       `With H = ${h} harmonics the series misses the signal by ${fmt(rms)} ${st.unit} RMS and holds ` +
-      `${fmt(pct)} % of its energy${against}; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %. ` +
+      `${energyWords(pct).replace(/the energy$/, 'its energy')}${against}; H = ${st.maxHarmonic} holds ${fmt(c.energyPct[st.maxHarmonic])} %. ` +
       `The RMS error (log axis) ${THRESHOLDS.map((limit) => {
         const at = firstUnder(c.rms, limit);
         return at == null ? `never falls to ${fmt(limit)} ${st.unit}` : `first falls to ${fmt(limit)} ${st.unit} at H = ${at}`;

@@ -1,11 +1,13 @@
 // The sentences the page says about its work (status lines, notices, hints), made from plain
 // values: no DOM, no wasm. ui.js puts them on the page as text.
 
+import { fmt } from './state.js';
+
 /** The status line for the analysis on screen (`input.kind` is 'file', 'big' or 'model'). */
 export function analysedStatus(input, r) {
   return input.kind === 'model'
-    ? `Showing the model from ${input.name}: ${r.signals.length} signals, stride ${r.strideFrames} frames at ${r.fps} fps.`
-    : `Analysed ${input.name}: ${r.signals.length} signals, ${r.frames} frames at ${r.fps} fps, stride ${r.strideFrames} frames.`;
+    ? `Showing the model from ${input.name}: ${r.signals.length} signals, stride ${fmt(r.strideFrames)} frames at ${fmt(r.fps)} fps.`
+    : `Analysed ${input.name}: ${r.signals.length} signals, ${r.frames} frames at ${fmt(r.fps)} fps, stride ${fmt(r.strideFrames)} frames.`;
 }
 
 /** After a file that could not be analysed: the file still on screen (`shown`: its input), if any. */
