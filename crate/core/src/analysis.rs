@@ -4,7 +4,10 @@
 
 use crate::condition::{Conditioned, StrideEstimate, StrideSource};
 use crate::error::{Error, Result};
-use crate::gait::{GaitEvents, MeanStride, StrideProposal};
+use crate::gait::{
+    stride::{MeanStride, StrideProposal},
+    GaitEvents,
+};
 use crate::kinematics::{Kinematics, Signal};
 use crate::model::estimate::Grids;
 use crate::model::{GaitModel, SeriesError};

@@ -2,7 +2,7 @@
 //! periodic extension that the FFT needs.
 
 use crate::error::{Error, Result};
-use crate::gait::StrideProposal;
+use crate::gait::stride::StrideProposal;
 use crate::kinematics::{Signal, SignalKind};
 use crate::lanes::F64x2;
 
@@ -231,7 +231,7 @@ pub const MIN_STRIDE_CORRELATION: f64 = 0.3;
 pub enum StrideSource {
     /// The caller's `strideFrames`.
     Given,
-    /// The gait events' cycles ([`crate::gait::propose_stride`]).
+    /// The gait events' cycles ([`crate::gait::stride::propose_stride`]).
     Cycles,
     /// The signals' autocorrelation ([`detect_stride`]).
     Autocorrelation,
@@ -770,7 +770,7 @@ mod tests {
         );
         // Where the feet give cycles, they propose the stride: weak repetition is a warning
         // with both confidences, a disagreeing autocorrelation is said, the caller still wins.
-        let proposal = |stride_frames: usize| crate::gait::StrideProposal {
+        let proposal = |stride_frames: usize| crate::gait::stride::StrideProposal {
             stride_frames,
             mean_cycle_frames: stride_frames as f64 + 0.2,
             start_frame: 3,

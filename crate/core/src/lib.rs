@@ -43,7 +43,7 @@
 //! | [`model`] | 5, the series | [`model::GaitModel`] |
 //! | [`synthesis`] | 6, synthesis | [`synthesis::SynthSignal`] |
 //! | [`rig`] | 7, the rig | [`rig::Pose`] |
-//! | [`gait`] | gait events (docs/gait-events.md) | [`gait::LegEvents`] |
+//! | [`gait`] | gait events (docs/gait-events.md) | [`gait::cycles::LegEvents`] |
 //! | [`blend`] | new gaits: blend, shift, retime (docs/blend.md) | [`model::GaitModel`] |
 //! | [`retarget`] | a model on another rig (docs/blend.md, section 5) | [`model::GaitModel`], [`rig::Rig`] |
 //! | [`pipeline`] | the stages composed | [`analysis::Analysis`] |

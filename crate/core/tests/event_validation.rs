@@ -5,7 +5,7 @@
 //! `cargo test -p gaitwave --test event_validation -- --nocapture` prints the tables.
 
 use gaitwave::chains::{detect_preset, Leg};
-use gaitwave::gait::{self, LegEvents, StanceOptions};
+use gaitwave::gait::{self, cycles::LegEvents, stance::StanceOptions};
 use gaitwave::parse::{parse, Content, ParseOptions};
 
 /// The likelihood cut-off the pipeline uses by default.
@@ -493,7 +493,7 @@ fn the_uncertainty_says_which_events_to_trust() {
                     else {
                         continue;
                     };
-                    let class = if unc <= gait::CLEAR_EVENT_FRAMES {
+                    let class = if unc <= gait::stance::CLEAR_EVENT_FRAMES {
                         0.5
                     } else {
                         1.0

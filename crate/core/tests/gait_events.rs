@@ -4,7 +4,12 @@
 
 use gaitwave::chains::detect_preset;
 use gaitwave::condition::condition;
-use gaitwave::gait::{self, Gait, LegEvents, LimbPhases, StanceOptions, StrideProposal};
+use gaitwave::gait::{
+    self,
+    cycles::{Gait, LegEvents, LimbPhases},
+    stance::StanceOptions,
+    stride::StrideProposal,
+};
 use gaitwave::kinematics::SignalKind;
 use gaitwave::model::{error_between, CompiledSeries, SignalModel};
 use gaitwave::parse::{parse, Content, ParseOptions};
@@ -125,13 +130,13 @@ fn study(stem: &'static str) -> Clip {
     let a = analyze(&text, &settings()).unwrap();
     let first_row = a.kinematics.first_row;
     let kept = first_row..first_row + a.kinematics.frames();
-    let phases = gait::limb_phases(&legs).unwrap_or_else(|| panic!("{stem}: limb phases"));
-    let gait = gait::classify(&legs, &phases);
-    let proposal = gait::propose_stride(&legs, kept.clone())
+    let phases = gait::cycles::limb_phases(&legs).unwrap_or_else(|| panic!("{stem}: limb phases"));
+    let gait = gait::cycles::classify(&legs, &phases);
+    let proposal = gait::stride::propose_stride(&legs, kept.clone())
         .unwrap_or_else(|| panic!("{stem}: a stride from the cycles"));
     // Every leg's cycles, moved to the reference leg's strikes, in kept frames.
-    let cycles = gait::aligned_cycles(&legs, &phases, phases.reference, kept);
-    let bounds = gait::kept_bounds(&cycles, first_row);
+    let cycles = gait::stride::aligned_cycles(&legs, &phases, phases.reference, kept);
+    let bounds = gait::stride::kept_bounds(&cycles, first_row);
     assert!(bounds.len() >= 2, "{stem}: {bounds:?}");
     let l = proposal.stride_frames;
     let start = bounds[0].0;
@@ -141,7 +146,7 @@ fn study(stem: &'static str) -> Clip {
             continue;
         }
         let v = &sa.signal.values;
-        let ms = gait::mean_stride(v, &bounds, l).unwrap();
+        let ms = gait::stride::mean_stride(v, &bounds, l).unwrap();
         assert!(ms.sd.iter().all(|s| s.is_finite() && *s >= 0.0));
         let mean_model = model_of(&a, i, &ms.with_closing());
         let (s1, l1) = (sa.conditioned.start_frame, sa.conditioned.stride_frames);
@@ -178,7 +183,7 @@ fn mean_error(c: &Clip, k: usize) -> f64 {
     c.errors.iter().map(|e| e[k]).sum::<f64>() / c.errors.len() as f64
 }
 
-fn fraction(p: Option<gait::Phase>) -> String {
+fn fraction(p: Option<gait::cycles::Phase>) -> String {
     p.map_or("-".into(), |p| format!("{:.2}", p.fraction))
 }
 
@@ -243,7 +248,12 @@ fn horses_walk_in_a_lateral_sequence() {
             assert!((0.4..0.62).contains(&p.fraction), "{}: {p:?}", c.stem);
         }
         let gait = c.gait.unwrap_or_else(|| panic!("{}: no gait", c.stem));
-        assert_eq!(gait.name, gait::GaitName::LateralSequenceWalk, "{}", c.stem);
+        assert_eq!(
+            gait.name,
+            gait::cycles::GaitName::LateralSequenceWalk,
+            "{}",
+            c.stem
+        );
         assert!((0.15..0.32).contains(&gait.fore_lag_fraction), "{gait:?}");
     }
 }

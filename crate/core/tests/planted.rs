@@ -6,7 +6,10 @@
 
 use gaitwave::blend::retime;
 use gaitwave::chains::Leg;
-use gaitwave::gait::{estimate_ground_speed, FootPath, StanceOptions};
+use gaitwave::gait::{
+    stance::{estimate_ground_speed, StanceOptions},
+    FootPath,
+};
 use gaitwave::retarget::plant::{stance_spread, Planter, StanceSpread};
 use gaitwave::retarget::retarget;
 use gaitwave::settings::{Options, Settings};

@@ -6,7 +6,11 @@ use serde::Serialize;
 use gaitwave::analysis::Analysis;
 use gaitwave::chains::{detect_preset, Chain, Leg};
 use gaitwave::condition::StrideSource;
-use gaitwave::gait::{Gait, LegEvents, LimbPhases, Phase, StrideProposal, AMBIGUOUS_EVENT_FRAMES};
+use gaitwave::gait::{
+    cycles::{Gait, LegEvents, LimbPhases, Phase},
+    stance::AMBIGUOUS_EVENT_FRAMES,
+    stride::StrideProposal,
+};
 use gaitwave::kinematics::SignalId;
 use gaitwave::model::{GaitModel, SignalModel};
 use gaitwave::parse::{parse, Content, Layout, ParseOptions, Parsed};

@@ -46,7 +46,7 @@ fn angle_clip_rms(a: &Analysis) -> f64 {
     e.iter().sum::<f64>() / e.len() as f64
 }
 
-fn fraction(p: Option<gaitwave::gait::Phase>) -> String {
+fn fraction(p: Option<gaitwave::gait::cycles::Phase>) -> String {
     p.map_or("-".into(), |p| {
         format!("{:.2} ({}, {:.2})", p.fraction, p.cycles, p.consistency)
     })

@@ -7,7 +7,11 @@ use std::ops::Range;
 
 use super::{choose_stride, condition, propose_start, Conditioned, StrideChoice};
 use crate::error::{Error, Result};
-use crate::gait::{self, GaitEvents, MeanStride, StrideProposal};
+use crate::gait::{
+    self,
+    stride::{MeanStride, StrideProposal},
+    GaitEvents,
+};
 use crate::kinematics::Signal;
 
 /// The stride a run takes: the choice of its length, the cycles' proposal, and the cycles
@@ -25,7 +29,7 @@ pub struct StridePlan {
     pub mean_cycles: Vec<(usize, usize)>,
     /// The clip's stride phase from the feet's events, for a mean stride: what the mean
     /// averages by, and the timing the model plays at against the clip.
-    pub phase: Option<gait::StridePhase>,
+    pub phase: Option<gait::phase::StridePhase>,
 }
 
 impl StridePlan {
@@ -47,7 +51,7 @@ impl StridePlan {
         mean: bool,
         start_set: bool,
     ) -> Result<StridePlan> {
-        let proposal = gait::propose_stride(&gait.legs, kept.clone());
+        let proposal = gait::stride::propose_stride(&gait.legs, kept.clone());
         let stances = gait.legs.iter().map(|l| l.stances.len()).sum();
         let mut choice = choose_stride(signals, kept.len(), given, proposal.as_ref(), stances)?;
         let mut phase = None;
@@ -72,7 +76,7 @@ impl StridePlan {
         }
         let mean_cycles = phase
             .as_ref()
-            .map(gait::StridePhase::strides)
+            .map(gait::phase::StridePhase::strides)
             .unwrap_or_default();
         Ok(StridePlan {
             choice,
@@ -108,7 +112,7 @@ impl StridePlan {
     ///
     /// # Errors
     ///
-    /// What [`gait::StridePhase::mean_stride`] or [`condition`] refuse, the message naming the signal.
+    /// What [`gait::phase::StridePhase::mean_stride`] or [`condition`] refuse, the message naming the signal.
     pub fn condition(
         &self,
         signal: &Signal,

@@ -1,7 +1,7 @@
 //! Cycles, duty factors, limb phases and Hildebrand's gait names (docs/gait-events.md,
 //! sections 2 and 3).
 
-use super::{CutStances, Stance, StanceUncertainty};
+use super::stance::{CutStances, Stance, StanceUncertainty};
 use crate::chains::Leg;
 
 /// One gait cycle of a leg: foot strike to the same foot's next strike, file frames (in the
@@ -127,8 +127,8 @@ impl LegEvents {
             .uncertainty
             .iter()
             .map(|u| {
-                usize::from(u.strike_frames > super::CLEAR_EVENT_FRAMES)
-                    + usize::from(u.foot_off_frames > super::CLEAR_EVENT_FRAMES)
+                usize::from(u.strike_frames > super::stance::CLEAR_EVENT_FRAMES)
+                    + usize::from(u.foot_off_frames > super::stance::CLEAR_EVENT_FRAMES)
             })
             .sum();
         (unclear, 2 * self.uncertainty.len())

@@ -18,19 +18,10 @@ pub mod phase;
 pub mod stance;
 pub mod stride;
 
-pub use cycles::{
-    classify, limb_phases, name_gait, phase_between, Cycle, Gait, GaitName, LegEvents, LimbPhases,
-    Phase,
-};
-pub use phase::{StridePhase, StrideSamples};
-pub use stance::{
-    detect_events, detect_foot_events, detect_stances, estimate_ground_speed, CutStances,
-    FootEvents, Stance, StanceOptions, StanceUncertainty, AMBIGUOUS_EVENT_FRAMES,
-    CLEAR_EVENT_FRAMES, PLACE_TOLERANCE_JITTERS,
-};
-pub use stride::{
-    aligned_cycles, kept_bounds, mean_stride, propose_stride, MeanStride, StrideProposal,
-};
+use cycles::{classify, limb_phases, Gait, LegEvents, LimbPhases};
+use phase::StridePhase;
+use stance::StanceOptions;
+use stride::{aligned_cycles, kept_bounds};
 
 use crate::chains::{Chain, Leg};
 use crate::error::{Error, Result};

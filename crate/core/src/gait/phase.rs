@@ -12,7 +12,10 @@
 
 use std::ops::Range;
 
-use super::{LegEvents, LimbPhases, MeanStride};
+use super::{
+    cycles::{LegEvents, LimbPhases},
+    stride::MeanStride,
+};
 use crate::error::{Error, Result};
 
 /// The stride's phase, in strides (a reference foot strike at every whole number), at the

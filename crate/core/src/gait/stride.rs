@@ -4,7 +4,7 @@
 use std::ops::Range;
 
 use super::cycles::mean_sd;
-use super::{Cycle, LegEvents, LimbPhases};
+use super::cycles::{Cycle, LegEvents, LimbPhases};
 use crate::chains::Leg;
 use crate::error::{Error, Result};
 use crate::resample::PeriodicSpline;

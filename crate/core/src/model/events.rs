@@ -2,7 +2,7 @@
 //! clip were, in the model's frames.
 
 use super::{ModelEvents, ModelLegEvents};
-use crate::gait::{kept_bounds, GaitEvents};
+use crate::gait::{stride::kept_bounds, GaitEvents};
 
 impl ModelEvents {
     /// The events of a clip whose kept frames start at file frame `first_row`, in kept
@@ -52,7 +52,7 @@ impl ModelEvents {
 mod tests {
     use super::*;
     use crate::chains::Leg;
-    use crate::gait::{LegEvents, Stance};
+    use crate::gait::{cycles::LegEvents, stance::Stance};
 
     fn stance(start_frame: usize, end_frame: usize, next: Option<usize>) -> Stance {
         Stance {

@@ -6,7 +6,7 @@
 use crate::analysis::SignalAnalysis;
 use crate::condition::Conditioned;
 use crate::error::{Error, Result};
-use crate::gait::MeanStride;
+use crate::gait::stride::MeanStride;
 use crate::kinematics::{Signal, SignalId};
 use crate::spectrum::Spectrum;
 

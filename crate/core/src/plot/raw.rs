@@ -245,7 +245,7 @@ mod tests {
         let mut sa = analysis();
         let values = sa.signal.values.clone();
         let cycles: Vec<(usize, usize)> = (0..4).map(|c| (7 + 18 * c, 25 + 18 * c)).collect();
-        sa.mean_stride = Some(crate::gait::mean_stride(&values, &cycles, 18).unwrap());
+        sa.mean_stride = Some(crate::gait::stride::mean_stride(&values, &cycles, 18).unwrap());
         let (s, info) = svg(|a| draw_raw(a, &CX, &sa, FPS));
         let info = info.unwrap();
         assert!(s.contains("raw signal, mean stride of 4 cycles (18 frames) from frame 7"));

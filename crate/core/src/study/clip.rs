@@ -10,7 +10,7 @@ use serde::Serialize;
 use super::curves::{mean_curve, normalise_cycle};
 use crate::analysis::Analysis;
 use crate::chains::Leg;
-use crate::gait::LegEvents;
+use crate::gait::cycles::LegEvents;
 use crate::harmonics::Harmonics;
 use crate::kinematics::SignalKind;
 use crate::resample::PeriodicSpline;

@@ -7,7 +7,7 @@ use crate::resample::PeriodicSpline;
 /// One cycle of `values` from index `start` to `end` (the next strike, included as the
 /// closing value) at `points` evenly spaced fractions `j / (points - 1)` of the cycle.
 ///
-/// As the mean-stride model resamples (`gait::mean_stride`): the cycle's end-to-end drift
+/// As the mean-stride model resamples (`gait::stride::mean_stride`): the cycle's end-to-end drift
 /// (the value at `end` minus at `start`) is taken out as a straight line, the rest goes
 /// through a periodic cubic spline over the cycle's frames (so that a peak between frames
 /// is not flattened as straight lines would flatten it), and the line is added back, so

@@ -22,6 +22,10 @@
 //! - [`pca`]: the Jacobi eigen solver and the principal components.
 //! - [`table`]: the clips as CSV.
 
+use clip::ClipRow;
+use cluster::ClusterTest;
+use pca::Pca;
+use stats::MeanDifference;
 use std::collections::{BTreeMap, BTreeSet};
 
 use regex_lite::Regex;
@@ -33,11 +37,6 @@ pub mod curves;
 pub mod pca;
 pub mod stats;
 pub mod table;
-
-pub use clip::{ClipRow, PerLeg, REFERENCE_ORDER};
-pub use cluster::{Cluster, ClusterTest};
-pub use pca::{Pca, PcaScores};
-pub use stats::{Labelings, MeanDifference};
 
 use crate::error::{Error, Result};
 use crate::pipeline::Pipeline;

@@ -200,7 +200,7 @@ fn hand_made_events_out_of_order_do_not_panic() {
     let p = phase_between(&odd, &e).unwrap();
     assert!(p.fraction.is_finite() && p.cycles == 1);
     assert_eq!(
-        crate::gait::mean_stride(&[1.0; 4], &[(usize::MAX, 2)], 4).ok(),
+        crate::gait::stride::mean_stride(&[1.0; 4], &[(usize::MAX, 2)], 4).ok(),
         None
     );
 }

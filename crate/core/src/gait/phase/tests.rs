@@ -1,6 +1,7 @@
 use super::*;
 use crate::chains::Leg;
-use crate::gait::{limb_phases, Stance};
+use crate::gait::cycles::limb_phases;
+use crate::gait::stance::Stance;
 use std::f64::consts::TAU;
 
 /// A leg with stances `(strike, off)`, each cycle closed by the next strike.
@@ -97,10 +98,12 @@ fn the_single_events_of_cut_stances_extend_the_phase() {
     let phases = limb_phases(&legs).unwrap();
     let fore = |l: &LegEvents| l.leg == Leg::FrontLeft;
     let fl = legs.iter_mut().find(|l| fore(l)).unwrap();
-    *fl = fl.clone().with_cut_stances(crate::gait::CutStances {
-        foot_off_frames: vec![0],
-        strike_frames: vec![106],
-    });
+    *fl = fl
+        .clone()
+        .with_cut_stances(crate::gait::stance::CutStances {
+            foot_off_frames: vec![0],
+            strike_frames: vec![106],
+        });
     let plain = StridePhase::from_events(&self::legs(), &phases, 0..110, 24.0).unwrap();
     let sp = StridePhase::from_events(&legs, &phases, 0..110, 24.0).unwrap();
     // The events now reach both ends, and the strike at 106 sits at the left fore's phase.

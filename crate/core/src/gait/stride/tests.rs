@@ -1,5 +1,6 @@
 use super::*;
-use crate::gait::{limb_phases, Stance};
+use crate::gait::cycles::limb_phases;
+use crate::gait::stance::Stance;
 use std::f64::consts::TAU;
 
 /// A leg whose strikes are at `strikes` (stances of 60 % of each cycle).
