@@ -2,6 +2,7 @@
 // overlaid over a normalised stride and in their stride harmonics, with a legend naming the
 // three animals, and walk side by side; the blend of the first two walks as a model alone on
 // JONES's proportions, shares and exports.
+import { readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { test, expect, ready, analyses, nextAnalysis, walkFrames, dataFile } from './fixtures.mjs';
 
@@ -15,7 +16,7 @@ test('three horses overlaid, and their blend walks, shares and exports', async (
     dataFile('niknejad-dlc-horse/20210201_cojac_walk_44_1612197647308.csv'),
     dataFile('niknejad-dlc-horse/20210315_bob_walk_71_1615833744276.csv'),
   ]);
-  await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'cojac', 'bob']);
+  await expect(page.locator('#compare-legend li')).toHaveText([/^JONES, \d+ cycles from the left hind's strike/, /^cojac, \d+ cycles/, /^bob, \d+ cycles/]);
   // The angles: 4 legs x 3, and the neck and head's 2.
   expect(await page.locator('#compare-signal option').count()).toBe(14);
   const drawn = await page.evaluate(() => document.getElementById('compare-chart').toDataURL());
@@ -75,13 +76,15 @@ test('a model file added to the compare panel walks beside the page\'s animal; a
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
   const model = (await (await download.createReadStream()).toArray().then((b) => Buffer.concat(b))).toString('utf8');
   await page.setInputFiles('#compare-input', { name: 'jones-model.json', mimeType: 'application/json', buffer: Buffer.from(model) });
-  await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'jones-model']);
+  // The model JSON has no clip: its series from the left hind's strike its events name, no band.
+  const legend = [/^JONES, \d+ cycles from the left hind's strike/, /^jones-model, its model from the left hind's strike \(no clip/];
+  await expect(page.locator('#compare-legend li')).toHaveText(legend);
   await expect(page.locator('#compare-walks figcaption')).toHaveText(['JONES', 'jones-model']);
   // A model the core refuses: an error in view, the two animals kept.
   const bad = JSON.stringify({ ...JSON.parse(model), fps: -1 });
   await page.setInputFiles('#compare-input', { name: 'bad-model.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
   await page.waitForFunction(() => !document.getElementById('error').hidden && /fps/.test(document.getElementById('error-text').textContent));
-  await expect(page.locator('#compare-legend li')).toHaveText(['JONES', 'jones-model']);
+  await expect(page.locator('#compare-legend li')).toHaveText(legend);
 });
 
 test('timing: the compare charts redrawn in JS against one model crossing into wasm', async ({ page, goto }) => {
@@ -96,13 +99,14 @@ test('timing: the compare charts redrawn in JS against one model crossing into w
   await page.click('#walk-play');
   const r = await page.evaluate(async () => {
     const pkg = await import('/pkg/gaitwave.js'); // the page's instance, started
-    const { drawStride, drawSpectrum, strideCurves } = await import('/js/compare-draw.js');
+    const { drawStride, drawSpectrum } = await import('/js/compare-draw.js');
+    const { modelCurves } = await import('/js/compare-align.js');
     const text = await (await fetch('/samples/20210201_JONES_WALK_12_1612185743461.csv')).text();
     const model = pkg.analyze(text, { fps: 15 }).model;
     const c = Object.fromEntries(pkg.palette().map((s) => [s.name, s.hex]));
     const api = { synthesize: (m, t) => pkg.synthesize(m, t) };
-    const entries = [c.signal, c.model, c.accent].map((colour) => ({ model, colour, curves: strideCurves(api, model) }));
-    const key = [...entries[0].curves.keys()][0];
+    const entries = [c.signal, c.model, c.accent].map((colour) => ({ model, colour, aligned: modelCurves(api, model) }));
+    const key = [...entries[0].aligned.curves.keys()][0];
     const [a, b] = ['compare-chart', 'compare-spectrum'].map((id) => document.getElementById(id));
     const time = (f) => {
       const t0 = performance.now();
@@ -126,4 +130,68 @@ test('timing: the compare charts redrawn in JS against one model crossing into w
     `      compare redraw, 3 animals (mean of 100, load ${load}): JS ${r.js.toFixed(2)} ms (read back ${r.jsRead.toFixed(2)} ms); ` +
       `one ${r.signals}-signal, ${r.bins}-bin model into wasm ${r.model.toFixed(2)} ms a call`,
   );
+});
+
+test('every animal from its reference foot strike: the mean of its cycles with an SD band, ticked axes, no blank canvas before a file', async ({ page, goto }) => {
+  await goto('/?test');
+  await ready(page);
+  // Before a file: no chart laid out, a sentence saying what will appear.
+  await expect(page.locator('#compare-chart')).toBeHidden();
+  await expect(page.locator('#compare-spectrum')).toBeHidden();
+  await expect(page.locator('#compare-empty')).toBeVisible();
+  await expect(page.locator('#compare-empty')).toContainText("reference foot's strike");
+  const cojac = dataFile('niknejad-dlc-horse/20210201_cojac_walk_44_1612197647308.csv');
+  await page.setInputFiles('#compare-input', [cojac]);
+  await expect(page.locator('#compare-chart')).toBeVisible();
+  await expect(page.locator('#compare-spectrum')).toBeVisible();
+  await expect(page.locator('#compare-empty')).toBeHidden();
+  await expect(page.locator('#compare-legend li')).toHaveText([/^JONES, \d+ cycles from the left hind's strike$/, /^cojac, \d+ cycles from the left hind's strike$/]);
+  await page.waitForFunction(() => document.getElementById('compare-chart').dataset.aligned);
+  // The page's curves against the clips' own analyses: each animal's mean over the left hind's
+  // whole cycles starts at the mean of its signal at those strikes and ends at the next strikes.
+  const r = await page.evaluate(async (texts) => {
+    const pkg = await import('/pkg/gaitwave.js'); // the page's instance, started
+    const { analysisOptions, initialSettings } = await import('/js/state.js');
+    const hook = JSON.parse(document.getElementById('compare-chart').dataset.aligned);
+    const expected = texts.map((text) => {
+      const a = pkg.analyze(text, analysisOptions(initialSettings()));
+      const n = a.signals[0].raw.length;
+      const cycles = a.legs.find((l) => l.leg === 'rear-left').cycles.filter((c) => c.start >= a.firstRow && c.end - a.firstRow <= n - 1);
+      const raw = a.signals.find((s) => `${s.leg}.${s.joint}.${s.kind}` === hook.signal).raw;
+      const at = (f) => raw[f - a.firstRow];
+      const mean = (xs) => xs.reduce((p, q) => p + q, 0) / xs.length;
+      const m0 = mean(cycles.map((c) => at(c.start)));
+      const sd0 = Math.sqrt(cycles.map((c) => (at(c.start) - m0) ** 2).reduce((p, q) => p + q, 0) / (cycles.length - 1));
+      return { strikes: cycles.map((c) => c.start), first: m0, last: mean(cycles.map((c) => at(c.end))), sd0 };
+    });
+    return { hook, expected, label: document.getElementById('compare-chart').getAttribute('aria-label') };
+  }, [readFileSync(new URL('../../www/samples/20210201_JONES_WALK_12_1612185743461.csv', import.meta.url), 'utf8'), readFileSync(cojac, 'utf8')]);
+  const { hook, expected } = r;
+  expect(hook.animals.map((a) => a.name)).toEqual(['JONES', 'cojac']);
+  hook.animals.forEach((a, i) => {
+    const e = expected[i];
+    expect(a.reference, a.name).toBe('rear-left');
+    expect(a.source, a.name).toBe('clip');
+    expect(a.strikes, a.name).toEqual(e.strikes);
+    expect(a.cycles, a.name).toBe(e.strikes.length);
+    expect(a.cycles, `${a.name}: a band needs two cycles`).toBeGreaterThanOrEqual(2);
+    expect(a.mean[0], `${a.name} starts at the strike`).toBeCloseTo(e.first, 6);
+    expect(a.mean[a.mean.length - 1], `${a.name} ends at the next strike`).toBeCloseTo(e.last, 6);
+    expect(a.sd[0], `${a.name}'s SD at the strike`).toBeCloseTo(e.sd0, 6);
+    expect(a.sd.every((v) => v >= 0)).toBe(true);
+  });
+  await expect(page.locator('#compare-legend li').first()).toHaveText(`JONES, ${expected[0].strikes.length} cycles from the left hind's strike`);
+  // Ticks: the y axis in the signal's unit, the x axis at quarters of the stride.
+  expect(hook.unit).toBe('deg');
+  expect(hook.xTicks).toEqual(['0 %', '25 %', '50 %', '75 %', '100 %']);
+  expect(hook.yTicks.length).toBeGreaterThanOrEqual(3);
+  expect(hook.yTicks.every((t) => Number.isFinite(Number(t)))).toBe(true);
+  const lo = Math.min(...hook.animals.flatMap((a) => a.mean.map((v, i) => v - a.sd[i])));
+  const hi = Math.max(...hook.animals.flatMap((a) => a.mean.map((v, i) => v + a.sd[i])));
+  const step = Number(hook.yTicks[1]) - Number(hook.yTicks[0]);
+  expect(Number(hook.yTicks[0])).toBeGreaterThanOrEqual(lo - 1e-9);
+  expect(Number(hook.yTicks[0]) - step).toBeLessThan(lo);
+  expect(Number(hook.yTicks.at(-1)) + step).toBeGreaterThan(hi);
+  expect(r.label).toContain(`ticks ${hook.yTicks.join(', ')}`);
+  expect(r.label).toContain('JONES, ');
 });

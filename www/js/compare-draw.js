@@ -1,51 +1,93 @@
-// The compare panel's charts (compare.js): every compared animal's signal over one normalised
-// stride and its stride harmonics' amplitudes, each animal in its own colour, on 2-D canvases;
+// The compare panel's charts (compare.js): every compared animal's signal over one stride from
+// the reference foot's strike (the curves of compare-align.js: the mean over its cycles, ± 1 SD)
+// and its stride harmonics' amplitudes, each animal in its own colour, on 2-D canvases;
 // the axes box and labels in the palette's `muted` and `ink` (`c`: palette.js's `colours`).
 
-export const SAMPLES = 200;
+import { keyOf, SAMPLES, ticks } from './compare-align.js';
+
 /** Stride harmonics shown in the spectrum overlay. */
 const HARMONICS = 15;
 
-/** A signal's key across animals: leg, joint and kind (names may differ). */
-export const keyOf = (s) => `${s.leg ?? ''}.${s.joint}.${s.kind}`;
-
-/** One stride of every signal of `model`, from each signal's own stride start. */
-export function strideCurves(api, model) {
-  const strideS = model.strideFrames / model.fps;
-  const curves = new Map();
-  for (const own of model.signals) {
-    const start = own.startFrame / model.fps;
-    const t = Float64Array.from({ length: SAMPLES + 1 }, (_, i) => start + (i * strideS) / SAMPLES);
-    const values = api.synthesize({ ...model, signals: [own] }, t)[0].values;
-    curves.set(keyOf(own), { name: own.name, unit: own.unit, values });
-  }
-  return curves;
-}
-
-/** Draws the curves of `key` of every entry on the canvas, 0 to 100 % of the stride. */
+/**
+ * Draws the curves of `key` of every entry (`{ colour, aligned: { curves } }`, compare-align.js)
+ * on the canvas over 0 to 100 % of the stride from the reference strike: each the mean over
+ * its cycles in a light band of ± 1 SD, the y axis ticked in the signal's unit and the x axis
+ * at 0, 25, 50, 75 and 100 %. Returns what it drew: `{ unit, yTicks, xTicks }` (the labels), or
+ * null when no entry has the signal.
+ */
 export function drawStride(canvas, entries, key, c) {
   const ctx = canvas.getContext('2d');
-  const [w, h, pad] = [canvas.width, canvas.height, 40];
-  frame(ctx, w, h, pad, c);
-  const shown = entries.filter((e) => e.curves.has(key));
-  const all = shown.flatMap((e) => Array.from(e.curves.get(key).values));
-  if (all.length === 0) return;
+  const [w, h] = [canvas.width, canvas.height];
+  const box = { left: 64, right: 20, top: 28, bottom: 40 };
+  frameBox(ctx, w, h, box, c);
+  const shown = entries.filter((e) => e.aligned.curves.has(key)).map((e) => ({ colour: e.colour, ...e.aligned.curves.get(key) }));
+  if (shown.length === 0) return null;
+  const sdOf = (s, i) => (s.sd ? s.sd[i] : 0);
+  const all = shown.flatMap((s) => Array.from(s.values, (v, i) => [v - sdOf(s, i), v + sdOf(s, i)]).flat());
   let [lo, hi] = [Math.min(...all), Math.max(...all)];
   if (hi - lo < 1e-9) [lo, hi] = [lo - 1, hi + 1];
-  const x = (i) => pad + ((w - 2 * pad) * i) / SAMPLES;
-  const y = (v) => h - pad + ((v - lo) / (hi - lo)) * (2 * pad - h);
-  for (const p of [0, 25, 50, 75, 100]) ctx.fillText(`${p} %`, x((p * SAMPLES) / 100) - 10, h - pad + 16);
-  const unit = shown[0].curves.get(key).unit;
-  ctx.fillText(`from ${lo.toFixed(1)} to ${hi.toFixed(1)} ${unit}`, pad, pad - 6);
-  ctx.fillText('stride', w - pad - 34, h - 4);
-  for (const e of shown) {
-    const values = e.curves.get(key).values;
-    ctx.strokeStyle = e.colour;
+  const t = ticks(lo, hi);
+  const x = (i) => box.left + ((w - box.left - box.right) * i) / SAMPLES;
+  const y = (v) => h - box.bottom - ((v - lo) / (hi - lo)) * (h - box.top - box.bottom);
+  const unit = shown[0].unit;
+  const yTicks = t.values.map((v) => v.toFixed(t.digits));
+  const xTicks = [0, 25, 50, 75, 100].map((p) => `${p} %`);
+  ctx.textBaseline = 'middle';
+  ctx.textAlign = 'right';
+  t.values.forEach((v, i) => {
+    ctx.strokeStyle = c.muted;
+    ctx.beginPath();
+    ctx.moveTo(box.left - 4, y(v));
+    ctx.lineTo(box.left, y(v));
+    ctx.stroke();
+    ctx.fillText(yTicks[i], box.left - 6, y(v));
+  });
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  [0, 25, 50, 75, 100].forEach((p, i) => {
+    const xp = x((p * SAMPLES) / 100);
+    ctx.beginPath();
+    ctx.moveTo(xp, h - box.bottom);
+    ctx.lineTo(xp, h - box.bottom + 4);
+    ctx.stroke();
+    ctx.fillText(xTicks[i], xp, h - box.bottom + 6);
+  });
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'alphabetic';
+  ctx.fillText(unit, 8, box.top - 10);
+  ctx.textAlign = 'right';
+  ctx.fillText("stride, from the reference foot's strike", w - box.right, h - 6);
+  ctx.textAlign = 'left';
+  for (const s of shown.filter((s) => s.sd)) {
+    ctx.fillStyle = s.colour;
+    ctx.globalAlpha = 0.15;
+    ctx.beginPath();
+    s.values.forEach((v, i) => (i === 0 ? ctx.moveTo(x(i), y(v + s.sd[i])) : ctx.lineTo(x(i), y(v + s.sd[i]))));
+    for (let i = SAMPLES; i >= 0; i--) ctx.lineTo(x(i), y(s.values[i] - s.sd[i]));
+    ctx.closePath();
+    ctx.fill();
+    ctx.globalAlpha = 1;
+  }
+  for (const s of shown) {
+    ctx.strokeStyle = s.colour;
     ctx.lineWidth = 2;
     ctx.beginPath();
-    values.forEach((v, i) => (i === 0 ? ctx.moveTo(x(i), y(v)) : ctx.lineTo(x(i), y(v))));
+    s.values.forEach((v, i) => (i === 0 ? ctx.moveTo(x(i), y(v)) : ctx.lineTo(x(i), y(v))));
     ctx.stroke();
   }
+  ctx.lineWidth = 1;
+  ctx.fillStyle = c.ink;
+  return { unit, yTicks, xTicks };
+}
+
+/** Clears a canvas and draws the plot's box (margins `box`), with the text style of the labels. */
+function frameBox(ctx, w, h, box, c) {
+  ctx.clearRect(0, 0, w, h);
+  ctx.strokeStyle = c.muted;
+  ctx.lineWidth = 1;
+  ctx.strokeRect(box.left, box.top, w - box.left - box.right, h - box.top - box.bottom);
+  ctx.fillStyle = c.ink;
+  ctx.font = '12px sans-serif';
 }
 
 /** Clears a canvas and draws the axes box, with the text style of the labels. */

@@ -258,7 +258,7 @@ async function main() {
   });
 
   comparer(api, {
-    onScreen: () => (app.result && app.input ? { name: animalName(app.input.name), model: app.result.model, walker: api.walker() } : null),
+    onScreen: () => (app.result && app.input ? { name: animalName(app.input.name), model: app.result.model, walker: api.walker(), result: app.result } : null),
     settings: () => app.settings,
     openModel: (name, model, rig) => open({ kind: 'model', name, model, rig }),
     readModel: async (name, file) => (await kinds.model.cut({ name, file })).model,

@@ -13,6 +13,9 @@
 //   <canvas data-info>           a chart's ChartInfo (plot and x range), data-drawn-at, and a
 //                                `chartdrawn` event when it is drawn.
 //   <input id="h-slider" data-harmonics>  the H the studio shows; its canvases carry data-drawn-at
+//   <canvas id="compare-chart" data-aligned>  the compare curves drawn (compare.js): the signal,
+//                                its unit and tick labels, and per animal its reference leg,
+//                                strikes (file frames), cycles and mean and SD over the stride
 // The page's User Timing measures (timing.js) are not hooks: they are on for DevTools too.
 
 const on = new URLSearchParams(location.search).has('test');

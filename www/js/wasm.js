@@ -106,8 +106,8 @@ export async function start() {
     studioPhasors: (signal, t, upTo, edits) => session.studioPhasors(signal, t, upTo, edits),
     /** Plays the edited model on a Walker. */
     editWalk: (walker, edits) => session.editWalk(walker, edits),
-    /** A file's model alone, outside the session (compare.js): `analyze(text, options).model`. */
-    modelOf: (text, options) => analyze(text, options).model,
+    /** A file's analysis outside the session (compare.js, which cuts its signals at its strikes): what `analyze` returns. */
+    analysisOf: (text, options) => analyze(text, options),
     /** Every signal of `model` at `times` (a Float64Array of seconds). */
     synthesize: (model, times) => synthesize(model, times),
     /** A Walker outside the page's session: of a file (`text` analysed with `options`) or of a
