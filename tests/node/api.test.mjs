@@ -128,7 +128,10 @@ test("gait events: stances, cycles, duty factors, limb phases and the gait's nam
       for (const c of leg.cycles) assert.ok(c.start < c.end && c.stanceFrames < c.end - c.start);
       cycles += leg.cycles.length;
       if (leg.cycles.length > 0) {
-        assert.ok(leg.dutyFactor > 0.6 && leg.dutyFactor < 0.9, `${stem} ${leg.leg}: ${leg.dutyFactor}`);
+        // A walk's duty factor (0.5 to 0.85: the events of docs/gait-events.md section 1 give
+        // 0.58 to 0.82 over the 19 legs with cycles of these clips; the old speed thresholds, which drew stances about two
+        // frames long, gave 0.65 to 0.8).
+        assert.ok(leg.dutyFactor > 0.5 && leg.dutyFactor < 0.85, `${stem} ${leg.leg}: ${leg.dutyFactor}`);
         assert.ok(Math.abs(leg.cycleMeanS - leg.cycleMeanFrames / 15) < 1e-12);
       }
       if (leg.cycles.length > 1) assert.ok(Math.abs(leg.cycleCv - leg.cycleSdFrames / leg.cycleMeanFrames) < 1e-12);
