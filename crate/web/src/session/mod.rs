@@ -33,8 +33,8 @@ pub mod studio;
 pub mod view;
 pub mod walker;
 
-pub use view::ModelView;
-pub use walker::Walker;
+use view::ModelView;
+use walker::Walker;
 
 /// The smallest and largest side of an SVG export, px.
 pub const SVG_SIDE_PX: std::ops::RangeInclusive<u32> = 16..=8192;

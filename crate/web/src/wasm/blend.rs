@@ -6,8 +6,9 @@ use js_sys::Reflect;
 use wasm_bindgen::prelude::*;
 
 use super::args::{float64s, list, number, optional};
+use super::convert::{option_names, to_js};
 use super::share::{model_from_js, rig_from_js};
-use super::{convert::option_names, to_js, JsResult};
+use super::JsResult;
 use crate::summary::ModelAndRig;
 use gaitwave::blend::{blend_with, retime, Align, BLEND_OPTION_FIELDS};
 use gaitwave::limits::MAX_BLEND_MODELS;

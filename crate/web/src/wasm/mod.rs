@@ -29,19 +29,15 @@ use wasm_bindgen::prelude::*;
 use gaitwave::pipeline::Pipeline;
 
 mod args;
-mod blend;
+pub mod blend;
 mod convert;
-mod session;
-mod share;
-mod text;
-mod walker;
+pub mod session;
+pub mod share;
+pub mod text;
+pub mod walker;
 
-pub use blend::*;
-pub(crate) use convert::{options_from_js, summary_to_js, to_js};
-pub use session::Session;
-pub use share::*;
-pub use text::text_from_js;
-pub use walker::Walker;
+use convert::{options_from_js, summary_to_js, to_js};
+use text::text_from_js;
 
 /// What every entry returns: its value, or the JS `Error` it throws.
 pub type JsResult<T = JsValue> = Result<T, JsError>;

@@ -12,8 +12,10 @@ use plotters_canvas::CanvasBackend;
 use wasm_bindgen::prelude::*;
 
 use super::args::{self, count, optional, optional_count};
+use super::convert::{options_from_js, summary_to_js, to_js};
 use super::share::{model_from_js, optional_rig, text_arg};
-use super::{options_from_js, summary_to_js, text_from_js, to_js, JsResult};
+use super::text::text_from_js;
+use super::JsResult;
 use crate::session::Session as Core;
 use crate::summary::Described;
 use gaitwave::plot::backend::SvgText;
@@ -172,7 +174,7 @@ impl Session {
     }
 
     /// `walker()`: [`Core::walker`], the walk of what is shown.
-    pub fn walker(&self) -> JsResult<super::Walker> {
+    pub fn walker(&self) -> JsResult<super::walker::Walker> {
         Ok(self.peek()?.core.walker()?.into())
     }
 

@@ -5,7 +5,8 @@
 use wasm_bindgen::prelude::*;
 
 use super::args::{from_js, optional, string};
-use super::{to_js, JsResult};
+use super::convert::to_js;
+use super::JsResult;
 use crate::summary::ModelAndRig;
 use gaitwave::export::{bvh, csv, json};
 use gaitwave::link;
@@ -80,12 +81,12 @@ pub fn decode_walk(text: JsValue) -> JsResult {
     })
 }
 
-/// `walkerFor(model, rig)`: a [`crate::session::Walker`] for a model alone.
+/// `walkerFor(model, rig)`: a [`crate::session::walker::Walker`] for a model alone.
 #[wasm_bindgen(js_name = walkerFor)]
-pub fn walker_for(model: JsValue, rig: JsValue) -> JsResult<super::Walker> {
+pub fn walker_for(model: JsValue, rig: JsValue) -> JsResult<super::walker::Walker> {
     let model = model_from_js(&model, NOT_A_MODEL)?;
     let rig = rig_from_js(&rig, "rig")?;
-    Ok(crate::session::Walker::new(rig, model, None).into())
+    Ok(crate::session::walker::Walker::new(rig, model, None).into())
 }
 
 /// `encodeModel(model)`: [`link::encode`], the link fragment's value.

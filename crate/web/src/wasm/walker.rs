@@ -1,4 +1,4 @@
-//! The walk for the page (docs/js-api.md, "`Walker`"): [`crate::session::Walker`] drawn onto
+//! The walk for the page (docs/js-api.md, "`Walker`"): [`crate::session::walker::Walker`] drawn onto
 //! canvases, one instant per call, so the page's animation loop only chooses the time.
 //!
 //! As for [`super::Session`]: every method takes `&self`, reads all its arguments first
@@ -10,8 +10,9 @@ use std::cell::{Ref, RefCell, RefMut};
 use wasm_bindgen::prelude::*;
 
 use super::args::{self, count, flag, time};
-use super::{canvas_area, to_js, JsResult};
-use crate::session::Walker as Core;
+use super::convert::to_js;
+use super::{canvas_area, JsResult};
+use crate::session::walker::Walker as Core;
 use gaitwave::model::GaitModel;
 use gaitwave::plot::context::DrawContext;
 use gaitwave::plot::rig_view::Look;

@@ -45,7 +45,7 @@ impl Walker {
 
 #[cfg(test)]
 mod tests {
-    use crate::session::Walker;
+    use crate::session::walker::Walker;
     use gaitwave::harmonics::{apply_edits, HarmonicEdit};
     use gaitwave::rig::defaults::default_rig;
     use gaitwave::testing::four_leg_model;

@@ -6,7 +6,9 @@
 use wasm_bindgen::prelude::*;
 
 use super::super::args::{count, from_js, optional, optional_count, string, time, MAX_NAME_UNITS};
-use super::super::{to_js, JsResult, Walker};
+use super::super::convert::to_js;
+use super::super::walker::Walker;
+use super::super::JsResult;
 use super::Session;
 use gaitwave::harmonics::HarmonicEdit;
 
