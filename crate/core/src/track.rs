@@ -137,25 +137,70 @@ pub enum FpsSource {
 /// than 1 %), else the time column's when it is a rate (in `[MIN_FPS, MAX_FPS]`, [`crate::settings`]), else [`DEFAULT_FPS`]
 /// with a warning. Returns the rate, where it came from and the warning, if any.
 pub fn resolve_fps(given: Option<f64>, time_s: Option<&[f64]>) -> (f64, FpsSource, Option<String>) {
-    match (given, time_s.and_then(fps_from_times)) {
+    let from_times = time_s.and_then(fps_from_times);
+    let uneven = time_s.and_then(uneven_times);
+    let joined = |a: Option<String>, b: Option<String>| match (a, b) {
+        (Some(a), Some(b)) => Some(format!("{a}; {b}")),
+        (a, b) => a.or(b),
+    };
+    match (given, from_times) {
         (Some(f), Some(t)) => {
             let warning = ((f - t).abs() > 0.01 * t).then(|| {
                 format!("the file's time column says {t:.3} fps, but fps is set to {f}: using {f}")
             });
-            (f, FpsSource::Given, warning)
+            (f, FpsSource::Given, joined(warning, uneven))
         }
         (Some(f), None) => (f, FpsSource::Given, None),
-        (None, Some(t)) if crate::limits::fps_in_range(t) => {
-            (t, FpsSource::TimeColumn, None)
+        (None, Some(t)) if crate::limits::fps_in_range(t) => (t, FpsSource::TimeColumn, uneven),
+        // Say why the file's times gave no rate, rather than that the file has none.
+        (None, t) => {
+            let why = match (time_s, t) {
+                (Some(_), Some(t)) => format!(
+                    "the file's time column gives {} fps, outside [{}, {}]",
+                    crate::limits::short_number(t),
+                    crate::limits::MIN_FPS,
+                    crate::limits::MAX_FPS
+                ),
+                (Some(_), None) => {
+                    "the file's time column does not increase from row to row (its steps are zero, \
+                     negative or missing)"
+                        .to_string()
+                }
+                (None, _) => "no frame rate given and none in the file".to_string(),
+            };
+            (
+                DEFAULT_FPS,
+                FpsSource::Assumed,
+                Some(format!(
+                    "{why}: assumed {DEFAULT_FPS} fps (set fps to the video's frame rate)"
+                )),
+            )
         }
-        _ => (
-            DEFAULT_FPS,
-            FpsSource::Assumed,
-            Some(format!(
-                "no frame rate given and none in the file: assumed {DEFAULT_FPS} fps (set fps to the video's frame rate)"
-            )),
-        ),
     }
+}
+
+/// A warning when some of a time column's steps are far from its median step (a stray cell
+/// such as `1e99`, a repeated or backward time): the median's rate is used all the same, but
+/// the file should say so. `None` when the steps agree within half the median.
+fn uneven_times(time_s: &[f64]) -> Option<String> {
+    let median = 1.0 / fps_from_times(time_s)?;
+    let steps: Vec<(usize, f64)> = (time_s.windows(2).map(|w| w[1] - w[0]).enumerate())
+        .filter(|(_, d)| !d.is_nan())
+        .collect();
+    let far: Vec<usize> = (steps.iter())
+        .filter(|(_, d)| !((d - median).abs() <= 0.5 * median))
+        .map(|&(i, _)| i)
+        .collect();
+    let &first = far.first()?;
+    Some(format!(
+        "the file's time column has {} of {} steps far from its usual step of {} s (the first \
+         from time {} to {}): the usual step's rate is used",
+        far.len(),
+        steps.len(),
+        crate::limits::short_number(median),
+        crate::limits::short_number(time_s[first]),
+        crate::limits::short_number(time_s[first + 1])
+    ))
 }
 
 /// What an animal's gait allows, for the frame-rate check ([`fps_plausibility`]): bounds
@@ -287,6 +332,36 @@ pub fn fps_from_times(time_s: &[f64]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_time_column_that_gives_no_rate_says_why() {
+        let repeats = [0.0, 0.0, 0.0, 0.0];
+        let (f, source, w) = resolve_fps(None, Some(&repeats));
+        let w = w.unwrap();
+        assert_eq!((f, source), (DEFAULT_FPS, FpsSource::Assumed));
+        assert!(
+            w.contains("does not increase") && !w.contains("none in the file"),
+            "{w}"
+        );
+        let backwards: Vec<f64> = (0..10).map(|i| -(i as f64) / 25.0).collect();
+        let w = resolve_fps(None, Some(&backwards)).2.unwrap();
+        assert!(w.contains("does not increase"), "{w}");
+        let slow: Vec<f64> = (0..10).map(|i| i as f64 * 5000.0).collect();
+        let w = resolve_fps(None, Some(&slow)).2.unwrap();
+        assert!(w.contains("outside [0.001, 10000]"), "{w}");
+        // One stray cell: the usual step's rate, and a warning naming it briefly.
+        let mut stray: Vec<f64> = (0..10).map(|i| i as f64 / 25.0).collect();
+        stray[5] = 1e99;
+        let (f, source, w) = resolve_fps(None, Some(&stray));
+        let w = w.unwrap();
+        assert_eq!((f, source), (25.0, FpsSource::TimeColumn));
+        assert!(
+            w.contains("2 of 9 steps") && w.contains("1e99") && w.len() < 200,
+            "{w}"
+        );
+        let even: Vec<f64> = (0..10).map(|i| i as f64 / 25.0).collect();
+        assert_eq!(resolve_fps(None, Some(&even)).2, None);
+    }
 
     #[test]
     fn the_frame_rate_is_the_callers_then_the_files_then_assumed() {

@@ -13,6 +13,16 @@ pub(super) fn check_is_text(text: &str) -> Result<(bool, usize)> {
     if text.trim().is_empty() {
         return Err(Error::layout("the file is empty"));
     }
+    // U+FFFE is no character: it is a byte-order mark read in the wrong byte order, the start
+    // of UTF-16 (or UTF-32) text decoded as if it were UTF-8 somewhere on the way.
+    if text.starts_with('\u{fffe}') {
+        return Err(Error::parse(
+            1,
+            None,
+            "the file starts with U+FFFE, a byte-swapped byte-order mark: it is UTF-16 text, \
+             not a UTF-8 CSV file (save it as CSV UTF-8)",
+        ));
+    }
     // Scan bytes, not chars: a control character is an ASCII byte below 0x20 or 0x7F, or
     // U+0080..U+009F, which UTF-8 writes as 0xC2 0x80..0x9F. Only a hit is decoded.
     let bytes = text.as_bytes();
@@ -108,6 +118,17 @@ pub(super) fn layout(table: &Table) -> Layout {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_byte_swapped_mark_is_named_as_utf16() {
+        let e = check_is_text("\u{fffe}frame,a_x,a_y\n0,1,2\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("U+FFFE") && e.contains("UTF-16") && !e.contains("twice"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn quotes_and_line_feeds_are_counted_in_the_text_check() {
