@@ -188,7 +188,7 @@ fn uneven_times(time_s: &[f64]) -> Option<String> {
         .filter(|(_, d)| !d.is_nan())
         .collect();
     let far: Vec<usize> = (steps.iter())
-        .filter(|(_, d)| !((d - median).abs() <= 0.5 * median))
+        .filter(|(_, d)| (d - median).abs() > 0.5 * median)
         .map(|&(i, _)| i)
         .collect();
     let &first = far.first()?;
