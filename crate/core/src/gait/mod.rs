@@ -156,7 +156,7 @@ impl GaitEvents {
     }
 
     /// What the student should know of the events: each leg more than half of whose events
-    /// are unclear (known only to a frame or more either way, [`StanceUncertainty`]) is named,
+    /// are unclear (known only to a frame or more either way, [`stance::StanceUncertainty`]) is named,
     /// since its duty factor and limb phase rest on them.
     pub fn warnings(&self) -> Vec<String> {
         self.legs

@@ -1,5 +1,5 @@
 //! The functions for new gaits (docs/blend.md; docs/js-api.md, "Functions"): plain models
-//! and rigs in, a plain model (and rig) out. Every argument is read ([`super::args`]) before
+//! and rigs in, a plain model (and rig) out. Every argument is read (`args.rs`) before
 //! any work.
 
 use js_sys::Reflect;

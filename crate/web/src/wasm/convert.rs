@@ -1,5 +1,5 @@
 //! Values across the boundary: results as plain JS objects ([`crate::wire`]: one JSON text and
-//! one view of its number arrays), option objects read from their plain copies ([`super::args`])
+//! one view of its number arrays), option objects read from their plain copies (`args.rs`)
 //! and checked.
 
 use js_sys::{Array, Object, Reflect};

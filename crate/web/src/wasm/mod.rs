@@ -13,7 +13,7 @@
 //! Every `Result` here throws a JS `Error` when an argument does not convert (the message names
 //! it) or when the core function fails (its `# Errors` say when; the crate's
 //! [`Error`](gaitwave::Error) crosses by `?`). Every entry reads all its arguments into plain
-//! Rust values first ([`args`]: no getter, Proxy trap or conversion of the caller's runs inside
+//! Rust values first (`args.rs`: no getter, Proxy trap or conversion of the caller's runs inside
 //! wasm, so no JS exception unwinds through it), and only then touches any state; nothing here
 //! panics on input. So a bad call leaves the module and every handle as they were
 //! (docs/robustness.md, "The boundary contract"; `tests/node/boundary.test.mjs` fuzzes it).

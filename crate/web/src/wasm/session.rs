@@ -1,7 +1,7 @@
 //! The page's handle (docs/js-api.md, "`Session`"): [`crate::session::Session`] with JS values
 //! in and out, and charts drawn onto canvases or written as SVG.
 //!
-//! Every method takes `&self` and reads all its arguments ([`super::args`]) before it borrows
+//! Every method takes `&self` and reads all its arguments (`args.rs`) before it borrows
 //! the state inside (a `RefCell`), so a refused argument leaves no borrow behind: wasm-bindgen's
 //! own borrow of the handle is shared and ends with the call, and the state is borrowed only
 //! for the work (docs/robustness.md, "The boundary contract").

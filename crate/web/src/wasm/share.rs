@@ -1,5 +1,5 @@
 //! The functions on models for sharing and exports (docs/js-api.md, "Functions"): plain
-//! values in, a string or a plain model object out. Every argument is read ([`super::args`])
+//! values in, a string or a plain model object out. Every argument is read (`args.rs`)
 //! before any work.
 
 use wasm_bindgen::prelude::*;

@@ -1,8 +1,8 @@
 //! The walk for the page (docs/js-api.md, "`Walker`"): [`crate::session::walker::Walker`] drawn onto
 //! canvases, one instant per call, so the page's animation loop only chooses the time.
 //!
-//! As for [`super::Session`]: every method takes `&self`, reads all its arguments first
-//! ([`super::args`]; a time within ±1e9 s, flags `true` or `false`) and only then borrows the
+//! As for [`super::session::Session`]: every method takes `&self`, reads all its arguments first
+//! (`args.rs`; a time within ±1e9 s, flags `true` or `false`) and only then borrows the
 //! walker inside.
 
 use std::cell::{Ref, RefCell, RefMut};
