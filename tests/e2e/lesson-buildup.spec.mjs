@@ -12,12 +12,18 @@ test('the studio opens at H = 1, builds up on its own, stops at a key and replay
   await page.setViewportSize({ width: 1440, height: 900 });
   await goto('/');
   await ready(page);
-  const first = await H(page);
+  // What the first screen says, read at once (the first step comes a second after the start).
+  const at = await page.evaluate(() => ({
+    h: Number(document.getElementById('h-value').textContent),
+    error: document.getElementById('h-error').textContent,
+    caption: document.getElementById('studio-series-caption').textContent,
+  }));
+  const first = at.h;
   expect(first === 0 || first === 1, `H at load: ${first}`).toBeTruthy();
   // The gap is visible: one harmonic misses the signal by degrees, not by 1e-4.
-  const rms = Number(/RMS ([\d.e+-]+)/.exec(await page.textContent('#h-error'))[1]);
+  const rms = Number(/RMS ([\d.e+-]+)/.exec(at.error)[1]);
   expect(rms > 1, `RMS at H = ${first}: ${rms}`).toBeTruthy();
-  expect(await page.textContent('#studio-series-caption')).toMatch(/the first H harmonics \(H = 1\)|the mean alone/);
+  expect(at.caption).toMatch(/the first H harmonics \(H = 1\)|the mean alone/);
   await page.screenshot({ path: shots.path('first-frame') });
   // It rises on its own, the walk's K with it (K = R·H on stage 5).
   await page.waitForFunction(() => Number(document.getElementById('h-value').textContent) >= 3, null, { timeout: 20000 });

@@ -25,8 +25,8 @@ test('share writes the model and a fresh page shows it', async ({ page, goto, sh
   expect(href.length < 2000, `the whole link is ${href.length} characters`).toBeTruthy();
   expect(after, 'Share replaces the address, it adds no history entry').toBe(before);
   // The view follows the model in the fragment (K: where the Share press stopped the build-up).
-  expect(hash, 'the view follows the model in the fragment').toMatch(/&signal=.+&k=\d+$/);
-  const k = Number(/&k=(\d+)$/.exec(hash)[1]);
+  expect(hash, 'the view follows the model in the fragment').toMatch(/&signal=.+&k=\d+&figures=[\d.e_+-]+$/);
+  const k = Number(/&k=(\d+)/.exec(hash)[1]);
   expect(await page.textContent('#share-status')).toMatch(/Link copied|clipboard is not available/);
   expect(await page.inputValue('#share-link')).toBe(href);
   console.log(`      demo link: ${href.length} characters in all, the model ${m.length}`);

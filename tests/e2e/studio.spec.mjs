@@ -8,9 +8,10 @@
 import { loadavg } from 'node:os';
 import { test, expect, ready, canvasData, withTestSwitch } from './fixtures.mjs';
 
-const spectrum = '[role="img"][aria-label*="spectrum" i]';
-const series = '[role="img"][aria-label*="series" i]';
-const walk = '[role="img"][aria-label*="walk" i]';
+// The studio's own (stages 4 and 5 below have a spectrum and a series too).
+const spectrum = '#studio [role="img"][aria-label*="spectrum" i]';
+const series = '#studio [role="img"][aria-label*="series" i]';
+const walk = '#studio [role="img"][aria-label*="walk" i]';
 
 /** The studio's slider, by its accessible name. */
 const slider = (page) => page.getByRole('slider', { name: /harmonics/i });

@@ -52,6 +52,10 @@ test('dragging and keys orbit the 3-D view', async ({ page, goto, shots }) => {
   await goto('/');
   await ready(page);
   await page.click('#walk-play'); // pause, so only the camera changes the picture
+  // All 50 harmonics, the model the walker was made with: Reset view fits the camera to the
+  // model played now, and the first camera was fitted to the whole model (at the build-up's
+  // H = 1 the two differ: a walker matter, reported, not this test's).
+  await drawnAfter(page, () => page.locator('#k-slider').fill('250'));
   const canvas = page.locator('#walk-3d');
   await canvas.scrollIntoViewIfNeeded();
   await page.waitForTimeout(150);

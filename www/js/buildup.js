@@ -72,18 +72,22 @@ export function buildUp({ slider, button, line }) {
     timer = setTimeout(step, STEP_MS);
   }
 
-  function stop() {
+  /**
+   * Stops where it is; the address and the kept work take that H (a `change`), unless `quiet`:
+   * a new input (a file, a drop, a link) is coming, whose own keeping must not wait behind it.
+   */
+  function stop(quiet = false) {
     if (state !== 'playing') return;
     clearTimeout(timer);
     timer = 0;
-    move(slider.value, 'change'); // the address and the kept work take the H it stopped at
+    if (!quiet) move(slider.value, 'change');
     show('stopped');
   }
 
+  // The button's own press stops a build-up under way; its click plays it again.
   const touched = (e) => {
-    if (!own && state === 'playing') stop();
-    // The button's own press stops a build-up under way; its click plays it again.
-    void e;
+    if (own || state !== 'playing') return;
+    stop(e.type === 'drop' || e.type === 'hashchange' || (e.target && e.target.type === 'file'));
   };
   for (const type of TOUCHES) document.addEventListener(type, touched, { capture: true, passive: true });
   addEventListener('hashchange', touched);
