@@ -188,7 +188,8 @@ export function lesson({ button, card, counter, title, body, task, check, back, 
     next.textContent = at === STEPS.length ? 'Finish' : 'Next';
     card.hidden = false;
     button.setAttribute('aria-expanded', 'true');
-    outlined.scrollIntoView({ block: matchMedia('(max-width: 600px)').matches ? 'start' : 'center', behavior: reduced() ? 'auto' : 'smooth' });
+    // To the top of the view (its scroll margin keeps a little room): the card sits below it.
+    outlined.scrollIntoView({ block: 'start', behavior: reduced() ? 'auto' : 'smooth' });
     writeLesson(at);
     hooks.set('lessonStep', String(at), card);
     clearInterval(poll);
