@@ -35,27 +35,6 @@ pub const MAX_TIME_S: f64 = 1e9;
 /// and past a few dozen the weights of each are too small to see.
 pub const MAX_BLEND_MODELS: usize = 64;
 
-/// `value` when it is finite and of at most `max` in size, else an error of setting `what`
-/// (`must be a finite number of at most 1e9 in size, got 1e300`).
-///
-/// # Errors
-///
-/// A value that is NaN, infinite or larger than `max` in size.
-pub fn check_size(what: &str, value: f64, max: f64) -> Result<f64> {
-    if value.is_finite() && value.abs() <= max {
-        Ok(value)
-    } else {
-        Err(Error::setting(
-            what,
-            format!(
-                "must be a finite number of at most {} in size, got {}",
-                short_number(max),
-                short_number(value)
-            ),
-        ))
-    }
-}
-
 /// True for a frame rate in [`MIN_FPS`, `MAX_FPS`] (false for NaN).
 pub fn fps_in_range(fps: f64) -> bool {
     (MIN_FPS..=MAX_FPS).contains(&fps)
@@ -130,20 +109,6 @@ mod tests {
             "{e}"
         );
         assert_eq!(check_fps("fps", "must be in", 30.0).unwrap(), 30.0);
-    }
-
-    #[test]
-    fn sizes_are_checked_with_the_value_shown_briefly() {
-        assert_eq!(check_size("bias", -5.0, 10.0).unwrap(), -5.0);
-        let e = check_size("bias", 1e300, MAX_MODEL_VALUE)
-            .unwrap_err()
-            .to_string();
-        assert!(
-            e.contains("bias") && e.contains("1000000000") && e.contains("1e300"),
-            "{e}"
-        );
-        assert!(check_size("x", f64::NAN, 1.0).is_err());
-        assert!(check_size("x", f64::NEG_INFINITY, 1.0).is_err());
     }
 
     #[test]
